@@ -1,0 +1,42 @@
+// Trace — the worked solution an algorithm leaves behind when asked: an ordered list of steps,
+// each a label, a sentence saying what was done, and the named values it produced.
+//
+// Algorithms take an optional `Trace*`; with nullptr they skip the bookkeeping, so the traced and
+// the fast path are one implementation. `facet trace` prints a Trace as text or JSON.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace facet {
+
+struct TraceValue {
+  std::string name;
+  double value = 0;
+};
+
+struct TraceStep {
+  std::string label;   // short heading: "max", "sector", "H"
+  std::string detail;  // what was done, in words and formula
+  std::vector<TraceValue> values;
+};
+
+class Trace {
+ public:
+  void step(std::string label, std::string detail, std::vector<TraceValue> values = {}) {
+    steps_.push_back({std::move(label), std::move(detail), std::move(values)});
+  }
+  const std::vector<TraceStep>& steps() const noexcept { return steps_; }
+
+  // One step per line: "label: detail  [name = value, ...]".
+  std::string to_text() const;
+
+ private:
+  std::vector<TraceStep> steps_;
+};
+
+// Shortest decimal form of `v` that keeps 6 significant digits ("0.5", "120", "1e-07").
+std::string format_number(double v);
+
+}  // namespace facet

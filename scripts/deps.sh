@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian packages that Facet's build, tests and benchmarks need.
+# This list is the one place they are named. Does nothing when all are present; installs them
+# with apt-get when run as root; otherwise prints the command to run and fails.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake make pkg-config
+  # libraries the modules link
+  libglm-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # make format
+  clang-format
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+if [[ $(id -u) -eq 0 ]]; then
+  echo "deps: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+else
+  echo "deps: missing packages: ${missing[*]}" >&2
+  echo "deps: run: sudo apt-get install ${missing[*]}" >&2
+  exit 1
+fi

@@ -1,0 +1,38 @@
+include(GoogleTest)
+
+# Helpers shared by every test binary: golden images and temporary files.
+add_library(facet_test_support STATIC support/golden.cpp support/temp_dir.cpp)
+target_include_directories(facet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facet_test_support PUBLIC facet::core GTest::gtest)
+target_compile_definitions(facet_test_support PUBLIC
+  FACET_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  FACET_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+facet_set_warnings(facet_test_support)
+
+# facet_add_test(NAME SOURCES ... LIBS ...): one test binary per module, tests discovered by ctest.
+function(facet_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} facet_test_support GTest::gtest_main)
+  facet_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+facet_add_test(facet_core_tests
+  SOURCES
+    core/any_image_test.cpp
+    core/cie_test.cpp
+    core/color_convert_test.cpp
+    core/color_models_test.cpp
+    core/file_io_test.cpp
+    core/image_compare_test.cpp
+    core/image_file_test.cpp
+    core/image_test.cpp
+    core/palette_test.cpp
+    core/png_test.cpp
+    core/pnm_test.cpp
+    core/thread_pool_test.cpp
+    core/trace_test.cpp
+    core/transfer_test.cpp
+  LIBS facet::core)
+
