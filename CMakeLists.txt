@@ -23,7 +23,7 @@ find_package(CLI11 REQUIRED)
 # Modules, in layer order: each links only the ones before it (DESIGN.md "Layers").
 add_subdirectory(src/core)
 
-#add_subdirectory(apps/facet)
+add_subdirectory(apps/facet)
 
 if(FACET_BUILD_TESTS)
   enable_testing()
@@ -33,5 +33,5 @@ endif()
 
 if(FACET_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  #add_subdirectory(bench)
+  add_subdirectory(bench)
 endif()

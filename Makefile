@@ -29,7 +29,6 @@ test: build
 
 bench: build
 	@$(BUILD)/bench/facet_bench
-	@$(FACET) bench
 
 format: deps
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
@@ -39,7 +38,7 @@ format-check: deps
 
 # Rewrites tests/golden/ from the current renderer; review the images before committing them.
 update-goldens: build
-	@FACET_UPDATE_GOLDENS=1 ctest --preset $(PRESET) -R golden -j $(JOBS)
+	@FACET_UPDATE_GOLDENS=1 ctest --preset $(PRESET) -R Golden -j $(JOBS)
 
 clean:
 	@rm -rf build out

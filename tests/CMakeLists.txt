@@ -36,3 +36,16 @@ facet_add_test(facet_core_tests
     core/transfer_test.cpp
   LIBS facet::core)
 
+
+facet_add_test(facet_cli_tests
+  SOURCES apps/cli_test.cpp apps/color_plate_test.cpp
+  LIBS facet_cli)
+
+# The real executable: exit statuses as a shell sees them.
+add_test(NAME facet_exe.version COMMAND facet --version)
+set_tests_properties(facet_exe.version PROPERTIES PASS_REGULAR_EXPRESSION "^facet [0-9]+\\.[0-9]+")
+add_test(NAME facet_exe.usage_error COMMAND facet no-such-command)
+set_tests_properties(facet_exe.usage_error PROPERTIES WILL_FAIL TRUE)
+add_test(NAME facet_exe.default_demo
+         COMMAND facet demo -o ${CMAKE_BINARY_DIR}/test-output/default.png --size 120x45)
+set_tests_properties(facet_exe.default_demo PROPERTIES PASS_REGULAR_EXPRESSION "default.png")

@@ -52,7 +52,8 @@ Rgba8 load_rgba(const ByteImageView& image, const std::uint8_t* row, int x) noex
       const std::uint8_t* p = row + 3 * x;
       return {p[0], p[1], p[2], 255};
     }
-    default: return {row[x], row[x], row[x], 255};
+    default:
+      return {row[x], row[x], row[x], 255};
   }
 }
 

@@ -14,7 +14,9 @@ void record(Trace* trace, const char* label, std::string detail, std::vector<Tra
   if (trace) trace->step(label, std::move(detail), std::move(values));
 }
 
-glm::dvec3 xyz_at_unit_y(glm::dvec2 c) { return {c.x / c.y, 1.0, (1.0 - c.x - c.y) / c.y}; }
+glm::dvec3 xyz_at_unit_y(glm::dvec2 c) {
+  return {c.x / c.y, 1.0, (1.0 - c.x - c.y) / c.y};
+}
 
 // L*a*b*'s compressive function: a cube root, with a linear segment near black (δ = 6/29).
 constexpr double kDelta = 6.0 / 29.0;
@@ -87,7 +89,9 @@ const glm::dmat3& xyz_to_srgb_matrix() {
   return m;
 }
 
-glm::dvec3 d65_white_xyz() { return xyz_at_unit_y(kD65); }
+glm::dvec3 d65_white_xyz() {
+  return xyz_at_unit_y(kD65);
+}
 
 glm::dvec3 linear_rgb_to_xyz(const glm::dvec3& rgb, Trace* trace) {
   const glm::dvec3 xyz = srgb_to_xyz_matrix() * rgb;
@@ -111,7 +115,8 @@ glm::dvec3 xyz_to_linear_rgb(const glm::dvec3& xyz, Trace* trace) {
 glm::dvec3 xyz_to_lab(const glm::dvec3& xyz, Trace* trace) {
   const glm::dvec3 w = d65_white_xyz();
   const double fx = lab_f(xyz.x / w.x), fy = lab_f(xyz.y / w.y), fz = lab_f(xyz.z / w.z);
-  record(trace, "f", "f(t) = t^(1/3) above (6/29)^3, else t / (3 (6/29)^2) + 4/29, of X/Xn, Y/Yn, Z/Zn",
+  record(trace, "f",
+         "f(t) = t^(1/3) above (6/29)^3, else t / (3 (6/29)^2) + 4/29, of X/Xn, Y/Yn, Z/Zn",
          {{"fx", fx}, {"fy", fy}, {"fz", fz}});
   const glm::dvec3 lab{116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
   record(trace, "lab", "L* = 116 fy - 16, a* = 500 (fx - fy), b* = 200 (fy - fz)",
@@ -135,6 +140,18 @@ glm::dvec2 spectral_locus(double nm) noexcept {
   const int i = std::min(63, static_cast<int>(t));
   const double f = t - i;
   return kLocus[i] * (1.0 - f) + kLocus[i + 1] * f;
+}
+
+bool inside_spectral_locus(glm::dvec2 p) noexcept {
+  bool inside = false;
+  glm::dvec2 a = kLocus[std::size(kLocus) - 1];  // the line of purples closes the polygon
+  for (const glm::dvec2& b : kLocus) {
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) {
+      inside = !inside;
+    }
+    a = b;
+  }
+  return inside;
 }
 
 }  // namespace facet

@@ -15,18 +15,21 @@
 namespace facet {
 namespace {
 
-constexpr std::array kModels{ColorModel::kRgb, ColorModel::kLinearRgb, ColorModel::kCmy,
-                             ColorModel::kCmyk, ColorModel::kHsv, ColorModel::kHls,
-                             ColorModel::kYiq, ColorModel::kXyz, ColorModel::kXyy,
+constexpr std::array kModels{ColorModel::kRgb,  ColorModel::kLinearRgb, ColorModel::kCmy,
+                             ColorModel::kCmyk, ColorModel::kHsv,       ColorModel::kHls,
+                             ColorModel::kYiq,  ColorModel::kXyz,       ColorModel::kXyy,
                              ColorModel::kLab};
 
 // Parent in the model tree; RGB is the root.
 ColorModel parent(ColorModel m) noexcept {
   switch (m) {
-    case ColorModel::kXyz: return ColorModel::kLinearRgb;
+    case ColorModel::kXyz:
+      return ColorModel::kLinearRgb;
     case ColorModel::kXyy:
-    case ColorModel::kLab: return ColorModel::kXyz;
-    default: return ColorModel::kRgb;
+    case ColorModel::kLab:
+      return ColorModel::kXyz;
+    default:
+      return ColorModel::kRgb;
   }
 }
 
@@ -37,8 +40,12 @@ int depth(ColorModel m) noexcept {
 }
 
 using Values = std::vector<double>;
-glm::dvec3 v3(const Values& v) { return {v[0], v[1], v[2]}; }
-Values from3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+glm::dvec3 v3(const Values& v) {
+  return {v[0], v[1], v[2]};
+}
+Values from3(const glm::dvec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 // One edge of the tree, upward: child model → its parent.
 Values up(ColorModel m, const Values& v, Trace* t) {
@@ -51,15 +58,24 @@ Values up(ColorModel m, const Values& v, Trace* t) {
       }
       return from3(c);
     }
-    case ColorModel::kCmy: return from3(cmy_to_rgb(v3(v), t));
-    case ColorModel::kCmyk: return from3(cmyk_to_rgb({v[0], v[1], v[2], v[3]}, t));
-    case ColorModel::kHsv: return from3(hsv_to_rgb(v3(v), t));
-    case ColorModel::kHls: return from3(hls_to_rgb(v3(v), t));
-    case ColorModel::kYiq: return from3(yiq_to_rgb(v3(v), t));
-    case ColorModel::kXyz: return from3(xyz_to_linear_rgb(v3(v), t));
-    case ColorModel::kXyy: return from3(xyY_to_xyz(v3(v), t));
-    case ColorModel::kLab: return from3(lab_to_xyz(v3(v), t));
-    case ColorModel::kRgb: break;
+    case ColorModel::kCmy:
+      return from3(cmy_to_rgb(v3(v), t));
+    case ColorModel::kCmyk:
+      return from3(cmyk_to_rgb({v[0], v[1], v[2], v[3]}, t));
+    case ColorModel::kHsv:
+      return from3(hsv_to_rgb(v3(v), t));
+    case ColorModel::kHls:
+      return from3(hls_to_rgb(v3(v), t));
+    case ColorModel::kYiq:
+      return from3(yiq_to_rgb(v3(v), t));
+    case ColorModel::kXyz:
+      return from3(xyz_to_linear_rgb(v3(v), t));
+    case ColorModel::kXyy:
+      return from3(xyY_to_xyz(v3(v), t));
+    case ColorModel::kLab:
+      return from3(lab_to_xyz(v3(v), t));
+    case ColorModel::kRgb:
+      break;
   }
   return v;
 }
@@ -75,18 +91,26 @@ Values down(ColorModel m, const Values& v, Trace* t) {
       }
       return from3(c);
     }
-    case ColorModel::kCmy: return from3(rgb_to_cmy(v3(v), t));
+    case ColorModel::kCmy:
+      return from3(rgb_to_cmy(v3(v), t));
     case ColorModel::kCmyk: {
       const glm::dvec4 c = rgb_to_cmyk(v3(v), t);
       return {c.x, c.y, c.z, c.w};
     }
-    case ColorModel::kHsv: return from3(rgb_to_hsv(v3(v), t));
-    case ColorModel::kHls: return from3(rgb_to_hls(v3(v), t));
-    case ColorModel::kYiq: return from3(rgb_to_yiq(v3(v), t));
-    case ColorModel::kXyz: return from3(linear_rgb_to_xyz(v3(v), t));
-    case ColorModel::kXyy: return from3(xyz_to_xyY(v3(v), t));
-    case ColorModel::kLab: return from3(xyz_to_lab(v3(v), t));
-    case ColorModel::kRgb: break;
+    case ColorModel::kHsv:
+      return from3(rgb_to_hsv(v3(v), t));
+    case ColorModel::kHls:
+      return from3(rgb_to_hls(v3(v), t));
+    case ColorModel::kYiq:
+      return from3(rgb_to_yiq(v3(v), t));
+    case ColorModel::kXyz:
+      return from3(linear_rgb_to_xyz(v3(v), t));
+    case ColorModel::kXyy:
+      return from3(xyz_to_xyY(v3(v), t));
+    case ColorModel::kLab:
+      return from3(xyz_to_lab(v3(v), t));
+    case ColorModel::kRgb:
+      break;
   }
   return v;
 }
@@ -107,16 +131,26 @@ void check_range(ColorModel model, int i, double v, double lo, double hi) {
 
 std::string_view to_string(ColorModel model) noexcept {
   switch (model) {
-    case ColorModel::kRgb: return "rgb";
-    case ColorModel::kLinearRgb: return "linear-rgb";
-    case ColorModel::kCmy: return "cmy";
-    case ColorModel::kCmyk: return "cmyk";
-    case ColorModel::kHsv: return "hsv";
-    case ColorModel::kHls: return "hls";
-    case ColorModel::kYiq: return "yiq";
-    case ColorModel::kXyz: return "xyz";
-    case ColorModel::kXyy: return "xyy";
-    case ColorModel::kLab: return "lab";
+    case ColorModel::kRgb:
+      return "rgb";
+    case ColorModel::kLinearRgb:
+      return "linear-rgb";
+    case ColorModel::kCmy:
+      return "cmy";
+    case ColorModel::kCmyk:
+      return "cmyk";
+    case ColorModel::kHsv:
+      return "hsv";
+    case ColorModel::kHls:
+      return "hls";
+    case ColorModel::kYiq:
+      return "yiq";
+    case ColorModel::kXyz:
+      return "xyz";
+    case ColorModel::kXyy:
+      return "xyy";
+    case ColorModel::kLab:
+      return "lab";
   }
   return "unknown";
 }
@@ -128,7 +162,9 @@ std::optional<ColorModel> parse_color_model(std::string_view name) noexcept {
   return std::nullopt;
 }
 
-std::span<const ColorModel> all_color_models() noexcept { return kModels; }
+std::span<const ColorModel> all_color_models() noexcept {
+  return kModels;
+}
 
 std::span<const char* const> component_names(ColorModel model) noexcept {
   static const char* const kRgbNames[] = {"R", "G", "B"};
@@ -142,15 +178,24 @@ std::span<const char* const> component_names(ColorModel model) noexcept {
   static const char* const kLabNames[] = {"L", "a", "b"};
   switch (model) {
     case ColorModel::kRgb:
-    case ColorModel::kLinearRgb: return kRgbNames;
-    case ColorModel::kCmy: return kCmyNames;
-    case ColorModel::kCmyk: return kCmykNames;
-    case ColorModel::kHsv: return kHsvNames;
-    case ColorModel::kHls: return kHlsNames;
-    case ColorModel::kYiq: return kYiqNames;
-    case ColorModel::kXyz: return kXyzNames;
-    case ColorModel::kXyy: return kXyyNames;
-    case ColorModel::kLab: return kLabNames;
+    case ColorModel::kLinearRgb:
+      return kRgbNames;
+    case ColorModel::kCmy:
+      return kCmyNames;
+    case ColorModel::kCmyk:
+      return kCmykNames;
+    case ColorModel::kHsv:
+      return kHsvNames;
+    case ColorModel::kHls:
+      return kHlsNames;
+    case ColorModel::kYiq:
+      return kYiqNames;
+    case ColorModel::kXyz:
+      return kXyzNames;
+    case ColorModel::kXyy:
+      return kXyyNames;
+    case ColorModel::kLab:
+      return kLabNames;
   }
   return {};
 }
@@ -158,9 +203,8 @@ std::span<const char* const> component_names(ColorModel model) noexcept {
 void validate_color(ColorModel model, std::span<const double> values) {
   const auto names = component_names(model);
   if (values.size() != names.size()) {
-    throw Error(ErrorKind::kInvalidArgument,
-                str_cat(to_string(model), " takes ", names.size(), " components, got ",
-                        values.size()));
+    throw Error(ErrorKind::kInvalidArgument, str_cat(to_string(model), " takes ", names.size(),
+                                                     " components, got ", values.size()));
   }
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {

@@ -30,12 +30,11 @@ double hexcone_hue(const glm::dvec3& c, double max, double delta, Trace* trace) 
   if (c.r == max) {
     h = 60.0 * ((c.g - c.b) / delta);
     record(trace, "sector",
-           "R is the maximum: between yellow and magenta, H = 60 * (G - B) / delta",
-           {{"H", h}});
+           "R is the maximum: between yellow and magenta, H = 60 * (G - B) / delta", {{"H", h}});
   } else if (c.g == max) {
     h = 60.0 * (2.0 + (c.b - c.r) / delta);
-    record(trace, "sector", "G is the maximum: between cyan and yellow, H = 60 * (2 + (B - R) / delta)",
-           {{"H", h}});
+    record(trace, "sector",
+           "G is the maximum: between cyan and yellow, H = 60 * (2 + (B - R) / delta)", {{"H", h}});
   } else {
     h = 60.0 * (4.0 + (c.r - c.g) / delta);
     record(trace, "sector",
@@ -56,8 +55,8 @@ void record_extremes(Trace* trace, double max, double min) {
 }
 
 // glm takes matrices column by column; the texts print them row by row.
-constexpr glm::dmat3 from_rows(double a, double b, double c, double d, double e, double f,
-                               double g, double h, double i) {
+constexpr glm::dmat3 from_rows(double a, double b, double c, double d, double e, double f, double g,
+                               double h, double i) {
   return glm::dmat3(a, d, g, b, e, h, c, f, i);
 }
 
@@ -72,15 +71,13 @@ const glm::dmat3& rgb_to_yiq_matrix() {
 
 glm::dvec3 rgb_to_cmy(const glm::dvec3& rgb, Trace* trace) {
   const glm::dvec3 cmy = 1.0 - rgb;
-  record(trace, "cmy", "[C M Y] = [1 1 1] - [R G B]",
-         {{"C", cmy.x}, {"M", cmy.y}, {"Y", cmy.z}});
+  record(trace, "cmy", "[C M Y] = [1 1 1] - [R G B]", {{"C", cmy.x}, {"M", cmy.y}, {"Y", cmy.z}});
   return cmy;
 }
 
 glm::dvec3 cmy_to_rgb(const glm::dvec3& cmy, Trace* trace) {
   const glm::dvec3 rgb = 1.0 - cmy;
-  record(trace, "rgb", "[R G B] = [1 1 1] - [C M Y]",
-         {{"R", rgb.x}, {"G", rgb.y}, {"B", rgb.z}});
+  record(trace, "rgb", "[R G B] = [1 1 1] - [C M Y]", {{"R", rgb.x}, {"G", rgb.y}, {"B", rgb.z}});
   return rgb;
 }
 
@@ -133,12 +130,24 @@ glm::dvec3 hsv_to_rgb(const glm::dvec3& hsv, Trace* trace) {
          {{"p", p}, {"q", q}, {"t", t}});
   glm::dvec3 rgb;
   switch (i) {
-    case 0: rgb = {v, t, p}; break;
-    case 1: rgb = {q, v, p}; break;
-    case 2: rgb = {p, v, t}; break;
-    case 3: rgb = {p, q, v}; break;
-    case 4: rgb = {t, p, v}; break;
-    default: rgb = {v, p, q}; break;
+    case 0:
+      rgb = {v, t, p};
+      break;
+    case 1:
+      rgb = {q, v, p};
+      break;
+    case 2:
+      rgb = {p, v, t};
+      break;
+    case 3:
+      rgb = {p, q, v};
+      break;
+    case 4:
+      rgb = {t, p, v};
+      break;
+    default:
+      rgb = {v, p, q};
+      break;
   }
   static const char* const kPick[6] = {"(V, t, p)", "(q, V, p)", "(p, V, t)",
                                        "(p, q, V)", "(t, p, V)", "(V, p, q)"};
@@ -159,8 +168,8 @@ glm::dvec3 rgb_to_hls(const glm::dvec3& rgb, Trace* trace) {
     return {0, l, 0};
   }
   const double s = l <= 0.5 ? delta / (max + min) : delta / (2 - max - min);
-  record(trace, "S", l <= 0.5 ? "L <= 0.5: S = delta / (max + min)"
-                              : "L > 0.5: S = delta / (2 - max - min)",
+  record(trace, "S",
+         l <= 0.5 ? "L <= 0.5: S = delta / (max + min)" : "L > 0.5: S = delta / (2 - max - min)",
          {{"S", s}});
   const double h = hexcone_hue(rgb, max, delta, trace);
   return {h, l, s};
@@ -186,7 +195,8 @@ glm::dvec3 hls_to_rgb(const glm::dvec3& hls, Trace* trace) {
     return m1;
   };
   const glm::dvec3 rgb{value(h + 120), value(h), value(h - 120)};
-  record(trace, "rgb", "R = value(m1, m2, H + 120), G = value(m1, m2, H), B = value(m1, m2, H - 120)",
+  record(trace, "rgb",
+         "R = value(m1, m2, H + 120), G = value(m1, m2, H), B = value(m1, m2, H - 120)",
          {{"R", rgb.r}, {"G", rgb.g}, {"B", rgb.b}});
   return rgb;
 }

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cctype>
 
-
 #include "facet/core/error.hpp"
 #include "facet/core/file_io.hpp"
 #include "facet/core/png.hpp"
@@ -42,10 +41,14 @@ ImageFileInfo png_info(const std::vector<std::uint8_t>& bytes, const std::string
 
 std::string_view to_string(ImageFileFormat format) noexcept {
   switch (format) {
-    case ImageFileFormat::kPng: return "PNG";
-    case ImageFileFormat::kPbm: return "PBM";
-    case ImageFileFormat::kPgm: return "PGM";
-    case ImageFileFormat::kPpm: return "PPM";
+    case ImageFileFormat::kPng:
+      return "PNG";
+    case ImageFileFormat::kPbm:
+      return "PBM";
+    case ImageFileFormat::kPgm:
+      return "PGM";
+    case ImageFileFormat::kPpm:
+      return "PPM";
   }
   return "unknown";
 }
@@ -92,7 +95,9 @@ ImageFileFormat format_for_path(const std::string& path) {
 
 void write_image(const std::string& path, const ByteImageView& image, const WriteOptions& options) {
   switch (format_for_path(path)) {
-    case ImageFileFormat::kPng: write_png(path, image); return;
+    case ImageFileFormat::kPng:
+      write_png(path, image);
+      return;
     case ImageFileFormat::kPgm:
       if (image.format == PixelFormat::kGray8) {
         write_pnm(path, image, options.pnm_encoding);

@@ -7,8 +7,8 @@ namespace facet {
 
 void check_image_size(int width, int height, const ImageLimits& limits, const char* what) {
   if (width < 1 || height < 1) {
-    throw Error(ErrorKind::kInvalidArgument,
-                str_cat(what, " size ", width, "x", height, ": width and height must be at least 1"));
+    throw Error(ErrorKind::kInvalidArgument, str_cat(what, " size ", width, "x", height,
+                                                     ": width and height must be at least 1"));
   }
   if (width > limits.max_side || height > limits.max_side) {
     throw Error(ErrorKind::kInvalidArgument,

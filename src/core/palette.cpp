@@ -29,7 +29,9 @@ Palette Palette::color_cube(int r_levels, int g_levels, int b_levels) {
     if (levels < 2) throw_invalid_argument("colour cube levels", levels, "must be at least 2");
   }
   Palette p(r_levels * g_levels * b_levels);
-  auto level = [](int i, int n) { return static_cast<std::uint8_t>(std::lround(255.0 * i / (n - 1))); };
+  auto level = [](int i, int n) {
+    return static_cast<std::uint8_t>(std::lround(255.0 * i / (n - 1)));
+  };
   int index = 0;
   for (int r = 0; r < r_levels; ++r) {
     for (int g = 0; g < g_levels; ++g) {

@@ -17,9 +17,7 @@ constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '
 // Frees libpng's decoder state however the decode ends.
 struct PngImage {
   png_image image{};
-  PngImage() {
-    image.version = PNG_IMAGE_VERSION;
-  }
+  PngImage() { image.version = PNG_IMAGE_VERSION; }
   ~PngImage() { png_image_free(&image); }
   PngImage(const PngImage&) = delete;
   PngImage& operator=(const PngImage&) = delete;
@@ -27,9 +25,12 @@ struct PngImage {
 
 png_uint_32 png_format(PixelFormat format) {
   switch (format) {
-    case PixelFormat::kRgba8: return PNG_FORMAT_RGBA;
-    case PixelFormat::kRgb8: return PNG_FORMAT_RGB;
-    case PixelFormat::kGray8: return PNG_FORMAT_GRAY;
+    case PixelFormat::kRgba8:
+      return PNG_FORMAT_RGBA;
+    case PixelFormat::kRgb8:
+      return PNG_FORMAT_RGB;
+    case PixelFormat::kGray8:
+      return PNG_FORMAT_GRAY;
     default:
       throw Error(ErrorKind::kInvalidArgument,
                   str_cat("PNG: pixel format ", to_string(format), " cannot be encoded"));
@@ -92,8 +93,7 @@ std::vector<std::uint8_t> encode_png(const ByteImageView& image) {
     throw Error(ErrorKind::kInvalidArgument, str_cat("PNG encoder: ", png.image.message));
   }
   std::vector<std::uint8_t> bytes(size);
-  if (!png_image_write_to_memory(&png.image, bytes.data(), &size, 0, image.data, stride,
-                                 nullptr)) {
+  if (!png_image_write_to_memory(&png.image, bytes.data(), &size, 0, image.data, stride, nullptr)) {
     throw Error(ErrorKind::kInvalidArgument, str_cat("PNG encoder: ", png.image.message));
   }
   bytes.resize(size);

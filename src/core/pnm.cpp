@@ -13,7 +13,9 @@ namespace {
 bool is_space(std::uint8_t c) noexcept {
   return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
 }
-bool is_digit(std::uint8_t c) noexcept { return c >= '0' && c <= '9'; }
+bool is_digit(std::uint8_t c) noexcept {
+  return c >= '0' && c <= '9';
+}
 
 class Cursor {
  public:
@@ -63,8 +65,8 @@ class Cursor {
       if (value > max) fail(str_cat(what, " is larger than ", max));
     }
     if (!at_end() && !is_space(bytes_[pos_]) && bytes_[pos_] != '#') {
-      fail(str_cat("unexpected character '", static_cast<char>(bytes_[pos_]), "' after the ",
-                   what));
+      fail(
+          str_cat("unexpected character '", static_cast<char>(bytes_[pos_]), "' after the ", what));
     }
     return static_cast<int>(value);
   }
@@ -89,9 +91,15 @@ class Cursor {
   int line_ = 1;
 };
 
-bool is_plain(char magic) noexcept { return magic <= '3'; }
-bool is_bitmap(char magic) noexcept { return magic == '1' || magic == '4'; }
-int channels_of(char magic) noexcept { return magic == '3' || magic == '6' ? 3 : 1; }
+bool is_plain(char magic) noexcept {
+  return magic <= '3';
+}
+bool is_bitmap(char magic) noexcept {
+  return magic == '1' || magic == '4';
+}
+int channels_of(char magic) noexcept {
+  return magic == '3' || magic == '6' ? 3 : 1;
+}
 
 PnmHeader parse_header(Cursor& in, const ImageLimits& limits) {
   if (in.remaining() < 2 || in.here()[0] != 'P' || in.here()[1] < '1' || in.here()[1] > '6') {
@@ -146,7 +154,8 @@ void read_raster(Cursor& in, const PnmHeader& h, Image& image) {
           if (h.magic == '1') {
             // PBM plain samples are single digits and need no separator: "0110" is four pixels.
             in.skip_space_and_comments();
-            if (in.at_end()) in.fail(str_cat("truncated: expected ", samples, " pixels, found ", n));
+            if (in.at_end())
+              in.fail(str_cat("truncated: expected ", samples, " pixels, found ", n));
             const std::uint8_t d = in.take();
             if (d != '0' && d != '1') {
               in.fail(str_cat("PBM pixel must be 0 or 1, found '", static_cast<char>(d), "'"));

@@ -14,7 +14,8 @@ thread_local int tls_worker = 0;
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) {
-  if (threads < 0 || threads > 256) throw_invalid_argument("threads", threads, "must be in [0, 256]");
+  if (threads < 0 || threads > 256)
+    throw_invalid_argument("threads", threads, "must be in [0, 256]");
   workers_.reserve(static_cast<std::size_t>(threads));
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
 }

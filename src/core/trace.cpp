@@ -13,22 +13,22 @@ std::string format_number(double v) {
   return buffer;
 }
 
+std::string to_text(const TraceStep& step) {
+  std::string out = step.label + ": " + step.detail;
+  if (!step.values.empty()) {
+    out += "  [";
+    for (std::size_t i = 0; i < step.values.size(); ++i) {
+      if (i) out += ", ";
+      out += step.values[i].name + " = " + format_number(step.values[i].value);
+    }
+    out += "]";
+  }
+  return out;
+}
+
 std::string Trace::to_text() const {
   std::string out;
-  for (const TraceStep& s : steps_) {
-    out += s.label;
-    out += ": ";
-    out += s.detail;
-    if (!s.values.empty()) {
-      out += "  [";
-      for (std::size_t i = 0; i < s.values.size(); ++i) {
-        if (i) out += ", ";
-        out += s.values[i].name + " = " + format_number(s.values[i].value);
-      }
-      out += "]";
-    }
-    out += '\n';
-  }
+  for (const TraceStep& s : steps_) out += facet::to_text(s) + '\n';
   return out;
 }
 

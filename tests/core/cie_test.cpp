@@ -25,9 +25,8 @@ TEST(Cie, D65WhitePoint) {
 TEST(Cie, DerivedSrgbMatrixMatchesThePublishedOne) {
   // IEC 61966-2-1 (rounded to 4 decimals there, so the tolerance is 1e-4).
   const glm::dmat3& m = srgb_to_xyz_matrix();
-  const double published[3][3] = {{0.4124, 0.3576, 0.1805},
-                                  {0.2126, 0.7152, 0.0722},
-                                  {0.0193, 0.1192, 0.9505}};
+  const double published[3][3] = {
+      {0.4124, 0.3576, 0.1805}, {0.2126, 0.7152, 0.0722}, {0.0193, 0.1192, 0.9505}};
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col)
       EXPECT_NEAR(m[col][row], published[row][col], 1e-4) << row << "," << col;
@@ -75,26 +74,12 @@ TEST(Cie, SpectralLocusTableAndInterpolation) {
   EXPECT_NEAR(mid.y, (0.8120 + 0.8338) / 2, 1e-12);
 }
 
-// Crossing-number test against the locus closed by the line of purples.
-bool inside_locus(glm::dvec2 p) {
-  bool inside = false;
-  glm::dvec2 a = spectral_locus(kSpectralLocusLastNm);
-  for (double nm = kSpectralLocusFirstNm; nm <= kSpectralLocusLastNm; nm += 5) {
-    const glm::dvec2 b = spectral_locus(nm);
-    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) {
-      inside = !inside;
-    }
-    a = b;
-  }
-  return inside;
-}
-
 TEST(Cie, SpectralLocusEnclosesTheSrgbGamut) {
   for (glm::dvec2 p : {kSrgbRed, kSrgbGreen, kSrgbBlue, kD65}) {
-    EXPECT_TRUE(inside_locus(p)) << p.x << ", " << p.y;
+    EXPECT_TRUE(inside_spectral_locus(p)) << p.x << ", " << p.y;
   }
-  EXPECT_FALSE(inside_locus({0.05, 0.05}));
-  EXPECT_FALSE(inside_locus({0.7, 0.7}));
+  EXPECT_FALSE(inside_spectral_locus({0.05, 0.05}));
+  EXPECT_FALSE(inside_spectral_locus({0.7, 0.7}));
 }
 
 }  // namespace

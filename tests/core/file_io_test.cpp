@@ -12,7 +12,9 @@ namespace {
 
 using facet::testing::TempDir;
 
-std::vector<std::uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
+std::vector<std::uint8_t> bytes(const std::string& s) {
+  return {s.begin(), s.end()};
+}
 
 TEST(FileIo, ReadsWholeFiles) {
   TempDir dir;

@@ -55,7 +55,7 @@ TEST(ImageCompare, DiffImageMarksDifferingPixelsInRed) {
   const ImageRgba8 d = diff_image(a, b);
   EXPECT_EQ(d(0, 0), (Rgba8{64, 64, 64, 255}));  // equal: dim copy of the expected value
   EXPECT_EQ(d(1, 0), (Rgba8{255, 0, 0, 255}));   // full difference: full red
-  EXPECT_EQ(d(2, 0).r, 128);                      // one step: still plainly red
+  EXPECT_EQ(d(2, 0).r, 128);                     // one step: still plainly red
   EXPECT_EQ(d(2, 0).g, 0);
   EXPECT_EQ(diff_image(a, b, 1)(2, 0), (Rgba8{64, 64, 64, 255}));  // within tolerance
 }

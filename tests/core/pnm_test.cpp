@@ -13,7 +13,9 @@ std::span<const std::uint8_t> bytes_of(const std::string& s) {
   return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
 }
 
-AnyImage decode(const std::string& s) { return decode_pnm(bytes_of(s), "test.pnm"); }
+AnyImage decode(const std::string& s) {
+  return decode_pnm(bytes_of(s), "test.pnm");
+}
 
 // Decoding must fail with kInput and a message containing `needle`.
 void expect_input_error(const std::string& s, const std::string& needle) {
@@ -121,7 +123,7 @@ TEST(Pnm, PbmPlainAndRaw) {
   EXPECT_EQ(r(0, 1), 0);    // bit 1: black
   EXPECT_EQ(r(1, 1), 255);  // bit 0: white
   EXPECT_EQ(r(2, 1), 0);
-  EXPECT_EQ(r(9, 1), 0);    // second byte 0x40: bit 1 is pixel 9
+  EXPECT_EQ(r(9, 1), 0);  // second byte 0x40: bit 1 is pixel 9
   EXPECT_EQ(r(8, 1), 255);
   for (int x = 0; x < 10; ++x) EXPECT_EQ(r(x, 0), 0);
 }

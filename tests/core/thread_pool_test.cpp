@@ -37,7 +37,8 @@ TEST_P(ThreadPoolTest, ParallelForChunksDependOnlyOnRangeAndGrain) {
     chunks.insert({lo, hi});
   });
   std::set<std::pair<std::size_t, std::size_t>> expected;
-  for (std::size_t lo = 3; lo < 103; lo += 7) expected.insert({lo, std::min<std::size_t>(lo + 7, 103)});
+  for (std::size_t lo = 3; lo < 103; lo += 7)
+    expected.insert({lo, std::min<std::size_t>(lo + 7, 103)});
   EXPECT_EQ(chunks, expected);
   int calls = 0;
   pool.parallel_for(5, 5, 1, [&](std::size_t, std::size_t) { ++calls; });
@@ -79,9 +80,8 @@ TEST_P(ThreadPoolTest, RethrowsTheFirstExceptionAndStaysUsable) {
 TEST_P(ThreadPoolTest, NestedRunsExecuteInline) {
   ThreadPool pool(GetParam());
   std::atomic<int> inner{0};
-  pool.run(4, [&](std::size_t, int) {
-    pool.run(10, [&](std::size_t, int) { inner.fetch_add(1); });
-  });
+  pool.run(4,
+           [&](std::size_t, int) { pool.run(10, [&](std::size_t, int) { inner.fetch_add(1); }); });
   EXPECT_EQ(inner.load(), 40);
 }
 
@@ -100,7 +100,9 @@ TEST_P(ThreadPoolTest, ManySmallBatchesAndConcurrentSubmitters) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, ThreadPoolTest, ::testing::Values(0, 1, 2, 4),
-                         [](const auto& param_info) { return "t" + std::to_string(param_info.param); });
+                         [](const auto& param_info) {
+                           return "t" + std::to_string(param_info.param);
+                         });
 
 TEST(ThreadPool, RejectsBadThreadCounts) {
   EXPECT_THROW(ThreadPool(-1), Error);

@@ -16,7 +16,7 @@
 namespace facet::testing {
 
 struct GoldenTolerance {
-  int max_channel_diff = 0;            // a pixel differs when some channel is off by more
+  int max_channel_diff = 0;               // a pixel differs when some channel is off by more
   std::int64_t max_differing_pixels = 0;  // how many may differ
 };
 

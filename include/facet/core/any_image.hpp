@@ -25,9 +25,9 @@ struct ByteImageView {
   std::ptrdiff_t row_bytes = 0;  // distance between row starts
 
   ByteImageView() = default;
-  ByteImageView(ImageView<const Rgba8> v) noexcept;          // NOLINT(google-explicit-constructor)
-  ByteImageView(ImageView<const Rgb8> v) noexcept;           // NOLINT(google-explicit-constructor)
-  ByteImageView(ImageView<const std::uint8_t> v) noexcept;   // NOLINT(google-explicit-constructor)
+  ByteImageView(ImageView<const Rgba8> v) noexcept;         // NOLINT(google-explicit-constructor)
+  ByteImageView(ImageView<const Rgb8> v) noexcept;          // NOLINT(google-explicit-constructor)
+  ByteImageView(ImageView<const std::uint8_t> v) noexcept;  // NOLINT(google-explicit-constructor)
   ByteImageView(const ImageRgba8& image) noexcept : ByteImageView(image.view()) {}  // NOLINT
   ByteImageView(const ImageRgb8& image) noexcept : ByteImageView(image.view()) {}   // NOLINT
   ByteImageView(const ImageGray8& image) noexcept : ByteImageView(image.view()) {}  // NOLINT

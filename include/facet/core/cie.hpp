@@ -47,4 +47,8 @@ glm::dvec2 spectral_locus(double wavelength_nm) noexcept;
 inline constexpr double kSpectralLocusFirstNm = 380;
 inline constexpr double kSpectralLocusLastNm = 700;
 
+// Whether a chromaticity lies inside the spectral locus closed by the line of purples (the
+// colours of real light), by the crossing-number test.
+bool inside_spectral_locus(glm::dvec2 xy) noexcept;
+
 }  // namespace facet

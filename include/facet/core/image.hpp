@@ -27,7 +27,8 @@ class Image {
 
   Image() = default;
   // All pixels are value-initialized (zero).
-  Image(int width, int height, const ImageLimits& limits = {}) : Image(width, height, Pixel{}, limits) {}
+  Image(int width, int height, const ImageLimits& limits = {})
+      : Image(width, height, Pixel{}, limits) {}
   Image(int width, int height, const Pixel& value, const ImageLimits& limits = {}) {
     check_image_size(width, height, limits);
     pixels_ = std::make_unique_for_overwrite<Pixel[]>(std::size_t(width) * std::size_t(height));
@@ -71,8 +72,8 @@ class Image {
 
   View view() noexcept { return {pixels_.get(), width_, height_, width_}; }
   ConstView view() const noexcept { return {pixels_.get(), width_, height_, width_}; }
-  operator View() noexcept { return view(); }              // NOLINT(google-explicit-constructor)
-  operator ConstView() const noexcept { return view(); }   // NOLINT(google-explicit-constructor)
+  operator View() noexcept { return view(); }             // NOLINT(google-explicit-constructor)
+  operator ConstView() const noexcept { return view(); }  // NOLINT(google-explicit-constructor)
 
   View sub(int x, int y, int w, int h) { return view().sub(x, y, w, h); }
   ConstView sub(int x, int y, int w, int h) const { return view().sub(x, y, w, h); }

@@ -21,7 +21,7 @@ struct ImageFileInfo {
   std::string encoding;  // "raw" or "plain" for Netpbm, "png"
   int width = 0;
   int height = 0;
-  int channels = 0;  // as decoded (gray 1, rgb 3, rgba 4)
+  int channels = 0;   // as decoded (gray 1, rgb 3, rgba 4)
   int bit_depth = 8;  // bits per sample in the file
   int maxval = 255;   // Netpbm maxval (1 for PBM); 2^bit_depth − 1 for PNG
   PixelFormat pixel_format = PixelFormat::kRgba8;

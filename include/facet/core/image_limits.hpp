@@ -9,7 +9,7 @@
 namespace facet {
 
 struct ImageLimits {
-  int max_side = 32768;                  // widest or tallest image, in pixels
+  int max_side = 32768;                 // widest or tallest image, in pixels
   std::int64_t max_pixels = 1LL << 28;  // width × height
 
   static constexpr ImageLimits defaults() { return {}; }

@@ -25,8 +25,7 @@ class ImageView {
 
   // A view of mutable pixels converts to a view of const pixels.
   operator ImageView<const Pixel>() const noexcept  // NOLINT(google-explicit-constructor)
-    requires(!std::is_const_v<Pixel>)
-  {
+      requires(!std::is_const_v<Pixel>) {
     return {data_, width_, height_, stride_};
   }
 

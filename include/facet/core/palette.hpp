@@ -25,7 +25,7 @@ class Palette {
 
   int size() const noexcept { return static_cast<int>(entries_.size()); }
   const Rgba8& operator[](int index) const noexcept { return entries_[index]; }
-  const Rgba8& at(int index) const;  // checked
+  const Rgba8& at(int index) const;         // checked
   void set(int index, const Rgba8& color);  // checked
 
   // Rotates entries [first, last] by `shift` places (colour-table animation): after the call,

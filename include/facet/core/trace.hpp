@@ -36,6 +36,9 @@ class Trace {
   std::vector<TraceStep> steps_;
 };
 
+// "label: detail  [name = value, ...]" (no newline).
+std::string to_text(const TraceStep& step);
+
 // Shortest decimal form of `v` that keeps 6 significant digits ("0.5", "120", "1e-07").
 std::string format_number(double v);
 

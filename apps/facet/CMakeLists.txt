@@ -1,0 +1,22 @@
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
+
+# Everything but main(), so the tests can run the CLI in-process.
+add_library(facet_cli STATIC
+  cli.cpp
+  commands/convert.cpp
+  commands/demo.cpp
+  commands/info.cpp
+  commands/options.cpp
+  commands/trace.cpp
+  demos/chromaticity_diagram.cpp
+  demos/demo.cpp
+  demos/hsv_wheel.cpp
+  demos/painter.cpp
+  demos/rgb_cube.cpp)
+target_include_directories(facet_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(facet_cli PUBLIC facet::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+facet_set_warnings(facet_cli)
+
+add_executable(facet main.cpp)
+target_link_libraries(facet PRIVATE facet_cli)
+facet_set_warnings(facet)

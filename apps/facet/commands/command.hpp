@@ -1,0 +1,24 @@
+// What every subcommand file provides: a function that adds the subcommand to the app. Parsing
+// only records what to do in `Context::action`; cli.cpp runs it after parsing succeeded, so
+// parse errors and run-time errors are reported separately.
+#pragma once
+
+#include <functional>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+namespace facet::cli {
+
+struct Context {
+  std::ostream& out;
+  std::ostream& err;
+  std::function<void()> action;  // set by the chosen subcommand's callback
+};
+
+void add_convert_command(CLI::App& app, Context& context);
+void add_demo_command(CLI::App& app, Context& context);
+void add_info_command(CLI::App& app, Context& context);
+void add_trace_command(CLI::App& app, Context& context);
+
+}  // namespace facet::cli

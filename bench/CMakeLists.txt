@@ -1,0 +1,5 @@
+# Benchmarks are their own binaries and never gate a build or a test run (`make bench`).
+add_executable(facet_bench core_bench.cpp)
+target_link_libraries(facet_bench PRIVATE facet::core facet_cli benchmark::benchmark
+                                          benchmark::benchmark_main)
+facet_set_warnings(facet_bench)
