@@ -1,6 +1,8 @@
 # Facet's front door. `make run` renders the default scene; `make test` builds and runs every test.
 # PRESET selects a CMake preset from CMakePresets.json: release (default), debug, asan, tsan.
 
+MAKEFLAGS += --no-print-directory
+
 PRESET ?= release
 BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)

@@ -10,10 +10,6 @@
 namespace facet {
 namespace {
 
-void record(Trace* trace, const char* label, std::string detail, std::vector<TraceValue> values) {
-  if (trace) trace->step(label, std::move(detail), std::move(values));
-}
-
 glm::dvec3 xyz_at_unit_y(glm::dvec2 c) {
   return {c.x / c.y, 1.0, (1.0 - c.x - c.y) / c.y};
 }
@@ -50,25 +46,26 @@ static_assert(std::size(kLocus) == 65, "380..700 nm in 5 nm steps");
 glm::dvec3 xyY_to_xyz(const glm::dvec3& xyY, Trace* trace) {
   const double x = xyY.x, y = xyY.y, Y = xyY.z;
   if (y == 0) {
-    record(trace, "xyz", "y = 0: X = Y = Z = 0", {{"X", 0}, {"Y", 0}, {"Z", 0}});
+    trace_step(trace, "xyz", "y = 0: X = Y = Z = 0", {{"X", 0}, {"Y", 0}, {"Z", 0}});
     return {0, 0, 0};
   }
   const glm::dvec3 xyz{x * Y / y, Y, (1 - x - y) * Y / y};
-  record(trace, "xyz", "X = x Y / y, Z = (1 - x - y) Y / y",
-         {{"X", xyz.x}, {"Y", xyz.y}, {"Z", xyz.z}});
+  trace_step(trace, "xyz", "X = x Y / y, Z = (1 - x - y) Y / y",
+             {{"X", xyz.x}, {"Y", xyz.y}, {"Z", xyz.z}});
   return xyz;
 }
 
 glm::dvec3 xyz_to_xyY(const glm::dvec3& xyz, Trace* trace) {
   const double sum = xyz.x + xyz.y + xyz.z;
-  record(trace, "sum", "X + Y + Z", {{"sum", sum}});
+  trace_step(trace, "sum", "X + Y + Z", {{"sum", sum}});
   if (sum == 0) {
-    record(trace, "xyY", "black: chromaticity of the white point",
-           {{"x", kD65.x}, {"y", kD65.y}, {"Y", 0}});
+    trace_step(trace, "xyY", "black: chromaticity of the white point",
+               {{"x", kD65.x}, {"y", kD65.y}, {"Y", 0}});
     return {kD65.x, kD65.y, 0};
   }
   const glm::dvec3 r{xyz.x / sum, xyz.y / sum, xyz.y};
-  record(trace, "xyY", "x = X / sum, y = Y / sum, Y kept", {{"x", r.x}, {"y", r.y}, {"Y", r.z}});
+  trace_step(trace, "xyY", "x = X / sum, y = Y / sum, Y kept",
+             {{"x", r.x}, {"y", r.y}, {"Y", r.z}});
   return r;
 }
 
@@ -97,41 +94,43 @@ glm::dvec3 linear_rgb_to_xyz(const glm::dvec3& rgb, Trace* trace) {
   const glm::dvec3 xyz = srgb_to_xyz_matrix() * rgb;
   if (trace) {
     const glm::dmat3& m = srgb_to_xyz_matrix();
-    record(trace, "matrix", "M from the sRGB primaries and D65: row X",
-           {{"m11", m[0][0]}, {"m12", m[1][0]}, {"m13", m[2][0]}});
-    record(trace, "matrix", "row Y", {{"m21", m[0][1]}, {"m22", m[1][1]}, {"m23", m[2][1]}});
-    record(trace, "matrix", "row Z", {{"m31", m[0][2]}, {"m32", m[1][2]}, {"m33", m[2][2]}});
+    trace_step(trace, "matrix", "M from the sRGB primaries and D65: row X",
+               {{"m11", m[0][0]}, {"m12", m[1][0]}, {"m13", m[2][0]}});
+    trace_step(trace, "matrix", "row Y", {{"m21", m[0][1]}, {"m22", m[1][1]}, {"m23", m[2][1]}});
+    trace_step(trace, "matrix", "row Z", {{"m31", m[0][2]}, {"m32", m[1][2]}, {"m33", m[2][2]}});
   }
-  record(trace, "xyz", "[X Y Z] = M [R G B] (linear)", {{"X", xyz.x}, {"Y", xyz.y}, {"Z", xyz.z}});
+  trace_step(trace, "xyz", "[X Y Z] = M [R G B] (linear)",
+             {{"X", xyz.x}, {"Y", xyz.y}, {"Z", xyz.z}});
   return xyz;
 }
 
 glm::dvec3 xyz_to_linear_rgb(const glm::dvec3& xyz, Trace* trace) {
   const glm::dvec3 rgb = xyz_to_srgb_matrix() * xyz;
-  record(trace, "linear rgb", "[R G B] = M^-1 [X Y Z]", {{"R", rgb.r}, {"G", rgb.g}, {"B", rgb.b}});
+  trace_step(trace, "linear rgb", "[R G B] = M^-1 [X Y Z]",
+             {{"R", rgb.r}, {"G", rgb.g}, {"B", rgb.b}});
   return rgb;
 }
 
 glm::dvec3 xyz_to_lab(const glm::dvec3& xyz, Trace* trace) {
   const glm::dvec3 w = d65_white_xyz();
   const double fx = lab_f(xyz.x / w.x), fy = lab_f(xyz.y / w.y), fz = lab_f(xyz.z / w.z);
-  record(trace, "f",
-         "f(t) = t^(1/3) above (6/29)^3, else t / (3 (6/29)^2) + 4/29, of X/Xn, Y/Yn, Z/Zn",
-         {{"fx", fx}, {"fy", fy}, {"fz", fz}});
+  trace_step(trace, "f",
+             "f(t) = t^(1/3) above (6/29)^3, else t / (3 (6/29)^2) + 4/29, of X/Xn, Y/Yn, Z/Zn",
+             {{"fx", fx}, {"fy", fy}, {"fz", fz}});
   const glm::dvec3 lab{116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
-  record(trace, "lab", "L* = 116 fy - 16, a* = 500 (fx - fy), b* = 200 (fy - fz)",
-         {{"L", lab.x}, {"a", lab.y}, {"b", lab.z}});
+  trace_step(trace, "lab", "L* = 116 fy - 16, a* = 500 (fx - fy), b* = 200 (fy - fz)",
+             {{"L", lab.x}, {"a", lab.y}, {"b", lab.z}});
   return lab;
 }
 
 glm::dvec3 lab_to_xyz(const glm::dvec3& lab, Trace* trace) {
   const double fy = (lab.x + 16) / 116, fx = fy + lab.y / 500, fz = fy - lab.z / 200;
-  record(trace, "f", "fy = (L* + 16) / 116, fx = fy + a*/500, fz = fy - b*/200",
-         {{"fx", fx}, {"fy", fy}, {"fz", fz}});
+  trace_step(trace, "f", "fy = (L* + 16) / 116, fx = fy + a*/500, fz = fy - b*/200",
+             {{"fx", fx}, {"fy", fy}, {"fz", fz}});
   const glm::dvec3 w = d65_white_xyz();
   const glm::dvec3 xyz{w.x * lab_f_inverse(fx), w.y * lab_f_inverse(fy), w.z * lab_f_inverse(fz)};
-  record(trace, "xyz", "X = Xn f^-1(fx), Y = Yn f^-1(fy), Z = Zn f^-1(fz)",
-         {{"X", xyz.x}, {"Y", xyz.y}, {"Z", xyz.z}});
+  trace_step(trace, "xyz", "X = Xn f^-1(fx), Y = Yn f^-1(fy), Z = Zn f^-1(fz)",
+             {{"X", xyz.x}, {"Y", xyz.y}, {"Z", xyz.z}});
   return xyz;
 }
 

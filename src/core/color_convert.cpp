@@ -52,10 +52,8 @@ Values up(ColorModel m, const Values& v, Trace* t) {
   switch (m) {
     case ColorModel::kLinearRgb: {
       const glm::dvec3 c{srgb_encode(v[0]), srgb_encode(v[1]), srgb_encode(v[2])};
-      if (t) {
-        t->step("encode", "sRGB curve: 12.92 v below 0.0031308, else 1.055 v^(1/2.4) - 0.055",
-                {{"R", c.r}, {"G", c.g}, {"B", c.b}});
-      }
+      trace_step(t, "encode", "sRGB curve: 12.92 v below 0.0031308, else 1.055 v^(1/2.4) - 0.055",
+                 {{"R", c.r}, {"G", c.g}, {"B", c.b}});
       return from3(c);
     }
     case ColorModel::kCmy:
@@ -85,10 +83,8 @@ Values down(ColorModel m, const Values& v, Trace* t) {
   switch (m) {
     case ColorModel::kLinearRgb: {
       const glm::dvec3 c{srgb_decode(v[0]), srgb_decode(v[1]), srgb_decode(v[2])};
-      if (t) {
-        t->step("decode", "sRGB curve: v / 12.92 below 0.04045, else ((v + 0.055) / 1.055)^2.4",
-                {{"R", c.r}, {"G", c.g}, {"B", c.b}});
-      }
+      trace_step(t, "decode", "sRGB curve: v / 12.92 below 0.04045, else ((v + 0.055) / 1.055)^2.4",
+                 {{"R", c.r}, {"G", c.g}, {"B", c.b}});
       return from3(c);
     }
     case ColorModel::kCmy:

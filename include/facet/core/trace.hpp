@@ -5,7 +5,9 @@
 // the fast path are one implementation. `facet trace` prints a Trace as text or JSON.
 #pragma once
 
+#include <initializer_list>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -22,6 +24,12 @@ struct TraceStep {
   std::vector<TraceValue> values;
 };
 
+// A value passed to trace_step: no allocation until a trace actually records it.
+struct TraceArg {
+  const char* name;
+  double value;
+};
+
 class Trace {
  public:
   void step(std::string label, std::string detail, std::vector<TraceValue> values = {}) {
@@ -35,6 +43,17 @@ class Trace {
  private:
   std::vector<TraceStep> steps_;
 };
+
+// Records a step when `trace` is non-null; with nullptr it costs a branch, so algorithms call it
+// unconditionally on their fast path.
+inline void trace_step(Trace* trace, const char* label, std::string_view detail,
+                       std::initializer_list<TraceArg> values = {}) {
+  if (trace == nullptr) return;
+  std::vector<TraceValue> v;
+  v.reserve(values.size());
+  for (const TraceArg& a : values) v.push_back({a.name, a.value});
+  trace->step(label, std::string(detail), std::move(v));
+}
 
 // "label: detail  [name = value, ...]" (no newline).
 std::string to_text(const TraceStep& step);
