@@ -49,3 +49,20 @@ set_tests_properties(facet_exe.usage_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME facet_exe.default_demo
          COMMAND facet demo -o ${CMAKE_BINARY_DIR}/test-output/default.png --size 120x45)
 set_tests_properties(facet_exe.default_demo PROPERTIES PASS_REGULAR_EXPRESSION "default.png")
+
+facet_add_test(facet_xform_tests
+  SOURCES
+    xform/axis_rotation_test.cpp
+    xform/camera_test.cpp
+    xform/classical_views_test.cpp
+    xform/euler_test.cpp
+    xform/frame_test.cpp
+    xform/inverse_test.cpp
+    xform/matrix_stack_test.cpp
+    xform/projection_test.cpp
+    xform/quaternion_test.cpp
+    xform/shadow_test.cpp
+    xform/trackball_test.cpp
+    xform/transform2d_test.cpp
+    xform/transform3d_test.cpp
+  LIBS facet::xform)
