@@ -7,14 +7,19 @@ add_library(facet_cli STATIC
   commands/demo.cpp
   commands/info.cpp
   commands/options.cpp
-  commands/trace.cpp
+  commands/matrix_text.cpp
+  commands/trace_color.cpp
+  commands/trace_project.cpp
+  commands/trace_transform.cpp
+  commands/trace_view.cpp
+  commands/transform_ops.cpp
   demos/chromaticity_diagram.cpp
   demos/demo.cpp
   demos/hsv_wheel.cpp
   demos/painter.cpp
   demos/rgb_cube.cpp)
 target_include_directories(facet_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(facet_cli PUBLIC facet::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(facet_cli PUBLIC facet::core facet::xform CLI11::CLI11 nlohmann_json::nlohmann_json)
 facet_set_warnings(facet_cli)
 
 add_executable(facet main.cpp)

@@ -21,4 +21,9 @@ void add_demo_command(CLI::App& app, Context& context);
 void add_info_command(CLI::App& app, Context& context);
 void add_trace_command(CLI::App& app, Context& context);
 
+// Subcommands of `trace`, each in its own file.
+void add_trace_transform(CLI::App& trace, Context& context);
+void add_trace_project(CLI::App& trace, Context& context);
+void add_trace_view(CLI::App& trace, Context& context);
+
 }  // namespace facet::cli

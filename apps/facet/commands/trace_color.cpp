@@ -1,5 +1,5 @@
 // `facet trace ALGORITHM ...`: runs an algorithm and prints its worked solution, step by step.
-// Each traced algorithm is a subcommand of `trace`; the first is `color`.
+// Each traced algorithm is a subcommand of `trace`, registered here; `trace color` lives here too.
 #include <memory>
 #include <string>
 #include <vector>
@@ -101,6 +101,9 @@ void add_trace_command(CLI::App& app, Context& context) {
       app.add_subcommand("trace", "Run an algorithm and print its steps as a worked solution");
   trace->require_subcommand(1);
   add_color(*trace, context);
+  add_trace_transform(*trace, context);
+  add_trace_project(*trace, context);
+  add_trace_view(*trace, context);
 }
 
 }  // namespace facet::cli
