@@ -70,6 +70,10 @@ glm::dmat4 reflect_origin3() {
   return scale(glm::dvec3(-1));
 }
 
+glm::dmat4 instance_transform(glm::dvec3 size, const glm::dmat3& orientation, glm::dvec3 location) {
+  return translate(location) * glm::dmat4(orientation) * scale(size);
+}
+
 glm::dvec3 transform_point(const glm::dmat4& m, glm::dvec3 p) {
   const glm::dvec4 q = m * glm::dvec4(p, 1.0);
   return glm::dvec3(q) / q.w;

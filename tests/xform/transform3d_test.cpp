@@ -51,6 +51,13 @@ TEST(Transform3d, ReflectionThroughPlanes) {
   }
 }
 
+TEST(Transform3d, InstanceTransformScalesThenOrientsThenLocates) {
+  const glm::dmat4 m = instance_transform({2, 1, 1}, glm::dmat3(rotate_z(kPi / 2)), {10, 0, 0});
+  // (1, 0, 0) → scaled (2, 0, 0) → turned (0, 2, 0) → placed (10, 2, 0).
+  EXPECT_TRUE(vectors_near(transform_point(m, {1, 0, 0}), {10, 2, 0}, kEps));
+  EXPECT_TRUE(matrices_near(m, translate({10, 0, 0}) * rotate_z(kPi / 2) * scale({2, 1, 1}), kEps));
+}
+
 TEST(Transform3d, RotationInverseIsItsTranspose) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-kPi, kPi);

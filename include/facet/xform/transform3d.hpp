@@ -5,6 +5,7 @@
 // viewer (right-hand rule). Rotation about an arbitrary axis is in axis_rotation.hpp.
 #pragma once
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -29,6 +30,9 @@ glm::dmat4 shear_z3(double a, double b);
 // the Householder matrix I − 2·n̂n̂ᵀ moved to the plane.
 glm::dmat4 reflect_plane(glm::dvec3 normal, double d);
 glm::dmat4 reflect_origin3();
+
+// The instance transformation of a symbol: scale it, orient it, then locate it, M = T·R·S.
+glm::dmat4 instance_transform(glm::dvec3 size, const glm::dmat3& orientation, glm::dvec3 location);
 
 // Transforms a point (w = 1) and divides by w; a vector (w = 0) is only multiplied.
 glm::dvec3 transform_point(const glm::dmat4& m, glm::dvec3 p);
