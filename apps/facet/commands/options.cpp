@@ -7,6 +7,7 @@
 #include <optional>
 #include <string_view>
 
+#include "commands/matrix_text.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/image_limits.hpp"
 
@@ -68,6 +69,21 @@ std::vector<double> parse_numbers(const std::vector<std::string>& args, const ch
 
 void print_json(std::ostream& out, const nlohmann::json& value) {
   out << value.dump(2) << "\n";
+}
+
+nlohmann::json steps_to_json(const Trace& trace) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const TraceStep& s : trace.steps()) {
+    nlohmann::json values = nlohmann::json::object();
+    for (const TraceValue& v : s.values) values[v.name] = clean(v.value);
+    steps.push_back({{"label", s.label}, {"detail", s.detail}, {"values", values}});
+  }
+  return steps;
+}
+
+void print_steps(std::ostream& out, const Trace& trace, const std::string& indent) {
+  int n = 0;
+  for (const TraceStep& s : trace.steps()) out << indent << ++n << ". " << to_text(s) << "\n";
 }
 
 }  // namespace facet::cli

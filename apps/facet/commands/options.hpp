@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "facet/core/trace.hpp"
+
 namespace facet::cli {
 
 struct Size {
@@ -22,5 +24,10 @@ Size parse_size(const std::string& text, const char* option);
 std::vector<double> parse_numbers(const std::vector<std::string>& args, const char* what);
 
 void print_json(std::ostream& out, const nlohmann::json& value);
+
+// A trace's steps as [{"label", "detail", "values": {name: value}}], rounding noise cleaned.
+nlohmann::json steps_to_json(const Trace& trace);
+// One line per step, numbered from 1 and indented by `indent`.
+void print_steps(std::ostream& out, const Trace& trace, const std::string& indent);
 
 }  // namespace facet::cli

@@ -71,12 +71,7 @@ void add_color(CLI::App& parent, Context& context) {
       Trace trace;
       const std::vector<double> result = convert_color(from, to, input, &trace);
       if (options->json) {
-        nlohmann::json steps = nlohmann::json::array();
-        for (const TraceStep& s : trace.steps()) {
-          nlohmann::json values = nlohmann::json::object();
-          for (const TraceValue& v : s.values) values[v.name] = v.value;
-          steps.push_back({{"label", s.label}, {"detail", s.detail}, {"values", values}});
-        }
+        const nlohmann::json steps = steps_to_json(trace);
         print_json(context.out, {{"from", to_string(from)},
                                  {"to", to_string(to)},
                                  {"input", named_values(from, input)},
@@ -85,10 +80,7 @@ void add_color(CLI::App& parent, Context& context) {
         return;
       }
       context.out << "convert " << describe(from, input) << " to " << to_string(to) << "\n";
-      int n = 0;
-      for (const TraceStep& step : trace.steps()) {
-        context.out << "  " << ++n << ". " << to_text(step) << "\n";
-      }
+      print_steps(context.out, trace, "  ");
       context.out << "result: " << describe(to, result) << "\n";
     };
   });

@@ -71,12 +71,7 @@ void add_trace_view(CLI::App& parent, Context& context) {
         return std::vector<double>{};
       };
       if (options->json) {
-        nlohmann::json steps = nlohmann::json::array();
-        for (const TraceStep& s : trace.steps()) {
-          nlohmann::json values = nlohmann::json::object();
-          for (const TraceValue& v : s.values) values[v.name] = clean(v.value);
-          steps.push_back({{"label", s.label}, {"detail", s.detail}, {"values", values}});
-        }
+        const nlohmann::json steps = steps_to_json(trace);
         print_json(context.out, {{"u", axis("u")},
                                  {"v", axis("v")},
                                  {"n", axis("n")},
@@ -85,8 +80,7 @@ void add_trace_view(CLI::App& parent, Context& context) {
                                  {"points", eye}});
         return;
       }
-      int n = 0;
-      for (const TraceStep& s : trace.steps()) context.out << ++n << ". " << to_text(s) << "\n";
+      print_steps(context.out, trace, "");
       context.out << "view matrix M = R T(-VRP):\n" << format_rows(matrix_rows(view), "  ");
       for (std::size_t i = 0; i < world.size(); ++i) {
         context.out << "  world " << format_tuple(world[i]) << " -> eye " << format_tuple(eye[i])
