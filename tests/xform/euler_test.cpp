@@ -42,8 +42,6 @@ TEST(Euler, DecompositionRoundTripsForEveryOrder) {
     const std::array<double, 2> limits =
         proper ? std::array<double, 2>{0.0, kPi} : std::array<double, 2>{kPi / 2, -kPi / 2};
     for (double b : limits) {
-      kPi / 2, -kPi / 2
-    }) {
       const glm::dmat3 r = euler_to_matrix(order, {0.4, b, -1.2});
       ASSERT_TRUE(matrices_near(euler_to_matrix(order, matrix_to_euler(order, r)), r, 1e-9))
           << to_string(order) << " at gimbal lock";
