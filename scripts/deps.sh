@@ -11,6 +11,8 @@ packages=(
   libglm-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # reference implementations the tests compare against: Clipper (polygon clipping)
+  libpolyclipping-dev
   # make format
   clang-format
 )

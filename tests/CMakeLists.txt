@@ -66,3 +66,13 @@ facet_add_test(facet_xform_tests
     xform/transform2d_test.cpp
     xform/transform3d_test.cpp
   LIBS facet::xform)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+facet_add_test(facet_clip_tests
+  SOURCES
+    clip/homogeneous_clip_test.cpp
+    clip/line_clippers_test.cpp
+    clip/sutherland_hodgman_test.cpp
+    clip/viewport_test.cpp
+  LIBS facet::clip PkgConfig::POLYCLIPPING)

@@ -22,7 +22,8 @@ ClipWindow ClipWindow::make(double xmin, double ymin, double xmax, double ymax) 
 void check_segment(glm::dvec2 p0, glm::dvec2 p1) {
   for (double v : {p0.x, p0.y, p1.x, p1.y}) {
     if (!std::isfinite(v)) {
-      throw_invalid_argument("segment", str_cat("(", p0.x, ", ", p0.y, ") - (", p1.x, ", ", p1.y, ")"),
+      throw_invalid_argument("segment",
+                             str_cat("(", p0.x, ", ", p0.y, ") - (", p1.x, ", ", p1.y, ")"),
                              "coordinates must be finite");
     }
   }

@@ -59,8 +59,10 @@ ClippedSegment cohen_sutherland(glm::dvec2 p0, glm::dvec2 p1, const ClipWindow& 
     }
     glm::dvec2 q = a + t * d;
     // Snap the coordinate on the boundary exactly onto it.
-    if (c & (kAbove | kBelow)) q.y = (c & kAbove) ? w.ymax : w.ymin;
-    else q.x = (c & kRight) ? w.xmax : w.xmin;
+    if (c & (kAbove | kBelow))
+      q.y = (c & kAbove) ? w.ymax : w.ymin;
+    else
+      q.x = (c & kRight) ? w.xmax : w.xmin;
     if (first) {
       p0 = q;
       c0 = outcode(p0, w);

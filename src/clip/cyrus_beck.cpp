@@ -10,8 +10,12 @@
 namespace facet::clip {
 namespace {
 
-double cross(glm::dvec2 a, glm::dvec2 b) noexcept { return a.x * b.y - a.y * b.x; }
-double dot(glm::dvec2 a, glm::dvec2 b) noexcept { return a.x * b.x + a.y * b.y; }
+double cross(glm::dvec2 a, glm::dvec2 b) noexcept {
+  return a.x * b.y - a.y * b.x;
+}
+double dot(glm::dvec2 a, glm::dvec2 b) noexcept {
+  return a.x * b.x + a.y * b.y;
+}
 
 }  // namespace
 
@@ -67,7 +71,8 @@ ConvexWindow::ConvexWindow(std::span<const glm::dvec2> in) {
 }
 
 ConvexWindow ConvexWindow::from(const ClipWindow& w) {
-  const glm::dvec2 corners[4] = {{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
+  const glm::dvec2 corners[4] = {
+      {w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
   return ConvexWindow(corners);
 }
 
@@ -90,8 +95,9 @@ ClippedSegment cyrus_beck(glm::dvec2 p0, glm::dvec2 p1, const ConvexWindow& wind
     const double num = dot(n, p0 - e);    // > 0 when P0 is inside this edge
     const double den = dot(n, d);
     if (den == 0) {
-      trace_step(trace, "edge", num < 0 ? "N.D = 0 and P0 outside: parallel and outside, reject"
-                                        : "N.D = 0: parallel to this edge, no constraint",
+      trace_step(trace, "edge",
+                 num < 0 ? "N.D = 0 and P0 outside: parallel and outside, reject"
+                         : "N.D = 0: parallel to this edge, no constraint",
                  {{"edge", double(i)}, {"N.(P0-E)", num}});
       if (num < 0) return std::nullopt;
       continue;
@@ -102,8 +108,14 @@ ClippedSegment cyrus_beck(glm::dvec2 p0, glm::dvec2 p1, const ConvexWindow& wind
     } else {
       t_leave = std::min(t_leave, t);
     }
-    trace_step(trace, "edge", den > 0 ? "N.D > 0: entering, tE = max(tE, t)" : "N.D < 0: leaving, tL = min(tL, t)",
-               {{"edge", double(i)}, {"Nx", n.x}, {"Ny", n.y}, {"t", t}, {"tE", t_enter}, {"tL", t_leave}});
+    trace_step(trace, "edge",
+               den > 0 ? "N.D > 0: entering, tE = max(tE, t)" : "N.D < 0: leaving, tL = min(tL, t)",
+               {{"edge", double(i)},
+                {"Nx", n.x},
+                {"Ny", n.y},
+                {"t", t},
+                {"tE", t_enter},
+                {"tL", t_leave}});
     if (t_enter > t_leave) {
       trace_step(trace, "reject", "tE > tL: the segment misses the window");
       return std::nullopt;

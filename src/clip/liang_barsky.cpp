@@ -16,8 +16,9 @@ ClippedSegment liang_barsky(glm::dvec2 p0, glm::dvec2 p1, const ClipWindow& w, T
   for (int k = 0; k < 4; ++k) {
     if (p[k] == 0) {
       // Parallel to this boundary: wholly outside it or no constraint.
-      trace_step(trace, kEdge[k], q[k] < 0 ? "p = 0 and q < 0: parallel and outside, reject"
-                                           : "p = 0: parallel to this boundary, no constraint",
+      trace_step(trace, kEdge[k],
+                 q[k] < 0 ? "p = 0 and q < 0: parallel and outside, reject"
+                          : "p = 0: parallel to this boundary, no constraint",
                  {{"p", p[k]}, {"q", q[k]}});
       if (q[k] < 0) return std::nullopt;
       continue;
@@ -28,9 +29,10 @@ ClippedSegment liang_barsky(glm::dvec2 p0, glm::dvec2 p1, const ClipWindow& w, T
     } else {
       u2 = std::min(u2, r);  // leaving it
     }
-    trace_step(trace, kEdge[k],
-               p[k] < 0 ? "p < 0: entering, u1 = max(u1, q/p)" : "p > 0: leaving, u2 = min(u2, q/p)",
-               {{"p", p[k]}, {"q", q[k]}, {"q/p", r}, {"u1", u1}, {"u2", u2}});
+    trace_step(
+        trace, kEdge[k],
+        p[k] < 0 ? "p < 0: entering, u1 = max(u1, q/p)" : "p > 0: leaving, u2 = min(u2, q/p)",
+        {{"p", p[k]}, {"q", q[k]}, {"q/p", r}, {"u1", u1}, {"u2", u2}});
     if (u1 > u2) {
       trace_step(trace, "reject", "u1 > u2: the segment misses the window");
       return std::nullopt;

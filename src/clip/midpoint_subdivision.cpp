@@ -49,7 +49,8 @@ ClippedSegment midpoint_subdivision(glm::dvec2 p0, glm::dvec2 p1, const ClipWind
     stack.push_back({tm, piece.t1});
     stack.push_back({piece.t0, tm});
   }
-  trace_step(trace, "subdivision", "pieces split at their midpoints until trivially accepted or rejected",
+  trace_step(trace, "subdivision",
+             "pieces split at their midpoints until trivially accepted or rejected",
              {{"splits", double(splits)}});
   if (first > last) {
     trace_step(trace, "reject", "no piece is visible");

@@ -7,7 +7,9 @@
 namespace facet::clip {
 namespace {
 
-double cross(glm::dvec2 a, glm::dvec2 b) noexcept { return a.x * b.y - a.y * b.x; }
+double cross(glm::dvec2 a, glm::dvec2 b) noexcept {
+  return a.x * b.y - a.y * b.x;
+}
 
 // A symmetry of the plane that maps the window onto another axis-aligned window: optional
 // transposition (x ↔ y), then optional negation of x and of y. It is exact in floating point.
@@ -39,10 +41,14 @@ enum Edge { kLeftEdge, kRightEdge, kBottomEdge, kTopEdge };
 // Parameter t along p + t·d where the line meets an edge's line.
 double crossing(glm::dvec2 p, glm::dvec2 d, const ClipWindow& w, Edge e) noexcept {
   switch (e) {
-    case kLeftEdge: return (w.xmin - p.x) / d.x;
-    case kRightEdge: return (w.xmax - p.x) / d.x;
-    case kBottomEdge: return (w.ymin - p.y) / d.y;
-    case kTopEdge: break;
+    case kLeftEdge:
+      return (w.xmin - p.x) / d.x;
+    case kRightEdge:
+      return (w.xmax - p.x) / d.x;
+    case kBottomEdge:
+      return (w.ymin - p.y) / d.y;
+    case kTopEdge:
+      break;
   }
   return (w.ymax - p.y) / d.y;
 }
@@ -59,13 +65,14 @@ ClippedSegment nicholl_lee_nicholl(glm::dvec2 p0, glm::dvec2 p1, const ClipWindo
   check_segment(p0, p1);
   if (p0 == p1) {
     const bool in = window.contains(p0);
-    trace_step(trace, in ? "accept" : "reject", "zero-length segment: visible iff its point is inside");
+    trace_step(trace, in ? "accept" : "reject",
+               "zero-length segment: visible iff its point is inside");
     return in ? ClippedSegment(Segment{p0, p1}) : std::nullopt;
   }
   // Reduce P1's region to inside, left edge or bottom-left corner.
   Symmetry s;
-  const bool left = p0.x < window.xmin, right = p0.x > window.xmax;
-  const bool below = p0.y < window.ymin, above = p0.y > window.ymax;
+  const bool left = p0.x<window.xmin, right = p0.x> window.xmax;
+  const bool below = p0.y<window.ymin, above = p0.y> window.ymax;
   const bool corner = (left || right) && (below || above);
   const char* region = "inside";
   if (corner) {
@@ -90,10 +97,14 @@ ClippedSegment nicholl_lee_nicholl(glm::dvec2 p0, glm::dvec2 p1, const ClipWindo
   if (!corner && !(left || right || below || above)) {
     enters = false;
     // Inside: the four corner rays cut the plane into the sectors of the four edges.
-    if (in_sector(d, tr - a, tl - a)) leave = kTopEdge;
-    else if (in_sector(d, tl - a, bl - a)) leave = kLeftEdge;
-    else if (in_sector(d, bl - a, br - a)) leave = kBottomEdge;
-    else leave = kRightEdge;
+    if (in_sector(d, tr - a, tl - a))
+      leave = kTopEdge;
+    else if (in_sector(d, tl - a, bl - a))
+      leave = kLeftEdge;
+    else if (in_sector(d, bl - a, br - a))
+      leave = kBottomEdge;
+    else
+      leave = kRightEdge;
   } else if (!corner) {
     // Left edge region: visible only between the rays to BL and TL; it enters by the left edge
     // and leaves by the bottom, right or top edge depending on the rays to BR and TR.
@@ -102,7 +113,9 @@ ClippedSegment nicholl_lee_nicholl(glm::dvec2 p0, glm::dvec2 p1, const ClipWindo
       return std::nullopt;
     }
     enter = kLeftEdge;
-    leave = in_sector(d, bl - a, br - a) ? kBottomEdge : in_sector(d, br - a, tr - a) ? kRightEdge : kTopEdge;
+    leave = in_sector(d, bl - a, br - a)   ? kBottomEdge
+            : in_sector(d, br - a, tr - a) ? kRightEdge
+                                           : kTopEdge;
   } else {
     // Bottom-left corner region: visible between the rays to BR and TL; the ray to BL separates
     // entering by the bottom from entering by the left, the ray to TR leaving by the right from

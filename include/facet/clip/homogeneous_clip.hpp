@@ -1,0 +1,141 @@
+// Clipping in homogeneous clip space, before the perspective division: points, lines and convex
+// polygons against the view volume −w ≤ x, y, z ≤ w and w ≥ ε, with every vertex attribute
+// interpolated. This is the clipper of the 3D pipeline, so it is header-only, allocation-free
+// (a fixed-capacity polygon) and noexcept.
+//
+// Interpolating in clip space is exact for attributes that vary linearly in eye space: the
+// projective division has not happened yet, so the clipped vertices' attributes need no
+// perspective correction.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <type_traits>
+#include <utility>
+
+namespace facet::clip {
+
+// 6-bit outcodes: one bit per plane of the view volume, set when the point is outside it.
+enum ClipPlaneBit : std::uint8_t {
+  kClipLeft = 1,    // x < −w
+  kClipRight = 2,   // x > w
+  kClipBottom = 4,  // y < −w
+  kClipTop = 8,     // y > w
+  kClipNear = 16,   // z < −w
+  kClipFar = 32,    // z > w
+  kClipAllPlanes = 63,
+};
+
+// The smallest w a clipped vertex keeps (the "w > ε" plane): it keeps the division finite for
+// primitives behind the eye that no other plane removes, as when the near plane is disabled.
+inline constexpr double kMinClipW = 1e-6;
+
+// Signed distance-like value of `p` from plane `i` (0..5 as in ClipPlaneBit, 6 = the w plane):
+// ≥ 0 is inside.
+template <typename Vec4>
+constexpr auto plane_distance(const Vec4& p, int i) noexcept {
+  using T = std::remove_cvref_t<decltype(p.w)>;
+  switch (i) {
+    case 0:
+      return p.x + p.w;
+    case 1:
+      return p.w - p.x;
+    case 2:
+      return p.y + p.w;
+    case 3:
+      return p.w - p.y;
+    case 4:
+      return p.z + p.w;
+    case 5:
+      return p.w - p.z;
+    default:
+      return p.w - static_cast<T>(kMinClipW);
+  }
+}
+
+template <typename Vec4>
+constexpr std::uint8_t clip_outcode(const Vec4& p) noexcept {
+  std::uint8_t code = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (plane_distance(p, i) < 0) code = static_cast<std::uint8_t>(code | (1u << i));
+  }
+  return code;
+}
+
+// A point is drawn if it is inside every enabled plane and has w ≥ ε.
+template <typename Vec4>
+constexpr bool clip_point_visible(const Vec4& p, std::uint8_t planes = kClipAllPlanes) noexcept {
+  return (clip_outcode(p) & planes) == 0 && plane_distance(p, 6) >= 0;
+}
+
+// A convex polygon of at most Capacity vertices. A triangle clipped by 7 planes gains at most
+// one vertex per plane, so Capacity = 10 suffices for triangles.
+template <typename Vertex, std::size_t Capacity>
+struct ClipPolygon {
+  std::array<Vertex, Capacity> vertices;
+  int count = 0;
+
+  void push(const Vertex& v) noexcept { vertices[static_cast<std::size_t>(count++)] = v; }
+};
+
+// Clips the line a–b in place. `lerp(a, b, t)` returns the vertex at a + t·(b − a) with every
+// attribute interpolated; `position(v)` returns its clip-space position. Returns false when
+// nothing is visible. Both ends are computed from the original ones (Liang–Barsky in 4D).
+template <typename Vertex, typename Position, typename Lerp>
+bool clip_line(Vertex& a, Vertex& b, std::uint8_t planes, Position&& position,
+               Lerp&& lerp) noexcept {
+  double t0 = 0, t1 = 1;
+  for (int i = 0; i < 7; ++i) {
+    if (i < 6 && !(planes & (1u << i))) continue;
+    const double da = static_cast<double>(plane_distance(position(a), i));
+    const double db = static_cast<double>(plane_distance(position(b), i));
+    if (da < 0 && db < 0) return false;
+    if (da < 0) t0 = std::max(t0, da / (da - db));
+    if (db < 0) t1 = std::min(t1, da / (da - db));
+    if (t0 > t1) return false;
+  }
+  const Vertex a0 = a;
+  if (t0 > 0) a = lerp(a0, b, t0);
+  if (t1 < 1) b = lerp(a0, b, t1);
+  return true;
+}
+
+// Clips a convex polygon in place against the enabled planes and the w plane (Sutherland–Hodgman
+// in four dimensions), with `scratch` as the second buffer. Returns the number of vertices left
+// (0, or at least 3). Planes that no vertex is outside of are skipped.
+template <typename Vertex, std::size_t Capacity, typename Position, typename Lerp>
+int clip_polygon(ClipPolygon<Vertex, Capacity>& poly, ClipPolygon<Vertex, Capacity>& scratch,
+                 std::uint8_t planes, Position&& position, Lerp&& lerp) noexcept {
+  ClipPolygon<Vertex, Capacity>* in = &poly;
+  ClipPolygon<Vertex, Capacity>* out = &scratch;
+  for (int i = 0; i < 7 && in->count > 0; ++i) {
+    if (i < 6 && !(planes & (1u << i))) continue;
+    bool any_outside = false;
+    for (int k = 0; k < in->count && !any_outside; ++k) {
+      any_outside = plane_distance(position(in->vertices[k]), i) < 0;
+    }
+    if (!any_outside) continue;
+    out->count = 0;
+    for (int k = 0; k < in->count; ++k) {
+      const Vertex& s = in->vertices[(k + in->count - 1) % in->count];
+      const Vertex& p = in->vertices[k];
+      const double ds = static_cast<double>(plane_distance(position(s), i));
+      const double dp = static_cast<double>(plane_distance(position(p), i));
+      // Always interpolate from the inside vertex towards the outside one, so that the shared
+      // edge of two neighbouring triangles yields bit-identical new vertices.
+      if (dp >= 0) {
+        if (ds < 0 && out->count < int(Capacity)) out->push(lerp(p, s, dp / (dp - ds)));
+        if (out->count < int(Capacity)) out->push(p);
+      } else if (ds >= 0 && out->count < int(Capacity)) {
+        out->push(lerp(s, p, ds / (ds - dp)));
+      }
+    }
+    std::swap(in, out);
+  }
+  if (in != &poly) poly = *in;
+  if (poly.count < 3) poly.count = 0;
+  return poly.count;
+}
+
+}  // namespace facet::clip
