@@ -38,7 +38,8 @@ TEST(Euler, DecompositionRoundTripsForEveryOrder) {
           << to_string(order) << " case " << n;
     }
     // Gimbal lock: the middle angle at its limit.
-    const bool proper = to_string(order)[0] == to_string(order)[2];
+    const std::string_view name = to_string(order);
+    const bool proper = name[0] == name[2];
     const std::array<double, 2> limits =
         proper ? std::array<double, 2>{0.0, kPi} : std::array<double, 2>{kPi / 2, -kPi / 2};
     for (double b : limits) {
