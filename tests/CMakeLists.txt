@@ -75,4 +75,5 @@ facet_add_test(facet_clip_tests
     clip/line_clippers_test.cpp
     clip/sutherland_hodgman_test.cpp
     clip/viewport_test.cpp
+    clip/weiler_atherton_test.cpp
   LIBS facet::clip PkgConfig::POLYCLIPPING)

@@ -8,4 +8,5 @@ facet_add_module(clip
     nicholl_lee_nicholl.cpp
     sutherland_hodgman.cpp
     viewport.cpp
+    weiler_atherton.cpp
   DEPS facet::core)
