@@ -71,9 +71,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 facet_add_test(facet_clip_tests
   SOURCES
+    clip/curve_clip_test.cpp
     clip/homogeneous_clip_test.cpp
     clip/line_clippers_test.cpp
     clip/sutherland_hodgman_test.cpp
+    clip/text_clip_test.cpp
     clip/viewport_test.cpp
     clip/weiler_atherton_test.cpp
   LIBS facet::clip PkgConfig::POLYCLIPPING)
