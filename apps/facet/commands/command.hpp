@@ -25,5 +25,6 @@ void add_trace_command(CLI::App& app, Context& context);
 void add_trace_transform(CLI::App& trace, Context& context);
 void add_trace_project(CLI::App& trace, Context& context);
 void add_trace_view(CLI::App& trace, Context& context);
+void add_trace_clip(CLI::App& trace, Context& context);  // clip-line and clip-polygon
 
 }  // namespace facet::cli
