@@ -3,3 +3,10 @@ add_executable(facet_bench core_bench.cpp)
 target_link_libraries(facet_bench PRIVATE facet::core facet_cli benchmark::benchmark
                                           benchmark::benchmark_main)
 facet_set_warnings(facet_bench)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+add_executable(facet_clip_bench clip_bench.cpp)
+target_link_libraries(facet_clip_bench PRIVATE facet::clip PkgConfig::POLYCLIPPING
+                                               benchmark::benchmark benchmark::benchmark_main)
+facet_set_warnings(facet_clip_bench)

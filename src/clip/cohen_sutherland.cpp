@@ -31,9 +31,11 @@ ClippedSegment cohen_sutherland(glm::dvec2 p0, glm::dvec2 p1, const ClipWindow& 
   std::uint8_t c0 = outcode(p0, w), c1 = outcode(p1, w);
   // Each chop clears at least one bit of one code, so there are at most 4 rounds.
   for (int round = 0; round < 8; ++round) {
-    trace_step(trace, "outcodes",
-               "code(P0) = " + code_text(c0) + ", code(P1) = " + code_text(c1) + " (bits ABRL)",
-               {{"x0", p0.x}, {"y0", p0.y}, {"x1", p1.x}, {"y1", p1.y}});
+    if (trace) {
+      trace_step(trace, "outcodes",
+                 "code(P0) = " + code_text(c0) + ", code(P1) = " + code_text(c1) + " (bits ABRL)",
+                 {{"x0", p0.x}, {"y0", p0.y}, {"x1", p1.x}, {"y1", p1.y}});
+    }
     if ((c0 | c1) == 0) {
       trace_step(trace, "accept", "both codes are 0000: trivially accepted");
       return Segment{p0, p1};
@@ -70,8 +72,10 @@ ClippedSegment cohen_sutherland(glm::dvec2 p0, glm::dvec2 p1, const ClipWindow& 
       p1 = q;
       c1 = outcode(p1, w);
     }
-    trace_step(trace, "chop", std::string(first ? "P0 " : "P1 ") + edge,
-               {{"t", t}, {"x", q.x}, {"y", q.y}});
+    if (trace) {
+      trace_step(trace, "chop", std::string(first ? "P0 " : "P1 ") + edge,
+                 {{"t", t}, {"x", q.x}, {"y", q.y}});
+    }
   }
   return std::nullopt;
 }

@@ -130,11 +130,13 @@ ClippedSegment nicholl_lee_nicholl(glm::dvec2 p0, glm::dvec2 p1, const ClipWindo
   static const char* const kNames[4] = {"left", "right", "bottom", "top"};
   const double t_in = enters ? crossing(a, d, w, enter) : 0.0;
   const double t_out = std::min(1.0, crossing(a, d, w, leave));
-  trace_step(trace, "boundaries",
-             std::string(enters ? "enters by the " : "starts inside; ") +
-                 (enters ? kNames[enter] : "") + (enters ? " edge, " : "") + "leaves by the " +
-                 kNames[leave] + " edge",
-             {{"t_in", t_in}, {"t_out", t_out}});
+  if (trace) {
+    trace_step(trace, "boundaries",
+               std::string(enters ? "enters by the " : "starts inside; ") +
+                   (enters ? kNames[enter] : "") + (enters ? " edge, " : "") + "leaves by the " +
+                   kNames[leave] + " edge",
+               {{"t_in", t_in}, {"t_out", t_out}});
+  }
   if (t_in > 1 || t_in > t_out) {
     trace_step(trace, "reject", "the segment ends before it reaches the window");
     return std::nullopt;

@@ -259,7 +259,7 @@ Contours weiler_atherton(const Contours& subject_in, const Contours& clip_in, Tr
   }
   trace_step(trace, "result", "contours of the intersection",
              {{"contours", double(result.size())}});
-  for (std::size_t i = 0; i < result.size(); ++i) {
+  for (std::size_t i = 0; trace && i < result.size(); ++i) {
     std::string verts;
     for (glm::dvec2 v : result[i])
       verts += str_cat("(", format_number(v.x), ", ", format_number(v.y), ") ");
