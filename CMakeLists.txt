@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED)
 
 # Modules, in layer order: each links only the ones before it (DESIGN.md "Layers").
 add_subdirectory(src/core)
+add_subdirectory(src/raster)
 add_subdirectory(src/clip)
 add_subdirectory(src/xform)
 

@@ -79,3 +79,7 @@ facet_add_test(facet_clip_tests
     clip/viewport_test.cpp
     clip/weiler_atherton_test.cpp
   LIBS facet::clip PkgConfig::POLYCLIPPING)
+
+facet_add_test(facet_raster_tests
+  SOURCES raster/curves_test.cpp raster/lines_test.cpp
+  LIBS facet::raster)
