@@ -39,6 +39,7 @@ facet_add_test(facet_core_tests
 
 facet_add_test(facet_cli_tests
   SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/trace_xform_test.cpp apps/trace_clip_test.cpp
+          apps/trace_raster_test.cpp
   LIBS facet_cli)
 
 # The real executable: exit statuses as a shell sees them.

@@ -11,6 +11,7 @@ add_library(facet_cli STATIC
   commands/trace_clip.cpp
   commands/trace_color.cpp
   commands/trace_project.cpp
+  commands/trace_raster.cpp
   commands/trace_transform.cpp
   commands/trace_view.cpp
   commands/transform_ops.cpp
@@ -20,7 +21,7 @@ add_library(facet_cli STATIC
   demos/painter.cpp
   demos/rgb_cube.cpp)
 target_include_directories(facet_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(facet_cli PUBLIC facet::core facet::clip facet::xform CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(facet_cli PUBLIC facet::core facet::raster facet::clip facet::xform CLI11::CLI11 nlohmann_json::nlohmann_json)
 facet_set_warnings(facet_cli)
 
 add_executable(facet main.cpp)

@@ -25,6 +25,7 @@ void add_trace_command(CLI::App& app, Context& context);
 void add_trace_transform(CLI::App& trace, Context& context);
 void add_trace_project(CLI::App& trace, Context& context);
 void add_trace_view(CLI::App& trace, Context& context);
-void add_trace_clip(CLI::App& trace, Context& context);  // clip-line and clip-polygon
+void add_trace_clip(CLI::App& trace, Context& context);    // clip-line and clip-polygon
+void add_trace_raster(CLI::App& trace, Context& context);  // line, circle, ellipse
 
 }  // namespace facet::cli

@@ -97,6 +97,7 @@ void add_trace_command(CLI::App& app, Context& context) {
   add_trace_project(*trace, context);
   add_trace_view(*trace, context);
   add_trace_clip(*trace, context);
+  add_trace_raster(*trace, context);
 }
 
 }  // namespace facet::cli

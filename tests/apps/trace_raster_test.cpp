@@ -1,0 +1,64 @@
+// `facet trace line|circle|ellipse` in JSON: the textbook Bresenham table and every pixel.
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "facet/raster/midpoint_circle.hpp"
+
+namespace facet::cli {
+namespace {
+
+nlohmann::json run_json(std::vector<std::string> args) {
+  args.push_back("--json");
+  std::ostringstream out, err;
+  const int status = run(args, out, err);
+  EXPECT_EQ(status, kExitOk) << err.str();
+  return status == kExitOk ? nlohmann::json::parse(out.str()) : nlohmann::json();
+}
+
+int status_of(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  return run(args, out, err);
+}
+
+TEST(TraceRaster, BresenhamTableOfTheTextbookExample) {
+  // (20, 10) to (30, 18): Δx = 10, Δy = 8, p_k = 6, 2, −2, 14, 10, 6, 2, −2, 14, 10.
+  const auto j = run_json({"trace", "line", "--algo", "bresenham", "20", "10", "30", "18"});
+  std::vector<double> p;
+  for (const auto& s : j["steps"]) {
+    if (s["label"] == "k") p.push_back(s["values"]["p"].get<double>());
+  }
+  EXPECT_EQ(p, (std::vector<double>{6, 2, -2, 14, 10, 6, 2, -2, 14, 10}));
+  const std::vector<std::vector<int>> pixels = j["pixels"];
+  EXPECT_EQ(pixels.front(), (std::vector<int>{20, 10}));
+  EXPECT_EQ(pixels[3], (std::vector<int>{23, 12}));
+  EXPECT_EQ(pixels.back(), (std::vector<int>{30, 18}));
+  EXPECT_EQ(pixels.size(), 11u);
+}
+
+TEST(TraceRaster, CirclesAndEllipsesListEveryPixel) {
+  auto j = run_json({"trace", "circle", "10", "--center", "3,4"});
+  const auto lib = raster::circle_pixels(raster::CircleAlgorithm::kMidpoint, 3, 4, 10);
+  ASSERT_EQ(j["pixels"].size(), lib.size());
+  EXPECT_EQ(j["pixels"][0][0].get<int>(), lib[0].x);
+  j = run_json({"trace", "circle", "--algo", "bresenham", "7"});
+  EXPECT_EQ(j["algorithm"], "bresenham circle");
+  j = run_json({"trace", "ellipse", "8", "6"});
+  EXPECT_FALSE(j["pixels"].empty());
+  j = run_json({"trace", "line", "--algo", "dda", "0", "0", "0", "0"});
+  EXPECT_EQ(j["pixels"].size(), 1u);
+}
+
+TEST(TraceRaster, BadInput) {
+  EXPECT_EQ(status_of({"trace", "line", "--algo", "wu", "0", "0", "1", "1"}), kExitUsage);
+  EXPECT_EQ(status_of({"trace", "line", "0", "0", "1.5", "1"}), kExitUsage);
+  EXPECT_EQ(status_of({"trace", "line", "0", "0", "1"}), kExitUsage);
+  EXPECT_EQ(status_of({"trace", "circle", "-3"}), kExitUsage);
+  EXPECT_EQ(status_of({"trace", "circle", "3", "--center", "1.5,2"}), kExitUsage);
+  EXPECT_EQ(status_of({"trace", "line", "0", "0", "3000000", "1"}), kExitUsage);
+}
+
+}  // namespace
+}  // namespace facet::cli
