@@ -83,4 +83,5 @@ facet_add_test(facet_clip_tests
 
 facet_add_test(facet_raster_tests
   SOURCES raster/curves_test.cpp raster/lines_test.cpp raster/polygon_fill_test.cpp
+          raster/seed_fill_test.cpp
   LIBS facet::raster)
