@@ -51,6 +51,21 @@ TEST(TraceRaster, CirclesAndEllipsesListEveryPixel) {
   EXPECT_EQ(j["pixels"].size(), 1u);
 }
 
+TEST(TraceRaster, FillAndInside) {
+  auto j = run_json({"trace", "fill", "--polygon", "1,1 4,1 4,3 1,3"});
+  ASSERT_EQ(j["spans"].size(), 2u);
+  EXPECT_EQ(j["spans"][0]["x_begin"], 1);
+  EXPECT_EQ(j["spans"][0]["x_end"], 4);
+  EXPECT_EQ(j["steps"][0]["label"], "edge");
+  const std::string star = "5,10 8,1 0,7 10,7 2,1";
+  j = run_json({"trace", "inside", "--polygon", star, "--point", "5,5"});
+  EXPECT_EQ(j["crossings"], 2);
+  EXPECT_FALSE(j["even_odd"].get<bool>());
+  EXPECT_TRUE(j["nonzero"].get<bool>());
+  EXPECT_EQ(status_of({"trace", "fill", "--polygon", "1,1 4,1", "--json"}), kExitUsage);
+  EXPECT_EQ(status_of({"trace", "fill", "--polygon", "1,1 4,1 3,3", "--rule", "odd"}), kExitUsage);
+}
+
 TEST(TraceRaster, BadInput) {
   EXPECT_EQ(status_of({"trace", "line", "--algo", "wu", "0", "0", "1", "1"}), kExitUsage);
   EXPECT_EQ(status_of({"trace", "line", "0", "0", "1.5", "1"}), kExitUsage);

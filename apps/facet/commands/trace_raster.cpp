@@ -1,5 +1,6 @@
 // `facet trace line|circle|ellipse`: the decision tables of the scan-conversion algorithms and
 // every pixel they plot, in plotting order.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -14,6 +15,7 @@
 #include "facet/raster/midpoint_circle.hpp"
 #include "facet/raster/midpoint_ellipse.hpp"
 #include "facet/raster/midpoint_line.hpp"
+#include "facet/raster/polygon_fill.hpp"
 
 namespace facet::cli {
 namespace {
@@ -130,6 +132,91 @@ void add_trace_raster(CLI::App& parent, Context& context) {
       const auto pixels =
           raster::ellipse_pixels(centre.x, centre.y, ellipse->rx, ellipse->ry, &trace);
       print_result(context, ellipse->json, "midpoint ellipse", trace, pixels);
+    };
+  });
+
+  struct FillOptions {
+    std::string polygon, rule = "evenodd";
+    int width = 0, height = 0;
+    bool json = false;
+  };
+  auto fill = std::make_shared<FillOptions>();
+  CLI::App* f = parent.add_subcommand(
+      "fill", "Scan-line fill a polygon, showing the edge table, active edges and spans");
+  f->add_option("--polygon", fill->polygon, "the polygon \"x,y x,y ...\"")->required();
+  f->add_option("--rule", fill->rule, "evenodd (default) or nonzero");
+  f->add_option("--canvas", fill->width, "side of the square canvas (default: the polygon's bounds)");
+  f->add_flag("--json", fill->json, "print JSON instead of text");
+  f->callback([fill, &context] {
+    context.action = [fill, &context] {
+      std::vector<glm::dvec2> poly;
+      double right = 1, top = 1;
+      for (const auto& v : parse_points(fill->polygon, 2, "--polygon")) {
+        poly.push_back({v[0], v[1]});
+        right = std::max(right, v[0]);
+        top = std::max(top, v[1]);
+      }
+      raster::FillRule rule;
+      if (fill->rule == "evenodd")
+        rule = raster::FillRule::kEvenOdd;
+      else if (fill->rule == "nonzero")
+        rule = raster::FillRule::kNonZero;
+      else
+        throw_invalid_argument("--rule", fill->rule, "one of evenodd, nonzero");
+      const int w =
+          fill->width > 0 ? fill->width : static_cast<int>(std::min(4096.0, std::ceil(right) + 1));
+      const int h =
+          fill->width > 0 ? fill->width : static_cast<int>(std::min(4096.0, std::ceil(top) + 1));
+      Trace trace;
+      const auto spans = raster::polygon_spans(poly, rule, w, h, &trace);
+      nlohmann::json js = nlohmann::json::array();
+      for (const raster::Span& s : spans)
+        js.push_back({{"y", s.y}, {"x_begin", s.x_begin}, {"x_end", s.x_end}});
+      if (fill->json) {
+        print_json(context.out,
+                   {{"rule", fill->rule}, {"spans", js}, {"steps", steps_to_json(trace)}});
+        return;
+      }
+      print_steps(context.out, trace, "  ");
+      context.out << "spans (pixels x_begin .. x_end - 1):\n";
+      for (const raster::Span& s : spans) {
+        context.out << "  y = " << s.y << ": " << s.x_begin << " .. " << s.x_end - 1 << "\n";
+      }
+    };
+  });
+
+  struct InsideOptions {
+    std::string polygon, point;
+    bool json = false;
+  };
+  auto in = std::make_shared<InsideOptions>();
+  CLI::App* t = parent.add_subcommand(
+      "inside", "Test a point against a polygon by crossing count and by winding number");
+  t->add_option("--polygon", in->polygon, "the polygon \"x,y x,y ...\"")->required();
+  t->add_option("--point", in->point, "X,Y")->required();
+  t->add_flag("--json", in->json, "print JSON instead of text");
+  t->callback([in, &context] {
+    context.action = [in, &context] {
+      std::vector<glm::dvec2> poly;
+      for (const auto& v : parse_points(in->polygon, 2, "--polygon")) poly.push_back({v[0], v[1]});
+      if (poly.size() < 3)
+        throw_invalid_argument("--polygon", in->polygon, "needs at least 3 vertices");
+      const auto q = parse_points(in->point, 2, "--point");
+      const glm::dvec2 p{q[0][0], q[0][1]};
+      const int crossings = raster::crossing_count(poly, p);
+      const int winding = raster::winding_number(poly, p);
+      if (in->json) {
+        print_json(context.out, {{"crossings", crossings},
+                                 {"even_odd", crossings % 2 == 1},
+                                 {"winding", winding},
+                                 {"nonzero", winding != 0}});
+        return;
+      }
+      context.out << "crossing count: a ray from the point towards +x crosses " << crossings
+                  << " edges: " << (crossings % 2 ? "odd, inside" : "even, outside")
+                  << " by the even-odd rule\n"
+                  << "winding number: " << winding << ": " << (winding ? "inside" : "outside")
+                  << " by the non-zero rule\n";
     };
   });
 }
