@@ -1,5 +1,6 @@
 facet_add_module(raster
   SOURCES
+    arcs.cpp
     pixel_lists.cpp
     polygon_fill.cpp
   DEPS facet::core)
