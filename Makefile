@@ -32,6 +32,7 @@ test: build
 bench: build
 	@$(BUILD)/bench/facet_bench
 	@$(BUILD)/bench/facet_clip_bench
+	@$(BUILD)/bench/facet_raster_bench
 
 format: deps
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

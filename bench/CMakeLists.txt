@@ -10,3 +10,8 @@ add_executable(facet_clip_bench clip_bench.cpp)
 target_link_libraries(facet_clip_bench PRIVATE facet::clip PkgConfig::POLYCLIPPING
                                                benchmark::benchmark benchmark::benchmark_main)
 facet_set_warnings(facet_clip_bench)
+
+add_executable(facet_raster_bench raster_bench.cpp)
+target_link_libraries(facet_raster_bench PRIVATE facet::raster benchmark::benchmark
+                                                 benchmark::benchmark_main)
+facet_set_warnings(facet_raster_bench)

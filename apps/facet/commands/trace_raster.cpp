@@ -145,7 +145,8 @@ void add_trace_raster(CLI::App& parent, Context& context) {
       "fill", "Scan-line fill a polygon, showing the edge table, active edges and spans");
   f->add_option("--polygon", fill->polygon, "the polygon \"x,y x,y ...\"")->required();
   f->add_option("--rule", fill->rule, "evenodd (default) or nonzero");
-  f->add_option("--canvas", fill->width, "side of the square canvas (default: the polygon's bounds)");
+  f->add_option("--canvas", fill->width,
+                "side of the square canvas (default: the polygon's bounds)");
   f->add_flag("--json", fill->json, "print JSON instead of text");
   f->callback([fill, &context] {
     context.action = [fill, &context] {
