@@ -2,6 +2,7 @@
 // 33×33 grid, in both directions; the DDA's closeness and connectivity.
 #include <cmath>
 #include <cstdlib>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -107,6 +108,39 @@ TEST(Lines, DdaIsCloseAndConnectedAndHandlesZeroLength) {
 TEST(Lines, BadCoordinatesAreErrors) {
   EXPECT_THROW(dda_line_pixels(0, 0, NAN, 1), Error);
   EXPECT_THROW(bresenham_line_pixels(0, 0, 2000000000, 1), Error);
+}
+
+}  // namespace
+}  // namespace facet::raster
+
+namespace facet::raster {
+namespace {
+
+TEST(Lines, ClippedBresenhamPlotsExactlyTheVisiblePixels) {
+  const int w = 23, h = 17;
+  std::mt19937 rng(6);
+  std::uniform_int_distribution<int> c(-40, 60);
+  for (int n = 0; n < 5000; ++n) {
+    const int x0 = c(rng), y0 = c(rng), x1 = c(rng), y1 = c(rng);
+    std::vector<glm::ivec2> want;
+    bresenham_line(x0, y0, x1, y1, [&](int x, int y) {
+      if (x >= 0 && y >= 0 && x < w && y < h) want.push_back({x, y});
+    });
+    std::vector<glm::ivec2> got;
+    bresenham_line_clipped(x0, y0, x1, y1, w, h, [&](int x, int y) { got.push_back({x, y}); });
+    ASSERT_EQ(got, want) << "(" << x0 << ", " << y0 << ") - (" << x1 << ", " << y1 << ")";
+  }
+}
+
+TEST(Lines, ClippedBresenhamCostsTheCanvasNotTheCoordinates) {
+  int count = 0;
+  bresenham_line_clipped(-1000000000, -999999999, 1000000000, 1000000001, 100, 100,
+                         [&](int x, int y) {
+                           ++count;
+                           EXPECT_TRUE(x >= 0 && y >= 0 && x < 100 && y < 100);
+                         });
+  EXPECT_GE(count, 98);
+  EXPECT_LE(count, 100);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // on its direction; pixels are plotted from (x0, y0) to (x1, y1).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <utility>
@@ -58,6 +59,78 @@ void bresenham_line(int x0, int y0, int x1, int y1, Plot&& plot, Trace* trace = 
     }
     (steep ? y : x) += steep ? sy : sx;
     p += 2 * minor;
+  }
+}
+
+// The pixels of bresenham_line(x0, y0, x1, y1) that lie in [0, width) × [0, height), in the same
+// order, without visiting the others: the first visible step is found from the closed form of
+// the minor offset, m(k) = the nearest integer to k·Δminor/Δmajor (ties as above), and the
+// decision parameter is started there. The cost is bounded by the canvas, not the coordinates.
+template <typename Plot>
+void bresenham_line_clipped(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1,
+                            int width, int height, Plot&& plot) {
+  const std::int64_t dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
+  const bool steep = dy > dx;
+  const std::int64_t du = steep ? dy : dx, dv = steep ? dx : dy;
+  const int su = (steep ? y1 >= y0 : x1 >= x0) ? 1 : -1;
+  const int sv = (steep ? x1 >= x0 : y1 >= y0) ? 1 : -1;
+  const std::int64_t u0 = steep ? y0 : x0, v0 = steep ? x0 : y0;
+  const std::int64_t u_size = steep ? height : width, v_size = steep ? width : height;
+  auto floor_div = [](std::int64_t a, std::int64_t b) {  // b > 0
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+  };
+  // m(k): ceil(k·dv/du − ½) when v ascends (ties to the smaller offset), floor(k·dv/du + ½) when
+  // it descends (ties to the larger offset, the smaller coordinate).
+  auto m_of = [&](std::int64_t k) -> std::int64_t {
+    if (du == 0) return 0;
+    return sv > 0 ? -floor_div(du - 2 * k * dv, 2 * du) : floor_div(2 * k * dv + du, 2 * du);
+  };
+  // Steps whose major coordinate is on the canvas.
+  std::int64_t k0 = 0, k1 = du;
+  if (su > 0) {
+    k0 = std::max(k0, -u0);
+    k1 = std::min(k1, u_size - 1 - u0);
+  } else {
+    k0 = std::max(k0, u0 - (u_size - 1));
+    k1 = std::min(k1, u0);
+  }
+  if (k0 > k1) return;
+  // The minor coordinate v0 + sv·m(k) is monotone in k: narrow [k0, k1] by binary search.
+  auto v_at = [&](std::int64_t k) { return v0 + sv * m_of(k); };
+  auto inside_v = [&](std::int64_t k) { return v_at(k) >= 0 && v_at(k) < v_size; };
+  auto before = [&](std::int64_t k) { return sv > 0 ? v_at(k) < 0 : v_at(k) >= v_size; };
+  // First k in [k0, k1] that is not before the canvas.
+  std::int64_t lo = k0, hi = k1 + 1;
+  while (lo < hi) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    if (before(mid))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  k0 = lo;
+  if (k0 > k1 || !inside_v(k0)) return;
+  // Last k in [k0, k1] still inside.
+  lo = k0, hi = k1;
+  while (lo < hi) {
+    const std::int64_t mid = lo + (hi - lo + 1) / 2;
+    if (inside_v(mid))
+      lo = mid;
+    else
+      hi = mid - 1;
+  }
+  k1 = lo;
+  std::int64_t m = m_of(k0);
+  std::int64_t p = 2 * dv * (k0 + 1) - du - 2 * du * m;
+  const bool step_on_tie = sv < 0;
+  for (std::int64_t k = k0; k <= k1; ++k) {
+    const std::int64_t u = u0 + su * k, v = v0 + sv * m;
+    plot(static_cast<int>(steep ? v : u), static_cast<int>(steep ? u : v));
+    if (p > 0 || (p == 0 && step_on_tie)) {
+      ++m;
+      p -= 2 * du;
+    }
+    p += 2 * dv;
   }
 }
 
