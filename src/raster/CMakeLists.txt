@@ -1,6 +1,7 @@
 facet_add_module(raster
   SOURCES
     arcs.cpp
+    canvas.cpp
     pixel_lists.cpp
     polygon_fill.cpp
   DEPS facet::core)
