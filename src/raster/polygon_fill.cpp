@@ -135,27 +135,33 @@ std::vector<Span> polygon_spans(std::span<const glm::dvec2> polygon, FillRule ru
   return spans;
 }
 
-int crossing_count(std::span<const glm::dvec2> p, glm::dvec2 q) noexcept {
-  int n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
-    const bool up = b.y > a.y;
-    const glm::dvec2 lo = up ? a : b, hi = up ? b : a;
-    if (lo.y <= q.y && q.y < hi.y && q.x < lo.x + (q.y - lo.y) * (hi.x - lo.x) / (hi.y - lo.y)) ++n;
-  }
-  return n;
-}
+namespace {
 
-int winding_number(std::span<const glm::dvec2> p, glm::dvec2 q) noexcept {
-  int w = 0;
+// Calls crossed(direction) for each edge that a ray from q towards +x crosses, with the fill's
+// half-open rule (ymin ≤ q.y < ymax) for vertices; direction is +1 for an upward edge.
+template <typename Crossed>
+void for_each_crossing(std::span<const glm::dvec2> p, glm::dvec2 q, Crossed crossed) noexcept {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
     const bool up = b.y > a.y;
     const glm::dvec2 lo = up ? a : b, hi = up ? b : a;
     if (lo.y <= q.y && q.y < hi.y && q.x < lo.x + (q.y - lo.y) * (hi.x - lo.x) / (hi.y - lo.y)) {
-      w += up ? 1 : -1;
+      crossed(up ? 1 : -1);
     }
   }
+}
+
+}  // namespace
+
+int crossing_count(std::span<const glm::dvec2> p, glm::dvec2 q) noexcept {
+  int n = 0;
+  for_each_crossing(p, q, [&](int) { ++n; });
+  return n;
+}
+
+int winding_number(std::span<const glm::dvec2> p, glm::dvec2 q) noexcept {
+  int w = 0;
+  for_each_crossing(p, q, [&](int direction) { w += direction; });
   return w;
 }
 

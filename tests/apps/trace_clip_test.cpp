@@ -4,23 +4,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli.hpp"
+#include "apps/cli_runner.hpp"
 
 namespace facet::cli {
 namespace {
 
-nlohmann::json run_json(std::vector<std::string> args) {
-  args.insert(args.begin() + 2, "--json");
-  std::ostringstream out, err;
-  const int status = run(args, out, err);
-  EXPECT_EQ(status, kExitOk) << err.str();
-  return status == kExitOk ? nlohmann::json::parse(out.str()) : nlohmann::json();
-}
-
-int status_of(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  return run(args, out, err);
-}
+using testing::run_json;
+using testing::status_of;
 
 TEST(TraceClip, EveryLineAlgorithmGivesTheSameSegment) {
   for (const char* algo : {"cohen-sutherland", "liang-barsky", "cyrus-beck", "nln", "midpoint"}) {

@@ -4,24 +4,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli.hpp"
+#include "apps/cli_runner.hpp"
 #include "facet/raster/midpoint_circle.hpp"
 
 namespace facet::cli {
 namespace {
 
-nlohmann::json run_json(std::vector<std::string> args) {
-  args.push_back("--json");
-  std::ostringstream out, err;
-  const int status = run(args, out, err);
-  EXPECT_EQ(status, kExitOk) << err.str();
-  return status == kExitOk ? nlohmann::json::parse(out.str()) : nlohmann::json();
-}
-
-int status_of(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  return run(args, out, err);
-}
+using testing::run_json;
+using testing::status_of;
 
 TEST(TraceRaster, BresenhamTableOfTheTextbookExample) {
   // (20, 10) to (30, 18): Δx = 10, Δy = 8, p_k = 6, 2, −2, 14, 10, 6, 2, −2, 14, 10.

@@ -6,25 +6,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli.hpp"
+#include "apps/cli_runner.hpp"
 
 namespace facet::cli {
 namespace {
 
-nlohmann::json run_json(std::vector<std::string> args) {
-  args.push_back("--json");
-  std::ostringstream out, err;
-  const int status = run(args, out, err);
-  EXPECT_EQ(status, kExitOk) << err.str();
-  return status == kExitOk ? nlohmann::json::parse(out.str()) : nlohmann::json();
-}
-
-int status_of(const std::vector<std::string>& args, std::string* err_text = nullptr) {
-  std::ostringstream out, err;
-  const int status = run(args, out, err);
-  if (err_text) *err_text = err.str();
-  return status;
-}
+using testing::run_json;
+using testing::status_of;
 
 void expect_points(const nlohmann::json& got, const std::vector<std::vector<double>>& want,
                    double eps) {
