@@ -7,6 +7,7 @@
 #include "facet/raster/arcs.hpp"
 #include "facet/raster/bresenham_line.hpp"
 #include "facet/raster/midpoint_ellipse.hpp"
+#include "facet/raster/wu_line.hpp"
 
 namespace facet::raster {
 namespace {
@@ -81,6 +82,62 @@ void fill_polygon(ImageView<Rgba8> image, std::span<const glm::dvec2> polygon, F
   fill_polygon(polygon, rule, image.width(), image.height(), [&](const Span& s) {
     for (int x = s.x_begin; x < s.x_end; ++x) image(x, s.y) = color;
   });
+}
+
+void Canvas::blend(int x, int y, double f) noexcept {
+  if (!target_.contains(x, y)) return;
+  Rgba8& b = target_(x, y);
+  auto mix = [f](std::uint8_t p, std::uint8_t q) {
+    return static_cast<std::uint8_t>(std::lround(p * f + q * (1 - f)));
+  };
+  b = {mix(color_.r, b.r), mix(color_.g, b.g), mix(color_.b, b.b), mix(color_.a, b.a)};
+}
+
+void Canvas::line(glm::dvec2 p0, glm::dvec2 p1) {
+  if (pattern_.solid() && !antialias_) {
+    draw_line(target_, p0, p1, color_);
+    return;
+  }
+  for (double v : {p0.x, p0.y, p1.x, p1.y}) {
+    if (!std::isfinite(v) || std::abs(v) > (1 << 24)) {
+      throw_invalid_argument("styled line coordinate", v, "must be finite and within 2^24");
+    }
+  }
+  const bool steep = std::abs(p1.y - p0.y) > std::abs(p1.x - p0.x);
+  if (antialias_) {
+    // The pattern index is the column (or row) counted from the start point.
+    const double start = std::floor(steep ? p0.y : p0.x);
+    wu_line(p0.x, p0.y, p1.x, p1.y, [&](int x, int y, double f) {
+      const auto k = static_cast<std::int64_t>(std::abs((steep ? y : x) - start));
+      if (pattern_.on(phase_ + k)) blend(x, y, f);
+    });
+    phase_ += static_cast<std::int64_t>(std::abs(std::floor(steep ? p1.y : p1.x) - start));
+    return;
+  }
+  const std::int64_t x0 = static_cast<std::int64_t>(std::floor(p0.x));
+  const std::int64_t y0 = static_cast<std::int64_t>(std::floor(p0.y));
+  const std::int64_t x1 = static_cast<std::int64_t>(std::floor(p1.x));
+  const std::int64_t y1 = static_cast<std::int64_t>(std::floor(p1.y));
+  const bool steep_i = std::abs(y1 - y0) > std::abs(x1 - x0);
+  bresenham_line_clipped(x0, y0, x1, y1, target_.width(), target_.height(), [&](int x, int y) {
+    const std::int64_t k = steep_i ? std::abs(y - y0) : std::abs(x - x0);
+    if (pattern_.on(phase_ + k)) target_(x, y) = color_;
+  });
+  // The next segment starts at this one's last pixel, which keeps its pattern position.
+  phase_ += std::max(std::abs(x1 - x0), std::abs(y1 - y0));
+}
+
+void Canvas::polyline(std::span<const glm::dvec2> p, LineMode mode) {
+  switch (mode) {
+    case LineMode::kLines:
+      for (std::size_t i = 0; i + 1 < p.size(); i += 2) line(p[i], p[i + 1]);
+      return;
+    case LineMode::kLineStrip:
+    case LineMode::kLineLoop:
+      for (std::size_t i = 0; i + 1 < p.size(); ++i) line(p[i], p[i + 1]);
+      if (mode == LineMode::kLineLoop && p.size() > 2) line(p.back(), p.front());
+      return;
+  }
 }
 
 void Canvas::move_to(glm::dvec2 p) {

@@ -9,12 +9,15 @@
 // style of attributes.
 #pragma once
 
+#include <cstdint>
 #include <span>
+#include <utility>
 
 #include <glm/vec2.hpp>
 
 #include "facet/core/image.hpp"
 #include "facet/core/palette.hpp"
+#include "facet/raster/line_pattern.hpp"
 #include "facet/raster/midpoint_circle.hpp"
 #include "facet/raster/polygon_fill.hpp"
 
@@ -38,6 +41,15 @@ class Canvas {
   void set_color_index(const Palette& palette, int index) { color_ = palette.at(index); }
   Rgba8 color() const noexcept { return color_; }
 
+  // The line style of later lines and polylines; its phase restarts with each new pattern and
+  // runs on across the segments of a polyline and successive line_to calls.
+  void set_line_pattern(LinePattern pattern) {
+    pattern_ = std::move(pattern);
+    phase_ = 0;
+  }
+  // Antialiased lines (Wu's algorithm), blended as pixel = P·f + B·(1 − f) with coverage f.
+  void set_antialias(bool on) noexcept { antialias_ = on; }
+
   void move_to(glm::dvec2 p);
   void line_to(glm::dvec2 p);  // draws from the current position and moves it to p
   glm::dvec2 position() const noexcept { return position_; }
@@ -45,10 +57,8 @@ class Canvas {
   void plot(int x, int y) noexcept {
     if (target_.contains(x, y)) target_(x, y) = color_;
   }
-  void line(glm::dvec2 p0, glm::dvec2 p1) { draw_line(target_, p0, p1, color_); }
-  void polyline(std::span<const glm::dvec2> points, LineMode mode) {
-    draw_polyline(target_, points, mode, color_);
-  }
+  void line(glm::dvec2 p0, glm::dvec2 p1);
+  void polyline(std::span<const glm::dvec2> points, LineMode mode);
   void polygon(std::span<const glm::dvec2> points, FillRule rule = FillRule::kEvenOdd) {
     fill_polygon(target_, points, rule, color_);
   }
@@ -63,8 +73,13 @@ class Canvas {
 
  private:
   ImageView<Rgba8> target_;
+  void blend(int x, int y, double coverage) noexcept;
+
   Rgba8 color_{255, 255, 255, 255};
   glm::dvec2 position_{0, 0};
+  LinePattern pattern_;
+  std::int64_t phase_ = 0;
+  bool antialias_ = false;
 };
 
 }  // namespace facet::raster
