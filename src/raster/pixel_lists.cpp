@@ -24,42 +24,29 @@ void check_line(double x0, double y0, double x1, double y1) {
   for (double v : {x0, y0, x1, y1}) check_extent(v, "line coordinate");
 }
 
+// Runs a pixel-plotting algorithm and collects what it plots, in order.
+template <typename Draw>
+std::vector<glm::ivec2> collect(Draw draw) {
+  std::vector<glm::ivec2> out;
+  draw([&](int x, int y) { out.push_back({x, y}); });
+  return out;
+}
+
 }  // namespace
 
 std::vector<glm::ivec2> bresenham_line_pixels(int x0, int y0, int x1, int y1, Trace* trace) {
   check_line(x0, y0, x1, y1);
-  std::vector<glm::ivec2> out;
-  bresenham_line(
-      x0, y0, x1, y1,
-      [&](int x, int y) {
-        out.push_back({x, y});
-      },
-      trace);
-  return out;
+  return collect([&](auto plot) { bresenham_line(x0, y0, x1, y1, plot, trace); });
 }
 
 std::vector<glm::ivec2> midpoint_line_pixels(int x0, int y0, int x1, int y1, Trace* trace) {
   check_line(x0, y0, x1, y1);
-  std::vector<glm::ivec2> out;
-  midpoint_line(
-      x0, y0, x1, y1,
-      [&](int x, int y) {
-        out.push_back({x, y});
-      },
-      trace);
-  return out;
+  return collect([&](auto plot) { midpoint_line(x0, y0, x1, y1, plot, trace); });
 }
 
 std::vector<glm::ivec2> dda_line_pixels(double x0, double y0, double x1, double y1, Trace* trace) {
   check_line(x0, y0, x1, y1);
-  std::vector<glm::ivec2> out;
-  dda_line(
-      x0, y0, x1, y1,
-      [&](int x, int y) {
-        out.push_back({x, y});
-      },
-      trace);
-  return out;
+  return collect([&](auto plot) { dda_line(x0, y0, x1, y1, plot, trace); });
 }
 
 std::vector<glm::ivec2> circle_pixels(CircleAlgorithm algorithm, int cx, int cy, int r,
@@ -67,14 +54,7 @@ std::vector<glm::ivec2> circle_pixels(CircleAlgorithm algorithm, int cx, int cy,
   check_line(cx, cy, cx, cy);
   if (r < 0) throw_invalid_argument("radius", r, "must not be negative");
   check_extent(r, "radius");
-  std::vector<glm::ivec2> out;
-  circle(
-      algorithm, cx, cy, r,
-      [&](int x, int y) {
-        out.push_back({x, y});
-      },
-      trace);
-  return out;
+  return collect([&](auto plot) { circle(algorithm, cx, cy, r, plot, trace); });
 }
 
 std::vector<glm::ivec2> ellipse_pixels(int cx, int cy, int rx, int ry, Trace* trace) {
@@ -84,14 +64,7 @@ std::vector<glm::ivec2> ellipse_pixels(int cx, int cy, int rx, int ry, Trace* tr
                 str_cat("ellipse radii ", rx, ", ", ry, ": must not be negative"));
   check_extent(rx, "rx");
   check_extent(ry, "ry");
-  std::vector<glm::ivec2> out;
-  midpoint_ellipse(
-      cx, cy, rx, ry,
-      [&](int x, int y) {
-        out.push_back({x, y});
-      },
-      trace);
-  return out;
+  return collect([&](auto plot) { midpoint_ellipse(cx, cy, rx, ry, plot, trace); });
 }
 
 }  // namespace facet::raster
