@@ -28,6 +28,10 @@ add_subdirectory(src/xform)
 
 add_subdirectory(apps/facet)
 
+if(FACET_BUILD_TESTS OR FACET_BUILD_BENCH)
+  add_subdirectory(tests/reference)
+endif()
+
 if(FACET_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

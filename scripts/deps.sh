@@ -8,11 +8,14 @@ packages=(
   # toolchain
   g++ cmake make pkg-config
   # libraries the modules link
-  libglm-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev
+  libglm-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev libfreetype-dev
+  # the outline font that text uses by default
+  fonts-dejavu-core
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # reference implementations the tests compare against: Clipper (polygon clipping)
-  libpolyclipping-dev
+  # reference implementations the tests compare against: Clipper (polygon clipping), Cairo
+  # (2D fills and strokes)
+  libpolyclipping-dev libcairo2-dev
   # make format
   clang-format
 )

@@ -1,11 +1,14 @@
 // The canvas primitives, built on the clipped Bresenham line and the scan-line filler.
 #include "facet/raster/canvas.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "facet/core/error.hpp"
 #include "facet/raster/arcs.hpp"
 #include "facet/raster/bresenham_line.hpp"
+#include "facet/raster/dash.hpp"
 #include "facet/raster/midpoint_ellipse.hpp"
 #include "facet/raster/wu_line.hpp"
 
@@ -17,14 +20,6 @@ std::int64_t pixel_of(double v) {
   if (!std::isfinite(v) || std::abs(v) > 4e18)
     throw_invalid_argument("coordinate", v, "must be finite");
   return static_cast<std::int64_t>(std::floor(v));
-}
-
-void fill_spans(ImageView<Rgba8> image, const std::vector<Span>& spans, Rgba8 color) {
-  for (const Span& s : spans) {
-    if (s.y < 0 || s.y >= image.height()) continue;
-    const int x0 = std::max(0, s.x_begin), x1 = std::min(image.width(), s.x_end);
-    for (int x = x0; x < x1; ++x) image(x, s.y) = color;
-  }
 }
 
 }  // namespace
@@ -84,17 +79,142 @@ void fill_polygon(ImageView<Rgba8> image, std::span<const glm::dvec2> polygon, F
   });
 }
 
+void Canvas::set_line_width(double width) {
+  if (!std::isfinite(width) || width <= 0 || width > 1e6)
+    throw_invalid_argument("line width", width, "must be in (0, 1e6]");
+  stroke_.width = width;
+}
+
+void Canvas::set_miter_limit(double limit) {
+  if (!std::isfinite(limit) || limit < 1)
+    throw_invalid_argument("miter limit", limit, "must be at least 1");
+  stroke_.miter_limit = limit;
+}
+
+void Canvas::set_antialias(Antialias antialias) {
+  if (antialias.method == Antialias::Method::kSupersample) {
+    sample_weights(antialias.samples, antialias.filter);  // validates the factor
+  }
+  antialias_ = antialias;
+}
+
+Rgba8 Canvas::source(int x, int y) const noexcept {
+  if (!fill_pattern_) return color_;
+  return fill_pattern_->at(x, y, pattern_origin_.x, pattern_origin_.y);
+}
+
 void Canvas::blend(int x, int y, double f) noexcept {
   if (!target_.contains(x, y)) return;
   Rgba8& b = target_(x, y);
-  auto mix = [f](std::uint8_t p, std::uint8_t q) {
-    return static_cast<std::uint8_t>(std::lround(p * f + q * (1 - f)));
+  const double a = f * color_.a / 255.0;
+  if (a >= 1) {
+    b = color_;
+    return;
+  }
+  auto mix = [a](std::uint8_t p, std::uint8_t q) {
+    return static_cast<std::uint8_t>(std::lround(p * a + q * (1 - a)));
   };
-  b = {mix(color_.r, b.r), mix(color_.g, b.g), mix(color_.b, b.b), mix(color_.a, b.a)};
+  b = {mix(color_.r, b.r), mix(color_.g, b.g), mix(color_.b, b.b), mix(255, b.a)};
+}
+
+namespace {
+
+// P·f + B·(1 − f) per channel, f = coverage × P's alpha; in integers with rounding.
+inline Rgba8 mix(Rgba8 p, Rgba8 b, unsigned f /* 0..255 */) noexcept {
+  const unsigned a = (f * p.a + 127) / 255, na = 255 - a;
+  auto c = [&](unsigned s, unsigned d) {
+    return static_cast<std::uint8_t>((s * a + d * na + 127) / 255);
+  };
+  return {c(p.r, b.r), c(p.g, b.g), c(p.b, b.b), c(255, b.a)};
+}
+
+}  // namespace
+
+void Canvas::paint_span(int y, int x0, int x1) noexcept {
+  Rgba8* row = &target_(0, y);
+  if (!fill_pattern_ && color_.a == 255) {
+    std::fill(row + x0, row + x1, color_);
+    return;
+  }
+  for (int x = x0; x < x1; ++x) row[x] = mix(source(x, y), row[x], 255);
+}
+
+void Canvas::paint_coverage(int y, int x0, std::span<const float> coverage) noexcept {
+  Rgba8* row = &target_(0, y);
+  for (std::size_t i = 0; i < coverage.size(); ++i) {
+    const int x = x0 + static_cast<int>(i);
+    const float f = coverage[i];
+    if (f <= 0.5f / 255) continue;
+    const unsigned level = f >= 1 ? 255u : static_cast<unsigned>(f * 255 + 0.5f);
+    const Rgba8 p = source(x, y);
+    row[x] = level == 255 && p.a == 255 ? p : mix(p, row[x], level);
+  }
+}
+
+void Canvas::fill(const Path& path, FillRule rule) {
+  path.check_finite();
+  if (fill_pattern_ && fill_pattern_->anchor() == PatternAnchor::kShape) {
+    const Bounds b = path.bounds();
+    if (b.empty()) return;
+    const double limit = 1 << 30;
+    pattern_origin_ = {static_cast<int>(std::clamp(std::floor(b.min.x), -limit, limit)),
+                       static_cast<int>(std::clamp(std::floor(b.min.y), -limit, limit))};
+  } else {
+    pattern_origin_ = {0, 0};
+  }
+  const int w = target_.width(), h = target_.height();
+  auto coverage = [this](int y, int x0, std::span<const float> c) { paint_coverage(y, x0, c); };
+  switch (antialias_.method) {
+    case Antialias::Method::kOff:
+      fill_path(path, rule, w, h, [this](const Span& s) { paint_span(s.y, s.x_begin, s.x_end); });
+      return;
+    case Antialias::Method::kArea:
+      rasterizer_.fill(path, rule, w, h, coverage);
+      return;
+    case Antialias::Method::kSupersample:
+      fill_supersampled(path, rule, w, h, antialias_.samples, antialias_.filter, coverage);
+      return;
+  }
+}
+
+void Canvas::polygon(std::span<const glm::dvec2> points, FillRule rule) {
+  if (points.size() < 3) {
+    throw_invalid_argument("polygon", str_cat(points.size(), " vertices"), "needs at least 3");
+  }
+  fill(Path(points), rule);
+}
+
+std::vector<double> Canvas::dash_lengths() const {
+  std::vector<double> lengths;
+  for (int r : pattern_.runs()) lengths.push_back(r);
+  return lengths;
+}
+
+void Canvas::stroke(std::span<const glm::dvec2> points, bool closed) {
+  if (pattern_.solid()) {
+    fill(raster::stroke(points, closed, stroke_), FillRule::kNonZero);
+    return;
+  }
+  const std::vector<double> lengths = dash_lengths();
+  Path all;
+  for (const auto& piece : dash(points, closed, lengths)) {
+    all.append(raster::stroke(piece, false, stroke_));
+  }
+  fill(all, FillRule::kNonZero);
 }
 
 void Canvas::line(glm::dvec2 p0, glm::dvec2 p1) {
-  if (pattern_.solid() && !antialias_) {
+  if (thin()) {
+    thin_line(p0, p1);
+  } else {
+    const glm::dvec2 points[2] = {p0, p1};
+    stroke(points, false);
+  }
+}
+
+void Canvas::thin_line(glm::dvec2 p0, glm::dvec2 p1) {
+  const bool antialias = antialias_.method == Antialias::Method::kArea;
+  if (pattern_.solid() && !antialias && !slope_compensation_ && color_.a == 255) {
     draw_line(target_, p0, p1, color_);
     return;
   }
@@ -103,13 +223,20 @@ void Canvas::line(glm::dvec2 p0, glm::dvec2 p1) {
       throw_invalid_argument("styled line coordinate", v, "must be finite and within 2^24");
     }
   }
+  // Slope compensation: the length of line each pixel stands for, over that of a 45° line.
+  double intensity = 1;
+  if (slope_compensation_) {
+    const double dx = std::abs(p1.x - p0.x), dy = std::abs(p1.y - p0.y);
+    const double major = std::max(dx, dy);
+    if (major > 0) intensity = std::hypot(dx, dy) / major / std::numbers::sqrt2;
+  }
   const bool steep = std::abs(p1.y - p0.y) > std::abs(p1.x - p0.x);
-  if (antialias_) {
+  if (antialias) {
     // The pattern index is the column (or row) counted from the start point.
     const double start = std::floor(steep ? p0.y : p0.x);
     wu_line(p0.x, p0.y, p1.x, p1.y, [&](int x, int y, double f) {
       const auto k = static_cast<std::int64_t>(std::abs((steep ? y : x) - start));
-      if (pattern_.on(phase_ + k)) blend(x, y, f);
+      if (pattern_.on(phase_ + k)) blend(x, y, f * intensity);
     });
     phase_ += static_cast<std::int64_t>(std::abs(std::floor(steep ? p1.y : p1.x) - start));
     return;
@@ -121,23 +248,23 @@ void Canvas::line(glm::dvec2 p0, glm::dvec2 p1) {
   const bool steep_i = std::abs(y1 - y0) > std::abs(x1 - x0);
   bresenham_line_clipped(x0, y0, x1, y1, target_.width(), target_.height(), [&](int x, int y) {
     const std::int64_t k = steep_i ? std::abs(y - y0) : std::abs(x - x0);
-    if (pattern_.on(phase_ + k)) target_(x, y) = color_;
+    if (pattern_.on(phase_ + k)) blend(x, y, intensity);
   });
   // The next segment starts at this one's last pixel, which keeps its pattern position.
   phase_ += std::max(std::abs(x1 - x0), std::abs(y1 - y0));
 }
 
 void Canvas::polyline(std::span<const glm::dvec2> p, LineMode mode) {
-  switch (mode) {
-    case LineMode::kLines:
-      for (std::size_t i = 0; i + 1 < p.size(); i += 2) line(p[i], p[i + 1]);
-      return;
-    case LineMode::kLineStrip:
-    case LineMode::kLineLoop:
-      for (std::size_t i = 0; i + 1 < p.size(); ++i) line(p[i], p[i + 1]);
-      if (mode == LineMode::kLineLoop && p.size() > 2) line(p.back(), p.front());
-      return;
+  if (mode == LineMode::kLines) {
+    for (std::size_t i = 0; i + 1 < p.size(); i += 2) line(p[i], p[i + 1]);
+    return;
   }
+  if (!thin()) {
+    stroke(p, mode == LineMode::kLineLoop);
+    return;
+  }
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) thin_line(p[i], p[i + 1]);
+  if (mode == LineMode::kLineLoop && p.size() > 2) thin_line(p.back(), p.front());
 }
 
 void Canvas::move_to(glm::dvec2 p) {
@@ -156,26 +283,67 @@ void Canvas::rect(glm::dvec2 a, glm::dvec2 b) {
   polygon(corners, FillRule::kNonZero);
 }
 
+namespace {
+
+void check_radii(int rx, int ry) {
+  if (rx < 0 || ry < 0 || rx > (1 << 20) || ry > (1 << 20)) {
+    throw Error(ErrorKind::kInvalidArgument,
+                str_cat("radii ", rx, ", ", ry, ": must be in [0, 2^20]"));
+  }
+}
+
+// The ellipse about the centre of pixel c, flattened to within a tenth of a pixel.
+std::vector<glm::dvec2> ellipse_outline(glm::ivec2 c, int rx, int ry) {
+  Contour unit;
+  append_arc(unit, {0, 0}, std::max(rx, ry), 0, 2 * std::numbers::pi, 0.1);
+  unit.pop_back();
+  const double r = std::max(rx, ry);
+  for (glm::dvec2& v : unit) v = glm::dvec2(c) + 0.5 + v * glm::dvec2(rx / r, ry / r);
+  return unit;
+}
+
+}  // namespace
+
 void Canvas::circle(glm::ivec2 c, int r, CircleAlgorithm algorithm) {
-  if (r < 0 || r > (1 << 20)) throw_invalid_argument("radius", r, "must be in [0, 2^20]");
-  raster::circle(algorithm, c.x, c.y, r, [&](int x, int y) { plot(x, y); });
+  check_radii(r, r);
+  if (thin() && antialias_.method == Antialias::Method::kOff) {
+    raster::circle(algorithm, c.x, c.y, r, [&](int x, int y) { plot(x, y); });
+    return;
+  }
+  ellipse(c, r, r);
 }
 
 void Canvas::filled_circle(glm::ivec2 c, int r) {
-  if (r < 0 || r > (1 << 20)) throw_invalid_argument("radius", r, "must be in [0, 2^20]");
-  fill_spans(target_, filled_circle_spans(c.x, c.y, r), color_);
+  filled_ellipse(c, r, r);
 }
 
 void Canvas::ellipse(glm::ivec2 c, int rx, int ry) {
-  if (rx < 0 || ry < 0 || rx > (1 << 20) || ry > (1 << 20)) {
-    throw Error(ErrorKind::kInvalidArgument,
-                str_cat("ellipse radii ", rx, ", ", ry, ": must be in [0, 2^20]"));
+  check_radii(rx, ry);
+  if (thin() && antialias_.method == Antialias::Method::kOff) {
+    midpoint_ellipse(c.x, c.y, rx, ry, [&](int x, int y) { plot(x, y); });
+    return;
   }
-  midpoint_ellipse(c.x, c.y, rx, ry, [&](int x, int y) { plot(x, y); });
+  if (rx == 0 || ry == 0) return;
+  stroke(ellipse_outline(c, rx, ry), true);
 }
 
 void Canvas::filled_ellipse(glm::ivec2 c, int rx, int ry) {
-  fill_spans(target_, filled_ellipse_spans(c.x, c.y, rx, ry), color_);
+  check_radii(rx, ry);
+  if (antialias_.method == Antialias::Method::kOff) {
+    // The integer midpoint spans, exactly the pixels the outline algorithms bound.
+    pattern_origin_ = fill_pattern_ && fill_pattern_->anchor() == PatternAnchor::kShape
+                          ? c - glm::ivec2(rx, ry)
+                          : glm::ivec2(0, 0);
+    for (const Span& s :
+         rx == ry ? filled_circle_spans(c.x, c.y, rx) : filled_ellipse_spans(c.x, c.y, rx, ry)) {
+      if (s.y < 0 || s.y >= target_.height()) continue;
+      const int x0 = std::max(0, s.x_begin), x1 = std::min(target_.width(), s.x_end);
+      if (x1 > x0) paint_span(s.y, x0, x1);
+    }
+    return;
+  }
+  if (rx == 0 || ry == 0) return;
+  fill(Path(ellipse_outline(c, rx, ry)), FillRule::kNonZero);
 }
 
 void Canvas::arc(glm::dvec2 centre, double r, double a0, double a1, int n) {

@@ -37,4 +37,21 @@ LinePattern LinePattern::dashes(std::span<const int> on_off) {
   return mask(bits);
 }
 
+std::vector<int> LinePattern::runs() const {
+  std::vector<int> runs;
+  bool value = true;
+  int length = 0;
+  for (bool bit : bits_) {
+    if (bit != value) {
+      runs.push_back(length);
+      value = bit;
+      length = 0;
+    }
+    ++length;
+  }
+  if (!bits_.empty()) runs.push_back(length);
+  if (runs.size() % 2 != 0) runs.push_back(0);
+  return runs;
+}
+
 }  // namespace facet::raster

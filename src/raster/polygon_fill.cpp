@@ -18,8 +18,8 @@ struct Edge {
   double x_at(double y) const noexcept { return x0 + (y - y0) * dxdy; }
 };
 
-std::vector<Edge> edge_table(std::span<const glm::dvec2> p) {
-  std::vector<Edge> edges;
+void add_edges(std::span<const glm::dvec2> p, std::vector<Edge>& edges) {
+  if (p.size() < 3) return;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
     if (a.y == b.y) continue;  // horizontal edges never cross a scan line's centre
@@ -27,6 +27,11 @@ std::vector<Edge> edge_table(std::span<const glm::dvec2> p) {
     const glm::dvec2 lo = up ? a : b, hi = up ? b : a;
     edges.push_back({lo.y, hi.y, lo.x, lo.y, (hi.x - lo.x) / (hi.y - lo.y), up ? 1 : -1});
   }
+}
+
+std::vector<Edge> edge_table(std::span<const Contour> contours) {
+  std::vector<Edge> edges;
+  for (const Contour& c : contours) add_edges(c, edges);
   std::ranges::sort(edges, [](const Edge& e, const Edge& f) { return e.ymin < f.ymin; });
   return edges;
 }
@@ -60,19 +65,10 @@ void emit(int y, double xl, double xr, int width, const std::function<void(const
   if (x1 > x0) span({y, x0, x1});
 }
 
-}  // namespace
-
-void fill_polygon(std::span<const glm::dvec2> polygon, FillRule rule, int width, int height,
-                  const std::function<void(const Span&)>& span, Trace* trace) {
-  if (polygon.size() < 3) {
-    throw_invalid_argument("polygon", str_cat(polygon.size(), " vertices"), "needs at least 3");
-  }
-  for (glm::dvec2 v : polygon) {
-    if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
-      throw_invalid_argument("polygon vertex", str_cat("(", v.x, ", ", v.y, ")"), "must be finite");
-    }
-  }
-  const std::vector<Edge> edges = edge_table(polygon);
+// The scan-line fill of the edges of `contours`; `convex` selects the two-crossing fast path.
+void scan_edges(std::span<const Contour> contours, bool convex, FillRule rule, int width,
+                int height, const std::function<void(const Span&)>& span, Trace* trace) {
+  const std::vector<Edge> edges = edge_table(contours);
   if (trace) {
     for (const Edge& e : edges) {
       trace_step(trace, "edge", "edge table entry: ymin, ymax, x at ymin, 1/m",
@@ -89,7 +85,6 @@ void fill_polygon(std::span<const glm::dvec2> polygon, FillRule rule, int width,
   // Rows whose centre y + ½ lies in [ymin, ymax), clamped to the canvas.
   const int row0 = static_cast<int>(std::clamp(std::ceil(ymin - 0.5), 0.0, double(height)));
   const int row1 = static_cast<int>(std::clamp(std::ceil(ymax - 0.5), 0.0, double(height)));
-  const bool convex = is_convex(polygon);
   trace_step(trace, "scan",
              convex ? "convex: two crossings per scan line" : "general: sort the active edges",
              {{"first row", double(row0)}, {"rows", double(row1 - row0)}});
@@ -125,6 +120,30 @@ void fill_polygon(std::span<const glm::dvec2> polygon, FillRule rule, int width,
       trace->step(str_cat("y = ", y), "active edge crossings at y + 0.5", std::move(values));
     }
   }
+}
+
+}  // namespace
+
+void fill_polygon(std::span<const glm::dvec2> polygon, FillRule rule, int width, int height,
+                  const std::function<void(const Span&)>& span, Trace* trace) {
+  if (polygon.size() < 3) {
+    throw_invalid_argument("polygon", str_cat(polygon.size(), " vertices"), "needs at least 3");
+  }
+  for (glm::dvec2 v : polygon) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
+      throw_invalid_argument("polygon vertex", str_cat("(", v.x, ", ", v.y, ")"), "must be finite");
+    }
+  }
+  const Contour contour(polygon.begin(), polygon.end());
+  scan_edges({&contour, 1}, is_convex(polygon), rule, width, height, span, trace);
+}
+
+void fill_path(const Path& path, FillRule rule, int width, int height,
+               const std::function<void(const Span&)>& span, Trace* trace) {
+  path.check_finite();
+  const auto& contours = path.contours();
+  const bool convex = contours.size() == 1 && contours[0].size() >= 3 && is_convex(contours[0]);
+  scan_edges(contours, convex, rule, width, height, span, trace);
 }
 
 std::vector<Span> polygon_spans(std::span<const glm::dvec2> polygon, FillRule rule, int width,

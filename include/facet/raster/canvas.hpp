@@ -1,5 +1,6 @@
 // Canvas — drawing onto an RGBA image in the GKS style: current attributes (colour, direct or
-// through a palette) and a current position for move_to/line_to, with the primitives of GL's
+// through a palette, line style and width, caps and joins, fill pattern, antialiasing) and a
+// current position for move_to/line_to, with the primitives of GL's
 // immediate mode (lines, line strip, line loop, polygons, rectangles) plus circles, ellipses and
 // arcs. Everything is clipped to the image, so the cost of a primitive is bounded by the canvas.
 //
@@ -10,16 +11,23 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <utility>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
 #include "facet/core/image.hpp"
 #include "facet/core/palette.hpp"
+#include "facet/raster/area_coverage.hpp"
+#include "facet/raster/fill_pattern.hpp"
 #include "facet/raster/line_pattern.hpp"
 #include "facet/raster/midpoint_circle.hpp"
+#include "facet/raster/path.hpp"
 #include "facet/raster/polygon_fill.hpp"
+#include "facet/raster/stroke.hpp"
+#include "facet/raster/supersample.hpp"
 
 namespace facet::raster {
 
@@ -32,36 +40,66 @@ void draw_polyline(ImageView<Rgba8> image, std::span<const glm::dvec2> points, L
 void fill_polygon(ImageView<Rgba8> image, std::span<const glm::dvec2> polygon, FillRule rule,
                   Rgba8 color);
 
+// How the canvas antialiases: not at all; by exact area coverage (and Wu's algorithm for thin
+// lines); or by n×n supersampling with a box or weighted filter (thin lines then become
+// one-pixel-wide strokes).
+struct Antialias {
+  enum class Method { kOff, kArea, kSupersample } method = Method::kOff;
+  int samples = 4;
+  SampleFilter filter = SampleFilter::kBox;
+};
+
 class Canvas {
  public:
   explicit Canvas(ImageView<Rgba8> target) : target_(target) {}
 
+  ImageView<Rgba8> target() const noexcept { return target_; }
+
+  // Colour. Pixels are blended as P·f + B·(1 − f), f the coverage times the colour's alpha.
   void set_color(Rgba8 color) noexcept { color_ = color; }
-  // Indexed colour: later primitives use palette[index]. The palette must outlive the canvas's use.
+  // Indexed colour: later primitives use palette[index].
   void set_color_index(const Palette& palette, int index) { color_ = palette.at(index); }
   Rgba8 color() const noexcept { return color_; }
 
-  // The line style of later lines and polylines; its phase restarts with each new pattern and
-  // runs on across the segments of a polyline and successive line_to calls.
+  // The line style of later lines; its phase restarts with each new pattern and runs on across
+  // the segments of a polyline and successive line_to calls. Lines wider than one pixel use its
+  // on/off runs as dash lengths in pixels.
   void set_line_pattern(LinePattern pattern) {
     pattern_ = std::move(pattern);
     phase_ = 0;
   }
-  // Antialiased lines (Wu's algorithm), blended as pixel = P·f + B·(1 − f) with coverage f.
-  void set_antialias(bool on) noexcept { antialias_ = on; }
+  // Width, caps, joins and miter limit of later lines, polylines, circles, ellipses and arcs.
+  // A width of 1 (the default) draws them with the thin-line algorithms.
+  void set_line_width(double width);
+  void set_line_cap(LineCap cap) noexcept { stroke_.cap = cap; }
+  void set_line_join(LineJoin join) noexcept { stroke_.join = join; }
+  void set_miter_limit(double limit);
+  const StrokeStyle& stroke_style() const noexcept { return stroke_; }
+
+  // Later fills use the pattern instead of the colour (nullopt: back to the solid colour).
+  void set_fill_pattern(std::optional<FillPattern> pattern) { fill_pattern_ = std::move(pattern); }
+
+  void set_antialias(Antialias antialias);
+  void set_antialias(bool on) {
+    set_antialias(Antialias{on ? Antialias::Method::kArea : Antialias::Method::kOff});
+  }
+  const Antialias& antialias() const noexcept { return antialias_; }
+  // Thin lines at intensity (length per pixel)/√2, so that a horizontal line is as bright per
+  // unit length as a 45° one (the brightest), instead of √2 times brighter.
+  void set_slope_compensation(bool on) noexcept { slope_compensation_ = on; }
 
   void move_to(glm::dvec2 p);
   void line_to(glm::dvec2 p);  // draws from the current position and moves it to p
   glm::dvec2 position() const noexcept { return position_; }
 
-  void plot(int x, int y) noexcept {
-    if (target_.contains(x, y)) target_(x, y) = color_;
-  }
+  void plot(int x, int y) noexcept { blend(x, y, 1.0); }
   void line(glm::dvec2 p0, glm::dvec2 p1);
   void polyline(std::span<const glm::dvec2> points, LineMode mode);
-  void polygon(std::span<const glm::dvec2> points, FillRule rule = FillRule::kEvenOdd) {
-    fill_polygon(target_, points, rule, color_);
-  }
+  void polygon(std::span<const glm::dvec2> points, FillRule rule = FillRule::kEvenOdd);
+  // Any path, filled with the current colour or pattern and antialiasing.
+  void fill(const Path& path, FillRule rule = FillRule::kNonZero);
+  // A polyline stroked with the current width, caps, joins and dashes.
+  void stroke(std::span<const glm::dvec2> points, bool closed);
   // glRect: the filled rectangle between two corners.
   void rect(glm::dvec2 corner0, glm::dvec2 corner1);
   void circle(glm::ivec2 centre, int r, CircleAlgorithm algorithm = CircleAlgorithm::kMidpoint);
@@ -72,14 +110,27 @@ class Canvas {
   void arc(glm::dvec2 centre, double r, double a0, double a1, int n = 30);
 
  private:
-  ImageView<Rgba8> target_;
+  bool thin() const noexcept {
+    return stroke_.width == 1 && antialias_.method != Antialias::Method::kSupersample;
+  }
+  void thin_line(glm::dvec2 p0, glm::dvec2 p1);
   void blend(int x, int y, double coverage) noexcept;
+  void paint_span(int y, int x0, int x1) noexcept;
+  void paint_coverage(int y, int x0, std::span<const float> coverage) noexcept;
+  Rgba8 source(int x, int y) const noexcept;
+  std::vector<double> dash_lengths() const;
 
+  ImageView<Rgba8> target_;
   Rgba8 color_{255, 255, 255, 255};
   glm::dvec2 position_{0, 0};
   LinePattern pattern_;
   std::int64_t phase_ = 0;
-  bool antialias_ = false;
+  StrokeStyle stroke_;
+  std::optional<FillPattern> fill_pattern_;
+  glm::ivec2 pattern_origin_{0, 0};
+  Antialias antialias_;
+  bool slope_compensation_ = false;
+  AreaRasterizer rasterizer_;
 };
 
 }  // namespace facet::raster

@@ -29,6 +29,10 @@ class LinePattern {
            bits_[static_cast<std::size_t>(index % static_cast<std::int64_t>(bits_.size()))];
   }
   std::size_t period() const noexcept { return bits_.empty() ? 1 : bits_.size(); }
+  // The pattern as alternating on/off run lengths starting with an on run (empty when solid),
+  // the form in which thick lines use it as dashes. A mask starting with 0 becomes runs with
+  // a leading on run of 0.
+  std::vector<int> runs() const;
 
  private:
   std::vector<bool> bits_;

@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 
 #include "facet/core/trace.hpp"
+#include "facet/raster/path.hpp"
 
 namespace facet::raster {
 
@@ -31,6 +32,10 @@ struct Span {
 // fast path with the same result.
 void fill_polygon(std::span<const glm::dvec2> polygon, FillRule rule, int width, int height,
                   const std::function<void(const Span&)>& span, Trace* trace = nullptr);
+// The same for a path of several contours (holes, glyphs, strokes); contours with fewer than
+// three vertices enclose nothing and are skipped.
+void fill_path(const Path& path, FillRule rule, int width, int height,
+               const std::function<void(const Span&)>& span, Trace* trace = nullptr);
 std::vector<Span> polygon_spans(std::span<const glm::dvec2> polygon, FillRule rule, int width,
                                 int height, Trace* trace = nullptr);
 

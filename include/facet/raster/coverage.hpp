@@ -1,0 +1,27 @@
+// Coverage — what an antialiased fill produces: for each pixel of a row, the fraction f ∈ [0, 1]
+// of it inside the shape. Painting blends the shape's colour P over the background B as
+// pixel = P·f + B·(1 − f) (area sampling).
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <span>
+
+#include "facet/raster/polygon_fill.hpp"
+
+namespace facet::raster {
+
+// A run of pixels on row y starting at x0, with one coverage value each. Rows arrive bottom to
+// top; the span is only valid during the call.
+using CoverageRow = std::function<void(int y, int x0, std::span<const float> coverage)>;
+
+// The coverage of a pixel from its accumulated signed area a (the winding number integrated over
+// the pixel): non-zero clamps |a| to 1; even-odd folds it so that winding 2 counts as outside.
+inline float fold_coverage(float a, FillRule rule) noexcept {
+  a = std::abs(a);
+  if (rule == FillRule::kNonZero) return a < 1.0f ? a : 1.0f;
+  a = std::fmod(a, 2.0f);
+  return a > 1.0f ? 2.0f - a : a;
+}
+
+}  // namespace facet::raster

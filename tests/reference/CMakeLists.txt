@@ -1,0 +1,7 @@
+# Reference renderers from Debian that tests and benchmarks compare Facet against.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(facet_cairo_reference STATIC cairo_reference.cpp)
+target_include_directories(facet_cairo_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(facet_cairo_reference PUBLIC facet::raster PRIVATE PkgConfig::CAIRO)
+facet_set_warnings(facet_cairo_reference)
