@@ -8,7 +8,9 @@
 namespace facet::raster {
 namespace {
 
-int clamp_to(double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, double(hi))); }
+int clamp_to(double v, int hi) {
+  return static_cast<int>(std::clamp(v, 0.0, double(hi)));
+}
 
 }  // namespace
 

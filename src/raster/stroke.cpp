@@ -13,8 +13,12 @@
 namespace facet::raster {
 namespace {
 
-glm::dvec2 left_of(glm::dvec2 d) { return {-d.y, d.x}; }
-double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
+glm::dvec2 left_of(glm::dvec2 d) {
+  return {-d.y, d.x};
+}
+double cross(glm::dvec2 a, glm::dvec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
 
 class Stroker {
  public:

@@ -25,9 +25,9 @@ const Rgba8 kBackground{20, 30, 60, 255}, kInk{250, 220, 90, 255};
 
 struct Difference {
   int max = 0;
-  double mean = 0;          // over pixels where either image differs from the background
-  std::int64_t over = 0;    // pixels with a channel off by more than 2
-  std::int64_t over_34 = 0; // … by more than 34
+  double mean = 0;           // over pixels where either image differs from the background
+  std::int64_t over = 0;     // pixels with a channel off by more than 2
+  std::int64_t over_34 = 0;  // … by more than 34
 };
 
 Difference difference(const ImageRgba8& a, const ImageRgba8& b) {

@@ -87,5 +87,77 @@ TEST(Canvas, ShapesPartlyOrFarOutsideAreClippedCheaply) {
   EXPECT_THROW(c.circle({0, 0}, -1), Error);
 }
 
+TEST(Canvas, WideLinesAreStrokedPolygons) {
+  ImageRgba8 image(40, 24, kBlack);
+  Canvas c(image.view());
+  c.set_color(kRed);
+  c.set_line_width(5);
+  c.line({10, 10.5}, {30, 10.5});  // covers [10, 30) × [8, 13): centres of rows 8..12
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      const bool inside = x >= 10 && x < 30 && y >= 8 && y <= 12;
+      ASSERT_EQ(image(x, y), inside ? kRed : kBlack) << x << "," << y;
+    }
+  }
+  c.set_line_cap(LineCap::kSquare);
+  c.line({10, 20.5}, {30, 20.5});
+  EXPECT_EQ(image(7, 20), kRed);  // extended by half the width, to x = 7.5
+  EXPECT_EQ(image(6, 20), kBlack);
+  EXPECT_THROW(c.set_line_width(0), Error);
+  EXPECT_THROW(c.set_miter_limit(0.5), Error);
+}
+
+TEST(Canvas, DashedWideLines) {
+  ImageRgba8 image(40, 8, kBlack);
+  Canvas c(image.view());
+  c.set_color(kRed);
+  c.set_line_width(3);
+  const int on_off[] = {4, 4};
+  c.set_line_pattern(LinePattern::dashes(on_off));
+  c.line({0, 4}, {40, 4});
+  for (int x = 0; x < 40; ++x) EXPECT_EQ(image(x, 4), (x % 8 < 4) ? kRed : kBlack) << x;
+}
+
+// Slope compensation: a horizontal line covers √2 times less length per pixel than a diagonal
+// one, so it is drawn at 1/√2 of the intensity (255/√2 ≈ 180).
+TEST(Canvas, SlopeCompensationDimsAxisAlignedLines) {
+  ImageRgba8 image(32, 32, kBlack);
+  Canvas c(image.view());
+  c.set_slope_compensation(true);
+  c.line({2.5, 2.5}, {28.5, 2.5});
+  c.line({2.5, 5.5}, {28.5, 31.5});
+  EXPECT_EQ(image(10, 2).r, 180);
+  EXPECT_EQ(image(10, 13).r, 255);
+}
+
+TEST(Canvas, AntialiasedFillsBlendByCoverage) {
+  ImageRgba8 image(8, 4, kBlack);
+  Canvas c(image.view());
+  c.set_color(kRed);
+  c.set_antialias(true);
+  c.rect({1.5, 0}, {6.25, 4});
+  EXPECT_EQ(image(1, 1).r, 128);  // half covered: 255·½ rounded
+  EXPECT_EQ(image(3, 1).r, 255);
+  EXPECT_EQ(image(6, 1).r, 64);  // a quarter
+  EXPECT_EQ(image(0, 1), kBlack);
+  // Supersampling 4×4 of the same edges, which lie on the subpixel grid, gives the same.
+  ImageRgba8 ss(8, 4, kBlack);
+  Canvas s(ss.view());
+  s.set_color(kRed);
+  s.set_antialias(Antialias{Antialias::Method::kSupersample, 4, SampleFilter::kBox});
+  s.rect({1.5, 0}, {6.25, 4});
+  EXPECT_EQ(ss(1, 1).r, 128);
+  EXPECT_EQ(ss(6, 1).r, 64);
+  EXPECT_THROW(s.set_antialias(Antialias{Antialias::Method::kSupersample, 0}), Error);
+}
+
+TEST(Canvas, TranslucentColoursBlend) {
+  ImageRgba8 image(4, 4, kBlack);
+  Canvas c(image.view());
+  c.set_color({255, 0, 0, 128});
+  c.rect({0, 0}, {4, 4});
+  EXPECT_EQ(image(1, 1), (Rgba8{128, 0, 0, 255}));
+}
+
 }  // namespace
 }  // namespace facet::raster

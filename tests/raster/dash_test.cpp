@@ -1,7 +1,7 @@
 #include "facet/raster/dash.hpp"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "facet/core/error.hpp"
 

@@ -63,7 +63,8 @@ TEST(Stroke, JoinsOfARightAngle) {
 TEST(Stroke, MiterLimitTurnsSharpMitersIntoBevels) {
   // A 20° turn back: the miter is width / sin(10°) ≈ 5.76 widths long.
   const double a = 20 * kPi / 180;
-  const std::vector<glm::dvec2> v = {{20, 100}, {120, 100}, {120 - 100 * std::cos(a), 100 + 100 * std::sin(a)}};
+  const std::vector<glm::dvec2> v = {
+      {20, 100}, {120, 100}, {120 - 100 * std::cos(a), 100 + 100 * std::sin(a)}};
   StrokeStyle style{.width = 4, .join = LineJoin::kMiter, .miter_limit = 6};
   // The tip lies 2 / sin(10°) from the vertex along the outer bisector, 10° below +x.
   const double tip = 120 + 2 / std::sin(a / 2) * std::cos(a / 2);

@@ -50,8 +50,8 @@ void CairoCanvas::fill(const raster::Path& path, raster::FillRule rule) {
     for (std::size_t i = 1; i < c.size(); ++i) cairo_line_to(cr, c[i].x, c[i].y);
     cairo_close_path(cr);
   }
-  cairo_set_fill_rule(cr, rule == raster::FillRule::kEvenOdd ? CAIRO_FILL_RULE_EVEN_ODD
-                                                             : CAIRO_FILL_RULE_WINDING);
+  cairo_set_fill_rule(
+      cr, rule == raster::FillRule::kEvenOdd ? CAIRO_FILL_RULE_EVEN_ODD : CAIRO_FILL_RULE_WINDING);
   cairo_fill(cr);
 }
 
@@ -69,19 +69,33 @@ void CairoCanvas::stroke(std::span<const glm::dvec2> points, bool closed,
   cairo_set_line_width(cr, style.width);
   cairo_set_miter_limit(cr, style.miter_limit);
   switch (style.cap) {
-    case raster::LineCap::kButt: cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT); break;
-    case raster::LineCap::kRound: cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND); break;
-    case raster::LineCap::kSquare: cairo_set_line_cap(cr, CAIRO_LINE_CAP_SQUARE); break;
+    case raster::LineCap::kButt:
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+      break;
+    case raster::LineCap::kRound:
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+      break;
+    case raster::LineCap::kSquare:
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_SQUARE);
+      break;
   }
   switch (style.join) {
-    case raster::LineJoin::kMiter: cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER); break;
-    case raster::LineJoin::kRound: cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND); break;
-    case raster::LineJoin::kBevel: cairo_set_line_join(cr, CAIRO_LINE_JOIN_BEVEL); break;
+    case raster::LineJoin::kMiter:
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+      break;
+    case raster::LineJoin::kRound:
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+      break;
+    case raster::LineJoin::kBevel:
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_BEVEL);
+      break;
   }
   cairo_stroke(cr);
 }
 
-void CairoCanvas::flush() { cairo_surface_flush(state_->surface); }
+void CairoCanvas::flush() {
+  cairo_surface_flush(state_->surface);
+}
 
 ImageRgba8 CairoCanvas::image() {
   flush();
@@ -90,7 +104,8 @@ ImageRgba8 CairoCanvas::image() {
   const unsigned char* data = cairo_image_surface_get_data(state_->surface);
   ImageRgba8 out(w, h);
   for (int r = 0; r < h; ++r) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(r) * stride);
+    const auto* row =
+        reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(r) * stride);
     for (int x = 0; x < w; ++x) {
       // Premultiplied ARGB in native order; un-premultiply.
       const std::uint32_t p = row[x];

@@ -26,8 +26,8 @@ class CairoCanvas {
   void fill(const raster::Path& path, raster::FillRule rule);
   // The polyline stroked with Cairo's own stroker.
   void stroke(std::span<const glm::dvec2> points, bool closed, const raster::StrokeStyle& style);
-  void flush();                 // finishes drawing (for benchmarks)
-  ImageRgba8 image();           // a copy in Facet's layout
+  void flush();        // finishes drawing (for benchmarks)
+  ImageRgba8 image();  // a copy in Facet's layout
 
  private:
   struct State;
