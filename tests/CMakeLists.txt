@@ -81,19 +81,23 @@ facet_add_test(facet_clip_tests
     clip/weiler_atherton_test.cpp
   LIBS facet::clip PkgConfig::POLYCLIPPING)
 
+find_package(Freetype REQUIRED)
 facet_add_test(facet_raster_tests
   SOURCES
     raster/arcs_test.cpp
     raster/area_coverage_test.cpp
+    raster/bitmap_font_test.cpp
     raster/cairo_oracle_test.cpp
     raster/canvas_test.cpp
     raster/curves_test.cpp
     raster/dash_test.cpp
     raster/fill_pattern_test.cpp
     raster/line_style_test.cpp
+    raster/outline_font_test.cpp
     raster/lines_test.cpp
     raster/polygon_fill_test.cpp
     raster/seed_fill_test.cpp
     raster/stroke_test.cpp
     raster/supersample_test.cpp
-  LIBS facet::raster facet::clip facet_cairo_reference)
+    raster/text_test.cpp
+  LIBS facet::raster facet::clip facet_cairo_reference Freetype::Freetype)

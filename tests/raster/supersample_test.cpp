@@ -65,7 +65,7 @@ TEST(Supersample, ConvergesOnExactAreaCoverage) {
     sum += std::abs(c[i] - exact[i]);
   }
   EXPECT_LE(worst, 2.0 / 16);
-  EXPECT_LE(sum / c.size(), 0.005);
+  EXPECT_LE(sum / double(c.size()), 0.005);
 }
 
 TEST(Supersample, OneSampleIsTheAliasedFill) {

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -28,6 +29,7 @@
 #include "facet/raster/polygon_fill.hpp"
 #include "facet/raster/stroke.hpp"
 #include "facet/raster/supersample.hpp"
+#include "facet/raster/text.hpp"
 
 namespace facet::raster {
 
@@ -108,6 +110,10 @@ class Canvas {
   void filled_ellipse(glm::ivec2 centre, int rx, int ry);
   // The parametric arc of n segments, as a line strip.
   void arc(glm::dvec2 centre, double r, double a0, double a1, int n = 30);
+  // Text in the current colour, fill pattern and antialiasing (see text.hpp for the style).
+  void text(const Font& font, std::string_view utf8, glm::dvec2 origin, const TextStyle& style) {
+    fill(layout_text(font, utf8, origin, style), FillRule::kNonZero);
+  }
 
  private:
   bool thin() const noexcept {
