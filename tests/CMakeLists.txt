@@ -38,9 +38,11 @@ facet_add_test(facet_core_tests
 
 
 facet_add_test(facet_cli_tests
-  SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/trace_xform_test.cpp apps/trace_clip_test.cpp
-          apps/trace_raster_test.cpp
+  SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/draw_test.cpp apps/trace_xform_test.cpp
+          apps/trace_clip_test.cpp apps/trace_raster_test.cpp
   LIBS facet_cli)
+target_compile_definitions(facet_cli_tests PRIVATE
+  FACET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # The real executable: exit statuses as a shell sees them.
 add_test(NAME facet_exe.version COMMAND facet --version)

@@ -5,6 +5,7 @@ add_library(facet_cli STATIC
   cli.cpp
   commands/convert.cpp
   commands/demo.cpp
+  commands/draw.cpp
   commands/info.cpp
   commands/options.cpp
   commands/matrix_text.cpp
@@ -16,6 +17,9 @@ add_library(facet_cli STATIC
   commands/trace_view.cpp
   commands/transform_ops.cpp
   demos/chromaticity_diagram.cpp
+  draw/clip_region.cpp
+  draw/script.cpp
+  draw/script_reader.cpp
   demos/demo.cpp
   demos/hsv_wheel.cpp
   demos/painter.cpp

@@ -19,6 +19,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   app.fallthrough(false);
   add_convert_command(app, context);
   add_demo_command(app, context);
+  add_draw_command(app, context);
   add_info_command(app, context);
   add_trace_command(app, context);
 

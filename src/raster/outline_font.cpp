@@ -128,8 +128,12 @@ std::unique_ptr<OutlineFont> OutlineFont::load(const std::string& path) {
   return font;
 }
 
-const FontMetrics& OutlineFont::metrics() const noexcept { return state_->metrics; }
-const std::string& OutlineFont::family() const noexcept { return state_->family; }
+const FontMetrics& OutlineFont::metrics() const noexcept {
+  return state_->metrics;
+}
+const std::string& OutlineFont::family() const noexcept {
+  return state_->family;
+}
 
 const Glyph& OutlineFont::glyph(char32_t c) const {
   const std::lock_guard lock(state_->mutex);
@@ -137,8 +141,7 @@ const Glyph& OutlineFont::glyph(char32_t c) const {
   FT_Face face = state_->face;
   const FT_UInt index = FT_Get_Char_Index(face, c);  // 0, the .notdef glyph, when missing
   Glyph glyph;
-  if (FT_Load_Glyph(face, index, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) ==
-          0 &&
+  if (FT_Load_Glyph(face, index, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) == 0 &&
       face->glyph->format == FT_GLYPH_FORMAT_OUTLINE) {
     Flattener flattener;
     flattener.tolerance = state_->tolerance;

@@ -16,7 +16,11 @@ std::u32string decode_utf8(std::string_view s) {
   std::u32string out;
   for (std::size_t i = 0; i < s.size();) {
     const auto b = static_cast<unsigned char>(s[i]);
-    const int extra = b < 0x80 ? 0 : (b >> 5) == 0x6 ? 1 : (b >> 4) == 0xE ? 2 : (b >> 3) == 0x1E ? 3 : -1;
+    const int extra = b < 0x80           ? 0
+                      : (b >> 5) == 0x6  ? 1
+                      : (b >> 4) == 0xE  ? 2
+                      : (b >> 3) == 0x1E ? 3
+                                         : -1;
     char32_t c = extra == 0 ? b : extra == 1 ? (b & 0x1F) : extra == 2 ? (b & 0x0F) : (b & 0x07);
     bool valid = extra >= 0 && i + static_cast<std::size_t>(extra) < s.size();
     for (int k = 1; valid && k <= extra; ++k) {
@@ -38,8 +42,8 @@ std::u32string decode_utf8(std::string_view s) {
   return out;
 }
 
-Path layout_text(const Font& font, std::string_view utf8, glm::dvec2 origin,
-                 const TextStyle& style) {
+std::vector<Path> layout_text_characters(const Font& font, std::string_view utf8, glm::dvec2 origin,
+                                         const TextStyle& style) {
   if (!std::isfinite(style.height) || style.height <= 0 || style.height > 1e6)
     throw_invalid_argument("text height", style.height, "must be in (0, 1e6]");
   if (!std::isfinite(style.expansion) || style.expansion <= 0 || style.expansion > 1e3)
@@ -108,7 +112,7 @@ Path layout_text(const Font& font, std::string_view utf8, glm::dvec2 origin,
   if (v == VerticalAlign::kNormal) {
     v = style.path == TextPath::kDown ? VerticalAlign::kTop : VerticalAlign::kBase;
   }
-  const double ax = h == HorizontalAlign::kLeft     ? xmin
+  const double ax = h == HorizontalAlign::kLeft    ? xmin
                     : h == HorizontalAlign::kRight ? xmax
                                                    : 0.5 * (xmin + xmax);
   const double ay = v == VerticalAlign::kTop    ? top
@@ -119,7 +123,7 @@ Path layout_text(const Font& font, std::string_view utf8, glm::dvec2 origin,
 
   // From the text frame to the canvas: y along the up vector, x at right angles clockwise.
   const glm::dvec2 up = style.up / up_length, right{up.y, -up.x};
-  Path out;
+  std::vector<Path> out(n);
   for (std::size_t i = 0; i < n; ++i) {
     const glm::dvec2 o = at[i] - glm::dvec2(ax, ay);
     for (const Contour& c : font.glyph(text[i]).outline.contours()) {
@@ -129,10 +133,17 @@ Path layout_text(const Font& font, std::string_view utf8, glm::dvec2 origin,
         const glm::dvec2 local = o + glm::dvec2(g.x * sx, g.y * scale);
         placed.push_back(origin + local.x * right + local.y * up);
       }
-      out.add(placed);
+      out[i].add(placed);
     }
   }
   return out;
+}
+
+Path layout_text(const Font& font, std::string_view utf8, glm::dvec2 origin,
+                 const TextStyle& style) {
+  Path all;
+  for (const Path& p : layout_text_characters(font, utf8, origin, style)) all.append(p);
+  return all;
 }
 
 }  // namespace facet::raster

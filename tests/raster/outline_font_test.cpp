@@ -16,7 +16,8 @@ namespace {
 std::unique_ptr<OutlineFont> dejavu() {
   const std::string path = default_font_path();
   if (path.empty()) {
-    ADD_FAILURE() << "no outline font: install fonts-dejavu-core (scripts/deps.sh) or set FACET_FONT";
+    ADD_FAILURE()
+        << "no outline font: install fonts-dejavu-core (scripts/deps.sh) or set FACET_FONT";
     return nullptr;
   }
   return OutlineFont::load(path);

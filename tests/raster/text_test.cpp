@@ -8,7 +8,9 @@
 namespace facet::raster {
 namespace {
 
-const Font& font() { return BitmapFont::builtin(); }
+const Font& font() {
+  return BitmapFont::builtin();
+}
 
 Bounds bounds(std::string_view s, glm::dvec2 origin, const TextStyle& style) {
   return layout_text(font(), s, origin, style).bounds();
@@ -38,8 +40,8 @@ TEST(Text, PathLeftEndsAtTheOrigin) {
   const TextStyle style{.height = 7, .path = TextPath::kLeft};
   const Path p = layout_text(font(), "IL", {0, 0}, style);
   const Bounds b = p.bounds();
-  EXPECT_EQ(b.max.x, -2);  // "I" lights columns 1 to 3 of its six
-  EXPECT_EQ(b.min.x, -12);    // 'L' starts at the far left
+  EXPECT_EQ(b.max.x, -2);   // "I" lights columns 1 to 3 of its six
+  EXPECT_EQ(b.min.x, -12);  // 'L' starts at the far left
 }
 
 TEST(Text, PathsUpAndDownStackCharacterBodies) {
@@ -52,14 +54,12 @@ TEST(Text, PathsUpAndDownStackCharacterBodies) {
 }
 
 TEST(Text, AlignmentMovesTheExtentOntoTheOrigin) {
-  const TextStyle centred{.height = 7,
-                          .horizontal = HorizontalAlign::kCentre,
-                          .vertical = VerticalAlign::kHalf};
+  const TextStyle centred{
+      .height = 7, .horizontal = HorizontalAlign::kCentre, .vertical = VerticalAlign::kHalf};
   // Extent of "HH": x in [0, 12), cap line 7, base 0: its centre (6, 3.5) lands on the origin.
   expect_bounds(bounds("HH", {0, 0}, centred), {-6, -3.5}, {5, 3.5});
-  const TextStyle top_right{.height = 7,
-                            .horizontal = HorizontalAlign::kRight,
-                            .vertical = VerticalAlign::kTop};
+  const TextStyle top_right{
+      .height = 7, .horizontal = HorizontalAlign::kRight, .vertical = VerticalAlign::kTop};
   expect_bounds(bounds("HH", {0, 0}, top_right), {-12, -7}, {-1, 0});
   const TextStyle bottom{.height = 7, .vertical = VerticalAlign::kBottom};
   expect_bounds(bounds("HH", {0, 0}, bottom), {0, 2}, {11, 9});
@@ -84,9 +84,11 @@ TEST(Text, RejectsBadAttributes) {
 
 TEST(Text, DecodesUtf8AndReplacesInvalidBytes) {
   EXPECT_EQ(decode_utf8("a\xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80"), U"aé€😀");
-  EXPECT_EQ(decode_utf8("\xFF" "b"), U"\uFFFDb");
-  EXPECT_EQ(decode_utf8("\xC0\xAF"), U"\uFFFD\uFFFD");  // overlong '/'
-  EXPECT_EQ(decode_utf8("\xE2\x82"), U"\uFFFD\uFFFD");  // truncated
+  EXPECT_EQ(decode_utf8("\xFF"
+                        "b"),
+            U"\uFFFDb");
+  EXPECT_EQ(decode_utf8("\xC0\xAF"), U"\uFFFD\uFFFD");        // overlong '/'
+  EXPECT_EQ(decode_utf8("\xE2\x82"), U"\uFFFD\uFFFD");        // truncated
   EXPECT_EQ(decode_utf8("\xED\xA0\x80").front(), U'\uFFFD');  // a surrogate
 }
 

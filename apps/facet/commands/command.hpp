@@ -18,6 +18,7 @@ struct Context {
 
 void add_convert_command(CLI::App& app, Context& context);
 void add_demo_command(CLI::App& app, Context& context);
+void add_draw_command(CLI::App& app, Context& context);
 void add_info_command(CLI::App& app, Context& context);
 void add_trace_command(CLI::App& app, Context& context);
 

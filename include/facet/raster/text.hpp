@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string_view>
+#include <vector>
 
 #include "facet/raster/font.hpp"
 
@@ -37,6 +38,10 @@ struct TextStyle {
 // and finite, a zero or non-finite up vector, or more than 65536 characters.
 Path layout_text(const Font& font, std::string_view utf8, glm::dvec2 origin,
                  const TextStyle& style);
+
+// The same, one path per character (empty for blanks), for clipping character by character.
+std::vector<Path> layout_text_characters(const Font& font, std::string_view utf8, glm::dvec2 origin,
+                                         const TextStyle& style);
 
 // The code points of a UTF-8 string.
 std::u32string decode_utf8(std::string_view utf8);
