@@ -12,6 +12,6 @@ target_link_libraries(facet_clip_bench PRIVATE facet::clip PkgConfig::POLYCLIPPI
 facet_set_warnings(facet_clip_bench)
 
 add_executable(facet_raster_bench raster_bench.cpp)
-target_link_libraries(facet_raster_bench PRIVATE facet::raster benchmark::benchmark
+target_link_libraries(facet_raster_bench PRIVATE facet::raster facet_cairo_reference benchmark::benchmark
                                                  benchmark::benchmark_main)
 facet_set_warnings(facet_raster_bench)

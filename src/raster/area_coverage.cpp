@@ -2,8 +2,12 @@
 #include "facet/raster/area_coverage.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <utility>
+
+#include "facet/core/rounding.hpp"
 
 namespace facet::raster {
 namespace {
@@ -26,38 +30,65 @@ void AreaRasterizer::fill(const Path& path, FillRule rule, int width, int height
   w_ = x1 - x0_;
   h_ = y1 - y0_;
   if (w_ <= 0 || h_ <= 0) return;
-  // The buffer is all zeros between calls: the sweep clears what it reads.
+  // The buffers are all zeros between calls: the sweep clears what it reads.
   const std::size_t stride = static_cast<std::size_t>(w_) + 2;
-  if (cells_.size() < stride * static_cast<std::size_t>(h_)) {
-    cells_.resize(stride * static_cast<std::size_t>(h_), 0.0f);
-  }
-  row_.resize(static_cast<std::size_t>(w_));
+  words_ = (stride + 63) / 64;
+  const auto rows = static_cast<std::size_t>(h_);
+  if (cells_.size() < stride * rows) cells_.resize(stride * rows, 0.0f);
+  if (touched_.size() < words_ * rows) touched_.resize(words_ * rows, 0);
+  row_.resize(stride);
 
   for (const Contour& c : path.contours()) {
     if (c.size() < 3) continue;
     for (std::size_t i = 0; i < c.size(); ++i) add_line(c[i], c[(i + 1) % c.size()]);
   }
+  sweep(rule, row);
+}
 
+// Walks each row's touched cells in order (found a 64-bit word at a time). Between touched
+// cells the running sum, and so the coverage, is constant: those stretches become constant runs
+// (skipped where empty); consecutive touched cells become runs with a value per pixel.
+void AreaRasterizer::sweep(FillRule rule, const CoverageRow& row) {
+  const std::size_t stride = static_cast<std::size_t>(w_) + 2;
+  constexpr float kInvisible = 0.5f / 255;
   for (int y = 0; y < h_; ++y) {
     float* cell = &cells_[static_cast<std::size_t>(y) * stride];
+    std::uint64_t* bits = &touched_[static_cast<std::size_t>(y) * words_];
     float sum = 0;
-    int first = w_, last = -1;
-    for (int x = 0; x < w_; ++x) {
-      sum += cell[x];
-      cell[x] = 0;
+    int run_start = 0;       // where the stretch after the last touched cell begins
+    int varying_start = -1;  // the first cell of the current run of touched cells
+    auto flush_varying = [&](int end) {
+      if (varying_start < 0) return;
+      const auto first = static_cast<std::size_t>(varying_start);
+      row({y0_ + y, x0_ + varying_start, x0_ + end,
+           std::span<const float>(row_).subspan(first, static_cast<std::size_t>(end) - first), 0});
+      varying_start = -1;
+    };
+    auto constant = [&](int begin, int end) {
       const float f = fold_coverage(sum, rule);
-      row_[static_cast<std::size_t>(x)] = f;
-      if (f > 0) {
-        first = std::min(first, x);
-        last = x;
+      if (end > begin && f > kInvisible) row({y0_ + y, x0_ + begin, x0_ + end, {}, f});
+    };
+    for (std::size_t word = 0; word < words_; ++word) {
+      std::uint64_t b = bits[word];
+      bits[word] = 0;
+      while (b != 0) {
+        const int x = static_cast<int>(word * 64) + std::countr_zero(b);
+        b &= b - 1;
+        const float delta = cell[x];
+        cell[x] = 0;
+        if (x >= w_) continue;  // the two cells past the region's right side
+        if (x != run_start) {
+          flush_varying(run_start);
+          constant(run_start, x);
+        }
+        sum += delta;
+        if (varying_start < 0) varying_start = x;
+        row_[static_cast<std::size_t>(x)] = fold_coverage(sum, rule);
+        run_start = x + 1;
       }
     }
-    cell[w_] = cell[w_ + 1] = 0;
-    if (last >= first) {
-      row(y0_ + y, x0_ + first,
-          std::span<const float>(row_).subspan(static_cast<std::size_t>(first),
-                                               static_cast<std::size_t>(last - first + 1)));
-    }
+    flush_varying(run_start);
+    constant(run_start, w_);
   }
 }
 
@@ -112,8 +143,8 @@ void AreaRasterizer::add_clipped_line(glm::dvec2 a, glm::dvec2 b) {
   }
   const std::size_t stride = static_cast<std::size_t>(w_) + 2;
   const double dxdy = (b.x - a.x) / (b.y - a.y);
-  const int row_begin = std::clamp(static_cast<int>(std::floor(a.y)), 0, h_ - 1);
-  const int row_end = std::clamp(static_cast<int>(std::ceil(b.y)), row_begin + 1, h_);
+  const int row_begin = std::clamp(floor_to_int(a.y), 0, h_ - 1);
+  const int row_end = std::clamp(ceil_to_int(b.y), row_begin + 1, h_);
   double x = a.x;
   for (int y = row_begin; y < row_end; ++y) {
     const double ylo = std::max<double>(y, a.y), yhi = std::min<double>(y + 1, b.y);
@@ -121,22 +152,27 @@ void AreaRasterizer::add_clipped_line(glm::dvec2 a, glm::dvec2 b) {
     const double x_next = yhi >= b.y ? b.x : a.x + (yhi - a.y) * dxdy;
     const double height = (yhi - ylo) * direction;
     float* cell = &cells_[static_cast<std::size_t>(y) * stride];
+    std::uint64_t* bits = &touched_[static_cast<std::size_t>(y) * words_];
+    auto deposit = [&](int i, double area, double cover_right) {
+      cell[i] += static_cast<float>(area);
+      cell[i + 1] += static_cast<float>(cover_right);
+      bits[i >> 6] |= std::uint64_t{1} << (i & 63);
+      bits[(i + 1) >> 6] |= std::uint64_t{1} << ((i + 1) & 63);
+    };
     const double xa = std::clamp(std::min(x, x_next), 0.0, double(w_));
     const double xb = std::clamp(std::max(x, x_next), 0.0, double(w_));
-    const int ia = static_cast<int>(xa), ib = static_cast<int>(std::ceil(xb)) - 1;
+    const int ia = static_cast<int>(xa), ib = ceil_to_int(xb) - 1;
     if (ib <= ia) {
       // Within one cell: the edge's mean x splits its cover between this cell and the next.
       const double f = 0.5 * (xa + xb) - ia;
-      cell[ia] += static_cast<float>(height * (1 - f));
-      cell[ia + 1] += static_cast<float>(height * f);
+      deposit(ia, height * (1 - f), height * f);
     } else {
       // Across several cells: each takes the share of the height its x extent spans.
       const double per_x = height / (xb - xa);
       for (int i = ia; i <= ib; ++i) {
         const double lo = std::max<double>(xa, i), hi = std::min<double>(xb, i + 1);
         const double part = (hi - lo) * per_x, f = 0.5 * (lo + hi) - i;
-        cell[i] += static_cast<float>(part * (1 - f));
-        cell[i + 1] += static_cast<float>(part * f);
+        deposit(i, part * (1 - f), part * f);
       }
     }
     x = x_next;

@@ -3,7 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "facet/core/error.hpp"
 #include "facet/raster/arcs.hpp"
@@ -119,6 +124,14 @@ void Canvas::blend(int x, int y, double f) noexcept {
 
 namespace {
 
+inline void prefetch(const void* p) noexcept {
+#if defined(__GNUC__)
+  __builtin_prefetch(p, 1);
+#else
+  (void)p;
+#endif
+}
+
 // P·f + B·(1 − f) per channel, f = coverage × P's alpha; in integers with rounding.
 inline Rgba8 mix(Rgba8 p, Rgba8 b, unsigned f /* 0..255 */) noexcept {
   const unsigned a = (f * p.a + 127) / 255, na = 255 - a;
@@ -128,25 +141,62 @@ inline Rgba8 mix(Rgba8 p, Rgba8 b, unsigned f /* 0..255 */) noexcept {
   return {c(p.r, b.r), c(p.g, b.g), c(p.b, b.b), c(255, b.a)};
 }
 
+// A run of one opaque colour, four pixels per 16-byte store where SSE2 is available (every
+// x86-64): a loop over a four-byte struct is not vectorized, and block copies start slowly on the
+// short runs a shape's edges produce.
+void store_run(Rgba8* row, int x0, int x1, Rgba8 color) noexcept {
+  auto* p = reinterpret_cast<unsigned char*>(row + x0);
+  const auto n = static_cast<std::size_t>(x1 - x0);
+  std::uint32_t word;
+  std::memcpy(&word, &color, sizeof word);
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128i four = _mm_set1_epi32(static_cast<int>(word));
+  for (; i + 16 <= n; i += 16) {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + 4 * i), four);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + 4 * i + 16), four);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + 4 * i + 32), four);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + 4 * i + 48), four);
+  }
+  for (; i + 4 <= n; i += 4) _mm_storeu_si128(reinterpret_cast<__m128i*>(p + 4 * i), four);
+#endif
+  for (; i < n; ++i) std::memcpy(p + 4 * i, &word, sizeof word);
+}
+
 }  // namespace
 
 void Canvas::paint_span(int y, int x0, int x1) noexcept {
   Rgba8* row = &target_(0, y);
   if (!fill_pattern_ && color_.a == 255) {
-    std::fill(row + x0, row + x1, color_);
+    store_run(row, x0, x1, color_);
     return;
   }
   for (int x = x0; x < x1; ++x) row[x] = mix(source(x, y), row[x], 255);
 }
 
-void Canvas::paint_coverage(int y, int x0, std::span<const float> coverage) noexcept {
-  Rgba8* row = &target_(0, y);
-  for (std::size_t i = 0; i < coverage.size(); ++i) {
-    const int x = x0 + static_cast<int>(i);
-    const float f = coverage[i];
-    if (f <= 0.5f / 255) continue;
-    const unsigned level = f >= 1 ? 255u : static_cast<unsigned>(f * 255 + 0.5f);
-    const Rgba8 p = source(x, y);
+void Canvas::paint_coverage(const CoverageRun& run) noexcept {
+  Rgba8* row = &target_(0, run.y);
+  auto level_of = [](float f) { return f >= 1 ? 255u : static_cast<unsigned>(f * 255 + 0.5f); };
+  if (run.coverage.empty()) {
+    const unsigned level = level_of(run.constant);
+    if (level == 0) return;
+    if (level == 255) return paint_span(run.y, run.x0, run.x1);
+    for (int x = run.x0; x < run.x1; ++x) row[x] = mix(source(x, run.y), row[x], level);
+    return;
+  }
+  // Edge pixels are read as well as written, and the cache lines they sit in are scattered:
+  // fetch the same stretch two rows up ahead of time, where the edge will be soon after (the
+  // rasterizer sweeps rows bottom to top, and edges move little from one row to the next).
+  if (run.y + 2 < target_.height()) {
+    const Rgba8* ahead = &target_(0, run.y + 2);
+    for (int x = run.x0; x < run.x1 + 16; x += 16) {
+      prefetch(ahead + std::min(x, target_.width() - 1));
+    }
+  }
+  for (int x = run.x0; x < run.x1; ++x) {
+    const unsigned level = level_of(run.coverage[static_cast<std::size_t>(x - run.x0)]);
+    if (level == 0) continue;
+    const Rgba8 p = source(x, run.y);
     row[x] = level == 255 && p.a == 255 ? p : mix(p, row[x], level);
   }
 }
@@ -163,10 +213,12 @@ void Canvas::fill(const Path& path, FillRule rule) {
     pattern_origin_ = {0, 0};
   }
   const int w = target_.width(), h = target_.height();
-  auto coverage = [this](int y, int x0, std::span<const float> c) { paint_coverage(y, x0, c); };
+  auto coverage = [this](const CoverageRun& run) { paint_coverage(run); };
   switch (antialias_.method) {
     case Antialias::Method::kOff:
-      fill_path(path, rule, w, h, [this](const Span& s) { paint_span(s.y, s.x_begin, s.x_end); });
+      fill_path_rows(path, rule, w, h, [this](int, std::span<const Span> spans) {
+        for (const Span& s : spans) paint_span(s.y, s.x_begin, s.x_end);
+      });
       return;
     case Antialias::Method::kArea:
       rasterizer_.fill(path, rule, w, h, coverage);

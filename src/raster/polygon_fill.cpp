@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "facet/core/error.hpp"
+#include "facet/core/rounding.hpp"
 
 namespace facet::raster {
 namespace {
@@ -57,17 +58,27 @@ bool is_convex(std::span<const glm::dvec2> p) {
   return sign != 0 && changes <= 2;
 }
 
-// Pixels whose centre x + ½ lies in [xl, xr).
-void emit(int y, double xl, double xr, int width, const std::function<void(const Span&)>& span) {
-  const double lo = std::ceil(xl - 0.5), hi = std::ceil(xr - 0.5);
-  const int x0 = static_cast<int>(std::clamp(lo, 0.0, double(width)));
-  const int x1 = static_cast<int>(std::clamp(hi, 0.0, double(width)));
-  if (x1 > x0) span({y, x0, x1});
+// ⌈v⌉ clamped to [0, limit].
+int ceil_clamped(double v, int limit) noexcept {
+  return ceil_to_int(std::clamp(v, 0.0, double(limit)));
 }
 
+// Pixels whose centre x + ½ lies in [xl, xr).
+void emit(int y, double xl, double xr, int width, std::vector<Span>& spans) {
+  const int x0 = ceil_clamped(xl - 0.5, width), x1 = ceil_clamped(xr - 0.5, width);
+  if (x1 > x0) spans.push_back({y, x0, x1});
+}
+
+struct Crossing {
+  double x;
+  int direction;
+};
+
 // The scan-line fill of the edges of `contours`; `convex` selects the two-crossing fast path.
+// The active edge list is kept in x order: from one scan line to the next the order changes only
+// where edges cross, so an insertion sort restores it in about linear time.
 void scan_edges(std::span<const Contour> contours, bool convex, FillRule rule, int width,
-                int height, const std::function<void(const Span&)>& span, Trace* trace) {
+                int height, const RowSpans& row_spans, Trace* trace) {
   const std::vector<Edge> edges = edge_table(contours);
   if (trace) {
     for (const Edge& e : edges) {
@@ -83,43 +94,60 @@ void scan_edges(std::span<const Contour> contours, bool convex, FillRule rule, i
   double ymin = edges.front().ymin, ymax = ymin;
   for (const Edge& e : edges) ymax = std::max(ymax, e.ymax);
   // Rows whose centre y + ½ lies in [ymin, ymax), clamped to the canvas.
-  const int row0 = static_cast<int>(std::clamp(std::ceil(ymin - 0.5), 0.0, double(height)));
-  const int row1 = static_cast<int>(std::clamp(std::ceil(ymax - 0.5), 0.0, double(height)));
+  const int row0 = ceil_clamped(ymin - 0.5, height);
+  const int row1 = ceil_clamped(ymax - 0.5, height);
   trace_step(trace, "scan",
              convex ? "convex: two crossings per scan line" : "general: sort the active edges",
              {{"first row", double(row0)}, {"rows", double(row1 - row0)}});
 
   std::vector<const Edge*> active;
   std::size_t next = 0;
-  std::vector<std::pair<double, int>> xs;  // crossing x and edge direction
+  std::vector<Crossing> xs;
+  std::vector<Span> spans;
   for (int y = row0; y < row1; ++y) {
     const double yc = y + 0.5;
     // The active edge list: add edges that start at or below yc, drop those that end.
     while (next < edges.size() && edges[next].ymin <= yc) active.push_back(&edges[next++]);
     std::erase_if(active, [&](const Edge* e) { return e->ymax <= yc; });
     xs.clear();
-    for (const Edge* e : active) {
-      if (e->ymin <= yc) xs.push_back({e->x_at(yc), e->direction});
-    }
+    for (const Edge* e : active) xs.push_back({e->x_at(yc), e->direction});
     if (xs.size() < 2) continue;
+    spans.clear();
     if (convex && xs.size() == 2) {
-      emit(y, std::min(xs[0].first, xs[1].first), std::max(xs[0].first, xs[1].first), width, span);
+      emit(y, std::min(xs[0].x, xs[1].x), std::max(xs[0].x, xs[1].x), width, spans);
     } else {
-      std::ranges::sort(xs);
+      for (std::size_t i = 1; i < xs.size(); ++i) {
+        const Crossing c = xs[i];
+        const Edge* e = active[i];
+        std::size_t j = i;
+        for (; j > 0 && xs[j - 1].x > c.x; --j) {
+          xs[j] = xs[j - 1];
+          active[j] = active[j - 1];
+        }
+        xs[j] = c;
+        active[j] = e;
+      }
       int winding = 0;
       for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-        winding += xs[i].second;
+        winding += xs[i].direction;
         const bool in = rule == FillRule::kEvenOdd ? (i % 2 == 0) : winding != 0;
-        if (in) emit(y, xs[i].first, xs[i + 1].first, width, span);
+        if (in) emit(y, xs[i].x, xs[i + 1].x, width, spans);
       }
     }
+    if (!spans.empty()) row_spans(y, spans);
     if (trace) {
       std::vector<TraceValue> values;
-      for (std::size_t i = 0; i < xs.size(); ++i)
-        values.push_back({str_cat("x", i + 1), xs[i].first});
+      for (std::size_t i = 0; i < xs.size(); ++i) values.push_back({str_cat("x", i + 1), xs[i].x});
       trace->step(str_cat("y = ", y), "active edge crossings at y + 0.5", std::move(values));
     }
   }
+}
+
+// The per-span callback over the per-row one.
+RowSpans each_span(const std::function<void(const Span&)>& span) {
+  return [&span](int, std::span<const Span> spans) {
+    for (const Span& s : spans) span(s);
+  };
 }
 
 }  // namespace
@@ -135,15 +163,20 @@ void fill_polygon(std::span<const glm::dvec2> polygon, FillRule rule, int width,
     }
   }
   const Contour contour(polygon.begin(), polygon.end());
-  scan_edges({&contour, 1}, is_convex(polygon), rule, width, height, span, trace);
+  scan_edges({&contour, 1}, is_convex(polygon), rule, width, height, each_span(span), trace);
 }
 
 void fill_path(const Path& path, FillRule rule, int width, int height,
                const std::function<void(const Span&)>& span, Trace* trace) {
+  fill_path_rows(path, rule, width, height, each_span(span), trace);
+}
+
+void fill_path_rows(const Path& path, FillRule rule, int width, int height,
+                    const RowSpans& row_spans, Trace* trace) {
   path.check_finite();
   const auto& contours = path.contours();
   const bool convex = contours.size() == 1 && contours[0].size() >= 3 && is_convex(contours[0]);
-  scan_edges(contours, convex, rule, width, height, span, trace);
+  scan_edges(contours, convex, rule, width, height, row_spans, trace);
 }
 
 std::vector<Span> polygon_spans(std::span<const glm::dvec2> polygon, FillRule rule, int width,

@@ -33,9 +33,10 @@ void fill_supersampled(const Path& path, FillRule rule, int width, int height, i
   int current = -1, first = width, last = -1;
   auto flush = [&] {
     if (last >= first) {
-      row(current, first,
-          std::span<const float>(coverage).subspan(static_cast<std::size_t>(first),
-                                                   static_cast<std::size_t>(last - first + 1)));
+      row({current, first, last + 1,
+           std::span<const float>(coverage).subspan(static_cast<std::size_t>(first),
+                                                    static_cast<std::size_t>(last - first + 1)),
+           0});
       std::fill(coverage.begin() + first, coverage.begin() + last + 1, 0.0f);
     }
     first = width;

@@ -19,7 +19,9 @@
 namespace facet::draw {
 namespace {
 
-ImageRgba8 draw(const std::string& script) { return run_script(script, "test").image; }
+ImageRgba8 draw(const std::string& script) {
+  return run_script(script, "test").image;
+}
 
 std::string error_of(const std::string& script) {
   try {
@@ -47,7 +49,8 @@ TEST(Draw, AlgorithmLinesPlotTheirOwnPixels) {
   EXPECT_EQ(std::vector<Rgba8>(image.pixels().begin(), image.pixels().end()),
             std::vector<Rgba8>(expected.pixels().begin(), expected.pixels().end()));
   // Far-away endpoints are clipped to the canvas first: this returns at once.
-  const ImageRgba8 far = draw("canvas 40 30\nline dda -1e9 -1e9 1e9 1e9\nline midpoint -1e12 15 1e12 15\n");
+  const ImageRgba8 far =
+      draw("canvas 40 30\nline dda -1e9 -1e9 1e9 1e9\nline midpoint -1e12 15 1e12 15\n");
   EXPECT_EQ(far(20, 20), kBlack);
   EXPECT_EQ(far(5, 15), kBlack);
 }
@@ -69,8 +72,8 @@ TEST(Draw, PolygonFillRulesAndSeedFills) {
   const ImageRgba8 even = draw("canvas 60 50 white\ncolor black\n" + star + " evenodd\n");
   const ImageRgba8 nonzero = draw("canvas 60 50 white\ncolor black\n" + star + " nonzero\n");
   EXPECT_GT(count(nonzero, kBlack), count(even, kBlack));  // the pentagon in the middle
-  const ImageRgba8 filled = draw(
-      "canvas 40 40 white\ncolor black\ncircle 20 20 10\ncolor red\nboundary 20 20 4 black\n");
+  const ImageRgba8 filled =
+      draw("canvas 40 40 white\ncolor black\ncircle 20 20 10\ncolor red\nboundary 20 20 4 black\n");
   EXPECT_EQ(filled(20, 20), kRed);
   EXPECT_EQ(filled(2, 2), kWhite);
   const ImageRgba8 flooded = draw("canvas 20 20 white\ncolor red\nflood 3 3 8\n");
@@ -92,8 +95,8 @@ TEST(Draw, ClipCommandsUseTheTextbookClippers) {
     return false;
   };
   for (const char* algo : {"cohen-sutherland", "cyrus-beck", "nln", "midpoint"}) {
-    const ImageRgba8 image = draw(std::string("canvas 80 60\nclip window 10 10 60 45\nclip lines ") +
-                                  algo + "\n" + lines);
+    const ImageRgba8 image = draw(
+        std::string("canvas 80 60\nclip window 10 10 60 45\nclip lines ") + algo + "\n" + lines);
     if (std::string(algo) != "midpoint") {
       EXPECT_EQ(compare(image, reference).differing_pixels, 0) << algo;
       continue;
@@ -144,7 +147,8 @@ TEST(Draw, ErrorsNameTheLine) {
   EXPECT_NE(error_of("canvas 10 10\nwidth 0\n").find("line width"), std::string::npos);
   EXPECT_NE(error_of("canvas 10 10\nline 0 0 1 1 1\n").find("unexpected '1'"), std::string::npos);
   EXPECT_NE(error_of("canvas 10 10\ncircle 5 5 -1\n").find("radius"), std::string::npos);
-  EXPECT_NE(error_of("canvas 10 10\nfont \"no/such.ttf\"\n").find("no/such.ttf"), std::string::npos);
+  EXPECT_NE(error_of("canvas 10 10\nfont \"no/such.ttf\"\n").find("no/such.ttf"),
+            std::string::npos);
   EXPECT_NE(error_of("# nothing\n").find("no 'canvas"), std::string::npos);
   EXPECT_NE(error_of("canvas 40000 10\n").find("[1, 32768]"), std::string::npos);
 }
@@ -176,8 +180,7 @@ TEST(Draw, GoldenExamples) {
     ASSERT_TRUE(in) << path;
     const std::string script((std::istreambuf_iterator<char>(in)), {});
     const ImageRgba8 image = run_script(script, path).image;
-    FACET_EXPECT_GOLDEN(image, std::string("draw_") + name,
-                        facet::testing::GoldenTolerance{1, 64});
+    FACET_EXPECT_GOLDEN(image, std::string("draw_") + name, facet::testing::GoldenTolerance{1, 64});
   }
 }
 

@@ -8,19 +8,16 @@
 
 #include "facet/clip/sutherland_hodgman.hpp"
 #include "facet/core/error.hpp"
+#include "raster/coverage_grid.hpp"
 
 namespace facet::raster {
 namespace {
 
 // Coverage of every pixel of a width × height canvas.
 std::vector<float> coverage(const Path& path, FillRule rule, int width, int height) {
-  std::vector<float> c(static_cast<std::size_t>(width * height), 0.0f);
-  fill_area_coverage(path, rule, width, height, [&](int y, int x0, std::span<const float> row) {
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      c[static_cast<std::size_t>(y * width + x0) + i] = row[i];
-    }
-  });
-  return c;
+  testing::CoverageGrid grid(width, height);
+  fill_area_coverage(path, rule, width, height, grid.sink());
+  return grid.values();
 }
 
 // The exact area of a polygon inside pixel (x, y): the polygon clipped to the pixel's square.
@@ -102,14 +99,13 @@ TEST(AreaCoverage, ClipsHugeCoordinatesToTheCanvas) {
 TEST(AreaCoverage, ShapesOutsideTheCanvasProduceNoRows) {
   int rows = 0;
   fill_area_coverage(Path(std::vector<glm::dvec2>{{-50, 5}, {-10, 5}, {-30, 20}}),
-                     FillRule::kNonZero, 16, 16, [&](int, int, std::span<const float>) { ++rows; });
+                     FillRule::kNonZero, 16, 16, [&](const CoverageRun&) { ++rows; });
   EXPECT_EQ(rows, 0);
 }
 
 TEST(AreaCoverage, RejectsNonFiniteVertices) {
   const std::vector<glm::dvec2> bad = {{0, 0}, {NAN, 1}, {1, 1}};
-  EXPECT_THROW(fill_area_coverage(Path(bad), FillRule::kNonZero, 4, 4,
-                                  [](int, int, std::span<const float>) {}),
+  EXPECT_THROW(fill_area_coverage(Path(bad), FillRule::kNonZero, 4, 4, [](const CoverageRun&) {}),
                Error);
 }
 

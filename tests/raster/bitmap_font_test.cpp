@@ -6,18 +6,17 @@
 
 #include "facet/raster/area_coverage.hpp"
 #include "facet/raster/canvas.hpp"
+#include "raster/coverage_grid.hpp"
 
 namespace facet::raster {
 namespace {
 
 double area(const Path& path) {
-  double total = 0;
   // Move the glyph up by the descent so that all of it lies on the canvas.
   const Path placed = path.transformed(glm::dmat3(1, 0, 0, 0, 1, 0, 1, 3, 1));
-  fill_area_coverage(placed, FillRule::kNonZero, 16, 16, [&](int, int, std::span<const float> c) {
-    for (float f : c) total += f;
-  });
-  return total;
+  testing::CoverageGrid grid(16, 16);
+  fill_area_coverage(placed, FillRule::kNonZero, 16, 16, grid.sink());
+  return grid.total();
 }
 
 // Each outline is exactly the union of its lit pixels.

@@ -8,6 +8,7 @@
 #include "facet/core/error.hpp"
 #include "facet/raster/area_coverage.hpp"
 #include "facet/raster/text.hpp"
+#include "raster/coverage_grid.hpp"
 #include "support/temp_dir.hpp"
 
 namespace facet::raster {
@@ -70,17 +71,14 @@ TEST(OutlineFont, GlyphsMatchFreeTypesRasterizer) {
     const double s = double(pixels_per_em) / face->units_per_EM;
     const Path outline =
         font->glyph(c).outline.transformed(glm::dmat3(s, 0, 0, 0, s, 0, -left, h - top, 1));
-    std::vector<float> ours(static_cast<std::size_t>(w * h), 0.0f);
-    fill_area_coverage(outline, FillRule::kNonZero, w, h, [&](int y, int x0, auto row) {
-      for (std::size_t i = 0; i < row.size(); ++i)
-        ours[static_cast<std::size_t>(y * w + x0) + i] = row[i];
-    });
+    testing::CoverageGrid ours(w, h);
+    fill_area_coverage(outline, FillRule::kNonZero, w, h, ours.sink());
     int worst = 0;
     double sum = 0;
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
         const int theirs = bitmap.buffer[(h - 1 - y) * bitmap.pitch + x];
-        const int mine = static_cast<int>(ours[static_cast<std::size_t>(y * w + x)] * 255 + 0.5f);
+        const int mine = static_cast<int>(ours(x, y) * 255 + 0.5f);
         worst = std::max(worst, std::abs(theirs - mine));
         sum += std::abs(theirs - mine);
       }

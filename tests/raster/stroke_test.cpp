@@ -7,6 +7,7 @@
 
 #include "facet/core/error.hpp"
 #include "facet/raster/area_coverage.hpp"
+#include "raster/coverage_grid.hpp"
 
 namespace facet::raster {
 namespace {
@@ -16,11 +17,9 @@ constexpr double kPi = std::numbers::pi;
 // The area the stroke covers: its coverage summed over a canvas that holds it (the union of its
 // pieces, whatever their overlaps, because the fill is non-zero).
 double covered_area(const Path& path) {
-  double total = 0;
-  fill_area_coverage(path, FillRule::kNonZero, 200, 200, [&](int, int, std::span<const float> c) {
-    for (float f : c) total += f;
-  });
-  return total;
+  testing::CoverageGrid grid(200, 200);
+  fill_area_coverage(path, FillRule::kNonZero, 200, 200, grid.sink());
+  return grid.total();
 }
 
 Bounds bounds_of(std::span<const glm::dvec2> points, bool closed, const StrokeStyle& style) {

@@ -7,18 +7,15 @@
 
 #include "facet/core/error.hpp"
 #include "facet/raster/area_coverage.hpp"
+#include "raster/coverage_grid.hpp"
 
 namespace facet::raster {
 namespace {
 
 std::vector<float> coverage(const Path& path, int n, SampleFilter filter, int w, int h) {
-  std::vector<float> c(static_cast<std::size_t>(w * h), 0.0f);
-  fill_supersampled(path, FillRule::kNonZero, w, h, n, filter,
-                    [&](int y, int x0, std::span<const float> row) {
-                      for (std::size_t i = 0; i < row.size(); ++i)
-                        c[static_cast<std::size_t>(y * w + x0) + i] = row[i];
-                    });
-  return c;
+  testing::CoverageGrid grid(w, h);
+  fill_supersampled(path, FillRule::kNonZero, w, h, n, filter, grid.sink());
+  return grid.values();
 }
 
 TEST(Supersample, WeightedThreeByThreeIsTheTextbookMask) {
@@ -53,11 +50,9 @@ TEST(Supersample, ConvergesOnExactAreaCoverage) {
     poly.push_back(glm::dvec2(32, 32) + radius(rng) * glm::dvec2(std::cos(a), std::sin(a)));
   }
   const Path path(poly);
-  std::vector<float> exact(64 * 64, 0.0f);
-  fill_area_coverage(path, FillRule::kNonZero, 64, 64, [&](int y, int x0, auto row) {
-    for (std::size_t i = 0; i < row.size(); ++i)
-      exact[static_cast<std::size_t>(y * 64 + x0) + i] = row[i];
-  });
+  testing::CoverageGrid grid(64, 64);
+  fill_area_coverage(path, FillRule::kNonZero, 64, 64, grid.sink());
+  const std::vector<float>& exact = grid.values();
   double worst = 0, sum = 0;
   const auto c = coverage(path, 16, SampleFilter::kBox, 64, 64);
   for (std::size_t i = 0; i < c.size(); ++i) {

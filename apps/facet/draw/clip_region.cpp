@@ -42,11 +42,16 @@ clip::ClippedSegment ClipRegion::clip_line(glm::dvec2 p0, glm::dvec2 p1) const {
   }
   const clip::ClipWindow& w = *window_;
   switch (line_clipper) {
-    case LineClipper::kCohenSutherland: return clip::cohen_sutherland(p0, p1, w);
-    case LineClipper::kLiangBarsky: return clip::liang_barsky(p0, p1, w);
-    case LineClipper::kCyrusBeck: return clip::cyrus_beck(p0, p1, w);
-    case LineClipper::kNichollLeeNicholl: return clip::nicholl_lee_nicholl(p0, p1, w);
-    case LineClipper::kMidpoint: return clip::midpoint_subdivision(p0, p1, w);
+    case LineClipper::kCohenSutherland:
+      return clip::cohen_sutherland(p0, p1, w);
+    case LineClipper::kLiangBarsky:
+      return clip::liang_barsky(p0, p1, w);
+    case LineClipper::kCyrusBeck:
+      return clip::cyrus_beck(p0, p1, w);
+    case LineClipper::kNichollLeeNicholl:
+      return clip::nicholl_lee_nicholl(p0, p1, w);
+    case LineClipper::kMidpoint:
+      return clip::midpoint_subdivision(p0, p1, w);
   }
   return std::nullopt;
 }
@@ -76,8 +81,8 @@ raster::Path ClipRegion::clip_path(const raster::Path& path) const {
   }
   for (const raster::Contour& c : path.contours()) {
     if (c.size() < 3) continue;
-    clip::Polygon clipped = polygon_ ? clip::sutherland_hodgman(c, *convex_)
-                                     : clip::sutherland_hodgman(c, *window_);
+    clip::Polygon clipped =
+        polygon_ ? clip::sutherland_hodgman(c, *convex_) : clip::sutherland_hodgman(c, *window_);
     if (clipped.size() >= 3) out.add(clipped);
   }
   return out;

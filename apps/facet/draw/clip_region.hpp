@@ -12,7 +12,13 @@
 
 namespace facet::draw {
 
-enum class LineClipper { kCohenSutherland, kLiangBarsky, kCyrusBeck, kNichollLeeNicholl, kMidpoint };
+enum class LineClipper {
+  kCohenSutherland,
+  kLiangBarsky,
+  kCyrusBeck,
+  kNichollLeeNicholl,
+  kMidpoint
+};
 enum class PolygonClipper { kSutherlandHodgman, kWeilerAtherton };
 enum class TextClip { kString, kCharacter, kPixel };
 

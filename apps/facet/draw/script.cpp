@@ -10,9 +10,9 @@
 
 #include "draw/clip_region.hpp"
 #include "draw/script_reader.hpp"
+#include "facet/clip/liang_barsky.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/palette.hpp"
-#include "facet/clip/liang_barsky.hpp"
 #include "facet/raster/arcs.hpp"
 #include "facet/raster/bitmap_font.hpp"
 #include "facet/raster/bresenham_line.hpp"
@@ -58,7 +58,8 @@ class Interpreter {
   void palette(Arguments& a);
   void width(Arguments& a) { canvas(a).set_line_width(a.number("width")); }
   void cap(Arguments& a) {
-    canvas(a).set_line_cap(static_cast<raster::LineCap>(a.choice("cap", {"butt", "round", "square"})));
+    canvas(a).set_line_cap(
+        static_cast<raster::LineCap>(a.choice("cap", {"butt", "round", "square"})));
   }
   void join(Arguments& a) {
     canvas(a).set_line_join(
@@ -261,8 +262,9 @@ void Interpreter::fill(const Path& path, FillRule rule) {
 // Thin lines go segment by segment through the line clipper; wide ones are stroked and the
 // outline clipped as a filled shape.
 void Interpreter::stroke_or_clip(const std::vector<glm::dvec2>& p, bool closed) {
-  if (!clip_.active()) return canvas_->polyline(p, closed ? raster::LineMode::kLineLoop
-                                                           : raster::LineMode::kLineStrip);
+  if (!clip_.active())
+    return canvas_->polyline(p,
+                             closed ? raster::LineMode::kLineLoop : raster::LineMode::kLineStrip);
   if (canvas_->stroke_style().width == 1) {
     for (std::size_t i = 0; i + 1 < p.size(); ++i) segment(p[i], p[i + 1]);
     if (closed && p.size() > 2) segment(p.back(), p.front());
@@ -364,9 +366,12 @@ void Interpreter::circle(Arguments& a) {
   const int cy = a.integer("centre y", -(1 << 24), 1 << 24);
   const int r = a.integer("radius", 0, 1 << 20);
   const bool filled = a.accept("fill");
-  if (!clip_.active()) return filled ? c.filled_circle({cx, cy}, r) : c.circle({cx, cy}, r, algorithm);
+  if (!clip_.active())
+    return filled ? c.filled_circle({cx, cy}, r) : c.circle({cx, cy}, r, algorithm);
   // Clipped: the outline as its visible arcs, the disc as a clipped polygon.
-  if (filled) return fill(Path(raster::parametric_arc({cx + 0.5, cy + 0.5}, r, 0, 2 * std::numbers::pi, 360)), FillRule::kNonZero);
+  if (filled)
+    return fill(Path(raster::parametric_arc({cx + 0.5, cy + 0.5}, r, 0, 2 * std::numbers::pi, 360)),
+                FillRule::kNonZero);
   for (const clip::ArcInterval& arc : clip_.clip_ellipse({cx + 0.5, cy + 0.5}, r, r)) {
     stroke_or_clip(raster::parametric_arc({cx + 0.5, cy + 0.5}, r, arc.t0, arc.t1, 90), false);
   }
@@ -378,7 +383,8 @@ void Interpreter::ellipse(Arguments& a) {
   const int cy = a.integer("centre y", -(1 << 24), 1 << 24);
   const int rx = a.integer("x radius", 0, 1 << 20), ry = a.integer("y radius", 0, 1 << 20);
   const bool filled = a.accept("fill");
-  if (!clip_.active()) return filled ? c.filled_ellipse({cx, cy}, rx, ry) : c.ellipse({cx, cy}, rx, ry);
+  if (!clip_.active())
+    return filled ? c.filled_ellipse({cx, cy}, rx, ry) : c.ellipse({cx, cy}, rx, ry);
   if (rx == 0 || ry == 0) return;
   auto point = [&](double t) {
     return glm::dvec2(cx + 0.5 + rx * std::cos(t), cy + 0.5 + ry * std::sin(t));
@@ -423,7 +429,9 @@ void Interpreter::sector(Arguments& a) {
   fill(Path(raster::sector_polygon(centre, r, a0, a1, n)), FillRule::kNonZero);
 }
 
-void Interpreter::move(Arguments& a) { canvas(a).move_to({a.number("x"), a.number("y")}); }
+void Interpreter::move(Arguments& a) {
+  canvas(a).move_to({a.number("x"), a.number("y")});
+}
 
 void Interpreter::lineto(Arguments& a) {
   Canvas& c = canvas(a);
@@ -438,7 +446,8 @@ void Interpreter::lineto(Arguments& a) {
 
 void Interpreter::flood(Arguments& a) {
   Canvas& c = canvas(a);
-  const int x = a.integer("seed x", -(1 << 30), 1 << 30), y = a.integer("seed y", -(1 << 30), 1 << 30);
+  const int x = a.integer("seed x", -(1 << 30), 1 << 30),
+            y = a.integer("seed y", -(1 << 30), 1 << 30);
   const auto connectivity = a.empty() || a.choice("connectivity", {"4", "8"}) == 0
                                 ? raster::Connectivity::kFour
                                 : raster::Connectivity::kEight;
@@ -447,7 +456,8 @@ void Interpreter::flood(Arguments& a) {
 
 void Interpreter::boundary(Arguments& a) {
   Canvas& c = canvas(a);
-  const int x = a.integer("seed x", -(1 << 30), 1 << 30), y = a.integer("seed y", -(1 << 30), 1 << 30);
+  const int x = a.integer("seed x", -(1 << 30), 1 << 30),
+            y = a.integer("seed y", -(1 << 30), 1 << 30);
   const auto connectivity = a.choice("connectivity", {"4", "8"}) == 0
                                 ? raster::Connectivity::kFour
                                 : raster::Connectivity::kEight;
@@ -463,7 +473,8 @@ void Interpreter::font(Arguments& a) {
   std::string path = a.string("font file");
   if (path == "default") {
     path = raster::default_font_path();
-    if (path.empty()) a.fail("no default outline font: install fonts-dejavu-core or set FACET_FONT");
+    if (path.empty())
+      a.fail("no default outline font: install fonts-dejavu-core or set FACET_FONT");
   }
   outline_font_ = raster::OutlineFont::load(path);
   font_ = outline_font_.get();
@@ -480,7 +491,8 @@ void Interpreter::text(Arguments& a) {
   bool all_inside = true;
   for (const Path& p : characters) all_inside = all_inside && clip_.contains(p.bounds());
   for (const Path& p : characters) {
-    const bool show = clip_.text_clip == TextClip::kString ? all_inside : clip_.contains(p.bounds());
+    const bool show =
+        clip_.text_clip == TextClip::kString ? all_inside : clip_.contains(p.bounds());
     if (show) canvas_->fill(p, FillRule::kNonZero);
   }
 }
@@ -493,15 +505,18 @@ void Interpreter::text_align(Arguments& a) {
   static constexpr raster::VerticalAlign kV[] = {
       raster::VerticalAlign::kNormal, raster::VerticalAlign::kTop,  raster::VerticalAlign::kCap,
       raster::VerticalAlign::kHalf,   raster::VerticalAlign::kBase, raster::VerticalAlign::kBottom};
-  style_.horizontal = kH[a.choice("horizontal alignment", {"normal", "left", "centre", "center", "right"})];
+  style_.horizontal =
+      kH[a.choice("horizontal alignment", {"normal", "left", "centre", "center", "right"})];
   if (!a.empty()) {
-    style_.vertical = kV[a.choice("vertical alignment", {"normal", "top", "cap", "half", "base", "bottom"})];
+    style_.vertical =
+        kV[a.choice("vertical alignment", {"normal", "top", "cap", "half", "base", "bottom"})];
   }
 }
 
 void Interpreter::clip(Arguments& a) {
   canvas(a);
-  const int what = a.choice("clip setting", {"window", "polygon", "off", "lines", "polygons", "text"});
+  const int what =
+      a.choice("clip setting", {"window", "polygon", "off", "lines", "polygons", "text"});
   switch (what) {
     case 0: {
       const double x0 = a.number("xmin"), y0 = a.number("ymin"), x1 = a.number("xmax"),
@@ -524,7 +539,8 @@ void Interpreter::clip(Arguments& a) {
           a.choice("polygon clipper", {"sutherland-hodgman", "weiler-atherton"}));
       return;
     default:
-      clip_.text_clip = static_cast<TextClip>(a.choice("text clipping", {"string", "char", "pixel"}));
+      clip_.text_clip =
+          static_cast<TextClip>(a.choice("text clipping", {"string", "char", "pixel"}));
       return;
   }
 }

@@ -77,16 +77,16 @@ int hex_digit(char c) {
 
 Rgba8 parse_color(std::string_view text) {
   static const std::map<std::string_view, Rgba8, std::less<>> kNames = {
-      {"black", {0, 0, 0, 255}},        {"white", {255, 255, 255, 255}},
-      {"red", {255, 0, 0, 255}},        {"green", {0, 128, 0, 255}},
-      {"lime", {0, 255, 0, 255}},       {"blue", {0, 0, 255, 255}},
-      {"yellow", {255, 255, 0, 255}},   {"cyan", {0, 255, 255, 255}},
-      {"magenta", {255, 0, 255, 255}},  {"grey", {128, 128, 128, 255}},
-      {"gray", {128, 128, 128, 255}},   {"orange", {255, 165, 0, 255}},
-      {"purple", {128, 0, 128, 255}},   {"brown", {165, 42, 42, 255}},
-      {"pink", {255, 192, 203, 255}},   {"navy", {0, 0, 128, 255}},
-      {"teal", {0, 128, 128, 255}},     {"olive", {128, 128, 0, 255}},
-      {"maroon", {128, 0, 0, 255}},     {"transparent", {0, 0, 0, 0}},
+      {"black", {0, 0, 0, 255}},       {"white", {255, 255, 255, 255}},
+      {"red", {255, 0, 0, 255}},       {"green", {0, 128, 0, 255}},
+      {"lime", {0, 255, 0, 255}},      {"blue", {0, 0, 255, 255}},
+      {"yellow", {255, 255, 0, 255}},  {"cyan", {0, 255, 255, 255}},
+      {"magenta", {255, 0, 255, 255}}, {"grey", {128, 128, 128, 255}},
+      {"gray", {128, 128, 128, 255}},  {"orange", {255, 165, 0, 255}},
+      {"purple", {128, 0, 128, 255}},  {"brown", {165, 42, 42, 255}},
+      {"pink", {255, 192, 203, 255}},  {"navy", {0, 0, 128, 255}},
+      {"teal", {0, 128, 128, 255}},    {"olive", {128, 128, 0, 255}},
+      {"maroon", {128, 0, 0, 255}},    {"transparent", {0, 0, 0, 0}},
   };
   const auto bad = [&]() -> Rgba8 {
     throw Error(ErrorKind::kInput,
@@ -145,7 +145,9 @@ std::string Arguments::word(const char* what) {
   return words_[next_++].text;
 }
 
-std::string Arguments::string(const char* what) { return word(what); }
+std::string Arguments::string(const char* what) {
+  return word(what);
+}
 
 double Arguments::number(const char* what) {
   const std::string w = word(what);
@@ -159,7 +161,8 @@ double Arguments::number(const char* what) {
 int Arguments::integer(const char* what, int lo, int hi) {
   const std::string w = word(what);
   const auto v = parse_int(w);
-  if (!v || *v < lo || *v > hi) fail(str_cat(what, " '", w, "' must be an integer in [", lo, ", ", hi, "]"));
+  if (!v || *v < lo || *v > hi)
+    fail(str_cat(what, " '", w, "' must be an integer in [", lo, ", ", hi, "]"));
   return *v;
 }
 

@@ -7,6 +7,7 @@
 // do not overlap themselves, and the standard approximation where they do.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "facet/raster/coverage.hpp"
@@ -23,9 +24,12 @@ class AreaRasterizer {
  private:
   void add_line(glm::dvec2 a, glm::dvec2 b);
   void add_clipped_line(glm::dvec2 a, glm::dvec2 b);  // already within the region's rows
+  void sweep(FillRule rule, const CoverageRow& row);
 
   int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;  // the region, in canvas pixels
+  std::size_t words_ = 0;                // 64-bit words of `touched_` per row
   std::vector<float> cells_;             // (w_ + 2) × h_ accumulated area deltas
+  std::vector<std::uint64_t> touched_;   // which cells an edge has reached, a bit each
   std::vector<float> row_;
 };
 

@@ -122,7 +122,7 @@ class Canvas {
   void thin_line(glm::dvec2 p0, glm::dvec2 p1);
   void blend(int x, int y, double coverage) noexcept;
   void paint_span(int y, int x0, int x1) noexcept;
-  void paint_coverage(int y, int x0, std::span<const float> coverage) noexcept;
+  void paint_coverage(const CoverageRun& run) noexcept;
   Rgba8 source(int x, int y) const noexcept;
   std::vector<double> dash_lengths() const;
 

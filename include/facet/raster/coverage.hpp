@@ -11,9 +11,20 @@
 
 namespace facet::raster {
 
-// A run of pixels on row y starting at x0, with one coverage value each. Rows arrive bottom to
-// top; the span is only valid during the call.
-using CoverageRow = std::function<void(int y, int x0, std::span<const float> coverage)>;
+// A run of pixels [x0, x1) on row y: either each with its own coverage (`coverage` holds
+// x1 − x0 values, valid only during the call) or, where `coverage` is empty, all with the same
+// value `constant` — the interior of a shape, which painting can fill without blending. Rows
+// arrive bottom to top, runs left to right.
+struct CoverageRun {
+  int y = 0, x0 = 0, x1 = 0;
+  std::span<const float> coverage;
+  float constant = 0;
+
+  float value(int i) const noexcept {
+    return coverage.empty() ? constant : coverage[static_cast<std::size_t>(i)];
+  }
+};
+using CoverageRow = std::function<void(const CoverageRun&)>;
 
 // The coverage of a pixel from its accumulated signed area a (the winding number integrated over
 // the pixel): non-zero clamps |a| to 1; even-odd folds it so that winding 2 counts as outside.

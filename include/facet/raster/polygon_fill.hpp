@@ -36,6 +36,11 @@ void fill_polygon(std::span<const glm::dvec2> polygon, FillRule rule, int width,
 // three vertices enclose nothing and are skipped.
 void fill_path(const Path& path, FillRule rule, int width, int height,
                const std::function<void(const Span&)>& span, Trace* trace = nullptr);
+// The same, one call per row with all of its spans, left to right (far fewer calls for shapes
+// that cross a row many times).
+using RowSpans = std::function<void(int y, std::span<const Span> spans)>;
+void fill_path_rows(const Path& path, FillRule rule, int width, int height,
+                    const RowSpans& row_spans, Trace* trace = nullptr);
 std::vector<Span> polygon_spans(std::span<const glm::dvec2> polygon, FillRule rule, int width,
                                 int height, Trace* trace = nullptr);
 
