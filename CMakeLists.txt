@@ -25,6 +25,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/raster)
 add_subdirectory(src/clip)
 add_subdirectory(src/xform)
+add_subdirectory(src/pipeline)
 
 add_subdirectory(apps/facet)
 

@@ -103,3 +103,9 @@ facet_add_test(facet_raster_tests
     raster/supersample_test.cpp
     raster/text_test.cpp
   LIBS facet::raster facet::clip facet_cairo_reference Freetype::Freetype)
+
+facet_add_test(facet_pipeline_tests
+  SOURCES
+    pipeline/primitive_assembly_test.cpp
+    pipeline/renderer_test.cpp
+  LIBS facet::pipeline)

@@ -1,0 +1,35 @@
+// Framebuffer — the colour (RGBA8) and depth (32-bit float) buffers a renderer draws into, both
+// with row 0 at the bottom (GL window coordinates).
+#pragma once
+
+#include <glm/vec4.hpp>
+
+#include "facet/core/image.hpp"
+
+namespace facet::pipeline {
+
+class Framebuffer {
+ public:
+  // Throws kInvalidArgument for sizes outside the image limits.
+  Framebuffer(int width, int height);
+
+  int width() const noexcept { return color_.width(); }
+  int height() const noexcept { return color_.height(); }
+  ImageRgba8& color() noexcept { return color_; }
+  const ImageRgba8& color() const noexcept { return color_; }
+  DepthImage& depth() noexcept { return depth_; }
+  const DepthImage& depth() const noexcept { return depth_; }
+
+  void clear_color(glm::vec4 rgba);
+  void clear_depth(float depth = 1);
+
+ private:
+  ImageRgba8 color_;
+  DepthImage depth_;
+};
+
+// A colour in [0, 1] as 8-bit RGBA (rounded, clamped), and back.
+Rgba8 to_rgba8(glm::vec4 c) noexcept;
+glm::vec4 to_vec4(Rgba8 c) noexcept;
+
+}  // namespace facet::pipeline

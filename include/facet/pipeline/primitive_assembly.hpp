@@ -1,0 +1,32 @@
+// Primitive assembly: from a stream of vertex indices to the triangles a draw describes — lists,
+// strips and fans, and for the GL layer quads, quad strips and convex polygons — with GL's
+// vertex orders (every other strip triangle swaps its first two vertices so all keep the strip's
+// winding), its provoking vertices for flat shading, and primitive restart.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "facet/pipeline/render_state.hpp"
+
+namespace facet::pipeline {
+
+enum class Primitive {
+  kTriangles, kTriangleStrip, kTriangleFan,
+  kQuads, kQuadStrip, kPolygon,
+};
+
+struct AssembledTriangle {
+  std::uint32_t v[3];
+  std::uint8_t provoking = 2;  // which of v[] gives flat varyings
+};
+
+// `indices` are positions in the vertex stream (0 … count − 1 when drawing without an index
+// buffer). An index equal to `restart` ends the current strip, fan or polygon and starts anew.
+void assemble_triangles(Primitive primitive, std::span<const std::uint32_t> indices,
+                        std::optional<std::uint32_t> restart, ProvokingVertex provoking,
+                        std::vector<AssembledTriangle>& out);
+
+}  // namespace facet::pipeline

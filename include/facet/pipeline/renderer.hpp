@@ -1,0 +1,246 @@
+// Renderer — runs draw calls through the pipeline:
+//
+//   vertex shading (in parallel batches) → primitive assembly → clipping in homogeneous space
+//   (near, far and w always; the sides only beyond a guard band) → perspective division and
+//   viewport → culling → triangle setup → binning into 64×64 tiles → per-tile rasterization and
+//   fragment operations on the worker threads.
+//
+// Each tile draws its triangles in submission order and tiles do not overlap, so the image is
+// the same for any number of threads. The reference path skips the tiles and the threads: it
+// rasterizes every triangle over its whole bounding box on the calling thread, the oracle that
+// tests hold the tiled path to.
+#pragma once
+
+#include <cstdint>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+#include "facet/clip/homogeneous_clip.hpp"
+#include "facet/core/error.hpp"
+#include "facet/core/thread_pool.hpp"
+#include "facet/pipeline/framebuffer.hpp"
+#include "facet/pipeline/primitive_assembly.hpp"
+#include "facet/pipeline/render_state.hpp"
+#include "facet/pipeline/shader.hpp"
+#include "facet/pipeline/tile_bins.hpp"
+#include "facet/pipeline/triangle_raster.hpp"
+#include "facet/pipeline/triangle_setup.hpp"
+
+namespace facet::pipeline {
+
+template <typename Vertex>
+struct DrawCall {
+  std::span<const Vertex> vertices;
+  std::span<const std::uint32_t> indices;  // empty: the vertices in order
+  Primitive primitive = Primitive::kTriangles;
+  std::optional<std::uint32_t> restart_index;
+  int instances = 1;
+};
+
+namespace detail {
+
+template <typename T>
+struct ShadedVertexSize;
+template <int N>
+struct ShadedVertexSize<ShadedVertex<N>> {
+  static constexpr int value = N;
+};
+
+template <typename VS, typename Vertex>
+auto shade(VS& vs, const Vertex& v, int instance) {
+  if constexpr (std::is_invocable_v<VS&, const Vertex&, int>)
+    return vs(v, instance);
+  else
+    return vs(v);
+}
+
+template <typename VS, typename Vertex>
+using ShadedOf = std::remove_cvref_t<decltype(shade(std::declval<VS&>(), std::declval<const Vertex&>(), 0))>;
+
+}  // namespace detail
+
+// How far beyond the viewport, in pixels, triangles are left unclipped at the sides.
+inline constexpr double kGuardBand = 8192;
+// Triangles binned before the tiles are drawn and the bins emptied (bounds bin memory).
+inline constexpr std::size_t kMaxBinnedTriangles = 1 << 16;
+
+class Renderer {
+ public:
+  // `threads` workers for vertex batches and tiles (−1: the hardware's threads; 0: everything on
+  // the calling thread).
+  explicit Renderer(int threads = -1);
+
+  RenderState& state() noexcept { return state_; }
+  const RenderState& state() const noexcept { return state_; }
+  // The scalar, untiled, single-threaded reference rasterizer instead of the tiled one.
+  void set_reference(bool on) noexcept { reference_ = on; }
+  int threads() const noexcept { return pool_.thread_count(); }
+
+  // Throws kInvalidArgument for an index past the vertex array (before drawing anything) or a
+  // negative instance count.
+  template <typename Vertex, typename VS, typename FS>
+  void draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_shader, FS&& fragment_shader,
+            const VaryingLayout<detail::ShadedVertexSize<detail::ShadedOf<VS, Vertex>>::value>&
+                layout = {});
+
+ private:
+  PixelRect target_rect(const Framebuffer& fb) const noexcept;
+
+  ThreadPool pool_;
+  RenderState state_;
+  bool reference_ = false;
+  TileBins bins_;
+  std::vector<AssembledTriangle> triangles_;
+  std::vector<std::uint32_t> sequential_;
+};
+
+template <typename Vertex, typename VS, typename FS>
+void Renderer::draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_shader,
+                    FS&& fragment_shader,
+                    const VaryingLayout<detail::ShadedVertexSize<detail::ShadedOf<VS, Vertex>>::value>&
+                        layout) {
+  using Shaded = detail::ShadedOf<VS, Vertex>;
+  constexpr int N = detail::ShadedVertexSize<Shaded>::value;
+  if (call.instances < 0) throw_invalid_argument("instances", call.instances, "must be ≥ 0");
+  std::span<const std::uint32_t> indices = call.indices;
+  if (indices.empty()) {
+    sequential_.resize(call.vertices.size());
+    std::iota(sequential_.begin(), sequential_.end(), 0u);
+    indices = sequential_;
+  }
+  for (std::uint32_t i : indices) {
+    if (i >= call.vertices.size() && !(call.restart_index && i == *call.restart_index)) {
+      throw_invalid_argument("vertex index", i,
+                             str_cat("is past the ", call.vertices.size(), " vertices"));
+    }
+  }
+  triangles_.clear();
+  assemble_triangles(call.primitive, indices, call.restart_index, state_.provoking_vertex,
+                     triangles_);
+  if (triangles_.empty() || call.instances == 0) return;
+
+  const RenderState& s = state_;
+  const Viewport vp = s.viewport.width > 0 && s.viewport.height > 0
+                          ? s.viewport
+                          : Viewport{0, 0, fb.width(), fb.height(), s.viewport.near, s.viewport.far};
+  // Nothing is drawn outside the viewport (the guard band only spares clipping work), the
+  // scissor rectangle or the framebuffer.
+  const PixelRect target =
+      target_rect(fb).intersect({vp.x, vp.y, vp.x + vp.width, vp.y + vp.height});
+  if (target.empty()) return;
+  const double half_w = 0.5 * vp.width, half_h = 0.5 * vp.height;
+  const double cx = vp.x + half_w, cy = vp.y + half_h;
+  const float z_scale = 0.5f * (vp.far - vp.near), z_mid = 0.5f * (vp.far + vp.near);
+  // Clip-space positions scaled so that the side planes lie at the guard band.
+  const float gx = static_cast<float>(half_w / (half_w + kGuardBand));
+  const float gy = static_cast<float>(half_h / (half_h + kGuardBand));
+  auto guard_position = [gx, gy](const Shaded& v) {
+    return glm::vec4(v.position.x * gx, v.position.y * gy, v.position.z, v.position.w);
+  };
+  auto lerp = [](const Shaded& a, const Shaded& b, double t) {
+    Shaded r;
+    const float f = static_cast<float>(t);
+    r.position = a.position + (b.position - a.position) * f;
+    for (int i = 0; i < N; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      r.varyings[u] = a.varyings[u] + (b.varyings[u] - a.varyings[u]) * f;
+    }
+    return r;
+  };
+  auto to_window = [&](const Shaded& v) {
+    WindowVertex<N> wv;
+    const float inv_w = 1.0f / v.position.w;
+    wv.x = cx + half_w * (v.position.x * inv_w);
+    wv.y = cy + half_h * (v.position.y * inv_w);
+    wv.z = z_mid + z_scale * (v.position.z * inv_w);
+    wv.inv_w = inv_w;
+    wv.varyings = v.varyings;
+    return wv;
+  };
+  const bool front_ccw = s.front_face == FrontFace::kCounterClockwise;
+  auto culled = [&](bool front) {
+    switch (s.cull) {
+      case CullMode::kNone: return false;
+      case CullMode::kFront: return front;
+      case CullMode::kBack: return !front;
+      case CullMode::kFrontAndBack: return true;
+    }
+    return false;
+  };
+
+  std::vector<TriangleSetup<N>> setups;
+  auto flush = [&] {
+    if (setups.empty()) return;
+    if (reference_) {
+      for (const TriangleSetup<N>& t : setups) rasterize_triangle(t, target, s, fb, fragment_shader);
+    } else {
+      for (std::size_t i = 0; i < setups.size(); ++i) bins_.add(static_cast<std::uint32_t>(i), setups[i].bounds);
+      const std::vector<std::uint32_t>& tiles = bins_.occupied();
+      pool_.run(tiles.size(), [&](std::size_t task, int) {
+        const std::uint32_t tile = tiles[task];
+        const PixelRect rect = bins_.tile_rect(tile).intersect(target);
+        // Each worker has its own copy of the shader, so shaders may keep per-fragment state.
+        auto shader = fragment_shader;
+        for (std::uint32_t i : bins_.triangles(tile)) rasterize_triangle(setups[i], rect, s, fb, shader);
+      });
+      bins_.clear();
+    }
+    setups.clear();
+  };
+  bins_.reset(fb.width(), fb.height());
+
+  std::vector<Shaded> shaded(call.vertices.size());
+  for (int instance = 0; instance < call.instances; ++instance) {
+    pool_.parallel_for(0, shaded.size(), 1024, [&](std::size_t lo, std::size_t hi) {
+      auto vs = vertex_shader;
+      for (std::size_t i = lo; i < hi; ++i) shaded[i] = detail::shade(vs, call.vertices[i], instance);
+    });
+    for (const AssembledTriangle& tri : triangles_) {
+      const Shaded* v[3] = {&shaded[tri.v[0]], &shaded[tri.v[1]], &shaded[tri.v[2]]};
+      std::uint8_t codes[3];
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec4 p = guard_position(*v[k]);
+        codes[k] = clip::clip_outcode(p);
+        if (!(clip::plane_distance(p, 6) >= 0)) codes[k] |= 64;  // w below ε (or NaN)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w))
+          codes[k] = 0xFF;
+      }
+      if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) continue;  // culled: not finite
+      if (codes[0] & codes[1] & codes[2]) continue;  // all outside one plane
+      auto add = [&](const Shaded& a, const Shaded& b, const Shaded& c, int provoking) {
+        TriangleSetup<N> t;
+        if (!setup_triangle(to_window(a), to_window(b), to_window(c), provoking, layout, front_ccw,
+                            target, t)) {
+          return;
+        }
+        if (culled(t.front_facing)) return;
+        setups.push_back(t);
+        if (setups.size() >= kMaxBinnedTriangles) flush();
+      };
+      if ((codes[0] | codes[1] | codes[2]) == 0) {
+        add(*v[0], *v[1], *v[2], tri.provoking);
+        continue;
+      }
+      // Crossing a plane: clip in homogeneous space and fan the result. The provoking vertex's
+      // flat values are copied to every vertex first, since clipping replaces vertices.
+      clip::ClipPolygon<Shaded, 10> poly, scratch;
+      for (int k = 0; k < 3; ++k) poly.push(*v[k]);
+      for (int i = 0; i < N; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        if (layout.modes[u] != Interpolation::kFlat) continue;
+        for (int k = 0; k < 3; ++k) poly.vertices[static_cast<std::size_t>(k)].varyings[u] = v[tri.provoking]->varyings[u];
+      }
+      const int n = clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp);
+      for (int k = 1; k + 1 < n; ++k) {
+        add(poly.vertices[0], poly.vertices[static_cast<std::size_t>(k)],
+            poly.vertices[static_cast<std::size_t>(k + 1)], 0);
+      }
+    }
+  }
+  flush();
+}
+
+}  // namespace facet::pipeline

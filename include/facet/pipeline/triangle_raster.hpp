@@ -1,0 +1,75 @@
+// Scan conversion of one set-up triangle inside a rectangle of pixels (a tile, or the whole
+// target for the reference path), with the per-fragment operations in GL order: the edge tests,
+// the depth test (before the fragment shader, which cannot change depth), the shader, blending,
+// the colour mask and the writes.
+//
+// Edge functions are integers stepped exactly from pixel to pixel, and every interpolated value
+// is computed from them at the pixel alone, so a pixel's result does not depend on how the
+// triangle was traversed: tiles and the reference rasterizer give identical images.
+#pragma once
+
+#include "facet/pipeline/blend.hpp"
+#include "facet/pipeline/framebuffer.hpp"
+#include "facet/pipeline/render_state.hpp"
+#include "facet/pipeline/triangle_setup.hpp"
+
+namespace facet::pipeline {
+
+template <int N, typename FragmentShader>
+void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const RenderState& state,
+                        Framebuffer& fb, FragmentShader& shader) {
+  const PixelRect r = t.bounds.intersect(rect);
+  if (r.empty()) return;
+  const std::int64_t half = kSubpixel / 2;
+  const std::int64_t px0 = r.x0 * kSubpixel + half;
+  ImageRgba8& color = fb.color();
+  DepthImage& depth = fb.depth();
+  const bool write_rgba = state.color_mask[0] && state.color_mask[1] && state.color_mask[2] &&
+                          state.color_mask[3];
+  Fragment<N> frag;
+  frag.front_facing = t.front_facing;
+  for (int y = r.y0; y < r.y1; ++y) {
+    const std::int64_t py = y * kSubpixel + half;
+    std::int64_t e[3];
+    for (int k = 0; k < 3; ++k) e[k] = t.a[k] * px0 + t.b[k] * py + t.c[k];
+    Rgba8* color_row = &color(0, y);
+    float* depth_row = &depth(0, y);
+    for (int x = r.x0; x < r.x1; ++x) {
+      const bool inside = (e[0] + t.bias[0]) >= 0 && (e[1] + t.bias[1]) >= 0 &&
+                          (e[2] + t.bias[2]) >= 0;
+      if (inside) {
+        const float l1 = static_cast<float>(e[1]) * t.inv_area;
+        const float l2 = static_cast<float>(e[2]) * t.inv_area;
+        const float z = t.z.at(l1, l2);
+        if (!state.depth_test || compare(state.depth_func, z, depth_row[x])) {
+          const float q = t.inv_w.at(l1, l2);
+          const float w = 1.0f / q;
+          for (int i = 0; i < N; ++i) {
+            const auto u = static_cast<std::size_t>(i);
+            const float v = t.varyings[u].at(l1, l2);
+            frag.varyings[u] = t.perspective[u] ? v * w : v;
+          }
+          frag.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z, q};
+          glm::vec4 out{0, 0, 0, 1};
+          if (shader(frag, out)) {
+            if (state.depth_test && state.depth_write) depth_row[x] = z;
+            if (state.blend.enabled) out = blend(state.blend, out, to_vec4(color_row[x]));
+            const Rgba8 c = to_rgba8(out);
+            if (write_rgba) {
+              color_row[x] = c;
+            } else {
+              Rgba8& d = color_row[x];
+              if (state.color_mask[0]) d.r = c.r;
+              if (state.color_mask[1]) d.g = c.g;
+              if (state.color_mask[2]) d.b = c.b;
+              if (state.color_mask[3]) d.a = c.a;
+            }
+          }
+        }
+      }
+      for (int k = 0; k < 3; ++k) e[k] += t.a[k] * kSubpixel;
+    }
+  }
+}
+
+}  // namespace facet::pipeline

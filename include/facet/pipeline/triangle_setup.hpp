@@ -1,0 +1,135 @@
+// Triangle setup: a clipped triangle's window-space vertices become three edge functions in
+// fixed point (8 sub-pixel bits) with the top-left fill rule, a pixel bounding box, and the
+// plane equations of depth, 1/w and every varying.
+//
+// Edge k is the one opposite vertex k. With the vertices ordered counter-clockwise (y up),
+// E_k(p) = (v_{k+2} − v_{k+1}) × (p − v_{k+1}) is positive inside and E_k(v_k) is twice the
+// area, so λ_k = E_k / (2·area) are the barycentric coordinates of p. A pixel is covered when its
+// centre (x + ½, y + ½) has E_k > 0 for every edge, or E_k = 0 on a top or left edge: a left edge
+// runs downwards (counter-clockwise, y up), a top edge is horizontal and runs leftwards. This
+// makes triangles that share an edge cover each pixel along it exactly once.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "facet/pipeline/shader.hpp"
+
+namespace facet::pipeline {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int64_t kSubpixel = 1 << kSubpixelBits;
+
+// A vertex after the perspective division and the viewport transform.
+template <int N>
+struct WindowVertex {
+  double x = 0, y = 0;  // window coordinates, pixels
+  float z = 0;          // window depth, in the depth range
+  float inv_w = 1;      // 1 / clip w
+  std::array<float, N> varyings{};
+};
+
+// The pixels a setup may cover, [x0, x1) × [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const noexcept { return x0 >= x1 || y0 >= y1; }
+  PixelRect intersect(const PixelRect& r) const noexcept {
+    return {std::max(x0, r.x0), std::max(y0, r.y0), std::min(x1, r.x1), std::min(y1, r.y1)};
+  }
+};
+
+// f(λ1, λ2) = f0 + λ1·d1 + λ2·d2, the value of a linear quantity from vertex 0's value and the
+// differences to vertices 1 and 2.
+struct Plane {
+  float f0 = 0, d1 = 0, d2 = 0;
+  float at(float l1, float l2) const noexcept { return f0 + l1 * d1 + l2 * d2; }
+  static Plane through(float v0, float v1, float v2) noexcept { return {v0, v1 - v0, v2 - v0}; }
+};
+
+template <int N>
+struct TriangleSetup {
+  std::int64_t a[3], b[3], c[3];  // E_k(X, Y) = a_k·X + b_k·Y + c_k, X and Y in 1/256 pixel
+  std::int64_t bias[3];           // 0 on top-left edges, −1 elsewhere: covered iff E_k + bias ≥ 0
+  float inv_area = 0;             // 1 / E_k(v_k)
+  PixelRect bounds;
+  Plane z, inv_w;
+  std::array<Plane, N> varyings;
+  std::array<bool, N> perspective{};  // smooth varyings: interpolate v/w, then multiply by w
+  bool front_facing = true;
+};
+
+// ⌊n / d⌋ for d > 0.
+constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) noexcept {
+  return n >= 0 ? n / d : -((-n + d - 1) / d);
+}
+
+// Sets up the triangle; returns false for one with zero area or no pixel inside `clip`.
+// `provoking` (0..2) is the vertex whose values flat varyings take. `front_ccw` says which
+// winding is front-facing; the caller culls from front_facing.
+template <int N>
+bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const WindowVertex<N>& w2,
+                    int provoking, const VaryingLayout<N>& layout, bool front_ccw,
+                    const PixelRect& clip, TriangleSetup<N>& t) noexcept {
+  const WindowVertex<N>* v[3] = {&w0, &w1, &w2};
+  std::int64_t X[3], Y[3];
+  for (int k = 0; k < 3; ++k) {
+    X[k] = std::llround(v[k]->x * kSubpixel);
+    Y[k] = std::llround(v[k]->y * kSubpixel);
+  }
+  std::int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+  if (area == 0) return false;
+  t.front_facing = (area > 0) == front_ccw;
+  if (area < 0) {  // make it counter-clockwise
+    std::swap(v[1], v[2]);
+    std::swap(X[1], X[2]);
+    std::swap(Y[1], Y[2]);
+    if (provoking != 0) provoking = 3 - provoking;
+    area = -area;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const std::int64_t dx = X[j] - X[i], dy = Y[j] - Y[i];
+    t.a[k] = -dy;
+    t.b[k] = dx;
+    t.c[k] = dy * X[i] - dx * Y[i];
+    const bool top_left = dy < 0 || (dy == 0 && dx < 0);
+    t.bias[k] = top_left ? 0 : -1;
+  }
+  // Pixels whose centre lies within the vertices' extent.
+  const std::int64_t half = kSubpixel / 2;
+  const std::int64_t xmin = std::min({X[0], X[1], X[2]}), xmax = std::max({X[0], X[1], X[2]});
+  const std::int64_t ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
+  const PixelRect box{static_cast<int>(floor_div(xmin - half + kSubpixel - 1, kSubpixel)),
+                      static_cast<int>(floor_div(ymin - half + kSubpixel - 1, kSubpixel)),
+                      static_cast<int>(floor_div(xmax - half, kSubpixel)) + 1,
+                      static_cast<int>(floor_div(ymax - half, kSubpixel)) + 1};
+  t.bounds = box.intersect(clip);
+  if (t.bounds.empty()) return false;
+  t.inv_area = 1.0f / static_cast<float>(area);
+  t.z = Plane::through(v[0]->z, v[1]->z, v[2]->z);
+  t.inv_w = Plane::through(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w);
+  for (int i = 0; i < N; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    switch (layout.modes[u]) {
+      case Interpolation::kSmooth:
+        t.varyings[u] = Plane::through(v[0]->varyings[u] * v[0]->inv_w,
+                                       v[1]->varyings[u] * v[1]->inv_w,
+                                       v[2]->varyings[u] * v[2]->inv_w);
+        t.perspective[u] = true;
+        break;
+      case Interpolation::kNoPerspective:
+        t.varyings[u] = Plane::through(v[0]->varyings[u], v[1]->varyings[u], v[2]->varyings[u]);
+        t.perspective[u] = false;
+        break;
+      case Interpolation::kFlat:
+        t.varyings[u] = {v[provoking]->varyings[u], 0, 0};
+        t.perspective[u] = false;
+        break;
+    }
+  }
+  return true;
+}
+
+}  // namespace facet::pipeline

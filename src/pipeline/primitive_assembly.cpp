@@ -1,0 +1,67 @@
+// The vertex orders of each primitive type.
+#include "facet/pipeline/primitive_assembly.hpp"
+
+namespace facet::pipeline {
+namespace {
+
+void assemble_run(Primitive primitive, std::span<const std::uint32_t> v, bool last,
+                  std::vector<AssembledTriangle>& out) {
+  const std::size_t n = v.size();
+  auto emit = [&](std::size_t a, std::size_t b, std::size_t c, std::uint8_t provoking) {
+    out.push_back({{v[a], v[b], v[c]}, provoking});
+  };
+  switch (primitive) {
+    case Primitive::kTriangles:
+      for (std::size_t i = 0; i + 2 < n; i += 3) emit(i, i + 1, i + 2, last ? 2 : 0);
+      return;
+    case Primitive::kTriangleStrip:
+      // Triangle i is (i, i+1, i+2), with the first two swapped when i is odd; its provoking
+      // vertex is i+2 (last) or i (first).
+      for (std::size_t i = 0; i + 2 < n; ++i) {
+        if (i % 2 == 0)
+          emit(i, i + 1, i + 2, last ? 2 : 0);
+        else
+          emit(i + 1, i, i + 2, last ? 2 : 1);
+      }
+      return;
+    case Primitive::kTriangleFan:
+      for (std::size_t i = 1; i + 1 < n; ++i) emit(0, i, i + 1, last ? 2 : 1);
+      return;
+    case Primitive::kQuads:
+      // A quad's provoking vertex is its last under either convention (GL 1.x), so it is split
+      // along its 1–3 diagonal, which both halves share with that vertex.
+      for (std::size_t i = 0; i + 3 < n; i += 4) {
+        emit(i, i + 1, i + 3, 2);
+        emit(i + 1, i + 2, i + 3, 2);
+      }
+      return;
+    case Primitive::kQuadStrip:
+      // Quad i is 2i, 2i+1, 2i+3, 2i+2; its provoking vertex is 2i+3.
+      for (std::size_t i = 0; i + 3 < n; i += 2) {
+        emit(i, i + 1, i + 3, last ? 2 : 0);
+        emit(i, i + 3, i + 2, last ? 1 : 0);
+      }
+      return;
+    case Primitive::kPolygon:
+      // A convex polygon as a fan; flat shading takes its first vertex.
+      for (std::size_t i = 1; i + 1 < n; ++i) emit(0, i, i + 1, 0);
+      return;
+  }
+}
+
+}  // namespace
+
+void assemble_triangles(Primitive primitive, std::span<const std::uint32_t> indices,
+                        std::optional<std::uint32_t> restart, ProvokingVertex provoking,
+                        std::vector<AssembledTriangle>& out) {
+  const bool last = provoking == ProvokingVertex::kLast;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= indices.size(); ++i) {
+    if (i == indices.size() || (restart && indices[i] == *restart)) {
+      assemble_run(primitive, indices.subspan(start, i - start), last, out);
+      start = i + 1;
+    }
+  }
+}
+
+}  // namespace facet::pipeline
