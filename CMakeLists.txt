@@ -26,6 +26,9 @@ add_subdirectory(src/raster)
 add_subdirectory(src/clip)
 add_subdirectory(src/xform)
 add_subdirectory(src/pipeline)
+add_subdirectory(src/geom)
+add_subdirectory(src/proc)
+add_subdirectory(src/scene)
 
 add_subdirectory(apps/facet)
 

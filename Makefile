@@ -24,7 +24,7 @@ build: configure
 
 run: build
 	@mkdir -p out
-	@$(FACET) demo -o out/default.png
+	@$(FACET) render -o out/default.png
 
 test: build
 	@ctest --preset $(PRESET) -j $(JOBS)

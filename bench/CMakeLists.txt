@@ -15,3 +15,9 @@ add_executable(facet_raster_bench raster_bench.cpp)
 target_link_libraries(facet_raster_bench PRIVATE facet::raster facet_cairo_reference benchmark::benchmark
                                                  benchmark::benchmark_main)
 facet_set_warnings(facet_raster_bench)
+
+# The peer program of `facet bench triangles`: the same workload through Mesa's OSMesa.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_executable(facet_osmesa_bench osmesa_triangles.cpp)
+target_link_libraries(facet_osmesa_bench PRIVATE facet_cli PkgConfig::OSMESA)
+facet_set_warnings(facet_osmesa_bench)

@@ -14,8 +14,8 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # reference implementations the tests compare against: Clipper (polygon clipping), Cairo
-  # (2D fills and strokes)
-  libpolyclipping-dev libcairo2-dev
+  # (2D fills and strokes), Mesa's OSMesa (the 3D pipeline)
+  libpolyclipping-dev libcairo2-dev libosmesa6-dev
   # make format
   clang-format
 )

@@ -3,11 +3,15 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
 # Everything but main(), so the tests can run the CLI in-process.
 add_library(facet_cli STATIC
   cli.cpp
+  bench/triangle_bench.cpp
+  bench/triangle_workload.cpp
+  commands/bench.cpp
   commands/convert.cpp
   commands/demo.cpp
   commands/draw.cpp
   commands/info.cpp
   commands/options.cpp
+  commands/render.cpp
   commands/matrix_text.cpp
   commands/trace_clip.cpp
   commands/trace_color.cpp
@@ -25,7 +29,7 @@ add_library(facet_cli STATIC
   demos/painter.cpp
   demos/rgb_cube.cpp)
 target_include_directories(facet_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(facet_cli PUBLIC facet::core facet::raster facet::clip facet::xform CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(facet_cli PUBLIC facet::core facet::raster facet::clip facet::xform facet::scene CLI11::CLI11 nlohmann_json::nlohmann_json)
 facet_set_warnings(facet_cli)
 
 add_executable(facet main.cpp)

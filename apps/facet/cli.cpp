@@ -17,10 +17,12 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   app.set_version_flag("--version", std::string("facet ") + kVersion);
   app.require_subcommand(1);
   app.fallthrough(false);
+  add_bench_command(app, context);
   add_convert_command(app, context);
   add_demo_command(app, context);
   add_draw_command(app, context);
   add_info_command(app, context);
+  add_render_command(app, context);
   add_trace_command(app, context);
 
   try {

@@ -3,8 +3,7 @@
 
 namespace facet::pipeline {
 
-Renderer::Renderer(int threads)
-    : pool_(threads < 0 ? ThreadPool::hardware_threads() : threads) {}
+Renderer::Renderer(int threads) : pool_(threads < 0 ? ThreadPool::hardware_threads() : threads) {}
 
 PixelRect Renderer::target_rect(const Framebuffer& fb) const noexcept {
   PixelRect r{0, 0, fb.width(), fb.height()};

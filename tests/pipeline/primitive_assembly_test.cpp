@@ -37,12 +37,12 @@ TEST(PrimitiveAssembly, ListsStripsAndFans) {
 }
 
 TEST(PrimitiveAssembly, ProvokingVertexConventions) {
-  const auto strip = assemble(Primitive::kTriangleStrip, {0, 1, 2, 3}, std::nullopt,
-                              ProvokingVertex::kFirst);
+  const auto strip =
+      assemble(Primitive::kTriangleStrip, {0, 1, 2, 3}, std::nullopt, ProvokingVertex::kFirst);
   EXPECT_EQ(strip[0].v[strip[0].provoking], 0u);
   EXPECT_EQ(strip[1].v[strip[1].provoking], 1u);
-  const auto fan = assemble(Primitive::kTriangleFan, {0, 1, 2, 3}, std::nullopt,
-                            ProvokingVertex::kFirst);
+  const auto fan =
+      assemble(Primitive::kTriangleFan, {0, 1, 2, 3}, std::nullopt, ProvokingVertex::kFirst);
   EXPECT_EQ(fan[1].v[fan[1].provoking], 2u);
 }
 

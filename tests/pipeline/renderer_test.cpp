@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "facet/core/error.hpp"
 #include "facet/core/image_compare.hpp"
@@ -88,7 +88,8 @@ TEST(Renderer, CoversExactlyThePixelCentresInside) {
 
 // Additive blending counts how often each pixel is drawn.
 void count_by_blending(Renderer& r) {
-  r.state().blend = {true, BlendFactor::kOne, BlendFactor::kOne, BlendFactor::kOne, BlendFactor::kOne};
+  r.state().blend = {true, BlendFactor::kOne, BlendFactor::kOne, BlendFactor::kOne,
+                     BlendFactor::kOne};
 }
 
 TEST(Renderer, SharedEdgesAreDrawnOnce) {
@@ -176,7 +177,7 @@ TEST(Renderer, DepthTestKeepsTheNearestWhateverTheOrder) {
     r.state().depth_test = true;
     draw(r, fb, near_first ? near : far);
     draw(r, fb, near_first ? far : near);
-    EXPECT_EQ(fb.color()(5, 10), (Rgba8{255, 0, 0, 255}));  // both cover it; near wins
+    EXPECT_EQ(fb.color()(5, 10), (Rgba8{255, 0, 0, 255}));   // both cover it; near wins
     EXPECT_EQ(fb.color()(28, 20), (Rgba8{0, 0, 255, 255}));  // only the far one
     EXPECT_FLOAT_EQ(fb.depth()(5, 10), 0.25f);               // window depth of z = −0.5
   }
@@ -212,7 +213,7 @@ TEST(Renderer, TrianglesCrossingTheNearPlane) {
   auto at = [&](float x, float z) { return proj * view * glm::vec4(x, 0, z, 1); };
   const glm::vec4 white{1, 1, 1, 1};
   // From 10 units behind the eye to 1000 in front (beyond the far plane too).
-  const std::vector<ColoredVertex> ground = {{at(-1000, 10), white}, {at(1000, 10), white},
+  const std::vector<ColoredVertex> ground = {{at(-1000, 10), white},   {at(1000, 10), white},
                                              {at(1000, -1000), white}, {at(-1000, 10), white},
                                              {at(1000, -1000), white}, {at(-1000, -1000), white}};
   Framebuffer fb(64, 64);
@@ -223,7 +224,8 @@ TEST(Renderer, TrianglesCrossingTheNearPlane) {
   // image of z = −100, i.e. window y < 32·(1 − 0.01) = 31.68: rows 0 … 31 have centres below.
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
-      ASSERT_EQ(fb.color()(x, y).r, y <= 30 ? 255 : (y >= 32 ? 0 : fb.color()(x, y).r)) << x << "," << y;
+      ASSERT_EQ(fb.color()(x, y).r, y <= 30 ? 255 : (y >= 32 ? 0 : fb.color()(x, y).r))
+          << x << "," << y;
     }
   }
 }
@@ -236,15 +238,17 @@ TEST(Renderer, SmoothVaryingsArePerspectiveCorrect) {
     return ColoredVertex{proj * glm::vec4(x, y, z, 1), {-z, 0, 0, 1}};
   };
   // A floor at y = −1 from z = −1 to z = −20.
-  const std::vector<ColoredVertex> floor = {vertex(-30, -1, -1), vertex(30, -1, -1), vertex(30, -1, -20),
-                                            vertex(-30, -1, -1), vertex(30, -1, -20), vertex(-30, -1, -20)};
+  const std::vector<ColoredVertex> floor = {vertex(-30, -1, -1), vertex(30, -1, -1),
+                                            vertex(30, -1, -20), vertex(-30, -1, -1),
+                                            vertex(30, -1, -20), vertex(-30, -1, -20)};
   Framebuffer fb(32, 32);
   float depth_seen[32] = {};
   Renderer r(0);
   DrawCall<ColoredVertex> call;
   call.vertices = floor;
   r.draw(fb, call, pass_through, [&](const Fragment<4>& f, glm::vec4& color) {
-    if (static_cast<int>(f.frag_coord.x) == 16) depth_seen[static_cast<int>(f.frag_coord.y)] = f.varyings[0];
+    if (static_cast<int>(f.frag_coord.x) == 16)
+      depth_seen[static_cast<int>(f.frag_coord.y)] = f.varyings[0];
     color = glm::vec4(1);
     return true;
   });
@@ -270,8 +274,8 @@ TEST(Renderer, FlatShadingUsesTheProvokingVertex) {
     VaryingLayout<4> flat;
     flat.modes.fill(Interpolation::kFlat);
     r.draw(fb, call, pass_through, vertex_color, flat);
-    EXPECT_EQ(fb.color()(2, 2), pv == ProvokingVertex::kLast ? (Rgba8{0, 0, 255, 255})
-                                                             : (Rgba8{255, 0, 0, 255}));
+    EXPECT_EQ(fb.color()(2, 2),
+              pv == ProvokingVertex::kLast ? (Rgba8{0, 0, 255, 255}) : (Rgba8{255, 0, 0, 255}));
   }
 }
 
@@ -286,16 +290,22 @@ TEST(Renderer, BlendEquationsAndFactors) {
   EXPECT_FLOAT_EQ(blend(b, s, d).b, 1.0f * 0.5f - 0.2f * 0.5f);
   b.rgb = BlendEquation::kMin;
   EXPECT_FLOAT_EQ(blend(b, s, d).g, 0.4f);
-  b = {true, BlendFactor::kConstantColor, BlendFactor::kOne, BlendFactor::kOne, BlendFactor::kOne,
-       BlendEquation::kAdd, BlendEquation::kAdd, {0.5f, 0.5f, 0.5f, 0.5f}};
+  b = {true,
+       BlendFactor::kConstantColor,
+       BlendFactor::kOne,
+       BlendFactor::kOne,
+       BlendFactor::kOne,
+       BlendEquation::kAdd,
+       BlendEquation::kAdd,
+       {0.5f, 0.5f, 0.5f, 0.5f}};
   EXPECT_FLOAT_EQ(blend(b, s, d).r, 0.6f);  // 0.8·0.5 + 0.2
   b.src_rgb = BlendFactor::kSrcAlphaSaturate;
   EXPECT_FLOAT_EQ(blend(b, s, d).r, 0.2f);  // min(0.5, 1 − 1) = 0
 }
 
 TEST(Renderer, ViewportAndScissorBoundTheImage) {
-  const std::vector<ColoredVertex> big = {{{-3, -3, 0, 1}, {1, 1, 1, 1}}, {{3, -3, 0, 1}, {1, 1, 1, 1}},
-                                          {{0, 3, 0, 1}, {1, 1, 1, 1}}};
+  const std::vector<ColoredVertex> big = {
+      {{-3, -3, 0, 1}, {1, 1, 1, 1}}, {{3, -3, 0, 1}, {1, 1, 1, 1}}, {{0, 3, 0, 1}, {1, 1, 1, 1}}};
   Framebuffer fb(40, 40);
   fb.clear_color({0, 0, 0, 1});
   Renderer r(1);
@@ -317,17 +327,17 @@ TEST(Renderer, BadInput) {
   Framebuffer fb(8, 8);
   fb.clear_color({0, 0, 0, 1});
   Renderer r(0);
-  const std::vector<ColoredVertex> v = {{{0, 0, 0, 1}, {1, 1, 1, 1}}, {{1, 0, 0, 1}, {1, 1, 1, 1}},
-                                        {{0, 1, 0, 1}, {1, 1, 1, 1}}};
+  const std::vector<ColoredVertex> v = {
+      {{0, 0, 0, 1}, {1, 1, 1, 1}}, {{1, 0, 0, 1}, {1, 1, 1, 1}}, {{0, 1, 0, 1}, {1, 1, 1, 1}}};
   const std::vector<std::uint32_t> bad = {0, 1, 3};
   DrawCall<ColoredVertex> call;
   call.vertices = v;
   call.indices = bad;
   EXPECT_THROW(r.draw(fb, call, pass_through, vertex_color), Error);
   // Non-finite and degenerate triangles are dropped.
-  const std::vector<ColoredVertex> nan = {{{NAN, 0, 0, 1}, {1, 1, 1, 1}}, v[1], v[2],
-                                          v[0], v[0], v[1],
-                                          {{1e30f, 0, 0, 1}, {1, 1, 1, 1}}, v[1], v[2]};
+  const std::vector<ColoredVertex> nan = {
+      {{NAN, 0, 0, 1}, {1, 1, 1, 1}},   v[1], v[2], v[0], v[0], v[1],
+      {{1e30f, 0, 0, 1}, {1, 1, 1, 1}}, v[1], v[2]};
   call.vertices = nan;
   call.indices = {};
   EXPECT_NO_THROW(r.draw(fb, call, pass_through, vertex_color));

@@ -16,10 +16,12 @@ struct Context {
   std::function<void()> action;  // set by the chosen subcommand's callback
 };
 
+void add_bench_command(CLI::App& app, Context& context);
 void add_convert_command(CLI::App& app, Context& context);
 void add_demo_command(CLI::App& app, Context& context);
 void add_draw_command(CLI::App& app, Context& context);
 void add_info_command(CLI::App& app, Context& context);
+void add_render_command(CLI::App& app, Context& context);
 void add_trace_command(CLI::App& app, Context& context);
 
 // Subcommands of `trace`, each in its own file.

@@ -12,14 +12,22 @@ namespace facet::pipeline {
 
 inline bool compare(CompareFunc f, float incoming, float stored) noexcept {
   switch (f) {
-    case CompareFunc::kNever: return false;
-    case CompareFunc::kLess: return incoming < stored;
-    case CompareFunc::kEqual: return incoming == stored;
-    case CompareFunc::kLessEqual: return incoming <= stored;
-    case CompareFunc::kGreater: return incoming > stored;
-    case CompareFunc::kNotEqual: return incoming != stored;
-    case CompareFunc::kGreaterEqual: return incoming >= stored;
-    case CompareFunc::kAlways: return true;
+    case CompareFunc::kNever:
+      return false;
+    case CompareFunc::kLess:
+      return incoming < stored;
+    case CompareFunc::kEqual:
+      return incoming == stored;
+    case CompareFunc::kLessEqual:
+      return incoming <= stored;
+    case CompareFunc::kGreater:
+      return incoming > stored;
+    case CompareFunc::kNotEqual:
+      return incoming != stored;
+    case CompareFunc::kGreaterEqual:
+      return incoming >= stored;
+    case CompareFunc::kAlways:
+      return true;
   }
   return false;
 }
@@ -27,20 +35,34 @@ inline bool compare(CompareFunc f, float incoming, float stored) noexcept {
 // The factor as an RGBA weight, given source s, destination d and the constant colour c.
 inline glm::vec4 blend_factor(BlendFactor f, glm::vec4 s, glm::vec4 d, glm::vec4 c) noexcept {
   switch (f) {
-    case BlendFactor::kZero: return glm::vec4(0);
-    case BlendFactor::kOne: return glm::vec4(1);
-    case BlendFactor::kSrcColor: return s;
-    case BlendFactor::kOneMinusSrcColor: return glm::vec4(1) - s;
-    case BlendFactor::kDstColor: return d;
-    case BlendFactor::kOneMinusDstColor: return glm::vec4(1) - d;
-    case BlendFactor::kSrcAlpha: return glm::vec4(s.a);
-    case BlendFactor::kOneMinusSrcAlpha: return glm::vec4(1 - s.a);
-    case BlendFactor::kDstAlpha: return glm::vec4(d.a);
-    case BlendFactor::kOneMinusDstAlpha: return glm::vec4(1 - d.a);
-    case BlendFactor::kConstantColor: return c;
-    case BlendFactor::kOneMinusConstantColor: return glm::vec4(1) - c;
-    case BlendFactor::kConstantAlpha: return glm::vec4(c.a);
-    case BlendFactor::kOneMinusConstantAlpha: return glm::vec4(1 - c.a);
+    case BlendFactor::kZero:
+      return glm::vec4(0);
+    case BlendFactor::kOne:
+      return glm::vec4(1);
+    case BlendFactor::kSrcColor:
+      return s;
+    case BlendFactor::kOneMinusSrcColor:
+      return glm::vec4(1) - s;
+    case BlendFactor::kDstColor:
+      return d;
+    case BlendFactor::kOneMinusDstColor:
+      return glm::vec4(1) - d;
+    case BlendFactor::kSrcAlpha:
+      return glm::vec4(s.a);
+    case BlendFactor::kOneMinusSrcAlpha:
+      return glm::vec4(1 - s.a);
+    case BlendFactor::kDstAlpha:
+      return glm::vec4(d.a);
+    case BlendFactor::kOneMinusDstAlpha:
+      return glm::vec4(1 - d.a);
+    case BlendFactor::kConstantColor:
+      return c;
+    case BlendFactor::kOneMinusConstantColor:
+      return glm::vec4(1) - c;
+    case BlendFactor::kConstantAlpha:
+      return glm::vec4(c.a);
+    case BlendFactor::kOneMinusConstantAlpha:
+      return glm::vec4(1 - c.a);
     case BlendFactor::kSrcAlphaSaturate: {
       const float f_rgb = glm::min(s.a, 1 - d.a);
       return {f_rgb, f_rgb, f_rgb, 1};
@@ -52,11 +74,16 @@ inline glm::vec4 blend_factor(BlendFactor f, glm::vec4 s, glm::vec4 d, glm::vec4
 inline glm::vec4 blend_equation(BlendEquation e, glm::vec4 s, glm::vec4 sf, glm::vec4 d,
                                 glm::vec4 df) noexcept {
   switch (e) {
-    case BlendEquation::kAdd: return s * sf + d * df;
-    case BlendEquation::kSubtract: return s * sf - d * df;
-    case BlendEquation::kReverseSubtract: return d * df - s * sf;
-    case BlendEquation::kMin: return glm::min(s, d);  // factors are ignored, as in GL
-    case BlendEquation::kMax: return glm::max(s, d);
+    case BlendEquation::kAdd:
+      return s * sf + d * df;
+    case BlendEquation::kSubtract:
+      return s * sf - d * df;
+    case BlendEquation::kReverseSubtract:
+      return d * df - s * sf;
+    case BlendEquation::kMin:
+      return glm::min(s, d);  // factors are ignored, as in GL
+    case BlendEquation::kMax:
+      return glm::max(s, d);
   }
   return s;
 }
@@ -65,8 +92,8 @@ inline glm::vec4 blend_equation(BlendEquation e, glm::vec4 s, glm::vec4 sf, glm:
 inline glm::vec4 blend(const BlendState& b, glm::vec4 s, glm::vec4 d) noexcept {
   const glm::vec4 rgb = blend_equation(b.rgb, s, blend_factor(b.src_rgb, s, d, b.constant), d,
                                        blend_factor(b.dst_rgb, s, d, b.constant));
-  const glm::vec4 alpha = blend_equation(b.alpha, s, blend_factor(b.src_alpha, s, d, b.constant),
-                                         d, blend_factor(b.dst_alpha, s, d, b.constant));
+  const glm::vec4 alpha = blend_equation(b.alpha, s, blend_factor(b.src_alpha, s, d, b.constant), d,
+                                         blend_factor(b.dst_alpha, s, d, b.constant));
   return glm::clamp(glm::vec4(rgb.r, rgb.g, rgb.b, alpha.a), 0.0f, 1.0f);
 }
 

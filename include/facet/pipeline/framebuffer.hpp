@@ -29,7 +29,15 @@ class Framebuffer {
 };
 
 // A colour in [0, 1] as 8-bit RGBA (rounded, clamped), and back.
-Rgba8 to_rgba8(glm::vec4 c) noexcept;
-glm::vec4 to_vec4(Rgba8 c) noexcept;
+inline Rgba8 to_rgba8(glm::vec4 c) noexcept {
+  auto u8 = [](float v) {
+    v = v < 0 ? 0 : (v > 1 ? 1 : v);
+    return static_cast<std::uint8_t>(v * 255.0f + 0.5f);
+  };
+  return {u8(c.r), u8(c.g), u8(c.b), u8(c.a)};
+}
+inline glm::vec4 to_vec4(Rgba8 c) noexcept {
+  return glm::vec4(c.r, c.g, c.b, c.a) * (1.0f / 255.0f);
+}
 
 }  // namespace facet::pipeline

@@ -14,8 +14,12 @@
 namespace facet::pipeline {
 
 enum class Primitive {
-  kTriangles, kTriangleStrip, kTriangleFan,
-  kQuads, kQuadStrip, kPolygon,
+  kTriangles,
+  kTriangleStrip,
+  kTriangleFan,
+  kQuads,
+  kQuadStrip,
+  kPolygon,
 };
 
 struct AssembledTriangle {

@@ -9,17 +9,36 @@
 
 namespace facet::pipeline {
 
-enum class CompareFunc { kNever, kLess, kEqual, kLessEqual, kGreater, kNotEqual, kGreaterEqual, kAlways };
+enum class CompareFunc {
+  kNever,
+  kLess,
+  kEqual,
+  kLessEqual,
+  kGreater,
+  kNotEqual,
+  kGreaterEqual,
+  kAlways
+};
 enum class CullMode { kNone, kFront, kBack, kFrontAndBack };
 enum class FrontFace { kCounterClockwise, kClockwise };
 // Which vertex of a primitive gives flat-shaded varyings (GL's default is the last).
 enum class ProvokingVertex { kFirst, kLast };
 
 enum class BlendFactor {
-  kZero, kOne,
-  kSrcColor, kOneMinusSrcColor, kDstColor, kOneMinusDstColor,
-  kSrcAlpha, kOneMinusSrcAlpha, kDstAlpha, kOneMinusDstAlpha,
-  kConstantColor, kOneMinusConstantColor, kConstantAlpha, kOneMinusConstantAlpha,
+  kZero,
+  kOne,
+  kSrcColor,
+  kOneMinusSrcColor,
+  kDstColor,
+  kOneMinusDstColor,
+  kSrcAlpha,
+  kOneMinusSrcAlpha,
+  kDstAlpha,
+  kOneMinusDstAlpha,
+  kConstantColor,
+  kOneMinusConstantColor,
+  kConstantAlpha,
+  kOneMinusConstantAlpha,
   kSrcAlphaSaturate,
 };
 enum class BlendEquation { kAdd, kSubtract, kReverseSubtract, kMin, kMax };

@@ -58,7 +58,8 @@ auto shade(VS& vs, const Vertex& v, int instance) {
 }
 
 template <typename VS, typename Vertex>
-using ShadedOf = std::remove_cvref_t<decltype(shade(std::declval<VS&>(), std::declval<const Vertex&>(), 0))>;
+using ShadedOf =
+    std::remove_cvref_t<decltype(shade(std::declval<VS&>(), std::declval<const Vertex&>(), 0))>;
 
 }  // namespace detail
 
@@ -98,10 +99,9 @@ class Renderer {
 };
 
 template <typename Vertex, typename VS, typename FS>
-void Renderer::draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_shader,
-                    FS&& fragment_shader,
-                    const VaryingLayout<detail::ShadedVertexSize<detail::ShadedOf<VS, Vertex>>::value>&
-                        layout) {
+void Renderer::draw(
+    Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_shader, FS&& fragment_shader,
+    const VaryingLayout<detail::ShadedVertexSize<detail::ShadedOf<VS, Vertex>>::value>& layout) {
   using Shaded = detail::ShadedOf<VS, Vertex>;
   constexpr int N = detail::ShadedVertexSize<Shaded>::value;
   if (call.instances < 0) throw_invalid_argument("instances", call.instances, "must be ≥ 0");
@@ -123,9 +123,10 @@ void Renderer::draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_s
   if (triangles_.empty() || call.instances == 0) return;
 
   const RenderState& s = state_;
-  const Viewport vp = s.viewport.width > 0 && s.viewport.height > 0
-                          ? s.viewport
-                          : Viewport{0, 0, fb.width(), fb.height(), s.viewport.near, s.viewport.far};
+  const Viewport vp =
+      s.viewport.width > 0 && s.viewport.height > 0
+          ? s.viewport
+          : Viewport{0, 0, fb.width(), fb.height(), s.viewport.near, s.viewport.far};
   // Nothing is drawn outside the viewport (the guard band only spares clipping work), the
   // scissor rectangle or the framebuffer.
   const PixelRect target =
@@ -163,28 +164,41 @@ void Renderer::draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_s
   const bool front_ccw = s.front_face == FrontFace::kCounterClockwise;
   auto culled = [&](bool front) {
     switch (s.cull) {
-      case CullMode::kNone: return false;
-      case CullMode::kFront: return front;
-      case CullMode::kBack: return !front;
-      case CullMode::kFrontAndBack: return true;
+      case CullMode::kNone:
+        return false;
+      case CullMode::kFront:
+        return front;
+      case CullMode::kBack:
+        return !front;
+      case CullMode::kFrontAndBack:
+        return true;
     }
     return false;
   };
 
-  std::vector<TriangleSetup<N>> setups;
+  // Storage kept from one draw to the next (per thread, per varying count): allocating it anew
+  // each draw costs page faults on every frame.
+  // (A thread_local is named through a reference, so that the worker threads' lambdas see the
+  // calling thread's storage rather than their own.)
+  thread_local std::vector<TriangleSetup<N>> setup_storage;
+  std::vector<TriangleSetup<N>>& setups = setup_storage;
+  setups.clear();
   auto flush = [&] {
     if (setups.empty()) return;
     if (reference_) {
-      for (const TriangleSetup<N>& t : setups) rasterize_triangle(t, target, s, fb, fragment_shader);
+      for (const TriangleSetup<N>& t : setups)
+        rasterize_triangle(t, target, s, fb, fragment_shader);
     } else {
-      for (std::size_t i = 0; i < setups.size(); ++i) bins_.add(static_cast<std::uint32_t>(i), setups[i].bounds);
+      for (std::size_t i = 0; i < setups.size(); ++i)
+        bins_.add(static_cast<std::uint32_t>(i), setups[i].bounds);
       const std::vector<std::uint32_t>& tiles = bins_.occupied();
       pool_.run(tiles.size(), [&](std::size_t task, int) {
         const std::uint32_t tile = tiles[task];
         const PixelRect rect = bins_.tile_rect(tile).intersect(target);
         // Each worker has its own copy of the shader, so shaders may keep per-fragment state.
         auto shader = fragment_shader;
-        for (std::uint32_t i : bins_.triangles(tile)) rasterize_triangle(setups[i], rect, s, fb, shader);
+        for (std::uint32_t i : bins_.triangles(tile))
+          rasterize_triangle(setups[i], rect, s, fb, shader);
       });
       bins_.clear();
     }
@@ -192,11 +206,14 @@ void Renderer::draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_s
   };
   bins_.reset(fb.width(), fb.height());
 
-  std::vector<Shaded> shaded(call.vertices.size());
+  thread_local std::vector<Shaded> shaded_storage;
+  std::vector<Shaded>& shaded = shaded_storage;
+  shaded.resize(call.vertices.size());
   for (int instance = 0; instance < call.instances; ++instance) {
     pool_.parallel_for(0, shaded.size(), 1024, [&](std::size_t lo, std::size_t hi) {
       auto vs = vertex_shader;
-      for (std::size_t i = lo; i < hi; ++i) shaded[i] = detail::shade(vs, call.vertices[i], instance);
+      for (std::size_t i = lo; i < hi; ++i)
+        shaded[i] = detail::shade(vs, call.vertices[i], instance);
     });
     for (const AssembledTriangle& tri : triangles_) {
       const Shaded* v[3] = {&shaded[tri.v[0]], &shaded[tri.v[1]], &shaded[tri.v[2]]};
@@ -205,7 +222,8 @@ void Renderer::draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_s
         const glm::vec4 p = guard_position(*v[k]);
         codes[k] = clip::clip_outcode(p);
         if (!(clip::plane_distance(p, 6) >= 0)) codes[k] |= 64;  // w below ε (or NaN)
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w))
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+            !std::isfinite(p.w))
           codes[k] = 0xFF;
       }
       if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) continue;  // culled: not finite
@@ -231,7 +249,8 @@ void Renderer::draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_s
       for (int i = 0; i < N; ++i) {
         const auto u = static_cast<std::size_t>(i);
         if (layout.modes[u] != Interpolation::kFlat) continue;
-        for (int k = 0; k < 3; ++k) poly.vertices[static_cast<std::size_t>(k)].varyings[u] = v[tri.provoking]->varyings[u];
+        for (int k = 0; k < 3; ++k)
+          poly.vertices[static_cast<std::size_t>(k)].varyings[u] = v[tri.provoking]->varyings[u];
       }
       const int n = clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp);
       for (int k = 1; k + 1 < n; ++k) {

@@ -19,7 +19,9 @@ class TileBins {
   void add(std::uint32_t triangle, const PixelRect& bounds);
   // The tiles that hold at least one triangle, in order.
   const std::vector<std::uint32_t>& occupied() const noexcept { return occupied_; }
-  std::span<const std::uint32_t> triangles(std::uint32_t tile) const noexcept { return bins_[tile]; }
+  std::span<const std::uint32_t> triangles(std::uint32_t tile) const noexcept {
+    return bins_[tile];
+  }
   PixelRect tile_rect(std::uint32_t tile) const noexcept;
   void clear();
 

@@ -24,8 +24,8 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
   const std::int64_t px0 = r.x0 * kSubpixel + half;
   ImageRgba8& color = fb.color();
   DepthImage& depth = fb.depth();
-  const bool write_rgba = state.color_mask[0] && state.color_mask[1] && state.color_mask[2] &&
-                          state.color_mask[3];
+  const bool write_rgba =
+      state.color_mask[0] && state.color_mask[1] && state.color_mask[2] && state.color_mask[3];
   Fragment<N> frag;
   frag.front_facing = t.front_facing;
   for (int y = r.y0; y < r.y1; ++y) {
@@ -35,8 +35,8 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
     Rgba8* color_row = &color(0, y);
     float* depth_row = &depth(0, y);
     for (int x = r.x0; x < r.x1; ++x) {
-      const bool inside = (e[0] + t.bias[0]) >= 0 && (e[1] + t.bias[1]) >= 0 &&
-                          (e[2] + t.bias[2]) >= 0;
+      const bool inside =
+          (e[0] + t.bias[0]) >= 0 && (e[1] + t.bias[1]) >= 0 && (e[2] + t.bias[2]) >= 0;
       if (inside) {
         const float l1 = static_cast<float>(e[1]) * t.inv_area;
         const float l2 = static_cast<float>(e[2]) * t.inv_area;

@@ -51,8 +51,8 @@ struct Plane {
 template <int N>
 struct TriangleSetup {
   std::int64_t a[3], b[3], c[3];  // E_k(X, Y) = a_k·X + b_k·Y + c_k, X and Y in 1/256 pixel
-  std::int64_t bias[3];           // 0 on top-left edges, −1 elsewhere: covered iff E_k + bias ≥ 0
-  float inv_area = 0;             // 1 / E_k(v_k)
+  std::int64_t bias[3];  // 0 on top-left edges, −1 elsewhere: covered iff E_k + bias ≥ 0
+  float inv_area = 0;    // 1 / E_k(v_k)
   PixelRect bounds;
   Plane z, inv_w;
   std::array<Plane, N> varyings;
@@ -114,9 +114,9 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
     const auto u = static_cast<std::size_t>(i);
     switch (layout.modes[u]) {
       case Interpolation::kSmooth:
-        t.varyings[u] = Plane::through(v[0]->varyings[u] * v[0]->inv_w,
-                                       v[1]->varyings[u] * v[1]->inv_w,
-                                       v[2]->varyings[u] * v[2]->inv_w);
+        t.varyings[u] =
+            Plane::through(v[0]->varyings[u] * v[0]->inv_w, v[1]->varyings[u] * v[1]->inv_w,
+                           v[2]->varyings[u] * v[2]->inv_w);
         t.perspective[u] = true;
         break;
       case Interpolation::kNoPerspective:

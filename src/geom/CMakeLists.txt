@@ -1,0 +1,6 @@
+facet_add_module(geom
+  SOURCES
+    builtin_meshes.cpp
+    mesh.cpp
+    obj_reader.cpp
+  DEPS facet::core)

@@ -1,0 +1,4 @@
+facet_add_module(proc
+  SOURCES
+    sierpinski_gasket.cpp
+  DEPS facet::geom)

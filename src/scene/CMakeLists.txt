@@ -1,0 +1,7 @@
+facet_add_module(scene
+  SOURCES
+    scene.cpp
+    scene_file.cpp
+    scene_renderer.cpp
+  DEPS facet::pipeline facet::geom facet::proc
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)

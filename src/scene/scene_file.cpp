@@ -1,0 +1,288 @@
+// Parsing the JSON scene format into a Scene.
+#include "facet/scene/scene_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
+
+#include "facet/core/error.hpp"
+#include "facet/core/file_io.hpp"
+#include "facet/core/image_limits.hpp"
+#include "facet/geom/builtin_meshes.hpp"
+#include "facet/geom/obj_reader.hpp"
+#include "facet/proc/sierpinski_gasket.hpp"
+
+namespace facet::scene {
+namespace {
+
+using nlohmann::json;
+
+// Reads values out of the JSON tree, naming the member path in every error.
+class Reader {
+ public:
+  Reader(std::string name, std::string base_dir) : name_(std::move(name)), base_(std::move(base_dir)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& why) const {
+    throw Error(ErrorKind::kInput, str_cat(name_, ": ", path, ": ", why));
+  }
+
+  double number(const json& j, const std::string& path) const {
+    if (!j.is_number()) fail(path, "expected a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v) || std::abs(v) > 1e30) fail(path, "must be finite");
+    return v;
+  }
+
+  std::vector<double> numbers(const json& j, const std::string& path, std::size_t lo,
+                              std::size_t hi) const {
+    if (!j.is_array() || j.size() < lo || j.size() > hi) {
+      fail(path, lo == hi ? str_cat("expected an array of ", lo, " numbers")
+                          : str_cat("expected an array of ", lo, " to ", hi, " numbers"));
+    }
+    std::vector<double> v;
+    for (std::size_t i = 0; i < j.size(); ++i) v.push_back(number(j[i], str_cat(path, "[", i, "]")));
+    return v;
+  }
+
+  glm::vec3 vec3(const json& j, const std::string& path) const {
+    const auto v = numbers(j, path, 3, 3);
+    return {v[0], v[1], v[2]};
+  }
+
+  glm::vec4 color(const json& j, const std::string& path) const {
+    const auto v = numbers(j, path, 3, 4);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (v[i] < 0 || v[i] > 1) fail(str_cat(path, "[", i, "]"), "colour components are in [0, 1]");
+    }
+    return {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0};
+  }
+
+  glm::mat4 matrix(const json& j, const std::string& path) const {
+    const auto v = numbers(j, path, 16, 16);
+    glm::mat4 m;
+    float* p = glm::value_ptr(m);
+    for (int i = 0; i < 16; ++i) p[i] = static_cast<float>(v[static_cast<std::size_t>(i)]);
+    return m;  // column-major, as GL
+  }
+
+  void only(const json& j, const std::string& path, std::initializer_list<const char*> keys) const {
+    if (!j.is_object()) fail(path, "expected an object");
+    for (const auto& [key, value] : j.items()) {
+      bool known = false;
+      for (const char* k : keys) known = known || key == k;
+      if (!known) fail(path, str_cat("unknown member '", key, "'"));
+    }
+  }
+
+  Camera camera(const json& j, const std::string& path, float aspect) const;
+  glm::mat4 transform(const json& j, const std::string& path) const;
+  std::shared_ptr<const geom::Mesh> mesh(const json& j, const std::string& path);
+  void node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene);
+
+ private:
+  std::string name_, base_;
+  std::map<std::string, std::shared_ptr<const geom::Mesh>> files_;
+};
+
+Camera Reader::camera(const json& j, const std::string& path, float aspect) const {
+  if (!j.is_object() || !j.contains("type")) fail(path, "expected an object with a \"type\"");
+  const json& type = j["type"];
+  Camera c;
+  auto view = [&] {
+    if (!j.contains("eye")) return glm::mat4(1);
+    const glm::vec3 eye = vec3(j["eye"], path + ".eye");
+    const glm::vec3 at = j.contains("at") ? vec3(j["at"], path + ".at") : glm::vec3(0);
+    const glm::vec3 up = j.contains("up") ? vec3(j["up"], path + ".up") : glm::vec3(0, 1, 0);
+    if (glm::length(glm::cross(at - eye, up)) < 1e-12f)
+      fail(path, "eye, at and up must not be collinear");
+    return glm::lookAt(eye, at, up);
+  };
+  if (type == "perspective") {
+    only(j, path, {"type", "eye", "at", "up", "fovy", "near", "far"});
+    const double fovy = j.contains("fovy") ? number(j["fovy"], path + ".fovy") : 45;
+    const double near = j.contains("near") ? number(j["near"], path + ".near") : 0.1;
+    const double far = j.contains("far") ? number(j["far"], path + ".far") : 100;
+    if (fovy <= 0 || fovy >= 180) fail(path + ".fovy", "must be in (0, 180) degrees");
+    if (near <= 0 || far <= near) fail(path, "needs 0 < near < far");
+    c.view = view();
+    c.projection = glm::perspective(static_cast<float>(glm::radians(fovy)), aspect,
+                                    static_cast<float>(near), static_cast<float>(far));
+  } else if (type == "ortho") {
+    only(j, path, {"type", "eye", "at", "up", "left", "right", "bottom", "top", "near", "far"});
+    double v[6];
+    const char* names[6] = {"left", "right", "bottom", "top", "near", "far"};
+    for (int i = 0; i < 6; ++i) {
+      if (!j.contains(names[i])) fail(path, str_cat("needs \"", names[i], "\""));
+      v[i] = number(j[names[i]], str_cat(path, ".", names[i]));
+    }
+    if (v[0] == v[1] || v[2] == v[3] || v[4] == v[5])
+      fail(path, "left/right, bottom/top and near/far must differ");
+    c.view = view();
+    c.projection = glm::ortho(static_cast<float>(v[0]), static_cast<float>(v[1]),
+                              static_cast<float>(v[2]), static_cast<float>(v[3]),
+                              static_cast<float>(v[4]), static_cast<float>(v[5]));
+  } else if (type == "matrix") {
+    only(j, path, {"type", "view", "projection"});
+    if (j.contains("view")) c.view = matrix(j["view"], path + ".view");
+    if (j.contains("projection")) c.projection = matrix(j["projection"], path + ".projection");
+  } else {
+    fail(path + ".type", "must be \"perspective\", \"ortho\" or \"matrix\"");
+  }
+  return c;
+}
+
+glm::mat4 Reader::transform(const json& j, const std::string& path) const {
+  if (!j.is_array()) fail(path, "expected a list of operations");
+  glm::mat4 m(1);
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string p = str_cat(path, "[", i, "]");
+    const json& op = j[i];
+    if (!op.is_object() || op.size() != 1) fail(p, "expected one of {\"translate\": …}, {\"rotate\": …}, {\"scale\": …}");
+    const auto& [key, value] = *op.items().begin();
+    if (key == "translate") {
+      m = glm::translate(m, vec3(value, p + ".translate"));
+    } else if (key == "rotate") {
+      const auto v = numbers(value, p + ".rotate", 4, 4);
+      const glm::vec3 axis(v[1], v[2], v[3]);
+      if (glm::length(axis) == 0) fail(p + ".rotate", "the axis must not be zero");
+      m = glm::rotate(m, static_cast<float>(glm::radians(v[0])), axis);
+    } else if (key == "scale") {
+      m = glm::scale(m, value.is_number() ? glm::vec3(static_cast<float>(number(value, p + ".scale")))
+                                          : vec3(value, p + ".scale"));
+    } else if (key == "matrix") {
+      m = m * matrix(value, p + ".matrix");
+    } else {
+      fail(p, str_cat("unknown operation '", key, "'"));
+    }
+  }
+  return m;
+}
+
+std::shared_ptr<const geom::Mesh> Reader::mesh(const json& j, const std::string& path) {
+  auto result = std::make_shared<geom::Mesh>();
+  geom::Mesh& m = *result;
+  if (j.contains("mesh")) {
+    if (j.contains("positions")) fail(path, "give either \"mesh\" or \"positions\", not both");
+    const json& spec = j["mesh"];
+    if (!spec.is_string()) fail(path + ".mesh", "expected a name (cube, gasket) or an OBJ file");
+    const std::string what = spec.get<std::string>();
+    if (what == "cube") return std::make_shared<const geom::Mesh>(geom::color_cube());
+    if (what == "gasket") return std::make_shared<const geom::Mesh>(proc::sierpinski_gasket(4));
+    const std::filesystem::path file = std::filesystem::path(base_) / what;
+    auto& cached = files_[file.string()];
+    if (!cached) cached = std::make_shared<const geom::Mesh>(geom::read_obj(file.string()));
+    return cached;
+  }
+  if (!j.contains("positions")) fail(path, "needs \"mesh\" or \"positions\"");
+  const json& pos = j["positions"];
+  if (!pos.is_array()) fail(path + ".positions", "expected a list of [x, y, z]");
+  for (std::size_t i = 0; i < pos.size(); ++i) m.positions.push_back(vec3(pos[i], str_cat(path, ".positions[", i, "]")));
+  if (j.contains("colors")) {
+    const json& col = j["colors"];
+    if (!col.is_array() || col.size() != pos.size())
+      fail(path + ".colors", str_cat("expected ", pos.size(), " colours, one per position"));
+    for (std::size_t i = 0; i < col.size(); ++i) m.colors.push_back(color(col[i], str_cat(path, ".colors[", i, "]")));
+  }
+  if (j.contains("indices")) {
+    const json& idx = j["indices"];
+    if (!idx.is_array()) fail(path + ".indices", "expected a list of indices");
+    for (std::size_t i = 0; i < idx.size(); ++i) {
+      const std::string p = str_cat(path, ".indices[", i, "]");
+      if (!idx[i].is_number_integer() || idx[i].get<long long>() < 0) fail(p, "expected a non-negative integer");
+      const auto v = idx[i].get<long long>();
+      if (v >= static_cast<long long>(pos.size())) fail(p, str_cat("index ", v, " is past the ", pos.size(), " positions"));
+      m.indices.push_back(static_cast<std::uint32_t>(v));
+    }
+    if (m.indices.size() % 3 != 0) fail(path + ".indices", "needs three indices per triangle");
+  } else {
+    if (pos.size() % 3 != 0) fail(path + ".positions", "needs three positions per triangle (or \"indices\")");
+    for (std::size_t i = 0; i < pos.size(); ++i) m.indices.push_back(static_cast<std::uint32_t>(i));
+  }
+  return result;
+}
+
+void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
+  only(j, path, {"name", "mesh", "positions", "colors", "indices", "transform", "matrix", "color",
+                 "shading", "children"});
+  glm::mat4 model = parent;
+  if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
+  if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
+  if (j.contains("mesh") || j.contains("positions")) {
+    Object o;
+    o.mesh = mesh(j, path);
+    o.model = model;
+    if (j.contains("color")) o.color = color(j["color"], path + ".color");
+    if (j.contains("shading")) {
+      const json& s = j["shading"];
+      if (s != "unlit") {
+        fail(path + ".shading",
+             s.is_string() && (s == "flat" || s == "gouraud" || s == "phong")
+                 ? "lit shading is not available yet; use \"unlit\""
+                 : "must be \"unlit\"");
+      }
+    }
+    scene.objects.push_back(std::move(o));
+  }
+  if (j.contains("children")) {
+    const json& c = j["children"];
+    if (!c.is_array()) fail(path + ".children", "expected a list of objects");
+    for (std::size_t i = 0; i < c.size(); ++i) node(c[i], str_cat(path, ".children[", i, "]"), model, scene);
+  }
+}
+
+}  // namespace
+
+Scene parse_scene(std::string_view text, const std::string& name, const std::string& base_dir,
+                  const SizeOverride& size) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    int line = 1;
+    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, text.size()); ++i) line += text[i] == '\n';
+    throw Error(ErrorKind::kInput, str_cat(name, ":", line, ": not valid JSON"));
+  }
+  Reader r(name, base_dir);
+  r.only(root, "scene", {"size", "background", "camera", "objects"});
+  Scene scene;
+  if (root.contains("size")) {
+    const auto v = r.numbers(root["size"], "size", 2, 2);
+    for (double d : v) {
+      if (d != std::floor(d) || d < 1 || d > ImageLimits{}.max_side)
+        r.fail("size", str_cat("sides are whole numbers in [1, ", ImageLimits{}.max_side, "]"));
+    }
+    scene.width = static_cast<int>(v[0]);
+    scene.height = static_cast<int>(v[1]);
+    try {
+      check_image_size(scene.width, scene.height, ImageLimits{}, "scene size");
+    } catch (const Error& e) {
+      r.fail("size", e.what());
+    }
+  }
+  if (size.width > 0 && size.height > 0) {
+    scene.width = size.width;
+    scene.height = size.height;
+  }
+  if (root.contains("background")) scene.background = r.color(root["background"], "background");
+  const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
+  if (root.contains("camera")) scene.camera = r.camera(root["camera"], "camera", aspect);
+  if (root.contains("objects")) {
+    const json& objects = root["objects"];
+    if (!objects.is_array()) r.fail("objects", "expected a list");
+    for (std::size_t i = 0; i < objects.size(); ++i) r.node(objects[i], str_cat("objects[", i, "]"), glm::mat4(1), scene);
+  }
+  for (const Object& o : scene.objects) o.mesh->validate();
+  return scene;
+}
+
+Scene load_scene(const std::string& path, const SizeOverride& size) {
+  const std::vector<std::uint8_t> bytes = read_file(path, 256ULL << 20);
+  const std::string text(bytes.begin(), bytes.end());
+  return parse_scene(text, path, std::filesystem::path(path).parent_path().string(), size);
+}
+
+}  // namespace facet::scene
