@@ -71,13 +71,20 @@ int main(int argc, char** argv) {
   bool flat = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--count") w.count = std::atoi(v.c_str());
-    else if (k == "--size") w.leg = std::atof(v.c_str());
-    else if (k == "--width") w.width = std::atoi(v.c_str());
-    else if (k == "--height") w.height = std::atoi(v.c_str());
-    else if (k == "--threads") threads = std::atoi(v.c_str());
-    else if (k == "--frames") frames = std::atoi(v.c_str());
-    else if (k == "--shading") flat = v == "flat";
+    if (k == "--count")
+      w.count = std::atoi(v.c_str());
+    else if (k == "--size")
+      w.leg = std::atof(v.c_str());
+    else if (k == "--width")
+      w.width = std::atoi(v.c_str());
+    else if (k == "--height")
+      w.height = std::atoi(v.c_str());
+    else if (k == "--threads")
+      threads = std::atoi(v.c_str());
+    else if (k == "--frames")
+      frames = std::atoi(v.c_str());
+    else if (k == "--shading")
+      flat = v == "flat";
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -93,7 +100,8 @@ int main(int argc, char** argv) {
   std::string renderer;
   const double mesa = time_osmesa(w, frames, flat, renderer);
   const facet::bench::TriangleTiming facet = facet::bench::time_facet_triangles(
-      w, threads, frames, flat ? facet::bench::BenchShading::kFlat : facet::bench::BenchShading::kGouraud);
+      w, threads, frames,
+      flat ? facet::bench::BenchShading::kFlat : facet::bench::BenchShading::kGouraud);
   std::printf("workload: %d triangles, legs %g px, %dx%d, %d threads, %s, %d frames\n", w.count,
               w.leg, w.width, w.height, threads, flat ? "flat" : "gouraud", frames);
   std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s  (%s)\n", "osmesa", mesa * 1e3,

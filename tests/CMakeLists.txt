@@ -38,7 +38,7 @@ facet_add_test(facet_core_tests
 
 
 facet_add_test(facet_cli_tests
-  SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/draw_test.cpp apps/trace_xform_test.cpp
+  SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/draw_test.cpp apps/render_test.cpp apps/trace_xform_test.cpp
           apps/trace_clip_test.cpp apps/trace_raster_test.cpp
   LIBS facet_cli)
 target_compile_definitions(facet_cli_tests PRIVATE
@@ -49,6 +49,9 @@ add_test(NAME facet_exe.version COMMAND facet --version)
 set_tests_properties(facet_exe.version PROPERTIES PASS_REGULAR_EXPRESSION "^facet [0-9]+\\.[0-9]+")
 add_test(NAME facet_exe.usage_error COMMAND facet no-such-command)
 set_tests_properties(facet_exe.usage_error PROPERTIES WILL_FAIL TRUE)
+add_test(NAME facet_exe.default_render
+         COMMAND facet render -o ${CMAKE_BINARY_DIR}/test-output/default-scene.png --size 160x90)
+set_tests_properties(facet_exe.default_render PROPERTIES PASS_REGULAR_EXPRESSION "default-scene.png")
 add_test(NAME facet_exe.default_demo
          COMMAND facet demo -o ${CMAKE_BINARY_DIR}/test-output/default.png --size 120x45)
 set_tests_properties(facet_exe.default_demo PROPERTIES PASS_REGULAR_EXPRESSION "default.png")
@@ -109,3 +112,7 @@ facet_add_test(facet_pipeline_tests
     pipeline/primitive_assembly_test.cpp
     pipeline/renderer_test.cpp
   LIBS facet::pipeline)
+
+facet_add_test(facet_geom_tests SOURCES geom/obj_reader_test.cpp LIBS facet::geom)
+facet_add_test(facet_proc_tests SOURCES proc/sierpinski_gasket_test.cpp LIBS facet::proc)
+facet_add_test(facet_scene_tests SOURCES scene/scene_file_test.cpp LIBS facet::scene)

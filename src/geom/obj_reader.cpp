@@ -92,14 +92,16 @@ Mesh parse_obj(std::string_view text, const std::string& name) {
     std::string_view line = text.substr(start, end - start);
     start = end + 1;
     ++r.line;
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos)
+      line = line.substr(0, hash);
     const std::vector<std::string_view> w = words_of(line);
     if (w.empty()) {
       if (end == text.size()) break;
       continue;
     }
     if (w[0] == "v") {
-      if (w.size() != 4 && w.size() != 5 && w.size() != 7) r.fail("'v' takes x y z [w] or x y z r g b");
+      if (w.size() != 4 && w.size() != 5 && w.size() != 7)
+        r.fail("'v' takes x y z [w] or x y z r g b");
       positions.push_back({r.number(w[1]), r.number(w[2]), r.number(w[3])});
       if (w.size() == 5) {
         const float wv = r.number(w[4]);
@@ -154,7 +156,8 @@ Mesh parse_obj(std::string_view text, const std::string& name) {
 
 Mesh read_obj(const std::string& path) {
   const std::vector<std::uint8_t> bytes = read_file(path, 1ULL << 31);
-  return parse_obj(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
+  return parse_obj(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                   path);
 }
 
 }  // namespace facet::geom

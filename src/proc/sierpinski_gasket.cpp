@@ -25,7 +25,8 @@ void divide_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, int m, glm::vec4 col
 }  // namespace
 
 geom::Mesh sierpinski_gasket(int levels) {
-  if (levels < 0 || levels > 8) throw_invalid_argument("gasket levels", levels, "must be in [0, 8]");
+  if (levels < 0 || levels > 8)
+    throw_invalid_argument("gasket levels", levels, "must be in [0, 8]");
   const glm::vec3 v[4] = {{0.0f, 0.0f, -1.0f},
                           {0.0f, 0.942809f, 0.333333f},
                           {-0.816497f, -0.471405f, 0.333333f},

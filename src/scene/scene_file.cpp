@@ -24,7 +24,8 @@ using nlohmann::json;
 // Reads values out of the JSON tree, naming the member path in every error.
 class Reader {
  public:
-  Reader(std::string name, std::string base_dir) : name_(std::move(name)), base_(std::move(base_dir)) {}
+  Reader(std::string name, std::string base_dir)
+      : name_(std::move(name)), base_(std::move(base_dir)) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& why) const {
     throw Error(ErrorKind::kInput, str_cat(name_, ": ", path, ": ", why));
@@ -44,7 +45,8 @@ class Reader {
                           : str_cat("expected an array of ", lo, " to ", hi, " numbers"));
     }
     std::vector<double> v;
-    for (std::size_t i = 0; i < j.size(); ++i) v.push_back(number(j[i], str_cat(path, "[", i, "]")));
+    for (std::size_t i = 0; i < j.size(); ++i)
+      v.push_back(number(j[i], str_cat(path, "[", i, "]")));
     return v;
   }
 
@@ -122,9 +124,9 @@ Camera Reader::camera(const json& j, const std::string& path, float aspect) cons
     if (v[0] == v[1] || v[2] == v[3] || v[4] == v[5])
       fail(path, "left/right, bottom/top and near/far must differ");
     c.view = view();
-    c.projection = glm::ortho(static_cast<float>(v[0]), static_cast<float>(v[1]),
-                              static_cast<float>(v[2]), static_cast<float>(v[3]),
-                              static_cast<float>(v[4]), static_cast<float>(v[5]));
+    c.projection =
+        glm::ortho(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
+                   static_cast<float>(v[3]), static_cast<float>(v[4]), static_cast<float>(v[5]));
   } else if (type == "matrix") {
     only(j, path, {"type", "view", "projection"});
     if (j.contains("view")) c.view = matrix(j["view"], path + ".view");
@@ -141,7 +143,8 @@ glm::mat4 Reader::transform(const json& j, const std::string& path) const {
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string p = str_cat(path, "[", i, "]");
     const json& op = j[i];
-    if (!op.is_object() || op.size() != 1) fail(p, "expected one of {\"translate\": …}, {\"rotate\": …}, {\"scale\": …}");
+    if (!op.is_object() || op.size() != 1)
+      fail(p, "expected one of {\"translate\": …}, {\"rotate\": …}, {\"scale\": …}");
     const auto& [key, value] = *op.items().begin();
     if (key == "translate") {
       m = glm::translate(m, vec3(value, p + ".translate"));
@@ -151,8 +154,9 @@ glm::mat4 Reader::transform(const json& j, const std::string& path) const {
       if (glm::length(axis) == 0) fail(p + ".rotate", "the axis must not be zero");
       m = glm::rotate(m, static_cast<float>(glm::radians(v[0])), axis);
     } else if (key == "scale") {
-      m = glm::scale(m, value.is_number() ? glm::vec3(static_cast<float>(number(value, p + ".scale")))
-                                          : vec3(value, p + ".scale"));
+      m = glm::scale(m, value.is_number()
+                            ? glm::vec3(static_cast<float>(number(value, p + ".scale")))
+                            : vec3(value, p + ".scale"));
     } else if (key == "matrix") {
       m = m * matrix(value, p + ".matrix");
     } else {
@@ -180,34 +184,40 @@ std::shared_ptr<const geom::Mesh> Reader::mesh(const json& j, const std::string&
   if (!j.contains("positions")) fail(path, "needs \"mesh\" or \"positions\"");
   const json& pos = j["positions"];
   if (!pos.is_array()) fail(path + ".positions", "expected a list of [x, y, z]");
-  for (std::size_t i = 0; i < pos.size(); ++i) m.positions.push_back(vec3(pos[i], str_cat(path, ".positions[", i, "]")));
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    m.positions.push_back(vec3(pos[i], str_cat(path, ".positions[", i, "]")));
   if (j.contains("colors")) {
     const json& col = j["colors"];
     if (!col.is_array() || col.size() != pos.size())
       fail(path + ".colors", str_cat("expected ", pos.size(), " colours, one per position"));
-    for (std::size_t i = 0; i < col.size(); ++i) m.colors.push_back(color(col[i], str_cat(path, ".colors[", i, "]")));
+    for (std::size_t i = 0; i < col.size(); ++i)
+      m.colors.push_back(color(col[i], str_cat(path, ".colors[", i, "]")));
   }
   if (j.contains("indices")) {
     const json& idx = j["indices"];
     if (!idx.is_array()) fail(path + ".indices", "expected a list of indices");
     for (std::size_t i = 0; i < idx.size(); ++i) {
       const std::string p = str_cat(path, ".indices[", i, "]");
-      if (!idx[i].is_number_integer() || idx[i].get<long long>() < 0) fail(p, "expected a non-negative integer");
+      if (!idx[i].is_number_integer() || idx[i].get<long long>() < 0)
+        fail(p, "expected a non-negative integer");
       const auto v = idx[i].get<long long>();
-      if (v >= static_cast<long long>(pos.size())) fail(p, str_cat("index ", v, " is past the ", pos.size(), " positions"));
+      if (v >= static_cast<long long>(pos.size()))
+        fail(p, str_cat("index ", v, " is past the ", pos.size(), " positions"));
       m.indices.push_back(static_cast<std::uint32_t>(v));
     }
     if (m.indices.size() % 3 != 0) fail(path + ".indices", "needs three indices per triangle");
   } else {
-    if (pos.size() % 3 != 0) fail(path + ".positions", "needs three positions per triangle (or \"indices\")");
+    if (pos.size() % 3 != 0)
+      fail(path + ".positions", "needs three positions per triangle (or \"indices\")");
     for (std::size_t i = 0; i < pos.size(); ++i) m.indices.push_back(static_cast<std::uint32_t>(i));
   }
   return result;
 }
 
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
-  only(j, path, {"name", "mesh", "positions", "colors", "indices", "transform", "matrix", "color",
-                 "shading", "children"});
+  only(j, path,
+       {"name", "mesh", "positions", "colors", "indices", "transform", "matrix", "color", "shading",
+        "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
@@ -219,10 +229,9 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
     if (j.contains("shading")) {
       const json& s = j["shading"];
       if (s != "unlit") {
-        fail(path + ".shading",
-             s.is_string() && (s == "flat" || s == "gouraud" || s == "phong")
-                 ? "lit shading is not available yet; use \"unlit\""
-                 : "must be \"unlit\"");
+        fail(path + ".shading", s.is_string() && (s == "flat" || s == "gouraud" || s == "phong")
+                                    ? "lit shading is not available yet; use \"unlit\""
+                                    : "must be \"unlit\"");
       }
     }
     scene.objects.push_back(std::move(o));
@@ -230,7 +239,8 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
   if (j.contains("children")) {
     const json& c = j["children"];
     if (!c.is_array()) fail(path + ".children", "expected a list of objects");
-    for (std::size_t i = 0; i < c.size(); ++i) node(c[i], str_cat(path, ".children[", i, "]"), model, scene);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      node(c[i], str_cat(path, ".children[", i, "]"), model, scene);
   }
 }
 
@@ -243,8 +253,12 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
     root = json::parse(text);
   } catch (const json::parse_error& e) {
     int line = 1;
-    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, text.size()); ++i) line += text[i] == '\n';
+    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, text.size()); ++i)
+      line += text[i] == '\n';
     throw Error(ErrorKind::kInput, str_cat(name, ":", line, ": not valid JSON"));
+  } catch (const json::exception&) {
+    // Numbers beyond double's range.
+    throw Error(ErrorKind::kInput, str_cat(name, ": not valid JSON (a number is out of range)"));
   }
   Reader r(name, base_dir);
   r.only(root, "scene", {"size", "background", "camera", "objects"});
@@ -273,7 +287,8 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
   if (root.contains("objects")) {
     const json& objects = root["objects"];
     if (!objects.is_array()) r.fail("objects", "expected a list");
-    for (std::size_t i = 0; i < objects.size(); ++i) r.node(objects[i], str_cat("objects[", i, "]"), glm::mat4(1), scene);
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      r.node(objects[i], str_cat("objects[", i, "]"), glm::mat4(1), scene);
   }
   for (const Object& o : scene.objects) o.mesh->validate();
   return scene;

@@ -40,7 +40,8 @@ TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int 
   frame();  // warm-up: allocations and caches
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < frames; ++i) frame();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   TriangleTiming t;
   t.seconds_per_frame = seconds / frames;
   t.mtris_per_second = w.count / t.seconds_per_frame / 1e6;

@@ -41,9 +41,11 @@ void add_render_command(CLI::App& app, Context& context) {
         throw_invalid_argument("--threads", options->threads, "must be in [0, 256]");
       std::string output = options->output;
       if (output.empty()) {
-        output = options->input.empty()
-                     ? "default.png"
-                     : std::filesystem::path(options->input).filename().replace_extension(".png").string();
+        output = options->input.empty() ? "default.png"
+                                        : std::filesystem::path(options->input)
+                                              .filename()
+                                              .replace_extension(".png")
+                                              .string();
       }
       format_for_path(output);  // fail on a bad extension before rendering
       std::optional<Size> size;

@@ -1,0 +1,110 @@
+#include "facet/scene/scene_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include "facet/core/error.hpp"
+#include "facet/scene/scene_renderer.hpp"
+#include "support/temp_dir.hpp"
+
+namespace facet::scene {
+namespace {
+
+// The issue's minimal scene: a white triangle given in pixel coordinates.
+constexpr const char* kTriangle = R"({"size": [256, 256], "background": [0, 0, 0, 1],
+ "camera": {"type": "ortho", "left": 0, "right": 256, "bottom": 0, "top": 256, "near": -1, "far": 1},
+ "objects": [{"positions": [[10.5, 20.25, 0], [200, 30, 0], [100, 240.75, 0]],
+              "colors": [[1, 1, 1, 1], [1, 1, 1, 1], [1, 1, 1, 1]], "shading": "unlit"}]})";
+
+std::string error_of(const std::string& json) {
+  try {
+    parse_scene(json, "s.json", ".");
+  } catch (const Error& e) {
+    // Bad contents are input errors; a mesh file that cannot be read is an IO error.
+    EXPECT_EQ(e.kind(), std::string(e.what()).find("missing.obj") == std::string::npos
+                            ? ErrorKind::kInput
+                            : ErrorKind::kIo);
+    return e.what();
+  }
+  return "";
+}
+
+// Pixel centres strictly inside the triangle are white, those outside black; the triangle's
+// vertices are exact in 8-bit fixed point, and no centre lies on an edge.
+TEST(SceneFile, TheMinimalTriangleRendersExactlyAsWritten) {
+  const Scene s = parse_scene(kTriangle, "s.json", ".");
+  ASSERT_EQ(s.width, 256);
+  const ImageRgba8 image = render_scene(s, {2});
+  const glm::dvec2 v[3] = {{10.5, 20.25}, {200, 30}, {100, 240.75}};
+  int white = 0;
+  for (int y = 0; y < 256; ++y) {
+    for (int x = 0; x < 256; ++x) {
+      const glm::dvec2 c{x + 0.5, y + 0.5};
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) {
+        const glm::dvec2 a = v[k], b = v[(k + 1) % 3];
+        inside = inside && (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0;
+      }
+      white += inside;
+      ASSERT_EQ(image(x, y), inside ? (Rgba8{255, 255, 255, 255}) : (Rgba8{0, 0, 0, 255}))
+          << x << "," << y;
+    }
+  }
+  EXPECT_GT(white, 18000);
+}
+
+TEST(SceneFile, CamerasTransformsAndChildren) {
+  const Scene s = parse_scene(R"({"size": [64, 32],
+    "camera": {"type": "perspective", "eye": [0, 0, 5], "at": [0, 0, 0], "fovy": 60},
+    "objects": [{"mesh": "cube", "transform": [{"translate": [1, 0, 0]}, {"scale": 2}],
+                 "children": [{"mesh": "gasket", "transform": [{"rotate": [90, 0, 1, 0]}],
+                               "color": [1, 0.5, 0]}]}]})",
+                              "s.json", ".");
+  ASSERT_EQ(s.objects.size(), 2u);
+  // The child's model matrix is the parent's times its own.
+  const glm::vec4 p = s.objects[1].model * glm::vec4(1, 0, 0, 1);
+  EXPECT_NEAR(p.x, 1, 1e-5);
+  EXPECT_NEAR(p.z, -2, 1e-5);
+  EXPECT_EQ(s.objects[1].color, glm::vec4(1, 0.5f, 0, 1));
+  const ImageRgba8 image = render_scene(s, {0});
+  EXPECT_EQ(image.width(), 64);
+}
+
+TEST(SceneFile, ObjMeshesRelativeToTheScene) {
+  const facet::testing::TempDir dir;
+  dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string path = dir.write("s.json", R"({"objects": [{"mesh": "tri.obj"}]})");
+  const Scene s = load_scene(path, {32, 16});
+  EXPECT_EQ(s.width, 32);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].mesh->triangle_count(), 1u);
+}
+
+TEST(SceneFile, ErrorsNameTheMember) {
+  EXPECT_EQ(error_of("{\"size\": [10,\n 10,]}"), "s.json:2: not valid JSON");
+  EXPECT_EQ(error_of(R"({"size": [0, 10]})"), "s.json: size: sides are whole numbers in [1, 32768]");
+  EXPECT_EQ(error_of(R"({"camera": {"type": "fisheye"}})"),
+            "s.json: camera.type: must be \"perspective\", \"ortho\" or \"matrix\"");
+  EXPECT_EQ(error_of(R"({"objects": [{"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [0, 1, 5]}]})"),
+            "s.json: objects[0].indices[2]: index 5 is past the 3 positions");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "transform": [{"spin": 3}]}]})"),
+            "s.json: objects[0].transform[0]: unknown operation 'spin'");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "shading": "phong"}]})"),
+            "s.json: objects[0].shading: lit shading is not available yet; use \"unlit\"");
+  EXPECT_EQ(error_of(R"({"objects": [{"positions": [[0, 0, 1e999]]}]})"),
+            "s.json: not valid JSON (a number is out of range)");
+  EXPECT_EQ(error_of(R"({"objects": [{"positions": [[0, 0, 0], [1, 0, 0]]}]})"),
+            "s.json: objects[0].positions: needs three positions per triangle (or \"indices\")");
+  EXPECT_EQ(error_of(R"({"sizes": [1, 1]})"), "s.json: scene: unknown member 'sizes'");
+  EXPECT_NE(error_of(R"({"objects": [{"mesh": "missing.obj"}]})").find("missing.obj"), std::string::npos);
+}
+
+TEST(SceneFile, EmptyAndDegenerateMeshesDrawNothing) {
+  const Scene s = parse_scene(R"({"size": [16, 16], "objects": [{"positions": []},
+      {"positions": [[0, 0, 0], [0, 0, 0], [0, 0, 0]]}]})",
+                              "s.json", ".");
+  const ImageRgba8 image = render_scene(s, {0});
+  for (const Rgba8& p : image.pixels()) ASSERT_EQ(p, (Rgba8{0, 0, 0, 255}));
+}
+
+}  // namespace
+}  // namespace facet::scene
