@@ -109,9 +109,11 @@ facet_add_test(facet_raster_tests
 
 facet_add_test(facet_pipeline_tests
   SOURCES
+    pipeline/fragment_operations_test.cpp
+    pipeline/osmesa_parity_test.cpp
     pipeline/primitive_assembly_test.cpp
     pipeline/renderer_test.cpp
-  LIBS facet::pipeline)
+  LIBS facet::pipeline facet_osmesa_reference)
 
 facet_add_test(facet_geom_tests SOURCES geom/obj_reader_test.cpp LIBS facet::geom)
 facet_add_test(facet_proc_tests SOURCES proc/sierpinski_gasket_test.cpp LIBS facet::proc)

@@ -42,11 +42,13 @@ TEST(Render, DefaultSceneSceneFilesAndModels) {
 
 TEST(Render, BadInputIsReportedAndWritesNothing) {
   const facet::testing::TempDir dir;
-  const std::string bad = dir.write("bad.json", "{\"objects\": [{\"mesh\": \"cube\", \"color\": [2, 0, 0]}]}");
+  const std::string bad =
+      dir.write("bad.json", "{\"objects\": [{\"mesh\": \"cube\", \"color\": [2, 0, 0]}]}");
   const std::string out = dir.file("bad.png");
   std::string err;
   EXPECT_EQ(testing::status_of({"render", bad, "-o", out}, &err), kExitInput);
-  EXPECT_NE(err.find("objects[0].color[0]: colour components are in [0, 1]"), std::string::npos) << err;
+  EXPECT_NE(err.find("objects[0].color[0]: colour components are in [0, 1]"), std::string::npos)
+      << err;
   EXPECT_FALSE(std::filesystem::exists(out));
   const std::string broken = dir.write("broken.obj", "v 0 0 0\nf 1 1 7\n");
   EXPECT_EQ(testing::status_of({"render", broken, "-o", out}, &err), kExitInput);
@@ -56,9 +58,9 @@ TEST(Render, BadInputIsReportedAndWritesNothing) {
 }
 
 TEST(Render, BenchTrianglesReportsItsFigures) {
-  const nlohmann::json b = testing::run_json({"bench", "triangles", "--count", "200", "--size", "8",
-                                              "--width", "128", "--height", "96", "--frames", "2",
-                                              "--threads", "0", "--shading", "flat"});
+  const nlohmann::json b =
+      testing::run_json({"bench", "triangles", "--count", "200", "--size", "8", "--width", "128",
+                         "--height", "96", "--frames", "2", "--threads", "0", "--shading", "flat"});
   EXPECT_GT(b["seconds_per_frame"].get<double>(), 0);
   EXPECT_GT(b["mtris_per_second"].get<double>(), 0);
   EXPECT_EQ(b["threads"], 0);
@@ -73,8 +75,8 @@ TEST(Render, GoldenScenes) {
   FACET_EXPECT_GOLDEN(scene::render_scene(s, {2}), "render_default_scene",
                       facet::testing::GoldenTolerance{1, 32});
   const std::string cubes = std::string(FACET_EXAMPLES_DIR) + "/scenes/cubes.json";
-  FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(cubes, {400, 300}), {2}), "render_cubes",
-                      facet::testing::GoldenTolerance{1, 32});
+  FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(cubes, {400, 300}), {2}),
+                      "render_cubes", facet::testing::GoldenTolerance{1, 32});
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #include "facet/geom/obj_reader.hpp"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "facet/core/error.hpp"
 #include "facet/geom/builtin_meshes.hpp"
@@ -48,7 +48,8 @@ TEST(ObjReader, NormalsTextureIndicesAndColours) {
 
 TEST(ObjReader, ErrorsNameTheLine) {
   EXPECT_EQ(error_of("v 0 0 0\nv 1 0\n"), "m.obj:2: 'v' takes x y z [w] or x y z r g b");
-  EXPECT_EQ(error_of("v 0 0 0\nf 1 2 3\n"), "m.obj:2: position index 2 refers past the 1 defined so far");
+  EXPECT_EQ(error_of("v 0 0 0\nf 1 2 3\n"),
+            "m.obj:2: position index 2 refers past the 1 defined so far");
   EXPECT_EQ(error_of("v 0 0 nan\n"), "m.obj:1: 'nan' is not a finite number");
   EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nf 1 2\n"), "m.obj:3: a face needs at least 3 vertices");
   EXPECT_EQ(error_of("bogus 1\n"), "m.obj:1: unknown statement 'bogus'");
@@ -66,7 +67,8 @@ TEST(ColorCube, EightCornersTwelveOutwardTriangles) {
   }
   // Counter-clockwise from outside: each face normal points away from the centre.
   for (std::size_t t = 0; t < cube.triangle_count(); ++t) {
-    const glm::vec3 a = cube.positions[cube.indices[3 * t]], b = cube.positions[cube.indices[3 * t + 1]],
+    const glm::vec3 a = cube.positions[cube.indices[3 * t]],
+                    b = cube.positions[cube.indices[3 * t + 1]],
                     c = cube.positions[cube.indices[3 * t + 2]];
     EXPECT_GT(glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f), 0) << t;
   }

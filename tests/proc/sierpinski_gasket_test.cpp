@@ -1,7 +1,7 @@
 #include "facet/proc/sierpinski_gasket.hpp"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "facet/core/error.hpp"
 

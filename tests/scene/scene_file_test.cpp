@@ -81,11 +81,14 @@ TEST(SceneFile, ObjMeshesRelativeToTheScene) {
 
 TEST(SceneFile, ErrorsNameTheMember) {
   EXPECT_EQ(error_of("{\"size\": [10,\n 10,]}"), "s.json:2: not valid JSON");
-  EXPECT_EQ(error_of(R"({"size": [0, 10]})"), "s.json: size: sides are whole numbers in [1, 32768]");
+  EXPECT_EQ(error_of(R"({"size": [0, 10]})"),
+            "s.json: size: sides are whole numbers in [1, 32768]");
   EXPECT_EQ(error_of(R"({"camera": {"type": "fisheye"}})"),
             "s.json: camera.type: must be \"perspective\", \"ortho\" or \"matrix\"");
-  EXPECT_EQ(error_of(R"({"objects": [{"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [0, 1, 5]}]})"),
-            "s.json: objects[0].indices[2]: index 5 is past the 3 positions");
+  EXPECT_EQ(
+      error_of(
+          R"({"objects": [{"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [0, 1, 5]}]})"),
+      "s.json: objects[0].indices[2]: index 5 is past the 3 positions");
   EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "transform": [{"spin": 3}]}]})"),
             "s.json: objects[0].transform[0]: unknown operation 'spin'");
   EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "shading": "phong"}]})"),
@@ -95,7 +98,8 @@ TEST(SceneFile, ErrorsNameTheMember) {
   EXPECT_EQ(error_of(R"({"objects": [{"positions": [[0, 0, 0], [1, 0, 0]]}]})"),
             "s.json: objects[0].positions: needs three positions per triangle (or \"indices\")");
   EXPECT_EQ(error_of(R"({"sizes": [1, 1]})"), "s.json: scene: unknown member 'sizes'");
-  EXPECT_NE(error_of(R"({"objects": [{"mesh": "missing.obj"}]})").find("missing.obj"), std::string::npos);
+  EXPECT_NE(error_of(R"({"objects": [{"mesh": "missing.obj"}]})").find("missing.obj"),
+            std::string::npos);
 }
 
 TEST(SceneFile, EmptyAndDegenerateMeshesDrawNothing) {

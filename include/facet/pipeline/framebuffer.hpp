@@ -1,5 +1,5 @@
-// Framebuffer — the colour (RGBA8) and depth (32-bit float) buffers a renderer draws into, both
-// with row 0 at the bottom (GL window coordinates).
+// Framebuffer — the colour (RGBA8), depth (32-bit float) and stencil (8-bit) buffers a renderer
+// draws into, all with row 0 at the bottom (GL window coordinates).
 #pragma once
 
 #include <glm/vec4.hpp>
@@ -19,13 +19,17 @@ class Framebuffer {
   const ImageRgba8& color() const noexcept { return color_; }
   DepthImage& depth() noexcept { return depth_; }
   const DepthImage& depth() const noexcept { return depth_; }
+  StencilImage& stencil() noexcept { return stencil_; }
+  const StencilImage& stencil() const noexcept { return stencil_; }
 
   void clear_color(glm::vec4 rgba);
   void clear_depth(float depth = 1);
+  void clear_stencil(std::uint8_t value = 0);
 
  private:
   ImageRgba8 color_;
   DepthImage depth_;
+  StencilImage stencil_;
 };
 
 // A colour in [0, 1] as 8-bit RGBA (rounded, clamped), and back.

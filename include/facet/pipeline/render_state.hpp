@@ -1,8 +1,10 @@
 // The fixed state of the pipeline a draw call runs under: viewport and depth range, scissor,
-// face culling, depth test and blending, write masks. Names and defaults follow OpenGL.
+// face culling, stencil and depth tests, blending or a logic op, write masks. Names and defaults
+// follow OpenGL.
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 
 #include <glm/vec4.hpp>
@@ -61,6 +63,51 @@ struct ScissorRect {
   int x = 0, y = 0, width = 0, height = 0;
 };
 
+enum class StencilOp {
+  kKeep,
+  kZero,
+  kReplace,
+  kIncrement,
+  kIncrementWrap,
+  kDecrement,
+  kDecrementWrap,
+  kInvert
+};
+
+struct StencilFace {
+  CompareFunc func = CompareFunc::kAlways;
+  std::uint8_t ref = 0;
+  std::uint8_t value_mask = 0xFF;
+  std::uint8_t write_mask = 0xFF;
+  StencilOp stencil_fail = StencilOp::kKeep;
+  StencilOp depth_fail = StencilOp::kKeep;
+  StencilOp depth_pass = StencilOp::kKeep;
+};
+
+struct StencilState {
+  bool enabled = false;
+  StencilFace front, back;
+};
+
+enum class LogicOp {
+  kClear,
+  kAnd,
+  kAndReverse,
+  kCopy,
+  kAndInverted,
+  kNoop,
+  kXor,
+  kOr,
+  kNor,
+  kEquiv,
+  kInvert,
+  kOrReverse,
+  kCopyInverted,
+  kOrInverted,
+  kNand,
+  kSet,
+};
+
 struct RenderState {
   Viewport viewport;  // a zero size means the whole framebuffer
   std::optional<ScissorRect> scissor;
@@ -70,7 +117,9 @@ struct RenderState {
   bool depth_test = false;
   bool depth_write = true;
   CompareFunc depth_func = CompareFunc::kLess;
+  StencilState stencil;
   BlendState blend;
+  std::optional<LogicOp> logic_op;  // replaces blending when set
   std::array<bool, 4> color_mask{true, true, true, true};
 };
 

@@ -1,7 +1,7 @@
 // Scan conversion of one set-up triangle inside a rectangle of pixels (a tile, or the whole
 // target for the reference path), with the per-fragment operations in GL order: the edge tests,
-// the depth test (before the fragment shader, which cannot change depth), the shader, blending,
-// the colour mask and the writes.
+// the stencil and depth tests (evaluated before the fragment shader, which cannot change depth),
+// the shader, the stencil update, blending or the logic op, the colour mask and the writes.
 //
 // Edge functions are integers stepped exactly from pixel to pixel, and every interpolated value
 // is computed from them at the pixel alone, so a pixel's result does not depend on how the
@@ -10,10 +10,31 @@
 
 #include "facet/pipeline/blend.hpp"
 #include "facet/pipeline/framebuffer.hpp"
+#include "facet/pipeline/logic_op.hpp"
 #include "facet/pipeline/render_state.hpp"
+#include "facet/pipeline/stencil.hpp"
 #include "facet/pipeline/triangle_setup.hpp"
 
 namespace facet::pipeline {
+
+// Blending or the logic op, then the colour mask, into one stored pixel.
+inline void write_color(const RenderState& state, glm::vec4 out, Rgba8& stored) noexcept {
+  if (state.blend.enabled && !state.logic_op) out = blend(state.blend, out, to_vec4(stored));
+  Rgba8 c = to_rgba8(out);
+  if (state.logic_op) {
+    c = {logic_op(*state.logic_op, c.r, stored.r), logic_op(*state.logic_op, c.g, stored.g),
+         logic_op(*state.logic_op, c.b, stored.b), logic_op(*state.logic_op, c.a, stored.a)};
+  }
+  const auto& m = state.color_mask;
+  if (m[0] && m[1] && m[2] && m[3]) {
+    stored = c;
+    return;
+  }
+  if (m[0]) stored.r = c.r;
+  if (m[1]) stored.g = c.g;
+  if (m[2]) stored.b = c.b;
+  if (m[3]) stored.a = c.a;
+}
 
 template <int N, typename FragmentShader>
 void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const RenderState& state,
@@ -24,16 +45,18 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
   const std::int64_t px0 = r.x0 * kSubpixel + half;
   ImageRgba8& color = fb.color();
   DepthImage& depth = fb.depth();
-  const bool write_rgba =
-      state.color_mask[0] && state.color_mask[1] && state.color_mask[2] && state.color_mask[3];
   Fragment<N> frag;
   frag.front_facing = t.front_facing;
+  const bool stencil_on = state.stencil.enabled;
+  const StencilFace* face = t.front_facing ? &state.stencil.front : &state.stencil.back;
+  StencilImage& stencil = fb.stencil();
   for (int y = r.y0; y < r.y1; ++y) {
     const std::int64_t py = y * kSubpixel + half;
     std::int64_t e[3];
     for (int k = 0; k < 3; ++k) e[k] = t.a[k] * px0 + t.b[k] * py + t.c[k];
     Rgba8* color_row = &color(0, y);
     float* depth_row = &depth(0, y);
+    std::uint8_t* stencil_row = &stencil(0, y);
     for (int x = r.x0; x < r.x1; ++x) {
       const bool inside =
           (e[0] + t.bias[0]) >= 0 && (e[1] + t.bias[1]) >= 0 && (e[2] + t.bias[2]) >= 0;
@@ -41,7 +64,16 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
         const float l1 = static_cast<float>(e[1]) * t.inv_area;
         const float l2 = static_cast<float>(e[2]) * t.inv_area;
         const float z = t.z.at(l1, l2);
-        if (!state.depth_test || compare(state.depth_func, z, depth_row[x])) {
+        // The stencil and depth tests only read here; their writes wait for the shader, which
+        // may discard the fragment. A fragment that fails a test still runs the shader when a
+        // stencil operation must record the failure.
+        const bool stencil_pass = !stencil_on || stencil_test(*face, stencil_row[x]);
+        const bool depth_pass =
+            stencil_pass && (!state.depth_test || compare(state.depth_func, z, depth_row[x]));
+        const StencilOp op = !stencil_pass ? face->stencil_fail
+                             : !depth_pass ? face->depth_fail
+                                           : face->depth_pass;
+        if (depth_pass || (stencil_on && op != StencilOp::kKeep)) {
           const float q = t.inv_w.at(l1, l2);
           const float w = 1.0f / q;
           for (int i = 0; i < N; ++i) {
@@ -52,17 +84,10 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
           frag.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z, q};
           glm::vec4 out{0, 0, 0, 1};
           if (shader(frag, out)) {
-            if (state.depth_test && state.depth_write) depth_row[x] = z;
-            if (state.blend.enabled) out = blend(state.blend, out, to_vec4(color_row[x]));
-            const Rgba8 c = to_rgba8(out);
-            if (write_rgba) {
-              color_row[x] = c;
-            } else {
-              Rgba8& d = color_row[x];
-              if (state.color_mask[0]) d.r = c.r;
-              if (state.color_mask[1]) d.g = c.g;
-              if (state.color_mask[2]) d.b = c.b;
-              if (state.color_mask[3]) d.a = c.a;
+            if (stencil_on) stencil_row[x] = stencil_apply(op, *face, stencil_row[x]);
+            if (depth_pass) {
+              if (state.depth_test && state.depth_write) depth_row[x] = z;
+              write_color(state, out, color_row[x]);
             }
           }
         }

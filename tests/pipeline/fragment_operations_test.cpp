@@ -1,0 +1,142 @@
+// The stencil test and operations, logic ops and colour masks through the renderer.
+#include <glm/vec2.hpp>
+#include <gtest/gtest.h>
+
+#include "facet/pipeline/logic_op.hpp"
+#include "facet/pipeline/renderer.hpp"
+#include "facet/pipeline/stencil.hpp"
+
+namespace facet::pipeline {
+namespace {
+
+struct V {
+  glm::vec2 p;  // clip-space x, y
+};
+
+// Draws triangles (clip-space corners) in one colour; `keep` says which fragments survive the
+// shader (the others are discarded).
+template <typename Keep>
+void draw(Renderer& r, Framebuffer& fb, const std::vector<V>& v, glm::vec4 color, Keep keep) {
+  DrawCall<V> call;
+  call.vertices = v;
+  r.draw(
+      fb, call,
+      [](const V& in) {
+        ShadedVertex<0> out;
+        out.position = {in.p, 0, 1};
+        return out;
+      },
+      [color, keep](const Fragment<0>& f, glm::vec4& c) {
+        c = color;
+        return keep(f);
+      });
+}
+void draw(Renderer& r, Framebuffer& fb, const std::vector<V>& v, glm::vec4 color) {
+  draw(r, fb, v, color, [](const Fragment<0>&) { return true; });
+}
+
+const std::vector<V> kFull = {{{-1, -1}}, {{1, -1}}, {{1, 1}}, {{-1, -1}}, {{1, 1}}, {{-1, 1}}};
+const std::vector<V> kLeftHalf = {{{-1, -1}}, {{0, -1}}, {{0, 1}}, {{-1, -1}}, {{0, 1}}, {{-1, 1}}};
+
+TEST(FragmentOperations, StencilMasksLaterDrawing) {
+  Framebuffer fb(16, 16);
+  fb.clear_color({0, 0, 0, 1});
+  fb.clear_stencil(0);
+  Renderer r(1);
+  // Pass 1: write 1 into the stencil where the left half is, without touching colour.
+  r.state().stencil.enabled = true;
+  r.state().stencil.front = {CompareFunc::kAlways, 1, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
+                             StencilOp::kReplace};
+  r.state().color_mask = {false, false, false, false};
+  draw(r, fb, kLeftHalf, {1, 1, 1, 1});
+  EXPECT_EQ(fb.color()(3, 3), (Rgba8{0, 0, 0, 255}));
+  EXPECT_EQ(fb.stencil()(3, 3), 1);
+  EXPECT_EQ(fb.stencil()(12, 3), 0);
+  // Pass 2: a full-screen red quad where the stencil equals 1.
+  r.state().color_mask = {true, true, true, true};
+  r.state().stencil.front = {CompareFunc::kEqual, 1, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
+                             StencilOp::kKeep};
+  draw(r, fb, kFull, {1, 0, 0, 1});
+  EXPECT_EQ(fb.color()(3, 3), (Rgba8{255, 0, 0, 255}));
+  EXPECT_EQ(fb.color()(12, 3), (Rgba8{0, 0, 0, 255}));
+}
+
+TEST(FragmentOperations, StencilCountsOverlapsAndSkipsDiscardedFragments) {
+  Framebuffer fb(16, 16);
+  fb.clear_stencil(0);
+  Renderer r(0);
+  r.state().stencil.enabled = true;
+  r.state().stencil.front.depth_pass = StencilOp::kIncrement;
+  draw(r, fb, kFull, {1, 1, 1, 1});
+  draw(r, fb, kLeftHalf, {1, 1, 1, 1});
+  // Discarded fragments leave the stencil alone.
+  draw(r, fb, kFull, {1, 1, 1, 1}, [](const Fragment<0>& f) { return f.frag_coord.y > 8; });
+  EXPECT_EQ(fb.stencil()(2, 2), 2);
+  EXPECT_EQ(fb.stencil()(2, 12), 3);
+  EXPECT_EQ(fb.stencil()(12, 2), 1);
+  // A failing depth test runs the depth-fail operation.
+  r.state().depth_test = true;
+  r.state().depth_func = CompareFunc::kNever;
+  r.state().stencil.front.depth_fail = StencilOp::kZero;
+  draw(r, fb, kLeftHalf, {1, 1, 1, 1});
+  EXPECT_EQ(fb.stencil()(2, 2), 0);
+  EXPECT_EQ(fb.stencil()(12, 2), 1);
+}
+
+TEST(FragmentOperations, FrontAndBackStencilStates) {
+  Framebuffer fb(8, 8);
+  fb.clear_stencil(0);
+  Renderer r(0);
+  r.state().stencil.enabled = true;
+  r.state().stencil.front = {CompareFunc::kAlways, 5, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
+                             StencilOp::kReplace};
+  r.state().stencil.back = {CompareFunc::kAlways, 9, 0xFF, 0x0F, StencilOp::kKeep, StencilOp::kKeep,
+                            StencilOp::kReplace};
+  const std::vector<V> clockwise = {{{-1, -1}}, {{-1, 1}}, {{1, 1}}};
+  draw(r, fb, clockwise, {1, 1, 1, 1});
+  EXPECT_EQ(fb.stencil()(1, 5), 9);  // the back state, through its write mask
+}
+
+TEST(FragmentOperations, StencilArithmetic) {
+  const StencilFace s{CompareFunc::kLess, 0x35, 0x0F, 0xF0};
+  EXPECT_TRUE(stencil_test(s, 0x06));   // 5 < 6 under the value mask
+  EXPECT_FALSE(stencil_test(s, 0xF5));  // 5 < 5 fails
+  EXPECT_EQ(stencil_apply(StencilOp::kReplace, s, 0x0A), 0x3A);  // high nibble only
+  const StencilFace all{};
+  EXPECT_EQ(stencil_apply(StencilOp::kIncrement, all, 255), 255);
+  EXPECT_EQ(stencil_apply(StencilOp::kIncrementWrap, all, 255), 0);
+  EXPECT_EQ(stencil_apply(StencilOp::kDecrement, all, 0), 0);
+  EXPECT_EQ(stencil_apply(StencilOp::kDecrementWrap, all, 0), 255);
+  EXPECT_EQ(stencil_apply(StencilOp::kInvert, all, 0x0F), 0xF0);
+}
+
+TEST(FragmentOperations, LogicOps) {
+  const std::uint8_t s = 0b1100'1010, d = 0b1010'0110;
+  EXPECT_EQ(logic_op(LogicOp::kXor, s, d), s ^ d);
+  EXPECT_EQ(logic_op(LogicOp::kNand, s, d), static_cast<std::uint8_t>(~(s & d)));
+  EXPECT_EQ(logic_op(LogicOp::kOrReverse, s, d), static_cast<std::uint8_t>(s | ~d));
+  EXPECT_EQ(logic_op(LogicOp::kSet, s, d), 0xFF);
+  EXPECT_EQ(logic_op(LogicOp::kNoop, s, d), d);
+  // XOR drawing twice restores the picture (the classic rubber band).
+  Framebuffer fb(8, 8);
+  fb.clear_color({0.2f, 0.4f, 0.6f, 1});
+  const Rgba8 before = fb.color()(3, 3);
+  Renderer r(0);
+  r.state().logic_op = LogicOp::kXor;
+  draw(r, fb, kFull, {1, 0.5f, 0.25f, 1});
+  EXPECT_NE(fb.color()(3, 3), before);
+  draw(r, fb, kFull, {1, 0.5f, 0.25f, 1});
+  EXPECT_EQ(fb.color()(3, 3), before);
+}
+
+TEST(FragmentOperations, ColourMaskPerChannel) {
+  Framebuffer fb(4, 4);
+  fb.clear_color({0, 0, 0, 0});
+  Renderer r(0);
+  r.state().color_mask = {true, false, true, false};
+  draw(r, fb, kFull, {1, 1, 1, 1});
+  EXPECT_EQ(fb.color()(1, 1), (Rgba8{255, 0, 255, 0}));
+}
+
+}  // namespace
+}  // namespace facet::pipeline

@@ -1,0 +1,28 @@
+// Mesa's OSMesa (llvmpipe) as an oracle for the 3D pipeline: triangles given in window
+// coordinates, drawn with GL 1.x vertex arrays into an RGBA image with row 0 at the bottom.
+#pragma once
+
+#include <span>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "facet/core/image.hpp"
+
+namespace facet::reference {
+
+struct OsmesaVertex {
+  glm::vec3 position;  // window x, y in pixels; z in [−1, 1]
+  glm::vec4 color;
+};
+
+struct OsmesaOptions {
+  bool flat = false;        // glShadeModel(GL_FLAT): the last vertex's colour
+  bool depth_test = false;  // glDepthFunc(GL_LESS)
+};
+
+// Throws Error (kIo) when no OSMesa context can be made.
+ImageRgba8 osmesa_triangles(int width, int height, std::span<const OsmesaVertex> vertices,
+                            glm::vec4 clear_color, const OsmesaOptions& options = {});
+
+}  // namespace facet::reference
