@@ -35,10 +35,10 @@ bench: build
 	@$(BUILD)/bench/facet_raster_bench
 
 format: deps
-	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+	@git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' | xargs clang-format -i
 
 format-check: deps
-	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
+	@git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
 
 # Rewrites tests/golden/ from the current renderer; review the images before committing them.
 update-goldens: build

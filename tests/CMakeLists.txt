@@ -110,6 +110,7 @@ facet_add_test(facet_raster_tests
 facet_add_test(facet_pipeline_tests
   SOURCES
     pipeline/fragment_operations_test.cpp
+    pipeline/line_raster_test.cpp
     pipeline/osmesa_parity_test.cpp
     pipeline/primitive_assembly_test.cpp
     pipeline/renderer_test.cpp

@@ -42,6 +42,11 @@ void assemble_run(Primitive primitive, std::span<const std::uint32_t> v, bool la
         emit(i, i + 3, i + 2, last ? 1 : 0);
       }
       return;
+    case Primitive::kPoints:
+    case Primitive::kLines:
+    case Primitive::kLineStrip:
+    case Primitive::kLineLoop:
+      return;  // not triangles
     case Primitive::kPolygon:
       // A convex polygon as a fan; flat shading takes its first vertex.
       for (std::size_t i = 1; i + 1 < n; ++i) emit(0, i, i + 1, 0);
@@ -50,6 +55,28 @@ void assemble_run(Primitive primitive, std::span<const std::uint32_t> v, bool la
 }
 
 }  // namespace
+
+void assemble_lines(Primitive primitive, std::span<const std::uint32_t> indices,
+                    std::optional<std::uint32_t> restart, ProvokingVertex provoking,
+                    std::vector<AssembledLine>& out) {
+  const std::uint8_t pv = provoking == ProvokingVertex::kLast ? 1 : 0;
+  auto run = [&](std::span<const std::uint32_t> v) {
+    const std::size_t n = v.size();
+    if (primitive == Primitive::kLines) {
+      for (std::size_t i = 0; i + 1 < n; i += 2) out.push_back({{v[i], v[i + 1]}, pv});
+      return;
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) out.push_back({{v[i], v[i + 1]}, pv});
+    if (primitive == Primitive::kLineLoop && n > 2) out.push_back({{v[n - 1], v[0]}, pv});
+  };
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= indices.size(); ++i) {
+    if (i == indices.size() || (restart && indices[i] == *restart)) {
+      run(indices.subspan(start, i - start));
+      start = i + 1;
+    }
+  }
+}
 
 void assemble_triangles(Primitive primitive, std::span<const std::uint32_t> indices,
                         std::optional<std::uint32_t> restart, ProvokingVertex provoking,

@@ -1,6 +1,6 @@
 // The stencil test and operations, logic ops and colour masks through the renderer.
-#include <glm/vec2.hpp>
 #include <gtest/gtest.h>
+#include <glm/vec2.hpp>
 
 #include "facet/pipeline/logic_op.hpp"
 #include "facet/pipeline/renderer.hpp"
@@ -45,8 +45,8 @@ TEST(FragmentOperations, StencilMasksLaterDrawing) {
   Renderer r(1);
   // Pass 1: write 1 into the stencil where the left half is, without touching colour.
   r.state().stencil.enabled = true;
-  r.state().stencil.front = {CompareFunc::kAlways, 1, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
-                             StencilOp::kReplace};
+  r.state().stencil.front = {
+      CompareFunc::kAlways, 1, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep, StencilOp::kReplace};
   r.state().color_mask = {false, false, false, false};
   draw(r, fb, kLeftHalf, {1, 1, 1, 1});
   EXPECT_EQ(fb.color()(3, 3), (Rgba8{0, 0, 0, 255}));
@@ -88,8 +88,8 @@ TEST(FragmentOperations, FrontAndBackStencilStates) {
   fb.clear_stencil(0);
   Renderer r(0);
   r.state().stencil.enabled = true;
-  r.state().stencil.front = {CompareFunc::kAlways, 5, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
-                             StencilOp::kReplace};
+  r.state().stencil.front = {
+      CompareFunc::kAlways, 5, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep, StencilOp::kReplace};
   r.state().stencil.back = {CompareFunc::kAlways, 9, 0xFF, 0x0F, StencilOp::kKeep, StencilOp::kKeep,
                             StencilOp::kReplace};
   const std::vector<V> clockwise = {{{-1, -1}}, {{-1, 1}}, {{1, 1}}};
@@ -99,8 +99,8 @@ TEST(FragmentOperations, FrontAndBackStencilStates) {
 
 TEST(FragmentOperations, StencilArithmetic) {
   const StencilFace s{CompareFunc::kLess, 0x35, 0x0F, 0xF0};
-  EXPECT_TRUE(stencil_test(s, 0x06));   // 5 < 6 under the value mask
-  EXPECT_FALSE(stencil_test(s, 0xF5));  // 5 < 5 fails
+  EXPECT_TRUE(stencil_test(s, 0x06));                            // 5 < 6 under the value mask
+  EXPECT_FALSE(stencil_test(s, 0xF5));                           // 5 < 5 fails
   EXPECT_EQ(stencil_apply(StencilOp::kReplace, s, 0x0A), 0x3A);  // high nibble only
   const StencilFace all{};
   EXPECT_EQ(stencil_apply(StencilOp::kIncrement, all, 255), 255);

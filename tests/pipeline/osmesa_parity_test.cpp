@@ -3,8 +3,8 @@
 // pixel centres that lie on an edge within the two renderers' different sub-pixel rounding.
 #include <random>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "facet/pipeline/renderer.hpp"
 #include "reference/osmesa_reference.hpp"
@@ -14,7 +14,8 @@ namespace {
 
 using reference::OsmesaVertex;
 
-ImageRgba8 facet_triangles(int w, int h, const std::vector<OsmesaVertex>& v, bool flat, bool depth) {
+ImageRgba8 facet_triangles(int w, int h, const std::vector<OsmesaVertex>& v, bool flat,
+                           bool depth) {
   Framebuffer fb(w, h);
   fb.clear_color({0, 0, 0, 1});
   fb.clear_depth(1);
@@ -43,7 +44,8 @@ ImageRgba8 facet_triangles(int w, int h, const std::vector<OsmesaVertex>& v, boo
 
 std::vector<OsmesaVertex> random_triangles(int count, int w, int h, std::uint32_t seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> x(-20, float(w) + 20), y(-20, float(h) + 20), z(-0.9f, 0.9f);
+  std::uniform_real_distribution<float> x(-20, float(w) + 20), y(-20, float(h) + 20),
+      z(-0.9f, 0.9f);
   std::uniform_int_distribution<int> level(1, 255);
   std::vector<OsmesaVertex> v;
   for (int i = 0; i < count; ++i) {

@@ -1,4 +1,5 @@
-// Primitive assembly: from a stream of vertex indices to the triangles a draw describes — lists,
+// Primitive assembly: from a stream of vertex indices to the points, line segments and triangles
+// a draw describes — for triangles lists,
 // strips and fans, and for the GL layer quads, quad strips and convex polygons — with GL's
 // vertex orders (every other strip triangle swaps its first two vertices so all keep the strip's
 // winding), its provoking vertices for flat shading, and primitive restart.
@@ -14,6 +15,10 @@
 namespace facet::pipeline {
 
 enum class Primitive {
+  kPoints,
+  kLines,
+  kLineStrip,
+  kLineLoop,
   kTriangles,
   kTriangleStrip,
   kTriangleFan,
@@ -26,6 +31,24 @@ struct AssembledTriangle {
   std::uint32_t v[3];
   std::uint8_t provoking = 2;  // which of v[] gives flat varyings
 };
+
+struct AssembledLine {
+  std::uint32_t v[2];
+  std::uint8_t provoking = 1;
+};
+
+constexpr bool is_point_primitive(Primitive p) noexcept {
+  return p == Primitive::kPoints;
+}
+constexpr bool is_line_primitive(Primitive p) noexcept {
+  return p == Primitive::kLines || p == Primitive::kLineStrip || p == Primitive::kLineLoop;
+}
+
+// The segments of GL_LINES, GL_LINE_STRIP and GL_LINE_LOOP (restart ends a strip or loop; a
+// loop closes back to its first vertex).
+void assemble_lines(Primitive primitive, std::span<const std::uint32_t> indices,
+                    std::optional<std::uint32_t> restart, ProvokingVertex provoking,
+                    std::vector<AssembledLine>& out);
 
 // `indices` are positions in the vertex stream (0 … count − 1 when drawing without an index
 // buffer). An index equal to `restart` ends the current strip, fan or polygon and starts anew.

@@ -108,12 +108,25 @@ enum class LogicOp {
   kSet,
 };
 
+enum class PolygonMode { kFill, kLine, kPoint };
+
+// Polygon offset: window depth += factor · max(|∂z/∂x|, |∂z/∂y|) + units · r, r = 2⁻²⁴, for the
+// polygon modes it is enabled in.
+struct PolygonOffset {
+  float factor = 0, units = 0;
+  bool fill = false, line = false, point = false;
+};
+
 struct RenderState {
   Viewport viewport;  // a zero size means the whole framebuffer
   std::optional<ScissorRect> scissor;
   CullMode cull = CullMode::kNone;
   FrontFace front_face = FrontFace::kCounterClockwise;
   ProvokingVertex provoking_vertex = ProvokingVertex::kLast;
+  PolygonMode polygon_mode = PolygonMode::kFill;  // for front and back faces alike
+  PolygonOffset polygon_offset;
+  float line_width = 1;  // pixels; wide lines extend in their minor direction
+  float point_size = 1;  // pixels; points are squares centred on the vertex
   bool depth_test = false;
   bool depth_write = true;
   CompareFunc depth_func = CompareFunc::kLess;

@@ -2,8 +2,8 @@
 //
 //   vertex shading (in parallel batches) → primitive assembly → clipping in homogeneous space
 //   (near, far and w always; the sides only beyond a guard band) → perspective division and
-//   viewport → culling → triangle setup → binning into 64×64 tiles → per-tile rasterization and
-//   fragment operations on the worker threads.
+//   viewport → culling and polygon mode → setup of triangles, lines or points → binning into
+//   64×64 tiles → per-tile rasterization and fragment operations on the worker threads.
 //
 // Each tile draws its triangles in submission order and tiles do not overlap, so the image is
 // the same for any number of threads. The reference path skips the tiles and the threads: it
@@ -11,6 +11,9 @@
 // tests hold the tiled path to.
 #pragma once
 
+#include <algorithm>
+#include <climits>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <optional>
@@ -22,6 +25,7 @@
 #include "facet/core/error.hpp"
 #include "facet/core/thread_pool.hpp"
 #include "facet/pipeline/framebuffer.hpp"
+#include "facet/pipeline/line_raster.hpp"
 #include "facet/pipeline/primitive_assembly.hpp"
 #include "facet/pipeline/render_state.hpp"
 #include "facet/pipeline/shader.hpp"
@@ -95,6 +99,7 @@ class Renderer {
   bool reference_ = false;
   TileBins bins_;
   std::vector<AssembledTriangle> triangles_;
+  std::vector<AssembledLine> lines_;
   std::vector<std::uint32_t> sequential_;
 };
 
@@ -118,9 +123,16 @@ void Renderer::draw(
     }
   }
   triangles_.clear();
-  assemble_triangles(call.primitive, indices, call.restart_index, state_.provoking_vertex,
-                     triangles_);
-  if (triangles_.empty() || call.instances == 0) return;
+  lines_.clear();
+  if (is_line_primitive(call.primitive)) {
+    assemble_lines(call.primitive, indices, call.restart_index, state_.provoking_vertex, lines_);
+    if (lines_.empty()) return;
+  } else if (!is_point_primitive(call.primitive)) {
+    assemble_triangles(call.primitive, indices, call.restart_index, state_.provoking_vertex,
+                       triangles_);
+    if (triangles_.empty()) return;
+  }
+  if (call.instances == 0 || indices.empty()) return;
 
   const RenderState& s = state_;
   const Viewport vp =
@@ -177,17 +189,24 @@ void Renderer::draw(
   };
 
   // Storage kept from one draw to the next (per thread, per varying count): allocating it anew
-  // each draw costs page faults on every frame.
-  // (A thread_local is named through a reference, so that the worker threads' lambdas see the
-  // calling thread's storage rather than their own.)
-  thread_local std::vector<TriangleSetup<N>> setup_storage;
-  std::vector<TriangleSetup<N>>& setups = setup_storage;
-  setups.clear();
-  auto flush = [&] {
+  // each draw costs page faults on every frame. (Each thread_local is named through a
+  // reference, so that the workers' lambdas see the calling thread's storage, not their own.)
+  thread_local std::vector<TriangleSetup<N>> triangle_storage;
+  thread_local std::vector<LineSetup<N>> line_storage;
+  thread_local std::vector<PointSetup<N>> point_storage;
+  std::vector<TriangleSetup<N>>& triangles = triangle_storage;
+  std::vector<LineSetup<N>>& lines = line_storage;
+  std::vector<PointSetup<N>>& points = point_storage;
+  triangles.clear();
+  lines.clear();
+  points.clear();
+  bins_.reset(fb.width(), fb.height());
+  // Draws the binned primitives: over the whole target on this thread for the reference path,
+  // else tile by tile on the workers.
+  auto flush_setups = [&](auto& setups, auto raster) {
     if (setups.empty()) return;
     if (reference_) {
-      for (const TriangleSetup<N>& t : setups)
-        rasterize_triangle(t, target, s, fb, fragment_shader);
+      for (const auto& p : setups) raster(p, target, fragment_shader);
     } else {
       for (std::size_t i = 0; i < setups.size(); ++i)
         bins_.add(static_cast<std::uint32_t>(i), setups[i].bounds);
@@ -197,14 +216,99 @@ void Renderer::draw(
         const PixelRect rect = bins_.tile_rect(tile).intersect(target);
         // Each worker has its own copy of the shader, so shaders may keep per-fragment state.
         auto shader = fragment_shader;
-        for (std::uint32_t i : bins_.triangles(tile))
-          rasterize_triangle(setups[i], rect, s, fb, shader);
+        for (std::uint32_t i : bins_.triangles(tile)) raster(setups[i], rect, shader);
       });
       bins_.clear();
     }
     setups.clear();
   };
-  bins_.reset(fb.width(), fb.height());
+  auto flush = [&] {
+    flush_setups(triangles, [&](const TriangleSetup<N>& t, const PixelRect& r, auto& shader) {
+      rasterize_triangle(t, r, s, fb, shader);
+    });
+    flush_setups(lines, [&](const LineSetup<N>& l, const PixelRect& r, auto& shader) {
+      rasterize_line(l, r, s, fb, shader);
+    });
+    flush_setups(points, [&](const PointSetup<N>& p, const PixelRect& r, auto& shader) {
+      rasterize_point(p, r, s, fb, shader);
+    });
+  };
+  auto push = [&](auto& setups, const auto& setup) {
+    setups.push_back(setup);
+    if (setups.size() >= kMaxBinnedTriangles) flush();
+  };
+  // Polygon offset for a primitive of the given polygon mode, from its depth slopes.
+  auto offset_for = [&](bool enabled, float dzdx, float dzdy) {
+    if (!enabled) return 0.0f;
+    return s.polygon_offset.factor * std::max(std::abs(dzdx), std::abs(dzdy)) +
+           s.polygon_offset.units * 0x1p-24f;
+  };
+  auto add_line = [&](const WindowVertex<N>& a, const WindowVertex<N>& b, int provoking, bool front,
+                      float offset) {
+    LineSetup<N> l;
+    if (!setup_line(a, b, provoking, layout, s.line_width, target, l)) return;
+    l.front_facing = front;
+    l.depth_offset = offset;
+    push(lines, l);
+  };
+  auto add_point = [&](const WindowVertex<N>& p, bool front, float offset) {
+    PointSetup<N> setup;
+    if (!setup_point(p, s.point_size, target, setup)) return;
+    setup.front_facing = front;
+    setup.depth_offset = offset;
+    push(points, setup);
+  };
+  // A convex polygon in window space (a triangle, or what clipping left of one): filled as a
+  // fan, or in line or point mode as its outline or vertices, facing as its first triangle.
+  auto add_polygon = [&](const WindowVertex<N>* w, int n, int provoking) {
+    if (s.polygon_mode == PolygonMode::kFill) {
+      // The fan's triangles of a convex polygon all face the same way.
+      for (int k = 1; k + 1 < n; ++k) {
+        TriangleSetup<N> t;
+        if (!setup_triangle(w[0], w[k], w[k + 1], n == 3 ? provoking : 0, layout, front_ccw, target,
+                            t)) {
+          continue;
+        }
+        if (culled(t.front_facing)) return;
+        t.depth_offset = offset_for(s.polygon_offset.fill, t.dzdx, t.dzdy);
+        push(triangles, t);
+      }
+      return;
+    }
+    TriangleSetup<N> first;
+    const PixelRect anywhere{INT_MIN / 2, INT_MIN / 2, INT_MAX / 2, INT_MAX / 2};
+    bool have_first = false;
+    for (int k = 1; k + 1 < n && !have_first; ++k) {
+      have_first = setup_triangle(w[0], w[k], w[k + 1], 0, layout, front_ccw, anywhere, first);
+    }
+    if (!have_first || culled(first.front_facing)) return;
+    const bool front = first.front_facing;
+    if (s.polygon_mode == PolygonMode::kLine) {
+      const float offset = offset_for(s.polygon_offset.line, first.dzdx, first.dzdy);
+      for (int k = 0; k < n; ++k) add_line(w[k], w[(k + 1) % n], 0, front, offset);
+    } else {
+      const float offset = offset_for(s.polygon_offset.point, first.dzdx, first.dzdy);
+      for (int k = 0; k < n; ++k) add_point(w[k], front, offset);
+    }
+  };
+  auto finite = [](const glm::vec4& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
+  };
+  auto outcode = [&](const Shaded& v) -> std::uint8_t {
+    const glm::vec4 p = guard_position(v);
+    if (!finite(p)) return 0xFF;
+    std::uint8_t code = clip::clip_outcode(p);
+    if (!(clip::plane_distance(p, 6) >= 0)) code |= 64;  // w below ε
+    return code;
+  };
+  // Flat varyings travel with every vertex of a primitive that clipping may replace.
+  auto with_flat = [&](Shaded v, const Shaded& provoking) {
+    for (int i = 0; i < N; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (layout.modes[u] == Interpolation::kFlat) v.varyings[u] = provoking.varyings[u];
+    }
+    return v;
+  };
 
   thread_local std::vector<Shaded> shaded_storage;
   std::vector<Shaded>& shaded = shaded_storage;
@@ -215,48 +319,46 @@ void Renderer::draw(
       for (std::size_t i = lo; i < hi; ++i)
         shaded[i] = detail::shade(vs, call.vertices[i], instance);
     });
+    if (is_point_primitive(call.primitive)) {
+      for (std::uint32_t i : indices) {
+        if (call.restart_index && i == *call.restart_index) continue;
+        // A point is drawn when its centre is inside the view volume.
+        const glm::vec4 p = shaded[i].position;
+        if (!finite(p) || !clip::clip_point_visible(p)) continue;
+        add_point(to_window(shaded[i]), true, 0);
+      }
+      continue;
+    }
+    if (is_line_primitive(call.primitive)) {
+      for (const AssembledLine& line : lines_) {
+        const Shaded& provoking = shaded[line.v[line.provoking]];
+        Shaded a = with_flat(shaded[line.v[0]], provoking),
+               b = with_flat(shaded[line.v[1]], provoking);
+        const std::uint8_t ca = outcode(a), cb = outcode(b);
+        if (ca == 0xFF || cb == 0xFF || (ca & cb)) continue;
+        if ((ca | cb) != 0 && !clip::clip_line(a, b, clip::kClipAllPlanes, guard_position, lerp))
+          continue;
+        add_line(to_window(a), to_window(b), 1, true, 0);
+      }
+      continue;
+    }
     for (const AssembledTriangle& tri : triangles_) {
       const Shaded* v[3] = {&shaded[tri.v[0]], &shaded[tri.v[1]], &shaded[tri.v[2]]};
-      std::uint8_t codes[3];
-      for (int k = 0; k < 3; ++k) {
-        const glm::vec4 p = guard_position(*v[k]);
-        codes[k] = clip::clip_outcode(p);
-        if (!(clip::plane_distance(p, 6) >= 0)) codes[k] |= 64;  // w below ε (or NaN)
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
-            !std::isfinite(p.w))
-          codes[k] = 0xFF;
-      }
-      if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) continue;  // culled: not finite
+      const std::uint8_t codes[3] = {outcode(*v[0]), outcode(*v[1]), outcode(*v[2])};
+      if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) continue;  // not finite
       if (codes[0] & codes[1] & codes[2]) continue;  // all outside one plane
-      auto add = [&](const Shaded& a, const Shaded& b, const Shaded& c, int provoking) {
-        TriangleSetup<N> t;
-        if (!setup_triangle(to_window(a), to_window(b), to_window(c), provoking, layout, front_ccw,
-                            target, t)) {
-          return;
-        }
-        if (culled(t.front_facing)) return;
-        setups.push_back(t);
-        if (setups.size() >= kMaxBinnedTriangles) flush();
-      };
+      WindowVertex<N> w[10];
       if ((codes[0] | codes[1] | codes[2]) == 0) {
-        add(*v[0], *v[1], *v[2], tri.provoking);
+        for (int k = 0; k < 3; ++k) w[k] = to_window(*v[k]);
+        add_polygon(w, 3, tri.provoking);
         continue;
       }
-      // Crossing a plane: clip in homogeneous space and fan the result. The provoking vertex's
-      // flat values are copied to every vertex first, since clipping replaces vertices.
+      // Crossing a plane: clip in homogeneous space.
       clip::ClipPolygon<Shaded, 10> poly, scratch;
-      for (int k = 0; k < 3; ++k) poly.push(*v[k]);
-      for (int i = 0; i < N; ++i) {
-        const auto u = static_cast<std::size_t>(i);
-        if (layout.modes[u] != Interpolation::kFlat) continue;
-        for (int k = 0; k < 3; ++k)
-          poly.vertices[static_cast<std::size_t>(k)].varyings[u] = v[tri.provoking]->varyings[u];
-      }
+      for (int k = 0; k < 3; ++k) poly.push(with_flat(*v[k], *v[tri.provoking]));
       const int n = clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp);
-      for (int k = 1; k + 1 < n; ++k) {
-        add(poly.vertices[0], poly.vertices[static_cast<std::size_t>(k)],
-            poly.vertices[static_cast<std::size_t>(k + 1)], 0);
-      }
+      for (int k = 0; k < n; ++k) w[k] = to_window(poly.vertices[static_cast<std::size_t>(k)]);
+      add_polygon(w, n, 0);
     }
   }
   flush();

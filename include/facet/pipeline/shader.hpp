@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 namespace facet::pipeline {
@@ -31,6 +32,7 @@ template <int N>
 struct Fragment {
   glm::vec4 frag_coord;  // window x, y at the pixel centre, depth z, and 1/w (gl_FragCoord)
   bool front_facing = true;
+  glm::vec2 point_coord{0, 0};  // where in a point the fragment lies, (0, 0) at its top left
   std::array<float, N> varyings{};
 };
 

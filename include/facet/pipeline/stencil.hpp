@@ -14,17 +14,33 @@ inline bool stencil_test(const StencilFace& s, std::uint8_t stored) noexcept {
                  static_cast<float>(stored & s.value_mask));
 }
 
-inline std::uint8_t stencil_apply(StencilOp op, const StencilFace& s, std::uint8_t stored) noexcept {
+inline std::uint8_t stencil_apply(StencilOp op, const StencilFace& s,
+                                  std::uint8_t stored) noexcept {
   unsigned v = stored;
   switch (op) {
-    case StencilOp::kKeep: return stored;
-    case StencilOp::kZero: v = 0; break;
-    case StencilOp::kReplace: v = s.ref; break;
-    case StencilOp::kIncrement: v = stored == 0xFF ? 0xFF : stored + 1u; break;
-    case StencilOp::kIncrementWrap: v = (stored + 1u) & 0xFFu; break;
-    case StencilOp::kDecrement: v = stored == 0 ? 0 : stored - 1u; break;
-    case StencilOp::kDecrementWrap: v = (stored + 0xFFu) & 0xFFu; break;
-    case StencilOp::kInvert: v = ~stored & 0xFFu; break;
+    case StencilOp::kKeep:
+      return stored;
+    case StencilOp::kZero:
+      v = 0;
+      break;
+    case StencilOp::kReplace:
+      v = s.ref;
+      break;
+    case StencilOp::kIncrement:
+      v = stored == 0xFF ? 0xFF : stored + 1u;
+      break;
+    case StencilOp::kIncrementWrap:
+      v = (stored + 1u) & 0xFFu;
+      break;
+    case StencilOp::kDecrement:
+      v = stored == 0 ? 0 : stored - 1u;
+      break;
+    case StencilOp::kDecrementWrap:
+      v = (stored + 0xFFu) & 0xFFu;
+      break;
+    case StencilOp::kInvert:
+      v = ~stored & 0xFFu;
+      break;
   }
   return static_cast<std::uint8_t>((v & s.write_mask) | (stored & ~s.write_mask & 0xFFu));
 }

@@ -58,6 +58,8 @@ struct TriangleSetup {
   std::array<Plane, N> varyings;
   std::array<bool, N> perspective{};  // smooth varyings: interpolate v/w, then multiply by w
   bool front_facing = true;
+  float depth_offset = 0;    // polygon offset
+  float dzdx = 0, dzdy = 0;  // window depth per pixel
 };
 
 // ⌊n / d⌋ for d > 0.
@@ -109,6 +111,10 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
   if (t.bounds.empty()) return false;
   t.inv_area = 1.0f / static_cast<float>(area);
   t.z = Plane::through(v[0]->z, v[1]->z, v[2]->z);
+  // ∂λ_k/∂x = a_k·256 / area per pixel (a_k per sub-pixel unit), likewise for y with b_k.
+  const float px = static_cast<float>(kSubpixel) * t.inv_area;
+  t.dzdx = (t.z.d1 * static_cast<float>(t.a[1]) + t.z.d2 * static_cast<float>(t.a[2])) * px;
+  t.dzdy = (t.z.d1 * static_cast<float>(t.b[1]) + t.z.d2 * static_cast<float>(t.b[2])) * px;
   t.inv_w = Plane::through(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w);
   for (int i = 0; i < N; ++i) {
     const auto u = static_cast<std::size_t>(i);
