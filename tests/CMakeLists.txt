@@ -111,7 +111,9 @@ facet_add_test(facet_pipeline_tests
   SOURCES
     pipeline/fragment_operations_test.cpp
     pipeline/line_raster_test.cpp
+    pipeline/multisample_test.cpp
     pipeline/osmesa_parity_test.cpp
+    pipeline/pipeline_golden_test.cpp
     pipeline/primitive_assembly_test.cpp
     pipeline/renderer_test.cpp
   LIBS facet::pipeline facet_osmesa_reference)

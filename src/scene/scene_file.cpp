@@ -145,7 +145,9 @@ glm::mat4 Reader::transform(const json& j, const std::string& path) const {
     const json& op = j[i];
     if (!op.is_object() || op.size() != 1)
       fail(p, "expected one of {\"translate\": …}, {\"rotate\": …}, {\"scale\": …}");
-    const auto& [key, value] = *op.items().begin();
+    const auto it = op.begin();  // an object of one member
+    const std::string key = it.key();
+    const json& value = it.value();
     if (key == "translate") {
       m = glm::translate(m, vec3(value, p + ".translate"));
     } else if (key == "rotate") {

@@ -14,7 +14,7 @@ struct MeshVertex {
 }  // namespace
 
 ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options) {
-  pipeline::Framebuffer fb(scene.width, scene.height);
+  pipeline::Framebuffer fb(scene.width, scene.height, options.samples);
   fb.clear_color(scene.background);
   fb.clear_depth(1);
   pipeline::Renderer renderer(options.threads);
@@ -45,6 +45,7 @@ ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options) {
           return true;
         });
   }
+  fb.resolve();
   return std::move(fb.color());
 }
 

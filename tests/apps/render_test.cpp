@@ -31,6 +31,13 @@ TEST(Render, DefaultSceneSceneFilesAndModels) {
   EXPECT_EQ(d["width"], 96);
   EXPECT_EQ(d["objects"], 2);
   EXPECT_EQ(read_image_info(out).height, 54);
+  // Multisampling smooths edges but leaves interiors alone.
+  const std::string smooth = dir.file("smooth.png");
+  json_of({"render", "-o", smooth, "--size", "96x54", "--msaa", "4"});
+  const ImageRgba8 aliased = to_rgba8(read_image(out)), antialiased = to_rgba8(read_image(smooth));
+  const ImageDiff diff = compare(aliased, antialiased, 0);
+  EXPECT_GT(diff.differing_pixels, 50);
+  EXPECT_LT(diff.differing_fraction, 0.5);
   const std::string obj = dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   const nlohmann::json m = json_of({"render", obj, "-o", dir.file("tri.png"), "--size", "40x30"});
   EXPECT_EQ(m["objects"], 1);
@@ -55,6 +62,7 @@ TEST(Render, BadInputIsReportedAndWritesNothing) {
   EXPECT_NE(err.find("broken.obj:2:"), std::string::npos) << err;
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--size", "100000x10"}), kExitUsage);
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--threads", "-5"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--msaa", "2"}), kExitUsage);
 }
 
 TEST(Render, BenchTrianglesReportsItsFigures) {

@@ -138,5 +138,25 @@ TEST(FragmentOperations, ColourMaskPerChannel) {
   EXPECT_EQ(fb.color()(1, 1), (Rgba8{255, 0, 255, 0}));
 }
 
+TEST(FragmentOperations, ClearsHonourScissorAndMasks) {
+  Framebuffer fb(8, 8);
+  fb.clear_color({0, 0, 0, 0});
+  fb.clear_depth(1);
+  fb.clear_stencil(0);
+  Renderer r(0);
+  r.state().scissor = ScissorRect{2, 2, 3, 3};
+  r.state().color_mask = {true, false, false, true};
+  r.state().stencil.front.write_mask = 0x0F;
+  r.clear(fb, {glm::vec4(1), 0.25f, std::uint8_t{0xFF}});
+  EXPECT_EQ(fb.color()(3, 3), (Rgba8{255, 0, 0, 255}));
+  EXPECT_EQ(fb.color()(6, 6), (Rgba8{0, 0, 0, 0}));
+  EXPECT_FLOAT_EQ(fb.depth()(3, 3), 0.25f);
+  EXPECT_FLOAT_EQ(fb.depth()(1, 1), 1.0f);
+  EXPECT_EQ(fb.stencil()(4, 4), 0x0F);
+  r.state().depth_write = false;
+  r.clear(fb, {std::nullopt, 0.75f, std::nullopt});
+  EXPECT_FLOAT_EQ(fb.depth()(3, 3), 0.25f);  // the depth mask holds
+}
+
 }  // namespace
 }  // namespace facet::pipeline

@@ -21,6 +21,7 @@ void add_render_command(CLI::App& app, Context& context) {
     std::string output;
     std::string size;
     int threads = -1;
+    int msaa = 1;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -33,12 +34,15 @@ void add_render_command(CLI::App& app, Context& context) {
   cmd->add_option("--size", options->size, "image size WIDTHxHEIGHT (overrides the scene's)");
   cmd->add_option("--threads", options->threads,
                   "worker threads; 0 renders on the calling thread (default: all cores)");
+  cmd->add_option("--msaa", options->msaa, "samples per pixel: 1 (default), 4 or 8");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->footer("Example: facet render examples/scenes/cube.json -o cube.png --size 800x600");
   cmd->callback([options, &context] {
     context.action = [options, &context] {
       if (options->threads < -1 || options->threads > 256)
         throw_invalid_argument("--threads", options->threads, "must be in [0, 256]");
+      if (options->msaa != 1 && options->msaa != 4 && options->msaa != 8)
+        throw_invalid_argument("--msaa", options->msaa, "must be 1, 4 or 8");
       std::string output = options->output;
       if (output.empty()) {
         output = options->input.empty() ? "default.png"
@@ -62,7 +66,7 @@ void add_render_command(CLI::App& app, Context& context) {
         s = scene::load_scene(options->input, size ? scene::SizeOverride{size->width, size->height}
                                                    : scene::SizeOverride{});
       }
-      const ImageRgba8 image = scene::render_scene(s, {options->threads});
+      const ImageRgba8 image = scene::render_scene(s, {options->threads, options->msaa});
       write_image(output, image);
       if (options->json) {
         print_json(context.out, {{"output", output},

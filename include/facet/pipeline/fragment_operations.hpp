@@ -58,4 +58,63 @@ inline void process_fragment(float z, const RenderState& state, const StencilFac
   write_color(state, out, color);
 }
 
+// The same for the covered samples of a multisampled pixel: the tests per sample (each with its
+// own depth), the shader once for the pixel if any sample needs it, then the writes per sample.
+template <int N, typename FragmentShader, typename Prepare>
+inline void process_samples(int count, std::uint32_t covered, const float* z,
+                            const RenderState& state, const StencilFace& face,
+                            FragmentShader& shader, Fragment<N>& frag, Prepare&& prepare,
+                            Rgba8* const* color, float* const* depth,
+                            std::uint8_t* const* stencil) {
+  const bool stencil_on = state.stencil.enabled;
+  bool depth_pass[8];
+  StencilOp op[8];
+  bool needed = false;
+  for (int i = 0; i < count; ++i) {
+    if (!(covered & (1u << i))) continue;
+    const bool stencil_pass = !stencil_on || stencil_test(face, *stencil[i]);
+    depth_pass[i] =
+        stencil_pass && (!state.depth_test || compare(state.depth_func, z[i], *depth[i]));
+    op[i] = !stencil_pass ? face.stencil_fail : !depth_pass[i] ? face.depth_fail : face.depth_pass;
+    needed = needed || depth_pass[i] || (stencil_on && op[i] != StencilOp::kKeep);
+  }
+  if (!needed) return;
+  prepare(frag);
+  glm::vec4 out{0, 0, 0, 1};
+  if (!shader(frag, out)) return;
+  for (int i = 0; i < count; ++i) {
+    if (!(covered & (1u << i))) continue;
+    if (stencil_on) *stencil[i] = stencil_apply(op[i], face, *stencil[i]);
+    if (!depth_pass[i]) continue;
+    if (state.depth_test && state.depth_write) *depth[i] = z[i];
+    write_color(state, out, *color[i]);
+  }
+}
+
+// A fragment of a line or point: one sample, or every sample of a multisampled pixel (lines and
+// points cover whole pixels here), all at depth z.
+template <int N, typename FragmentShader, typename Prepare>
+inline void process_pixel(Framebuffer& fb, int x, int y, float z, const RenderState& state,
+                          const StencilFace& face, FragmentShader& shader, Fragment<N>& frag,
+                          Prepare&& prepare) {
+  const int n = fb.samples();
+  if (n == 1) {
+    process_fragment<N>(z, state, face, shader, frag, prepare, fb.color()(x, y), fb.depth()(x, y),
+                        fb.stencil()(x, y));
+    return;
+  }
+  Rgba8* color[8];
+  float* depth[8];
+  std::uint8_t* stencil[8];
+  float zs[8];
+  for (int i = 0; i < n; ++i) {
+    color[i] = &fb.color_sample(i)(x, y);
+    depth[i] = &fb.depth_sample(i)(x, y);
+    stencil[i] = &fb.stencil_sample(i)(x, y);
+    zs[i] = z;
+  }
+  process_samples<N>(n, (1u << n) - 1, zs, state, face, shader, frag, prepare, color, depth,
+                     stencil);
+}
+
 }  // namespace facet::pipeline

@@ -120,22 +120,19 @@ void rasterize_line(const LineSetup<N>& l, const PixelRect& rect, const RenderSt
     for (int j = j0; j < j0 + l.width; ++j) {
       const int x = x_major ? i : j, y = x_major ? j : i;
       if (x < r.x0 || x >= r.x1 || y < r.y0 || y >= r.y1) continue;
-      process_fragment<N>(
-          z, state, face, shader, frag,
-          [&](Fragment<N>& f) {
-            const float q = l.a.inv_w + (l.b.inv_w - l.a.inv_w) * tf;
-            for (int k = 0; k < N; ++k) {
-              const auto u = static_cast<std::size_t>(k);
-              const float va_ = l.a.varyings[u], vb_ = l.b.varyings[u];
-              if (l.modes[u] == Interpolation::kSmooth) {
-                f.varyings[u] = (va_ * l.a.inv_w + (vb_ * l.b.inv_w - va_ * l.a.inv_w) * tf) / q;
-              } else {
-                f.varyings[u] = va_ + (vb_ - va_) * tf;
-              }
-            }
-            f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z, q};
-          },
-          fb.color()(x, y), fb.depth()(x, y), fb.stencil()(x, y));
+      process_pixel<N>(fb, x, y, z, state, face, shader, frag, [&](Fragment<N>& f) {
+        const float q = l.a.inv_w + (l.b.inv_w - l.a.inv_w) * tf;
+        for (int k = 0; k < N; ++k) {
+          const auto u = static_cast<std::size_t>(k);
+          const float va_ = l.a.varyings[u], vb_ = l.b.varyings[u];
+          if (l.modes[u] == Interpolation::kSmooth) {
+            f.varyings[u] = (va_ * l.a.inv_w + (vb_ * l.b.inv_w - va_ * l.a.inv_w) * tf) / q;
+          } else {
+            f.varyings[u] = va_ + (vb_ - va_) * tf;
+          }
+        }
+        f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z, q};
+      });
     }
   }
 }
@@ -150,16 +147,12 @@ void rasterize_point(const PointSetup<N>& p, const PixelRect& rect, const Render
   const float z = p.p.z + p.depth_offset;
   for (int y = r.y0; y < r.y1; ++y) {
     for (int x = r.x0; x < r.x1; ++x) {
-      process_fragment<N>(
-          z, state, face, shader, frag,
-          [&](Fragment<N>& f) {
-            f.varyings = p.p.varyings;
-            f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z,
-                            p.p.inv_w};
-            f.point_coord = {0.5f + static_cast<float>((x + 0.5 - p.p.x) / p.size),
-                             0.5f - static_cast<float>((y + 0.5 - p.p.y) / p.size)};
-          },
-          fb.color()(x, y), fb.depth()(x, y), fb.stencil()(x, y));
+      process_pixel<N>(fb, x, y, z, state, face, shader, frag, [&](Fragment<N>& f) {
+        f.varyings = p.p.varyings;
+        f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z, p.p.inv_w};
+        f.point_coord = {0.5f + static_cast<float>((x + 0.5 - p.p.x) / p.size),
+                         0.5f - static_cast<float>((y + 0.5 - p.p.y) / p.size)};
+      });
     }
   }
 }

@@ -35,6 +35,13 @@
 
 namespace facet::pipeline {
 
+// What a clear writes; unset members are left alone (glClear's mask).
+struct ClearValues {
+  std::optional<glm::vec4> color;
+  std::optional<float> depth;
+  std::optional<std::uint8_t> stencil;
+};
+
 template <typename Vertex>
 struct DrawCall {
   std::span<const Vertex> vertices;
@@ -83,6 +90,10 @@ class Renderer {
   // The scalar, untiled, single-threaded reference rasterizer instead of the tiled one.
   void set_reference(bool on) noexcept { reference_ = on; }
   int threads() const noexcept { return pool_.thread_count(); }
+
+  // Clears as glClear does: inside the scissor rectangle, through the colour mask, the depth
+  // write mask and the front stencil write mask.
+  void clear(Framebuffer& fb, const ClearValues& values) const;
 
   // Throws kInvalidArgument for an index past the vertex array (before drawing anything) or a
   // negative instance count.

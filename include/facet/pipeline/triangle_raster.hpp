@@ -8,15 +8,74 @@
 #pragma once
 
 #include "facet/pipeline/fragment_operations.hpp"
+#include "facet/pipeline/sample_pattern.hpp"
 #include "facet/pipeline/triangle_setup.hpp"
 
 namespace facet::pipeline {
+
+// Multisampled: coverage and depth at each sample position, the shader once per pixel at its
+// centre (GL without sample shading), colour written to the covered samples that pass.
+template <int N, typename FragmentShader>
+void rasterize_triangle_samples(const TriangleSetup<N>& t, const PixelRect& r,
+                                const RenderState& state, Framebuffer& fb, FragmentShader& shader) {
+  const std::span<const SampleOffset> pattern = sample_pattern(fb.samples());
+  const int count = static_cast<int>(pattern.size());
+  const std::int64_t half = kSubpixel / 2;
+  Fragment<N> frag;
+  frag.front_facing = t.front_facing;
+  const StencilFace& face = t.front_facing ? state.stencil.front : state.stencil.back;
+  Rgba8* color[8];
+  float* depth[8];
+  std::uint8_t* stencil[8];
+  float z[8];
+  for (int y = r.y0; y < r.y1; ++y) {
+    for (int x = r.x0; x < r.x1; ++x) {
+      const std::int64_t px = x * kSubpixel + half, py = y * kSubpixel + half;
+      std::uint32_t covered = 0;
+      for (int i = 0; i < count; ++i) {
+        const std::int64_t sx = px + pattern[static_cast<std::size_t>(i)].dx;
+        const std::int64_t sy = py + pattern[static_cast<std::size_t>(i)].dy;
+        std::int64_t e[3];
+        for (int k = 0; k < 3; ++k) e[k] = t.a[k] * sx + t.b[k] * sy + t.c[k];
+        if ((e[0] + t.bias[0]) < 0 || (e[1] + t.bias[1]) < 0 || (e[2] + t.bias[2]) < 0) continue;
+        covered |= 1u << i;
+        z[i] =
+            t.z.at(static_cast<float>(e[1]) * t.inv_area, static_cast<float>(e[2]) * t.inv_area) +
+            t.depth_offset;
+        color[i] = &fb.color_sample(i)(x, y);
+        depth[i] = &fb.depth_sample(i)(x, y);
+        stencil[i] = &fb.stencil_sample(i)(x, y);
+      }
+      if (covered == 0) continue;
+      // Varyings at the pixel centre, which may lie outside the triangle (no centroid sampling).
+      std::int64_t e[3];
+      for (int k = 0; k < 3; ++k) e[k] = t.a[k] * px + t.b[k] * py + t.c[k];
+      const float l1 = static_cast<float>(e[1]) * t.inv_area;
+      const float l2 = static_cast<float>(e[2]) * t.inv_area;
+      process_samples<N>(
+          count, covered, z, state, face, shader, frag,
+          [&](Fragment<N>& f) {
+            const float q = t.inv_w.at(l1, l2);
+            const float w = 1.0f / q;
+            for (int i = 0; i < N; ++i) {
+              const auto u = static_cast<std::size_t>(i);
+              const float v = t.varyings[u].at(l1, l2);
+              f.varyings[u] = t.perspective[u] ? v * w : v;
+            }
+            f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f,
+                            t.z.at(l1, l2) + t.depth_offset, q};
+          },
+          color, depth, stencil);
+    }
+  }
+}
 
 template <int N, typename FragmentShader>
 void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const RenderState& state,
                         Framebuffer& fb, FragmentShader& shader) {
   const PixelRect r = t.bounds.intersect(rect);
   if (r.empty()) return;
+  if (fb.samples() > 1) return rasterize_triangle_samples(t, r, state, fb, shader);
   const std::int64_t half = kSubpixel / 2;
   const std::int64_t px0 = r.x0 * kSubpixel + half;
   ImageRgba8& color = fb.color();

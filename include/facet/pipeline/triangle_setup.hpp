@@ -99,14 +99,14 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
     const bool top_left = dy < 0 || (dy == 0 && dx < 0);
     t.bias[k] = top_left ? 0 : -1;
   }
-  // Pixels whose centre lies within the vertices' extent.
-  const std::int64_t half = kSubpixel / 2;
+  // The pixels the vertices' extent overlaps (a superset of those whose centre, or any
+  // multisample position, it contains).
   const std::int64_t xmin = std::min({X[0], X[1], X[2]}), xmax = std::max({X[0], X[1], X[2]});
   const std::int64_t ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
-  const PixelRect box{static_cast<int>(floor_div(xmin - half + kSubpixel - 1, kSubpixel)),
-                      static_cast<int>(floor_div(ymin - half + kSubpixel - 1, kSubpixel)),
-                      static_cast<int>(floor_div(xmax - half, kSubpixel)) + 1,
-                      static_cast<int>(floor_div(ymax - half, kSubpixel)) + 1};
+  const PixelRect box{static_cast<int>(floor_div(xmin, kSubpixel)),
+                      static_cast<int>(floor_div(ymin, kSubpixel)),
+                      static_cast<int>(floor_div(xmax, kSubpixel)) + 1,
+                      static_cast<int>(floor_div(ymax, kSubpixel)) + 1};
   t.bounds = box.intersect(clip);
   if (t.bounds.empty()) return false;
   t.inv_area = 1.0f / static_cast<float>(area);

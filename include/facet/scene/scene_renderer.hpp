@@ -10,6 +10,7 @@ namespace facet::scene {
 
 struct RenderOptions {
   int threads = -1;  // −1: the hardware's threads; 0: the calling thread only
+  int samples = 1;   // multisampling: 1, 4 or 8 samples per pixel
 };
 
 ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options = {});
