@@ -54,17 +54,7 @@ void rasterize_triangle_samples(const TriangleSetup<N>& t, const PixelRect& r,
       const float l2 = static_cast<float>(e[2]) * t.inv_area;
       process_samples<N>(
           count, covered, z, state, face, shader, frag,
-          [&](Fragment<N>& f) {
-            const float q = t.inv_w.at(l1, l2);
-            const float w = 1.0f / q;
-            for (int i = 0; i < N; ++i) {
-              const auto u = static_cast<std::size_t>(i);
-              const float v = t.varyings[u].at(l1, l2);
-              f.varyings[u] = t.perspective[u] ? v * w : v;
-            }
-            f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f,
-                            t.z.at(l1, l2) + t.depth_offset, q};
-          },
+          [&](Fragment<N>& f) { interpolate(t, x, y, l1, l2, t.z.at(l1, l2) + t.depth_offset, f); },
           color, depth, stencil);
     }
   }
@@ -100,17 +90,8 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
         const float z = t.z.at(l1, l2) + t.depth_offset;
         process_fragment<N>(
             z, state, *face, shader, frag,
-            [&](Fragment<N>& f) {
-              const float q = t.inv_w.at(l1, l2);
-              const float w = 1.0f / q;
-              for (int i = 0; i < N; ++i) {
-                const auto u = static_cast<std::size_t>(i);
-                const float v = t.varyings[u].at(l1, l2);
-                f.varyings[u] = t.perspective[u] ? v * w : v;
-              }
-              f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z, q};
-            },
-            color_row[x], depth_row[x], stencil_row[x]);
+            [&](Fragment<N>& f) { interpolate(t, x, y, l1, l2, z, f); }, color_row[x], depth_row[x],
+            stencil_row[x]);
       }
       for (int k = 0; k < 3; ++k) e[k] += t.a[k] * kSubpixel;
     }

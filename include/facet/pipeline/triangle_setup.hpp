@@ -62,6 +62,21 @@ struct TriangleSetup {
   float dzdx = 0, dzdy = 0;  // window depth per pixel
 };
 
+// Fills in the fragment at pixel (x, y) whose centre has barycentrics (λ1, λ2) and depth z: the
+// varyings (smooth ones divided back by the interpolated 1/w) and gl_FragCoord.
+template <int N>
+void interpolate(const TriangleSetup<N>& t, int x, int y, float l1, float l2, float z,
+                 Fragment<N>& f) noexcept {
+  const float q = t.inv_w.at(l1, l2);
+  const float w = 1.0f / q;
+  for (int i = 0; i < N; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const float v = t.varyings[u].at(l1, l2);
+    f.varyings[u] = t.perspective[u] ? v * w : v;
+  }
+  f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z, q};
+}
+
 // ⌊n / d⌋ for d > 0.
 constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) noexcept {
   return n >= 0 ? n / d : -((-n + d - 1) / d);
