@@ -109,13 +109,17 @@ facet_add_test(facet_raster_tests
 
 facet_add_test(facet_pipeline_tests
   SOURCES
+    pipeline/derivatives_test.cpp
     pipeline/fragment_operations_test.cpp
+    pipeline/framebuffer_test.cpp
     pipeline/line_raster_test.cpp
     pipeline/multisample_test.cpp
     pipeline/osmesa_parity_test.cpp
     pipeline/pipeline_golden_test.cpp
     pipeline/primitive_assembly_test.cpp
     pipeline/renderer_test.cpp
+    pipeline/smooth_primitives_test.cpp
+    pipeline/vertex_input_test.cpp
   LIBS facet::pipeline facet_osmesa_reference)
 
 facet_add_test(facet_geom_tests SOURCES geom/obj_reader_test.cpp LIBS facet::geom)

@@ -4,4 +4,5 @@ facet_add_module(pipeline
     primitive_assembly.cpp
     renderer.cpp
     tile_bins.cpp
+    vertex_input.cpp
   DEPS facet::core facet::clip facet::xform)

@@ -1,57 +1,296 @@
-// Framebuffer allocation and clears.
+// Framebuffer allocation, attachments, clears, resolve, swaps and reads.
 #include "facet/pipeline/framebuffer.hpp"
 
 #include <algorithm>
 #include <cmath>
-
-#include <glm/common.hpp>
 
 #include "facet/core/error.hpp"
 
 namespace facet::pipeline {
 
 Framebuffer::Framebuffer(int width, int height, int samples)
-    : samples_(samples), color_(width, height, Rgba8{0, 0, 0, 0}) {
-  if (samples != 1 && samples != 4 && samples != 8)
-    throw_invalid_argument("samples", samples, "must be 1, 4 or 8");
-  for (int s = 0; s < samples; ++s) {
-    if (samples > 1) color_samples_.emplace_back(width, height, Rgba8{0, 0, 0, 0});
+    : Framebuffer(width, height, FramebufferFormat{.samples = samples}) {}
+
+Framebuffer::Framebuffer(int width, int height, const FramebufferFormat& format)
+    : width_(width), height_(height), samples_(format.samples), depth_format_(format.depth) {
+  check_image_size(width, height);
+  if (samples_ != 1 && samples_ != 4 && samples_ != 8)
+    throw_invalid_argument("samples", samples_, "must be 1, 4 or 8");
+  if (format.colors.size() > kMaxColorAttachments) {
+    throw_invalid_argument("colour attachments", format.colors.size(),
+                           str_cat("at most ", kMaxColorAttachments));
+  }
+  if (format.double_buffered &&
+      (format.colors.empty() || format.colors[0] != ColorFormat::kRgba8)) {
+    throw_invalid_argument("double buffering", "on", "needs an RGBA8 colour attachment 0");
+  }
+  for (ColorFormat f : format.colors) {
+    Attachment a;
+    a.format = f;
+    if (f == ColorFormat::kRgba8)
+      a.rgba8 = std::make_shared<ImageRgba8>(width, height, Rgba8{0, 0, 0, 0});
+    else
+      a.rgba32f = std::make_shared<ImageRgbaF32>(width, height, glm::vec4(0));
+    allocate_samples(a);
+    colors_.push_back(std::move(a));
+  }
+  for (int s = 0; s < samples_; ++s) {
     depth_samples_.emplace_back(width, height, 1.0f);
     stencil_samples_.emplace_back(width, height, std::uint8_t{0});
   }
+  if (format.double_buffered)
+    front_ = std::make_unique<ImageRgba8>(width, height, Rgba8{0, 0, 0, 0});
+  update_planes();
+}
+
+void Framebuffer::allocate_samples(Attachment& a) const {
+  a.rgba8_samples.clear();
+  a.rgba32f_samples.clear();
+  if (samples_ == 1) return;
+  for (int s = 0; s < samples_; ++s) {
+    if (a.format == ColorFormat::kRgba8)
+      a.rgba8_samples.emplace_back(width_, height_, Rgba8{0, 0, 0, 0});
+    else
+      a.rgba32f_samples.emplace_back(width_, height_, glm::vec4(0));
+  }
+}
+
+void Framebuffer::update_planes() {
+  FramebufferPlanes& p = planes_;
+  p = {};
+  p.width = width_;
+  p.samples = samples_;
+  p.attachments = color_attachments();
+  p.single_rgba8 = colors_.size() == 1 && colors_[0].format == ColorFormat::kRgba8;
+  p.d24 = depth_format_ == DepthFormat::kD24;
+  for (std::size_t i = 0; i < colors_.size(); ++i) {
+    Attachment& a = colors_[i];
+    p.formats[i] = a.format;
+    for (int s = 0; s < samples_; ++s) {
+      const auto u = static_cast<std::size_t>(s);
+      if (a.format == ColorFormat::kRgba8)
+        p.color[i][u] = samples_ == 1 ? a.rgba8->data() : a.rgba8_samples[u].data();
+      else
+        p.color[i][u] = samples_ == 1 ? a.rgba32f->data() : a.rgba32f_samples[u].data();
+    }
+  }
+  for (int s = 0; s < samples_; ++s) {
+    const auto u = static_cast<std::size_t>(s);
+    p.depth[u] = depth_samples_[u].data();
+    p.stencil[u] = stencil_samples_[u].data();
+  }
+}
+
+const Framebuffer::Attachment& Framebuffer::attachment(int index) const {
+  if (index < 0 || index >= color_attachments()) {
+    throw_invalid_argument("colour attachment", index,
+                           str_cat("the framebuffer has ", color_attachments()));
+  }
+  return colors_[static_cast<std::size_t>(index)];
+}
+
+ColorFormat Framebuffer::color_format(int index) const {
+  return attachment(index).format;
+}
+
+ImageRgba8& Framebuffer::color(int index) {
+  return *share_color(index);
+}
+const ImageRgba8& Framebuffer::color(int index) const {
+  return const_cast<Framebuffer&>(*this).color(index);
+}
+ImageRgbaF32& Framebuffer::color_f32(int index) {
+  return *share_color_f32(index);
+}
+const ImageRgbaF32& Framebuffer::color_f32(int index) const {
+  return const_cast<Framebuffer&>(*this).color_f32(index);
+}
+
+std::shared_ptr<ImageRgba8> Framebuffer::share_color(int index) {
+  Attachment& a = attachment(index);
+  if (a.format != ColorFormat::kRgba8)
+    throw_invalid_argument("colour attachment", index, "is RGBA32F, not RGBA8");
+  return a.rgba8;
+}
+
+std::shared_ptr<ImageRgbaF32> Framebuffer::share_color_f32(int index) {
+  Attachment& a = attachment(index);
+  if (a.format != ColorFormat::kRgba32F)
+    throw_invalid_argument("colour attachment", index, "is RGBA8, not RGBA32F");
+  return a.rgba32f;
+}
+
+ImageRgba8& Framebuffer::color_sample(int s) {
+  Attachment& a = attachment(0);
+  if (a.format != ColorFormat::kRgba8)
+    throw_invalid_argument("colour attachment", 0, "is RGBA32F, not RGBA8");
+  return samples_ == 1 ? *a.rgba8 : a.rgba8_samples[static_cast<std::size_t>(s)];
+}
+
+namespace {
+
+template <typename Image>
+void check_attached(const std::shared_ptr<Image>& image, int width, int height) {
+  if (!image) throw_invalid_argument("attached image", "null", "needs an image");
+  if (image->width() != width || image->height() != height) {
+    throw_invalid_argument("attached image size", str_cat(image->width(), "×", image->height()),
+                           str_cat("must match the framebuffer's ", width, "×", height));
+  }
+}
+
+}  // namespace
+
+void Framebuffer::attach_color(int index, std::shared_ptr<ImageRgba8> image) {
+  check_attached(image, width_, height_);
+  Attachment& a = attachment(index);
+  if (index == 0 && front_)
+    throw_invalid_argument("colour attachment", 0, "of a double-buffered framebuffer is its own");
+  a.format = ColorFormat::kRgba8;
+  a.rgba8 = std::move(image);
+  a.rgba32f.reset();
+  allocate_samples(a);
+  update_planes();
+}
+
+void Framebuffer::attach_color(int index, std::shared_ptr<ImageRgbaF32> image) {
+  check_attached(image, width_, height_);
+  Attachment& a = attachment(index);
+  if (index == 0 && front_)
+    throw_invalid_argument("colour attachment", 0, "of a double-buffered framebuffer is its own");
+  a.format = ColorFormat::kRgba32F;
+  a.rgba32f = std::move(image);
+  a.rgba8.reset();
+  allocate_samples(a);
+  update_planes();
 }
 
 void Framebuffer::clear_color(glm::vec4 rgba) {
   const Rgba8 c = to_rgba8(rgba);
-  fill(color_.view(), c);
-  for (ImageRgba8& image : color_samples_) fill(image.view(), c);
+  for (Attachment& a : colors_) {
+    if (a.format == ColorFormat::kRgba8) {
+      a.rgba8->fill(c);
+      for (ImageRgba8& image : a.rgba8_samples) image.fill(c);
+    } else {
+      a.rgba32f->fill(rgba);
+      for (ImageRgbaF32& image : a.rgba32f_samples) image.fill(rgba);
+    }
+  }
 }
 
 void Framebuffer::clear_depth(float depth) {
-  for (DepthImage& image : depth_samples_) fill(image.view(), std::clamp(depth, 0.0f, 1.0f));
+  const float stored =
+      store_depth(depth_format_ == DepthFormat::kD24, std::clamp(depth, 0.0f, 1.0f));
+  for (DepthImage& image : depth_samples_) image.fill(stored);
 }
 
 void Framebuffer::clear_stencil(std::uint8_t value) {
-  for (StencilImage& image : stencil_samples_) fill(image.view(), value);
+  for (StencilImage& image : stencil_samples_) image.fill(value);
+}
+
+// The mean of a pixel's samples (its only sample without multisampling), as float colour.
+glm::vec4 Framebuffer::average(const Attachment& a, int x, int y) const {
+  if (samples_ == 1)
+    return a.format == ColorFormat::kRgba8 ? to_vec4((*a.rgba8)(x, y)) : (*a.rgba32f)(x, y);
+  glm::vec4 sum(0);
+  if (a.format == ColorFormat::kRgba8) {
+    for (const ImageRgba8& image : a.rgba8_samples) {
+      const Rgba8 p = image(x, y);
+      sum += glm::vec4(p.r, p.g, p.b, p.a);
+    }
+    return sum / (255.0f * static_cast<float>(samples_));
+  }
+  for (const ImageRgbaF32& image : a.rgba32f_samples) sum += image(x, y);
+  return sum / static_cast<float>(samples_);
 }
 
 void Framebuffer::resolve() {
   if (samples_ == 1) return;
   const auto n = static_cast<unsigned>(samples_);
-  for (int y = 0; y < height(); ++y) {
-    for (int x = 0; x < width(); ++x) {
-      unsigned r = 0, g = 0, b = 0, a = 0;
-      for (const ImageRgba8& image : color_samples_) {
-        const Rgba8 p = image(x, y);
-        r += p.r;
-        g += p.g;
-        b += p.b;
-        a += p.a;
+  for (Attachment& a : colors_) {
+    for (int y = 0; y < height_; ++y) {
+      for (int x = 0; x < width_; ++x) {
+        if (a.format == ColorFormat::kRgba32F) {
+          (*a.rgba32f)(x, y) = average(a, x, y);
+          continue;
+        }
+        // Integer average, rounded: exact for 8-bit samples.
+        unsigned r = 0, g = 0, b = 0, al = 0;
+        for (const ImageRgba8& image : a.rgba8_samples) {
+          const Rgba8 p = image(x, y);
+          r += p.r;
+          g += p.g;
+          b += p.b;
+          al += p.a;
+        }
+        auto avg = [n](unsigned v) { return static_cast<std::uint8_t>((v + n / 2) / n); };
+        (*a.rgba8)(x, y) = {avg(r), avg(g), avg(b), avg(al)};
       }
-      auto avg = [n](unsigned v) { return static_cast<std::uint8_t>((v + n / 2) / n); };
-      color_(x, y) = {avg(r), avg(g), avg(b), avg(a)};
     }
   }
+}
+
+void Framebuffer::swap_buffers() {
+  if (!front_)
+    throw_invalid_argument("swap_buffers", "called", "the framebuffer is single-buffered");
+  resolve();
+  front_->swap(*colors_[0].rgba8);
+  update_planes();
+}
+
+const ImageRgba8& Framebuffer::front() const {
+  if (!front_) throw_invalid_argument("front", "image", "the framebuffer is single-buffered");
+  return *front_;
+}
+
+void Framebuffer::check_rect(int x, int y, int w, int h) const {
+  if (x < 0 || y < 0 || w < 0 || h < 0 || x > width_ - w || y > height_ - h) {
+    throw_invalid_argument("read rectangle", str_cat(w, "×", h, " at (", x, ", ", y, ")"),
+                           str_cat("must lie inside the ", width_, "×", height_, " framebuffer"));
+  }
+}
+
+ImageRgba8 Framebuffer::read_pixels(int x, int y, int w, int h, int index) const {
+  check_rect(x, y, w, h);
+  const Attachment& a = attachment(index);
+  if (w == 0 || h == 0) return {};
+  ImageRgba8 out(w, h);
+  const bool exact = samples_ == 1 && a.format == ColorFormat::kRgba8;
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i)
+      out(i, j) = exact ? (*a.rgba8)(x + i, y + j) : to_rgba8(average(a, x + i, y + j));
+  }
+  return out;
+}
+
+ImageRgbaF32 Framebuffer::read_pixels_f32(int x, int y, int w, int h, int index) const {
+  check_rect(x, y, w, h);
+  const Attachment& a = attachment(index);
+  if (w == 0 || h == 0) return {};
+  ImageRgbaF32 out(w, h);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) out(i, j) = average(a, x + i, y + j);
+  }
+  return out;
+}
+
+DepthImage Framebuffer::read_depth(int x, int y, int w, int h) const {
+  check_rect(x, y, w, h);
+  if (w == 0 || h == 0) return {};
+  DepthImage out(w, h);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) out(i, j) = depth()(x + i, y + j);
+  }
+  return out;
+}
+
+StencilImage Framebuffer::read_stencil(int x, int y, int w, int h) const {
+  check_rect(x, y, w, h);
+  if (w == 0 || h == 0) return {};
+  StencilImage out(w, h);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) out(i, j) = stencil()(x + i, y + j);
+  }
+  return out;
 }
 
 }  // namespace facet::pipeline

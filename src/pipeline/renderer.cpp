@@ -20,24 +20,56 @@ void Renderer::clear(Framebuffer& fb, const ClearValues& values) const {
   const PixelRect r = target_rect(fb);
   if (r.empty()) return;
   const auto& m = state_.color_mask;
-  const Rgba8 c = values.color ? to_rgba8(*values.color) : Rgba8{};
+  const FramebufferPlanes& planes = fb.planes();
+  const glm::vec4 c = values.color.value_or(glm::vec4(0));
+  const Rgba8 c8 = to_rgba8(c);
+  const float depth = store_depth(planes.d24, std::clamp(values.depth.value_or(1.0f), 0.0f, 1.0f));
   const std::uint8_t smask = state_.stencil.front.write_mask;
   for (int sample = 0; sample < fb.samples(); ++sample) {
+    const auto s = static_cast<std::size_t>(sample);
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x) {
+        const std::size_t i =
+            static_cast<std::size_t>(y) * planes.width + static_cast<std::size_t>(x);
         if (values.color) {
-          Rgba8& p = fb.color_sample(sample)(x, y);
-          if (m[0]) p.r = c.r;
-          if (m[1]) p.g = c.g;
-          if (m[2]) p.b = c.b;
-          if (m[3]) p.a = c.a;
-          if (sample == 0 && fb.samples() > 1) fb.color()(x, y) = p;
+          // Every attachment, through the colour mask.
+          for (int k = 0; k < planes.attachments; ++k) {
+            const auto a = static_cast<std::size_t>(k);
+            if (planes.formats[a] == ColorFormat::kRgba8) {
+              Rgba8& p = static_cast<Rgba8*>(planes.color[a][s])[i];
+              if (m[0]) p.r = c8.r;
+              if (m[1]) p.g = c8.g;
+              if (m[2]) p.b = c8.b;
+              if (m[3]) p.a = c8.a;
+            } else {
+              glm::vec4& p = static_cast<glm::vec4*>(planes.color[a][s])[i];
+              for (int ch = 0; ch < 4; ++ch) {
+                if (m[static_cast<std::size_t>(ch)]) p[ch] = c[ch];
+              }
+            }
+          }
         }
-        if (values.depth && state_.depth_write)
-          fb.depth_sample(sample)(x, y) = std::clamp(*values.depth, 0.0f, 1.0f);
+        if (values.depth && state_.depth_write) planes.depth[s][i] = depth;
         if (values.stencil) {
-          std::uint8_t& st = fb.stencil_sample(sample)(x, y);
+          std::uint8_t& st = planes.stencil[s][i];
           st = static_cast<std::uint8_t>((*values.stencil & smask) | (st & ~smask & 0xFF));
+        }
+      }
+    }
+  }
+  // A multisampled framebuffer's images show the clear at once, as a resolve would (the
+  // cleared samples all hold sample 0's value).
+  if (values.color && fb.samples() > 1) {
+    for (int k = 0; k < planes.attachments; ++k) {
+      const auto a = static_cast<std::size_t>(k);
+      for (int y = r.y0; y < r.y1; ++y) {
+        for (int x = r.x0; x < r.x1; ++x) {
+          const std::size_t i =
+              static_cast<std::size_t>(y) * planes.width + static_cast<std::size_t>(x);
+          if (planes.formats[a] == ColorFormat::kRgba8)
+            fb.color(k)(x, y) = static_cast<const Rgba8*>(planes.color[a][0])[i];
+          else
+            fb.color_f32(k)(x, y) = static_cast<const glm::vec4*>(planes.color[a][0])[i];
         }
       }
     }

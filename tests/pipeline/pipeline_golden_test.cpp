@@ -1,5 +1,7 @@
-// Golden pictures of the pipeline: every primitive type, and every blend equation and a range of
-// blend factors, each in its own panel of one image.
+// Golden pictures of the pipeline, each case in its own panel of one image: every primitive type;
+// every blend equation and a range of blend factors; every depth function and stencil uses; all
+// sixteen logic ops; antialiased and multisampled lines and points. (The depth functions and
+// logic ops are also held to Mesa's output in osmesa_parity_test.cpp.)
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -12,6 +14,7 @@ namespace {
 struct V {
   glm::vec2 p;  // position within a 64×64 panel, pixels
   glm::vec4 color;
+  float z = 0;  // window depth 0.5 − z / 2
 };
 
 constexpr int kPanel = 64;
@@ -29,7 +32,7 @@ void panel(Renderer& r, Framebuffer& fb, int column, int row, const std::vector<
       fb, call,
       [ortho](const V& in) {
         ShadedVertex<4> out;
-        out.position = ortho * glm::vec4(in.p, 0, 1);
+        out.position = ortho * glm::vec4(in.p, in.z, 1);
         out.varyings = {in.color.r, in.color.g, in.color.b, in.color.a};
         return out;
       },
@@ -135,6 +138,195 @@ TEST(PipelineGolden, BlendModes) {
     r.state().blend = {};
   }
   FACET_EXPECT_GOLDEN(fb.color(), "pipeline_blend_modes", facet::testing::GoldenTolerance{1, 16});
+}
+
+// Two triangles filling the rectangle [x0, x1] × [y0, y1] of a panel.
+std::vector<V> rect(float x0, float y0, float x1, float y1, glm::vec4 c, float z = 0) {
+  return {{{x0, y0}, c, z}, {{x1, y0}, c, z}, {{x1, y1}, c, z},
+          {{x0, y0}, c, z}, {{x1, y1}, c, z}, {{x0, y1}, c, z}};
+}
+
+TEST(PipelineGolden, DepthFunctionsAndStencil) {
+  Framebuffer fb(4 * kPanel, 3 * kPanel);
+  fb.clear_color({0.08f, 0.08f, 0.1f, 1});
+  fb.clear_depth(1);
+  Renderer r(2);
+  const CompareFunc funcs[] = {CompareFunc::kNever,        CompareFunc::kLess,
+                               CompareFunc::kEqual,        CompareFunc::kLessEqual,
+                               CompareFunc::kGreater,      CompareFunc::kNotEqual,
+                               CompareFunc::kGreaterEqual, CompareFunc::kAlways};
+  // Each depth panel: a red ramp in depth from left (near) to right (far), then a flat green
+  // square at the middle depth drawn with the panel's function.
+  for (int i = 0; i < 8; ++i) {
+    r.state().depth_test = true;
+    r.state().depth_func = CompareFunc::kLess;
+    panel(r, fb, i % 4, 2 - i / 4,
+          {{{4, 4}, {1, 0, 0, 1}, 0.9f},
+           {{60, 4}, {0.4f, 0, 0, 1}, -0.9f},
+           {{60, 60}, {0.4f, 0, 0, 1}, -0.9f},
+           {{4, 4}, {1, 0, 0, 1}, 0.9f},
+           {{60, 60}, {0.4f, 0, 0, 1}, -0.9f},
+           {{4, 60}, {1, 0, 0, 1}, 0.9f}},
+          Primitive::kTriangles);
+    r.state().depth_func = funcs[i];
+    panel(r, fb, i % 4, 2 - i / 4, rect(14, 14, 50, 50, {0.2f, 0.9f, 0.3f, 1}),
+          Primitive::kTriangles);
+  }
+  r.state().depth_test = false;
+  // Stencil panels, bottom row. 0: a mask drawn with REPLACE (colour writes off), then a blue
+  // quad through EQUAL. 1: the same through NOTEQUAL. 2: overlapping squares counted with INCR,
+  // then each count shown in its own colour. 3: INVERT toggling, with separate front and back
+  // operations (the back-facing square decrements with wrap).
+  auto stencil_panel = [&](int column, auto&& body) {
+    r.state().stencil = {};
+    r.clear(fb, {.stencil = std::uint8_t{0}});
+    body(column);
+    r.state().stencil = {};
+    r.state().color_mask = {true, true, true, true};
+  };
+  const std::vector<V> mask = {
+      {{32, 6}, {1, 1, 1, 1}}, {{58, 50}, {1, 1, 1, 1}}, {{6, 50}, {1, 1, 1, 1}}};
+  auto draw_mask = [&](int column) {
+    r.state().color_mask = {false, false, false, false};
+    r.state().stencil.enabled = true;
+    r.state().stencil.front = {
+        CompareFunc::kAlways, 1, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
+        StencilOp::kReplace};
+    r.state().stencil.back = r.state().stencil.front;
+    panel(r, fb, column, 0, mask, Primitive::kTriangles);
+    r.state().color_mask = {true, true, true, true};
+  };
+  for (int column : {0, 1}) {
+    stencil_panel(column, [&](int c) {
+      r.state().viewport = {c * kPanel, 0, kPanel, kPanel};
+      r.state().scissor = ScissorRect{c * kPanel, 0, kPanel, kPanel};
+      draw_mask(c);
+      StencilFace test{c == 0 ? CompareFunc::kEqual : CompareFunc::kNotEqual, 1, 0xFF, 0xFF};
+      r.state().stencil.front = r.state().stencil.back = test;
+      panel(r, fb, c, 0, rect(2, 2, 62, 62, {0.2f, 0.4f, 1, 1}), Primitive::kTriangles);
+    });
+  }
+  stencil_panel(2, [&](int c) {
+    r.state().viewport = {c * kPanel, 0, kPanel, kPanel};
+    r.state().scissor = ScissorRect{c * kPanel, 0, kPanel, kPanel};
+    r.state().color_mask = {false, false, false, false};
+    r.state().stencil.enabled = true;
+    r.state().stencil.front = {
+        CompareFunc::kAlways, 0, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
+        StencilOp::kIncrement};
+    r.state().stencil.back = r.state().stencil.front;
+    for (const auto& sq :
+         {rect(4, 4, 40, 40, {}), rect(20, 14, 56, 50, {}), rect(12, 26, 48, 60, {})})
+      panel(r, fb, c, 0, sq, Primitive::kTriangles);
+    r.state().color_mask = {true, true, true, true};
+    const glm::vec4 colours[] = {
+        {0.9f, 0.8f, 0.2f, 1}, {0.9f, 0.4f, 0.1f, 1}, {0.8f, 0.1f, 0.1f, 1}};
+    for (int count = 1; count <= 3; ++count) {
+      r.state().stencil.front = {CompareFunc::kEqual, static_cast<std::uint8_t>(count), 0xFF, 0xFF};
+      r.state().stencil.back = r.state().stencil.front;
+      panel(r, fb, c, 0, rect(0, 0, 64, 64, colours[count - 1]), Primitive::kTriangles);
+    }
+  });
+  stencil_panel(3, [&](int c) {
+    r.state().viewport = {c * kPanel, 0, kPanel, kPanel};
+    r.state().scissor = ScissorRect{c * kPanel, 0, kPanel, kPanel};
+    r.state().color_mask = {false, false, false, false};
+    r.state().stencil.enabled = true;
+    r.state().stencil.front = {
+        CompareFunc::kAlways, 0, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
+        StencilOp::kInvert};
+    r.state().stencil.back = {
+        CompareFunc::kAlways,     0, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kKeep,
+        StencilOp::kDecrementWrap};
+    panel(r, fb, c, 0, rect(6, 6, 44, 44, {}), Primitive::kTriangles);
+    // Clockwise: back-facing.
+    panel(r, fb, c, 0,
+          {{{20, 20}, {}},
+           {{20, 58}, {}},
+           {{58, 58}, {}},
+           {{20, 20}, {}},
+           {{58, 58}, {}},
+           {{58, 20}, {}}},
+          Primitive::kTriangles);
+    r.state().color_mask = {true, true, true, true};
+    const std::pair<std::uint8_t, glm::vec4> shown[] = {{0xFF, {0.3f, 0.9f, 0.9f, 1}},
+                                                        {0xFE, {0.9f, 0.3f, 0.9f, 1}},
+                                                        {0x00, {0.1f, 0.1f, 0.3f, 1}}};
+    for (const auto& [value, colour] : shown) {
+      r.state().stencil.front = {CompareFunc::kEqual, value, 0xFF, 0xFF};
+      r.state().stencil.back = r.state().stencil.front;
+      panel(r, fb, c, 0, rect(0, 0, 64, 64, colour), Primitive::kTriangles);
+    }
+  });
+  FACET_EXPECT_GOLDEN(fb.color(), "pipeline_depth_stencil", facet::testing::GoldenTolerance{1, 16});
+}
+
+TEST(PipelineGolden, LogicOps) {
+  Framebuffer fb(4 * kPanel, 4 * kPanel);
+  fb.clear_color({0.08f, 0.08f, 0.1f, 1});
+  Renderer r(2);
+  for (int op = 0; op < 16; ++op) {
+    const int column = op % 4, row = 3 - op / 4;
+    r.state().logic_op.reset();
+    // The destination: vertical bars of four colours.
+    const glm::vec4 bars[] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0.2f, 0.4f, 1, 1}, {1, 1, 1, 1}};
+    for (int b = 0; b < 4; ++b)
+      panel(r, fb, column, row, rect(16.0f * b, 0, 16.0f * (b + 1), 64, bars[b]),
+            Primitive::kTriangles);
+    // The source: a horizontal colour ramp, combined by the op.
+    r.state().logic_op = static_cast<LogicOp>(op);
+    panel(r, fb, column, row,
+          {{{6, 12}, {1, 0.5f, 0, 1}},
+           {{58, 12}, {0, 0.5f, 1, 1}},
+           {{58, 52}, {0, 0.5f, 1, 1}},
+           {{6, 12}, {1, 0.5f, 0, 1}},
+           {{58, 52}, {0, 0.5f, 1, 1}},
+           {{6, 52}, {1, 0.5f, 0, 1}}},
+          Primitive::kTriangles);
+  }
+  FACET_EXPECT_GOLDEN(fb.color(), "pipeline_logic_ops", facet::testing::GoldenTolerance{1, 16});
+}
+
+TEST(PipelineGolden, AntialiasedLinesAndPoints) {
+  // Top row: smooth lines and points blended over a single-sampled framebuffer; bottom row: the
+  // same drawn aliased into a 4× multisampled one, resolved.
+  auto scene = [](Renderer& r, Framebuffer& fb, int row) {
+    r.state().line_width = 1;
+    std::vector<V> spokes;
+    for (int i = 0; i < 12; ++i) {
+      const float a = 0.2618f * static_cast<float>(i);
+      spokes.push_back({{32, 32}, {1, 1, 1, 1}});
+      spokes.push_back({{32 + 29 * std::cos(a), 32 + 29 * std::sin(a)}, {1, 0.8f, 0.3f, 1}});
+    }
+    panel(r, fb, 0, row, spokes, Primitive::kLines);
+    r.state().line_width = 3.5f;
+    panel(r, fb, 1, row, ring(5, 24, 0.2f), Primitive::kLineLoop);
+    r.state().point_size = 9;
+    panel(r, fb, 2, row, ring(7, 22), Primitive::kPoints);
+    r.state().point_size = 2.5f;
+    panel(r, fb, 3, row, ring(16, 26), Primitive::kPoints);
+  };
+  Framebuffer smooth(4 * kPanel, kPanel), multi(4 * kPanel, kPanel, 4);
+  smooth.clear_color({0.08f, 0.08f, 0.1f, 1});
+  multi.clear_color({0.08f, 0.08f, 0.1f, 1});
+  Renderer r(2);
+  r.state().line_smooth = r.state().point_smooth = true;
+  r.state().blend = {true, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha,
+                     BlendFactor::kOne, BlendFactor::kOneMinusSrcAlpha};
+  scene(r, smooth, 0);
+  r.state() = {};
+  r.state().point_smooth = true;  // discs; lines are rectangles under multisampling anyway
+  scene(r, multi, 0);
+  multi.resolve();
+  ImageRgba8 both(4 * kPanel, 2 * kPanel);
+  for (int y = 0; y < kPanel; ++y) {
+    for (int x = 0; x < 4 * kPanel; ++x) {
+      both(x, y + kPanel) = smooth.color()(x, y);
+      both(x, y) = multi.color()(x, y);
+    }
+  }
+  FACET_EXPECT_GOLDEN(both, "pipeline_antialiased_lines_points",
+                      facet::testing::GoldenTolerance{1, 16});
 }
 
 }  // namespace

@@ -11,40 +11,16 @@
 
 #include "facet/core/error.hpp"
 #include "facet/core/image_compare.hpp"
+#include "support/pipeline_draw.hpp"
 
 namespace facet::pipeline {
 namespace {
 
-struct ColoredVertex {
-  glm::vec4 position;
-  glm::vec4 color;
-};
-
-// Positions given in clip space; four varyings: the colour.
-auto pass_through = [](const ColoredVertex& v) {
-  ShadedVertex<4> out;
-  out.position = v.position;
-  out.varyings = {v.color.r, v.color.g, v.color.b, v.color.a};
-  return out;
-};
-auto vertex_color = [](const Fragment<4>& f, glm::vec4& color) {
-  color = {f.varyings[0], f.varyings[1], f.varyings[2], f.varyings[3]};
-  return true;
-};
-
-// Pixel coordinates (x, y in [0, W] × [0, H]) to clip space for an identity-w orthographic view.
-glm::vec4 pixel(double x, double y, int w, int h, double z = 0) {
-  return {static_cast<float>(2 * x / w - 1), static_cast<float>(2 * y / h - 1),
-          static_cast<float>(z), 1};
-}
-
-void draw(Renderer& r, Framebuffer& fb, const std::vector<ColoredVertex>& v,
-          Primitive p = Primitive::kTriangles) {
-  DrawCall<ColoredVertex> call;
-  call.vertices = v;
-  call.primitive = p;
-  r.draw(fb, call, pass_through, vertex_color);
-}
+using testing::ColoredVertex;
+using testing::draw;
+using testing::pixel;
+using testing::vertex_color;
+constexpr auto pass_through = &testing::pass_through;
 
 // The exact test, in doubles on the vertices' fixed-point positions: a pixel centre strictly
 // inside is covered; one on an edge depends on the fill rule, so the comparison skips pixels

@@ -32,8 +32,13 @@ ImageRgba8 osmesa_triangles(int width, int height, std::span<const OsmesaVertex>
   glLoadIdentity();
   if (options.depth_test) {
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(options.depth_func);
   }
+  if (options.logic_op != 0) {
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(options.logic_op);
+  }
+  glClearDepth(options.clear_depth);
   glShadeModel(options.flat ? GL_FLAT : GL_SMOOTH);
   glClearColor(clear_color.r, clear_color.g, clear_color.b, clear_color.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

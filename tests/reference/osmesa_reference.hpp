@@ -16,9 +16,13 @@ struct OsmesaVertex {
   glm::vec4 color;
 };
 
+// GL enums are given as their values, so that users need not include GL's headers.
 struct OsmesaOptions {
-  bool flat = false;        // glShadeModel(GL_FLAT): the last vertex's colour
-  bool depth_test = false;  // glDepthFunc(GL_LESS)
+  bool flat = false;  // glShadeModel(GL_FLAT): the last vertex's colour
+  bool depth_test = false;
+  unsigned depth_func = 0x0201;  // GL_LESS
+  float clear_depth = 1;
+  unsigned logic_op = 0;  // 0: off; else glLogicOp's GL_CLEAR (0x1500) … GL_SET (0x150F)
 };
 
 // Throws Error (kIo) when no OSMesa context can be made.

@@ -1,9 +1,24 @@
-// Framebuffer — the colour (RGBA8), depth (32-bit float) and stencil (8-bit) buffers a renderer
-// draws into, all with row 0 at the bottom (GL window coordinates). A multisampled framebuffer
-// (4 or 8 samples) keeps colour, depth and stencil per sample; resolve() averages the colour
-// samples into color().
+// Framebuffer — the buffers a renderer draws into, all with row 0 at the bottom (GL window
+// coordinates):
+//
+//   - up to four colour attachments, each RGBA8 (fixed point, clamped to [0, 1]) or RGBA32F
+//     (float, unclamped); a fragment shader writes one colour to all of them or one per
+//     attachment (shader.hpp);
+//   - depth, D32F (float) or D24 (each depth rounded to the nearest of the 2²⁴ fixed-point
+//     values k / (2²⁴ − 1) before the test and the write, so it behaves as a 24-bit buffer);
+//   - 8-bit stencil.
+//
+// A multisampled framebuffer (4 or 8 samples) keeps every buffer per sample; resolve() averages
+// the colour samples into each attachment's image. An attachment's image is held by shared
+// pointer, so it can be an image the caller owns and reads afterwards, as a texture (render to
+// texture: attach_color). A double-buffered framebuffer keeps a front image beside attachment
+// 0; swap_buffers() presents what was drawn.
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -12,49 +27,142 @@
 
 namespace facet::pipeline {
 
+enum class ColorFormat : std::uint8_t { kRgba8, kRgba32F };
+enum class DepthFormat : std::uint8_t { kD32F, kD24 };
+
+inline constexpr int kMaxColorAttachments = 4;
+inline constexpr int kMaxSamples = 8;
+
+struct FramebufferFormat {
+  std::vector<ColorFormat> colors{ColorFormat::kRgba8};  // 0 to kMaxColorAttachments
+  DepthFormat depth = DepthFormat::kD32F;
+  int samples = 1;  // 1, 4 or 8
+  bool double_buffered = false;
+};
+
+// Raw addresses of every buffer's samples, for the rasterizers: pixel (x, y) of sample s is
+// element y · width + x.
+struct FramebufferPlanes {
+  int width = 0;
+  int samples = 1;
+  int attachments = 0;
+  bool single_rgba8 = false;  // exactly one colour attachment, RGBA8
+  bool d24 = false;
+  std::array<ColorFormat, kMaxColorAttachments> formats{};
+  std::array<std::array<void*, kMaxSamples>, kMaxColorAttachments> color{};
+  std::array<float*, kMaxSamples> depth{};
+  std::array<std::uint8_t*, kMaxSamples> stencil{};
+};
+
+// A depth value as the buffer stores it: D24 rounds to 24-bit fixed point.
+inline float store_depth(bool d24, float z) noexcept {
+  if (!d24) return z;
+  constexpr double kMax = (1 << 24) - 1;
+  const double c = z < 0 ? 0.0 : (z > 1 ? 1.0 : static_cast<double>(z));
+  return static_cast<float>(static_cast<double>(static_cast<std::int32_t>(c * kMax + 0.5)) / kMax);
+}
+
 class Framebuffer {
  public:
-  // Throws kInvalidArgument for sizes outside the image limits or a sample count other than
-  // 1, 4 or 8.
+  // Throws kInvalidArgument for sizes outside the image limits, a sample count other than 1, 4
+  // or 8, more than four colour attachments, or double buffering without an RGBA8 attachment 0.
   Framebuffer(int width, int height, int samples = 1);
+  Framebuffer(int width, int height, const FramebufferFormat& format);
 
-  int width() const noexcept { return color_.width(); }
-  int height() const noexcept { return color_.height(); }
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+  Framebuffer(Framebuffer&&) noexcept = default;
+  Framebuffer& operator=(Framebuffer&&) noexcept = default;
+
+  int width() const noexcept { return width_; }
+  int height() const noexcept { return height_; }
   int samples() const noexcept { return samples_; }
-  // The colour buffer; when multisampled, as of the last resolve().
-  ImageRgba8& color() noexcept { return color_; }
-  const ImageRgba8& color() const noexcept { return color_; }
+  int color_attachments() const noexcept { return static_cast<int>(colors_.size()); }
+  ColorFormat color_format(int attachment) const;
+  DepthFormat depth_format() const noexcept { return depth_format_; }
+  bool double_buffered() const noexcept { return front_ != nullptr; }
+
+  // An attachment's image (multisampled: as of the last resolve()). Throws kInvalidArgument
+  // for an attachment that does not exist or has the other format.
+  ImageRgba8& color(int attachment = 0);
+  const ImageRgba8& color(int attachment = 0) const;
+  ImageRgbaF32& color_f32(int attachment = 0);
+  const ImageRgbaF32& color_f32(int attachment = 0) const;
+  // Shares an attachment's image, e.g. to read it as a texture after drawing.
+  std::shared_ptr<ImageRgba8> share_color(int attachment = 0);
+  std::shared_ptr<ImageRgbaF32> share_color_f32(int attachment = 0);
+  // Makes `image` (the framebuffer's size) the attachment's image, so drawing (or, when
+  // multisampled, resolving) lands in it; the attachment takes the image's format.
+  void attach_color(int attachment, std::shared_ptr<ImageRgba8> image);
+  void attach_color(int attachment, std::shared_ptr<ImageRgbaF32> image);
+
   DepthImage& depth() noexcept { return depth_samples_[0]; }
   const DepthImage& depth() const noexcept { return depth_samples_[0]; }
   StencilImage& stencil() noexcept { return stencil_samples_[0]; }
   const StencilImage& stencil() const noexcept { return stencil_samples_[0]; }
-  // Sample s (0 ≤ s < samples()) of each buffer; with one sample, colour sample 0 is color().
-  ImageRgba8& color_sample(int s) noexcept {
-    return samples_ == 1 ? color_ : color_samples_[static_cast<std::size_t>(s)];
-  }
+  // Sample s (0 ≤ s < samples()) of attachment 0 (RGBA8), depth and stencil; with one sample,
+  // colour sample 0 is color().
+  ImageRgba8& color_sample(int s);
   DepthImage& depth_sample(int s) noexcept { return depth_samples_[static_cast<std::size_t>(s)]; }
   StencilImage& stencil_sample(int s) noexcept {
     return stencil_samples_[static_cast<std::size_t>(s)];
   }
 
+  // Every attachment and sample set to one value (the renderer's clear honours masks and the
+  // scissor); RGBA8 clamps the colour.
   void clear_color(glm::vec4 rgba);
   void clear_depth(float depth = 1);
   void clear_stencil(std::uint8_t value = 0);
-  // Averages the colour samples of each pixel into color() (nothing to do with one sample).
+  // Averages each attachment's samples into its image (nothing to do with one sample).
   void resolve();
+  // Double buffering: resolves, then exchanges attachment 0's image with the front image.
+  // Throws kInvalidArgument for a single-buffered framebuffer.
+  void swap_buffers();
+  const ImageRgba8& front() const;
+
+  // glReadPixels: the pixels of [x, x + w) × [y, y + h) of an attachment, as 8-bit (float
+  // colour clamped and rounded) or float; a multisampled framebuffer gives its samples'
+  // average, without needing resolve(). Depth and stencil come from sample 0. Throws
+  // kInvalidArgument for a rectangle outside the framebuffer.
+  ImageRgba8 read_pixels(int x, int y, int w, int h, int attachment = 0) const;
+  ImageRgbaF32 read_pixels_f32(int x, int y, int w, int h, int attachment = 0) const;
+  DepthImage read_depth(int x, int y, int w, int h) const;
+  StencilImage read_stencil(int x, int y, int w, int h) const;
+
+  const FramebufferPlanes& planes() const noexcept { return planes_; }
 
  private:
+  struct Attachment {
+    ColorFormat format = ColorFormat::kRgba8;
+    std::shared_ptr<ImageRgba8> rgba8;  // the image of an RGBA8 attachment
+    std::shared_ptr<ImageRgbaF32> rgba32f;
+    std::vector<ImageRgba8> rgba8_samples;  // multisampled only
+    std::vector<ImageRgbaF32> rgba32f_samples;
+  };
+
+  const Attachment& attachment(int index) const;
+  Attachment& attachment(int index) {
+    return const_cast<Attachment&>(std::as_const(*this).attachment(index));
+  }
+  void allocate_samples(Attachment& a) const;
+  void update_planes();
+  glm::vec4 average(const Attachment& a, int x, int y) const;
+  void check_rect(int x, int y, int w, int h) const;
+
+  int width_ = 0, height_ = 0;
   int samples_ = 1;
-  ImageRgba8 color_;
-  std::vector<ImageRgba8> color_samples_;  // empty with one sample
+  DepthFormat depth_format_ = DepthFormat::kD32F;
+  std::vector<Attachment> colors_;
   std::vector<DepthImage> depth_samples_;
   std::vector<StencilImage> stencil_samples_;
+  std::unique_ptr<ImageRgba8> front_;
+  FramebufferPlanes planes_;
 };
 
 // A colour in [0, 1] as 8-bit RGBA (rounded, clamped), and back.
 inline Rgba8 to_rgba8(glm::vec4 c) noexcept {
   auto u8 = [](float v) {
-    v = v < 0 ? 0 : (v > 1 ? 1 : v);
+    v = v > 0 ? (v < 1 ? v : 1) : 0;  // NaN → 0
     return static_cast<std::uint8_t>(v * 255.0f + 0.5f);
   };
   return {u8(c.r), u8(c.g), u8(c.b), u8(c.a)};

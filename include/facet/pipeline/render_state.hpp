@@ -127,6 +127,13 @@ struct RenderState {
   PolygonOffset polygon_offset;
   float line_width = 1;  // pixels; wide lines extend in their minor direction
   float point_size = 1;  // pixels; points are squares centred on the vertex
+  // Antialiased lines and points (GL_LINE_SMOOTH, GL_POINT_SMOOTH): without multisampling, a
+  // line is a width × length rectangle and a point a disc of diameter point_size, and each
+  // fragment's alpha is multiplied by the fraction of its pixel they cover (blend to see it).
+  // With multisampling, lines are always such rectangles and points discs (smooth) or squares,
+  // covering the samples inside them.
+  bool line_smooth = false;
+  bool point_smooth = false;
   bool depth_test = false;
   bool depth_write = true;
   CompareFunc depth_func = CompareFunc::kLess;

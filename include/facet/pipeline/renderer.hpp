@@ -32,6 +32,7 @@
 #include "facet/pipeline/tile_bins.hpp"
 #include "facet/pipeline/triangle_raster.hpp"
 #include "facet/pipeline/triangle_setup.hpp"
+#include "facet/pipeline/vertex_input.hpp"
 
 namespace facet::pipeline {
 
@@ -42,10 +43,24 @@ struct ClearValues {
   std::optional<std::uint8_t> stencil;
 };
 
+// A draw of typed vertices: the vertex shader takes a `const Vertex&`.
 template <typename Vertex>
 struct DrawCall {
   std::span<const Vertex> vertices;
   std::span<const std::uint32_t> indices;  // empty: the vertices in order
+  Primitive primitive = Primitive::kTriangles;
+  std::optional<std::uint32_t> restart_index;
+  int instances = 1;
+};
+
+// A draw from vertex buffers through attribute descriptions (vertex_input.hpp): the vertex
+// shader takes a `const VertexInput<K>&`.
+struct BufferDrawCall {
+  std::span<const VertexBuffer* const> buffers;
+  std::span<const VertexAttribute> attributes;
+  std::size_t vertex_count = 0;
+  std::span<const std::byte> indices;  // empty: vertices 0 to vertex_count − 1 in order
+  IndexType index_type = IndexType::kUint32;
   Primitive primitive = Primitive::kTriangles;
   std::optional<std::uint32_t> restart_index;
   int instances = 1;
@@ -71,6 +86,27 @@ auto shade(VS& vs, const Vertex& v, int instance) {
 template <typename VS, typename Vertex>
 using ShadedOf =
     std::remove_cvref_t<decltype(shade(std::declval<VS&>(), std::declval<const Vertex&>(), 0))>;
+
+template <typename VS, typename Vertex>
+using LayoutOf = VaryingLayout<ShadedVertexSize<ShadedOf<VS, Vertex>>::value>;
+
+// Where a draw's vertices come from: a typed array, or buffers through attributes.
+template <typename Vertex>
+struct ArraySource {
+  using Value = Vertex;
+  std::span<const Vertex> vertices;
+  const Vertex& operator()(std::size_t i, int) const noexcept { return vertices[i]; }
+};
+
+template <int K>
+struct BufferSource {
+  using Value = VertexInput<K>;
+  std::span<const VertexAttribute> attributes;
+  std::span<const VertexBuffer* const> buffers;
+  VertexInput<K> operator()(std::size_t i, int instance) const noexcept {
+    return fetch_vertex<K>(attributes, buffers, i, instance);
+  }
+};
 
 }  // namespace detail
 
@@ -99,10 +135,33 @@ class Renderer {
   // negative instance count.
   template <typename Vertex, typename VS, typename FS>
   void draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_shader, FS&& fragment_shader,
-            const VaryingLayout<detail::ShadedVertexSize<detail::ShadedOf<VS, Vertex>>::value>&
-                layout = {});
+            const detail::LayoutOf<VS, Vertex>& layout = {}) {
+    draw_from(fb, detail::ArraySource<Vertex>{call.vertices}, call.vertices.size(), call.indices,
+              call.primitive, call.restart_index, call.instances, vertex_shader, fragment_shader,
+              layout);
+  }
+  // The same from buffers, with K attribute locations. Also throws kInvalidArgument for
+  // attributes that are malformed or read past their buffers, before drawing anything.
+  template <int K, typename VS, typename FS>
+  void draw(Framebuffer& fb, const BufferDrawCall& call, VS&& vertex_shader, FS&& fragment_shader,
+            const detail::LayoutOf<VS, VertexInput<K>>& layout = {}) {
+    check_vertex_input(call.attributes, call.buffers, K, call.vertex_count, call.instances);
+    std::span<const std::uint32_t> indices;
+    if (!call.indices.empty()) {
+      widen_indices(call.indices, call.index_type, widened_);
+      indices = widened_;
+    }
+    draw_from(fb, detail::BufferSource<K>{call.attributes, call.buffers}, call.vertex_count,
+              indices, call.primitive, call.restart_index, call.instances, vertex_shader,
+              fragment_shader, layout);
+  }
 
  private:
+  template <typename Source, typename VS, typename FS>
+  void draw_from(Framebuffer& fb, const Source& source, std::size_t vertex_count,
+                 std::span<const std::uint32_t> indices, Primitive primitive,
+                 std::optional<std::uint32_t> restart_index, int instances, VS& vertex_shader,
+                 FS& fragment_shader, const detail::LayoutOf<VS, typename Source::Value>& layout);
   PixelRect target_rect(const Framebuffer& fb) const noexcept;
 
   ThreadPool pool_;
@@ -112,38 +171,37 @@ class Renderer {
   std::vector<AssembledTriangle> triangles_;
   std::vector<AssembledLine> lines_;
   std::vector<std::uint32_t> sequential_;
+  std::vector<std::uint32_t> widened_;
 };
 
-template <typename Vertex, typename VS, typename FS>
-void Renderer::draw(
-    Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_shader, FS&& fragment_shader,
-    const VaryingLayout<detail::ShadedVertexSize<detail::ShadedOf<VS, Vertex>>::value>& layout) {
-  using Shaded = detail::ShadedOf<VS, Vertex>;
+template <typename Source, typename VS, typename FS>
+void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vertex_count,
+                         std::span<const std::uint32_t> indices, Primitive primitive,
+                         std::optional<std::uint32_t> restart_index, int instances,
+                         VS& vertex_shader, FS& fragment_shader,
+                         const detail::LayoutOf<VS, typename Source::Value>& layout) {
+  using Shaded = detail::ShadedOf<VS, typename Source::Value>;
   constexpr int N = detail::ShadedVertexSize<Shaded>::value;
-  if (call.instances < 0) throw_invalid_argument("instances", call.instances, "must be ≥ 0");
-  std::span<const std::uint32_t> indices = call.indices;
+  if (instances < 0) throw_invalid_argument("instances", instances, "must be ≥ 0");
   if (indices.empty()) {
-    sequential_.resize(call.vertices.size());
+    sequential_.resize(vertex_count);
     std::iota(sequential_.begin(), sequential_.end(), 0u);
     indices = sequential_;
   }
   for (std::uint32_t i : indices) {
-    if (i >= call.vertices.size() && !(call.restart_index && i == *call.restart_index)) {
-      throw_invalid_argument("vertex index", i,
-                             str_cat("is past the ", call.vertices.size(), " vertices"));
-    }
+    if (i >= vertex_count && !(restart_index && i == *restart_index))
+      throw_invalid_argument("vertex index", i, str_cat("is past the ", vertex_count, " vertices"));
   }
   triangles_.clear();
   lines_.clear();
-  if (is_line_primitive(call.primitive)) {
-    assemble_lines(call.primitive, indices, call.restart_index, state_.provoking_vertex, lines_);
+  if (is_line_primitive(primitive)) {
+    assemble_lines(primitive, indices, restart_index, state_.provoking_vertex, lines_);
     if (lines_.empty()) return;
-  } else if (!is_point_primitive(call.primitive)) {
-    assemble_triangles(call.primitive, indices, call.restart_index, state_.provoking_vertex,
-                       triangles_);
+  } else if (!is_point_primitive(primitive)) {
+    assemble_triangles(primitive, indices, restart_index, state_.provoking_vertex, triangles_);
     if (triangles_.empty()) return;
   }
-  if (call.instances == 0 || indices.empty()) return;
+  if (instances == 0 || indices.empty()) return;
 
   const RenderState& s = state_;
   const Viewport vp =
@@ -254,17 +312,19 @@ void Renderer::draw(
     return s.polygon_offset.factor * std::max(std::abs(dzdx), std::abs(dzdy)) +
            s.polygon_offset.units * 0x1p-24f;
   };
+  const bool region_lines = fb.samples() > 1 || s.line_smooth;
+  const bool region_points = fb.samples() > 1 || s.point_smooth;
   auto add_line = [&](const WindowVertex<N>& a, const WindowVertex<N>& b, int provoking, bool front,
                       float offset) {
     LineSetup<N> l;
-    if (!setup_line(a, b, provoking, layout, s.line_width, target, l)) return;
+    if (!setup_line(a, b, provoking, layout, s.line_width, region_lines, target, l)) return;
     l.front_facing = front;
     l.depth_offset = offset;
     push(lines, l);
   };
   auto add_point = [&](const WindowVertex<N>& p, bool front, float offset) {
     PointSetup<N> setup;
-    if (!setup_point(p, s.point_size, target, setup)) return;
+    if (!setup_point(p, s.point_size, region_points, s.point_smooth, target, setup)) return;
     setup.front_facing = front;
     setup.depth_offset = offset;
     push(points, setup);
@@ -323,16 +383,16 @@ void Renderer::draw(
 
   thread_local std::vector<Shaded> shaded_storage;
   std::vector<Shaded>& shaded = shaded_storage;
-  shaded.resize(call.vertices.size());
-  for (int instance = 0; instance < call.instances; ++instance) {
+  shaded.resize(vertex_count);
+  for (int instance = 0; instance < instances; ++instance) {
     pool_.parallel_for(0, shaded.size(), 1024, [&](std::size_t lo, std::size_t hi) {
       auto vs = vertex_shader;
       for (std::size_t i = lo; i < hi; ++i)
-        shaded[i] = detail::shade(vs, call.vertices[i], instance);
+        shaded[i] = detail::shade(vs, source(i, instance), instance);
     });
-    if (is_point_primitive(call.primitive)) {
+    if (is_point_primitive(primitive)) {
       for (std::uint32_t i : indices) {
-        if (call.restart_index && i == *call.restart_index) continue;
+        if (restart_index && i == *restart_index) continue;
         // A point is drawn when its centre is inside the view volume.
         const glm::vec4 p = shaded[i].position;
         if (!finite(p) || !clip::clip_point_visible(p)) continue;
@@ -340,7 +400,7 @@ void Renderer::draw(
       }
       continue;
     }
-    if (is_line_primitive(call.primitive)) {
+    if (is_line_primitive(primitive)) {
       for (const AssembledLine& line : lines_) {
         const Shaded& provoking = shaded[line.v[line.provoking]];
         Shaded a = with_flat(shaded[line.v[0]], provoking),

@@ -1,12 +1,15 @@
 // What shaders exchange with the pipeline. A vertex shader is any callable taking a vertex (and
 // optionally the instance index) and returning a ShadedVertex<N>: the clip-space position and N
-// float varyings. A fragment shader takes a Fragment<N> and writes the colour, returning false
-// to discard. Both are template parameters of Renderer::draw, so they are inlined into the
-// rasterizer's loops; uniforms are whatever the callables capture.
+// float varyings. A fragment shader takes a Fragment<N> and writes its colour, returning false
+// to discard: either one glm::vec4 (written to every colour attachment, as gl_FragColor) or a
+// FragmentColors<M> (colour k to attachment k). Both shaders are template parameters of
+// Renderer::draw, so they are inlined into the rasterizer's loops; uniforms are whatever the
+// callables capture.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
@@ -26,6 +29,8 @@ enum class Interpolation : std::uint8_t { kSmooth, kFlat, kNoPerspective };
 template <int N>
 struct VaryingLayout {
   std::array<Interpolation, N> modes{};  // all smooth by default
+  // Fill in Fragment::ddx and ddy (costs three more interpolations per fragment).
+  bool derivatives = false;
 };
 
 template <int N>
@@ -34,6 +39,56 @@ struct Fragment {
   bool front_facing = true;
   glm::vec2 point_coord{0, 0};  // where in a point the fragment lies, (0, 0) at its top left
   std::array<float, N> varyings{};
+  // dFdx and dFdy of each varying when the layout asks for them: the differences across the
+  // fragment's 2×2 quad (pixels (x & ~1, y & ~1) to +1 in x and in y), as a GPU computes them
+  // (coarse derivatives), from the primitive's interpolation at the quad's pixels.
+  std::array<float, N> ddx{}, ddy{};
 };
+
+template <int M>
+using FragmentColors = std::array<glm::vec4, M>;
+
+namespace detail {
+
+template <typename FS, int N, typename Out>
+inline constexpr bool kWrites = std::is_invocable_v<FS&, Fragment<N>&, Out&>;
+
+template <typename FS, int N>
+constexpr auto output_of() {
+  if constexpr (kWrites<FS, N, glm::vec4>)
+    return glm::vec4{};
+  else if constexpr (kWrites<FS, N, FragmentColors<2>>)
+    return FragmentColors<2>{};
+  else if constexpr (kWrites<FS, N, FragmentColors<3>>)
+    return FragmentColors<3>{};
+  else if constexpr (kWrites<FS, N, FragmentColors<4>>)
+    return FragmentColors<4>{};
+  else
+    return FragmentColors<1>{};
+}
+
+}  // namespace detail
+
+// What fragment shader FS writes for a Fragment<N>.
+template <typename FS, int N>
+using FragmentOutput = decltype(detail::output_of<std::remove_cvref_t<FS>, N>());
+
+// The colour an output gives attachment k, or null when it has none for it.
+inline const glm::vec4* output_color(const glm::vec4& out, int) noexcept {
+  return &out;
+}
+template <std::size_t M>
+const glm::vec4* output_color(const FragmentColors<M>& out, int k) noexcept {
+  return k < static_cast<int>(M) ? &out[static_cast<std::size_t>(k)] : nullptr;
+}
+
+// The output a shader starts from: opaque black.
+inline void reset_output(glm::vec4& out) noexcept {
+  out = {0, 0, 0, 1};
+}
+template <std::size_t M>
+void reset_output(FragmentColors<M>& out) noexcept {
+  out.fill({0, 0, 0, 1});
+}
 
 }  // namespace facet::pipeline

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "facet/pipeline/shader.hpp"
 
@@ -58,23 +59,55 @@ struct TriangleSetup {
   std::array<Plane, N> varyings;
   std::array<bool, N> perspective{};  // smooth varyings: interpolate v/w, then multiply by w
   bool front_facing = true;
+  bool derivatives = false;  // fill in the fragments' ddx and ddy
   float depth_offset = 0;    // polygon offset
   float dzdx = 0, dzdy = 0;  // window depth per pixel
 };
 
-// Fills in the fragment at pixel (x, y) whose centre has barycentrics (λ1, λ2) and depth z: the
-// varyings (smooth ones divided back by the interpolated 1/w) and gl_FragCoord.
+// The barycentrics (λ1, λ2) of pixel (x, y)'s centre, inside the triangle or not.
 template <int N>
-void interpolate(const TriangleSetup<N>& t, int x, int y, float l1, float l2, float z,
-                 Fragment<N>& f) noexcept {
+glm::vec2 barycentrics_at(const TriangleSetup<N>& t, int x, int y) noexcept {
+  const std::int64_t px = x * kSubpixel + kSubpixel / 2, py = y * kSubpixel + kSubpixel / 2;
+  return {static_cast<float>(t.a[1] * px + t.b[1] * py + t.c[1]) * t.inv_area,
+          static_cast<float>(t.a[2] * px + t.b[2] * py + t.c[2]) * t.inv_area};
+}
+
+// Every varying at barycentrics (λ1, λ2); returns the interpolated 1/w.
+template <int N>
+float varyings_at(const TriangleSetup<N>& t, float l1, float l2,
+                  std::type_identity_t<std::array<float, N>>& v) noexcept {
   const float q = t.inv_w.at(l1, l2);
   const float w = 1.0f / q;
   for (int i = 0; i < N; ++i) {
     const auto u = static_cast<std::size_t>(i);
-    const float v = t.varyings[u].at(l1, l2);
-    f.varyings[u] = t.perspective[u] ? v * w : v;
+    const float p = t.varyings[u].at(l1, l2);
+    v[u] = t.perspective[u] ? p * w : p;
   }
+  return q;
+}
+
+// Fills in the fragment at pixel (x, y) whose centre has barycentrics (λ1, λ2) and depth z: the
+// varyings (smooth ones divided back by the interpolated 1/w) and gl_FragCoord.
+// With derivatives on, ddx and ddy come from the varyings at the pixels of the fragment's 2×2
+// quad, which the plane equations give whether or not those pixels are covered (a GPU's helper
+// invocations).
+template <int N>
+void interpolate(const TriangleSetup<N>& t, int x, int y, float l1, float l2, float z,
+                 Fragment<N>& f) noexcept {
+  const float q = varyings_at(t, l1, l2, f.varyings);
   f.frag_coord = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, z, q};
+  if (!t.derivatives) return;
+  const int qx = x & ~1, qy = y & ~1;
+  std::array<float, N> v00, v10, v01;
+  const glm::vec2 b00 = barycentrics_at(t, qx, qy), b10 = barycentrics_at(t, qx + 1, qy),
+                  b01 = barycentrics_at(t, qx, qy + 1);
+  varyings_at(t, b00.x, b00.y, v00);
+  varyings_at(t, b10.x, b10.y, v10);
+  varyings_at(t, b01.x, b01.y, v01);
+  for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
+    f.ddx[u] = v10[u] - v00[u];
+    f.ddy[u] = v01[u] - v00[u];
+  }
 }
 
 // ⌊n / d⌋ for d > 0.
@@ -125,6 +158,7 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
   t.bounds = box.intersect(clip);
   if (t.bounds.empty()) return false;
   t.inv_area = 1.0f / static_cast<float>(area);
+  t.derivatives = layout.derivatives;
   t.z = Plane::through(v[0]->z, v[1]->z, v[2]->z);
   // ∂λ_k/∂x = a_k·256 / area per pixel (a_k per sub-pixel unit), likewise for y with b_k.
   const float px = static_cast<float>(kSubpixel) * t.inv_area;
