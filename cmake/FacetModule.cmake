@@ -5,8 +5,11 @@
 # layering rule of DESIGN.md (a module links only modules above it) is kept by listing them here.
 function(facet_set_warnings target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    # -Wno-missing-field-initializers: GCC 12 warns when a C++20 designated initializer leaves
+    # members to their defaults, which is what designated initializers are for (GCC 14 and
+    # Clang no longer warn there).
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                             -Wno-sign-conversion)
+                                             -Wno-sign-conversion -Wno-missing-field-initializers)
     if(FACET_WERROR)
       target_compile_options(${target} PRIVATE -Werror)
     endif()

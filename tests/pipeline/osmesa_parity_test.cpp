@@ -120,10 +120,11 @@ TEST(OsmesaParity, EveryDepthFunction) {
     const ImageRgba8 mesa = reference::osmesa_triangles(128, 128, v, {0, 0, 0, 1}, options);
     const ImageRgba8 ours = facet_triangles(128, 128, v, options, {.depth_func = func});
     EXPECT_GE(agreement(ours, mesa), 0.999) << "depth function " << gl;
-    if (func == CompareFunc::kNever)
+    if (func == CompareFunc::kNever) {
       EXPECT_EQ(drawn(ours, {0, 0, 0, 1}), 0);
-    else
+    } else {
       EXPECT_GT(drawn(ours, {0, 0, 0, 1}), 500) << "depth function " << gl;
+    }
   }
 }
 
@@ -137,7 +138,9 @@ TEST(OsmesaParity, EveryLogicOp) {
     const ImageRgba8 ours = facet_triangles(
         96, 96, v, options, {.logic_op = static_cast<LogicOp>(op), .clear_color = clear});
     EXPECT_GE(agreement(ours, mesa), 0.999) << "logic op " << op;
-    if (static_cast<LogicOp>(op) != LogicOp::kNoop) EXPECT_GT(drawn(ours, clear), 500) << op;
+    if (static_cast<LogicOp>(op) != LogicOp::kNoop) {
+      EXPECT_GT(drawn(ours, clear), 500) << op;
+    }
   }
 }
 

@@ -271,7 +271,7 @@ TEST(PipelineGolden, LogicOps) {
     // The destination: vertical bars of four colours.
     const glm::vec4 bars[] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0.2f, 0.4f, 1, 1}, {1, 1, 1, 1}};
     for (int b = 0; b < 4; ++b)
-      panel(r, fb, column, row, rect(16.0f * b, 0, 16.0f * (b + 1), 64, bars[b]),
+      panel(r, fb, column, row, rect(16.0f * float(b), 0, 16.0f * float(b + 1), 64, bars[b]),
             Primitive::kTriangles);
     // The source: a horizontal colour ramp, combined by the op.
     r.state().logic_op = static_cast<LogicOp>(op);
