@@ -93,37 +93,48 @@ ColorFormat Framebuffer::color_format(int index) const {
   return attachment(index).format;
 }
 
-ImageRgba8& Framebuffer::color(int index) {
-  return *share_color(index);
+namespace {
+
+void check_format(int index, ColorFormat actual, ColorFormat wanted) {
+  if (actual != wanted) {
+    throw_invalid_argument(
+        "colour attachment", index,
+        actual == ColorFormat::kRgba8 ? "is RGBA8, not RGBA32F" : "is RGBA32F, not RGBA8");
+  }
 }
+
+}  // namespace
+
 const ImageRgba8& Framebuffer::color(int index) const {
-  return const_cast<Framebuffer&>(*this).color(index);
+  const Attachment& a = attachment(index);
+  check_format(index, a.format, ColorFormat::kRgba8);
+  return *a.rgba8;
 }
-ImageRgbaF32& Framebuffer::color_f32(int index) {
-  return *share_color_f32(index);
+ImageRgba8& Framebuffer::color(int index) {
+  return const_cast<ImageRgba8&>(std::as_const(*this).color(index));
 }
 const ImageRgbaF32& Framebuffer::color_f32(int index) const {
-  return const_cast<Framebuffer&>(*this).color_f32(index);
+  const Attachment& a = attachment(index);
+  check_format(index, a.format, ColorFormat::kRgba32F);
+  return *a.rgba32f;
+}
+ImageRgbaF32& Framebuffer::color_f32(int index) {
+  return const_cast<ImageRgbaF32&>(std::as_const(*this).color_f32(index));
 }
 
 std::shared_ptr<ImageRgba8> Framebuffer::share_color(int index) {
-  Attachment& a = attachment(index);
-  if (a.format != ColorFormat::kRgba8)
-    throw_invalid_argument("colour attachment", index, "is RGBA32F, not RGBA8");
-  return a.rgba8;
+  check_format(index, color_format(index), ColorFormat::kRgba8);
+  return attachment(index).rgba8;
 }
 
 std::shared_ptr<ImageRgbaF32> Framebuffer::share_color_f32(int index) {
-  Attachment& a = attachment(index);
-  if (a.format != ColorFormat::kRgba32F)
-    throw_invalid_argument("colour attachment", index, "is RGBA8, not RGBA32F");
-  return a.rgba32f;
+  check_format(index, color_format(index), ColorFormat::kRgba32F);
+  return attachment(index).rgba32f;
 }
 
 ImageRgba8& Framebuffer::color_sample(int s) {
   Attachment& a = attachment(0);
-  if (a.format != ColorFormat::kRgba8)
-    throw_invalid_argument("colour attachment", 0, "is RGBA32F, not RGBA8");
+  check_format(0, a.format, ColorFormat::kRgba8);
   return samples_ == 1 ? *a.rgba8 : a.rgba8_samples[static_cast<std::size_t>(s)];
 }
 
@@ -187,43 +198,41 @@ void Framebuffer::clear_stencil(std::uint8_t value) {
   for (StencilImage& image : stencil_samples_) image.fill(value);
 }
 
-// The mean of a pixel's samples (its only sample without multisampling), as float colour.
-glm::vec4 Framebuffer::average(const Attachment& a, int x, int y) const {
-  if (samples_ == 1)
-    return a.format == ColorFormat::kRgba8 ? to_vec4((*a.rgba8)(x, y)) : (*a.rgba32f)(x, y);
-  glm::vec4 sum(0);
-  if (a.format == ColorFormat::kRgba8) {
-    for (const ImageRgba8& image : a.rgba8_samples) {
-      const Rgba8 p = image(x, y);
-      sum += glm::vec4(p.r, p.g, p.b, p.a);
-    }
-    return sum / (255.0f * static_cast<float>(samples_));
+// A pixel's resolved value: its only sample, or the mean of its samples — for RGBA8 the
+// rounded integer mean (exact for 8-bit samples). resolve() and the reads share these, so a read
+// of a multisampled framebuffer equals what resolve() stores.
+Rgba8 Framebuffer::resolved_rgba8(const Attachment& a, int x, int y) const {
+  if (samples_ == 1) return (*a.rgba8)(x, y);
+  const auto n = static_cast<unsigned>(samples_);
+  unsigned r = 0, g = 0, b = 0, al = 0;
+  for (const ImageRgba8& image : a.rgba8_samples) {
+    const Rgba8 p = image(x, y);
+    r += p.r;
+    g += p.g;
+    b += p.b;
+    al += p.a;
   }
+  auto avg = [n](unsigned v) { return static_cast<std::uint8_t>((v + n / 2) / n); };
+  return {avg(r), avg(g), avg(b), avg(al)};
+}
+
+glm::vec4 Framebuffer::resolved_f32(const Attachment& a, int x, int y) const {
+  if (a.format == ColorFormat::kRgba8) return to_vec4(resolved_rgba8(a, x, y));
+  if (samples_ == 1) return (*a.rgba32f)(x, y);
+  glm::vec4 sum(0);
   for (const ImageRgbaF32& image : a.rgba32f_samples) sum += image(x, y);
   return sum / static_cast<float>(samples_);
 }
 
 void Framebuffer::resolve() {
   if (samples_ == 1) return;
-  const auto n = static_cast<unsigned>(samples_);
   for (Attachment& a : colors_) {
     for (int y = 0; y < height_; ++y) {
       for (int x = 0; x < width_; ++x) {
-        if (a.format == ColorFormat::kRgba32F) {
-          (*a.rgba32f)(x, y) = average(a, x, y);
-          continue;
-        }
-        // Integer average, rounded: exact for 8-bit samples.
-        unsigned r = 0, g = 0, b = 0, al = 0;
-        for (const ImageRgba8& image : a.rgba8_samples) {
-          const Rgba8 p = image(x, y);
-          r += p.r;
-          g += p.g;
-          b += p.b;
-          al += p.a;
-        }
-        auto avg = [n](unsigned v) { return static_cast<std::uint8_t>((v + n / 2) / n); };
-        (*a.rgba8)(x, y) = {avg(r), avg(g), avg(b), avg(al)};
+        if (a.format == ColorFormat::kRgba8)
+          (*a.rgba8)(x, y) = resolved_rgba8(a, x, y);
+        else
+          (*a.rgba32f)(x, y) = resolved_f32(a, x, y);
       }
     }
   }
@@ -249,15 +258,29 @@ void Framebuffer::check_rect(int x, int y, int w, int h) const {
   }
 }
 
+namespace {
+
+// The pixels of [x, x + w) × [y, y + h) of an image.
+template <typename Image>
+Image copy_rect(const Image& image, int x, int y, int w, int h) {
+  Image out(w, h);
+  copy(image.sub(x, y, w, h), out.view());
+  return out;
+}
+
+}  // namespace
+
 ImageRgba8 Framebuffer::read_pixels(int x, int y, int w, int h, int index) const {
   check_rect(x, y, w, h);
   const Attachment& a = attachment(index);
   if (w == 0 || h == 0) return {};
+  if (samples_ == 1 && a.format == ColorFormat::kRgba8) return copy_rect(*a.rgba8, x, y, w, h);
   ImageRgba8 out(w, h);
-  const bool exact = samples_ == 1 && a.format == ColorFormat::kRgba8;
   for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i)
-      out(i, j) = exact ? (*a.rgba8)(x + i, y + j) : to_rgba8(average(a, x + i, y + j));
+    for (int i = 0; i < w; ++i) {
+      out(i, j) = a.format == ColorFormat::kRgba8 ? resolved_rgba8(a, x + i, y + j)
+                                                  : to_rgba8(resolved_f32(a, x + i, y + j));
+    }
   }
   return out;
 }
@@ -268,29 +291,19 @@ ImageRgbaF32 Framebuffer::read_pixels_f32(int x, int y, int w, int h, int index)
   if (w == 0 || h == 0) return {};
   ImageRgbaF32 out(w, h);
   for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) out(i, j) = average(a, x + i, y + j);
+    for (int i = 0; i < w; ++i) out(i, j) = resolved_f32(a, x + i, y + j);
   }
   return out;
 }
 
 DepthImage Framebuffer::read_depth(int x, int y, int w, int h) const {
   check_rect(x, y, w, h);
-  if (w == 0 || h == 0) return {};
-  DepthImage out(w, h);
-  for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) out(i, j) = depth()(x + i, y + j);
-  }
-  return out;
+  return w == 0 || h == 0 ? DepthImage{} : copy_rect(depth(), x, y, w, h);
 }
 
 StencilImage Framebuffer::read_stencil(int x, int y, int w, int h) const {
   check_rect(x, y, w, h);
-  if (w == 0 || h == 0) return {};
-  StencilImage out(w, h);
-  for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) out(i, j) = stencil()(x + i, y + j);
-  }
-  return out;
+  return w == 0 || h == 0 ? StencilImage{} : copy_rect(stencil(), x, y, w, h);
 }
 
 }  // namespace facet::pipeline

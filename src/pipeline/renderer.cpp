@@ -35,18 +35,10 @@ void Renderer::clear(Framebuffer& fb, const ClearValues& values) const {
           // Every attachment, through the colour mask.
           for (int k = 0; k < planes.attachments; ++k) {
             const auto a = static_cast<std::size_t>(k);
-            if (planes.formats[a] == ColorFormat::kRgba8) {
-              Rgba8& p = static_cast<Rgba8*>(planes.color[a][s])[i];
-              if (m[0]) p.r = c8.r;
-              if (m[1]) p.g = c8.g;
-              if (m[2]) p.b = c8.b;
-              if (m[3]) p.a = c8.a;
-            } else {
-              glm::vec4& p = static_cast<glm::vec4*>(planes.color[a][s])[i];
-              for (int ch = 0; ch < 4; ++ch) {
-                if (m[static_cast<std::size_t>(ch)]) p[ch] = c[ch];
-              }
-            }
+            if (planes.formats[a] == ColorFormat::kRgba8)
+              store_masked(m, c8, static_cast<Rgba8*>(planes.color[a][s])[i]);
+            else
+              store_masked(m, c, static_cast<glm::vec4*>(planes.color[a][s])[i]);
           }
         }
         if (values.depth && state_.depth_write) planes.depth[s][i] = depth;

@@ -9,22 +9,6 @@
 
 namespace facet::pipeline {
 
-std::size_t component_size(ComponentType type) noexcept {
-  switch (type) {
-    case ComponentType::kFloat32:
-    case ComponentType::kInt32:
-    case ComponentType::kUint32:
-      return 4;
-    case ComponentType::kInt16:
-    case ComponentType::kUint16:
-      return 2;
-    case ComponentType::kInt8:
-    case ComponentType::kUint8:
-      return 1;
-  }
-  return 4;
-}
-
 namespace detail {
 
 namespace {

@@ -54,6 +54,21 @@ std::vector<V> ring(int n, float radius, float phase = 0) {
   return v;
 }
 
+// Two triangles filling the rectangle [x0, x1] × [y0, y1] of a panel, shaded from `from` to
+// `to` along x (or along y).
+std::vector<V> ramp(float x0, float y0, float x1, float y1, glm::vec4 from, glm::vec4 to,
+                    bool along_x = true, float z = 0) {
+  auto corner = [&](float x, float y) {
+    return V{{x, y}, (along_x ? x == x1 : y == y1) ? to : from, z};
+  };
+  return {corner(x0, y0), corner(x1, y0), corner(x1, y1),
+          corner(x0, y0), corner(x1, y1), corner(x0, y1)};
+}
+
+std::vector<V> rect(float x0, float y0, float x1, float y1, glm::vec4 c, float z = 0) {
+  return ramp(x0, y0, x1, y1, c, c, true, z);
+}
+
 TEST(PipelineGolden, EveryPrimitiveType) {
   Framebuffer fb(5 * kPanel, 2 * kPanel);
   fb.clear_color({0.08f, 0.08f, 0.1f, 1});
@@ -115,35 +130,18 @@ TEST(PipelineGolden, BlendModes) {
   Renderer r(1);
   // The destination: a horizontal colour ramp, drawn without blending.
   for (int i = 0; i < 10; ++i) {
-    panel(r, fb, i % 5, i / 5,
-          {{{0, 0}, {1, 0.2f, 0, 1}},
-           {{64, 0}, {0, 0.4f, 1, 0.3f}},
-           {{64, 64}, {0, 0.4f, 1, 0.3f}},
-           {{0, 0}, {1, 0.2f, 0, 1}},
-           {{64, 64}, {0, 0.4f, 1, 0.3f}},
-           {{0, 64}, {1, 0.2f, 0, 1}}},
+    panel(r, fb, i % 5, i / 5, ramp(0, 0, 64, 64, {1, 0.2f, 0, 1}, {0, 0.4f, 1, 0.3f}),
           Primitive::kTriangles);
   }
   // The source: a vertical ramp of colour and alpha, blended.
   for (int i = 0; i < 10; ++i) {
     r.state().blend = modes[i];
     panel(r, fb, i % 5, i / 5,
-          {{{8, 8}, {0.1f, 0.9f, 0.3f, 0.1f}},
-           {{56, 8}, {0.1f, 0.9f, 0.3f, 0.1f}},
-           {{56, 56}, {0.9f, 0.1f, 0.8f, 0.9f}},
-           {{8, 8}, {0.1f, 0.9f, 0.3f, 0.1f}},
-           {{56, 56}, {0.9f, 0.1f, 0.8f, 0.9f}},
-           {{8, 56}, {0.9f, 0.1f, 0.8f, 0.9f}}},
+          ramp(8, 8, 56, 56, {0.1f, 0.9f, 0.3f, 0.1f}, {0.9f, 0.1f, 0.8f, 0.9f}, false),
           Primitive::kTriangles);
     r.state().blend = {};
   }
   FACET_EXPECT_GOLDEN(fb.color(), "pipeline_blend_modes", facet::testing::GoldenTolerance{1, 16});
-}
-
-// Two triangles filling the rectangle [x0, x1] × [y0, y1] of a panel.
-std::vector<V> rect(float x0, float y0, float x1, float y1, glm::vec4 c, float z = 0) {
-  return {{{x0, y0}, c, z}, {{x1, y0}, c, z}, {{x1, y1}, c, z},
-          {{x0, y0}, c, z}, {{x1, y1}, c, z}, {{x0, y1}, c, z}};
 }
 
 TEST(PipelineGolden, DepthFunctionsAndStencil) {
@@ -178,8 +176,10 @@ TEST(PipelineGolden, DepthFunctionsAndStencil) {
   // then each count shown in its own colour. 3: INVERT toggling, with separate front and back
   // operations (the back-facing square decrements with wrap).
   auto stencil_panel = [&](int column, auto&& body) {
+    r.state().viewport = {column * kPanel, 0, kPanel, kPanel};
+    r.state().scissor = ScissorRect{column * kPanel, 0, kPanel, kPanel};
     r.state().stencil = {};
-    r.clear(fb, {.stencil = std::uint8_t{0}});
+    r.clear(fb, {.stencil = std::uint8_t{0}});  // this panel's only
     body(column);
     r.state().stencil = {};
     r.state().color_mask = {true, true, true, true};
@@ -198,8 +198,6 @@ TEST(PipelineGolden, DepthFunctionsAndStencil) {
   };
   for (int column : {0, 1}) {
     stencil_panel(column, [&](int c) {
-      r.state().viewport = {c * kPanel, 0, kPanel, kPanel};
-      r.state().scissor = ScissorRect{c * kPanel, 0, kPanel, kPanel};
       draw_mask(c);
       StencilFace test{c == 0 ? CompareFunc::kEqual : CompareFunc::kNotEqual, 1, 0xFF, 0xFF};
       r.state().stencil.front = r.state().stencil.back = test;
@@ -207,8 +205,6 @@ TEST(PipelineGolden, DepthFunctionsAndStencil) {
     });
   }
   stencil_panel(2, [&](int c) {
-    r.state().viewport = {c * kPanel, 0, kPanel, kPanel};
-    r.state().scissor = ScissorRect{c * kPanel, 0, kPanel, kPanel};
     r.state().color_mask = {false, false, false, false};
     r.state().stencil.enabled = true;
     r.state().stencil.front = {
@@ -228,8 +224,6 @@ TEST(PipelineGolden, DepthFunctionsAndStencil) {
     }
   });
   stencil_panel(3, [&](int c) {
-    r.state().viewport = {c * kPanel, 0, kPanel, kPanel};
-    r.state().scissor = ScissorRect{c * kPanel, 0, kPanel, kPanel};
     r.state().color_mask = {false, false, false, false};
     r.state().stencil.enabled = true;
     r.state().stencil.front = {
@@ -275,13 +269,7 @@ TEST(PipelineGolden, LogicOps) {
             Primitive::kTriangles);
     // The source: a horizontal colour ramp, combined by the op.
     r.state().logic_op = static_cast<LogicOp>(op);
-    panel(r, fb, column, row,
-          {{{6, 12}, {1, 0.5f, 0, 1}},
-           {{58, 12}, {0, 0.5f, 1, 1}},
-           {{58, 52}, {0, 0.5f, 1, 1}},
-           {{6, 12}, {1, 0.5f, 0, 1}},
-           {{58, 52}, {0, 0.5f, 1, 1}},
-           {{6, 52}, {1, 0.5f, 0, 1}}},
+    panel(r, fb, column, row, ramp(6, 12, 58, 52, {1, 0.5f, 0, 1}, {0, 0.5f, 1, 1}),
           Primitive::kTriangles);
   }
   FACET_EXPECT_GOLDEN(fb.color(), "pipeline_logic_ops", facet::testing::GoldenTolerance{1, 16});

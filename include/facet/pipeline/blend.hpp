@@ -88,20 +88,25 @@ inline glm::vec4 blend_equation(BlendEquation e, glm::vec4 s, glm::vec4 sf, glm:
   return s;
 }
 
+// The blended colour with constant colour c, nothing clamped.
+inline glm::vec4 blend_with(const BlendState& b, glm::vec4 s, glm::vec4 d, glm::vec4 c) noexcept {
+  const glm::vec4 rgb = blend_equation(b.rgb, s, blend_factor(b.src_rgb, s, d, c), d,
+                                       blend_factor(b.dst_rgb, s, d, c));
+  const glm::vec4 alpha = blend_equation(b.alpha, s, blend_factor(b.src_alpha, s, d, c), d,
+                                         blend_factor(b.dst_alpha, s, d, c));
+  return {rgb.r, rgb.g, rgb.b, alpha.a};
+}
+
 // The blended colour for a float colour buffer: nothing is clamped.
 inline glm::vec4 blend_unclamped(const BlendState& b, glm::vec4 s, glm::vec4 d) noexcept {
-  const glm::vec4 rgb = blend_equation(b.rgb, s, blend_factor(b.src_rgb, s, d, b.constant), d,
-                                       blend_factor(b.dst_rgb, s, d, b.constant));
-  const glm::vec4 alpha = blend_equation(b.alpha, s, blend_factor(b.src_alpha, s, d, b.constant), d,
-                                         blend_factor(b.dst_alpha, s, d, b.constant));
-  return {rgb.r, rgb.g, rgb.b, alpha.a};
+  return blend_with(b, s, d, b.constant);
 }
 
 // The blended colour for a fixed-point colour buffer: the source colour and the constant are
 // clamped to [0, 1] first, as GL does for such buffers, and so is the result.
-inline glm::vec4 blend(BlendState b, glm::vec4 s, glm::vec4 d) noexcept {
-  b.constant = glm::clamp(b.constant, 0.0f, 1.0f);
-  return glm::clamp(blend_unclamped(b, glm::clamp(s, 0.0f, 1.0f), d), 0.0f, 1.0f);
+inline glm::vec4 blend(const BlendState& b, glm::vec4 s, glm::vec4 d) noexcept {
+  return glm::clamp(blend_with(b, glm::clamp(s, 0.0f, 1.0f), d, glm::clamp(b.constant, 0.0f, 1.0f)),
+                    0.0f, 1.0f);
 }
 
 }  // namespace facet::pipeline

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <type_traits>
 
@@ -19,15 +20,8 @@
 
 namespace facet::pipeline {
 
-// Blending or the logic op, then the colour mask, into one stored 8-bit pixel.
-inline void write_color(const RenderState& state, glm::vec4 out, Rgba8& stored) noexcept {
-  if (state.blend.enabled && !state.logic_op) out = blend(state.blend, out, to_vec4(stored));
-  Rgba8 c = to_rgba8(out);
-  if (state.logic_op) {
-    c = {logic_op(*state.logic_op, c.r, stored.r), logic_op(*state.logic_op, c.g, stored.g),
-         logic_op(*state.logic_op, c.b, stored.b), logic_op(*state.logic_op, c.a, stored.a)};
-  }
-  const auto& m = state.color_mask;
+// Stores the channels of c that the colour mask lets through (writes and clears alike).
+inline void store_masked(const std::array<bool, 4>& m, Rgba8 c, Rgba8& stored) noexcept {
   if (m[0] && m[1] && m[2] && m[3]) {
     stored = c;
     return;
@@ -37,15 +31,28 @@ inline void write_color(const RenderState& state, glm::vec4 out, Rgba8& stored) 
   if (m[2]) stored.b = c.b;
   if (m[3]) stored.a = c.a;
 }
+inline void store_masked(const std::array<bool, 4>& m, glm::vec4 c, glm::vec4& stored) noexcept {
+  for (int k = 0; k < 4; ++k) {
+    if (m[static_cast<std::size_t>(k)]) stored[k] = c[k];
+  }
+}
+
+// Blending or the logic op, then the colour mask, into one stored 8-bit pixel.
+inline void write_color(const RenderState& state, glm::vec4 out, Rgba8& stored) noexcept {
+  if (state.blend.enabled && !state.logic_op) out = blend(state.blend, out, to_vec4(stored));
+  Rgba8 c = to_rgba8(out);
+  if (state.logic_op) {
+    c = {logic_op(*state.logic_op, c.r, stored.r), logic_op(*state.logic_op, c.g, stored.g),
+         logic_op(*state.logic_op, c.b, stored.b), logic_op(*state.logic_op, c.a, stored.a)};
+  }
+  store_masked(state.color_mask, c, stored);
+}
 
 // The same into a float pixel: blending without clamping; logic ops do not apply (GL ignores
 // them for float buffers).
 inline void write_color(const RenderState& state, glm::vec4 out, glm::vec4& stored) noexcept {
   if (state.blend.enabled) out = blend_unclamped(state.blend, out, stored);
-  const auto& m = state.color_mask;
-  for (int k = 0; k < 4; ++k) {
-    if (m[static_cast<std::size_t>(k)]) stored[k] = out[k];
-  }
+  store_masked(state.color_mask, out, stored);
 }
 
 // One pixel of a framebuffer, through its planes: depth, stencil and colour of each sample.

@@ -146,7 +146,8 @@ class Framebuffer {
   }
   void allocate_samples(Attachment& a) const;
   void update_planes();
-  glm::vec4 average(const Attachment& a, int x, int y) const;
+  Rgba8 resolved_rgba8(const Attachment& a, int x, int y) const;
+  glm::vec4 resolved_f32(const Attachment& a, int x, int y) const;
   void check_rect(int x, int y, int w, int h) const;
 
   int width_ = 0, height_ = 0;
