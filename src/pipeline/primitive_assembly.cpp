@@ -7,8 +7,9 @@ namespace {
 void assemble_run(Primitive primitive, std::span<const std::uint32_t> v, bool last,
                   std::vector<AssembledTriangle>& out) {
   const std::size_t n = v.size();
-  auto emit = [&](std::size_t a, std::size_t b, std::size_t c, std::uint8_t provoking) {
-    out.push_back({{v[a], v[b], v[c]}, provoking});
+  auto emit = [&](std::size_t a, std::size_t b, std::size_t c, std::uint8_t provoking,
+                  std::uint8_t edges = 0b111) {
+    out.push_back({{v[a], v[b], v[c]}, provoking, edges});
   };
   switch (primitive) {
     case Primitive::kTriangles:
@@ -30,16 +31,18 @@ void assemble_run(Primitive primitive, std::span<const std::uint32_t> v, bool la
     case Primitive::kQuads:
       // A quad's provoking vertex is its last under either convention (GL 1.x), so it is split
       // along its 1–3 diagonal, which both halves share with that vertex.
+      // The diagonal, 3→1 in the first half and 1→3 in the second, is no edge of the quad.
       for (std::size_t i = 0; i + 3 < n; i += 4) {
-        emit(i, i + 1, i + 3, 2);
-        emit(i + 1, i + 2, i + 3, 2);
+        emit(i, i + 1, i + 3, 2, 0b101);
+        emit(i + 1, i + 2, i + 3, 2, 0b011);
       }
       return;
     case Primitive::kQuadStrip:
       // Quad i is 2i, 2i+1, 2i+3, 2i+2; its provoking vertex is 2i+3.
+      // Split along its 2i → 2i+3 diagonal, which is no edge of the quad.
       for (std::size_t i = 0; i + 3 < n; i += 2) {
-        emit(i, i + 1, i + 3, last ? 2 : 0);
-        emit(i, i + 3, i + 2, last ? 1 : 0);
+        emit(i, i + 1, i + 3, last ? 2 : 0, 0b011);
+        emit(i, i + 3, i + 2, last ? 1 : 0, 0b110);
       }
       return;
     case Primitive::kPoints:
@@ -48,8 +51,14 @@ void assemble_run(Primitive primitive, std::span<const std::uint32_t> v, bool la
     case Primitive::kLineLoop:
       return;  // not triangles
     case Primitive::kPolygon:
-      // A convex polygon as a fan; flat shading takes its first vertex.
-      for (std::size_t i = 1; i + 1 < n; ++i) emit(0, i, i + 1, 0);
+      // A convex polygon as a fan; flat shading takes its first vertex. Of each triangle
+      // (0, i, i+1), the edge i → i+1 is the polygon's, 0 → i only for the first and i+1 → 0
+      // only for the last.
+      for (std::size_t i = 1; i + 1 < n; ++i) {
+        const auto edges =
+            static_cast<std::uint8_t>(0b010 | (i == 1 ? 0b001 : 0) | (i + 2 == n ? 0b100 : 0));
+        emit(0, i, i + 1, 0, edges);
+      }
       return;
   }
 }

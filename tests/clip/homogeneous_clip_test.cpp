@@ -121,6 +121,34 @@ TEST(HomogeneousClip, SharedEdgesGiveIdenticalVertices) {
   EXPECT_EQ(q1, q2);
 }
 
+TEST(HomogeneousClip, EdgeFlagsFollowTheEdgesTheyStartOn) {
+  // Edge 0 → 1 is flagged, 1 → 2 and 2 → 0 are not; the right plane cuts off vertex 1.
+  Poly p, scratch;
+  p.push({{0, -0.5, 0, 1}, 0}, true);
+  p.push({{3, 0, 0, 1}, 0}, false);
+  p.push({{0, 0.5, 0, 1}, 0}, false);
+  ASSERT_EQ(clip_polygon(p, scratch, kClipAllPlanes, kPosition, kLerp), 4);
+  // 0 → (on 0 → 1) keeps 0 → 1's flag; the cut along x = w has none; (on 1 → 2) → 2 keeps
+  // 1 → 2's; 2 → 0 its own.
+  EXPECT_EQ(p.vertices[0].position.x, 0);
+  EXPECT_TRUE(p.edge[0]);
+  EXPECT_EQ(p.vertices[1].position.x, 1);
+  EXPECT_FALSE(p.edge[1]);
+  EXPECT_EQ(p.vertices[2].position.x, 1);
+  EXPECT_FALSE(p.edge[2]);
+  EXPECT_FALSE(p.edge[3]);
+  // The same with 1 → 2 flagged instead: what is left of it keeps the flag.
+  Poly q;
+  q.push({{0, -0.5, 0, 1}, 0}, false);
+  q.push({{3, 0, 0, 1}, 0}, true);
+  q.push({{0, 0.5, 0, 1}, 0}, false);
+  ASSERT_EQ(clip_polygon(q, scratch, kClipAllPlanes, kPosition, kLerp), 4);
+  EXPECT_FALSE(q.edge[0]);
+  EXPECT_FALSE(q.edge[1]);
+  EXPECT_TRUE(q.edge[2]);
+  EXPECT_FALSE(q.edge[3]);
+}
+
 TEST(HomogeneousClip, Lines) {
   Vertex a{{-2, 0, 0, 1}, f({-2, 0, 0, 1})}, b{{2, 0, 0, 1}, f({2, 0, 0, 1})};
   ASSERT_TRUE(clip_line(a, b, kClipAllPlanes, kPosition, kLerp));

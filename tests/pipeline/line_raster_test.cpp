@@ -172,6 +172,57 @@ TEST(PolygonMode, LinesAndPointsOfTriangles) {
   EXPECT_EQ(culled.total(), 0);
 }
 
+TEST(PolygonMode, QuadsAndPolygonsShowTheirOutlineNotTheirDiagonals) {
+  const std::vector<V> quad = {
+      {{2.5f, 2.5f, 0}}, {{28.5f, 2.5f, 0}}, {{28.5f, 28.5f, 0}}, {{2.5f, 28.5f, 0}}};
+  Scene line(32, 32), point(32, 32);
+  line.r.state().polygon_mode = PolygonMode::kLine;
+  line.draw(quad, Primitive::kQuads);
+  for (int i = 5; i < 26; ++i) {
+    EXPECT_EQ(line.hits(i, i), 0) << i;  // neither diagonal
+    EXPECT_EQ(line.hits(i, 31 - i), 0) << i;
+    EXPECT_EQ(line.hits(i, 2), 1) << i;  // the bottom edge, once
+    EXPECT_EQ(line.hits(2, i), 1) << i;  // the left edge
+  }
+  // Point mode draws each vertex once, though two triangles share two of them.
+  point.r.state().polygon_mode = PolygonMode::kPoint;
+  point.draw(quad, Primitive::kQuads);
+  EXPECT_EQ(point.total(), 4);
+  Scene pentagon(32, 32);
+  pentagon.r.state().polygon_mode = PolygonMode::kPoint;
+  pentagon.draw({{{4.5f, 4.5f, 0}},
+                 {{26.5f, 4.5f, 0}},
+                 {{28.5f, 18.5f, 0}},
+                 {{15.5f, 28.5f, 0}},
+                 {{2.5f, 18.5f, 0}}},
+                Primitive::kPolygon);
+  EXPECT_EQ(pentagon.total(), 5);
+  Scene strip(32, 32);
+  strip.r.state().polygon_mode = PolygonMode::kLine;
+  strip.draw({{{2.5f, 2.5f, 0}},
+              {{2.5f, 28.5f, 0}},
+              {{15.5f, 2.5f, 0}},
+              {{15.5f, 28.5f, 0}},
+              {{28.5f, 2.5f, 0}},
+              {{28.5f, 28.5f, 0}}},
+             Primitive::kQuadStrip);
+  EXPECT_EQ(strip.hits(9, 9), 0);
+  EXPECT_EQ(strip.hits(15, 15), 2);  // the shared edge, once by each quad
+}
+
+TEST(PolygonMode, EdgesMadeByClippingAreNotDrawn) {
+  // A quad whose right half lies beyond the view volume's z = −w plane (in.p.z > 1 here): its
+  // outline stops at the cut, and the cut itself is no edge.
+  Scene s(32, 32);
+  s.r.state().polygon_mode = PolygonMode::kLine;
+  s.draw({{{2.5f, 2.5f, 0}}, {{28.5f, 2.5f, 2}}, {{28.5f, 28.5f, 2}}, {{2.5f, 28.5f, 0}}},
+         Primitive::kQuads);
+  EXPECT_EQ(s.hits(8, 2), 1);                                      // bottom edge, left part
+  EXPECT_EQ(s.hits(24, 2), 0);                                     // bottom edge, clipped part
+  EXPECT_EQ(s.hits(2, 15), 1);                                     // left edge
+  for (int x = 12; x < 20; ++x) EXPECT_EQ(s.hits(x, 15), 0) << x;  // no cut, no diagonal
+}
+
 TEST(PolygonMode, OffsetMovesFilledDepth) {
   Framebuffer fb(8, 8);
   fb.clear_depth(1);

@@ -1,5 +1,8 @@
 #include "facet/pipeline/primitive_assembly.hpp"
 
+#include <set>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 namespace facet::pipeline {
@@ -60,6 +63,36 @@ TEST(PrimitiveAssembly, QuadsQuadStripsAndPolygons) {
   const auto polygon = assemble(Primitive::kPolygon, {0, 1, 2, 3, 4});
   ASSERT_EQ(polygon.size(), 3u);
   expect_triangle(polygon[2], 0, 3, 4, 0);
+}
+
+// The flagged edges of the triangles, as (from, to) vertex pairs.
+std::set<std::pair<std::uint32_t, std::uint32_t>> flagged_edges(
+    const std::vector<AssembledTriangle>& triangles) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const AssembledTriangle& t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      if (t.edges & (1 << k)) edges.insert({t.v[k], t.v[(k + 1) % 3]});
+    }
+  }
+  return edges;
+}
+
+TEST(PrimitiveAssembly, EdgeFlagsMarkTheOutlineOnly) {
+  using Edges = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+  EXPECT_EQ(flagged_edges(assemble(Primitive::kQuads, {0, 1, 2, 3, 4, 5, 6, 7})),
+            (Edges{{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}}));
+  // Quads 0 1 3 2 and 2 3 5 4: edge 2–3 belongs to both, once in each direction.
+  EXPECT_EQ(flagged_edges(assemble(Primitive::kQuadStrip, {0, 1, 2, 3, 4, 5})),
+            (Edges{{0, 1}, {1, 3}, {3, 2}, {2, 0}, {2, 3}, {3, 5}, {5, 4}, {4, 2}}));
+  EXPECT_EQ(flagged_edges(assemble(Primitive::kPolygon, {0, 1, 2, 3, 4})),
+            (Edges{{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 0}}));
+  EXPECT_EQ(flagged_edges(assemble(Primitive::kPolygon, {0, 1, 2})),
+            (Edges{{0, 1}, {1, 2}, {2, 0}}));
+  // Triangles of lists, strips and fans keep all three edges, as in GL.
+  for (const AssembledTriangle& t : assemble(Primitive::kTriangleFan, {0, 1, 2, 3, 4}))
+    EXPECT_EQ(t.edges, 0b111);
+  for (const AssembledTriangle& t : assemble(Primitive::kTriangleStrip, {0, 1, 2, 3, 4}))
+    EXPECT_EQ(t.edges, 0b111);
 }
 
 TEST(PrimitiveAssembly, RestartBeginsANewStrip) {

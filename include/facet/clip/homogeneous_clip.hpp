@@ -71,12 +71,21 @@ constexpr bool clip_point_visible(const Vec4& p, std::uint8_t planes = kClipAllP
 
 // A convex polygon of at most Capacity vertices. A triangle clipped by 7 planes gains at most
 // one vertex per plane, so Capacity = 10 suffices for triangles.
+//
+// edge[k] is the edge flag of the edge from vertex k to vertex k + 1 (GL's glEdgeFlag: whether
+// it lies on the boundary of the primitive the polygon came from, so that polygon line and point
+// modes draw it). Clipping keeps the flag of every edge it shortens and gives the edges it
+// creates along a clipping plane no flag.
 template <typename Vertex, std::size_t Capacity>
 struct ClipPolygon {
   std::array<Vertex, Capacity> vertices;
+  std::array<bool, Capacity> edge{};
   int count = 0;
 
-  void push(const Vertex& v) noexcept { vertices[static_cast<std::size_t>(count++)] = v; }
+  void push(const Vertex& v, bool edge_flag = true) noexcept {
+    edge[static_cast<std::size_t>(count)] = edge_flag;
+    vertices[static_cast<std::size_t>(count++)] = v;
+  }
 };
 
 // Clips the line a–b in place. `lerp(a, b, t)` returns the vertex at a + t·(b − a) with every
@@ -118,17 +127,21 @@ int clip_polygon(ClipPolygon<Vertex, Capacity>& poly, ClipPolygon<Vertex, Capaci
     if (!any_outside) continue;
     out->count = 0;
     for (int k = 0; k < in->count; ++k) {
-      const Vertex& s = in->vertices[(k + in->count - 1) % in->count];
-      const Vertex& p = in->vertices[k];
+      const int ks = (k + in->count - 1) % in->count;
+      const Vertex& s = in->vertices[static_cast<std::size_t>(ks)];
+      const Vertex& p = in->vertices[static_cast<std::size_t>(k)];
       const double ds = static_cast<double>(plane_distance(position(s), i));
       const double dp = static_cast<double>(plane_distance(position(p), i));
       // Always interpolate from the inside vertex towards the outside one, so that the shared
       // edge of two neighbouring triangles yields bit-identical new vertices.
       if (dp >= 0) {
-        if (ds < 0 && out->count < int(Capacity)) out->push(lerp(p, s, dp / (dp - ds)));
-        if (out->count < int(Capacity)) out->push(p);
+        // Entering: the new vertex starts what is left of edge s → p.
+        if (ds < 0 && out->count < int(Capacity))
+          out->push(lerp(p, s, dp / (dp - ds)), in->edge[static_cast<std::size_t>(ks)]);
+        if (out->count < int(Capacity)) out->push(p, in->edge[static_cast<std::size_t>(k)]);
       } else if (ds >= 0 && out->count < int(Capacity)) {
-        out->push(lerp(s, p, ds / (ds - dp)));
+        // Leaving: the new vertex starts an edge along the plane.
+        out->push(lerp(s, p, ds / (ds - dp)), false);
       }
     }
     std::swap(in, out);

@@ -2,7 +2,8 @@
 // a draw describes — for triangles lists,
 // strips and fans, and for the GL layer quads, quad strips and convex polygons — with GL's
 // vertex orders (every other strip triangle swaps its first two vertices so all keep the strip's
-// winding), its provoking vertices for flat shading, and primitive restart.
+// winding), its provoking vertices for flat shading, edge flags for the polygon modes, and
+// primitive restart.
 #pragma once
 
 #include <cstdint>
@@ -27,9 +28,13 @@ enum class Primitive {
   kPolygon,
 };
 
+// Bit k of `edges` is the edge flag of the edge from v[k] to v[(k + 1) % 3]: set when the edge
+// lies on the boundary of the primitive, so that polygon line and point modes draw the outline
+// of a quad or polygon, not the diagonals it was split along (GL's edge flags).
 struct AssembledTriangle {
   std::uint32_t v[3];
   std::uint8_t provoking = 2;  // which of v[] gives flat varyings
+  std::uint8_t edges = 0b111;
 };
 
 struct AssembledLine {

@@ -330,8 +330,9 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     push(points, setup);
   };
   // A convex polygon in window space (a triangle, or what clipping left of one): filled as a
-  // fan, or in line or point mode as its outline or vertices, facing as its first triangle.
-  auto add_polygon = [&](const WindowVertex<N>* w, int n, int provoking) {
+  // fan, or in line or point mode as its flagged edges or the vertices that start them, facing
+  // as its first triangle.
+  auto add_polygon = [&](const WindowVertex<N>* w, const bool* edge, int n, int provoking) {
     if (s.polygon_mode == PolygonMode::kFill) {
       // The fan's triangles of a convex polygon all face the same way.
       for (int k = 1; k + 1 < n; ++k) {
@@ -356,10 +357,14 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     const bool front = first.front_facing;
     if (s.polygon_mode == PolygonMode::kLine) {
       const float offset = offset_for(s.polygon_offset.line, first.dzdx, first.dzdy);
-      for (int k = 0; k < n; ++k) add_line(w[k], w[(k + 1) % n], 0, front, offset);
+      for (int k = 0; k < n; ++k) {
+        if (edge[k]) add_line(w[k], w[(k + 1) % n], 0, front, offset);
+      }
     } else {
       const float offset = offset_for(s.polygon_offset.point, first.dzdx, first.dzdy);
-      for (int k = 0; k < n; ++k) add_point(w[k], front, offset);
+      for (int k = 0; k < n; ++k) {
+        if (edge[k]) add_point(w[k], front, offset);
+      }
     }
   };
   auto finite = [](const glm::vec4& p) {
@@ -421,15 +426,17 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       WindowVertex<N> w[10];
       if ((codes[0] | codes[1] | codes[2]) == 0) {
         for (int k = 0; k < 3; ++k) w[k] = to_window(*v[k]);
-        add_polygon(w, 3, tri.provoking);
+        const bool edges[3] = {(tri.edges & 1) != 0, (tri.edges & 2) != 0, (tri.edges & 4) != 0};
+        add_polygon(w, edges, 3, tri.provoking);
         continue;
       }
       // Crossing a plane: clip in homogeneous space.
       clip::ClipPolygon<Shaded, 10> poly, scratch;
-      for (int k = 0; k < 3; ++k) poly.push(with_flat(*v[k], *v[tri.provoking]));
+      for (int k = 0; k < 3; ++k)
+        poly.push(with_flat(*v[k], *v[tri.provoking]), (tri.edges >> k) & 1);
       const int n = clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp);
       for (int k = 0; k < n; ++k) w[k] = to_window(poly.vertices[static_cast<std::size_t>(k)]);
-      add_polygon(w, n, 0);
+      add_polygon(w, poly.edge.data(), n, 0);
     }
   }
   flush();
