@@ -1,5 +1,10 @@
-// The colour cube.
+// The colour cube and the sphere.
 #include "facet/geom/builtin_meshes.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "facet/core/error.hpp"
 
 namespace facet::geom {
 
@@ -16,6 +21,42 @@ Mesh color_cube() {
   }
   for (const auto& q : kQuads) {
     for (std::uint32_t i : {q[0], q[1], q[2], q[0], q[2], q[3]}) m.indices.push_back(i);
+  }
+  return m;
+}
+
+Mesh uv_sphere(int slices, int stacks) {
+  if (slices < 3) throw_invalid_argument("sphere slices", slices, "must be at least 3");
+  if (stacks < 2) throw_invalid_argument("sphere stacks", stacks, "must be at least 2");
+  Mesh m;
+  auto add = [&m](glm::vec3 p) {
+    m.positions.push_back(p);
+    m.normals.push_back(p);
+  };
+  add({0, 0, 1});  // north pole, vertex 0
+  for (int j = 1; j < stacks; ++j) {
+    const double theta = std::numbers::pi * j / stacks;
+    for (int i = 0; i < slices; ++i) {
+      const double phi = 2 * std::numbers::pi * i / slices;
+      add(glm::vec3(glm::dvec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                               std::cos(theta))));
+    }
+  }
+  add({0, 0, -1});  // south pole
+  const auto south = static_cast<std::uint32_t>(m.positions.size() - 1);
+  // Ring j (1 … stacks − 1), slice i.
+  auto at = [slices](int j, int i) {
+    return static_cast<std::uint32_t>(1 + (j - 1) * slices + (i % slices));
+  };
+  for (int i = 0; i < slices; ++i) {
+    for (std::uint32_t v : {0u, at(1, i), at(1, i + 1)}) m.indices.push_back(v);
+    for (int j = 1; j + 1 < stacks; ++j) {
+      for (std::uint32_t v :
+           {at(j, i), at(j + 1, i), at(j + 1, i + 1), at(j, i), at(j + 1, i + 1), at(j, i + 1)})
+        m.indices.push_back(v);
+    }
+    for (std::uint32_t v : {at(stacks - 1, i), south, at(stacks - 1, i + 1)})
+      m.indices.push_back(v);
   }
   return m;
 }

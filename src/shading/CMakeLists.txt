@@ -2,4 +2,5 @@ facet_add_module(shading
   SOURCES
     light.cpp
     lighting.cpp
+    lit_shaders.cpp
   DEPS facet::pipeline facet::geom)

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "facet/core/error.hpp"
 #include "facet/geom/builtin_meshes.hpp"
 #include "facet/xform/normal_matrix.hpp"
 
@@ -57,33 +58,25 @@ TEST(Normals, CreaseAngleSplitsSharpCorners) {
 }
 
 TEST(Normals, TessellatedSphereNormalsApproachTheRadius) {
-  // A UV sphere of 24 × 12: the averaged normal at each vertex is within 1° of p / |p|.
-  Mesh sphere;
-  const int slices = 24, stacks = 12;
-  for (int j = 0; j <= stacks; ++j) {
-    for (int i = 0; i < slices; ++i) {
-      const float theta = 3.14159265f * float(j) / float(stacks);
-      const float phi = 6.2831853f * float(i) / float(slices);
-      sphere.positions.push_back(
-          {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
-    }
+  // The sphere's faces face outwards, and normals averaged from them lie within 1° of p / |p|
+  // (at the poles exactly, by symmetry).
+  Mesh sphere = uv_sphere(24, 12);
+  for (std::size_t f = 0; f < sphere.triangle_count(); ++f) {
+    const std::uint32_t* i = &sphere.indices[3 * f];
+    const glm::vec3 a = sphere.positions[i[0]], b = sphere.positions[i[1]],
+                    c = sphere.positions[i[2]];
+    EXPECT_GT(glm::dot(face_normal(a, b, c), a + b + c), 0) << f;
   }
-  auto at = [&](int i, int j) { return static_cast<std::uint32_t>(j * slices + i % slices); };
-  for (int j = 1; j + 1 < stacks; ++j) {  // skip the pole rows, whose vertices repeat
-    for (int i = 0; i < slices; ++i) {
-      for (std::uint32_t v :
-           {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i + 1, j)})
-        sphere.indices.push_back(v);
-    }
-  }
+  sphere.normals.clear();
   const Mesh smooth = with_vertex_normals(sphere);
+  ASSERT_EQ(smooth.positions.size(), sphere.positions.size());
   for (std::size_t i = 0; i < smooth.positions.size(); ++i) {
-    const glm::vec3 p = glm::normalize(smooth.positions[i]);
-    // Rows on the open edge of the band have faces on one side only.
-    if (std::abs(p.z) > std::cos(3.14159265f / stacks) - 1e-4f) continue;
-    if (std::abs(p.z) > std::cos(2 * 3.14159265f / stacks) - 1e-4f) continue;
-    EXPECT_GT(glm::dot(smooth.normals[i], p), std::cos(glm::radians(1.0f))) << i;
+    EXPECT_GT(glm::dot(smooth.normals[i], glm::normalize(smooth.positions[i])),
+              std::cos(glm::radians(1.0f)))
+        << i;
   }
+  EXPECT_THROW(uv_sphere(2, 5), Error);
+  EXPECT_THROW(uv_sphere(5, 1), Error);
 }
 
 TEST(Normals, NormalMatrixKeepsNormalsPerpendicular) {

@@ -1,13 +1,20 @@
 // Mesa's OSMesa (llvmpipe) as an oracle for the 3D pipeline: triangles given in window
-// coordinates, drawn with GL 1.x vertex arrays into an RGBA image with row 0 at the bottom.
+// coordinates, and lit meshes, drawn with GL 1.x vertex arrays into an RGBA image with row 0 at
+// the bottom.
 #pragma once
 
+#include <cstdint>
 #include <span>
+
+#include <glm/mat4x4.hpp>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "facet/core/image.hpp"
+#include "facet/shading/light.hpp"
+#include "facet/shading/lighting.hpp"
+#include "facet/shading/material.hpp"
 
 namespace facet::reference {
 
@@ -25,8 +32,22 @@ struct OsmesaOptions {
   unsigned logic_op = 0;  // 0: off; else glLogicOp's GL_CLEAR (0x1500) … GL_SET (0x150F)
 };
 
-// Throws Error (kIo) when no OSMesa context can be made.
+// A mesh lit by GL's fixed-function lighting (one material for both sides, lights already in eye
+// coordinates), drawn with the depth test, smooth or flat.
+struct OsmesaLitScene {
+  std::span<const glm::vec3> positions;
+  std::span<const glm::vec3> normals;
+  std::span<const std::uint32_t> indices;
+  glm::mat4 projection{1}, modelview{1};
+  std::span<const shading::Light> lights;  // at most 8
+  shading::Material material;
+  shading::LightingModel model;  // its reflection model must be Blinn–Phong, GL's
+  bool flat = false;
+};
+
+// Throw Error (kIo) when no OSMesa context can be made.
 ImageRgba8 osmesa_triangles(int width, int height, std::span<const OsmesaVertex> vertices,
                             glm::vec4 clear_color, const OsmesaOptions& options = {});
+ImageRgba8 osmesa_lit(int width, int height, const OsmesaLitScene& scene, glm::vec4 clear_color);
 
 }  // namespace facet::reference

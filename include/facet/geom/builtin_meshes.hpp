@@ -1,5 +1,5 @@
 // Built-in meshes: the colour cube of the course texts (a unit cube about the origin whose
-// vertex colours are their positions in the RGB cube).
+// vertex colours are their positions in the RGB cube), and a latitude–longitude sphere.
 #pragma once
 
 #include "facet/geom/mesh.hpp"
@@ -10,5 +10,10 @@ namespace facet::geom {
 // colour (x + ½, y + ½, z + ½). Faces are split as the texts' quad(a, b, c, d): (a, b, c),
 // (a, c, d).
 Mesh color_cube();
+
+// The unit sphere about the origin with `slices` ≥ 3 around the z axis and `stacks` ≥ 2 from
+// pole to pole, normals n = p (the sphere's own), counter-clockwise seen from outside. Each pole
+// is one vertex. Throws kInvalidArgument for fewer slices or stacks.
+Mesh uv_sphere(int slices, int stacks);
 
 }  // namespace facet::geom
