@@ -3,5 +3,5 @@ facet_add_module(scene
     scene.cpp
     scene_file.cpp
     scene_renderer.cpp
-  DEPS facet::pipeline facet::geom facet::proc
+  DEPS facet::pipeline facet::geom facet::shading facet::proc facet::xform
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

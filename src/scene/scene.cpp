@@ -53,8 +53,18 @@ Scene scene_for_mesh(std::shared_ptr<const geom::Mesh> mesh, int width, int heig
   s.camera.projection = glm::perspective(fovy, aspect, distance * 0.01f, distance + 2 * radius);
   Object o;
   o.mesh = std::move(mesh);
+  o.shading = Shading::kGouraud;
   s.objects.push_back(o);
   return s;
+}
+
+std::vector<SceneLight> default_lights() {
+  shading::Light key = shading::Light::from_direction({-0.5f, 0.6f, 0.8f}, glm::vec3(0.85f));
+  shading::Light fill = shading::Light::from_direction({0.8f, 0.1f, 0.5f}, glm::vec3(0.3f));
+  fill.specular = glm::vec3(0);
+  shading::Light rim = shading::Light::from_direction({0.2f, 0.5f, -1}, glm::vec3(0.25f));
+  rim.specular = glm::vec3(0);
+  return {{key, true}, {fill, true}, {rim, true}};
 }
 
 }  // namespace facet::scene

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -63,6 +64,19 @@ class Reader {
     return {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0};
   }
 
+  glm::vec3 rgb(const json& j, const std::string& path) const { return glm::vec3(color(j, path)); }
+
+  double number_in(const json& j, const std::string& path, double lo, double hi) const {
+    const double v = number(j, path);
+    if (v < lo || v > hi) fail(path, str_cat("must be in [", lo, ", ", hi, "]"));
+    return v;
+  }
+
+  bool boolean(const json& j, const std::string& path) const {
+    if (!j.is_boolean()) fail(path, "expected true or false");
+    return j.get<bool>();
+  }
+
   glm::mat4 matrix(const json& j, const std::string& path) const {
     const auto v = numbers(j, path, 16, 16);
     glm::mat4 m;
@@ -81,6 +95,9 @@ class Reader {
   }
 
   Camera camera(const json& j, const std::string& path, float aspect) const;
+  SceneLight light(const json& j, const std::string& path) const;
+  void lighting(const json& j, const std::string& path, Scene& scene) const;
+  shading::Material material(const json& j, const std::string& path) const;
   glm::mat4 transform(const json& j, const std::string& path) const;
   std::shared_ptr<const geom::Mesh> mesh(const json& j, const std::string& path);
   void node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene);
@@ -178,6 +195,7 @@ std::shared_ptr<const geom::Mesh> Reader::mesh(const json& j, const std::string&
     const std::string what = spec.get<std::string>();
     if (what == "cube") return std::make_shared<const geom::Mesh>(geom::color_cube());
     if (what == "gasket") return std::make_shared<const geom::Mesh>(proc::sierpinski_gasket(4));
+    if (what == "sphere") return std::make_shared<const geom::Mesh>(geom::uv_sphere(48, 24));
     const std::filesystem::path file = std::filesystem::path(base_) / what;
     auto& cached = files_[file.string()];
     if (!cached) cached = std::make_shared<const geom::Mesh>(geom::read_obj(file.string()));
@@ -216,10 +234,92 @@ std::shared_ptr<const geom::Mesh> Reader::mesh(const json& j, const std::string&
   return result;
 }
 
+SceneLight Reader::light(const json& j, const std::string& path) const {
+  only(j, path,
+       {"type", "direction", "position", "color", "ambient", "diffuse", "specular", "attenuation",
+        "spot_direction", "cutoff", "exponent", "space"});
+  if (!j.contains("type") || !j["type"].is_string())
+    fail(path + ".type", "expected \"directional\", \"point\" or \"spot\"");
+  const std::string type = j["type"];
+  SceneLight out;
+  shading::Light& l = out.light;
+  if (type == "directional") {
+    if (!j.contains("direction")) fail(path, "a directional light needs \"direction\"");
+    const glm::vec3 d = vec3(j["direction"], path + ".direction");
+    if (glm::length(d) == 0) fail(path + ".direction", "must not be zero");
+    l.position = glm::vec4(glm::normalize(d), 0);
+  } else if (type == "point" || type == "spot") {
+    if (!j.contains("position")) fail(path, str_cat("a ", type, " light needs \"position\""));
+    l.position = glm::vec4(vec3(j["position"], path + ".position"), 1);
+    if (type == "spot") {
+      if (!j.contains("spot_direction")) fail(path, "a spot light needs \"spot_direction\"");
+      l.spot_direction = vec3(j["spot_direction"], path + ".spot_direction");
+      if (glm::length(l.spot_direction) == 0) fail(path + ".spot_direction", "must not be zero");
+      l.spot_cutoff = j.contains("cutoff")
+                          ? static_cast<float>(number_in(j["cutoff"], path + ".cutoff", 0, 90))
+                          : 30.0f;
+      if (j.contains("exponent"))
+        l.spot_exponent = static_cast<float>(number_in(j["exponent"], path + ".exponent", 0, 128));
+    }
+  } else {
+    fail(path + ".type", "expected \"directional\", \"point\" or \"spot\"");
+  }
+  if (j.contains("color")) l.diffuse = l.specular = rgb(j["color"], path + ".color");
+  if (j.contains("ambient")) l.ambient = rgb(j["ambient"], path + ".ambient");
+  if (j.contains("diffuse")) l.diffuse = rgb(j["diffuse"], path + ".diffuse");
+  if (j.contains("specular")) l.specular = rgb(j["specular"], path + ".specular");
+  if (j.contains("attenuation")) {
+    if (l.directional()) fail(path + ".attenuation", "directional lights are not attenuated");
+    const glm::vec3 a = vec3(j["attenuation"], path + ".attenuation");
+    if (a.x < 0 || a.y < 0 || a.z < 0 || a.x + a.y + a.z == 0)
+      fail(path + ".attenuation", "coefficients are ≥ 0, not all zero");
+    l.constant_attenuation = a.x;
+    l.linear_attenuation = a.y;
+    l.quadratic_attenuation = a.z;
+  }
+  if (j.contains("space")) {
+    const json& space = j["space"];
+    if (space != "world" && space != "eye") fail(path + ".space", "expected \"world\" or \"eye\"");
+    out.in_eye_space = space == "eye";
+  }
+  return out;
+}
+
+void Reader::lighting(const json& j, const std::string& path, Scene& scene) const {
+  only(j, path, {"ambient", "local_viewer", "two_sided", "model"});
+  if (j.contains("ambient")) scene.lighting.global_ambient = rgb(j["ambient"], path + ".ambient");
+  if (j.contains("local_viewer"))
+    scene.lighting.local_viewer = boolean(j["local_viewer"], path + ".local_viewer");
+  if (j.contains("two_sided")) scene.two_sided = boolean(j["two_sided"], path + ".two_sided");
+  if (j.contains("model")) {
+    const json& m = j["model"];
+    if (m != "phong" && m != "blinn-phong")
+      fail(path + ".model", "expected \"phong\" or \"blinn-phong\"");
+    scene.lighting.reflection =
+        m == "phong" ? shading::ReflectionModel::kPhong : shading::ReflectionModel::kBlinnPhong;
+  }
+}
+
+shading::Material Reader::material(const json& j, const std::string& path) const {
+  only(j, path, {"ambient", "diffuse", "specular", "emission", "shininess"});
+  shading::Material m;
+  if (j.contains("ambient")) m.ambient = rgb(j["ambient"], path + ".ambient");
+  if (j.contains("diffuse")) {
+    const glm::vec4 d = color(j["diffuse"], path + ".diffuse");
+    m.diffuse = glm::vec3(d);
+    m.alpha = d.a;
+  }
+  if (j.contains("specular")) m.specular = rgb(j["specular"], path + ".specular");
+  if (j.contains("emission")) m.emission = rgb(j["emission"], path + ".emission");
+  if (j.contains("shininess"))
+    m.shininess = static_cast<float>(number_in(j["shininess"], path + ".shininess", 0, 128));
+  return m;
+}
+
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
   only(j, path,
        {"name", "mesh", "positions", "colors", "indices", "transform", "matrix", "color", "shading",
-        "children"});
+        "material", "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
@@ -228,13 +328,19 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
     o.mesh = mesh(j, path);
     o.model = model;
     if (j.contains("color")) o.color = color(j["color"], path + ".color");
+    // Without a material, a lit object takes its colour as ambient and diffuse reflectance
+    // (GL's colour material).
+    o.material.ambient = o.material.diffuse = glm::vec3(o.color);
+    o.material.alpha = o.color.a;
+    if (j.contains("material")) o.material = material(j["material"], path + ".material");
     if (j.contains("shading")) {
-      const json& s = j["shading"];
-      if (s != "unlit") {
-        fail(path + ".shading", s.is_string() && (s == "flat" || s == "gouraud" || s == "phong")
-                                    ? "lit shading is not available yet; use \"unlit\""
-                                    : "must be \"unlit\"");
-      }
+      const json& name = j["shading"];
+      const std::optional<Shading> s =
+          name.is_string() ? parse_shading(name.get<std::string>()) : std::nullopt;
+      if (!s) fail(path + ".shading", "expected \"unlit\", \"flat\", \"gouraud\" or \"phong\"");
+      o.shading = *s;
+    } else if (j.contains("material")) {
+      o.shading = Shading::kGouraud;
     }
     scene.objects.push_back(std::move(o));
   }
@@ -263,7 +369,7 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
     throw Error(ErrorKind::kInput, str_cat(name, ": not valid JSON (a number is out of range)"));
   }
   Reader r(name, base_dir);
-  r.only(root, "scene", {"size", "background", "camera", "objects"});
+  r.only(root, "scene", {"size", "background", "camera", "lights", "lighting", "objects"});
   Scene scene;
   if (root.contains("size")) {
     const auto v = r.numbers(root["size"], "size", 2, 2);
@@ -286,6 +392,13 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
   if (root.contains("background")) scene.background = r.color(root["background"], "background");
   const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
   if (root.contains("camera")) scene.camera = r.camera(root["camera"], "camera", aspect);
+  if (root.contains("lights")) {
+    const json& lights = root["lights"];
+    if (!lights.is_array()) r.fail("lights", "expected a list");
+    for (std::size_t i = 0; i < lights.size(); ++i)
+      scene.lights.push_back(r.light(lights[i], str_cat("lights[", i, "]")));
+  }
+  if (root.contains("lighting")) r.lighting(root["lighting"], "lighting", scene);
   if (root.contains("objects")) {
     const json& objects = root["objects"];
     if (!objects.is_array()) r.fail("objects", "expected a list");
@@ -294,6 +407,14 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
   }
   for (const Object& o : scene.objects) o.mesh->validate();
   return scene;
+}
+
+std::optional<Shading> parse_shading(std::string_view name) {
+  if (name == "unlit") return Shading::kUnlit;
+  if (name == "flat") return Shading::kFlat;
+  if (name == "gouraud") return Shading::kGouraud;
+  if (name == "phong") return Shading::kPhong;
+  return std::nullopt;
 }
 
 Scene load_scene(const std::string& path, const SizeOverride& size) {

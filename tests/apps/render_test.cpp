@@ -41,10 +41,17 @@ TEST(Render, DefaultSceneSceneFilesAndModels) {
   const std::string obj = dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   const nlohmann::json m = json_of({"render", obj, "-o", dir.file("tri.png"), "--size", "40x30"});
   EXPECT_EQ(m["objects"], 1);
-  // The framing camera puts the model in the middle of the picture.
+  // The framing camera puts the model in the middle of the picture, lit by the default white
+  // lights (grey, brighter than the background).
   const AnyImage image = read_image(dir.file("tri.png"));
   const ImageRgba8 rgba = to_rgba8(image);
-  EXPECT_EQ(rgba(20, 15), (Rgba8{255, 255, 255, 255}));
+  const Rgba8 centre = rgba(20, 15);
+  EXPECT_EQ(centre.r, centre.g);
+  EXPECT_EQ(centre.g, centre.b);
+  EXPECT_GT(centre.r, 100);
+  // --shading unlit shows the vertex colours (white) instead.
+  json_of({"render", obj, "-o", dir.file("unlit.png"), "--size", "40x30", "--shading", "unlit"});
+  EXPECT_EQ(to_rgba8(read_image(dir.file("unlit.png")))(20, 15), (Rgba8{255, 255, 255, 255}));
 }
 
 TEST(Render, BadInputIsReportedAndWritesNothing) {
@@ -85,6 +92,10 @@ TEST(Render, GoldenScenes) {
   const std::string cubes = std::string(FACET_EXAMPLES_DIR) + "/scenes/cubes.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(cubes, {400, 300}), {2}),
                       "render_cubes", facet::testing::GoldenTolerance{1, 32});
+  // Flat, Gouraud and Phong spheres on a Phong floor, under directional, point and spot lights.
+  const std::string lit = std::string(FACET_EXAMPLES_DIR) + "/scenes/lit.json";
+  FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(lit, {450, 210}), {2}), "render_lit",
+                      facet::testing::GoldenTolerance{1, 32});
 }
 
 }  // namespace

@@ -91,8 +91,24 @@ TEST(SceneFile, ErrorsNameTheMember) {
       "s.json: objects[0].indices[2]: index 5 is past the 3 positions");
   EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "transform": [{"spin": 3}]}]})"),
             "s.json: objects[0].transform[0]: unknown operation 'spin'");
-  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "shading": "phong"}]})"),
-            "s.json: objects[0].shading: lit shading is not available yet; use \"unlit\"");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "shading": "toon"}]})"),
+            "s.json: objects[0].shading: expected \"unlit\", \"flat\", \"gouraud\" or \"phong\"");
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "area"}]})"),
+            "s.json: lights[0].type: expected \"directional\", \"point\" or \"spot\"");
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "point"}]})"),
+            "s.json: lights[0]: a point light needs \"position\"");
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "directional", "direction": [0, 0, 0]}]})"),
+            "s.json: lights[0].direction: must not be zero");
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "directional", "direction": [0, 0, 1],
+                                     "attenuation": [1, 0, 0]}]})"),
+            "s.json: lights[0].attenuation: directional lights are not attenuated");
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "spot", "position": [0, 0, 1],
+                                     "spot_direction": [0, 0, -1], "cutoff": 95}]})"),
+            "s.json: lights[0].cutoff: must be in [0, 90]");
+  EXPECT_EQ(error_of(R"({"lighting": {"model": "cook-torrance"}})"),
+            "s.json: lighting.model: expected \"phong\" or \"blinn-phong\"");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "material": {"shininess": 200}}]})"),
+            "s.json: objects[0].material.shininess: must be in [0, 128]");
   EXPECT_EQ(error_of(R"({"objects": [{"positions": [[0, 0, 1e999]]}]})"),
             "s.json: not valid JSON (a number is out of range)");
   EXPECT_EQ(error_of(R"({"objects": [{"positions": [[0, 0, 0], [1, 0, 0]]}]})"),
@@ -100,6 +116,46 @@ TEST(SceneFile, ErrorsNameTheMember) {
   EXPECT_EQ(error_of(R"({"sizes": [1, 1]})"), "s.json: scene: unknown member 'sizes'");
   EXPECT_NE(error_of(R"({"objects": [{"mesh": "missing.obj"}]})").find("missing.obj"),
             std::string::npos);
+}
+
+TEST(SceneFile, LightsMaterialsAndShading) {
+  const Scene s = parse_scene(R"({
+    "lights": [
+      {"type": "directional", "direction": [0, 0, 2], "color": [0.5, 0.5, 0.5]},
+      {"type": "point", "position": [1, 2, 3], "attenuation": [1, 0.5, 0.25], "space": "eye"},
+      {"type": "spot", "position": [0, 5, 0], "spot_direction": [0, -1, 0], "cutoff": 20,
+       "exponent": 4, "ambient": [0.1, 0.1, 0.1]}],
+    "lighting": {"ambient": [0, 0, 0], "local_viewer": true, "two_sided": true, "model": "phong"},
+    "objects": [
+      {"mesh": "cube", "shading": "phong",
+       "material": {"diffuse": [1, 0, 0, 0.5], "specular": [1, 1, 1], "shininess": 32}},
+      {"mesh": "cube", "color": [0, 1, 0]},
+      {"mesh": "cube", "material": {}}]})",
+                              "s.json", ".");
+  ASSERT_EQ(s.lights.size(), 3u);
+  EXPECT_EQ(s.lights[0].light.position, glm::vec4(0, 0, 1, 0));
+  EXPECT_EQ(s.lights[0].light.diffuse, glm::vec3(0.5f));
+  EXPECT_FALSE(s.lights[0].in_eye_space);
+  EXPECT_EQ(s.lights[1].light.position, glm::vec4(1, 2, 3, 1));
+  EXPECT_EQ(s.lights[1].light.quadratic_attenuation, 0.25f);
+  EXPECT_TRUE(s.lights[1].in_eye_space);
+  EXPECT_TRUE(s.lights[2].light.spot());
+  EXPECT_EQ(s.lights[2].light.spot_cutoff, 20);
+  EXPECT_EQ(s.lights[2].light.ambient, glm::vec3(0.1f));
+  EXPECT_EQ(s.lighting.global_ambient, glm::vec3(0));
+  EXPECT_TRUE(s.lighting.local_viewer);
+  EXPECT_TRUE(s.two_sided);
+  EXPECT_EQ(s.lighting.reflection, shading::ReflectionModel::kPhong);
+  ASSERT_EQ(s.objects.size(), 3u);
+  EXPECT_EQ(s.objects[0].shading, Shading::kPhong);
+  EXPECT_EQ(s.objects[0].material.diffuse, glm::vec3(1, 0, 0));
+  EXPECT_EQ(s.objects[0].material.alpha, 0.5f);
+  EXPECT_EQ(s.objects[0].material.shininess, 32);
+  // No material: unlit, and a lit rendering would take the colour as ambient and diffuse.
+  EXPECT_EQ(s.objects[1].shading, Shading::kUnlit);
+  EXPECT_EQ(s.objects[1].material.diffuse, glm::vec3(0, 1, 0));
+  // A material alone makes an object Gouraud shaded.
+  EXPECT_EQ(s.objects[2].shading, Shading::kGouraud);
 }
 
 TEST(SceneFile, EmptyAndDegenerateMeshesDrawNothing) {

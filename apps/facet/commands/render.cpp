@@ -22,6 +22,7 @@ void add_render_command(CLI::App& app, Context& context) {
     std::string size;
     int threads = -1;
     int msaa = 1;
+    std::string shading;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -35,6 +36,8 @@ void add_render_command(CLI::App& app, Context& context) {
   cmd->add_option("--threads", options->threads,
                   "worker threads; 0 renders on the calling thread (default: all cores)");
   cmd->add_option("--msaa", options->msaa, "samples per pixel: 1 (default), 4 or 8");
+  cmd->add_option("--shading", options->shading,
+                  "shade every object unlit, flat, gouraud or phong (default: as the scene says)");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->footer("Example: facet render examples/scenes/cube.json -o cube.png --size 800x600");
   cmd->callback([options, &context] {
@@ -52,6 +55,14 @@ void add_render_command(CLI::App& app, Context& context) {
                                               .string();
       }
       format_for_path(output);  // fail on a bad extension before rendering
+      std::optional<scene::Shading> shading;
+      if (!options->shading.empty()) {
+        shading = scene::parse_shading(options->shading);
+        if (!shading) {
+          throw_invalid_argument("--shading", options->shading,
+                                 "must be unlit, flat, gouraud or phong");
+        }
+      }
       std::optional<Size> size;
       if (!options->size.empty()) size = parse_size(options->size, "--size");
       scene::Scene s;
@@ -65,6 +76,9 @@ void add_render_command(CLI::App& app, Context& context) {
       } else {
         s = scene::load_scene(options->input, size ? scene::SizeOverride{size->width, size->height}
                                                    : scene::SizeOverride{});
+      }
+      if (shading) {
+        for (scene::Object& o : s.objects) o.shading = *shading;
       }
       const ImageRgba8 image = scene::render_scene(s, {options->threads, options->msaa});
       write_image(output, image);

@@ -1,7 +1,7 @@
 // Scene — what `facet render` draws: an image size and background, a camera (view and
-// projection matrices), and objects, each a mesh with a model matrix, a colour and a shading
-// mode. A scene file's node hierarchy arrives here flattened, every object carrying the product
-// of its ancestors' transforms.
+// projection matrices), lights and a lighting model, and objects, each a mesh with a model
+// matrix, a colour, a material and a shading mode. A scene file's node hierarchy arrives here
+// flattened, every object carrying the product of its ancestors' transforms.
 #pragma once
 
 #include <memory>
@@ -12,10 +12,15 @@
 #include <glm/vec4.hpp>
 
 #include "facet/geom/mesh.hpp"
+#include "facet/shading/light.hpp"
+#include "facet/shading/lighting.hpp"
+#include "facet/shading/material.hpp"
 
 namespace facet::scene {
 
-enum class Shading { kUnlit };
+// Unlit: the vertex colours times the object's colour. Lit: the object's material under the
+// scene's lights — flat (one colour per face, from its face normal), Gouraud or Phong.
+enum class Shading { kUnlit, kFlat, kGouraud, kPhong };
 
 struct Camera {
   glm::mat4 view{1};
@@ -27,21 +32,37 @@ struct Object {
   glm::mat4 model{1};
   glm::vec4 color{1, 1, 1, 1};  // multiplies the vertex colours (white when the mesh has none)
   Shading shading = Shading::kUnlit;
+  shading::Material material;  // for lit shading
+};
+
+// A light of the scene: fixed in the world (set under the camera's view), or in eye
+// coordinates, moving with the camera.
+struct SceneLight {
+  shading::Light light;
+  bool in_eye_space = false;
 };
 
 struct Scene {
   int width = 640, height = 480;
   glm::vec4 background{0, 0, 0, 1};
   Camera camera;
+  std::vector<SceneLight> lights;  // none: lit objects get default_lights()
+  shading::LightingModel lighting;
+  bool two_sided = false;
   std::vector<Object> objects;
 };
+
+// The light rig lit objects get when a scene has no lights: a white key light from the upper
+// left front, a dimmer fill from the right and a rim light from behind, all fixed to the camera.
+std::vector<SceneLight> default_lights();
 
 // The default scene of `facet render` and `make run`: the colour cube of the texts, turned to
 // show three faces, beside the 3D Sierpinski gasket.
 Scene default_scene(int width = 960, int height = 540);
 
 // A scene that frames a model: a perspective camera looking at its bounding box's centre from
-// the front and a little above, at a distance that fits the box in view.
+// the front and a little above, at a distance that fits the box in view; the model Gouraud
+// shaded under the default lights.
 Scene scene_for_mesh(std::shared_ptr<const geom::Mesh> mesh, int width, int height);
 
 }  // namespace facet::scene

@@ -1,13 +1,18 @@
 // The scene file (JSON; docs/scene-format.md): size, background, camera (perspective, ortho or
-// explicit matrices) and a tree of objects with meshes, transforms, colours and shading.
+// explicit matrices), lights and the lighting model, and a tree of objects with meshes,
+// transforms, colours, materials and shading.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "facet/scene/scene.hpp"
 
 namespace facet::scene {
+
+// "unlit", "flat", "gouraud" or "phong"; nullopt for anything else.
+std::optional<Shading> parse_shading(std::string_view name);
 
 // A size that replaces the file's before the camera's aspect ratio is derived from it.
 struct SizeOverride {
