@@ -4,6 +4,7 @@ facet_add_module(core
     cie.cpp
     color_convert.cpp
     color_models.cpp
+    dither.cpp
     file_io.cpp
     image_file.cpp
     image_limits.cpp
