@@ -6,9 +6,12 @@
 namespace facet::shading {
 
 std::vector<LitVertex> lit_vertices(const geom::Mesh& mesh, std::vector<std::uint32_t>& indices) {
-  const geom::Mesh smooth = mesh.normals.empty() ? geom::with_vertex_normals(mesh) : geom::Mesh{};
+  geom::Mesh smooth;
+  if (mesh.normals.empty())
+    smooth = geom::with_vertex_normals(mesh);  // validates
+  else
+    mesh.validate();
   const geom::Mesh& m = mesh.normals.empty() ? smooth : mesh;
-  m.validate();
   std::vector<LitVertex> vertices(m.positions.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = {m.positions[i], m.normals[i]};
   indices = m.indices;
