@@ -125,7 +125,9 @@ facet_add_test(facet_pipeline_tests
 
 facet_add_test(facet_geom_tests SOURCES geom/normals_test.cpp geom/obj_reader_test.cpp
   LIBS facet::geom facet::xform)
-facet_add_test(facet_shading_tests SOURCES shading/lighting_test.cpp shading/lit_shaders_test.cpp
+facet_add_test(facet_shading_tests SOURCES shading/fog_test.cpp shading/lighting_test.cpp
+  shading/lit_shaders_test.cpp
   LIBS facet::shading facet::xform facet_osmesa_reference)
 facet_add_test(facet_proc_tests SOURCES proc/sierpinski_gasket_test.cpp LIBS facet::proc)
-facet_add_test(facet_scene_tests SOURCES scene/scene_file_test.cpp LIBS facet::scene)
+facet_add_test(facet_scene_tests SOURCES scene/scene_file_test.cpp scene/scene_renderer_test.cpp
+  LIBS facet::scene)

@@ -58,6 +58,13 @@ Scene scene_for_mesh(std::shared_ptr<const geom::Mesh> mesh, int width, int heig
   return s;
 }
 
+bool Object::translucent() const noexcept {
+  if (shading != Shading::kUnlit) return material.alpha < 1;
+  if (color.a < 1) return true;
+  return mesh && std::any_of(mesh->colors.begin(), mesh->colors.end(),
+                             [](const glm::vec4& c) { return c.a < 1; });
+}
+
 std::vector<SceneLight> default_lights() {
   shading::Light key = shading::Light::from_direction({-0.5f, 0.6f, 0.8f}, glm::vec3(0.85f));
   shading::Light fill = shading::Light::from_direction({0.8f, 0.1f, 0.5f}, glm::vec3(0.3f));

@@ -97,6 +97,9 @@ class Reader {
   Camera camera(const json& j, const std::string& path, float aspect) const;
   SceneLight light(const json& j, const std::string& path) const;
   void lighting(const json& j, const std::string& path, Scene& scene) const;
+  shading::Fog fog(const json& j, const std::string& path) const;
+  void lights(const json& j, const std::string& path, const glm::mat4* node_model,
+              Scene& scene) const;
   shading::Material material(const json& j, const std::string& path) const;
   glm::mat4 transform(const json& j, const std::string& path) const;
   std::shared_ptr<const geom::Mesh> mesh(const json& j, const std::string& path);
@@ -300,6 +303,42 @@ void Reader::lighting(const json& j, const std::string& path, Scene& scene) cons
   }
 }
 
+shading::Fog Reader::fog(const json& j, const std::string& path) const {
+  only(j, path, {"mode", "color", "density", "start", "end"});
+  shading::Fog f;
+  if (j.contains("mode")) {
+    const json& m = j["mode"];
+    const std::optional<shading::FogMode> mode =
+        m.is_string() ? shading::parse_fog_mode(m.get<std::string>()) : std::nullopt;
+    if (!mode) fail(path + ".mode", "expected \"linear\", \"exp\" or \"exp2\"");
+    f.mode = *mode;
+  }
+  if (j.contains("color")) f.color = rgb(j["color"], path + ".color");
+  if (j.contains("density"))
+    f.density = static_cast<float>(number_in(j["density"], path + ".density", 0, 1e6));
+  if (j.contains("start")) f.start = static_cast<float>(number(j["start"], path + ".start"));
+  if (j.contains("end")) f.end = static_cast<float>(number(j["end"], path + ".end"));
+  if (f.mode == shading::FogMode::kLinear && f.start == f.end)
+    fail(path, "linear fog needs start ≠ end");
+  return f;
+}
+
+// A list of lights: the scene's (world or eye coordinates), or a node's, carried into world
+// coordinates by the node's transform so that they move with it.
+void Reader::lights(const json& j, const std::string& path, const glm::mat4* node_model,
+                    Scene& scene) const {
+  if (!j.is_array()) fail(path, "expected a list");
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string p = str_cat(path, "[", i, "]");
+    SceneLight l = light(j[i], p);
+    if (node_model) {
+      if (l.in_eye_space) fail(p + ".space", "a node's light moves with the node: give no space");
+      l.light = shading::to_eye(l.light, *node_model);
+    }
+    scene.lights.push_back(l);
+  }
+}
+
 shading::Material Reader::material(const json& j, const std::string& path) const {
   only(j, path, {"ambient", "diffuse", "specular", "emission", "shininess"});
   shading::Material m;
@@ -319,10 +358,11 @@ shading::Material Reader::material(const json& j, const std::string& path) const
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
   only(j, path,
        {"name", "mesh", "positions", "colors", "indices", "transform", "matrix", "color", "shading",
-        "material", "children"});
+        "material", "lights", "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
+  if (j.contains("lights")) lights(j["lights"], path + ".lights", &model, scene);
   if (j.contains("mesh") || j.contains("positions")) {
     Object o;
     o.mesh = mesh(j, path);
@@ -369,7 +409,7 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
     throw Error(ErrorKind::kInput, str_cat(name, ": not valid JSON (a number is out of range)"));
   }
   Reader r(name, base_dir);
-  r.only(root, "scene", {"size", "background", "camera", "lights", "lighting", "objects"});
+  r.only(root, "scene", {"size", "background", "camera", "lights", "lighting", "fog", "objects"});
   Scene scene;
   if (root.contains("size")) {
     const auto v = r.numbers(root["size"], "size", 2, 2);
@@ -392,13 +432,9 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
   if (root.contains("background")) scene.background = r.color(root["background"], "background");
   const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
   if (root.contains("camera")) scene.camera = r.camera(root["camera"], "camera", aspect);
-  if (root.contains("lights")) {
-    const json& lights = root["lights"];
-    if (!lights.is_array()) r.fail("lights", "expected a list");
-    for (std::size_t i = 0; i < lights.size(); ++i)
-      scene.lights.push_back(r.light(lights[i], str_cat("lights[", i, "]")));
-  }
+  if (root.contains("lights")) r.lights(root["lights"], "lights", nullptr, scene);
   if (root.contains("lighting")) r.lighting(root["lighting"], "lighting", scene);
+  if (root.contains("fog")) scene.fog = r.fog(root["fog"], "fog");
   if (root.contains("objects")) {
     const json& objects = root["objects"];
     if (!objects.is_array()) r.fail("objects", "expected a list");

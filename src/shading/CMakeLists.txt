@@ -1,5 +1,6 @@
 facet_add_module(shading
   SOURCES
+    fog.cpp
     light.cpp
     lighting.cpp
     lit_shaders.cpp

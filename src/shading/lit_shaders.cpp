@@ -1,6 +1,8 @@
 // Drawing lit meshes with the built-in shaders.
 #include "facet/shading/lit_shaders.hpp"
 
+#include <algorithm>
+
 #include "facet/geom/normals.hpp"
 
 namespace facet::shading {
@@ -30,9 +32,12 @@ void draw_lit(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const geo
     renderer.draw(fb, call, PhongVertexShader{&uniforms}, PhongFragmentShader{&uniforms});
     return;
   }
-  pipeline::VaryingLayout<8> layout;
-  if (mode == ShadingMode::kFlat) layout.modes.fill(pipeline::Interpolation::kFlat);
-  renderer.draw(fb, call, GouraudVertexShader{&uniforms}, GouraudFragmentShader{}, layout);
+  pipeline::VaryingLayout<9> layout;
+  if (mode == ShadingMode::kFlat) {
+    // The colours from the provoking vertex; the fog depth still varies across the face.
+    std::fill(layout.modes.begin(), layout.modes.end() - 1, pipeline::Interpolation::kFlat);
+  }
+  renderer.draw(fb, call, GouraudVertexShader{&uniforms}, GouraudFragmentShader{&uniforms}, layout);
 }
 
 }  // namespace facet::shading

@@ -70,6 +70,47 @@ TEST(Render, BadInputIsReportedAndWritesNothing) {
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--size", "100000x10"}), kExitUsage);
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--threads", "-5"}), kExitUsage);
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--msaa", "2"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--dither", "bayer3"}, &err), kExitUsage);
+  EXPECT_NE(err.find("--dither"), std::string::npos) << err;
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--levels", "1"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--gamma", "-1"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--gamma", "2", "--srgb"}), kExitUsage);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Render, EncodingsDitherAndHalftone) {
+  const facet::testing::TempDir dir;
+  const std::vector<std::string> base = {"render", "--size", "64x36", "--threads", "1"};
+  const auto render = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.push_back("-o");
+    args.push_back(dir.file(name));
+    args.insert(args.end(), extra.begin(), extra.end());
+    json_of(args);
+    return read_image(dir.file(name));
+  };
+  const ImageRgba8 linear = to_rgba8(render("linear.png", {}));
+  const ImageRgba8 srgb = to_rgba8(render("srgb.png", {"--srgb"}));
+  // sRGB brightens the background's dark linear grey.
+  EXPECT_GT(srgb(0, 0).r, linear(0, 0).r + 40);
+  // Two levels per channel: every channel 0 or 255, the mean close to the original's.
+  for (const std::string d : {"bayer4", "floyd-steinberg"}) {
+    const ImageRgba8 two = to_rgba8(render(d + ".png", {"--dither", d}));
+    double mean = 0, original = 0;
+    for (std::size_t i = 0; i < two.pixel_count(); ++i) {
+      const Rgba8 p = two.pixels()[i];
+      ASSERT_TRUE((p.r == 0 || p.r == 255) && (p.g == 0 || p.g == 255)) << d;
+      mean += p.r;
+      original += linear.pixels()[i].r;
+    }
+    EXPECT_NEAR(mean / original, 1, 0.1) << d;
+  }
+  // A 3 × 3 halftone: a gray image three times the size.
+  const ImageFileInfo info = read_image_info(dir.file("linear.png"));
+  render("halftone.png", {"--dither", "halftone3"});
+  const ImageFileInfo h = read_image_info(dir.file("halftone.png"));
+  EXPECT_EQ(h.width, 3 * info.width);
+  EXPECT_EQ(h.channels, 1);
 }
 
 TEST(Render, BenchTrianglesReportsItsFigures) {
@@ -96,6 +137,42 @@ TEST(Render, GoldenScenes) {
   const std::string lit = std::string(FACET_EXAMPLES_DIR) + "/scenes/lit.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(lit, {450, 210}), {2}), "render_lit",
                       facet::testing::GoldenTolerance{1, 32});
+}
+
+// The lit scene under each of its three lights alone.
+TEST(Render, GoldenLightTypes) {
+  const std::string lit = std::string(FACET_EXAMPLES_DIR) + "/scenes/lit.json";
+  const scene::Scene s = scene::load_scene(lit, {300, 140});
+  ASSERT_EQ(s.lights.size(), 3u);
+  const char* names[3] = {"render_light_directional", "render_light_point", "render_light_spot"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    scene::Scene one = s;
+    one.lights = {s.lights[i]};
+    FACET_EXPECT_GOLDEN(scene::render_scene(one, {2}), names[i],
+                        facet::testing::GoldenTolerance{1, 32});
+  }
+}
+
+// Fog in each mode (the scene's exp2, then linear and exp at comparable depths), and translucent
+// glass spheres and an unlit veil over opaque objects.
+TEST(Render, GoldenFogAndTransparency) {
+  const std::string fog = std::string(FACET_EXAMPLES_DIR) + "/scenes/fog.json";
+  scene::Scene s = scene::load_scene(fog, {320, 160});
+  ASSERT_TRUE(s.fog.has_value());
+  FACET_EXPECT_GOLDEN(scene::render_scene(s, {2}), "render_fog_exp2",
+                      facet::testing::GoldenTolerance{1, 32});
+  s.fog->mode = shading::FogMode::kLinear;
+  s.fog->start = 2;
+  s.fog->end = 24;
+  FACET_EXPECT_GOLDEN(scene::render_scene(s, {2}), "render_fog_linear",
+                      facet::testing::GoldenTolerance{1, 32});
+  s.fog->mode = shading::FogMode::kExponential;
+  s.fog->density = 0.1f;
+  FACET_EXPECT_GOLDEN(scene::render_scene(s, {2}), "render_fog_exp",
+                      facet::testing::GoldenTolerance{1, 32});
+  const std::string glass = std::string(FACET_EXAMPLES_DIR) + "/scenes/transparency.json";
+  FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(glass, {400, 200}), {2}),
+                      "render_transparency", facet::testing::GoldenTolerance{1, 32});
 }
 
 }  // namespace

@@ -111,6 +111,18 @@ ImageRgba8 osmesa_lit(int width, int height, const OsmesaLitScene& scene, glm::v
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &specular[0]);
     glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &emission[0]);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+    if (scene.fog) {
+      const shading::Fog& f = *scene.fog;
+      glEnable(GL_FOG);
+      glHint(GL_FOG_HINT, GL_NICEST);
+      const GLint modes[] = {GL_LINEAR, GL_EXP, GL_EXP2};
+      glFogi(GL_FOG_MODE, modes[static_cast<int>(f.mode)]);
+      const glm::vec4 color{f.color, 1};
+      glFogfv(GL_FOG_COLOR, &color[0]);
+      glFogf(GL_FOG_DENSITY, f.density);
+      glFogf(GL_FOG_START, f.start);
+      glFogf(GL_FOG_END, f.end);
+    }
     load(GL_PROJECTION, scene.projection);
     load(GL_MODELVIEW, scene.modelview);
     glClearColor(clear_color.r, clear_color.g, clear_color.b, clear_color.a);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include <glm/mat4x4.hpp>
@@ -12,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "facet/core/image.hpp"
+#include "facet/shading/fog.hpp"
 #include "facet/shading/light.hpp"
 #include "facet/shading/lighting.hpp"
 #include "facet/shading/material.hpp"
@@ -43,6 +45,7 @@ struct OsmesaLitScene {
   shading::Material material;
   shading::LightingModel model;  // its reflection model must be Blinn–Phong, GL's
   bool flat = false;
+  std::optional<shading::Fog> fog;  // GL_FOG with GL_FOG_HINT GL_NICEST
 };
 
 // Throw Error (kIo) when no OSMesa context can be made.

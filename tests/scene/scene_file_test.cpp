@@ -158,6 +158,31 @@ TEST(SceneFile, LightsMaterialsAndShading) {
   EXPECT_EQ(s.objects[2].shading, Shading::kGouraud);
 }
 
+TEST(SceneFile, FogAndNodeLights) {
+  const Scene s = parse_scene(R"({
+    "fog": {"mode": "exp2", "color": [0.5, 0.6, 0.7], "density": 0.25},
+    "objects": [{"transform": [{"translate": [0, 3, 0]}], "mesh": "cube",
+                 "lights": [{"type": "point", "position": [1, 0, 0]}]}]})",
+                              "s.json", ".");
+  ASSERT_TRUE(s.fog.has_value());
+  EXPECT_EQ(s.fog->mode, shading::FogMode::kExponentialSquared);
+  EXPECT_EQ(s.fog->color, glm::vec3(0.5f, 0.6f, 0.7f));
+  EXPECT_EQ(s.fog->density, 0.25f);
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].light.position, glm::vec4(1, 3, 0, 1));
+  EXPECT_EQ(error_of(R"({"fog": {"mode": "fuzzy"}})"),
+            "s.json: fog.mode: expected \"linear\", \"exp\" or \"exp2\"");
+  EXPECT_EQ(error_of(R"({"fog": {"mode": "linear", "start": 2, "end": 2}})"),
+            "s.json: fog: linear fog needs start ≠ end");
+  EXPECT_EQ(error_of(R"({"fog": {"density": -1}})"), "s.json: fog.density: must be in [0, 1e+06]");
+  EXPECT_EQ(
+      error_of(R"({"objects": [{"lights": [{"type": "point", "position": [0, 0, 0],
+                                                   "space": "eye"}]}]})"),
+      "s.json: objects[0].lights[0].space: a node's light moves with the node: give no space");
+  EXPECT_EQ(error_of(R"({"objects": [{"lights": {}}]})"),
+            "s.json: objects[0].lights: expected a list");
+}
+
 TEST(SceneFile, EmptyAndDegenerateMeshesDrawNothing) {
   const Scene s = parse_scene(R"({"size": [16, 16], "objects": [{"positions": []},
       {"positions": [[0, 0, 0], [0, 0, 0], [0, 0, 0]]}]})",

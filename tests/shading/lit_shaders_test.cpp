@@ -72,6 +72,7 @@ ImageRgba8 mesa_image(const geom::Mesh& mesh, const LitUniforms& u, bool flat) {
   scene.material = u.front;
   scene.model = u.model;
   scene.flat = flat;
+  scene.fog = u.fog;
   return reference::osmesa_lit(kSize, kSize, scene, {0, 0, 0, 1});
 }
 
@@ -163,6 +164,48 @@ TEST(LitShaders, FlatMatchesMesaToo) {
   EXPECT_GE(
       agreement(facet_image(mesh, u, ShadingMode::kFlat), mesa_image(mesh, u, true), 2, &covered),
       0.99);
+}
+
+TEST(LitShaders, FogMatchesMesaInEveryMode) {
+  // The camera is about 7.4 from the sphere's centre: the fog varies across the scene in each
+  // mode, towards a fog colour unlike the lit colours.
+  const geom::Mesh mesh = sphere_and_floor();
+  Fog linear{FogMode::kLinear, {0.5f, 0.6f, 0.7f}, 1, 5, 10};
+  Fog exp{FogMode::kExponential, {0.5f, 0.6f, 0.7f}, 0.15f};
+  Fog exp2{FogMode::kExponentialSquared, {0.5f, 0.6f, 0.7f}, 0.12f};
+  for (const Fog& fog : {linear, exp, exp2}) {
+    LitUniforms u = uniforms_for(cases()[0]);
+    u.fog = fog;
+    const ImageRgba8 ours = facet_image(mesh, u, ShadingMode::kGouraud);
+    u.fog.reset();
+    const ImageRgba8 clear = facet_image(mesh, u, ShadingMode::kGouraud);
+    u.fog = fog;
+    int covered = 0;
+    EXPECT_GE(agreement(ours, mesa_image(mesh, u, false), 2, &covered), 0.99)
+        << "mode " << static_cast<int>(fog.mode);
+    // The fog is there: most covered pixels changed.
+    int changed = 0;
+    for (std::size_t i = 0; i < ours.pixel_count(); ++i)
+      changed += std::abs(ours.pixels()[i].b - clear.pixels()[i].b) > 8;
+    EXPECT_GT(changed, covered / 2) << "mode " << static_cast<int>(fog.mode);
+  }
+}
+
+TEST(LitShaders, PhongFogsByTheFragmentsEyeDepth) {
+  // Full fog beyond the scene: every lit pixel takes the fog colour, in Phong as in Gouraud.
+  const geom::Mesh mesh = sphere_and_floor();
+  LitUniforms u = uniforms_for(cases()[0]);
+  u.fog = Fog{FogMode::kLinear, {0.2f, 0.4f, 0.6f}, 1, 0, 1};
+  for (ShadingMode mode : {ShadingMode::kPhong, ShadingMode::kGouraud, ShadingMode::kFlat}) {
+    const ImageRgba8 image = facet_image(mesh, u, mode);
+    int fogged = 0, other = 0;
+    for (const Rgba8& p : image.pixels()) {
+      if (p == Rgba8{0, 0, 0, 255}) continue;
+      (p == Rgba8{51, 102, 153, 255} ? fogged : other)++;
+    }
+    EXPECT_GT(fogged, kSize * kSize / 4);
+    EXPECT_EQ(other, 0);
+  }
 }
 
 TEST(LitShaders, PhongPutsHighlightsInsideLargeTriangles) {

@@ -7,6 +7,8 @@
 
 #include "commands/command.hpp"
 #include "commands/options.hpp"
+#include "facet/core/any_image.hpp"
+#include "facet/core/dither.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/image_file.hpp"
 #include "facet/geom/obj_reader.hpp"
@@ -14,6 +16,30 @@
 #include "facet/scene/scene_renderer.hpp"
 
 namespace facet::cli {
+namespace {
+
+// --dither: an ordered dither (size: Bayer's matrix), error diffusion (size 0) or a halftone.
+struct Dither {
+  bool halftone = false;
+  int size = 0;
+};
+
+std::optional<Dither> parse_dither(const std::string& name, int levels) {
+  if (levels < 2 || levels > 256) throw_invalid_argument("--levels", levels, "must be in [2, 256]");
+  if (name.empty()) return std::nullopt;
+  if (name == "floyd-steinberg") return Dither{};
+  for (int n : {2, 4, 8, 16}) {
+    if (name == str_cat("bayer", n)) return Dither{false, n};
+  }
+  for (int n : {2, 3, 4}) {
+    if (name == str_cat("halftone", n)) return Dither{true, n};
+  }
+  throw_invalid_argument("--dither", name,
+                         "must be bayer2, bayer4, bayer8, bayer16, floyd-steinberg, halftone2, "
+                         "halftone3 or halftone4");
+}
+
+}  // namespace
 
 void add_render_command(CLI::App& app, Context& context) {
   struct Options {
@@ -23,6 +49,10 @@ void add_render_command(CLI::App& app, Context& context) {
     int threads = -1;
     int msaa = 1;
     std::string shading;
+    bool srgb = false;
+    double gamma = 0;
+    std::string dither;
+    int levels = 2;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -38,6 +68,13 @@ void add_render_command(CLI::App& app, Context& context) {
   cmd->add_option("--msaa", options->msaa, "samples per pixel: 1 (default), 4 or 8");
   cmd->add_option("--shading", options->shading,
                   "shade every object unlit, flat, gouraud or phong (default: as the scene says)");
+  cmd->add_flag("--srgb", options->srgb, "encode the linear colours with the sRGB curve");
+  cmd->add_option("--gamma", options->gamma, "encode the linear colours with v^(1/GAMMA)");
+  cmd->add_option("--dither", options->dither,
+                  "reduce the image to --levels per channel: bayer2, bayer4, bayer8, bayer16 "
+                  "(ordered), floyd-steinberg; or halftone2, halftone3, halftone4 (a gray image "
+                  "n times larger of n-by-n dot patterns)");
+  cmd->add_option("--levels", options->levels, "levels per channel for --dither (default 2)");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->footer("Example: facet render examples/scenes/cube.json -o cube.png --size 800x600");
   cmd->callback([options, &context] {
@@ -63,6 +100,17 @@ void add_render_command(CLI::App& app, Context& context) {
                                  "must be unlit, flat, gouraud or phong");
         }
       }
+      scene::RenderOptions render{options->threads, options->msaa};
+      if (options->srgb && options->gamma != 0)
+        throw_invalid_argument("--gamma", options->gamma, "conflicts with --srgb");
+      if (options->srgb) render.encoding = scene::OutputEncoding::kSrgb;
+      if (options->gamma != 0) {
+        if (!(options->gamma > 0 && options->gamma <= 10))
+          throw_invalid_argument("--gamma", options->gamma, "must be in (0, 10]");
+        render.encoding = scene::OutputEncoding::kGamma;
+        render.gamma = options->gamma;
+      }
+      const std::optional<Dither> dither = parse_dither(options->dither, options->levels);
       std::optional<Size> size;
       if (!options->size.empty()) size = parse_size(options->size, "--size");
       scene::Scene s;
@@ -80,12 +128,21 @@ void add_render_command(CLI::App& app, Context& context) {
       if (shading) {
         for (scene::Object& o : s.objects) o.shading = *shading;
       }
-      const ImageRgba8 image = scene::render_scene(s, {options->threads, options->msaa});
-      write_image(output, image);
+      ImageRgba8 image = scene::render_scene(s, render);
+      AnyImage written;
+      if (!dither)
+        written = std::move(image);
+      else if (dither->halftone)
+        written = halftone(to_gray8(image), dither->size);
+      else if (dither->size)
+        written = ordered_dither(image, options->levels, dither->size);
+      else
+        written = floyd_steinberg(image, options->levels);
+      write_image(output, written);
       if (options->json) {
         print_json(context.out, {{"output", output},
-                                 {"width", image.width()},
-                                 {"height", image.height()},
+                                 {"width", width_of(written)},
+                                 {"height", height_of(written)},
                                  {"objects", s.objects.size()}});
       } else {
         context.out << output << "\n";

@@ -1,10 +1,12 @@
 // Scene — what `facet render` draws: an image size and background, a camera (view and
-// projection matrices), lights and a lighting model, and objects, each a mesh with a model
+// projection matrices), lights and a lighting model, fog, and objects, each a mesh with a model
 // matrix, a colour, a material and a shading mode. A scene file's node hierarchy arrives here
-// flattened, every object carrying the product of its ancestors' transforms.
+// flattened, every object carrying the product of its ancestors' transforms and every light
+// attached to a node carried into world coordinates by them.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include <glm/vec4.hpp>
 
 #include "facet/geom/mesh.hpp"
+#include "facet/shading/fog.hpp"
 #include "facet/shading/light.hpp"
 #include "facet/shading/lighting.hpp"
 #include "facet/shading/material.hpp"
@@ -33,6 +36,10 @@ struct Object {
   glm::vec4 color{1, 1, 1, 1};  // multiplies the vertex colours (white when the mesh has none)
   Shading shading = Shading::kUnlit;
   shading::Material material;  // for lit shading
+
+  // Drawn after the opaque objects, blended, without depth writes: a lit object whose material's
+  // alpha is below 1, an unlit one whose colour's or vertex colours' alpha is.
+  bool translucent() const noexcept;
 };
 
 // A light of the scene: fixed in the world (set under the camera's view), or in eye
@@ -49,6 +56,7 @@ struct Scene {
   std::vector<SceneLight> lights;  // none: lit objects get default_lights()
   shading::LightingModel lighting;
   bool two_sided = false;
+  std::optional<shading::Fog> fog;  // for every object, lit or not
   std::vector<Object> objects;
 };
 

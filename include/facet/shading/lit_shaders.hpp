@@ -8,9 +8,12 @@
 //     lighting evaluated per fragment.
 //
 // Two-sided lighting lights back faces with the back material and the reversed normal; without
-// it back faces are lit like front ones.
+// it back faces are lit like front ones. With fog, each fragment's lit colour is fogged at its
+// interpolated eye depth (fog.hpp).
 #pragma once
 
+#include <cmath>
+#include <optional>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -19,6 +22,7 @@
 
 #include "facet/geom/mesh.hpp"
 #include "facet/pipeline/renderer.hpp"
+#include "facet/shading/fog.hpp"
 #include "facet/shading/lighting.hpp"
 
 namespace facet::shading {
@@ -38,28 +42,37 @@ struct LitUniforms {
   std::vector<Light> lights;  // in eye coordinates (to_eye)
   Material front, back;
   bool two_sided = false;
+  std::optional<Fog> fog;
 };
 
-// Per-vertex lighting: the front colour in varyings 0–3 and the back colour in 4–7.
+// The fragment's colour fogged at eye depth `z` when the uniforms ask for fog.
+inline glm::vec4 fogged(const LitUniforms& u, glm::vec4 color, float z) noexcept {
+  return u.fog ? apply_fog(*u.fog, color, z) : color;
+}
+
+// Per-vertex lighting: the front colour in varyings 0–3, the back colour in 4–7 and the eye
+// depth in 8.
 struct GouraudVertexShader {
   const LitUniforms* u;
-  pipeline::ShadedVertex<8> operator()(const LitVertex& v) const noexcept {
+  pipeline::ShadedVertex<9> operator()(const LitVertex& v) const noexcept {
     const glm::vec4 eye = u->modelview * glm::vec4(v.position, 1);
     const glm::vec3 p = glm::vec3(eye) / eye.w;
     const glm::vec3 n = glm::normalize(u->normal_matrix * v.normal);
     const glm::vec4 front = illuminate(u->model, u->lights, u->front, p, n);
     const glm::vec4 back = u->two_sided ? illuminate(u->model, u->lights, u->back, p, -n) : front;
-    pipeline::ShadedVertex<8> out;
+    pipeline::ShadedVertex<9> out;
     out.position = u->projection * eye;
-    out.varyings = {front.r, front.g, front.b, front.a, back.r, back.g, back.b, back.a};
+    out.varyings = {front.r, front.g, front.b, front.a, back.r, back.g, back.b, back.a, -p.z};
     return out;
   }
 };
 
 struct GouraudFragmentShader {
-  bool operator()(const pipeline::Fragment<8>& f, glm::vec4& color) const noexcept {
+  const LitUniforms* u;
+  bool operator()(const pipeline::Fragment<9>& f, glm::vec4& color) const noexcept {
     const std::size_t o = f.front_facing ? 0 : 4;
-    color = {f.varyings[o], f.varyings[o + 1], f.varyings[o + 2], f.varyings[o + 3]};
+    color = fogged(*u, {f.varyings[o], f.varyings[o + 1], f.varyings[o + 2], f.varyings[o + 3]},
+                   std::abs(f.varyings[8]));
     return true;
   }
 };
@@ -86,7 +99,8 @@ struct PhongFragmentShader {
     const float length = glm::length(n);
     n = length > 0 ? n / length : glm::vec3(0, 0, 1);
     const bool back = u->two_sided && !f.front_facing;
-    color = illuminate(u->model, u->lights, back ? u->back : u->front, p, back ? -n : n);
+    color = fogged(*u, illuminate(u->model, u->lights, back ? u->back : u->front, p, back ? -n : n),
+                   std::abs(p.z));
     return true;
   }
 };

@@ -1,0 +1,138 @@
+// The scene renderer's ordering of translucent objects, fog on unlit objects, output encodings
+// and lights attached to nodes. Every scene uses an orthographic camera on [0, 64]² looking
+// down −z from the origin, so z = 0.5 lies in front of z = −0.5 and an object's fog depth is −z.
+#include "facet/scene/scene_renderer.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "facet/core/transfer.hpp"
+#include "facet/scene/scene_file.hpp"
+
+namespace facet::scene {
+namespace {
+
+// An axis-aligned square from (x0, y0) to (x1, y1) at depth z, as a scene object.
+std::string square(float x0, float y0, float x1, float y1, float z, const std::string& color) {
+  const auto p = [&](float x, float y) {
+    return "[" + std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(z) + "]";
+  };
+  return R"({"positions": [)" + p(x0, y0) + "," + p(x1, y0) + "," + p(x1, y1) + "," + p(x0, y1) +
+         R"(], "indices": [0, 1, 2, 0, 2, 3], "color": )" + color + "}";
+}
+
+Scene scene_of(const std::string& objects, const std::string& extra = "") {
+  const std::string text = R"({"size": [64, 64], "background": [0, 0, 0, 1],
+    "camera": {"type": "ortho", "left": 0, "right": 64, "bottom": 0, "top": 64,
+               "near": -1, "far": 1}, )" +
+                           extra + R"("objects": [)" + objects + "]}";
+  return parse_scene(text, "s.json", ".");
+}
+
+// A pixel of the image in scene coordinates (images have row 0 at the bottom, as the window).
+Rgba8 at(const ImageRgba8& image, int x, int y) {
+  return image(x, y);
+}
+
+void expect_near(Rgba8 p, int r, int g, int b, const char* where) {
+  EXPECT_NEAR(p.r, r, 1) << where;
+  EXPECT_NEAR(p.g, g, 1) << where;
+  EXPECT_NEAR(p.b, b, 1) << where;
+}
+
+TEST(SceneRenderer, TranslucentObjectsBlendOverOpaqueOnesAndHideNothing) {
+  // Listed translucent first: the renderer still draws the opaque blue square first. The red
+  // half-transparent square in front tints it; the green one behind it is hidden by it but seen
+  // beside it.
+  const Scene s = scene_of(square(4, 4, 40, 40, 0.5f, "[1, 0, 0, 0.5]") + "," +
+                           square(24, 24, 60, 60, -0.8f, "[0, 1, 0, 0.5]") + "," +
+                           square(16, 16, 48, 48, -0.5f, "[0, 0, 1, 1]"));
+  ASSERT_TRUE(s.objects[0].translucent());
+  ASSERT_FALSE(s.objects[2].translucent());
+  const ImageRgba8 image = render_scene(s, {0});
+  expect_near(at(image, 8, 8), 128, 0, 0, "red over the background");
+  expect_near(at(image, 30, 30), 128, 0, 128, "red over blue (green hidden behind blue)");
+  expect_near(at(image, 44, 44), 0, 0, 255, "blue, green hidden");
+  expect_near(at(image, 56, 56), 0, 128, 0, "green over the background");
+  expect_near(at(image, 20, 20), 128, 0, 128, "red over blue");
+}
+
+TEST(SceneRenderer, TranslucentObjectsAreDrawnFarthestFirst) {
+  // Over white: far green then near red gives red·½ + (green·½ + white·½)·½ = (¾, ½, ¼).
+  const std::string near = square(8, 8, 40, 40, 0.5f, "[1, 0, 0, 0.5]");
+  const std::string far = square(24, 24, 56, 56, -0.5f, "[0, 1, 0, 0.5]");
+  const std::string white = square(0, 0, 64, 64, -0.9f, "[1, 1, 1, 1]");
+  const ImageRgba8 a = render_scene(scene_of(near + "," + far + "," + white), {0});
+  const ImageRgba8 b = render_scene(scene_of(white + "," + far + "," + near), {0});
+  expect_near(at(a, 32, 32), 191, 128, 64, "overlap");
+  EXPECT_EQ(a.pixels()[0], b.pixels()[0]);
+  for (std::size_t i = 0; i < a.pixel_count(); ++i) ASSERT_EQ(a.pixels()[i], b.pixels()[i]) << i;
+}
+
+TEST(SceneRenderer, ATranslucentMeshsOwnTrianglesAreSortedBackToFront) {
+  // One object: a near red square listed before a far green one, each half transparent.
+  Scene s = scene_of(square(8, 8, 40, 40, 0.5f, "[1, 1, 1, 0.5]"));
+  geom::Mesh mesh = *s.objects[0].mesh;
+  mesh.colors.assign(4, {1, 0, 0, 1});
+  const glm::vec3 far[4] = {{24, 24, -0.5f}, {56, 24, -0.5f}, {56, 56, -0.5f}, {24, 56, -0.5f}};
+  for (const glm::vec3& p : far) {
+    mesh.positions.push_back(p);
+    mesh.colors.push_back({0, 1, 0, 1});
+  }
+  for (std::uint32_t i : {4u, 5u, 6u, 4u, 6u, 7u}) mesh.indices.push_back(i);
+  s.objects[0].mesh = std::make_shared<const geom::Mesh>(mesh);
+  const ImageRgba8 image = render_scene(s, {0});
+  // Green first, then red over it: (½, ¼, 0).
+  expect_near(at(image, 32, 32), 128, 64, 0, "overlap");
+}
+
+TEST(SceneRenderer, FogReachesUnlitObjects) {
+  // Linear fog from 0 to 1: at depth 0.5 half the fog colour; the background keeps its colour.
+  const Scene s =
+      scene_of(square(8, 8, 56, 56, -0.5f, "[1, 0, 0, 1]"),
+               R"("fog": {"mode": "linear", "color": [0, 0, 1], "start": 0, "end": 1},)");
+  ASSERT_TRUE(s.fog.has_value());
+  const ImageRgba8 image = render_scene(s, {0});
+  expect_near(at(image, 32, 32), 128, 0, 128, "fogged");
+  expect_near(at(image, 2, 2), 0, 0, 0, "background");
+}
+
+TEST(SceneRenderer, EncodesLinearColoursForDisplay) {
+  const Scene s = scene_of(square(0, 0, 64, 64, 0, "[0.5, 0.25, 0.0, 1]"));
+  RenderOptions options{0};
+  const Rgba8 linear = at(render_scene(s, options), 32, 32);
+  expect_near(linear, 128, 64, 0, "linear");
+  options.encoding = OutputEncoding::kSrgb;
+  const Rgba8 srgb = at(render_scene(s, options), 32, 32);
+  EXPECT_EQ(srgb.r, srgb_encode_8(0.5f));
+  EXPECT_EQ(srgb.g, srgb_encode_8(0.25f));
+  EXPECT_EQ(srgb.b, 0);
+  options.encoding = OutputEncoding::kGamma;
+  options.gamma = 2.2;
+  const Rgba8 gamma = at(render_scene(s, options), 32, 32);
+  EXPECT_EQ(gamma.r, std::lround(255 * std::pow(0.5, 1 / 2.2)));
+  EXPECT_EQ(gamma.g, std::lround(255 * std::pow(0.25, 1 / 2.2)));
+  options.gamma = 0;
+  EXPECT_THROW(render_scene(s, options), Error);
+}
+
+TEST(SceneRenderer, ANodesLightsMoveWithIt) {
+  // A point light at the origin of a node translated to (1, 2, 3) and turned 90° about z: the
+  // light sits at (1, 2, 3) and its spot direction +x turns to +y.
+  const Scene s = scene_of(R"({"transform": [{"translate": [1, 2, 3]}, {"rotate": [90, 0, 0, 1]}],
+      "lights": [{"type": "spot", "position": [0, 0, 0], "spot_direction": [1, 0, 0]}]})");
+  ASSERT_EQ(s.lights.size(), 1u);
+  const shading::Light& l = s.lights[0].light;
+  EXPECT_FLOAT_EQ(l.position.x, 1);
+  EXPECT_FLOAT_EQ(l.position.y, 2);
+  EXPECT_FLOAT_EQ(l.position.z, 3);
+  EXPECT_FLOAT_EQ(l.position.w, 1);
+  EXPECT_NEAR(l.spot_direction.x, 0, 1e-6);
+  EXPECT_NEAR(l.spot_direction.y, 1, 1e-6);
+  EXPECT_FALSE(s.lights[0].in_eye_space);
+}
+
+}  // namespace
+}  // namespace facet::scene
