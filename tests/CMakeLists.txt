@@ -24,6 +24,7 @@ facet_add_test(facet_core_tests
     core/cie_test.cpp
     core/color_convert_test.cpp
     core/dither_test.cpp
+    core/lanes_test.cpp
     core/color_models_test.cpp
     core/file_io_test.cpp
     core/image_compare_test.cpp

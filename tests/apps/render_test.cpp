@@ -121,7 +121,14 @@ TEST(Render, BenchTrianglesReportsItsFigures) {
   EXPECT_GT(b["mtris_per_second"].get<double>(), 0);
   EXPECT_EQ(b["threads"], 0);
   EXPECT_EQ(testing::status_of({"bench", "triangles", "--count", "0"}), kExitUsage);
-  EXPECT_EQ(testing::status_of({"bench", "triangles", "--shading", "phong"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"bench", "triangles", "--shading", "gloss"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"bench", "triangles", "--shading", "phong", "--lights", "9"}),
+            kExitUsage);
+  const nlohmann::json p =
+      testing::run_json({"bench", "triangles", "--count", "100", "--size", "8", "--width", "64",
+                         "--height", "48", "--frames", "1", "--shading", "phong", "--lights", "3"});
+  EXPECT_EQ(p["lights"], 3);
+  EXPECT_GT(p["mtris_per_second"].get<double>(), 0);
 }
 
 // The pictures are deterministic; the tolerance of one level on a few pixels allows a compiler

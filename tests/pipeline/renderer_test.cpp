@@ -138,6 +138,64 @@ TEST(Renderer, TiledAndReferenceImagesAreIdentical) {
   }
 }
 
+// A shader that shades batches too, counting them; a batch's colours are the single fragments'.
+struct BatchedColor {
+  int* batches;
+  bool operator()(const Fragment<4>& f, glm::vec4& color) const {
+    return testing::vertex_color(f, color);
+  }
+  void shade_batch(const Fragment<4>* f, int count, glm::vec4* colors) const {
+    ++*batches;
+    EXPECT_GE(count, 1);
+    EXPECT_LE(count, kFragmentBatch);
+    for (int i = 0; i < count; ++i) testing::vertex_color(f[i], colors[i]);
+  }
+};
+static_assert(BatchFragmentShader<BatchedColor, 4>);
+
+TEST(Renderer, BatchedShadingGivesTheSameImage) {
+  // Overlapping translucent triangles with the depth test: shading after the depth tests, in
+  // batches, must give what one fragment at a time gives. With the stencil test on, the
+  // renderer shades one at a time.
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0, 1);
+  std::vector<ColoredVertex> v;
+  for (int i = 0; i < 600; ++i) {
+    const glm::vec4 centre{u(rng), u(rng), u(rng) * 0.7f, 1};
+    for (int k = 0; k < 3; ++k) {
+      v.push_back({centre + glm::vec4(0.3f * u(rng), 0.3f * u(rng), 0.2f * u(rng), 0),
+                   {c(rng), c(rng), c(rng), 0.5f + 0.5f * c(rng)}});
+    }
+  }
+  auto render = [&](bool batched, bool stencil, int* batches) {
+    Framebuffer fb(157, 101);
+    fb.clear_color({0.1f, 0.1f, 0.1f, 1});
+    fb.clear_depth(1);
+    Renderer r(2);
+    r.state().depth_test = true;
+    r.state().stencil.enabled = stencil;
+    r.state().blend = {true, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha,
+                       BlendFactor::kOne, BlendFactor::kOneMinusSrcAlpha};
+    DrawCall<ColoredVertex> call;
+    call.vertices = v;
+    if (batched)
+      r.draw(fb, call, pass_through, BatchedColor{batches});
+    else
+      r.draw(fb, call, pass_through, vertex_color);
+    return fb;
+  };
+  int batches = 0;
+  const Framebuffer one = render(false, false, nullptr);
+  const Framebuffer batched = render(true, false, &batches);
+  EXPECT_GT(batches, 1000);
+  EXPECT_TRUE(compare(batched.color(), one.color()).identical());
+  EXPECT_TRUE(compare(batched.depth(), one.depth()).identical());
+  batches = 0;
+  const Framebuffer stencilled = render(true, true, &batches);
+  EXPECT_EQ(batches, 0);
+  EXPECT_TRUE(compare(stencilled.color(), one.color()).identical());
+}
+
 TEST(Renderer, DepthTestKeepsTheNearestWhateverTheOrder) {
   const std::vector<ColoredVertex> near = {{pixel(0, 0, 32, 32, -0.5), {1, 0, 0, 1}},
                                            {pixel(32, 0, 32, 32, -0.5), {1, 0, 0, 1}},

@@ -1,11 +1,24 @@
 // Timing the triangle workload through Facet's pipeline.
 #pragma once
 
+#include <optional>
+#include <string_view>
+
 #include "bench/triangle_workload.hpp"
+#include "facet/core/image.hpp"
 
 namespace facet::bench {
 
-enum class BenchShading { kFlat, kGouraud };
+// Flat and Gouraud interpolate the vertex colours; Phong lights every fragment (lit_shaders.hpp).
+enum class BenchShading { kFlat, kGouraud, kPhong };
+
+// "flat", "gouraud" or "phong".
+std::optional<BenchShading> parse_bench_shading(std::string_view name);
+
+struct BenchShader {
+  BenchShading shading = BenchShading::kGouraud;
+  int lights = 4;  // Phong: 1 to 8 lights (bench_lights)
+};
 
 struct TriangleTiming {
   double seconds_per_frame = 0;
@@ -13,8 +26,8 @@ struct TriangleTiming {
 };
 
 // Renders `frames` frames (each: clear colour and depth, draw every triangle with the depth
-// test) after one warm-up frame.
+// test) after one warm-up frame; the last frame is left in `last_frame` when given.
 TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int frames,
-                                    BenchShading shading);
+                                    const BenchShader& shader, ImageRgba8* last_frame = nullptr);
 
 }  // namespace facet::bench

@@ -2,7 +2,10 @@
 #include "bench/triangle_workload.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+
+#include <glm/geometric.hpp>
 
 namespace facet::bench {
 
@@ -20,6 +23,40 @@ std::vector<TriangleVertex> make_triangles(const TriangleWorkload& w) {
     for (const glm::vec3& p : corners) v.push_back({p, {c(rng), c(rng), c(rng), 1}});
   }
   return v;
+}
+
+std::vector<glm::vec3> make_normals(const TriangleWorkload& w) {
+  std::mt19937 rng(w.seed + 1);
+  std::uniform_real_distribution<float> xy(-1, 1);
+  std::vector<glm::vec3> n(static_cast<std::size_t>(w.count) * 3);
+  for (glm::vec3& v : n) {
+    // tan 60° ≈ 1.73: x and y within ±1 of a unit z keep the normal inside the cone.
+    v = glm::normalize(glm::vec3(xy(rng), xy(rng), 1.0f));
+  }
+  return n;
+}
+
+std::vector<shading::Light> bench_lights(const TriangleWorkload& w, int count) {
+  std::vector<shading::Light> lights;
+  for (int i = 0; i < count; ++i) {
+    // Around an ellipse over the frame's centre.
+    const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(count);
+    const auto width = static_cast<float>(w.width), height = static_cast<float>(w.height);
+    const glm::vec3 p{width * (0.5f + 0.3f * std::cos(a)), height * (0.5f + 0.3f * std::sin(a)),
+                      0.5f * width};
+    shading::Light l = shading::Light::at_point(p, glm::vec3(1.0f / static_cast<float>(count)));
+    l.linear_attenuation = 1e-4f;
+    lights.push_back(l);
+  }
+  return lights;
+}
+
+shading::Material bench_material() {
+  shading::Material m;
+  m.diffuse = {0.7f, 0.5f, 0.3f};
+  m.specular = glm::vec3(0.6f);
+  m.shininess = 32;
+  return m;
 }
 
 }  // namespace facet::bench

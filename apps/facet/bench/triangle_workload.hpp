@@ -1,10 +1,17 @@
 // The workload of `facet bench triangles` and of the OSMesa peer program, so both draw exactly
 // the same: N right-isosceles triangles with legs of `leg` pixels along +x and +y, at uniformly
 // random window positions and depths, with random per-vertex colours, from a fixed seed.
+//
+// Lit (Phong) runs give every vertex a random normal facing the viewer and light the triangles,
+// in eye coordinates equal to window ones (an identity model-view under the orthographic
+// projection), with `lights` white point lights hung above the frame and a shiny material.
 #pragma once
 
 #include <cstdint>
 #include <vector>
+
+#include "facet/shading/light.hpp"
+#include "facet/shading/material.hpp"
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -25,5 +32,13 @@ struct TriangleWorkload {
 
 // 3·count vertices, a triangle per three, counter-clockwise.
 std::vector<TriangleVertex> make_triangles(const TriangleWorkload& w);
+
+// One unit normal per vertex of make_triangles, within 60° of +z.
+std::vector<glm::vec3> make_normals(const TriangleWorkload& w);
+
+// `count` (1 to 8) point lights with slight attenuation, spread over the frame at a height of
+// half its width, and the material they light.
+std::vector<shading::Light> bench_lights(const TriangleWorkload& w, int count);
+shading::Material bench_material();
 
 }  // namespace facet::bench

@@ -1,5 +1,6 @@
 // `facet bench triangles`: the pipeline's throughput on a repeatable triangle workload.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bench/triangle_bench.hpp"
@@ -19,6 +20,7 @@ void add_bench_command(CLI::App& app, Context& context) {
     int threads = -1;
     int frames = 10;
     std::string shading = "gouraud";
+    int lights = 4;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -29,7 +31,10 @@ void add_bench_command(CLI::App& app, Context& context) {
   cmd->add_option("--height", options->workload.height, "frame height (default 1080)");
   cmd->add_option("--threads", options->threads, "worker threads (default: all cores; 0: none)");
   cmd->add_option("--frames", options->frames, "frames to time (default 10)");
-  cmd->add_option("--shading", options->shading, "flat or gouraud (default)");
+  cmd->add_option("--shading", options->shading,
+                  "flat, gouraud (default; both interpolate vertex colours) or phong (lit per "
+                  "fragment)");
+  cmd->add_option("--lights", options->lights, "point lights for phong, 1 to 8 (default 4)");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->footer("Example: facet bench triangles --count 100000 --size 10 --threads 2 --frames 20");
   cmd->callback([options, &context] {
@@ -44,26 +49,34 @@ void add_bench_command(CLI::App& app, Context& context) {
         throw_invalid_argument("--frames", options->frames, "must be in [1, 100000]");
       if (options->threads < -1 || options->threads > 256)
         throw_invalid_argument("--threads", options->threads, "must be in [0, 256]");
-      if (options->shading != "flat" && options->shading != "gouraud")
-        throw_invalid_argument("--shading", options->shading, "must be flat or gouraud");
+      const std::optional<bench::BenchShading> shading =
+          bench::parse_bench_shading(options->shading);
+      if (!shading)
+        throw_invalid_argument("--shading", options->shading, "must be flat, gouraud or phong");
+      if (options->lights < 1 || options->lights > 8)
+        throw_invalid_argument("--lights", options->lights, "must be in [1, 8]");
       const int threads = options->threads < 0 ? ThreadPool::hardware_threads() : options->threads;
-      const bench::TriangleTiming t = bench::time_facet_triangles(
-          w, threads, options->frames,
-          options->shading == "flat" ? bench::BenchShading::kFlat : bench::BenchShading::kGouraud);
+      const bench::TriangleTiming t =
+          bench::time_facet_triangles(w, threads, options->frames, {*shading, options->lights});
       if (options->json) {
-        print_json(context.out, {{"seconds_per_frame", t.seconds_per_frame},
-                                 {"mtris_per_second", t.mtris_per_second},
-                                 {"threads", threads},
-                                 {"count", w.count},
-                                 {"size", w.leg},
-                                 {"width", w.width},
-                                 {"height", w.height},
-                                 {"frames", options->frames},
-                                 {"shading", options->shading}});
+        print_json(context.out,
+                   {{"seconds_per_frame", t.seconds_per_frame},
+                    {"mtris_per_second", t.mtris_per_second},
+                    {"threads", threads},
+                    {"count", w.count},
+                    {"size", w.leg},
+                    {"width", w.width},
+                    {"height", w.height},
+                    {"frames", options->frames},
+                    {"shading", options->shading},
+                    {"lights", *shading == bench::BenchShading::kPhong ? options->lights : 0}});
       } else {
         context.out << w.count << " triangles (legs " << w.leg << " px) at " << w.width << "x"
-                    << w.height << ", " << threads << " threads, " << options->shading << ": "
-                    << t.seconds_per_frame * 1e3 << " ms per frame, " << t.mtris_per_second
+                    << w.height << ", " << threads << " threads, " << options->shading
+                    << (*shading == bench::BenchShading::kPhong
+                            ? str_cat(" with ", options->lights, " lights")
+                            : std::string())
+                    << ": " << t.seconds_per_frame * 1e3 << " ms per frame, " << t.mtris_per_second
                     << " M triangles/s\n";
       }
     };

@@ -91,4 +91,20 @@ void reset_output(FragmentColors<M>& out) noexcept {
   out.fill({0, 0, 0, 1});
 }
 
+// A fragment shader may also shade a batch of up to kFragmentBatch fragments of one triangle:
+//
+//   void shade_batch(const Fragment<N>* fragments, int count, glm::vec4* colors) const;
+//
+// writing one colour per fragment and discarding none. Filled triangles without multisampling
+// or the stencil test then run the depth test on each fragment first and the shader over
+// batches of those that pass, which lets it work on several fragments with SIMD lanes. Its
+// results must equal operator()'s for each fragment alone (the simplest way: operator() shades
+// a batch of one).
+inline constexpr int kFragmentBatch = 4;
+
+template <typename FS, int N>
+concept BatchFragmentShader = requires(const FS& fs, const Fragment<N>* f, glm::vec4* c) {
+  fs.shade_batch(f, 1, c);
+};
+
 }  // namespace facet::pipeline

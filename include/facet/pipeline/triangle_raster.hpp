@@ -7,11 +7,39 @@
 // triangle was traversed: tiles and the reference rasterizer give identical images.
 #pragma once
 
+#include <algorithm>
+
 #include "facet/pipeline/fragment_operations.hpp"
 #include "facet/pipeline/sample_pattern.hpp"
 #include "facet/pipeline/triangle_setup.hpp"
 
 namespace facet::pipeline {
+
+// The pixels of one row inside all three edges, [x0, x1) within the rectangle's columns: each
+// edge function is linear along the row, E(x) = E(r.x0) + (x − r.x0)·A with A = a·kSubpixel,
+// so the covered pixels (E + bias ≥ 0 for all three) are found by exact integer division, with
+// no test per pixel. `e` holds the edge functions at the row's first pixel centre.
+struct RowSpan {
+  int x0 = 0, x1 = 0;
+};
+
+template <int N>
+RowSpan inside_span(const TriangleSetup<N>& t, const PixelRect& r, const std::int64_t e[3]) {
+  std::int64_t lo = 0, hi = r.x1 - r.x0;  // offsets from r.x0
+  for (int k = 0; k < 3; ++k) {
+    const std::int64_t e0 = e[k] + t.bias[k], step = t.a[k] * kSubpixel;
+    if (step > 0) {
+      if (e0 < 0) lo = std::max(lo, (-e0 + step - 1) / step);  // the first i with e0 + i·step ≥ 0
+    } else if (step < 0) {
+      if (e0 < 0) return {};
+      hi = std::min(hi, e0 / -step + 1);  // past the last i with e0 + i·step ≥ 0
+    } else if (e0 < 0) {
+      return {};
+    }
+  }
+  if (lo >= hi) return {};
+  return {r.x0 + static_cast<int>(lo), r.x0 + static_cast<int>(hi)};
+}
 
 // Multisampled: coverage and depth at each sample position, the shader once per pixel at its
 // centre (GL without sample shading), colour written to the covered samples that pass.
@@ -55,6 +83,59 @@ void rasterize_triangle_samples(const TriangleSetup<N>& t, const PixelRect& r,
   }
 }
 
+// Single-sampled, without the stencil test, for a shader that shades batches: each fragment's
+// depth test first, then the shader over batches of the fragments that pass, then their depth
+// and colour writes. A triangle covers each pixel once, so deferring the writes of a batch
+// changes nothing that a later fragment of the triangle reads.
+template <int N, typename FragmentShader, bool kSingle>
+void rasterize_triangle_batched(const TriangleSetup<N>& t, const PixelRect& r,
+                                const RenderState& state, const FramebufferPlanes& planes,
+                                FragmentShader& shader) {
+  const std::int64_t half = kSubpixel / 2;
+  const std::int64_t px0 = r.x0 * kSubpixel + half;
+  std::array<Fragment<N>, kFragmentBatch> batch;
+  for (Fragment<N>& f : batch) f.front_facing = t.front_facing;
+  std::array<PixelTarget<kSingle>, kFragmentBatch> targets;
+  std::array<float, kFragmentBatch> depths;
+  std::array<glm::vec4, kFragmentBatch> colors;
+  int count = 0;
+  const bool write_depth = state.depth_test && state.depth_write;
+  const auto flush = [&] {
+    shader.shade_batch(batch.data(), count, colors.data());
+    for (int i = 0; i < count; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (write_depth) targets[u].depth(0) = depths[u];
+      targets[u].write(0, state, colors[u]);
+    }
+    count = 0;
+  };
+  const auto base = PixelTarget<kSingle>::of(planes);
+  for (int y = r.y0; y < r.y1; ++y) {
+    const std::int64_t py = y * kSubpixel + half;
+    std::int64_t e[3];
+    for (int k = 0; k < 3; ++k) e[k] = t.a[k] * px0 + t.b[k] * py + t.c[k];
+    const RowSpan span = inside_span(t, r, e);
+    for (int k = 1; k < 3; ++k) e[k] += t.a[k] * kSubpixel * (span.x0 - r.x0);
+    const std::size_t row = static_cast<std::size_t>(y) * planes.width;
+    for (int x = span.x0; x < span.x1; ++x) {
+      const float l1 = static_cast<float>(e[1]) * t.inv_area;
+      const float l2 = static_cast<float>(e[2]) * t.inv_area;
+      const float z = t.z.at(l1, l2) + t.depth_offset;
+      const PixelTarget<kSingle> target = base.at(row + static_cast<std::size_t>(x));
+      const float stored = store_depth(target.d24, z);
+      if (!state.depth_test || compare(state.depth_func, stored, target.depth(0))) {
+        const auto u = static_cast<std::size_t>(count);
+        interpolate(t, x, y, l1, l2, z, batch[u]);
+        targets[u] = target;
+        depths[u] = stored;
+        if (++count == kFragmentBatch) flush();
+      }
+      for (int k = 1; k < 3; ++k) e[k] += t.a[k] * kSubpixel;
+    }
+  }
+  if (count > 0) flush();
+}
+
 template <int N, typename FragmentShader>
 void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const RenderState& state,
                         Framebuffer& fb, FragmentShader& shader) {
@@ -65,6 +146,10 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
     constexpr bool kSingle = decltype(single)::value;
     if (planes.samples > 1)
       return rasterize_triangle_samples<N, FragmentShader, kSingle>(t, r, state, planes, shader);
+    if constexpr (BatchFragmentShader<FragmentShader, N>) {
+      if (!state.stencil.enabled)
+        return rasterize_triangle_batched<N, FragmentShader, kSingle>(t, r, state, planes, shader);
+    }
     const std::int64_t half = kSubpixel / 2;
     const std::int64_t px0 = r.x0 * kSubpixel + half;
     Fragment<N> frag;
@@ -75,20 +160,18 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
       const std::int64_t py = y * kSubpixel + half;
       std::int64_t e[3];
       for (int k = 0; k < 3; ++k) e[k] = t.a[k] * px0 + t.b[k] * py + t.c[k];
+      const RowSpan span = inside_span(t, r, e);
+      for (int k = 1; k < 3; ++k) e[k] += t.a[k] * kSubpixel * (span.x0 - r.x0);
       const std::size_t row = static_cast<std::size_t>(y) * planes.width;
-      for (int x = r.x0; x < r.x1; ++x) {
-        const bool inside =
-            (e[0] + t.bias[0]) >= 0 && (e[1] + t.bias[1]) >= 0 && (e[2] + t.bias[2]) >= 0;
-        if (inside) {
-          const float l1 = static_cast<float>(e[1]) * t.inv_area;
-          const float l2 = static_cast<float>(e[2]) * t.inv_area;
-          const float z = t.z.at(l1, l2) + t.depth_offset;
-          process_fragment<N>(
-              z, state, face, shader, frag,
-              [&](Fragment<N>& f) { interpolate(t, x, y, l1, l2, z, f); },
-              base.at(row + static_cast<std::size_t>(x)));
-        }
-        for (int k = 0; k < 3; ++k) e[k] += t.a[k] * kSubpixel;
+      for (int x = span.x0; x < span.x1; ++x) {
+        const float l1 = static_cast<float>(e[1]) * t.inv_area;
+        const float l2 = static_cast<float>(e[2]) * t.inv_area;
+        const float z = t.z.at(l1, l2) + t.depth_offset;
+        process_fragment<N>(
+            z, state, face, shader, frag,
+            [&](Fragment<N>& f) { interpolate(t, x, y, l1, l2, z, f); },
+            base.at(row + static_cast<std::size_t>(x)));
+        for (int k = 1; k < 3; ++k) e[k] += t.a[k] * kSubpixel;
       }
     }
   });

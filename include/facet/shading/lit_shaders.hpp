@@ -45,33 +45,49 @@ struct LitUniforms {
   std::optional<Fog> fog;
 };
 
+// The uniforms with the lighting prepared for each side (prepare_lighting), what the shaders
+// read.
+struct LitProgram {
+  explicit LitProgram(const LitUniforms& u);
+
+  LitUniforms uniforms;
+  SurfaceLighting front, back;
+};
+
 // The fragment's colour fogged at eye depth `z` when the uniforms ask for fog.
 inline glm::vec4 fogged(const LitUniforms& u, glm::vec4 color, float z) noexcept {
   return u.fog ? apply_fog(*u.fog, color, z) : color;
 }
 
+inline glm::vec4 lit_color(const SurfaceLighting& s, glm::vec3 p, glm::vec3 n) noexcept {
+  const simd::Vec3<float> c = lit_color<float>(s, {p.x, p.y, p.z}, {n.x, n.y, n.z});
+  return {c.x, c.y, c.z, s.alpha};
+}
+
 // Per-vertex lighting: the front colour in varyings 0–3, the back colour in 4–7 and the eye
 // depth in 8.
 struct GouraudVertexShader {
-  const LitUniforms* u;
+  const LitProgram* program;
   pipeline::ShadedVertex<9> operator()(const LitVertex& v) const noexcept {
-    const glm::vec4 eye = u->modelview * glm::vec4(v.position, 1);
+    const LitUniforms& u = program->uniforms;
+    const glm::vec4 eye = u.modelview * glm::vec4(v.position, 1);
     const glm::vec3 p = glm::vec3(eye) / eye.w;
-    const glm::vec3 n = glm::normalize(u->normal_matrix * v.normal);
-    const glm::vec4 front = illuminate(u->model, u->lights, u->front, p, n);
-    const glm::vec4 back = u->two_sided ? illuminate(u->model, u->lights, u->back, p, -n) : front;
+    const glm::vec3 n = glm::normalize(u.normal_matrix * v.normal);
+    const glm::vec4 front = lit_color(program->front, p, n);
+    const glm::vec4 back = u.two_sided ? lit_color(program->back, p, -n) : front;
     pipeline::ShadedVertex<9> out;
-    out.position = u->projection * eye;
+    out.position = u.projection * eye;
     out.varyings = {front.r, front.g, front.b, front.a, back.r, back.g, back.b, back.a, -p.z};
     return out;
   }
 };
 
 struct GouraudFragmentShader {
-  const LitUniforms* u;
+  const LitProgram* program;
   bool operator()(const pipeline::Fragment<9>& f, glm::vec4& color) const noexcept {
     const std::size_t o = f.front_facing ? 0 : 4;
-    color = fogged(*u, {f.varyings[o], f.varyings[o + 1], f.varyings[o + 2], f.varyings[o + 3]},
+    color = fogged(program->uniforms,
+                   {f.varyings[o], f.varyings[o + 1], f.varyings[o + 2], f.varyings[o + 3]},
                    std::abs(f.varyings[8]));
     return true;
   }
@@ -79,28 +95,26 @@ struct GouraudFragmentShader {
 
 // Per-fragment lighting: the eye-space position in varyings 0–2, the normal in 3–5.
 struct PhongVertexShader {
-  const LitUniforms* u;
+  const LitProgram* program;
   pipeline::ShadedVertex<6> operator()(const LitVertex& v) const noexcept {
-    const glm::vec4 eye = u->modelview * glm::vec4(v.position, 1);
+    const LitUniforms& u = program->uniforms;
+    const glm::vec4 eye = u.modelview * glm::vec4(v.position, 1);
     const glm::vec3 p = glm::vec3(eye) / eye.w;
-    const glm::vec3 n = u->normal_matrix * v.normal;
+    const glm::vec3 n = u.normal_matrix * v.normal;
     pipeline::ShadedVertex<6> out;
-    out.position = u->projection * eye;
+    out.position = u.projection * eye;
     out.varyings = {p.x, p.y, p.z, n.x, n.y, n.z};
     return out;
   }
 };
 
+// Lights batches of four fragments in SIMD lanes (pipeline::BatchFragmentShader); a single
+// fragment is a batch of one.
 struct PhongFragmentShader {
-  const LitUniforms* u;
+  const LitProgram* program;
+  void shade_batch(const pipeline::Fragment<6>* f, int count, glm::vec4* colors) const noexcept;
   bool operator()(const pipeline::Fragment<6>& f, glm::vec4& color) const noexcept {
-    const glm::vec3 p{f.varyings[0], f.varyings[1], f.varyings[2]};
-    glm::vec3 n{f.varyings[3], f.varyings[4], f.varyings[5]};
-    const float length = glm::length(n);
-    n = length > 0 ? n / length : glm::vec3(0, 0, 1);
-    const bool back = u->two_sided && !f.front_facing;
-    color = fogged(*u, illuminate(u->model, u->lights, back ? u->back : u->front, p, back ? -n : n),
-                   std::abs(p.z));
+    shade_batch(&f, 1, &color);
     return true;
   }
 };
@@ -112,5 +126,7 @@ std::vector<LitVertex> lit_vertices(const geom::Mesh& mesh, std::vector<std::uin
 // Draws a lit mesh with the renderer's current state.
 void draw_lit(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const geom::Mesh& mesh,
               const LitUniforms& uniforms, ShadingMode mode);
+void draw_lit(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const geom::Mesh& mesh,
+              const LitProgram& program, ShadingMode mode);
 
 }  // namespace facet::shading
