@@ -19,5 +19,5 @@ facet_set_warnings(facet_raster_bench)
 # The peer program of `facet bench triangles`: the same workload through Mesa's OSMesa.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(facet_osmesa_bench osmesa_triangles.cpp)
-target_link_libraries(facet_osmesa_bench PRIVATE facet_cli PkgConfig::OSMESA)
+target_link_libraries(facet_osmesa_bench PRIVATE facet_cli facet_osmesa_reference PkgConfig::OSMESA)
 facet_set_warnings(facet_osmesa_bench)

@@ -6,10 +6,9 @@
 //                      [--frames F] [--shading flat|gouraud|phong] [--lights L]
 //
 // Flat and Gouraud use GL 1.x vertex arrays with colours. Phong runs a GLSL program that
-// evaluates the same lighting equation as Facet's Phong shader (Blinn–Phong, point lights with
-// attenuation, an infinite viewer) per fragment, with the same normals, lights and material.
+// evaluates the same lighting equation as Facet's Phong shader per fragment
+// (reference::use_osmesa_phong), with the same normals, lights and material.
 #include <GL/gl.h>
-#include <GL/glext.h>
 #include <GL/osmesa.h>
 
 #include <algorithm>
@@ -20,9 +19,13 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "bench/triangle_bench.hpp"
 #include "bench/triangle_workload.hpp"
+#include "facet/core/error.hpp"
 #include "facet/shading/lighting.hpp"
+#include "reference/osmesa_reference.hpp"
 
 namespace {
 
@@ -32,182 +35,6 @@ using facet::bench::TriangleVertex;
 [[noreturn]] void die(const std::string& why) {
   std::fprintf(stderr, "osmesa: %s\n", why.c_str());
   std::exit(1);
-}
-
-// The GL 2.0 entry points the Phong program needs, from OSMesa.
-struct Gl20 {
-  PFNGLCREATESHADERPROC CreateShader;
-  PFNGLSHADERSOURCEPROC ShaderSource;
-  PFNGLCOMPILESHADERPROC CompileShader;
-  PFNGLGETSHADERIVPROC GetShaderiv;
-  PFNGLGETSHADERINFOLOGPROC GetShaderInfoLog;
-  PFNGLCREATEPROGRAMPROC CreateProgram;
-  PFNGLATTACHSHADERPROC AttachShader;
-  PFNGLBINDATTRIBLOCATIONPROC BindAttribLocation;
-  PFNGLLINKPROGRAMPROC LinkProgram;
-  PFNGLGETPROGRAMIVPROC GetProgramiv;
-  PFNGLUSEPROGRAMPROC UseProgram;
-  PFNGLGETUNIFORMLOCATIONPROC GetUniformLocation;
-  PFNGLUNIFORM1FPROC Uniform1f;
-  PFNGLUNIFORM3FVPROC Uniform3fv;
-  PFNGLUNIFORM4FVPROC Uniform4fv;
-  PFNGLUNIFORMMATRIX4FVPROC UniformMatrix4fv;
-  PFNGLVERTEXATTRIBPOINTERPROC VertexAttribPointer;
-  PFNGLENABLEVERTEXATTRIBARRAYPROC EnableVertexAttribArray;
-
-  Gl20() {
-    load(CreateShader, "glCreateShader");
-    load(ShaderSource, "glShaderSource");
-    load(CompileShader, "glCompileShader");
-    load(GetShaderiv, "glGetShaderiv");
-    load(GetShaderInfoLog, "glGetShaderInfoLog");
-    load(CreateProgram, "glCreateProgram");
-    load(AttachShader, "glAttachShader");
-    load(BindAttribLocation, "glBindAttribLocation");
-    load(LinkProgram, "glLinkProgram");
-    load(GetProgramiv, "glGetProgramiv");
-    load(UseProgram, "glUseProgram");
-    load(GetUniformLocation, "glGetUniformLocation");
-    load(Uniform1f, "glUniform1f");
-    load(Uniform3fv, "glUniform3fv");
-    load(Uniform4fv, "glUniform4fv");
-    load(UniformMatrix4fv, "glUniformMatrix4fv");
-    load(VertexAttribPointer, "glVertexAttribPointer");
-    load(EnableVertexAttribArray, "glEnableVertexAttribArray");
-  }
-
-  template <typename F>
-  static void load(F& f, const char* name) {
-    f = reinterpret_cast<F>(OSMesaGetProcAddress(name));
-    if (!f) die(std::string("no ") + name);
-  }
-};
-
-constexpr const char* kVertexShader = R"(#version 120
-attribute vec3 position;
-attribute vec3 normal;
-uniform mat4 projection;
-uniform mat4 modelview;
-varying vec3 eye_position;
-varying vec3 eye_normal;
-void main() {
-  vec4 eye = modelview * vec4(position, 1.0);
-  eye_position = eye.xyz / eye.w;
-  eye_normal = mat3(modelview) * normal;
-  gl_Position = projection * eye;
-}
-)";
-
-// LIGHTS is defined in front of this text.
-constexpr const char* kFragmentShader = R"(
-uniform vec4 light_position[LIGHTS];
-uniform vec3 light_ambient[LIGHTS];
-uniform vec3 light_diffuse[LIGHTS];
-uniform vec3 light_specular[LIGHTS];
-uniform vec3 light_attenuation[LIGHTS];
-uniform vec3 global_ambient;
-uniform vec3 material_ambient;
-uniform vec3 material_diffuse;
-uniform vec3 material_specular;
-uniform vec3 material_emission;
-uniform float shininess;
-uniform float alpha;
-varying vec3 eye_position;
-varying vec3 eye_normal;
-void main() {
-  float length_n = length(eye_normal);
-  vec3 n = length_n > 0.0 ? eye_normal / length_n : vec3(0.0, 0.0, 1.0);
-  vec3 color = material_emission + material_ambient * global_ambient;
-  for (int i = 0; i < LIGHTS; ++i) {
-    vec3 to_light = light_position[i].xyz / light_position[i].w - eye_position;
-    float d = length(to_light);
-    vec3 l = d > 0.0 ? to_light / d : n;
-    vec3 a = light_attenuation[i];
-    float attenuation = 1.0 / (a.x + a.y * d + a.z * d * d);
-    float l_dot_n = dot(l, n);
-    vec3 c = material_ambient * light_ambient[i];
-    if (l_dot_n > 0.0) {
-      c += material_diffuse * light_diffuse[i] * l_dot_n;
-      vec3 h = l + vec3(0.0, 0.0, 1.0);
-      float length_h = length(h);
-      float cosine = length_h > 0.0 ? dot(n, h / length_h) : 0.0;
-      c += material_specular * light_specular[i] * pow(max(cosine, 0.0), shininess);
-    }
-    color += attenuation * c;
-  }
-  gl_FragColor = vec4(clamp(color, 0.0, 1.0), alpha);
-}
-)";
-
-GLuint compile(const Gl20& gl, GLenum type, const std::string& source) {
-  const GLuint shader = gl.CreateShader(type);
-  const char* text = source.c_str();
-  gl.ShaderSource(shader, 1, &text, nullptr);
-  gl.CompileShader(shader);
-  GLint ok = 0;
-  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
-    die(std::string("shader: ") + log);
-  }
-  return shader;
-}
-
-// The Phong program with the workload's lights and material set, and the vertex arrays bound.
-void setup_phong(const facet::bench::TriangleWorkload& w, int light_count,
-                 const std::vector<TriangleVertex>& v, const std::vector<glm::vec3>& normals) {
-  const Gl20 gl;
-  const GLuint program = gl.CreateProgram();
-  gl.AttachShader(program, compile(gl, GL_VERTEX_SHADER, kVertexShader));
-  gl.AttachShader(program, compile(gl, GL_FRAGMENT_SHADER,
-                                   "#version 120\n#define LIGHTS " + std::to_string(light_count) +
-                                       "\n" + kFragmentShader));
-  gl.BindAttribLocation(program, 0, "position");
-  gl.BindAttribLocation(program, 1, "normal");
-  gl.LinkProgram(program);
-  GLint ok = 0;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) die("the Phong program does not link");
-  gl.UseProgram(program);
-  const auto at = [&](const char* name) { return gl.GetUniformLocation(program, name); };
-  const auto vec3 = [&](const char* name, glm::vec3 value) {
-    gl.Uniform3fv(at(name), 1, &value[0]);
-  };
-  const float w_ = float(w.width), h_ = float(w.height);
-  const float ortho[16] = {2 / w_, 0, 0, 0, 0, 2 / h_, 0, 0, 0, 0, -1, 0, -1, -1, 0, 1};
-  const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  gl.UniformMatrix4fv(at("projection"), 1, GL_FALSE, ortho);
-  gl.UniformMatrix4fv(at("modelview"), 1, GL_FALSE, identity);
-  const std::vector<facet::shading::Light> lights = facet::bench::bench_lights(w, light_count);
-  std::vector<glm::vec4> position;
-  std::vector<glm::vec3> ambient, diffuse, specular, attenuation;
-  for (const facet::shading::Light& l : lights) {
-    position.push_back(l.position);
-    ambient.push_back(l.ambient);
-    diffuse.push_back(l.diffuse);
-    specular.push_back(l.specular);
-    attenuation.push_back({l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation});
-  }
-  const GLsizei n = light_count;
-  gl.Uniform4fv(at("light_position"), n, &position[0][0]);
-  gl.Uniform3fv(at("light_ambient"), n, &ambient[0][0]);
-  gl.Uniform3fv(at("light_diffuse"), n, &diffuse[0][0]);
-  gl.Uniform3fv(at("light_specular"), n, &specular[0][0]);
-  gl.Uniform3fv(at("light_attenuation"), n, &attenuation[0][0]);
-  const facet::shading::Material m = facet::bench::bench_material();
-  const facet::shading::LightingModel model;
-  vec3("global_ambient", model.global_ambient);
-  vec3("material_ambient", m.ambient);
-  vec3("material_diffuse", m.diffuse);
-  vec3("material_specular", m.specular);
-  vec3("material_emission", m.emission);
-  gl.Uniform1f(at("shininess"), m.shininess);
-  gl.Uniform1f(at("alpha"), m.alpha);
-  gl.EnableVertexAttribArray(0);
-  gl.EnableVertexAttribArray(1);
-  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(TriangleVertex), &v[0].position);
-  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), normals.data());
 }
 
 double time_osmesa(const facet::bench::TriangleWorkload& w, int frames,
@@ -226,7 +53,15 @@ double time_osmesa(const facet::bench::TriangleWorkload& w, int frames,
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
   if (shader.shading == BenchShading::kPhong) {
-    setup_phong(w, shader.lights, v, normals);
+    // Facet's Phong shader in GLSL, with the same lights and material as Facet's side.
+    const std::vector<facet::shading::Light> lights = facet::bench::bench_lights(w, shader.lights);
+    facet::reference::OsmesaPhongInputs in;
+    in.positions = &v[0].position;
+    in.position_stride = sizeof(TriangleVertex);
+    in.normals = normals.data();
+    in.projection = glm::ortho(0.0f, float(w.width), 0.0f, float(w.height), -1.0f, 1.0f);
+    in.lighting = facet::shading::prepare_lighting({}, lights, facet::bench::bench_material());
+    facet::reference::use_osmesa_phong(in);
   } else {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -256,7 +91,7 @@ double time_osmesa(const facet::bench::TriangleWorkload& w, int frames,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   facet::bench::TriangleWorkload w;
   int threads = 2, frames = 10;
   std::string shading = "gouraud";
@@ -319,4 +154,13 @@ int main(int argc, char** argv) {
   std::printf("last frames agree within 2/255 on %.2f%% of pixels\n",
               100.0 * double(close) / double(facet_frame.pixel_count()));
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const facet::Error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
 }

@@ -10,6 +10,11 @@ function(facet_set_warnings target)
     # Clang no longer warn there).
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                              -Wno-sign-conversion -Wno-missing-field-initializers)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # -Wno-psabi: GCC notes that eight-float vectors are passed differently with and without
+      # AVX; Facet passes them only between inlined functions inside AVX2 code (lanes.hpp).
+      target_compile_options(${target} PRIVATE -Wno-psabi)
+    endif()
     if(FACET_WERROR)
       target_compile_options(${target} PRIVATE -Werror)
     endif()

@@ -25,37 +25,61 @@ LitProgram::LitProgram(const LitUniforms& u)
       front(prepare_lighting(u.model, u.lights, u.front)),
       back(prepare_lighting(u.model, u.lights, u.back)) {}
 
-// Flattened: the lighting equation and its pow inlined, their lane constants hoisted.
-[[gnu::flatten]] void PhongFragmentShader::shade_batch(const pipeline::Fragment<6>* f, int count,
-                                                       glm::vec4* colors) const noexcept {
-  using simd::F4;
-  // The fragments' varyings in lanes; lanes past `count` repeat the first fragment.
-  F4 v[6];
-  std::int32_t back_bits[simd::kLanes];
-  const LitUniforms& u = program->uniforms;
-  for (int i = 0; i < simd::kLanes; ++i) {
+namespace {
+
+// The Phong shader over one batch in lanes of type F; lanes past `count` repeat the first
+// fragment.
+template <typename F>
+void phong_lanes(const LitProgram& program, const pipeline::Fragment<6>* f, int count,
+                 glm::vec4* colors) noexcept {
+  using Mask = simd::Mask<F>;
+  const LitUniforms& u = program.uniforms;
+  F v[6];
+  Mask back{};
+  for (int i = 0; i < simd::kWidth<F>; ++i) {
     const pipeline::Fragment<6>& g = f[i < count ? i : 0];
     for (int k = 0; k < 6; ++k) v[k][i] = g.varyings[static_cast<std::size_t>(k)];
-    back_bits[i] = u.two_sided && !g.front_facing ? -1 : 0;
+    back[i] = u.two_sided && !g.front_facing ? -1 : 0;
   }
-  const simd::Vec3<F4> p{v[0], v[1], v[2]};
-  simd::Vec3<F4> n{v[3], v[4], v[5]};
-  const F4 length = simd::sqrt(dot(n, n));
-  n = simd::select(length > 0.0f, n * (1.0f / length), simd::broadcast<F4>({0, 0, 1}));
-  const simd::I4 back{back_bits[0], back_bits[1], back_bits[2], back_bits[3]};
-  simd::Vec3<F4> c;
-  float alpha[2] = {program->front.alpha, program->front.alpha};
-  const bool any_back = back[0] | back[1] | back[2] | back[3];
-  const bool any_front = !(back[0] & back[1] & back[2] & back[3]);
-  if (any_front) c = lit_color(program->front, p, n);
+  const simd::Vec3<F> p{v[0], v[1], v[2]};
+  simd::Vec3<F> n{v[3], v[4], v[5]};
+  const F length = simd::sqrt(dot(n, n));
+  n = simd::select(length > 0.0f, n * (1.0f / length), simd::broadcast<F>({0, 0, 1}));
+  bool any_back = false, any_front = false;
+  for (int i = 0; i < count; ++i) (back[i] ? any_back : any_front) = true;
+  simd::Vec3<F> c;
+  if (any_front) c = lit_color(program.front, p, n);
   if (any_back) {
-    const simd::Vec3<F4> b = lit_color(program->back, p, -n);
+    const simd::Vec3<F> b = lit_color(program.back, p, -n);
     c = any_front ? simd::select(back, b, c) : b;
-    alpha[1] = program->back.alpha;
   }
   for (int i = 0; i < count; ++i) {
-    colors[i] = fogged(u, {c.x[i], c.y[i], c.z[i], alpha[back[i] ? 1 : 0]}, std::abs(p.z[i]));
+    const float alpha = back[i] ? program.back.alpha : program.front.alpha;
+    colors[i] = fogged(u, {c.x[i], c.y[i], c.z[i], alpha}, std::abs(p.z[i]));
   }
+}
+
+// Flattened: the lighting equation and its pow inlined, their lane constants hoisted.
+[[gnu::flatten]] void phong4(const LitProgram& program, const pipeline::Fragment<6>* f, int count,
+                             glm::vec4* colors) noexcept {
+  phong_lanes<simd::F4>(program, f, count, colors);
+}
+
+FACET_TARGET_AVX2 [[gnu::flatten]] void phong8(const LitProgram& program,
+                                               const pipeline::Fragment<6>* f, int count,
+                                               glm::vec4* colors) noexcept {
+  phong_lanes<simd::F8>(program, f, count, colors);
+}
+
+}  // namespace
+
+void PhongFragmentShader::shade_batch(const pipeline::Fragment<6>* f, int count,
+                                      glm::vec4* colors) const noexcept {
+  if (simd::avx2()) {
+    phong8(*program, f, count, colors);
+    return;
+  }
+  for (int i = 0; i < count; i += 4) phong4(*program, f + i, std::min(4, count - i), colors + i);
 }
 
 void draw_lit(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const geom::Mesh& mesh,

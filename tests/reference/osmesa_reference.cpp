@@ -12,12 +12,7 @@
 
 namespace facet::reference {
 
-namespace {
-
-// Makes an RGBA context with a 24-bit depth buffer over a w × h image, calls draw() in it, and
-// returns the image.
-template <typename Draw>
-ImageRgba8 render(int width, int height, Draw&& draw) {
+ImageRgba8 render_in_osmesa(int width, int height, const std::function<void()>& draw) {
   // llvmpipe rasterizes on the calling thread: the images do not depend on its threads, and the
   // sanitizers do not see Mesa's own synchronization.
   setenv("LP_NUM_THREADS", "0", 0);
@@ -29,13 +24,20 @@ ImageRgba8 render(int width, int height, Draw&& draw) {
     throw Error(ErrorKind::kIo, "osmesa: cannot make the context current");
   }
   glViewport(0, 0, width, height);
-  draw();
-  glFinish();
+  try {
+    draw();
+    glFinish();
+  } catch (...) {
+    OSMesaDestroyContext(ctx);
+    throw;
+  }
   ImageRgba8 out(width, height);
   std::memcpy(out.data(), buffer.data(), buffer.size());  // OSMesa's row 0 is the bottom row
   OSMesaDestroyContext(ctx);
   return out;
 }
+
+namespace {
 
 void load(GLenum mode, const glm::mat4& m) {
   glMatrixMode(mode);
@@ -46,7 +48,7 @@ void load(GLenum mode, const glm::mat4& m) {
 
 ImageRgba8 osmesa_triangles(int width, int height, std::span<const OsmesaVertex> v,
                             glm::vec4 clear_color, const OsmesaOptions& options) {
-  return render(width, height, [&] {
+  return render_in_osmesa(width, height, [&] {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glOrtho(0, width, 0, height, -1, 1);
@@ -76,7 +78,7 @@ ImageRgba8 osmesa_triangles(int width, int height, std::span<const OsmesaVertex>
 
 ImageRgba8 osmesa_lit(int width, int height, const OsmesaLitScene& scene, glm::vec4 clear_color) {
   if (scene.lights.size() > 8) throw Error(ErrorKind::kInvalidArgument, "osmesa: at most 8 lights");
-  return render(width, height, [&] {
+  return render_in_osmesa(width, height, [&] {
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);
     glEnable(GL_NORMALIZE);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 
@@ -48,9 +49,30 @@ struct OsmesaLitScene {
   std::optional<shading::Fog> fog;  // GL_FOG with GL_FOG_HINT GL_NICEST
 };
 
+// Facet's lighting equation (lighting.hpp: directional, point and spot lights, either reflection
+// model, a local or infinite viewer) per fragment as a GLSL 1.20 program, made current in the
+// calling thread's OSMesa context, with vertex attribute 0 the positions and 1 the normals.
+struct OsmesaPhongInputs {
+  const void* positions = nullptr;
+  int position_stride = 0;  // bytes; 0: tightly packed vec3s
+  const void* normals = nullptr;
+  int normal_stride = 0;
+  glm::mat4 projection{1}, modelview{1};
+  glm::mat3 normal_matrix{1};
+  shading::SurfaceLighting lighting;  // 1 to 8 lights
+};
+void use_osmesa_phong(const OsmesaPhongInputs& inputs);
+
+// Makes an RGBA context with a 24-bit depth buffer over a w × h image (llvmpipe on the calling
+// thread), calls draw() in it and returns the image. Throws Error (kIo) when no context can be
+// made.
+ImageRgba8 render_in_osmesa(int width, int height, const std::function<void()>& draw);
+
 // Throw Error (kIo) when no OSMesa context can be made.
 ImageRgba8 osmesa_triangles(int width, int height, std::span<const OsmesaVertex> vertices,
                             glm::vec4 clear_color, const OsmesaOptions& options = {});
 ImageRgba8 osmesa_lit(int width, int height, const OsmesaLitScene& scene, glm::vec4 clear_color);
+// The same scene through the GLSL program above (fog is not applied).
+ImageRgba8 osmesa_phong(int width, int height, const OsmesaLitScene& scene, glm::vec4 clear_color);
 
 }  // namespace facet::reference

@@ -208,6 +208,52 @@ TEST(LitShaders, PhongFogsByTheFragmentsEyeDepth) {
   }
 }
 
+TEST(LitShaders, PhongGivesTheSameImageInFourAndEightLanes) {
+  // Eight lanes where the processor has AVX2, four without: the same operations in every lane,
+  // so the same pixels. (Without AVX2 both images come from four lanes.)
+  const geom::Mesh mesh = sphere_and_floor();
+  for (const Case& c : cases()) {
+    const LitUniforms u = uniforms_for(c);
+    const ImageRgba8 wide = facet_image(mesh, u, ShadingMode::kPhong);
+    simd::avx2_disabled() = true;
+    const ImageRgba8 narrow = facet_image(mesh, u, ShadingMode::kPhong);
+    simd::avx2_disabled() = false;
+    ASSERT_EQ(wide.pixel_count(), narrow.pixel_count());
+    for (std::size_t i = 0; i < wide.pixel_count(); ++i)
+      ASSERT_EQ(wide.pixels()[i], narrow.pixels()[i]) << i;
+  }
+}
+
+TEST(LitShaders, PhongMatchesTheSameEquationInGlslThroughMesa) {
+  // The reference evaluates lighting.hpp's equation per fragment in a GLSL program on llvmpipe:
+  // within 2/255 per channel on at least 99% of the covered pixels, for every case (directional,
+  // attenuated point with a local viewer, spot and fill) and with Phong's reflection model too.
+  const geom::Mesh mesh = sphere_and_floor();
+  std::vector<Case> all = cases();
+  Case phong = all[1];
+  phong.model.reflection = ReflectionModel::kPhong;
+  all.push_back(phong);
+  int index = 0;
+  for (const Case& c : all) {
+    const LitUniforms u = uniforms_for(c);
+    reference::OsmesaLitScene scene;
+    scene.positions = mesh.positions;
+    scene.normals = mesh.normals;
+    scene.indices = mesh.indices;
+    scene.projection = u.projection;
+    scene.modelview = u.modelview;
+    scene.lights = u.lights;
+    scene.material = u.front;
+    scene.model = u.model;
+    const ImageRgba8 mesa = reference::osmesa_phong(kSize, kSize, scene, {0, 0, 0, 1});
+    int covered = 0;
+    EXPECT_GE(agreement(facet_image(mesh, u, ShadingMode::kPhong), mesa, 2, &covered), 0.99)
+        << "case " << index;
+    EXPECT_GT(covered, kSize * kSize / 4) << "case " << index;
+    ++index;
+  }
+}
+
 TEST(LitShaders, PhongPutsHighlightsInsideLargeTriangles) {
   // One large square lit by a point light just above its centre, seen head-on: Gouraud shading
   // of its four corners misses the highlight in the middle; Phong shading has it there.

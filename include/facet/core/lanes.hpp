@@ -1,10 +1,13 @@
-// Lanes: arithmetic on four floats at once, for shaders that run over a batch of fragments.
+// Lanes: arithmetic on four or eight floats at once, for shaders that run over a batch of
+// fragments.
 //
-// `F4` and `I4` are the compilers' vector extensions (GCC and Clang): +, −, ×, ÷ and
-// comparisons work lane by lane, a comparison giving −1 (all bits) where it holds and 0 where
-// not. The helpers below have scalar overloads too, so one template serves a single fragment
-// (T = float) and a batch (T = F4) with the same sequence of IEEE operations in every lane; that
-// is what keeps a batch's results identical to the single fragment's.
+// `F4`/`I4` (SSE's width) and `F8`/`I8` (AVX's) are the compilers' vector extensions (GCC and
+// Clang): +, −, ×, ÷ and comparisons work lane by lane, a comparison giving −1 (all bits) where
+// it holds and 0 where not. The helpers below have scalar overloads too, so one template serves
+// a single fragment (T = float) and a batch (T = F4 or F8) with the same sequence of IEEE
+// operations in every lane; that is what keeps a batch's results identical to the single
+// fragment's, whatever the width. (No fused multiply-adds: code for the wider lanes is compiled
+// for AVX2 without FMA, see kAvx2.)
 //
 // pow, exp2 and log2 are polynomial approximations accurate to a few units in the sixth
 // significant digit (far below 1/255), the precision GLSL asks of its built-ins.
@@ -13,11 +16,18 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include <glm/vec3.hpp>
 
-#if defined(__SSE__)
+#if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
+#define FACET_SIMD_X86 1
+// Code for eight lanes: functions with this attribute run only where avx2() is true.
+#define FACET_TARGET_AVX2 [[gnu::target("avx2")]]
+#else
+#define FACET_SIMD_X86 0
+#define FACET_TARGET_AVX2
 #endif
 
 namespace facet::simd {
@@ -26,59 +36,94 @@ inline constexpr int kLanes = 4;
 
 using F4 = float __attribute__((vector_size(16)));
 using I4 = std::int32_t __attribute__((vector_size(16)));
+using F8 = float __attribute__((vector_size(32)));
+using I8 = std::int32_t __attribute__((vector_size(32)));
 
-// The boolean of a comparison: bool for floats, a lane mask for F4.
+// Set to keep to four lanes even where the processor has AVX2 (tests compare the two widths).
+inline bool& avx2_disabled() noexcept {
+  static bool disabled = false;
+  return disabled;
+}
+
+// Whether to run AVX2 code (eight lanes in one instruction): the processor has it (checked
+// once) and avx2_disabled() is false.
+inline bool avx2() noexcept {
+#if FACET_SIMD_X86
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has && !avx2_disabled();
+#else
+  return false;
+#endif
+}
+
+template <typename V>
+concept FloatLanes = std::is_same_v<V, F4> || std::is_same_v<V, F8>;
+
+// The boolean of a comparison: bool for floats, a lane mask for F4 and F8.
 template <typename T>
 using Mask = decltype(T{} < T{});
 
-inline F4 splat(float v) noexcept {
-  return F4{v, v, v, v};
-}
+template <typename T>
+inline constexpr int kWidth = sizeof(T) / sizeof(float);
 
 inline float select(bool m, float a, float b) noexcept {
   return m ? a : b;
 }
-inline F4 select(I4 m, F4 a, F4 b) noexcept {
-  return reinterpret_cast<F4>((reinterpret_cast<I4>(a) & m) | (reinterpret_cast<I4>(b) & ~m));
+template <FloatLanes V>
+V select(Mask<V> m, V a, V b) noexcept {
+  using I = Mask<V>;
+  return reinterpret_cast<V>((reinterpret_cast<I>(a) & m) | (reinterpret_cast<I>(b) & ~m));
 }
 
 inline float max(float a, float b) noexcept {
   return a > b ? a : b;
 }
-inline F4 max(F4 a, F4 b) noexcept {
+template <FloatLanes V>
+V max(V a, V b) noexcept {
   return select(a > b, a, b);
 }
 inline float min(float a, float b) noexcept {
   return a < b ? a : b;
 }
-inline F4 min(F4 a, F4 b) noexcept {
+template <FloatLanes V>
+V min(V a, V b) noexcept {
   return select(a < b, a, b);
 }
-inline float clamp01(float v) noexcept {
-  return min(max(v, 0.0f), 1.0f);
-}
-inline F4 clamp01(F4 v) noexcept {
-  return min(max(v, splat(0)), splat(1));
+template <typename T>
+T clamp01(T v) noexcept {
+  return min(max(v, T{}), T{} + 1.0f);
 }
 
 inline float sqrt(float v) noexcept {
   return std::sqrt(v);
 }
 inline F4 sqrt(F4 v) noexcept {
-#if defined(__SSE__)
+#if FACET_SIMD_X86
   return reinterpret_cast<F4>(_mm_sqrt_ps(reinterpret_cast<__m128>(v)));
 #else
   return F4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
 #endif
 }
+#if FACET_SIMD_X86
+FACET_TARGET_AVX2 inline F8 sqrt(F8 v) noexcept {
+  return reinterpret_cast<F8>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));
+}
+#else
+inline F8 sqrt(F8 v) noexcept {  // no AVX: per lane
+  F8 r;
+  for (int i = 0; i < 8; ++i) r[i] = std::sqrt(v[i]);
+  return r;
+}
+#endif
 
 namespace detail {
 
 inline std::int32_t bits(float v) noexcept {
   return std::bit_cast<std::int32_t>(v);
 }
-inline I4 bits(F4 v) noexcept {
-  return reinterpret_cast<I4>(v);
+template <FloatLanes V>
+Mask<V> bits(V v) noexcept {
+  return reinterpret_cast<Mask<V>>(v);
 }
 inline float from_bits(std::int32_t v) noexcept {
   return std::bit_cast<float>(v);
@@ -86,21 +131,25 @@ inline float from_bits(std::int32_t v) noexcept {
 inline F4 from_bits(I4 v) noexcept {
   return reinterpret_cast<F4>(v);
 }
+FACET_TARGET_AVX2 inline F8 from_bits(I8 v) noexcept {
+  return reinterpret_cast<F8>(v);
+}
+inline std::int32_t truncate(float v) noexcept {
+  return static_cast<std::int32_t>(v);
+}
+template <FloatLanes V>
+Mask<V> truncate(V v) noexcept {
+  return __builtin_convertvector(v, Mask<V>);
+}
 inline float to_float(std::int32_t v) noexcept {
   return static_cast<float>(v);
 }
 inline F4 to_float(I4 v) noexcept {
   return __builtin_convertvector(v, F4);
 }
-inline std::int32_t truncate(float v) noexcept {
-  return static_cast<std::int32_t>(v);
+FACET_TARGET_AVX2 inline F8 to_float(I8 v) noexcept {
+  return __builtin_convertvector(v, F8);
 }
-inline I4 truncate(F4 v) noexcept {
-  return __builtin_convertvector(v, I4);
-}
-
-}  // namespace detail
-
 // 1 where the mask holds, 0 elsewhere, as integers.
 inline std::int32_t one_where(bool m) noexcept {
   return m ? 1 : 0;
@@ -108,6 +157,11 @@ inline std::int32_t one_where(bool m) noexcept {
 inline I4 one_where(I4 m) noexcept {
   return -m;
 }
+FACET_TARGET_AVX2 inline I8 one_where(I8 m) noexcept {
+  return -m;
+}
+
+}  // namespace detail
 
 // log2 of a positive, finite, normal x: x = m·2^e with m in [√½, √2), then
 // log2 m = (2 / ln 2)·(s + s³/3 + s⁵/5 + s⁷/7 + s⁹/9), s = (m − 1) / (m + 1), |s| ≤ 0.172.
@@ -117,7 +171,7 @@ T log2(T x) noexcept {
   T m = detail::from_bits((b & 0x007FFFFF) | 0x3F800000);  // [1, 2)
   const auto big = m > 1.41421356f;
   m = select(big, m * 0.5f, m);
-  const T e = detail::to_float((b >> 23) - 127 + one_where(big));
+  const T e = detail::to_float((b >> 23) - 127 + detail::one_where(big));
   const T s = (m - 1.0f) / (m + 1.0f);
   const T s2 = s * s;
   const T series =

@@ -2,6 +2,8 @@
 // and the comparison functions of the depth (and stencil) tests.
 #pragma once
 
+#include <type_traits>
+
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -30,6 +32,32 @@ inline bool compare(CompareFunc f, float incoming, float stored) noexcept {
       return true;
   }
   return false;
+}
+
+// Calls f(std::integral_constant<CompareFunc, F>) for the function F = func, so that a loop
+// compiled inside f compares without a switch per fragment (compare(F, …) folds).
+template <typename Fn>
+decltype(auto) with_compare(CompareFunc func, Fn&& f) {
+  using C = CompareFunc;
+  switch (func) {
+    case C::kNever:
+      return f(std::integral_constant<C, C::kNever>{});
+    case C::kLess:
+      return f(std::integral_constant<C, C::kLess>{});
+    case C::kEqual:
+      return f(std::integral_constant<C, C::kEqual>{});
+    case C::kLessEqual:
+      return f(std::integral_constant<C, C::kLessEqual>{});
+    case C::kGreater:
+      return f(std::integral_constant<C, C::kGreater>{});
+    case C::kNotEqual:
+      return f(std::integral_constant<C, C::kNotEqual>{});
+    case C::kGreaterEqual:
+      return f(std::integral_constant<C, C::kGreaterEqual>{});
+    case C::kAlways:
+      break;
+  }
+  return f(std::integral_constant<C, C::kAlways>{});
 }
 
 // The factor as an RGBA weight, given source s, destination d and the constant colour c.

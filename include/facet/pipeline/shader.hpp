@@ -100,7 +100,7 @@ void reset_output(FragmentColors<M>& out) noexcept {
 // batches of those that pass, which lets it work on several fragments with SIMD lanes. Its
 // results must equal operator()'s for each fragment alone (the simplest way: operator() shades
 // a batch of one).
-inline constexpr int kFragmentBatch = 4;
+inline constexpr int kFragmentBatch = 8;
 
 template <typename FS, int N>
 concept BatchFragmentShader = requires(const FS& fs, const Fragment<N>* f, glm::vec4* c) {

@@ -108,7 +108,8 @@ struct PhongVertexShader {
   }
 };
 
-// Lights batches of four fragments in SIMD lanes (pipeline::BatchFragmentShader); a single
+// Lights batches of fragments in SIMD lanes (pipeline::BatchFragmentShader), eight at a time
+// where the processor has AVX2 and four otherwise, with the same result either way; a single
 // fragment is a batch of one.
 struct PhongFragmentShader {
   const LitProgram* program;
