@@ -124,7 +124,9 @@ facet_add_test(facet_pipeline_tests
     pipeline/vertex_input_test.cpp
   LIBS facet::pipeline facet_osmesa_reference)
 
-facet_add_test(facet_geom_tests SOURCES geom/normals_test.cpp geom/obj_reader_test.cpp
+facet_add_test(facet_geom_tests SOURCES geom/bspline_test.cpp geom/curves_test.cpp
+  geom/normals_test.cpp
+  geom/obj_reader_test.cpp
   LIBS facet::geom facet::xform)
 facet_add_test(facet_shading_tests SOURCES shading/fog_test.cpp shading/lighting_test.cpp
   shading/lit_shaders_test.cpp
