@@ -24,7 +24,7 @@ build: configure
 
 run: build
 	@mkdir -p out
-	@$(FACET) render -o out/default.png
+	@$(FACET) render -o out/default.png --msaa 4
 
 test: build
 	@ctest --preset $(PRESET) -j $(JOBS)

@@ -1,6 +1,7 @@
 facet_add_module(geom
   SOURCES
     bezier.cpp
+    bezier_patch.cpp
     bspline.cpp
     builtin_meshes.cpp
     cubic_basis.cpp
@@ -8,4 +9,11 @@ facet_add_module(geom
     normals.cpp
     obj_reader.cpp
     polynomial_eval.cpp
+    teapot.cpp
   DEPS facet::core)
+
+# The teapot's patches, compiled in so that the default scene needs no file.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/teapot.bpt)
+file(READ ${PROJECT_SOURCE_DIR}/data/teapot.bpt FACET_TEAPOT_BPT)
+configure_file(teapot_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp @ONLY)
+target_sources(facet_geom PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp)

@@ -16,6 +16,10 @@ void Mesh::validate() const {
   if (!normals.empty() && normals.size() != positions.size())
     throw Error(ErrorKind::kInvalidArgument,
                 str_cat("mesh: ", normals.size(), " normals for ", positions.size(), " positions"));
+  if (!texcoords.empty() && texcoords.size() != positions.size())
+    throw Error(ErrorKind::kInvalidArgument,
+                str_cat("mesh: ", texcoords.size(), " texture coordinates for ", positions.size(),
+                        " positions"));
   if (indices.size() % 3 != 0)
     throw Error(ErrorKind::kInvalidArgument,
                 str_cat("mesh: ", indices.size(), " indices is not a whole number of triangles"));

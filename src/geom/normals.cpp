@@ -75,6 +75,7 @@ Mesh with_vertex_normals(const Mesh& mesh, NormalWeighting weighting, float crea
         out.positions.push_back(mesh.positions[v]);
         out.normals.push_back(n);
         if (!mesh.colors.empty()) out.colors.push_back(mesh.colors[v]);
+        if (!mesh.texcoords.empty()) out.texcoords.push_back(mesh.texcoords[v]);
       }
       out.indices[3 * f + k] = it->second;
     }

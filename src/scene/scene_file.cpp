@@ -15,6 +15,7 @@
 #include "facet/core/image_limits.hpp"
 #include "facet/geom/builtin_meshes.hpp"
 #include "facet/geom/obj_reader.hpp"
+#include "facet/geom/teapot.hpp"
 #include "facet/proc/sierpinski_gasket.hpp"
 
 namespace facet::scene {
@@ -194,17 +195,30 @@ std::shared_ptr<const geom::Mesh> Reader::mesh(const json& j, const std::string&
   if (j.contains("mesh")) {
     if (j.contains("positions")) fail(path, "give either \"mesh\" or \"positions\", not both");
     const json& spec = j["mesh"];
-    if (!spec.is_string()) fail(path + ".mesh", "expected a name (cube, gasket) or an OBJ file");
+    if (!spec.is_string())
+      fail(path + ".mesh", "expected a name (cube, gasket, sphere, teapot) or an OBJ file");
     const std::string what = spec.get<std::string>();
+    if (j.contains("tessellation") && what != "teapot")
+      fail(path + ".tessellation", "applies to the teapot only");
     if (what == "cube") return std::make_shared<const geom::Mesh>(geom::color_cube());
     if (what == "gasket") return std::make_shared<const geom::Mesh>(proc::sierpinski_gasket(4));
     if (what == "sphere") return std::make_shared<const geom::Mesh>(geom::uv_sphere(48, 24));
+    if (what == "teapot") {
+      int divisions = 12;
+      if (j.contains("tessellation")) {
+        divisions = static_cast<int>(number_in(j["tessellation"], path + ".tessellation", 1, 64));
+        if (divisions != j["tessellation"].get<double>())
+          fail(path + ".tessellation", "must be a whole number");
+      }
+      return std::make_shared<const geom::Mesh>(geom::teapot_mesh(divisions));
+    }
     const std::filesystem::path file = std::filesystem::path(base_) / what;
     auto& cached = files_[file.string()];
     if (!cached) cached = std::make_shared<const geom::Mesh>(geom::read_obj(file.string()));
     return cached;
   }
   if (!j.contains("positions")) fail(path, "needs \"mesh\" or \"positions\"");
+  if (j.contains("tessellation")) fail(path + ".tessellation", "applies to the teapot only");
   const json& pos = j["positions"];
   if (!pos.is_array()) fail(path + ".positions", "expected a list of [x, y, z]");
   for (std::size_t i = 0; i < pos.size(); ++i)
@@ -357,8 +371,8 @@ shading::Material Reader::material(const json& j, const std::string& path) const
 
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
   only(j, path,
-       {"name", "mesh", "positions", "colors", "indices", "transform", "matrix", "color", "shading",
-        "material", "lights", "children"});
+       {"name", "mesh", "tessellation", "positions", "colors", "indices", "transform", "matrix",
+        "color", "shading", "material", "lights", "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");

@@ -29,7 +29,11 @@ TEST(Render, DefaultSceneSceneFilesAndModels) {
   const std::string out = dir.file("default.png");
   const nlohmann::json d = json_of({"render", "-o", out, "--size", "96x54", "--threads", "1"});
   EXPECT_EQ(d["width"], 96);
-  EXPECT_EQ(d["objects"], 2);
+  EXPECT_EQ(d["objects"], 3);  // the teapot, its shadow and the ground
+  // `facet render teapot` is the same scene, at a chosen tessellation.
+  const nlohmann::json t = json_of(
+      {"render", "teapot", "-o", dir.file("teapot.png"), "--size", "96x54", "--tessellation", "3"});
+  EXPECT_EQ(t["objects"], 3);
   EXPECT_EQ(read_image_info(out).height, 54);
   // Multisampling smooths edges but leaves interiors alone.
   const std::string smooth = dir.file("smooth.png");
@@ -70,6 +74,7 @@ TEST(Render, BadInputIsReportedAndWritesNothing) {
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--size", "100000x10"}), kExitUsage);
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--threads", "-5"}), kExitUsage);
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--msaa", "2"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "teapot", "-o", out, "--tessellation", "0"}), kExitUsage);
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--dither", "bayer3"}, &err), kExitUsage);
   EXPECT_NE(err.find("--dither"), std::string::npos) << err;
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--levels", "1"}), kExitUsage);

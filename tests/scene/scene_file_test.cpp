@@ -158,6 +158,21 @@ TEST(SceneFile, LightsMaterialsAndShading) {
   EXPECT_EQ(s.objects[2].shading, Shading::kGouraud);
 }
 
+TEST(SceneFile, TheTeapot) {
+  const Scene s = parse_scene(R"({"objects": [{"mesh": "teapot", "tessellation": 4},
+                                               {"mesh": "teapot"}]})",
+                              "s.json", ".");
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].mesh->positions.size(), 32u * 25);
+  EXPECT_EQ(s.objects[1].mesh->positions.size(), 32u * 169);  // 12 divisions by default
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "teapot", "tessellation": 2.5}]})"),
+            "s.json: objects[0].tessellation: must be a whole number");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "teapot", "tessellation": 65}]})"),
+            "s.json: objects[0].tessellation: must be in [1, 64]");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "tessellation": 4}]})"),
+            "s.json: objects[0].tessellation: applies to the teapot only");
+}
+
 TEST(SceneFile, FogAndNodeLights) {
   const Scene s = parse_scene(R"({
     "fog": {"mode": "exp2", "color": [0.5, 0.6, 0.7], "density": 0.25},

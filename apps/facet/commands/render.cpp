@@ -49,6 +49,7 @@ void add_render_command(CLI::App& app, Context& context) {
     int threads = -1;
     int msaa = 1;
     std::string shading;
+    int tessellation = 12;
     bool srgb = false;
     double gamma = 0;
     std::string dither;
@@ -58,8 +59,8 @@ void add_render_command(CLI::App& app, Context& context) {
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("render", "Render a 3D scene (JSON) or an OBJ model");
   cmd->add_option("input", options->input,
-                  "a scene file (.json, docs/scene-format.md) or a model (.obj); default: the "
-                  "built-in scene (the colour cube and the Sierpinski gasket)");
+                  "a scene file (.json, docs/scene-format.md), a model (.obj), or teapot; default: "
+                  "the built-in scene (the Utah teapot)");
   cmd->add_option("-o,--output", options->output,
                   "output image (.png, .ppm, .pgm); default INPUT with .png, or default.png");
   cmd->add_option("--size", options->size, "image size WIDTHxHEIGHT (overrides the scene's)");
@@ -68,6 +69,8 @@ void add_render_command(CLI::App& app, Context& context) {
   cmd->add_option("--msaa", options->msaa, "samples per pixel: 1 (default), 4 or 8");
   cmd->add_option("--shading", options->shading,
                   "shade every object unlit, flat, gouraud or phong (default: as the scene says)");
+  cmd->add_option("--tessellation", options->tessellation,
+                  "divisions per side of each teapot patch, 1 to 64 (default 12)");
   cmd->add_flag("--srgb", options->srgb, "encode the linear colours with the sRGB curve");
   cmd->add_option("--gamma", options->gamma, "encode the linear colours with v^(1/GAMMA)");
   cmd->add_option("--dither", options->dither,
@@ -85,11 +88,12 @@ void add_render_command(CLI::App& app, Context& context) {
         throw_invalid_argument("--msaa", options->msaa, "must be 1, 4 or 8");
       std::string output = options->output;
       if (output.empty()) {
-        output = options->input.empty() ? "default.png"
-                                        : std::filesystem::path(options->input)
-                                              .filename()
-                                              .replace_extension(".png")
-                                              .string();
+        output = options->input.empty()       ? "default.png"
+                 : options->input == "teapot" ? "teapot.png"
+                                              : std::filesystem::path(options->input)
+                                                    .filename()
+                                                    .replace_extension(".png")
+                                                    .string();
       }
       format_for_path(output);  // fail on a bad extension before rendering
       std::optional<scene::Shading> shading;
@@ -115,8 +119,11 @@ void add_render_command(CLI::App& app, Context& context) {
       if (!options->size.empty()) size = parse_size(options->size, "--size");
       scene::Scene s;
       const std::string ext = std::filesystem::path(options->input).extension().string();
-      if (options->input.empty()) {
-        s = size ? scene::default_scene(size->width, size->height) : scene::default_scene();
+      if (options->tessellation < 1 || options->tessellation > 64)
+        throw_invalid_argument("--tessellation", options->tessellation, "must be in [1, 64]");
+      if (options->input.empty() || options->input == "teapot") {
+        s = scene::default_scene(size ? size->width : 960, size ? size->height : 540,
+                                 options->tessellation);
       } else if (ext == ".obj" || ext == ".OBJ") {
         auto mesh = std::make_shared<const geom::Mesh>(geom::read_obj(options->input));
         mesh->validate();

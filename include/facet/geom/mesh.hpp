@@ -1,10 +1,11 @@
-// Mesh — an indexed triangle mesh: positions, optional per-vertex colours and normals, and three
-// indices per triangle.
+// Mesh — an indexed triangle mesh: positions, optional per-vertex colours, normals and texture
+// coordinates, and three indices per triangle.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -16,8 +17,9 @@ struct Bounds3 {
 
 struct Mesh {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec4> colors;   // empty, or one per position
-  std::vector<glm::vec3> normals;  // empty, or one per position
+  std::vector<glm::vec4> colors;     // empty, or one per position
+  std::vector<glm::vec3> normals;    // empty, or one per position
+  std::vector<glm::vec2> texcoords;  // empty, or one per position
   std::vector<std::uint32_t> indices;
 
   std::size_t triangle_count() const noexcept { return indices.size() / 3; }

@@ -64,9 +64,11 @@ struct Scene {
 // left front, a dimmer fill from the right and a rim light from behind, all fixed to the camera.
 std::vector<SceneLight> default_lights();
 
-// The default scene of `facet render` and `make run`: the colour cube of the texts, turned to
-// show three faces, beside the 3D Sierpinski gasket.
-Scene default_scene(int width = 960, int height = 540);
+// The default scene of `facet render` and `make run`: the Utah teapot, Phong shaded in a glazed
+// red, on a grey ground plane that fades into the background with distance (linear fog), under
+// a key, a fill and a rim light, with the key light's projected shadow; the teapot tessellated with
+// `teapot_divisions` per patch side (geom::teapot_mesh).
+Scene default_scene(int width = 960, int height = 540, int teapot_divisions = 12);
 
 // A scene that frames a model: a perspective camera looking at its bounding box's centre from
 // the front and a little above, at a distance that fits the box in view; the model Gouraud
