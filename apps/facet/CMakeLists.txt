@@ -15,6 +15,7 @@ add_library(facet_cli STATIC
   commands/matrix_text.cpp
   commands/trace_clip.cpp
   commands/trace_color.cpp
+  commands/trace_curves.cpp
   commands/trace_project.cpp
   commands/trace_raster.cpp
   commands/trace_transform.cpp

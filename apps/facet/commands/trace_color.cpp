@@ -98,6 +98,7 @@ void add_trace_command(CLI::App& app, Context& context) {
   add_trace_view(*trace, context);
   add_trace_clip(*trace, context);
   add_trace_raster(*trace, context);
+  add_trace_curves(*trace, context);
 }
 
 }  // namespace facet::cli
