@@ -4,11 +4,14 @@ facet_add_module(geom
     bezier_patch.cpp
     bspline.cpp
     builtin_meshes.cpp
+    continuity.cpp
     cubic_basis.cpp
+    interpolating_splines.cpp
     mesh.cpp
     normals.cpp
     obj_reader.cpp
     polynomial_eval.cpp
+    subdivision_curves.cpp
     teapot.cpp
   DEPS facet::core)
 
