@@ -46,6 +46,7 @@ Scene default_scene(int width, int height, int teapot_divisions) {
   // (xform::projected_shadow), a hair above it, in the ground's unlit colour.
   Object shadow = teapot;
   shadow.shading = Shading::kUnlit;
+  shadow.keep_shading = true;
   shadow.color = {0.19f, 0.2f, 0.23f, 1};
   shadow.model = glm::mat4(xform::projected_shadow({0, 1, 0, -0.004}, glm::dvec4(key.position)));
   s.objects.push_back(shadow);

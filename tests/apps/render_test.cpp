@@ -34,6 +34,12 @@ TEST(Render, DefaultSceneSceneFilesAndModels) {
   const nlohmann::json t = json_of(
       {"render", "teapot", "-o", dir.file("teapot.png"), "--size", "96x54", "--tessellation", "3"});
   EXPECT_EQ(t["objects"], 3);
+  // --shading changes the teapot and the ground, not the shadow, which stays unlit.
+  json_of({"render", "teapot", "-o", dir.file("flat.png"), "--size", "96x54", "--tessellation", "3",
+           "--shading", "flat"});
+  const scene::Scene teapot = scene::default_scene(96, 54, 3);
+  ASSERT_TRUE(teapot.objects[1].keep_shading);
+  EXPECT_EQ(teapot.objects[1].shading, scene::Shading::kUnlit);
   EXPECT_EQ(read_image_info(out).height, 54);
   // Multisampling smooths edges but leaves interiors alone.
   const std::string smooth = dir.file("smooth.png");

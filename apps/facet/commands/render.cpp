@@ -133,7 +133,9 @@ void add_render_command(CLI::App& app, Context& context) {
                                                    : scene::SizeOverride{});
       }
       if (shading) {
-        for (scene::Object& o : s.objects) o.shading = *shading;
+        for (scene::Object& o : s.objects) {
+          if (!o.keep_shading) o.shading = *shading;
+        }
       }
       ImageRgba8 image = scene::render_scene(s, render);
       AnyImage written;

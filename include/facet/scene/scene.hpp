@@ -36,6 +36,7 @@ struct Object {
   glm::vec4 color{1, 1, 1, 1};  // multiplies the vertex colours (white when the mesh has none)
   Shading shading = Shading::kUnlit;
   shading::Material material;  // for lit shading
+  bool keep_shading = false;   // overrides of every object's shading leave it (a shadow)
 
   // Drawn after the opaque objects, blended, without depth writes: a lit object whose material's
   // alpha is below 1, an unlit one whose colour's or vertex colours' alpha is.
