@@ -3,6 +3,7 @@
 // renderer (any thread count) and the reference rasterizer.
 #include "facet/pipeline/renderer.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -138,9 +139,10 @@ TEST(Renderer, TiledAndReferenceImagesAreIdentical) {
   }
 }
 
-// A shader that shades batches too, counting them; a batch's colours are the single fragments'.
+// A shader that shades batches too, counting them (from every tile's thread); a batch's colours
+// are the single fragments'.
 struct BatchedColor {
-  int* batches;
+  std::atomic<int>* batches;
   bool operator()(const Fragment<4>& f, glm::vec4& color) const {
     return testing::vertex_color(f, color);
   }
@@ -167,7 +169,7 @@ TEST(Renderer, BatchedShadingGivesTheSameImage) {
                    {c(rng), c(rng), c(rng), 0.5f + 0.5f * c(rng)}});
     }
   }
-  auto render = [&](bool batched, bool stencil, int* batches) {
+  auto render = [&](bool batched, bool stencil, std::atomic<int>* batches) {
     Framebuffer fb(157, 101);
     fb.clear_color({0.1f, 0.1f, 0.1f, 1});
     fb.clear_depth(1);
@@ -184,15 +186,15 @@ TEST(Renderer, BatchedShadingGivesTheSameImage) {
       r.draw(fb, call, pass_through, vertex_color);
     return fb;
   };
-  int batches = 0;
+  std::atomic<int> batches = 0;
   const Framebuffer one = render(false, false, nullptr);
   const Framebuffer batched = render(true, false, &batches);
-  EXPECT_GT(batches, 1000);
+  EXPECT_GT(batches.load(), 1000);
   EXPECT_TRUE(compare(batched.color(), one.color()).identical());
   EXPECT_TRUE(compare(batched.depth(), one.depth()).identical());
   batches = 0;
   const Framebuffer stencilled = render(true, true, &batches);
-  EXPECT_EQ(batches, 0);
+  EXPECT_EQ(batches.load(), 0);
   EXPECT_TRUE(compare(stencilled.color(), one.color()).identical());
 }
 
