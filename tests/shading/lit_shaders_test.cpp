@@ -61,7 +61,8 @@ ImageRgba8 facet_image(const geom::Mesh& mesh, const LitUniforms& u, ShadingMode
   return fb.color();
 }
 
-ImageRgba8 mesa_image(const geom::Mesh& mesh, const LitUniforms& u, bool flat) {
+// The mesh under the uniforms, as Mesa's reference renderers take it (spans into mesh and u).
+reference::OsmesaLitScene mesa_scene(const geom::Mesh& mesh, const LitUniforms& u, bool flat) {
   reference::OsmesaLitScene scene;
   scene.positions = mesh.positions;
   scene.normals = mesh.normals;
@@ -73,7 +74,11 @@ ImageRgba8 mesa_image(const geom::Mesh& mesh, const LitUniforms& u, bool flat) {
   scene.model = u.model;
   scene.flat = flat;
   scene.fog = u.fog;
-  return reference::osmesa_lit(kSize, kSize, scene, {0, 0, 0, 1});
+  return scene;
+}
+
+ImageRgba8 mesa_image(const geom::Mesh& mesh, const LitUniforms& u, bool flat) {
+  return reference::osmesa_lit(kSize, kSize, mesa_scene(mesh, u, flat), {0, 0, 0, 1});
 }
 
 // The share of covered pixels (not black in either image) whose channels differ by at most
@@ -236,16 +241,8 @@ TEST(LitShaders, PhongMatchesTheSameEquationInGlslThroughMesa) {
   int index = 0;
   for (const Case& c : all) {
     const LitUniforms u = uniforms_for(c);
-    reference::OsmesaLitScene scene;
-    scene.positions = mesh.positions;
-    scene.normals = mesh.normals;
-    scene.indices = mesh.indices;
-    scene.projection = u.projection;
-    scene.modelview = u.modelview;
-    scene.lights = u.lights;
-    scene.material = u.front;
-    scene.model = u.model;
-    const ImageRgba8 mesa = reference::osmesa_phong(kSize, kSize, scene, {0, 0, 0, 1});
+    const ImageRgba8 mesa =
+        reference::osmesa_phong(kSize, kSize, mesa_scene(mesh, u, false), {0, 0, 0, 1});
     int covered = 0;
     EXPECT_GE(agreement(facet_image(mesh, u, ShadingMode::kPhong), mesa, 2, &covered), 0.99)
         << "case " << index;
