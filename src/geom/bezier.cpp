@@ -23,18 +23,30 @@ double distance_to_segment(glm::dvec3 x, glm::dvec3 a, glm::dvec3 b) {
   return glm::length(x - (a + t * ab));
 }
 
-void flatten_into(std::span<const glm::dvec3> p, double tolerance, int depth,
+glm::dvec3 projected(const glm::dvec4& h) {
+  return glm::dvec3(h) / h.w;
+}
+
+// Recursive subdivision at ½ in homogeneous coordinates until the projected control polygon lies
+// within `tolerance` of its chord.
+void flatten_into(std::span<const glm::dvec4> h, double tolerance, int depth,
                   std::vector<glm::dvec3>& out) {
+  const glm::dvec3 a = projected(h.front()), b = projected(h.back());
   double worst = 0;
-  for (std::size_t k = 1; k + 1 < p.size(); ++k)
-    worst = std::max(worst, distance_to_segment(p[k], p.front(), p.back()));
+  for (std::size_t k = 1; k + 1 < h.size(); ++k)
+    worst = std::max(worst, distance_to_segment(projected(h[k]), a, b));
   if (worst <= tolerance || depth == 16) {
-    out.push_back(p.back());
+    out.push_back(b);
     return;
   }
-  const BezierSplit halves = split_bezier(p, 0.5);
-  flatten_into(halves.left, tolerance, depth + 1, out);
-  flatten_into(halves.right, tolerance, depth + 1, out);
+  std::vector<glm::dvec4> row(h.begin(), h.end()), left, right(h.size());
+  for (std::size_t r = 0; r < h.size(); ++r) {
+    left.push_back(row.front());
+    right[h.size() - 1 - r] = row[h.size() - 1 - r];
+    for (std::size_t k = 0; k + 1 < row.size() - r; ++k) row[k] = 0.5 * (row[k] + row[k + 1]);
+  }
+  flatten_into(left, tolerance, depth + 1, out);
+  flatten_into(right, tolerance, depth + 1, out);
 }
 
 }  // namespace
@@ -123,9 +135,19 @@ std::vector<glm::dvec3> elevate_degree(std::span<const glm::dvec3> p) {
 
 std::vector<glm::dvec3> flatten_bezier(std::span<const glm::dvec3> p, double tolerance) {
   require_points(p, "bezier flattening");
+  std::vector<glm::dvec4> h;
+  for (const glm::dvec3& q : p) h.emplace_back(q, 1.0);
+  return flatten_rational_bezier(h, tolerance);
+}
+
+std::vector<glm::dvec3> flatten_rational_bezier(std::span<const glm::dvec4> h, double tolerance) {
+  if (h.empty()) throw Error(ErrorKind::kInvalidArgument, "bezier flattening: no control points");
   if (!(tolerance > 0)) throw_invalid_argument("tolerance", tolerance, "must be positive");
-  std::vector<glm::dvec3> out{p.front()};
-  flatten_into(p, tolerance, 0, out);
+  for (const glm::dvec4& q : h) {
+    if (!(q.w > 0)) throw_invalid_argument("weight", q.w, "must be positive");
+  }
+  std::vector<glm::dvec3> out{projected(h.front())};
+  flatten_into(h, tolerance, 0, out);
   return out;
 }
 

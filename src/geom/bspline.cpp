@@ -7,6 +7,7 @@
 #include <glm/vec4.hpp>
 
 #include "facet/core/error.hpp"
+#include "facet/geom/bezier.hpp"
 
 namespace facet::geom {
 namespace {
@@ -165,6 +166,42 @@ BSpline insert_knot(const BSpline& c, double u) {
   for (const glm::dvec4& h : q) {
     out.points.push_back(glm::dvec3(h) / h.w);
     if (!c.weights.empty()) out.weights.push_back(h.w);
+  }
+  return out;
+}
+
+std::vector<std::vector<glm::dvec4>> bezier_segments(const BSpline& curve) {
+  curve.validate();
+  const int p = curve.degree;
+  BSpline c = curve;
+  const auto multiplicity = [&](double u) {
+    return static_cast<int>(std::count(c.knots.begin(), c.knots.end(), u));
+  };
+  std::vector<double> distinct;
+  for (std::size_t i = static_cast<std::size_t>(p); i <= c.points.size(); ++i) {
+    if (distinct.empty() || c.knots[i] != distinct.back()) distinct.push_back(c.knots[i]);
+  }
+  for (double u : distinct) {
+    while (multiplicity(u) < p) c = insert_knot(c, u);
+  }
+  std::vector<std::vector<glm::dvec4>> segments;
+  const std::size_t n = c.points.size();
+  for (std::size_t i = static_cast<std::size_t>(p); i < n; ++i) {
+    if (!(c.knots[i] < c.knots[i + 1])) continue;
+    std::vector<glm::dvec4>& s = segments.emplace_back();
+    for (std::size_t k = i - static_cast<std::size_t>(p); k <= i; ++k) {
+      const double w = c.weights.empty() ? 1.0 : c.weights[k];
+      s.emplace_back(c.points[k] * w, w);
+    }
+  }
+  return segments;
+}
+
+std::vector<glm::dvec3> flatten_bspline(const BSpline& curve, double tolerance) {
+  std::vector<glm::dvec3> out;
+  for (const std::vector<glm::dvec4>& segment : bezier_segments(curve)) {
+    const std::vector<glm::dvec3> part = flatten_rational_bezier(segment, tolerance);
+    out.insert(out.end(), part.begin() + (out.empty() ? 0 : 1), part.end());
   }
   return out;
 }

@@ -1,5 +1,6 @@
 // `facet draw`: the language's commands against the raster and clip modules they reach, errors
 // with line numbers, and the golden pictures of examples/draw.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -11,6 +12,9 @@
 #include "facet/core/error.hpp"
 #include "facet/core/image_compare.hpp"
 #include "facet/core/image_file.hpp"
+#include "facet/geom/bezier.hpp"
+#include "facet/geom/bspline.hpp"
+#include "facet/geom/interpolating_splines.hpp"
 #include "facet/raster/bresenham_line.hpp"
 #include "facet/raster/dda_line.hpp"
 #include "support/golden.hpp"
@@ -170,11 +174,85 @@ TEST(Draw, CommandLineWritesNothingOnError) {
             cli::kExitInput);
 }
 
+std::string polyline_command(const std::vector<glm::dvec3>& line) {
+  std::string s = "polyline";
+  char number[64];
+  for (const glm::dvec3& p : line) {
+    std::snprintf(number, sizeof number, " %.17g %.17g", p.x, p.y);
+    s += number;
+  }
+  return s + "\n";
+}
+
+// Every channel of every pixel within `tolerance` levels.
+void expect_same(const ImageRgba8& a, const ImageRgba8& b, int tolerance = 0) {
+  ASSERT_EQ(a.width(), b.width());
+  int worst = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      for (auto channel : {&Rgba8::r, &Rgba8::g, &Rgba8::b, &Rgba8::a})
+        worst = std::max(worst, std::abs(a(x, y).*channel - b(x, y).*channel));
+  EXPECT_LE(worst, tolerance);
+}
+
+// A curve command draws exactly the polyline the geom module flattens it to, with the current
+// stroke; the control polygon adds its own marks and leaves the stroke state alone.
+TEST(Draw, CurvesAreTheirFlattenedPolylines) {
+  const std::string head = "canvas 120 90 white\nwidth 3\nantialias on\ncolor navy\n";
+  const std::vector<glm::dvec3> p = {{10, 10, 0}, {30, 80, 0}, {90, 85, 0}, {110, 20, 0}};
+  expect_same(draw(head + "bezier 10 10 30 80 90 85 110 20\n"),
+              draw(head + polyline_command(geom::flatten_bezier(p, 0.2))));
+  expect_same(draw(head + "curve-tolerance 2\nbezier 10 10 30 80 90 85 110 20\n"),
+              draw(head + polyline_command(geom::flatten_bezier(p, 2))));
+  geom::BSpline c{3, geom::clamped_knots(4, 3), p, {}};
+  expect_same(draw(head + "bspline 10 10 30 80 90 85 110 20\n"),
+              draw(head + polyline_command(geom::flatten_bspline(c, 0.2))));
+  c.weights = {1, 3, 0.5, 1};
+  expect_same(draw(head + "nurbs knots \"0 0 0 0 1 1 1 1\" 10 10 1 30 80 3 90 85 0.5 110 20 1\n"),
+              draw(head + polyline_command(geom::flatten_bspline(c, 0.2))));
+  const auto segments = geom::catmull_rom(p);
+  std::vector<glm::dvec3> joined;
+  for (const auto& s : segments) {
+    const std::vector<glm::dvec3> part = geom::flatten_bezier(s, 0.2);
+    joined.insert(joined.end(), part.begin() + (joined.empty() ? 0 : 1), part.end());
+  }
+  expect_same(draw(head + "catmull-rom 10 10 30 80 90 85 110 20\n"),
+              draw(head + polyline_command(joined)));
+  // Hermite p0 = (10, 10), p1 = (110, 20), tangents 3(p1 − p0) of the Bezier curve above.
+  expect_same(draw(head + "hermite 10 10 60 210 110 20 60 -195\n"),
+              draw(head + "bezier 10 10 30 80 90 85 110 20\n"), 1);
+  // The control polygon: grey marks on the points, the curve's stroke unchanged afterwards.
+  const ImageRgba8 marked =
+      draw(head +
+           "control-polygon 0,200,0\nbezier 10 10 30 80 90 85 110 20\ncontrol-polygon off\n"
+           "line 5 45 115 45\n");
+  EXPECT_EQ(marked(30, 80), (Rgba8{0, 200, 0, 255}));
+  EXPECT_EQ(marked(90, 85), (Rgba8{0, 200, 0, 255}));
+  EXPECT_EQ(marked(60, 45), (Rgba8{0, 0, 128, 255}));  // still 3 wide, navy
+  EXPECT_EQ(marked(60, 44), (Rgba8{0, 0, 128, 255}));
+}
+
+TEST(Draw, CurveErrorsNameTheArgument) {
+  EXPECT_NE(error_of("canvas 9 9\nbspline 1 1 2 2 3 3")
+                .find("test.draw:2: bspline: degree 3 needs "
+                      "at least 4 points"),
+            std::string::npos);
+  EXPECT_NE(error_of("canvas 9 9\nnurbs knots \"0 1 x\" 1 1 1 2 2 1").find("'x' is not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of("canvas 9 9\nnurbs degree 1 1 1 1 2 2 -1").find("weight"), std::string::npos);
+  EXPECT_NE(error_of("canvas 9 9\nnurbs degree 1 knots \"0 1 2\" 1 1 1 2 2 1").find("knots"),
+            std::string::npos);
+  EXPECT_NE(error_of("canvas 9 9\ncurve-tolerance 0").find("[0.01, 100]"), std::string::npos);
+  EXPECT_NE(error_of("canvas 9 9\nhermite 1 1 2 2 3 3").find("at least 2"), std::string::npos);
+  EXPECT_NE(error_of("canvas 9 9\ncardinal 2 1 1 2 2").find("[-1, 1]"), std::string::npos);
+  EXPECT_NE(error_of("canvas 9 9\nbezier 1 1").find("at least 2 points"), std::string::npos);
+}
+
 // The example pictures. Rendering is deterministic (no threads, no clocks); the tolerance of one
 // level on a few pixels allows for a compiler contracting a floating-point expression
 // differently.
 TEST(Draw, GoldenExamples) {
-  for (const char* name : {"strokes", "text", "showcase"}) {
+  for (const char* name : {"strokes", "text", "showcase", "curves"}) {
     const std::string path = std::string(FACET_EXAMPLES_DIR) + "/draw/" + name + ".draw";
     std::ifstream in(path);
     ASSERT_TRUE(in) << path;

@@ -1,4 +1,5 @@
-// `facet trace bezier|bspline|forward-diff` in JSON: the tables, the point, and the errors.
+// `facet trace bezier|bspline|forward-diff|continuity` in JSON: the tables, the point, and the
+// errors.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,36 @@ TEST(TraceCurves, ForwardDifferencesOfTheTextsCubic) {
   EXPECT_EQ(j["values"].size(), 11u);
 }
 
+// Two cubics joined: mirrored control points give C¹ but not C² (the second derivative flips);
+// b₂ = a₁ + 4(a₃ − a₂) gives C²; a shorter second tangent leaves G¹ only; a kink leaves C⁰ only.
+TEST(TraceCurves, ContinuityAtAJoin) {
+  const auto c1 =
+      run_json({"trace", "continuity", "--a", "0,0 1,1 2,1 3,0", "--b", "3,0 4,-1 5,-1 6,0"});
+  EXPECT_EQ(c1["c1"], true);
+  EXPECT_EQ(c1["c2"], false);
+  EXPECT_EQ(c1["table"]["d2"], nlohmann::json::parse("[[0, -6], [0, 6]]"));
+  const auto c2 =
+      run_json({"trace", "continuity", "--a", "0,0 1,1 2,1 3,0", "--b", "3,0 4,-1 5,-3 6,0"});
+  EXPECT_EQ(c2["c0"], true);
+  EXPECT_EQ(c2["c1"], true);
+  EXPECT_EQ(c2["c2"], true);
+  EXPECT_EQ(c2["g1"], true);
+  EXPECT_EQ(c2["point"], nlohmann::json::parse("[3, 0]"));
+  EXPECT_EQ(c2["table"]["d1"], nlohmann::json::parse("[[3, -3], [3, -3]]"));
+  EXPECT_EQ(c2["table"]["d2"], nlohmann::json::parse("[[0, -6], [0, -6]]"));
+  const auto g1 =
+      run_json({"trace", "continuity", "--a", "0,0 1,1 2,1 3,0", "--b", "3,0 3.5,-0.5 5,-1 6,0"});
+  EXPECT_EQ(g1["c1"], false);
+  EXPECT_EQ(g1["g1"], true);
+  const auto c0 =
+      run_json({"trace", "continuity", "--a", "0,0 1,1 2,1 3,0", "--b", "3,0 4,1 5,-1 6,0"});
+  EXPECT_EQ(c0["c0"], true);
+  EXPECT_EQ(c0["g1"], false);
+  const auto gap = run_json({"trace", "continuity", "--a", "0,0,0 1,1,1", "--b", "1,1,2 2,2,2"});
+  EXPECT_EQ(gap["c0"], false);
+  EXPECT_EQ(gap["gap"], nlohmann::json::parse("[0, 0, 1]"));
+}
+
 TEST(TraceCurves, BadArguments) {
   std::string err;
   EXPECT_EQ(status_of({"trace", "bezier", "--points", "0,0 1,2", "--u", "2"}, &err), 2);
@@ -63,6 +94,8 @@ TEST(TraceCurves, BadArguments) {
   EXPECT_EQ(status_of({"trace", "bspline", "--degree", "5", "--points", "0,0 1,1", "--u", "0"}), 2);
   EXPECT_EQ(status_of({"trace", "forward-diff", "--coeffs", "1,x"}), 2);
   EXPECT_EQ(status_of({"trace", "forward-diff", "--coeffs", "1,2", "--steps", "-1"}), 2);
+  EXPECT_EQ(status_of({"trace", "continuity", "--a", "0,0 1,1", "--b", "1,1,1 2,2,2"}, &err), 2);
+  EXPECT_NE(err.find("--b"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -118,6 +118,71 @@ TEST(BSpline, TheNurbsCircleIsExact) {
   }
 }
 
+glm::dvec3 project(const glm::dvec4& h) {
+  return glm::dvec3(h) / h.w;
+}
+
+// Decomposition into Bezier segments: the segments draw the same curve, span by span; a uniform
+// cubic's one segment is M_B⁻¹ M_S times its points; the NURBS circle gives four rational
+// quadratic quarter circles, middle weight √½.
+TEST(BSpline, BezierSegmentsDrawTheSameCurve) {
+  for (const BSpline& c :
+       {BSpline{3, {0, 0, 0, 0, 0.2, 0.5, 0.5, 0.7, 1, 1, 1, 1}, random_points(8, 2), {}},
+        BSpline{2, uniform_knots(6, 2), random_points(6, 7), {}},
+        BSpline{3, clamped_knots(7, 3), random_points(7, 4), {1, 2, 0.5, 1, 3, 1, 1}},
+        nurbs_circle(2)}) {
+    const std::vector<std::vector<glm::dvec4>> segments = bezier_segments(c);
+    std::vector<double> spans;
+    for (std::size_t i = static_cast<std::size_t>(c.degree); i < c.points.size(); ++i)
+      if (c.knots[i] < c.knots[i + 1]) spans.push_back(c.knots[i]);
+    spans.push_back(c.domain_end());
+    ASSERT_EQ(segments.size() + 1, spans.size());
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      ASSERT_EQ(segments[s].size(), static_cast<std::size_t>(c.degree) + 1);
+      for (double t = 0; t <= 1; t += 0.125) {
+        // The rational Bezier point: de Casteljau in homogeneous coordinates.
+        std::vector<glm::dvec4> row = segments[s];
+        for (std::size_t r = 1; r < row.size(); ++r)
+          for (std::size_t k = 0; k + r < row.size(); ++k)
+            row[k] = (1 - t) * row[k] + t * row[k + 1];
+        const double u = spans[s] + t * (spans[s + 1] - spans[s]);
+        EXPECT_LT(glm::length(project(row[0]) - evaluate_bspline(c, u)), 1e-12) << s << " " << t;
+      }
+    }
+  }
+  const BSpline uniform{3, uniform_knots(4, 3), random_points(4, 3), {}};
+  const std::array<glm::dvec3, 4> q = {uniform.points[0], uniform.points[1], uniform.points[2],
+                                       uniform.points[3]};
+  const std::array<glm::dvec3, 4> expected = to_bezier(CubicBasis::kBSpline, q);
+  const std::vector<std::vector<glm::dvec4>> one = bezier_segments(uniform);
+  ASSERT_EQ(one.size(), 1u);
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_LT(glm::length(project(one[0][k]) - expected[k]), 1e-12);
+  const std::vector<std::vector<glm::dvec4>> quarters = bezier_segments(nurbs_circle(1));
+  ASSERT_EQ(quarters.size(), 4u);
+  for (const std::vector<glm::dvec4>& quarter : quarters) {
+    EXPECT_DOUBLE_EQ(quarter[0].w, 1);
+    EXPECT_NEAR(quarter[1].w, std::sqrt(0.5), 1e-15);
+    EXPECT_DOUBLE_EQ(quarter[2].w, 1);
+  }
+}
+
+// Flattening: every vertex on the curve (on the circle, at its radius), every chord within the
+// tolerance of it (a chord of a circle strays from it most at its middle).
+TEST(BSpline, FlatteningStaysWithinTheTolerance) {
+  for (double tolerance : {0.1, 0.01, 0.0001}) {
+    const std::vector<glm::dvec3> line = flatten_bspline(nurbs_circle(1), tolerance);
+    EXPECT_LT(glm::length(line.front() - line.back()), 1e-15);
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      EXPECT_NEAR(glm::length(line[i]), 1, 1e-12);
+      EXPECT_GE(glm::length(0.5 * (line[i] + line[i + 1])), 1 - tolerance);
+    }
+    // Not needlessly fine: a circle within ε needs about π/√(2ε) chords.
+    EXPECT_LT(static_cast<double>(line.size()), 3 * 3.1416 / std::sqrt(2 * tolerance)) << tolerance;
+  }
+  EXPECT_THROW(flatten_bspline(nurbs_circle(1), 0), Error);
+}
+
 TEST(BSpline, BadCurvesAreRejected) {
   const std::vector<glm::dvec3> p = random_points(4, 5);
   EXPECT_THROW((BSpline{0, {0, 1, 2, 3, 4}, p, {}}.validate()), Error);

@@ -30,6 +30,7 @@ void add_trace_project(CLI::App& trace, Context& context);
 void add_trace_view(CLI::App& trace, Context& context);
 void add_trace_clip(CLI::App& trace, Context& context);    // clip-line and clip-polygon
 void add_trace_raster(CLI::App& trace, Context& context);  // line, circle, ellipse
-void add_trace_curves(CLI::App& trace, Context& context);  // bezier, bspline, forward-diff
+void add_trace_curves(CLI::App& trace, Context& context);  // bezier, bspline, forward-diff,
+                                                           // continuity
 
 }  // namespace facet::cli

@@ -1,6 +1,7 @@
-// `facet trace bezier | bspline | forward-diff`: the curve algorithms' working, step by step:
-// de Casteljau's triangle with the point, the tangent and the two halves; the knot span and the
-// Cox–de Boor table of a B-spline; the forward-difference table of a polynomial.
+// `facet trace bezier | bspline | forward-diff | continuity`: the curve algorithms' working, step
+// by step: de Casteljau's triangle with the point, the tangent and the two halves; the knot span
+// and the Cox–de Boor table of a B-spline; the forward-difference table of a polynomial; the
+// derivatives either side of a join of two Bezier curves and the continuity they give.
 #include <algorithm>
 #include <memory>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "facet/core/error.hpp"
 #include "facet/geom/bezier.hpp"
 #include "facet/geom/bspline.hpp"
+#include "facet/geom/continuity.hpp"
 #include "facet/geom/polynomial_eval.hpp"
 
 namespace facet::cli {
@@ -242,12 +244,64 @@ void add_forward_diff(CLI::App& trace, Context& context) {
   });
 }
 
+void add_continuity(CLI::App& trace, Context& context) {
+  struct Options {
+    std::string a, b;
+    double tolerance = 1e-9;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = trace.add_subcommand(
+      "continuity", "C0, C1, C2 and G1 where one Bezier curve ends and the next begins");
+  cmd->add_option("--a", o->a, "the first curve's control points \"x,y[,z] …\"")->required();
+  cmd->add_option("--b", o->b, "the second curve's control points")->required();
+  cmd->add_option("--tolerance", o->tolerance,
+                  "relative tolerance of the comparisons (default 1e-9)");
+  cmd->add_flag("--json", o->json, "print JSON instead of text");
+  cmd->footer("Example: facet trace continuity --a \"0,0 1,1 2,1 3,0\" --b \"3,0 4,-1 5,-1 6,0\"");
+  cmd->callback([o, &context] {
+    context.action = [o, &context] {
+      const CurvePoints a = parse_curve_points(o->a, "--a");
+      const CurvePoints b = parse_curve_points(o->b, "--b");
+      if (a.dim != b.dim) throw_invalid_argument("--b", o->b, "must have --a's dimension");
+      if (!(o->tolerance >= 0 && o->tolerance < 1))
+        throw_invalid_argument("--tolerance", o->tolerance, "must be in [0, 1)");
+      const geom::JoinContinuity j = geom::join_continuity(a.points, b.points, o->tolerance);
+      const int dim = a.dim;
+      if (o->json) {
+        print_json(context.out, {{"c0", j.c0},
+                                 {"c1", j.c1},
+                                 {"c2", j.c2},
+                                 {"g1", j.g1},
+                                 {"point", coords(a.points.back(), dim)},
+                                 {"gap", coords(j.gap, dim)},
+                                 {"table",
+                                  {{"d1", {coords(j.d1_a, dim), coords(j.d1_b, dim)}},
+                                   {"d2", {coords(j.d2_a, dim), coords(j.d2_b, dim)}}}}});
+        return;
+      }
+      std::ostream& out = context.out;
+      const auto yes = [](bool v) { return v ? "yes" : "no"; };
+      out << "join of a degree-" << a.points.size() - 1 << " and a degree-" << b.points.size() - 1
+          << " Bezier curve at " << format_tuple(coords(a.points.back(), dim)) << "\n";
+      out << "  gap b(0) - a(1): " << format_tuple(coords(j.gap, dim)) << "\n";
+      out << "  a'(1) = " << format_tuple(coords(j.d1_a, dim))
+          << ", b'(0) = " << format_tuple(coords(j.d1_b, dim)) << "\n";
+      out << "  a''(1) = " << format_tuple(coords(j.d2_a, dim))
+          << ", b''(0) = " << format_tuple(coords(j.d2_b, dim)) << "\n";
+      out << "C0: " << yes(j.c0) << "  G1: " << yes(j.g1) << "  C1: " << yes(j.c1)
+          << "  C2: " << yes(j.c2) << "\n";
+    };
+  });
+}
+
 }  // namespace
 
 void add_trace_curves(CLI::App& trace, Context& context) {
   add_bezier(trace, context);
   add_bspline(trace, context);
   add_forward_diff(trace, context);
+  add_continuity(trace, context);
 }
 
 }  // namespace facet::cli

@@ -1,6 +1,7 @@
 // The draw-language interpreter: one method per command, over a Canvas and a ClipRegion.
 #include "draw/script.hpp"
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -13,6 +14,10 @@
 #include "facet/clip/liang_barsky.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/palette.hpp"
+#include "facet/geom/bezier.hpp"
+#include "facet/geom/bspline.hpp"
+#include "facet/geom/cubic_basis.hpp"
+#include "facet/geom/interpolating_splines.hpp"
 #include "facet/raster/arcs.hpp"
 #include "facet/raster/bitmap_font.hpp"
 #include "facet/raster/bresenham_line.hpp"
@@ -100,8 +105,28 @@ class Interpreter {
         static_cast<raster::TextPath>(a.choice("text path", {"right", "left", "up", "down"}));
   }
   void text_align(Arguments& a);
+  // Curves.
+  void curve_tolerance(Arguments& a) {
+    tolerance_ = a.number("curve tolerance");
+    if (!(tolerance_ >= 0.01 && tolerance_ <= 100)) a.fail("the tolerance must be in [0.01, 100]");
+  }
+  void control_polygon(Arguments& a);
+  void bezier(Arguments& a);
+  void hermite(Arguments& a);
+  void catmull_rom(Arguments& a) { spline(a, geom::KochanekBartels{}); }
+  void cardinal(Arguments& a);
+  void kochanek_bartels(Arguments& a);
+  void bspline(Arguments& a) { bspline_curve(a, false); }
+  void nurbs(Arguments& a) { bspline_curve(a, true); }
+  void spline(Arguments& a, const geom::KochanekBartels& k);
+  void bspline_curve(Arguments& a, bool rational);
   // Clipping.
   void clip(Arguments& a);
+
+  // A curve's polyline with the current stroke, over its control polygons and points when
+  // control-polygon display is on.
+  void draw_curve(const std::vector<glm::dvec3>& curve,
+                  const std::vector<std::vector<glm::dvec2>>& controls);
 
   // Drawing through the clip region.
   void segment(glm::dvec2 p0, glm::dvec2 p1);
@@ -115,6 +140,8 @@ class Interpreter {
   const raster::Font* font_ = &raster::BitmapFont::builtin();
   raster::TextStyle style_;
   ClipRegion clip_;
+  double tolerance_ = 0.2;
+  std::optional<Rgba8> control_color_;
 };
 
 const std::unordered_map<std::string, Interpreter::Handler>& Interpreter::handlers() {
@@ -152,6 +179,15 @@ const std::unordered_map<std::string, Interpreter::Handler>& Interpreter::handle
       {"text-up", &Interpreter::text_up},
       {"text-path", &Interpreter::text_path},
       {"text-align", &Interpreter::text_align},
+      {"curve-tolerance", &Interpreter::curve_tolerance},
+      {"control-polygon", &Interpreter::control_polygon},
+      {"bezier", &Interpreter::bezier},
+      {"hermite", &Interpreter::hermite},
+      {"catmull-rom", &Interpreter::catmull_rom},
+      {"cardinal", &Interpreter::cardinal},
+      {"kochanek-bartels", &Interpreter::kochanek_bartels},
+      {"bspline", &Interpreter::bspline},
+      {"nurbs", &Interpreter::nurbs},
       {"clip", &Interpreter::clip},
   };
   return table;
@@ -510,6 +546,144 @@ void Interpreter::text_align(Arguments& a) {
   if (!a.empty()) {
     style_.vertical =
         kV[a.choice("vertical alignment", {"normal", "top", "cap", "half", "base", "bottom"})];
+  }
+}
+
+void Interpreter::control_polygon(Arguments& a) {
+  canvas(a);
+  if (a.accept("off")) {
+    control_color_.reset();
+  } else {
+    control_color_ = a.empty() ? Rgba8{128, 128, 128, 255} : a.color("control-polygon colour");
+  }
+}
+
+void Interpreter::draw_curve(const std::vector<glm::dvec3>& curve,
+                             const std::vector<std::vector<glm::dvec2>>& controls) {
+  if (control_color_) {
+    // Thin, solid, in the control colour, on a canvas of its own so the stroke state stays.
+    Canvas marks(canvas_->target());
+    marks.set_color(*control_color_);
+    for (const std::vector<glm::dvec2>& polygon : controls) {
+      for (std::size_t i = 0; i + 1 < polygon.size(); ++i) {
+        const clip::ClippedSegment s = clip_.active()
+                                           ? clip_.clip_line(polygon[i], polygon[i + 1])
+                                           : clip::ClippedSegment{{polygon[i], polygon[i + 1]}};
+        if (s) marks.line(s->p0, s->p1);
+      }
+      for (const glm::dvec2& p : polygon) {
+        const glm::dvec2 box[4] = {p + glm::dvec2(-2, -2), p + glm::dvec2(2, -2),
+                                   p + glm::dvec2(2, 2), p + glm::dvec2(-2, 2)};
+        if (!clip_.active() || clip_.contains(raster::Path(box).bounds()))
+          marks.fill(raster::Path(box), FillRule::kNonZero);
+      }
+    }
+  }
+  std::vector<glm::dvec2> line;
+  for (const glm::dvec3& p : curve) line.emplace_back(p.x, p.y);
+  stroke_or_clip(line, false);
+}
+
+namespace {
+
+std::vector<glm::dvec3> points3_of(const std::vector<double>& v) {
+  std::vector<glm::dvec3> p;
+  for (std::size_t i = 0; i + 1 < v.size(); i += 2) p.push_back({v[i], v[i + 1], 0});
+  return p;
+}
+
+std::vector<glm::dvec2> points2_of(std::span<const glm::dvec3> p) {
+  std::vector<glm::dvec2> q;
+  for (const glm::dvec3& x : p) q.emplace_back(x.x, x.y);
+  return q;
+}
+
+// Bezier segments joined into one polyline.
+std::vector<glm::dvec3> flatten_segments(std::span<const std::array<glm::dvec3, 4>> segments,
+                                         double tolerance) {
+  std::vector<glm::dvec3> out;
+  for (const std::array<glm::dvec3, 4>& segment : segments) {
+    const std::vector<glm::dvec3> part = geom::flatten_bezier(segment, tolerance);
+    out.insert(out.end(), part.begin() + (out.empty() ? 0 : 1), part.end());
+  }
+  return out;
+}
+
+}  // namespace
+
+void Interpreter::bezier(Arguments& a) {
+  canvas(a);
+  const std::vector<glm::dvec3> p = points3_of(a.numbers("coordinate", 4, 2));
+  if (p.size() > 64) a.fail("takes at most 64 control points");
+  draw_curve(geom::flatten_bezier(p, tolerance_), {points2_of(p)});
+}
+
+void Interpreter::hermite(Arguments& a) {
+  canvas(a);
+  const std::vector<double> v = a.numbers("point and tangent", 8, 4);
+  std::vector<std::array<glm::dvec3, 4>> segments;
+  std::vector<std::vector<glm::dvec2>> handles;
+  for (std::size_t i = 0; i < v.size(); i += 4) {
+    const glm::dvec2 p{v[i], v[i + 1]}, t{v[i + 2], v[i + 3]};
+    handles.push_back({p, p + t / 3.0});
+    if (i + 4 >= v.size()) break;
+    const std::array<glm::dvec3, 4> q = {glm::dvec3(p, 0), glm::dvec3(v[i + 4], v[i + 5], 0),
+                                         glm::dvec3(t, 0), glm::dvec3(v[i + 6], v[i + 7], 0)};
+    segments.push_back(geom::to_bezier(geom::CubicBasis::kHermite, q));
+  }
+  draw_curve(flatten_segments(segments, tolerance_), handles);
+}
+
+void Interpreter::cardinal(Arguments& a) {
+  const double tension = a.number("tension");
+  if (tension < -1 || tension > 1) a.fail("the tension must be in [-1, 1]");
+  spline(a, geom::KochanekBartels{tension, 0, 0});
+}
+
+void Interpreter::kochanek_bartels(Arguments& a) {
+  geom::KochanekBartels k;
+  k.tension = a.number("tension");
+  k.continuity = a.number("continuity");
+  k.bias = a.number("bias");
+  for (double x : {k.tension, k.continuity, k.bias}) {
+    if (x < -1 || x > 1) a.fail("tension, continuity and bias must be in [-1, 1]");
+  }
+  spline(a, k);
+}
+
+void Interpreter::spline(Arguments& a, const geom::KochanekBartels& k) {
+  canvas(a);
+  const std::vector<glm::dvec3> p = points3_of(a.numbers("coordinate", 4, 2));
+  draw_curve(flatten_segments(geom::kochanek_bartels(p, k), tolerance_), {points2_of(p)});
+}
+
+void Interpreter::bspline_curve(Arguments& a, bool rational) {
+  canvas(a);
+  geom::BSpline c;
+  c.degree = a.accept("degree") ? a.integer("degree", 1, 16) : 3;
+  const int knots = a.peek() == "uniform" || a.peek() == "clamped" || a.peek() == "knots"
+                        ? a.choice("knots", {"uniform", "clamped", "knots"})
+                        : 1;
+  if (knots == 2) {
+    c.knots = a.number_list("knot vector");
+  }
+  const std::vector<double> v =
+      a.numbers(rational ? "x, y and weight" : "coordinate", rational ? 6 : 4, rational ? 3 : 2);
+  const std::size_t stride = rational ? 3 : 2;
+  for (std::size_t i = 0; i < v.size(); i += stride) {
+    c.points.push_back({v[i], v[i + 1], 0});
+    if (rational) c.weights.push_back(v[i + 2]);
+  }
+  if (c.points.size() > 4096) a.fail("takes at most 4096 control points");
+  const int n = static_cast<int>(c.points.size());
+  if (n <= c.degree)
+    a.fail(str_cat("degree ", c.degree, " needs at least ", c.degree + 1, " points"));
+  if (knots == 0) c.knots = geom::uniform_knots(n, c.degree);
+  if (knots == 1) c.knots = geom::clamped_knots(n, c.degree);
+  try {
+    draw_curve(geom::flatten_bspline(c, tolerance_), {points2_of(c.points)});
+  } catch (const Error& e) {
+    a.fail(e.what());
   }
 }
 

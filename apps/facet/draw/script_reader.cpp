@@ -199,6 +199,24 @@ std::vector<double> Arguments::numbers(const char* what, std::size_t min_count,
   return v;
 }
 
+std::vector<double> Arguments::number_list(const char* what) {
+  const std::string text = string(what);
+  std::vector<double> v;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t end = std::min(text.find_first_of(" \t,", i), text.size());
+    if (end > i) {
+      const std::string_view item(text.data() + i, end - i);
+      const auto x = parse_double(item);
+      if (!x || !std::isfinite(*x) || std::abs(*x) > 1e15)
+        fail(str_cat(what, ": '", item, "' is not a number"));
+      v.push_back(*x);
+    }
+    i = end + 1;
+  }
+  return v;
+}
+
 void Arguments::finish() const {
   if (!empty()) fail(str_cat("unexpected '", words_[next_].text, "'"));
 }

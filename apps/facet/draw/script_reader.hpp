@@ -48,6 +48,8 @@ class Arguments {
   int choice(const char* what, std::initializer_list<std::string_view> choices);
   // The rest as numbers (at least `min_count`, and a multiple of `multiple`).
   std::vector<double> numbers(const char* what, std::size_t min_count, std::size_t multiple);
+  // A quoted list of numbers separated by blanks or commas, such as "0 0 0 1 2 2 2".
+  std::vector<double> number_list(const char* what);
   // Throws when arguments are left over.
   void finish() const;
 

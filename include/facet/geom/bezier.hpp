@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace facet::geom {
 
@@ -51,5 +52,9 @@ std::vector<glm::dvec3> elevate_degree(std::span<const glm::dvec3> p);
 // `tolerance` of its chord (every control point's distance to the segment p0–pn), then its end
 // points. `tolerance` > 0; at most 2^16 segments.
 std::vector<glm::dvec3> flatten_bezier(std::span<const glm::dvec3> p, double tolerance);
+
+// The same for a rational Bezier curve given by homogeneous control points (w·p, w), every w > 0:
+// split in four dimensions, tested on the projected points (the curve lies in their convex hull).
+std::vector<glm::dvec3> flatten_rational_bezier(std::span<const glm::dvec4> h, double tolerance);
 
 }  // namespace facet::geom

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace facet::geom {
 
@@ -58,6 +59,15 @@ glm::dvec3 evaluate_bspline(const BSpline& curve, double u);
 
 // The curve with knot u inserted once (u inside the domain); the same curve, one more point.
 BSpline insert_knot(const BSpline& curve, double u);
+
+// The curve as Bezier segments, one per non-empty knot span of the domain, in order: every
+// distinct knot of [t_p, t_n] is inserted until it has multiplicity p, and the p + 1 control
+// points of each span are then its Bezier points. Homogeneous (w·P, w), so a NURBS gives rational
+// Bezier segments.
+std::vector<std::vector<glm::dvec4>> bezier_segments(const BSpline& curve);
+
+// A polyline through the curve, its Bezier segments flattened within `tolerance` (> 0).
+std::vector<glm::dvec3> flatten_bspline(const BSpline& curve, double tolerance);
 
 // The unit circle in the plane z = 0 as a NURBS: degree 2, nine control points on the square's
 // corners and edge midpoints, weights 1 and √½, knots {0,0,0,¼,¼,½,½,¾,¾,1,1,1}.
