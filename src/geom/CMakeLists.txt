@@ -11,6 +11,9 @@ facet_add_module(geom
     normals.cpp
     obj_reader.cpp
     polynomial_eval.cpp
+    quadric.cpp
+    quadric_meshes.cpp
+    sphere_subdivision.cpp
     subdivision_curves.cpp
     teapot.cpp
   DEPS facet::core)
