@@ -10,11 +10,14 @@ facet_add_module(geom
     mesh.cpp
     normals.cpp
     obj_reader.cpp
+    half_edge_mesh.cpp
+    polygon_mesh.cpp
     polynomial_eval.cpp
     quadric.cpp
     quadric_meshes.cpp
     sphere_subdivision.cpp
     subdivision_curves.cpp
+    subdivision_surfaces.cpp
     teapot.cpp
   DEPS facet::core)
 
