@@ -128,7 +128,7 @@ facet_add_test(facet_geom_tests SOURCES geom/bezier_patch_test.cpp geom/bspline_
   geom/curves_test.cpp geom/splines_test.cpp
   geom/normals_test.cpp
   geom/obj_reader_test.cpp geom/quadrics_test.cpp
-  geom/subdivision_surfaces_test.cpp
+  geom/subdivision_surfaces_test.cpp geom/mesh_files_test.cpp
   LIBS facet::geom facet::xform)
 facet_add_test(facet_shading_tests SOURCES shading/fog_test.cpp shading/lighting_test.cpp
   shading/lit_shaders_test.cpp

@@ -10,6 +10,7 @@ add_library(facet_cli STATIC
   commands/demo.cpp
   commands/draw.cpp
   commands/info.cpp
+  commands/mesh.cpp
   commands/options.cpp
   commands/render.cpp
   commands/matrix_text.cpp

@@ -22,6 +22,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_demo_command(app, context);
   add_draw_command(app, context);
   add_info_command(app, context);
+  add_mesh_command(app, context);
   add_render_command(app, context);
   add_trace_command(app, context);
 

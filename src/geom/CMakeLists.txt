@@ -8,8 +8,11 @@ facet_add_module(geom
     cubic_basis.cpp
     interpolating_splines.cpp
     mesh.cpp
+    mesh_file.cpp
     normals.cpp
     obj_reader.cpp
+    obj_writer.cpp
+    ply_file.cpp
     half_edge_mesh.cpp
     polygon_mesh.cpp
     polynomial_eval.cpp

@@ -1,5 +1,6 @@
 facet_add_module(scene
   SOURCES
+    mesh_sources.cpp
     scene.cpp
     scene_file.cpp
     scene_renderer.cpp

@@ -13,10 +13,8 @@
 #include "facet/core/error.hpp"
 #include "facet/core/file_io.hpp"
 #include "facet/core/image_limits.hpp"
-#include "facet/geom/builtin_meshes.hpp"
-#include "facet/geom/obj_reader.hpp"
-#include "facet/geom/teapot.hpp"
-#include "facet/proc/sierpinski_gasket.hpp"
+#include "facet/geom/mesh_file.hpp"
+#include "facet/scene/mesh_sources.hpp"
 
 namespace facet::scene {
 namespace {
@@ -104,6 +102,7 @@ class Reader {
   shading::Material material(const json& j, const std::string& path) const;
   glm::mat4 transform(const json& j, const std::string& path) const;
   std::shared_ptr<const geom::Mesh> mesh(const json& j, const std::string& path);
+  std::shared_ptr<const geom::Mesh> base_mesh(const json& j, const std::string& path);
   void node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene);
 
  private:
@@ -190,31 +189,63 @@ glm::mat4 Reader::transform(const json& j, const std::string& path) const {
 }
 
 std::shared_ptr<const geom::Mesh> Reader::mesh(const json& j, const std::string& path) {
+  std::shared_ptr<const geom::Mesh> base = base_mesh(j, path);
+  if (!j.contains("subdivide")) return base;
+  const std::string p = path + ".subdivide";
+  const json& s = j["subdivide"];
+  if (!s.is_object())
+    fail(p, "expected {\"scheme\": \"loop\" or \"catmull-clark\", \"levels\": N}");
+  only(s, p, {"scheme", "levels"});
+  const std::optional<SubdivisionScheme> scheme =
+      s.contains("scheme") && s["scheme"].is_string()
+          ? parse_subdivision_scheme(s["scheme"].get<std::string>())
+          : std::nullopt;
+  if (!scheme) fail(p + ".scheme", "expected \"loop\" or \"catmull-clark\"");
+  int levels = 1;
+  if (s.contains("levels")) {
+    levels = static_cast<int>(number_in(s["levels"], p + ".levels", 1, 6));
+    if (levels != s["levels"].get<double>()) fail(p + ".levels", "must be a whole number");
+  }
+  const std::string name = j.contains("mesh") ? j["mesh"].get<std::string>() : "";
+  const std::string source =
+      geom::is_mesh_path(name) ? (std::filesystem::path(base_) / name).string() : name;
+  const geom::PolygonMesh polygons = subdivision_polygons(source, *base);
+  if (subdivided_triangle_count(polygons, *scheme, levels) > kMaxSubdividedTriangles)
+    fail(p + ".levels", str_cat(levels, " levels would make more than 8 million triangles"));
+  try {
+    return std::make_shared<const geom::Mesh>(smooth_mesh(subdivide(polygons, *scheme, levels)));
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::kInvalidArgument) throw;
+    fail(p, e.what());
+  }
+}
+
+std::shared_ptr<const geom::Mesh> Reader::base_mesh(const json& j, const std::string& path) {
   auto result = std::make_shared<geom::Mesh>();
   geom::Mesh& m = *result;
   if (j.contains("mesh")) {
     if (j.contains("positions")) fail(path, "give either \"mesh\" or \"positions\", not both");
     const json& spec = j["mesh"];
     if (!spec.is_string())
-      fail(path + ".mesh", "expected a name (cube, gasket, sphere, teapot) or an OBJ file");
+      fail(path + ".mesh",
+           "expected a name (cube, gasket, sphere, teapot, torus, cylinder, cone, disk, "
+           "geosphere) or an OBJ or PLY file");
     const std::string what = spec.get<std::string>();
     if (j.contains("tessellation") && what != "teapot")
       fail(path + ".tessellation", "applies to the teapot only");
-    if (what == "cube") return std::make_shared<const geom::Mesh>(geom::color_cube());
-    if (what == "gasket") return std::make_shared<const geom::Mesh>(proc::sierpinski_gasket(4));
-    if (what == "sphere") return std::make_shared<const geom::Mesh>(geom::uv_sphere(48, 24));
-    if (what == "teapot") {
-      int divisions = 12;
-      if (j.contains("tessellation")) {
-        divisions = static_cast<int>(number_in(j["tessellation"], path + ".tessellation", 1, 64));
-        if (divisions != j["tessellation"].get<double>())
-          fail(path + ".tessellation", "must be a whole number");
-      }
-      return std::make_shared<const geom::Mesh>(geom::teapot_mesh(divisions));
+    if (what == "teapot" && j.contains("tessellation")) {
+      const int divisions =
+          static_cast<int>(number_in(j["tessellation"], path + ".tessellation", 1, 64));
+      if (divisions != j["tessellation"].get<double>())
+        fail(path + ".tessellation", "must be a whole number");
+      return std::make_shared<const geom::Mesh>(*named_mesh(what, divisions));
+    }
+    if (std::optional<geom::Mesh> named = named_mesh(what)) {
+      return std::make_shared<const geom::Mesh>(std::move(*named));
     }
     const std::filesystem::path file = std::filesystem::path(base_) / what;
     auto& cached = files_[file.string()];
-    if (!cached) cached = std::make_shared<const geom::Mesh>(geom::read_obj(file.string()));
+    if (!cached) cached = std::make_shared<const geom::Mesh>(geom::read_mesh(file.string()));
     return cached;
   }
   if (!j.contains("positions")) fail(path, "needs \"mesh\" or \"positions\"");
@@ -371,8 +402,8 @@ shading::Material Reader::material(const json& j, const std::string& path) const
 
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
   only(j, path,
-       {"name", "mesh", "tessellation", "positions", "colors", "indices", "transform", "matrix",
-        "color", "shading", "material", "lights", "children"});
+       {"name", "mesh", "tessellation", "subdivide", "positions", "colors", "indices", "transform",
+        "matrix", "color", "shading", "material", "lights", "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");

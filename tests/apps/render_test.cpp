@@ -193,5 +193,46 @@ TEST(Render, GoldenFogAndTransparency) {
                       "render_transparency", facet::testing::GoldenTolerance{1, 32});
 }
 
+// Subdivision surfaces (Catmull–Clark from the cube's quads at 1 and 4 levels, Loop from its
+// triangles) and GLUT's torus and GLU's cone.
+TEST(Render, GoldenSurfaces) {
+  const std::string surfaces = std::string(FACET_EXAMPLES_DIR) + "/scenes/surfaces.json";
+  FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(surfaces, {480, 210}), {2}),
+                      "render_surfaces", facet::testing::GoldenTolerance{1, 32});
+}
+
+// `facet mesh`: built-in shapes and files, subdivided, written and read back, with the counts.
+TEST(MeshCommand, CountsConvertsAndSubdivides) {
+  const facet::testing::TempDir dir;
+  const auto cube = testing::run_json({"mesh", "cube", "--json"});
+  EXPECT_EQ(cube["vertices"], 8);
+  EXPECT_EQ(cube["edges"], 12);
+  EXPECT_EQ(cube["faces"], 6);
+  EXPECT_EQ(cube["euler_characteristic"], 2);
+  EXPECT_EQ(testing::run_json({"mesh", "torus", "--json"})["euler_characteristic"], 0);
+  const std::string blob = dir.file("blob.obj");
+  const auto cc = testing::run_json(
+      {"mesh", "cube", "--subdivide", "catmull-clark", "--levels", "2", "-o", blob, "--json"});
+  EXPECT_EQ(cc["faces"], 96);  // quads
+  EXPECT_EQ(cc["triangles"], 192);
+  EXPECT_EQ(cc["euler_characteristic"], 2);
+  // The written file read back, to PLY (text), then Loop-subdivided from the PLY.
+  const std::string ply = dir.file("blob.ply");
+  const auto back = testing::run_json({"mesh", blob, "-o", ply, "--ascii", "--json"});
+  EXPECT_EQ(back["triangles"], 192);
+  EXPECT_EQ(back["vertices"], 98);
+  const auto loop = testing::run_json({"mesh", ply, "--subdivide", "loop", "--json"});
+  EXPECT_EQ(loop["faces"], 192 * 4);
+  EXPECT_EQ(loop["vertices"], 98 + 288);
+  std::string err;
+  EXPECT_EQ(testing::status_of({"mesh", "pyramid"}, &err), kExitUsage);
+  EXPECT_NE(err.find("neither a built-in shape"), std::string::npos) << err;
+  EXPECT_EQ(testing::status_of({"mesh", "cube", "-o", dir.file("x.stl")}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"mesh", "cube", "--subdivide", "sqrt3"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"mesh", "gasket", "--subdivide", "loop"}, &err), kExitUsage);
+  EXPECT_NE(err.find("separate fans"), std::string::npos) << err;
+  EXPECT_EQ(testing::status_of({"mesh", dir.file("none.ply")}), kExitInput);
+}
+
 }  // namespace
 }  // namespace facet::cli

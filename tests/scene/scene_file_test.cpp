@@ -173,6 +173,51 @@ TEST(SceneFile, TheTeapot) {
             "s.json: objects[0].tessellation: applies to the teapot only");
 }
 
+// Quadrics and subdivision surfaces from the scene file: Catmull–Clark starts from the cube's
+// quads (26 vertices, 24 quads after one level, 48 triangles), Loop from an OBJ file's triangles
+// or a PLY file's; the results carry smooth normals.
+TEST(SceneFile, QuadricsAndSubdivisionSurfaces) {
+  const facet::testing::TempDir dir;
+  dir.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  dir.write("tri.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const std::string path = dir.write("s.json", R"({"objects": [
+      {"mesh": "cube", "subdivide": {"scheme": "catmull-clark"}},
+      {"mesh": "cube", "subdivide": {"scheme": "catmull-clark", "levels": 3}},
+      {"mesh": "quad.obj", "subdivide": {"scheme": "catmull-clark", "levels": 2}},
+      {"mesh": "tri.ply", "subdivide": {"scheme": "loop", "levels": 2}},
+      {"mesh": "tri.ply"},
+      {"mesh": "torus"}, {"mesh": "cylinder"}, {"mesh": "cone"}, {"mesh": "disk"},
+      {"mesh": "geosphere"}]})");
+  const Scene s = load_scene(path, {});
+  ASSERT_EQ(s.objects.size(), 10u);
+  EXPECT_EQ(s.objects[0].mesh->positions.size(), 26u);
+  EXPECT_EQ(s.objects[0].mesh->triangle_count(), 48u);
+  EXPECT_EQ(s.objects[0].mesh->normals.size(), 26u);
+  EXPECT_EQ(s.objects[1].mesh->triangle_count(), 48u * 16);
+  EXPECT_EQ(s.objects[2].mesh->triangle_count(), 32u);  // 16 quads
+  EXPECT_EQ(s.objects[3].mesh->triangle_count(), 16u);
+  EXPECT_EQ(s.objects[4].mesh->triangle_count(), 1u);
+  EXPECT_EQ(s.objects[5].mesh->triangle_count(), 2u * 24 * 48);
+  EXPECT_EQ(s.objects[9].mesh->triangle_count(), 8u * 256);
+  for (const Object& o : s.objects) o.mesh->validate();
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "subdivide": {"scheme": "butterfly"}}]})"),
+            "s.json: objects[0].subdivide.scheme: expected \"loop\" or \"catmull-clark\"");
+  EXPECT_EQ(
+      error_of(R"({"objects": [{"mesh": "cube", "subdivide": {"scheme": "loop", "levels": 7}}]})"),
+      "s.json: objects[0].subdivide.levels: must be in [1, 6]");
+  EXPECT_EQ(
+      error_of(
+          R"({"objects": [{"mesh": "teapot", "subdivide": {"scheme": "loop", "levels": 6}}]})"),
+      "s.json: objects[0].subdivide.levels: 6 levels would make more than 8 million triangles");
+  // The gasket's tetrahedra touch at their corners: not a manifold, so not subdivided.
+  EXPECT_NE(error_of(R"({"objects": [{"mesh": "gasket", "subdivide": {"scheme": "loop"}}]})")
+                .find("s.json: objects[0].subdivide: half-edge mesh: "),
+            std::string::npos);
+}
+
 TEST(SceneFile, FogAndNodeLights) {
   const Scene s = parse_scene(R"({
     "fog": {"mode": "exp2", "color": [0.5, 0.6, 0.7], "density": 0.25},

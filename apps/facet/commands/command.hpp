@@ -21,6 +21,7 @@ void add_convert_command(CLI::App& app, Context& context);
 void add_demo_command(CLI::App& app, Context& context);
 void add_draw_command(CLI::App& app, Context& context);
 void add_info_command(CLI::App& app, Context& context);
+void add_mesh_command(CLI::App& app, Context& context);
 void add_render_command(CLI::App& app, Context& context);
 void add_trace_command(CLI::App& app, Context& context);
 

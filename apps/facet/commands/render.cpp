@@ -1,5 +1,5 @@
-// `facet render [SCENE.json | MODEL.obj]`: renders a scene file, a model framed by a camera of
-// its own, or (with no argument) the default scene, through the 3D pipeline.
+// `facet render [SCENE.json | MODEL.obj | MODEL.ply]`: renders a scene file, a model framed by a
+// camera of its own, or (with no argument) the default scene, through the 3D pipeline.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -11,7 +11,7 @@
 #include "facet/core/dither.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/image_file.hpp"
-#include "facet/geom/obj_reader.hpp"
+#include "facet/geom/mesh_file.hpp"
 #include "facet/scene/scene_file.hpp"
 #include "facet/scene/scene_renderer.hpp"
 
@@ -58,9 +58,10 @@ void add_render_command(CLI::App& app, Context& context) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("render", "Render a 3D scene (JSON) or an OBJ model");
-  cmd->add_option("input", options->input,
-                  "a scene file (.json, docs/scene-format.md), a model (.obj), or teapot; default: "
-                  "the built-in scene (the Utah teapot)");
+  cmd->add_option(
+      "input", options->input,
+      "a scene file (.json, docs/scene-format.md), a model (.obj, .ply), or teapot; default: "
+      "the built-in scene (the Utah teapot)");
   cmd->add_option("-o,--output", options->output,
                   "output image (.png, .ppm, .pgm); default INPUT with .png, or default.png");
   cmd->add_option("--size", options->size, "image size WIDTHxHEIGHT (overrides the scene's)");
@@ -118,14 +119,13 @@ void add_render_command(CLI::App& app, Context& context) {
       std::optional<Size> size;
       if (!options->size.empty()) size = parse_size(options->size, "--size");
       scene::Scene s;
-      const std::string ext = std::filesystem::path(options->input).extension().string();
       if (options->tessellation < 1 || options->tessellation > 64)
         throw_invalid_argument("--tessellation", options->tessellation, "must be in [1, 64]");
       if (options->input.empty() || options->input == "teapot") {
         s = scene::default_scene(size ? size->width : 960, size ? size->height : 540,
                                  options->tessellation);
-      } else if (ext == ".obj" || ext == ".OBJ") {
-        auto mesh = std::make_shared<const geom::Mesh>(geom::read_obj(options->input));
+      } else if (geom::is_mesh_path(options->input)) {
+        auto mesh = std::make_shared<const geom::Mesh>(geom::read_mesh(options->input));
         mesh->validate();
         s = scene::scene_for_mesh(mesh, size ? size->width : 960, size ? size->height : 720);
       } else {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "facet/geom/mesh.hpp"
+#include "facet/geom/polygon_mesh.hpp"
 
 namespace facet::geom {
 
@@ -10,6 +11,8 @@ namespace facet::geom {
 // colour (x + ½, y + ½, z + ½). Faces are split as the texts' quad(a, b, c, d): (a, b, c),
 // (a, c, d).
 Mesh color_cube();
+// The same cube as six quads (for Catmull–Clark), without colours.
+PolygonMesh cube_polygons();
 
 // The unit sphere about the origin with `slices` ≥ 3 around the z axis and `stacks` ≥ 2 from
 // pole to pole, normals n = p (the sphere's own), counter-clockwise seen from outside. Each pole
