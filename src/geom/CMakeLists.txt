@@ -3,6 +3,7 @@ facet_add_module(geom
     bezier.cpp
     bezier_patch.cpp
     bspline.cpp
+    bspline_surface.cpp
     builtin_meshes.cpp
     continuity.cpp
     cubic_basis.cpp
@@ -14,6 +15,7 @@ facet_add_module(geom
     obj_writer.cpp
     ply_file.cpp
     half_edge_mesh.cpp
+    parametric_surface.cpp
     polygon_mesh.cpp
     polynomial_eval.cpp
     quadric.cpp

@@ -7,6 +7,7 @@
 
 #include "facet/core/error.hpp"
 #include "facet/geom/bezier.hpp"
+#include "facet/geom/parametric_surface.hpp"
 
 namespace facet::geom {
 namespace {
@@ -32,6 +33,17 @@ std::vector<glm::dvec3> rows_at(const BezierPatch& p, double v, bool derivative)
     q.push_back(derivative ? bezier_tangent(r, v) : de_casteljau_point(r, v));
   }
   return q;
+}
+
+// The control net's extent: the scale below which a normal counts as vanishing.
+double extent(const BezierPatch& p) {
+  double e = 0;
+  for (const glm::dvec3& q : p.points) e = std::max(e, glm::length(q - p.points[0]));
+  return e;
+}
+
+SurfacePartials partials(const BezierPatch& p) {
+  return [&p](double u, double v) { return std::pair{patch_du(p, u, v), patch_dv(p, u, v)}; };
 }
 
 }  // namespace
@@ -68,18 +80,7 @@ glm::dvec3 patch_twist(const BezierPatch& p, double u, double v) {
 }
 
 glm::dvec3 patch_normal(const BezierPatch& p, double u, double v) {
-  // A scale for "vanishing": the control net's extent.
-  double extent = 0;
-  for (const glm::dvec3& q : p.points) extent = std::max(extent, glm::length(q - p.points[0]));
-  const double tiny = 1e-10 * extent * extent;
-  // Towards the patch's centre, in ever smaller steps: the limit of the normal at a degenerate
-  // edge or corner, approached from inside.
-  for (double step : {0.0, 1e-7, 1e-5, 1e-3}) {
-    const double uu = u + (0.5 - u) * step, vv = v + (0.5 - v) * step;
-    const glm::dvec3 n = glm::cross(patch_du(p, uu, vv), patch_dv(p, uu, vv));
-    if (glm::length(n) > tiny) return glm::normalize(n);
-  }
-  return glm::dvec3(0);
+  return surface_normal(partials(p), u, v, SurfaceDomain{}, extent(p));
 }
 
 std::pair<BezierPatch, BezierPatch> split_patch_u(const BezierPatch& p, double u) {
@@ -114,30 +115,11 @@ Mesh tessellate(std::span<const BezierPatch> patches, int divisions) {
   if (divisions < 1 || divisions > 256)
     throw_invalid_argument("divisions", divisions, "must be in [1, 256]");
   Mesh m;
-  const int side = divisions + 1;
   for (const BezierPatch& p : patches) {
     p.validate();
-    const auto base = static_cast<std::uint32_t>(m.positions.size());
-    for (int i = 0; i < side; ++i) {
-      const double u = static_cast<double>(i) / divisions;
-      for (int j = 0; j < side; ++j) {
-        const double v = static_cast<double>(j) / divisions;
-        m.positions.push_back(glm::vec3(patch_point(p, u, v)));
-        m.normals.push_back(glm::vec3(patch_normal(p, u, v)));
-        m.texcoords.push_back({static_cast<float>(u), static_cast<float>(v)});
-      }
-    }
-    for (int i = 0; i < divisions; ++i) {
-      for (int j = 0; j < divisions; ++j) {
-        const auto at = [&](int a, int b) {
-          return base + static_cast<std::uint32_t>(a * side + b);
-        };
-        // Counter-clockwise about ∂p/∂u × ∂p/∂v (u along i, v along j).
-        for (std::uint32_t k :
-             {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)})
-          m.indices.push_back(k);
-      }
-    }
+    append_surface_grid(
+        m, [&](double u, double v) { return patch_point(p, u, v); }, partials(p), SurfaceDomain{},
+        extent(p), divisions, divisions);
   }
   return m;
 }
