@@ -14,6 +14,7 @@ facet_add_module(geom
     obj_reader.cpp
     obj_writer.cpp
     ply_file.cpp
+    evaluators.cpp
     half_edge_mesh.cpp
     parametric_surface.cpp
     polygon_mesh.cpp
