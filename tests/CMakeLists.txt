@@ -124,7 +124,7 @@ facet_add_test(facet_pipeline_tests
     pipeline/vertex_input_test.cpp
   LIBS facet::pipeline facet_osmesa_reference)
 
-facet_add_test(facet_geom_tests SOURCES geom/bezier_patch_test.cpp geom/bspline_test.cpp
+facet_add_test(facet_geom_tests SOURCES geom/adaptive_tessellation_test.cpp geom/bezier_patch_test.cpp geom/bspline_test.cpp
   geom/bspline_surface_test.cpp
   geom/curves_test.cpp geom/splines_test.cpp geom/evaluators_test.cpp
   geom/normals_test.cpp

@@ -1,5 +1,6 @@
 facet_add_module(geom
   SOURCES
+    adaptive_tessellation.cpp
     bezier.cpp
     bezier_patch.cpp
     bspline.cpp

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "facet/core/error.hpp"
+#include "facet/geom/adaptive_tessellation.hpp"
 
 namespace facet::geom {
 namespace detail {
@@ -99,15 +100,29 @@ std::vector<BezierPatch> teapot_patches() {
   return patches;
 }
 
-Mesh teapot_mesh(int divisions) {
-  if (divisions < 1 || divisions > 64)
-    throw_invalid_argument("divisions", divisions, "must be in [1, 64]");
+namespace {
+
+// z up to y up: (x, y, z) → (x, z, −y), a rotation, so normals and winding are kept.
+std::vector<BezierPatch> teapot_patches_y_up() {
   std::vector<BezierPatch> patches = teapot_patches();
-  // z up to y up: (x, y, z) → (x, z, −y), a rotation, so normals and winding are kept.
   for (BezierPatch& p : patches) {
     for (glm::dvec3& q : p.points) q = {q.x, q.z, -q.y};
   }
-  return tessellate(patches, divisions);
+  return patches;
+}
+
+}  // namespace
+
+Mesh teapot_mesh(int divisions) {
+  if (divisions < 1 || divisions > 64)
+    throw_invalid_argument("divisions", divisions, "must be in [1, 64]");
+  return tessellate(teapot_patches_y_up(), divisions);
+}
+
+Mesh teapot_mesh_adaptive(double tolerance) {
+  if (!(tolerance > 0 && tolerance <= 1))
+    throw_invalid_argument("tolerance", tolerance, "must be in (0, 1]");
+  return tessellate_adaptive(teapot_patches_y_up(), tolerance);
 }
 
 }  // namespace facet::geom

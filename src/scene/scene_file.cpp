@@ -14,6 +14,7 @@
 #include "facet/core/file_io.hpp"
 #include "facet/core/image_limits.hpp"
 #include "facet/geom/mesh_file.hpp"
+#include "facet/geom/teapot.hpp"
 #include "facet/scene/mesh_sources.hpp"
 
 namespace facet::scene {
@@ -233,6 +234,14 @@ std::shared_ptr<const geom::Mesh> Reader::base_mesh(const json& j, const std::st
     const std::string what = spec.get<std::string>();
     if (j.contains("tessellation") && what != "teapot")
       fail(path + ".tessellation", "applies to the teapot only");
+    if (what == "teapot" && j.contains("tessellation") && j["tessellation"].is_object()) {
+      const std::string p = path + ".tessellation";
+      only(j["tessellation"], p, {"tolerance"});
+      if (!j["tessellation"].contains("tolerance")) fail(p, "expected {\"tolerance\": T}");
+      const double tolerance = number_in(j["tessellation"]["tolerance"], p + ".tolerance", 0, 1);
+      if (!(tolerance > 0)) fail(p + ".tolerance", "must be positive");
+      return std::make_shared<const geom::Mesh>(geom::teapot_mesh_adaptive(tolerance));
+    }
     if (what == "teapot" && j.contains("tessellation")) {
       const int divisions =
           static_cast<int>(number_in(j["tessellation"], path + ".tessellation", 1, 64));

@@ -232,6 +232,12 @@ TEST(MeshCommand, CountsConvertsAndSubdivides) {
   EXPECT_EQ(testing::status_of({"mesh", "gasket", "--subdivide", "loop"}, &err), kExitUsage);
   EXPECT_NE(err.find("separate fans"), std::string::npos) << err;
   EXPECT_EQ(testing::status_of({"mesh", dir.file("none.ply")}), kExitInput);
+  // The adaptive teapot: finer for a smaller tolerance.
+  const auto coarse = testing::run_json({"mesh", "teapot", "--tolerance", "0.05", "--json"});
+  const auto fine = testing::run_json({"mesh", "teapot", "--tolerance", "0.005", "--json"});
+  EXPECT_LT(coarse["triangles"].get<int>(), fine["triangles"].get<int>());
+  EXPECT_EQ(testing::status_of({"mesh", "cube", "--tolerance", "0.1"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"mesh", "teapot", "--tolerance", "2"}), kExitUsage);
 }
 
 }  // namespace

@@ -169,6 +169,15 @@ TEST(SceneFile, TheTeapot) {
             "s.json: objects[0].tessellation: must be a whole number");
   EXPECT_EQ(error_of(R"({"objects": [{"mesh": "teapot", "tessellation": 65}]})"),
             "s.json: objects[0].tessellation: must be in [1, 64]");
+  // Adaptive: within a tolerance, fewer triangles where the teapot is flat.
+  const Scene adaptive = parse_scene(
+      R"({"objects": [{"mesh": "teapot", "tessellation": {"tolerance": 0.01}}]})", "s.json", ".");
+  EXPECT_GT(adaptive.objects[0].mesh->triangle_count(), 1000u);
+  adaptive.objects[0].mesh->validate();
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "teapot", "tessellation": {"tolerance": 0}}]})"),
+            "s.json: objects[0].tessellation.tolerance: must be positive");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "teapot", "tessellation": {"steps": 3}}]})"),
+            "s.json: objects[0].tessellation: unknown member 'steps'");
   EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "tessellation": 4}]})"),
             "s.json: objects[0].tessellation: applies to the teapot only");
 }

@@ -10,6 +10,7 @@
 #include "facet/geom/mesh_file.hpp"
 #include "facet/geom/ply_file.hpp"
 #include "facet/geom/polygon_mesh.hpp"
+#include "facet/geom/teapot.hpp"
 #include "facet/scene/mesh_sources.hpp"
 
 namespace facet::cli {
@@ -18,6 +19,7 @@ void add_mesh_command(CLI::App& app, Context& context) {
   struct Options {
     std::string source, output, subdivide;
     int levels = 1, tessellation = 12;
+    double tolerance = 0;
     bool ascii = false, json = false;
   };
   auto o = std::make_shared<Options>();
@@ -33,18 +35,28 @@ void add_mesh_command(CLI::App& app, Context& context) {
   cmd->add_option("--levels", o->levels, "subdivision levels, 1 to 6 (default 1)");
   cmd->add_option("--tessellation", o->tessellation,
                   "the teapot's divisions per patch side (default 12)");
+  cmd->add_option("--tolerance", o->tolerance,
+                  "the teapot tessellated adaptively within this distance, in (0, 1]");
   cmd->add_flag("--ascii", o->ascii, "write PLY as text instead of binary");
   cmd->add_flag("--json", o->json, "print JSON instead of text");
   cmd->footer(
       "Examples: facet mesh cube --subdivide catmull-clark --levels 3 -o blob.obj\n"
-      "          facet mesh teapot --tessellation 8 -o teapot.ply");
+      "          facet mesh teapot --tessellation 8 -o teapot.ply\n"
+      "          facet mesh teapot --tolerance 0.005 -o teapot.obj");
   cmd->callback([o, &context] {
     context.action = [o, &context] {
       if (o->tessellation < 1 || o->tessellation > 64)
         throw_invalid_argument("--tessellation", o->tessellation, "must be in [1, 64]");
       if (!o->output.empty() && !geom::is_mesh_path(o->output))
         throw_invalid_argument("--output", o->output, "must end in .obj or .ply");
-      std::optional<geom::Mesh> mesh = scene::named_mesh(o->source, o->tessellation);
+      std::optional<geom::Mesh> mesh;
+      if (o->tolerance != 0) {
+        if (o->source != "teapot")
+          throw_invalid_argument("--tolerance", o->tolerance, "applies to the teapot only");
+        mesh = geom::teapot_mesh_adaptive(o->tolerance);
+      } else {
+        mesh = scene::named_mesh(o->source, o->tessellation);
+      }
       if (!mesh) {
         if (!geom::is_mesh_path(o->source))
           throw_invalid_argument("source", o->source,

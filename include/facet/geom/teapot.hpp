@@ -24,5 +24,8 @@ std::vector<BezierPatch> teapot_patches();
 // The teapot tessellated with `divisions` per patch side (1 to 64), turned to y up (x stays,
 // the data's z becomes y, its y becomes −z), resting on y = 0.
 Mesh teapot_mesh(int divisions = 10);
+// The same, tessellated adaptively within `tolerance` (in the teapot's units; it is 3.15 tall),
+// in (0, 1].
+Mesh teapot_mesh_adaptive(double tolerance);
 
 }  // namespace facet::geom
