@@ -28,6 +28,7 @@ add_subdirectory(src/xform)
 add_subdirectory(src/pipeline)
 add_subdirectory(src/geom)
 add_subdirectory(src/shading)
+add_subdirectory(src/hsr)
 add_subdirectory(src/proc)
 add_subdirectory(src/scene)
 

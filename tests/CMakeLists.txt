@@ -134,6 +134,7 @@ facet_add_test(facet_geom_tests SOURCES geom/adaptive_tessellation_test.cpp geom
 facet_add_test(facet_shading_tests SOURCES shading/fog_test.cpp shading/lighting_test.cpp
   shading/lit_shaders_test.cpp
   LIBS facet::shading facet::xform facet_osmesa_reference)
+facet_add_test(facet_hsr_tests SOURCES hsr/hsr_test.cpp LIBS facet::hsr)
 facet_add_test(facet_proc_tests SOURCES proc/sierpinski_gasket_test.cpp LIBS facet::proc)
 facet_add_test(facet_scene_tests SOURCES scene/scene_file_test.cpp scene/scene_renderer_test.cpp
   LIBS facet::scene)

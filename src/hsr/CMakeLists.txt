@@ -1,0 +1,13 @@
+facet_add_module(hsr
+  SOURCES
+    back_face.cpp
+    bsp_tree.cpp
+    frame.cpp
+    hsr_renderer.cpp
+    painter.cpp
+    polygon_fill.cpp
+    ray_casting.cpp
+    screen_polygon.cpp
+    screen_scene.cpp
+    zbuffer.cpp
+  DEPS facet::core facet::clip facet::geom)
