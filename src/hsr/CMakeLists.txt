@@ -2,6 +2,7 @@ facet_add_module(hsr
   SOURCES
     back_face.cpp
     bsp_tree.cpp
+    depth_sort.cpp
     frame.cpp
     hsr_renderer.cpp
     painter.cpp

@@ -2,6 +2,7 @@
 #include "facet/hsr/hsr_renderer.hpp"
 
 #include "facet/hsr/back_face.hpp"
+#include "facet/hsr/depth_sort.hpp"
 #include "facet/hsr/frame.hpp"
 #include "facet/hsr/painter.hpp"
 #include "facet/hsr/ray_casting.hpp"
@@ -12,6 +13,7 @@ namespace facet::hsr {
 std::optional<HsrMethod> parse_hsr_method(std::string_view name) {
   if (name == "zbuffer") return HsrMethod::kZBuffer;
   if (name == "painter") return HsrMethod::kPainter;
+  if (name == "depth-sort") return HsrMethod::kDepthSort;
   if (name == "bsp") return HsrMethod::kBsp;
   if (name == "raycast") return HsrMethod::kRayCast;
   return std::nullopt;
@@ -23,6 +25,8 @@ std::string_view to_string(HsrMethod method) {
       return "zbuffer";
     case HsrMethod::kPainter:
       return "painter";
+    case HsrMethod::kDepthSort:
+      return "depth-sort";
     case HsrMethod::kBsp:
       return "bsp";
     case HsrMethod::kRayCast:
@@ -42,6 +46,14 @@ ImageRgba8 render_hsr(const HsrScene& input, HsrMethod method, const HsrOptions&
       return render_painter(scene, set);
     case HsrMethod::kRayCast:
       return render_ray_cast(scene, set);
+    case HsrMethod::kDepthSort: {
+      const DepthSortResult sorted = depth_sort(set.polygons);
+      std::vector<ScreenPolygon> ordered;
+      for (std::uint32_t i : sorted.order) ordered.push_back(sorted.polygons[i]);
+      Frame frame(scene, set);
+      frame.paint(ordered);
+      return frame.take();
+    }
     case HsrMethod::kBsp: {
       const BspTree tree(set.polygons, options.bsp);
       std::vector<ScreenPolygon> ordered;

@@ -12,6 +12,7 @@
 #include "facet/geom/builtin_meshes.hpp"
 #include "facet/hsr/back_face.hpp"
 #include "facet/hsr/bsp_tree.hpp"
+#include "facet/hsr/depth_sort.hpp"
 #include "facet/hsr/hsr_renderer.hpp"
 #include "facet/hsr/painter.hpp"
 #include "facet/hsr/polygon_fill.hpp"
@@ -146,6 +147,50 @@ TEST(Hsr, BspAgreesWithTheZBuffer) {
     expect_agrees(random_triangles(300, 2), HsrMethod::kBsp, o);
     expect_agrees(projected(geom::uv_sphere(16, 8), true), HsrMethod::kBsp, o);
   }
+}
+
+TEST(Hsr, DepthSortAgreesWithTheZBuffer) {
+  expect_agrees(interpenetrating(), HsrMethod::kDepthSort);
+  expect_agrees(cyclic(), HsrMethod::kDepthSort);
+  expect_agrees(random_triangles(300, 3), HsrMethod::kDepthSort);
+  expect_agrees(projected(geom::uv_sphere(16, 8), true), HsrMethod::kDepthSort);
+  expect_agrees(projected(geom::color_cube(), false), HsrMethod::kDepthSort);
+}
+
+// The cyclic bars need splits; each decision is in the trace, and every polygon (piece) is
+// painted once.
+TEST(DepthSort, TheTraceShowsTestsMovesAndSplits) {
+  const PolygonSet set = polygons_of(cyclic());
+  const DepthSortResult r = depth_sort(set.polygons, true);
+  EXPECT_GT(r.splits, 0u);
+  std::vector<int> painted(r.polygons.size(), 0);
+  for (std::uint32_t i : r.order) ++painted[i];
+  for (int n : painted) EXPECT_LE(n, 1);
+  int cleared = 0, splits = 0;
+  for (const DepthSortEvent& e : r.events) {
+    cleared += e.kind == DepthSortEvent::Kind::kCleared;
+    splits += e.kind == DepthSortEvent::Kind::kSplit;
+  }
+  EXPECT_GT(cleared, 0);
+  EXPECT_EQ(splits, static_cast<int>(r.splits));
+  // Two squares side by side are cleared by their x extents; one behind another by test 3.
+  const std::vector<ScreenPolygon> side = {
+      {{{0, 0, 0.5}, {10, 0, 0.6}, {10, 10, 0.6}, {0, 10, 0.5}}, 0},
+      {{{20, 0, 0.4}, {30, 0, 0.7}, {30, 10, 0.7}, {20, 10, 0.4}}, 1}};
+  const DepthSortResult s = depth_sort(side, true);
+  ASSERT_FALSE(s.events.empty());
+  EXPECT_EQ(s.events[0].test, DepthSortTest::kXExtents);
+  // Parallel tilted planes, z = 0.6 + 0.02y behind z = 0.55 + 0.02y, their depth extents
+  // overlapping.
+  const std::vector<ScreenPolygon> stacked = {
+      {{{0, 0, 0.6}, {10, 0, 0.6}, {10, 10, 0.8}, {0, 10, 0.8}}, 0},
+      {{{2, 2, 0.59}, {8, 2, 0.59}, {8, 8, 0.71}, {2, 8, 0.71}}, 1}};
+  const DepthSortResult t = depth_sort(stacked, true);
+  EXPECT_EQ(t.order, (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_EQ(t.events[0].test, DepthSortTest::kPBehindQPlane);
+  EXPECT_EQ(t.splits, 0u);
+  EXPECT_FALSE(projections_overlap(side[0], side[1]));
+  EXPECT_TRUE(projections_overlap(stacked[0], stacked[1]));
 }
 
 TEST(Hsr, ThePlainPainterFailsWhereItMust) {

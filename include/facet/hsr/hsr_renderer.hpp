@@ -1,8 +1,8 @@
 // The hidden-surface methods as interchangeable renderers of one HsrScene, so the same polygons
 // can be drawn every way and compared: the z-buffer (the reference), the plain painter's
-// algorithm, a BSP tree traversed back to front for the viewer, and ray casting through a
-// bounding-volume hierarchy. All shade pixels the same way (frame.hpp, polygon_fill.hpp), so they
-// differ only where their visibility decisions do.
+// algorithm, depth sort (Newell–Newell–Sancha), a BSP tree traversed back to front for the viewer,
+// and ray casting through a bounding-volume hierarchy. All shade pixels the same way (frame.hpp,
+// polygon_fill.hpp), so they differ only where their visibility decisions do.
 #pragma once
 
 #include <optional>
@@ -14,9 +14,9 @@
 
 namespace facet::hsr {
 
-enum class HsrMethod { kZBuffer, kPainter, kBsp, kRayCast };
+enum class HsrMethod { kZBuffer, kPainter, kDepthSort, kBsp, kRayCast };
 
-// "zbuffer", "painter", "bsp", "raycast".
+// "zbuffer", "painter", "depth-sort", "bsp", "raycast".
 std::optional<HsrMethod> parse_hsr_method(std::string_view name);
 std::string_view to_string(HsrMethod method);
 
