@@ -8,7 +8,9 @@ facet_add_module(hsr
     painter.cpp
     polygon_fill.cpp
     ray_casting.cpp
+    scanline.cpp
     screen_polygon.cpp
     screen_scene.cpp
+    warnock.cpp
     zbuffer.cpp
   DEPS facet::core facet::clip facet::geom)

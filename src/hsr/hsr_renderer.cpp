@@ -6,6 +6,8 @@
 #include "facet/hsr/frame.hpp"
 #include "facet/hsr/painter.hpp"
 #include "facet/hsr/ray_casting.hpp"
+#include "facet/hsr/scanline.hpp"
+#include "facet/hsr/warnock.hpp"
 #include "facet/hsr/zbuffer.hpp"
 
 namespace facet::hsr {
@@ -15,6 +17,8 @@ std::optional<HsrMethod> parse_hsr_method(std::string_view name) {
   if (name == "painter") return HsrMethod::kPainter;
   if (name == "depth-sort") return HsrMethod::kDepthSort;
   if (name == "bsp") return HsrMethod::kBsp;
+  if (name == "warnock") return HsrMethod::kWarnock;
+  if (name == "scanline") return HsrMethod::kScanline;
   if (name == "raycast") return HsrMethod::kRayCast;
   return std::nullopt;
 }
@@ -29,6 +33,10 @@ std::string_view to_string(HsrMethod method) {
       return "depth-sort";
     case HsrMethod::kBsp:
       return "bsp";
+    case HsrMethod::kWarnock:
+      return "warnock";
+    case HsrMethod::kScanline:
+      return "scanline";
     case HsrMethod::kRayCast:
       return "raycast";
   }
@@ -46,6 +54,10 @@ ImageRgba8 render_hsr(const HsrScene& input, HsrMethod method, const HsrOptions&
       return render_painter(scene, set);
     case HsrMethod::kRayCast:
       return render_ray_cast(scene, set);
+    case HsrMethod::kWarnock:
+      return render_warnock(scene, set).image;
+    case HsrMethod::kScanline:
+      return render_scanline(scene, set);
     case HsrMethod::kDepthSort: {
       const DepthSortResult sorted = depth_sort(set.polygons);
       std::vector<ScreenPolygon> ordered;

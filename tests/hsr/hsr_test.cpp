@@ -17,6 +17,7 @@
 #include "facet/hsr/painter.hpp"
 #include "facet/hsr/polygon_fill.hpp"
 #include "facet/hsr/screen_scene.hpp"
+#include "facet/hsr/warnock.hpp"
 
 namespace facet::hsr {
 namespace {
@@ -130,11 +131,40 @@ HsrScene projected(const geom::Mesh& mesh, bool flat_colors) {
   return s;
 }
 
-TEST(Hsr, RayCastingIsTheZBufferExactly) {
-  for (const HsrScene& s : {interpenetrating(), cyclic(), random_triangles(300, 1)}) {
+// The image-order methods decide each pixel at its centre, as the z-buffer does: the same
+// picture exactly.
+TEST(Hsr, ImageOrderMethodsAreTheZBufferExactly) {
+  for (const HsrScene& s : {interpenetrating(), cyclic(), random_triangles(300, 1),
+                            projected(geom::uv_sphere(16, 8), false)}) {
     const ImageRgba8 z = render_hsr(s, HsrMethod::kZBuffer);
-    EXPECT_EQ(compare(z, render_hsr(s, HsrMethod::kRayCast)).differing, 0);
+    for (HsrMethod m : {HsrMethod::kRayCast, HsrMethod::kWarnock, HsrMethod::kScanline})
+      EXPECT_EQ(compare(z, render_hsr(s, m)).differing, 0) << to_string(m);
   }
+}
+
+TEST(Warnock, DecisionsAndSubdivision) {
+  HsrScene s{64, 64, {0, 0, 0, 1}, {}};
+  // A big square behind, a small triangle in front of it.
+  s.triangles.push_back(flat({-10, -10, 0.8}, {80, -10, 0.8}, {80, 80, 0.8}, palette(1)));
+  s.triangles.push_back(flat({-10, -10, 0.8}, {80, 80, 0.8}, {-10, 80, 0.8}, palette(1)));
+  s.triangles.push_back(flat({20, 20, 0.2}, {40, 22, 0.2}, {30, 40, 0.2}, palette(2)));
+  const PolygonSet set = polygons_of(s);
+  const WarnockResult r = render_warnock(s, set, true);
+  ASSERT_FALSE(r.areas.empty());
+  EXPECT_EQ(r.areas[0].decision, WarnockDecision::kSubdivided);  // the whole window
+  int nearest = 0, pixels = 0, max_depth = 0;
+  for (const WarnockArea& a : r.areas) {
+    nearest += a.decision == WarnockDecision::kNearest;
+    pixels += a.decision == WarnockDecision::kPixel;
+    max_depth = std::max(max_depth, a.depth);
+  }
+  EXPECT_GT(nearest, 0);    // (d): the square in front of nothing but itself… and the triangle
+  EXPECT_GT(pixels, 0);     // the triangle's edges go down to pixels
+  EXPECT_EQ(max_depth, 6);  // 64 → 1 in six halvings
+  EXPECT_EQ(compare(render_hsr(s, HsrMethod::kZBuffer), r.image).differing, 0);
+  ImageRgba8 shown = r.image;
+  draw_subdivision(shown, r.areas);
+  EXPECT_GT(compare(r.image, shown).differing, 0);
 }
 
 TEST(Hsr, BspAgreesWithTheZBuffer) {

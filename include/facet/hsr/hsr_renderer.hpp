@@ -14,9 +14,9 @@
 
 namespace facet::hsr {
 
-enum class HsrMethod { kZBuffer, kPainter, kDepthSort, kBsp, kRayCast };
+enum class HsrMethod { kZBuffer, kPainter, kDepthSort, kBsp, kWarnock, kScanline, kRayCast };
 
-// "zbuffer", "painter", "depth-sort", "bsp", "raycast".
+// "zbuffer", "painter", "depth-sort", "bsp", "warnock", "scanline", "raycast".
 std::optional<HsrMethod> parse_hsr_method(std::string_view name);
 std::string_view to_string(HsrMethod method);
 
