@@ -12,6 +12,10 @@
 #include "facet/core/error.hpp"
 #include "facet/core/image_file.hpp"
 #include "facet/geom/mesh_file.hpp"
+#include "facet/hsr/back_face.hpp"
+#include "facet/hsr/hsr_renderer.hpp"
+#include "facet/hsr/warnock.hpp"
+#include "facet/scene/hsr_scene.hpp"
 #include "facet/scene/scene_file.hpp"
 #include "facet/scene/scene_renderer.hpp"
 
@@ -39,6 +43,18 @@ std::optional<Dither> parse_dither(const std::string& name, int levels) {
                          "halftone3 or halftone4");
 }
 
+// The scene through one of the hidden-surface methods instead of the pipeline.
+ImageRgba8 hidden_surfaces(const scene::Scene& s, hsr::HsrMethod method, bool cull,
+                           bool show_subdivision) {
+  hsr::HsrScene h = scene::hsr_scene(s);
+  if (cull) h = hsr::cull_back_faces(h);
+  if (!show_subdivision) return hsr::render_hsr(h, method);
+  const hsr::PolygonSet set = hsr::polygons_of(h);
+  hsr::WarnockResult r = hsr::render_warnock(h, set, true);
+  hsr::draw_subdivision(r.image, r.areas);
+  return std::move(r.image);
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app, Context& context) {
@@ -54,6 +70,8 @@ void add_render_command(CLI::App& app, Context& context) {
     double gamma = 0;
     std::string dither;
     int levels = 2;
+    std::string hsr;
+    bool cull = false, show_subdivision = false;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -79,8 +97,16 @@ void add_render_command(CLI::App& app, Context& context) {
                   "(ordered), floyd-steinberg; or halftone2, halftone3, halftone4 (a gray image "
                   "n times larger of n-by-n dot patterns)");
   cmd->add_option("--levels", options->levels, "levels per channel for --dither (default 2)");
+  cmd->add_option("--hsr", options->hsr,
+                  "decide visibility by zbuffer, painter, depth-sort, bsp, warnock, scanline or "
+                  "raycast (the hsr module, one sample per pixel) instead of the pipeline");
+  cmd->add_flag("--cull-back-faces", options->cull, "with --hsr: drop back faces first");
+  cmd->add_flag("--show-subdivision", options->show_subdivision,
+                "with --hsr warnock: outline the areas it decided");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
-  cmd->footer("Example: facet render examples/scenes/cube.json -o cube.png --size 800x600");
+  cmd->footer(
+      "Example: facet render examples/scenes/cube.json -o cube.png --size 800x600\n"
+      "         facet render examples/scenes/cubes.json --hsr bsp -o bsp.png");
   cmd->callback([options, &context] {
     context.action = [options, &context] {
       if (options->threads < -1 || options->threads > 256)
@@ -109,6 +135,21 @@ void add_render_command(CLI::App& app, Context& context) {
       if (options->srgb && options->gamma != 0)
         throw_invalid_argument("--gamma", options->gamma, "conflicts with --srgb");
       if (options->srgb) render.encoding = scene::OutputEncoding::kSrgb;
+      std::optional<hsr::HsrMethod> method;
+      if (!options->hsr.empty()) {
+        method = hsr::parse_hsr_method(options->hsr);
+        if (!method)
+          throw_invalid_argument(
+              "--hsr", options->hsr,
+              "must be zbuffer, painter, depth-sort, bsp, warnock, scanline or raycast");
+        if (options->msaa != 1 || options->srgb || options->gamma != 0)
+          throw_invalid_argument("--hsr", options->hsr, "takes no --msaa, --srgb or --gamma");
+      }
+      if ((options->cull || options->show_subdivision) && !method)
+        throw_invalid_argument(options->cull ? "--cull-back-faces" : "--show-subdivision", "",
+                               "needs --hsr");
+      if (options->show_subdivision && method != hsr::HsrMethod::kWarnock)
+        throw_invalid_argument("--show-subdivision", "", "needs --hsr warnock");
       if (options->gamma != 0) {
         if (!(options->gamma > 0 && options->gamma <= 10))
           throw_invalid_argument("--gamma", options->gamma, "must be in (0, 10]");
@@ -137,7 +178,9 @@ void add_render_command(CLI::App& app, Context& context) {
           if (!o.keep_shading) o.shading = *shading;
         }
       }
-      ImageRgba8 image = scene::render_scene(s, render);
+      ImageRgba8 image = method
+                             ? hidden_surfaces(s, *method, options->cull, options->show_subdivision)
+                             : scene::render_scene(s, render);
       AnyImage written;
       if (!dither)
         written = std::move(image);
