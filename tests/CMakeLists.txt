@@ -41,7 +41,7 @@ facet_add_test(facet_core_tests
 
 facet_add_test(facet_cli_tests
   SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/draw_test.cpp apps/render_test.cpp apps/trace_xform_test.cpp
-          apps/trace_clip_test.cpp apps/trace_curves_test.cpp apps/trace_raster_test.cpp
+          apps/trace_clip_test.cpp apps/trace_curves_test.cpp apps/trace_raster_test.cpp apps/hsr_cli_test.cpp
   LIBS facet_cli)
 target_compile_definitions(facet_cli_tests PRIVATE
   FACET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -17,6 +17,7 @@ add_library(facet_cli STATIC
   commands/trace_clip.cpp
   commands/trace_color.cpp
   commands/trace_curves.cpp
+  commands/trace_hsr.cpp
   commands/trace_project.cpp
   commands/trace_raster.cpp
   commands/trace_transform.cpp

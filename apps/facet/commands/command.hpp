@@ -31,7 +31,8 @@ void add_trace_project(CLI::App& trace, Context& context);
 void add_trace_view(CLI::App& trace, Context& context);
 void add_trace_clip(CLI::App& trace, Context& context);    // clip-line and clip-polygon
 void add_trace_raster(CLI::App& trace, Context& context);  // line, circle, ellipse
-void add_trace_curves(CLI::App& trace, Context& context);  // bezier, bspline, forward-diff,
-                                                           // continuity
+void add_trace_curves(CLI::App& trace, Context& context);
+void add_trace_hsr(CLI::App& trace, Context& context);  // depth-sort, warnock, bsp  // bezier,
+                                                        // bspline, forward-diff, continuity
 
 }  // namespace facet::cli

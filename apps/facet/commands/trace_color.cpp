@@ -99,6 +99,7 @@ void add_trace_command(CLI::App& app, Context& context) {
   add_trace_clip(*trace, context);
   add_trace_raster(*trace, context);
   add_trace_curves(*trace, context);
+  add_trace_hsr(*trace, context);
 }
 
 }  // namespace facet::cli
