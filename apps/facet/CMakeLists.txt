@@ -3,6 +3,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
 # Everything but main(), so the tests can run the CLI in-process.
 add_library(facet_cli STATIC
   cli.cpp
+  bench/hsr_bench.cpp
   bench/triangle_bench.cpp
   bench/triangle_workload.cpp
   commands/bench.cpp

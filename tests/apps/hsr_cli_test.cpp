@@ -90,5 +90,23 @@ TEST(HsrScenes, RenderAndTraceCommands) {
   EXPECT_EQ(testing::status_of({"trace", "warnock", dir.file("none.json")}), kExitInput);
 }
 
+// The benchmark's table as JSON, and its chart.
+TEST(HsrScenes, BenchmarkTableAndChart) {
+  const facet::testing::TempDir dir;
+  const std::string chart = dir.file("chart.png");
+  const auto j = testing::run_json({"bench", "hsr", "--counts", "40,400,4000", "--width", "96",
+                                    "--height", "64", "--chart", chart});
+  EXPECT_EQ(j["counts"], nlohmann::json::parse("[40, 400, 4000]"));
+  ASSERT_EQ(j["methods"].size(), 7u);
+  for (const auto& m : j["methods"]) {
+    EXPECT_EQ(m["seconds"].size(), 3u);
+    EXPECT_TRUE(m["growth_exponent"].is_number()) << m["method"];
+    EXPECT_FALSE(m["expected"].get<std::string>().empty());
+  }
+  EXPECT_EQ(read_image_info(chart).width, 800);
+  EXPECT_EQ(testing::status_of({"bench", "hsr", "--methods", "zbuffer,octree"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"bench", "hsr", "--counts", "0"}), kExitUsage);
+}
+
 }  // namespace
 }  // namespace facet::cli
