@@ -179,7 +179,13 @@ std::vector<std::uint32_t> BspTree::back_to_front(const glm::dvec4& eye) const {
       if (far >= 0) stack.push_back({far, false});
       continue;
     }
+    // Polygons in one plane: the later source first, so that of two overlapping ones the earlier
+    // ends on top, as in the z-buffer.
+    const std::size_t at = order.size();
     order.insert(order.end(), n.polygons.begin(), n.polygons.end());
+    std::sort(
+        order.begin() + static_cast<std::ptrdiff_t>(at), order.end(),
+        [&](std::uint32_t a, std::uint32_t b) { return pieces_[a].source > pieces_[b].source; });
     if (near >= 0) stack.push_back({near, false});
   }
   return order;

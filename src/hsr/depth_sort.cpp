@@ -129,8 +129,12 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
   }
   // The unmoved polygons by farthest depth, and the moved ones ahead of them (the last moved
   // first).
-  std::multimap<double, std::uint32_t, std::greater<>> sorted;
-  for (std::uint32_t i = 0; i < input.size(); ++i) sorted.emplace(ext[i].z1, i);
+  // Of equal farthest depths the later source first, so that coplanar overlaps end with the
+  // earlier on top, as in the z-buffer.
+  using Key = std::pair<double, std::uint32_t>;  // (farthest depth, source)
+  std::multimap<Key, std::uint32_t, std::greater<>> sorted;
+  const auto key = [&](std::uint32_t id) { return Key{ext[id].z1, r.polygons[id].source}; };
+  for (std::uint32_t i = 0; i < input.size(); ++i) sorted.emplace(key(i), i);
   std::vector<std::uint32_t> moved;
   const auto event = [&](DepthSortEvent::Kind kind, std::uint32_t p, std::uint32_t q,
                          DepthSortTest t, std::uint32_t split = 0) {
@@ -141,8 +145,7 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
       moved.erase(std::find(moved.begin(), moved.end(), id));
       return;
     }
-    for (auto it = sorted.lower_bound(ext[id].z1); it != sorted.end() && it->first == ext[id].z1;
-         ++it) {
+    for (auto it = sorted.lower_bound(key(id)); it != sorted.end() && it->first == key(id); ++it) {
       if (it->second == id) {
         sorted.erase(it);
         return;
@@ -152,7 +155,7 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
   const auto insert_piece = [&](ScreenPolygon piece) {
     if (piece.vertices.empty()) return;
     const std::uint32_t id = add(std::move(piece));
-    sorted.emplace(ext[id].z1, id);
+    sorted.emplace(key(id), id);
   };
   while (!moved.empty() || !sorted.empty()) {
     const std::uint32_t p = moved.empty() ? sorted.begin()->second : moved.back();
@@ -161,8 +164,8 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
     std::vector<std::uint32_t> candidates;
     for (std::uint32_t q : moved)
       if (q != p) candidates.push_back(q);
-    for (const auto& [z1, q] : sorted) {
-      if (z1 <= pe.z0) break;
+    for (const auto& [k, q] : sorted) {
+      if (k.first <= pe.z0) break;
       if (q != p) candidates.push_back(q);
     }
     bool resolved = true;
@@ -197,25 +200,24 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
         resolved = false;
         break;
       }
-      // A cycle, or P and Q pass through each other: cut one by the other's plane.
+      // A cycle (Q was moved ahead before), or P and Q pass through each other: cut P by Q's
+      // plane or Q by P's; failing that, either by the plane of another polygon moved in the
+      // cycle.
       std::uint32_t cut = p;
-      const ViewPlane* by = &planes[q];
-      if (!crosses(r.polygons[p], planes[q])) {
-        cut = q;
-        by = &planes[p];
+      const ViewPlane* by = nullptr;
+      const auto try_cut = [&](std::uint32_t polygon, std::uint32_t plane) {
+        if (by || !crosses(r.polygons[polygon], planes[plane])) return;
+        cut = polygon;
+        by = &planes[plane];
+      };
+      try_cut(p, q);
+      try_cut(q, p);
+      for (std::uint32_t m : moved) {
+        if (m == p || m == q) continue;
+        try_cut(p, m);
+        try_cut(q, m);
       }
-      if (!crosses(r.polygons[cut], *by)) {
-        // Neither crosses the other's plane: Q really is behind; move it again.
-        remove(q);
-        marked[q] = true;
-        moved.push_back(q);
-        ++r.moves;
-        event(DepthSortEvent::Kind::kMoved, p, q, DepthSortTest::kNone);
-        resolved = false;
-        if (r.moves > 8 * r.polygons.size() + 64) resolved = true;  // give up reordering
-        if (!resolved) break;
-        continue;
-      }
+      if (!by) break;  // nothing to cut: P is painted as it stands
       ScreenPolygon front, back;
       split_polygon(r.polygons[cut], by->n, by->d, front, back);
       remove(cut);

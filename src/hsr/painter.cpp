@@ -18,8 +18,10 @@ std::vector<std::uint32_t> painter_order(const PolygonSet& set) {
   }
   std::vector<std::uint32_t> order(set.polygons.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return far[a] > far[b]; });
+  // Of equal depths the higher index first, so the lower ends on top, as in the z-buffer.
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return far[a] > far[b] || (far[a] == far[b] && a > b);
+  });
   return order;
 }
 

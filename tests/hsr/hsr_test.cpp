@@ -97,16 +97,32 @@ HsrScene cyclic() {
   return s;
 }
 
-HsrScene random_triangles(int count, unsigned seed) {
+// A polygon in front of a larger one (nested in its projection), and overlapping polygons in one
+// plane of constant depth, where the z-buffer keeps the first drawn: every method must too.
+HsrScene nested_and_coplanar() {
+  HsrScene s{120, 90, {0, 0, 0, 1}, {}};
+  s.triangles.push_back(flat({5, 5, 0.6}, {115, 10, 0.7}, {60, 85, 0.65}, palette(1)));
+  s.triangles.push_back(flat({40, 30, 0.3}, {80, 32, 0.32}, {60, 60, 0.31}, palette(2)));
+  s.triangles.push_back(flat({10, 50, 0.5}, {70, 50, 0.5}, {40, 88, 0.5}, palette(3)));
+  s.triangles.push_back(flat({30, 45, 0.5}, {100, 55, 0.5}, {60, 89, 0.5}, palette(4)));
+  return s;
+}
+
+// Random triangles over 200 × 150 with legs up to `leg` (300 of 50 px lie about three deep), each
+// tilted in depth by up to ±0.1.
+HsrScene random_triangles(int count, unsigned seed, double leg = 50) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> x(0, 200), y(0, 150), z(0.05, 0.95), r(-25, 25);
+  std::uniform_real_distribution<double> x(0, 200), y(0, 150), z(0.05, 0.95), r(-leg / 2, leg / 2);
   HsrScene s{200, 150, {0, 0, 0, 1}, {}};
   for (int i = 0; i < count; ++i) {
     const glm::dvec3 c(x(rng), y(rng), z(rng));
-    s.triangles.push_back(flat(c + glm::dvec3(r(rng), r(rng), 0.1 * r(rng) / 25),
-                               c + glm::dvec3(r(rng), r(rng), 0.1 * r(rng) / 25),
-                               c + glm::dvec3(r(rng), r(rng), 0.1 * r(rng) / 25),
-                               palette(static_cast<std::size_t>(i))));
+    // Each vertex offset by up to ±leg/2 in x and y and ±0.1 in depth.
+    const auto vertex = [&] {
+      const double dx = r(rng), dy = r(rng), dz = r(rng);
+      return c + glm::dvec3(dx, dy, 0.2 * dz / leg);
+    };
+    const glm::dvec3 a = vertex(), b = vertex(), d = vertex();
+    s.triangles.push_back(flat(a, b, d, palette(static_cast<std::size_t>(i))));
   }
   return s;
 }
@@ -134,8 +150,9 @@ HsrScene projected(const geom::Mesh& mesh, bool flat_colors) {
 // The image-order methods decide each pixel at its centre, as the z-buffer does: the same
 // picture exactly.
 TEST(Hsr, ImageOrderMethodsAreTheZBufferExactly) {
-  for (const HsrScene& s : {interpenetrating(), cyclic(), random_triangles(300, 1),
-                            projected(geom::uv_sphere(16, 8), false)}) {
+  for (const HsrScene& s :
+       {interpenetrating(), cyclic(), nested_and_coplanar(), random_triangles(300, 1),
+        random_triangles(3000, 4, 16), projected(geom::uv_sphere(16, 8), false)}) {
     const ImageRgba8 z = render_hsr(s, HsrMethod::kZBuffer);
     for (HsrMethod m : {HsrMethod::kRayCast, HsrMethod::kWarnock, HsrMethod::kScanline})
       EXPECT_EQ(compare(z, render_hsr(s, m)).differing, 0) << to_string(m);
@@ -175,6 +192,7 @@ TEST(Hsr, BspAgreesWithTheZBuffer) {
     expect_agrees(interpenetrating(), HsrMethod::kBsp, o);
     expect_agrees(cyclic(), HsrMethod::kBsp, o);
     expect_agrees(random_triangles(300, 2), HsrMethod::kBsp, o);
+    expect_agrees(nested_and_coplanar(), HsrMethod::kBsp, o);
     expect_agrees(projected(geom::uv_sphere(16, 8), true), HsrMethod::kBsp, o);
   }
 }
@@ -183,6 +201,11 @@ TEST(Hsr, DepthSortAgreesWithTheZBuffer) {
   expect_agrees(interpenetrating(), HsrMethod::kDepthSort);
   expect_agrees(cyclic(), HsrMethod::kDepthSort);
   expect_agrees(random_triangles(300, 3), HsrMethod::kDepthSort);
+  // A few thousand, about three deep.
+  expect_agrees(random_triangles(3000, 5, 16), HsrMethod::kDepthSort);
+  expect_agrees(random_triangles(3000, 5, 16), HsrMethod::kBsp);
+  expect_agrees(nested_and_coplanar(), HsrMethod::kDepthSort);
+  expect_agrees(nested_and_coplanar(), HsrMethod::kPainter);
   expect_agrees(projected(geom::uv_sphere(16, 8), true), HsrMethod::kDepthSort);
   expect_agrees(projected(geom::color_cube(), false), HsrMethod::kDepthSort);
 }

@@ -11,7 +11,8 @@
 
 namespace facet::hsr {
 
-// Indices into set.polygons, farthest maximum depth first (ties by index).
+// Indices into set.polygons, farthest maximum depth first; of equal depths the higher index
+// first, so that the lower one ends on top, as the z-buffer keeps the first drawn.
 std::vector<std::uint32_t> painter_order(const PolygonSet& set);
 
 ImageRgba8 render_painter(const HsrScene& scene, const PolygonSet& set);
