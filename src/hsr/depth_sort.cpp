@@ -2,6 +2,7 @@
 #include "facet/hsr/depth_sort.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 
@@ -65,6 +66,56 @@ bool crosses(const ScreenPolygon& a, const ViewPlane& plane) {
   }
   return front && back;
 }
+
+// Polygons by the grid cells their window rectangles touch, so that a polygon's neighbours are
+// found without a scan of the list.
+class CellGrid {
+ public:
+  explicit CellGrid(const std::vector<Extents>& ext) {
+    x0_ = y0_ = 1e300;
+    double x1 = -1e300, y1 = -1e300;
+    for (const Extents& e : ext) {
+      x0_ = std::min(x0_, e.x0);
+      y0_ = std::min(y0_, e.y0);
+      x1 = std::max(x1, e.x1);
+      y1 = std::max(y1, e.y1);
+    }
+    side_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(ext.size()))), 1, 256);
+    if (ext.empty()) x0_ = y0_ = x1 = y1 = 0;
+    cell_w_ = std::max((x1 - x0_) / side_, 1e-9);
+    cell_h_ = std::max((y1 - y0_) / side_, 1e-9);
+    cells_.resize(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_));
+    for (std::uint32_t i = 0; i < ext.size(); ++i) insert(i, ext[i]);
+  }
+  void insert(std::uint32_t id, const Extents& e) {
+    visit(e, [&](std::vector<std::uint32_t>& cell) { cell.push_back(id); });
+  }
+  template <typename F>
+  void for_each_near(const Extents& e, F&& f) {
+    visit(e, [&](std::vector<std::uint32_t>& cell) {
+      for (std::uint32_t id : cell) f(id);
+    });
+  }
+
+ private:
+  template <typename F>
+  void visit(const Extents& e, F&& f) {
+    const auto column = [&](double x) {
+      return std::clamp(static_cast<int>((x - x0_) / cell_w_), 0, side_ - 1);
+    };
+    const auto row = [&](double y) {
+      return std::clamp(static_cast<int>((y - y0_) / cell_h_), 0, side_ - 1);
+    };
+    for (int cy = row(e.y0); cy <= row(e.y1); ++cy)
+      for (int cx = column(e.x0); cx <= column(e.x1); ++cx)
+        f(cells_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(side_) +
+                 static_cast<std::size_t>(cx)]);
+  }
+
+  double x0_, y0_, cell_w_ = 1, cell_h_ = 1;
+  int side_ = 1;
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
 
 }  // namespace
 
@@ -136,11 +187,16 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
   const auto key = [&](std::uint32_t id) { return Key{ext[id].z1, r.polygons[id].source}; };
   for (std::uint32_t i = 0; i < input.size(); ++i) sorted.emplace(key(i), i);
   std::vector<std::uint32_t> moved;
+  std::vector<bool> alive(r.polygons.size(), true);
+  std::vector<std::uint64_t> seen(r.polygons.size(), 0);
+  std::uint64_t stamp = 0;
+  CellGrid grid(ext);
   const auto event = [&](DepthSortEvent::Kind kind, std::uint32_t p, std::uint32_t q,
                          DepthSortTest t, std::uint32_t split = 0) {
     if (trace) r.events.push_back({kind, p, q, t, split});
   };
   const auto remove = [&](std::uint32_t id) {
+    alive[id] = false;
     if (marked[id]) {
       moved.erase(std::find(moved.begin(), moved.end(), id));
       return;
@@ -156,18 +212,28 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
     if (piece.vertices.empty()) return;
     const std::uint32_t id = add(std::move(piece));
     sorted.emplace(key(id), id);
+    alive.push_back(true);
+    seen.push_back(0);
+    grid.insert(id, ext[id]);
   };
   while (!moved.empty() || !sorted.empty()) {
     const std::uint32_t p = moved.empty() ? sorted.begin()->second : moved.back();
     const Extents& pe = ext[p];
-    // The candidates: every moved polygon, then the sorted ones while their depth overlaps.
+    // The candidates: the polygons still to paint whose depth extent overlaps P's and whose
+    // window rectangle shares a grid cell with P's (the others the x or y test would clear),
+    // moved ones first, then in the list's order.
     std::vector<std::uint32_t> candidates;
-    for (std::uint32_t q : moved)
-      if (q != p) candidates.push_back(q);
-    for (const auto& [k, q] : sorted) {
-      if (k.first <= pe.z0) break;
-      if (q != p) candidates.push_back(q);
-    }
+    ++stamp;
+    grid.for_each_near(pe, [&](std::uint32_t q) {
+      if (q == p || !alive[q] || seen[q] == stamp) return;
+      seen[q] = stamp;
+      const Extents& qe = ext[q];
+      if (qe.z1 > pe.z0 && qe.z0 < pe.z1) candidates.push_back(q);
+    });
+    std::sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) -> bool {
+      if (marked[a] != marked[b]) return marked[a];
+      return key(a) > key(b) || (key(a) == key(b) && a < b);
+    });
     bool resolved = true;
     for (std::uint32_t q : candidates) {
       const Extents& qe = ext[q];
@@ -230,6 +296,7 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
     }
     if (!resolved) continue;
     remove(p);
+    alive[p] = false;
     r.order.push_back(p);
     event(DepthSortEvent::Kind::kPainted, p, p, DepthSortTest::kNone);
   }

@@ -12,7 +12,8 @@
 // P wholly in front of Q's plane), and marked; a marked polygon that must move again shows a
 // cycle (or the two pass through one another), and one of them is split by the other's plane,
 // the pieces going back into the list. In window space the viewer looks along +z, so "near" is
-// the side of smaller z.
+// the side of smaller z. A grid over the window finds the polygons near P, so pairs whose
+// rectangles share no cell (which tests 1 and 2 would clear) are not compared at all.
 #pragma once
 
 #include <cstdint>
