@@ -5,33 +5,29 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/vec2.hpp>
+
 #include "facet/hsr/frame.hpp"
 #include "facet/hsr/polygon_fill.hpp"
 
 namespace facet::hsr {
 namespace {
 
-// The first and last pixel of row y whose centres the polygon covers (first > last for none),
-// from where the row's centre line crosses its edges, settled by the fill rule itself.
-std::pair<int, int> row_span(const ScreenPolygon& p, int y, int width) {
+// An edge of the edge table: the rows whose centre lines it crosses, its polygon, its ends.
+struct TableEdge {
+  int first_row, last_row;
+  std::uint32_t polygon;
+  glm::dvec2 a, b;
+  double x_at(double y) const { return a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x); }
+};
+
+// The first and last pixel of row y whose centres the polygon covers, given where the row's
+// centre line enters and leaves it, settled by the fill rule itself (first > last for none).
+std::pair<int, int> settle_span(const ScreenPolygon& p, int y, double enter, double leave,
+                                int width) {
   const double yc = y + 0.5;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  const std::size_t n = p.vertices.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const glm::dvec3 &a = p.vertices[k], &b = p.vertices[(k + 1) % n];
-    if ((a.y - yc) * (b.y - yc) > 0) continue;  // the edge does not reach the row
-    if (a.y == b.y) {
-      lo = std::min({lo, a.x, b.x});
-      hi = std::max({hi, a.x, b.x});
-      continue;
-    }
-    const double x = a.x + (yc - a.y) / (b.y - a.y) * (b.x - a.x);
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-  }
-  if (!(lo <= hi)) return {1, 0};
-  int first = std::max(0, static_cast<int>(std::floor(lo - 0.5)) - 1);
-  int last = std::min(width - 1, static_cast<int>(std::ceil(hi - 0.5)) + 1);
+  int first = std::max(0, static_cast<int>(std::floor(enter - 0.5)) - 1);
+  int last = std::min(width - 1, static_cast<int>(std::ceil(leave - 0.5)) + 1);
   while (first <= last && !covers(p, first + 0.5, yc)) ++first;
   while (last >= first && !covers(p, last + 0.5, yc)) --last;
   return {first, last};
@@ -43,40 +39,67 @@ ImageRgba8 render_scanline(const HsrScene& scene, const PolygonSet& set, Scanlin
   Frame frame(scene, set);
   ScanlineStats local;
   ScanlineStats& st = stats ? *stats : local;
-  // The polygon table: each polygon under the first row it may cover, with its last.
-  std::vector<std::vector<std::uint32_t>> starting(
+  // The edge table: each non-horizontal edge under the first row whose centre line it reaches.
+  std::vector<std::vector<TableEdge>> edge_table(
       static_cast<std::size_t>(std::max(scene.height, 0)));
-  std::vector<int> last_row(set.polygons.size());
   for (std::uint32_t i = 0; i < set.polygons.size(); ++i) {
-    double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
-    for (const glm::dvec3& v : set.polygons[i].vertices) {
-      y0 = std::min(y0, v.y);
-      y1 = std::max(y1, v.y);
+    const std::vector<glm::dvec3>& v = set.polygons[i].vertices;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      glm::dvec2 a(v[k]), b(v[(k + 1) % v.size()]);
+      if (a.y == b.y) continue;
+      if (a.y > b.y) std::swap(a, b);
+      // Rows y with a.y < y + ½ ≤ b.y, as the fill rule has it: a horizontal top edge on a row's
+      // centre line keeps its row (its side edges reach it), a bottom one does not; a vertex on
+      // the line is crossed once, or twice at a peak, or not at all at a trough.
+      const int first = std::max(0, static_cast<int>(std::floor(a.y - 0.5)) + 1);
+      const int last = std::min(scene.height - 1, static_cast<int>(std::floor(b.y - 0.5)));
+      if (first <= last)
+        edge_table[static_cast<std::size_t>(first)].push_back({first, last, i, a, b});
     }
-    const int first = std::max(0, static_cast<int>(std::floor(y0 - 0.5)));
-    last_row[i] = std::min(scene.height - 1, static_cast<int>(std::ceil(y1 - 0.5)));
-    if (first <= last_row[i] && first < scene.height)
-      starting[static_cast<std::size_t>(first)].push_back(i);
   }
-  std::vector<std::uint32_t> active;
+  // The active edge list, and each polygon's crossings on the current row (its in/out flag
+  // flips at each).
+  std::vector<TableEdge> active;
+  struct Crossing {
+    double x;
+    std::uint32_t polygon;
+  };
+  std::vector<Crossing> crossings;
+  std::vector<double> enter(set.polygons.size());
+  std::vector<bool> inside(set.polygons.size(), false);
   struct Event {
     int x;
     std::uint32_t polygon;
     bool enter;
   };
   std::vector<Event> events;
-  std::vector<std::uint32_t> in;  // polygons whose flag is "in", ascending
+  std::vector<std::uint32_t> in;  // polygons whose spans cover the sweep position, ascending
   for (int y = 0; y < scene.height; ++y) {
-    // The active list: add those starting, drop those past their last row.
-    for (std::uint32_t i : starting[static_cast<std::size_t>(y)]) active.push_back(i);
-    std::erase_if(active, [&](std::uint32_t i) { return last_row[i] < y; });
+    const double yc = y + 0.5;
+    for (const TableEdge& e : edge_table[static_cast<std::size_t>(y)]) active.push_back(e);
+    std::erase_if(active, [&](const TableEdge& e) { return e.last_row < y; });
+    crossings.clear();
+    for (const TableEdge& e : active) crossings.push_back({e.x_at(yc), e.polygon});
+    std::sort(crossings.begin(), crossings.end(), [](const Crossing& a, const Crossing& b) {
+      return a.x < b.x || (a.x == b.x && a.polygon < b.polygon);
+    });
+    // Along the row: a polygon's flag goes in at its first crossing and out at its second (a
+    // convex polygon is crossed twice, or touched at a vertex); the span between is its span.
     events.clear();
-    for (std::uint32_t i : active) {
-      const auto [first, last] = row_span(set.polygons[i], y, scene.width);
+    for (const Crossing& c : crossings) {
+      if (!inside[c.polygon]) {
+        inside[c.polygon] = true;
+        enter[c.polygon] = c.x;
+        continue;
+      }
+      inside[c.polygon] = false;
+      const auto [first, last] =
+          settle_span(set.polygons[c.polygon], y, enter[c.polygon], c.x, scene.width);
       if (first > last) continue;
-      events.push_back({first, i, true});
-      events.push_back({last + 1, i, false});
+      events.push_back({first, c.polygon, true});
+      events.push_back({last + 1, c.polygon, false});
     }
+    for (const Crossing& c : crossings) inside[c.polygon] = false;  // a lone touch
     std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
       return a.x < b.x || (a.x == b.x && a.enter < b.enter);
     });

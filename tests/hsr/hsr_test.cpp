@@ -110,6 +110,17 @@ HsrScene nested_and_coplanar() {
 
 // Random triangles over 200 × 150 with legs up to `leg` (300 of 50 px lie about three deep), each
 // tilted in depth by up to ±0.1.
+// Polygons with vertices and horizontal and vertical edges on pixel centres, where the fill
+// rule's ties decide.
+HsrScene on_pixel_centres() {
+  HsrScene s{60, 40, {0, 0, 0, 1}, {}};
+  s.triangles.push_back(flat({5.5, 5.5, 0.5}, {30.5, 5.5, 0.5}, {30.5, 30.5, 0.5}, palette(1)));
+  s.triangles.push_back(flat({5.5, 5.5, 0.5}, {30.5, 30.5, 0.5}, {5.5, 30.5, 0.5}, palette(2)));
+  s.triangles.push_back(flat({20.5, 10.5, 0.3}, {50.5, 10.5, 0.7}, {35.5, 35.5, 0.5}, palette(3)));
+  s.triangles.push_back(flat({40.5, 2.5, 0.2}, {55.5, 20.5, 0.2}, {40.5, 38.5, 0.2}, palette(4)));
+  return s;
+}
+
 HsrScene random_triangles(int count, unsigned seed, double leg = 50) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> x(0, 200), y(0, 150), z(0.05, 0.95), r(-leg / 2, leg / 2);
@@ -150,9 +161,9 @@ HsrScene projected(const geom::Mesh& mesh, bool flat_colors) {
 // The image-order methods decide each pixel at its centre, as the z-buffer does: the same
 // picture exactly.
 TEST(Hsr, ImageOrderMethodsAreTheZBufferExactly) {
-  for (const HsrScene& s :
-       {interpenetrating(), cyclic(), nested_and_coplanar(), random_triangles(300, 1),
-        random_triangles(3000, 4, 16), projected(geom::uv_sphere(16, 8), false)}) {
+  for (const HsrScene& s : {interpenetrating(), cyclic(), nested_and_coplanar(), on_pixel_centres(),
+                            random_triangles(300, 1), random_triangles(3000, 4, 16),
+                            projected(geom::uv_sphere(16, 8), false)}) {
     const ImageRgba8 z = render_hsr(s, HsrMethod::kZBuffer);
     for (HsrMethod m : {HsrMethod::kRayCast, HsrMethod::kWarnock, HsrMethod::kScanline})
       EXPECT_EQ(compare(z, render_hsr(s, m)).differing, 0) << to_string(m);
@@ -193,6 +204,7 @@ TEST(Hsr, BspAgreesWithTheZBuffer) {
     expect_agrees(cyclic(), HsrMethod::kBsp, o);
     expect_agrees(random_triangles(300, 2), HsrMethod::kBsp, o);
     expect_agrees(nested_and_coplanar(), HsrMethod::kBsp, o);
+    expect_agrees(on_pixel_centres(), HsrMethod::kBsp, o);
     expect_agrees(projected(geom::uv_sphere(16, 8), true), HsrMethod::kBsp, o);
   }
 }
@@ -205,6 +217,7 @@ TEST(Hsr, DepthSortAgreesWithTheZBuffer) {
   expect_agrees(random_triangles(3000, 5, 16), HsrMethod::kDepthSort);
   expect_agrees(random_triangles(3000, 5, 16), HsrMethod::kBsp);
   expect_agrees(nested_and_coplanar(), HsrMethod::kDepthSort);
+  expect_agrees(on_pixel_centres(), HsrMethod::kDepthSort);
   expect_agrees(nested_and_coplanar(), HsrMethod::kPainter);
   expect_agrees(projected(geom::uv_sphere(16, 8), true), HsrMethod::kDepthSort);
   expect_agrees(projected(geom::color_cube(), false), HsrMethod::kDepthSort);

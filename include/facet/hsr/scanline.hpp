@@ -1,8 +1,10 @@
 // Scan-line hidden-surface removal (Watkins): one scan line at a time, across the whole scene.
-// A polygon table (bucketed by the first row each polygon covers) feeds an active list; on each
-// row every active polygon's covered span is found from its edges, its entry and exit become
-// events along the row, and a sweep keeps each polygon's in/out flag. A span where one polygon
-// is in takes its colour outright; depths are compared only where spans overlap, pixel by pixel.
+// An edge table (edges bucketed by the first row whose centre line they reach, each knowing its
+// polygon) feeds the active edge list; on each row the active edges' crossings are sorted by x,
+// and walking them flips each polygon's in/out flag: in at its first crossing, out at its second,
+// the stretch between being its span (its end pixels settled by the fill rule). Along the row the
+// spans' ends are events; a run where one polygon is in takes its colour outright, and depths are
+// compared only where spans overlap, pixel by pixel.
 #pragma once
 
 #include "facet/core/image.hpp"
