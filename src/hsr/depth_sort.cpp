@@ -178,10 +178,9 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
     planes.push_back(view_plane(p));
     marked.push_back(false);
   }
-  // The unmoved polygons by farthest depth, and the moved ones ahead of them (the last moved
-  // first).
-  // Of equal farthest depths the later source first, so that coplanar overlaps end with the
-  // earlier on top, as in the z-buffer.
+  // The list: the unmoved polygons by farthest depth (of equal depths the later source first, so
+  // that coplanar overlaps end with the earlier on top, as in the z-buffer), and the moved ones
+  // ahead of them, the last moved first.
   using Key = std::pair<double, std::uint32_t>;  // (farthest depth, source)
   std::multimap<Key, std::uint32_t, std::greater<>> sorted;
   const auto key = [&](std::uint32_t id) { return Key{ext[id].z1, r.polygons[id].source}; };
