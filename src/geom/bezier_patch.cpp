@@ -35,11 +35,8 @@ std::vector<glm::dvec3> rows_at(const BezierPatch& p, double v, bool derivative)
   return q;
 }
 
-// The control net's extent: the scale below which a normal counts as vanishing.
 double extent(const BezierPatch& p) {
-  double e = 0;
-  for (const glm::dvec3& q : p.points) e = std::max(e, glm::length(q - p.points[0]));
-  return e;
+  return net_extent(p.points);
 }
 
 SurfacePartials partials(const BezierPatch& p) {

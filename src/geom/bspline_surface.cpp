@@ -29,9 +29,7 @@ DirectionBasis basis_at(const std::vector<double>& knots, int degree, int count,
 }
 
 double extent(const BSplineSurface& s) {
-  double e = 0;
-  for (const glm::dvec3& q : s.points) e = std::max(e, glm::length(q - s.points[0]));
-  return e;
+  return net_extent(s.points);
 }
 
 SurfaceDomain domain_of(const BSplineSurface& s) {

@@ -1,9 +1,17 @@
 // Normals and grids of parametric surfaces (parametric_surface.hpp).
 #include "facet/geom/parametric_surface.hpp"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
 namespace facet::geom {
+
+double net_extent(std::span<const glm::dvec3> points) noexcept {
+  double e = 0;
+  for (const glm::dvec3& q : points) e = std::max(e, glm::length(q - points[0]));
+  return e;
+}
 
 glm::dvec3 surface_normal(const SurfacePartials& partials, double u, double v,
                           const SurfaceDomain& d, double extent) {

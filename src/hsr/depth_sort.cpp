@@ -13,23 +13,7 @@
 namespace facet::hsr {
 namespace {
 
-struct Extents {
-  double x0, x1, y0, y1, z0, z1;
-};
-
-Extents extents_of(const ScreenPolygon& p) {
-  Extents e{p.vertices[0].x, p.vertices[0].x, p.vertices[0].y,
-            p.vertices[0].y, p.vertices[0].z, p.vertices[0].z};
-  for (const glm::dvec3& v : p.vertices) {
-    e.x0 = std::min(e.x0, v.x);
-    e.x1 = std::max(e.x1, v.x);
-    e.y0 = std::min(e.y0, v.y);
-    e.y1 = std::max(e.y1, v.y);
-    e.z0 = std::min(e.z0, v.z);
-    e.z1 = std::max(e.z1, v.z);
-  }
-  return e;
-}
+using Extents = PolygonBounds;
 
 // The plane oriented so that the viewer's side (z → −∞) is positive; `edge_on` when the plane
 // contains the view direction (no near or far side).
@@ -167,14 +151,14 @@ DepthSortResult depth_sort(std::span<const ScreenPolygon> input, bool trace) {
   std::vector<ViewPlane> planes;
   std::vector<bool> marked;
   const auto add = [&](ScreenPolygon p) {
-    ext.push_back(extents_of(p));
+    ext.push_back(bounds_of(p));
     planes.push_back(view_plane(p));
     marked.push_back(false);
     r.polygons.push_back(std::move(p));
     return static_cast<std::uint32_t>(r.polygons.size() - 1);
   };
   for (const ScreenPolygon& p : input) {
-    ext.push_back(extents_of(p));
+    ext.push_back(bounds_of(p));
     planes.push_back(view_plane(p));
     marked.push_back(false);
   }

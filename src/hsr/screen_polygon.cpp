@@ -1,6 +1,8 @@
 // Screen polygons and their shading planes (screen_polygon.hpp).
 #include "facet/hsr/screen_polygon.hpp"
 
+#include <algorithm>
+
 namespace facet::hsr {
 
 glm::dvec4 TriangleShade::color_at(double x, double y) const noexcept {
@@ -41,6 +43,20 @@ PolygonSet polygons_of(const HsrScene& scene) {
         {{t.window[0], t.window[1], t.window[2]}, static_cast<std::uint32_t>(i)});
   }
   return out;
+}
+
+PolygonBounds bounds_of(const ScreenPolygon& p) noexcept {
+  const glm::dvec3& f = p.vertices[0];
+  PolygonBounds b{f.x, f.x, f.y, f.y, f.z, f.z};
+  for (const glm::dvec3& v : p.vertices) {
+    b.x0 = std::min(b.x0, v.x);
+    b.x1 = std::max(b.x1, v.x);
+    b.y0 = std::min(b.y0, v.y);
+    b.y1 = std::max(b.y1, v.y);
+    b.z0 = std::min(b.z0, v.z);
+    b.z1 = std::max(b.z1, v.z);
+  }
+  return b;
 }
 
 double signed_area(const ScreenPolygon& p) noexcept {

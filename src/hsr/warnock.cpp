@@ -17,14 +17,8 @@ struct Rect {
 };
 
 Relation relate(const ScreenPolygon& p, const Rect& r) {
-  double x0 = p.vertices[0].x, x1 = x0, y0 = p.vertices[0].y, y1 = y0;
-  for (const glm::dvec3& v : p.vertices) {
-    x0 = std::min(x0, v.x);
-    x1 = std::max(x1, v.x);
-    y0 = std::min(y0, v.y);
-    y1 = std::max(y1, v.y);
-  }
-  if (x1 < r.x0 || x0 > r.x1 || y1 < r.y0 || y0 > r.y1) return Relation::kDisjoint;
+  const PolygonBounds box = bounds_of(p);
+  if (box.x1 < r.x0 || box.x0 > r.x1 || box.y1 < r.y0 || box.y0 > r.y1) return Relation::kDisjoint;
   // An edge with the whole rectangle strictly outside separates them.
   const double o = signed_area(p) > 0 ? 1 : -1;
   const double cx[4] = {r.x0, r.x1, r.x1, r.x0}, cy[4] = {r.y0, r.y0, r.y1, r.y1};
@@ -44,7 +38,8 @@ Relation relate(const ScreenPolygon& p, const Rect& r) {
       all_in = o * ((b.x - a.x) * (cy[c] - a.y) - (b.y - a.y) * (cx[c] - a.x)) > 0;
   }
   if (all_in) return Relation::kSurrounding;
-  if (x0 >= r.x0 && x1 <= r.x1 && y0 >= r.y0 && y1 <= r.y1) return Relation::kInside;
+  if (box.x0 >= r.x0 && box.x1 <= r.x1 && box.y0 >= r.y0 && box.y1 <= r.y1)
+    return Relation::kInside;
   return Relation::kIntersecting;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -15,6 +16,10 @@ namespace facet::geom {
 struct SurfaceDomain {
   double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
 };
+
+// A control net's size: the farthest point from the first (the scale below which a normal counts
+// as vanishing).
+double net_extent(std::span<const glm::dvec3> points) noexcept;
 
 // ∂p/∂u and ∂p/∂v at (u, v).
 using SurfacePartials = std::function<std::pair<glm::dvec3, glm::dvec3>(double u, double v)>;

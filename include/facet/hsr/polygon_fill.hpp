@@ -19,18 +19,12 @@ bool covers(const ScreenPolygon& polygon, double px, double py) noexcept;
 // Calls covered(x, y) for each covered pixel inside [0, width) × [0, height), rows bottom up.
 template <typename F>
 void fill_polygon(const ScreenPolygon& polygon, int width, int height, F&& covered) {
-  double x0 = polygon.vertices[0].x, x1 = x0, y0 = polygon.vertices[0].y, y1 = y0;
-  for (const glm::dvec3& v : polygon.vertices) {
-    x0 = std::min(x0, v.x);
-    x1 = std::max(x1, v.x);
-    y0 = std::min(y0, v.y);
-    y1 = std::max(y1, v.y);
-  }
+  const PolygonBounds box = bounds_of(polygon);
   // Pixels whose centres may lie in the box.
-  const int xa = std::max(0, static_cast<int>(std::floor(x0 - 0.5))),
-            xb = std::min(width - 1, static_cast<int>(std::ceil(x1 - 0.5)));
-  const int ya = std::max(0, static_cast<int>(std::floor(y0 - 0.5))),
-            yb = std::min(height - 1, static_cast<int>(std::ceil(y1 - 0.5)));
+  const int xa = std::max(0, static_cast<int>(std::floor(box.x0 - 0.5))),
+            xb = std::min(width - 1, static_cast<int>(std::ceil(box.x1 - 0.5)));
+  const int ya = std::max(0, static_cast<int>(std::floor(box.y0 - 0.5))),
+            yb = std::min(height - 1, static_cast<int>(std::ceil(box.y1 - 0.5)));
   for (int y = ya; y <= yb; ++y) {
     for (int x = xa; x <= xb; ++x) {
       if (covers(polygon, x + 0.5, y + 0.5)) covered(x, y);

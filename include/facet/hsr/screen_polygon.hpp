@@ -62,6 +62,12 @@ struct PolygonSet {
 };
 PolygonSet polygons_of(const HsrScene& scene);
 
+// The box around a polygon's vertices in window space.
+struct PolygonBounds {
+  double x0, x1, y0, y1, z0, z1;
+};
+PolygonBounds bounds_of(const ScreenPolygon& p) noexcept;
+
 // Twice the signed area of the polygon's projection on the window: positive counter-clockwise.
 double signed_area(const ScreenPolygon& p) noexcept;
 
