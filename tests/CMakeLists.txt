@@ -111,6 +111,7 @@ facet_add_test(facet_raster_tests
 
 facet_add_test(facet_pipeline_tests
   SOURCES
+    pipeline/cube_map_test.cpp
     pipeline/derivatives_test.cpp
     pipeline/fragment_operations_test.cpp
     pipeline/framebuffer_test.cpp
@@ -120,7 +121,10 @@ facet_add_test(facet_pipeline_tests
     pipeline/pipeline_golden_test.cpp
     pipeline/primitive_assembly_test.cpp
     pipeline/renderer_test.cpp
+    pipeline/sampler_test.cpp
     pipeline/smooth_primitives_test.cpp
+    pipeline/texture_environment_test.cpp
+    pipeline/texture_test.cpp
     pipeline/vertex_input_test.cpp
   LIBS facet::pipeline facet_osmesa_reference)
 

@@ -1,8 +1,12 @@
 facet_add_module(pipeline
   SOURCES
+    cube_map.cpp
     framebuffer.cpp
     primitive_assembly.cpp
     renderer.cpp
+    sampler.cpp
+    texture.cpp
+    texture_environment.cpp
     tile_bins.cpp
     vertex_input.cpp
   DEPS facet::core facet::clip facet::xform)

@@ -1,0 +1,75 @@
+// Sampler — how a shader reads a texture (texture.hpp): the wrap modes, the magnification and
+// minification filters, and the level of detail, as GL defines them (GL 3.0 §3.9.7–3.9.9).
+//
+//   coordinates (s, t, r) → λ from their screen-space derivatives → magnify or minify → level(s)
+//   → texel coordinates u = s·width … → wrap → nearest texel or the 2×2(×2) linear blend
+//
+// The functions take GLSL's names: texture_grad (textureGrad), texture_lod (textureLod) and
+// query_lod (textureQueryLod's λ). Cube maps take a direction and pick the face first
+// (cube_map.hpp). One departure from GL: a mipmapped filter on a texture whose chain is
+// incomplete samples the levels it has instead of disabling the texture.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "facet/pipeline/texture.hpp"
+
+namespace facet::pipeline {
+
+enum class TextureFilter : std::uint8_t {
+  kNearest,
+  kLinear,
+  kNearestMipmapNearest,
+  kLinearMipmapNearest,
+  kNearestMipmapLinear,
+  kLinearMipmapLinear
+};
+
+enum class TextureWrap : std::uint8_t { kRepeat, kMirroredRepeat, kClampToEdge, kClampToBorder };
+
+struct Sampler {
+  TextureFilter min_filter = TextureFilter::kNearestMipmapLinear;  // GL's defaults
+  TextureFilter mag_filter = TextureFilter::kLinear;               // kNearest or kLinear
+  TextureWrap wrap_s = TextureWrap::kRepeat;
+  TextureWrap wrap_t = TextureWrap::kRepeat;
+  TextureWrap wrap_r = TextureWrap::kRepeat;
+  glm::vec4 border_color{0, 0, 0, 0};
+  float lod_bias = 0;  // GL_TEXTURE_LOD_BIAS, added to the shader's bias
+  float min_lod = -1000, max_lod = 1000;
+  int base_level = 0, max_level = 1000;
+
+  // Throws kInvalidArgument for a mipmapped magnification filter, a negative base level, a max
+  // level below the base level or a min LOD above the max LOD.
+  void validate() const;
+};
+
+// GL's bound on the summed biases (GL_MAX_TEXTURE_LOD_BIAS).
+inline constexpr float kMaxLodBias = 16;
+
+// λ for coordinates changing by ddx per pixel in x and by ddy in y: log2 of
+// ρ = max(|∂(u, v, w)/∂x|, |∂(u, v, w)/∂y|), u = s·width (of the base level), v = t·height,
+// w = r·depth, plus the sampler's and the shader's bias, clamped to [min_lod, max_lod]. Only the
+// texture's dimensions take part (a 2D texture ignores r). For a cube map give the derivatives
+// of the face's (s, t) (cube_map.hpp).
+float query_lod(const Texture& texture, const Sampler& sampler, glm::vec3 ddx, glm::vec3 ddy,
+                float bias = 0) noexcept;
+
+// The filtered texel at (s, t, r) for level of detail λ (already biased and clamped): the
+// magnification filter on the base level when λ ≤ c (c = 0.5 for a linear magnification filter
+// with a NEAREST_MIPMAP_* minification filter, else 0), the minification filter otherwise.
+// The texture must have its base level; a cube map samples `face` (texture_cube picks it).
+glm::vec4 texture_lod(const Texture& texture, const Sampler& sampler, glm::vec3 str, float lambda,
+                      CubeFace face = CubeFace::kPositiveX) noexcept;
+
+inline glm::vec4 texture_grad(const Texture& texture, const Sampler& sampler, glm::vec3 str,
+                              glm::vec3 ddx, glm::vec3 ddy, float bias = 0) noexcept {
+  return texture_lod(texture, sampler, str, query_lod(texture, sampler, ddx, ddy, bias));
+}
+
+// The number of coordinates a target takes (1D: 1, 2D and cube faces: 2, 3D: 3).
+int dimensions_of(TextureTarget target) noexcept;
+
+}  // namespace facet::pipeline

@@ -1,0 +1,31 @@
+// The fixed-function texture functions.
+#include "facet/pipeline/texture_environment.hpp"
+
+#include <glm/common.hpp>
+
+namespace facet::pipeline {
+
+glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format, glm::vec4 cf,
+                                 glm::vec4 ct, glm::vec4 cc) noexcept {
+  const bool luminance = format == TextureFormat::kL8 || format == TextureFormat::kLa8;
+  const bool has_alpha = format != TextureFormat::kL8 && format != TextureFormat::kRgb8;
+  const glm::vec3 f(cf), t(ct);
+  // Every function but REPLACE and DECAL multiplies the alphas where the texel has one.
+  const float product_alpha = has_alpha ? cf.a * ct.a : cf.a;
+  switch (function) {
+    case TextureFunction::kReplace:
+      return {t, has_alpha ? ct.a : cf.a};
+    case TextureFunction::kModulate:
+      return {f * t, product_alpha};
+    case TextureFunction::kDecal:
+      if (luminance) return cf;
+      return {has_alpha ? glm::mix(f, t, ct.a) : t, cf.a};
+    case TextureFunction::kBlend:
+      return {f * (1.0f - t) + glm::vec3(cc) * t, product_alpha};
+    case TextureFunction::kAdd:
+      return {glm::min(f + t, glm::vec3(1)), product_alpha};
+  }
+  return cf;
+}
+
+}  // namespace facet::pipeline
