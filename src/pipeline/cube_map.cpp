@@ -9,7 +9,7 @@ namespace facet::pipeline {
 
 namespace {
 
-// GL's table 3.19: for each face, which component (and sign) becomes sc and tc. Index 0, 1, 2 is
+// GL's table: for each face, which component (and sign) becomes sc and tc. Index 0, 1, 2 is
 // x, y, z.
 struct FaceAxes {
   int s_axis;

@@ -57,7 +57,7 @@ glm::vec4 border_of(TextureFormat format, glm::vec4 c) noexcept {
   return c;
 }
 
-// One level's texel at (s, t, r) by NEAREST or LINEAR (GL 3.0 §3.9.7): u = s·width; NEAREST
+// One level's texel at (s, t, r) by NEAREST or LINEAR (GL 2.1 §3.8.8): u = s·width; NEAREST
 // takes texel floor(u), LINEAR blends floor(u − ½) and the next by the fraction of u − ½.
 glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, int dims, glm::vec3 str,
                        bool linear, glm::vec4 border) noexcept {
@@ -96,6 +96,15 @@ glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, int di
   return sum;
 }
 
+// log2 x read off the float's bits as e + (m − 1), x = m·2^e: the chord of log2 between powers
+// of two. Zero gives −∞, as log2 does; x is never negative here.
+float piecewise_linear_log2(float x) noexcept {
+  if (!(x > 0)) return x == 0 ? -INFINITY : NAN;
+  int e = 0;
+  const float m = 2 * std::frexp(x, &e);  // frexp gives x = (m/2)·2^e with m/2 in [½, 1)
+  return static_cast<float>(e - 1) + (m - 1);
+}
+
 }  // namespace
 
 int dimensions_of(TextureTarget target) noexcept {
@@ -130,9 +139,12 @@ float query_lod(const Texture& texture, const Sampler& sampler, glm::vec3 ddx, g
   const glm::vec3 size{static_cast<float>(std::max(1, texture.width() >> base)),
                        dims >= 2 ? static_cast<float>(std::max(1, texture.height() >> base)) : 0,
                        dims >= 3 ? static_cast<float>(std::max(1, texture.depth() >> base)) : 0};
-  const float rho = std::max(glm::length(ddx * size), glm::length(ddy * size));
+  const glm::vec3 dx = ddx * size, dy = ddy * size;
+  const float rho2 = std::max(glm::dot(dx, dx), glm::dot(dy, dy));
+  const float log2_rho = sampler.lod_log2 == LodLog2::kExact ? 0.5f * std::log2(rho2)
+                                                             : 0.5f * piecewise_linear_log2(rho2);
   const float total_bias = std::clamp(sampler.lod_bias + bias, -kMaxLodBias, kMaxLodBias);
-  const float lambda = std::log2(rho) + total_bias;
+  const float lambda = log2_rho + total_bias;
   if (std::isnan(lambda)) return sampler.min_lod;
   return std::clamp(lambda, sampler.min_lod, sampler.max_lod);
 }

@@ -3,6 +3,8 @@
 
 #include <glm/common.hpp>
 
+#include "facet/pipeline/cube_map.hpp"
+
 namespace facet::pipeline {
 
 glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format, glm::vec4 cf,
@@ -26,6 +28,19 @@ glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format,
       return {glm::min(f + t, glm::vec3(1)), product_alpha};
   }
   return cf;
+}
+
+glm::vec4 unit_texel(const TextureUnit& unit, glm::vec4 strq, glm::vec4 ddx,
+                     glm::vec4 ddy) noexcept {
+  // The divided coordinates at the fragment and at its neighbours across the quad; their
+  // differences are the derivatives of the divided coordinates.
+  const glm::vec3 p = glm::vec3(strq) / strq.q;
+  const glm::vec4 px = strq + ddx, py = strq + ddy;
+  const glm::vec3 dx = glm::vec3(px) / px.q - p, dy = glm::vec3(py) / py.q - p;
+  if (unit.texture->target() == TextureTarget::kCubeMap)
+    return texture_cube(*unit.texture, unit.sampler, glm::vec3(strq), glm::vec3(ddx),
+                        glm::vec3(ddy));
+  return texture_grad(*unit.texture, unit.sampler, p, dx, dy);
 }
 
 }  // namespace facet::pipeline

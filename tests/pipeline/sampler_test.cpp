@@ -126,6 +126,23 @@ TEST(Sampler, LevelOfDetailFromTheDerivatives) {
   EXPECT_FLOAT_EQ(query_lod(t, s, {2 * texel, 0, 0}, {0, 0, 0}), 0);
 }
 
+TEST(Sampler, PiecewiseLinearLogarithmIsExactAtPowersOfTwoAndSlightlyLowBetween) {
+  const Texture t = levels_of_their_index();
+  Sampler exact, chord;
+  chord.lod_log2 = LodLog2::kPiecewiseLinear;
+  float worst = 0;
+  for (float rho = 0.25f; rho < 64; rho *= 1.01f) {
+    const glm::vec3 d{rho / 64, 0, 0};
+    const float a = query_lod(t, exact, d, {}), b = query_lod(t, chord, d, {});
+    EXPECT_LE(b, a + 1e-6f) << rho;
+    worst = std::max(worst, a - b);
+  }
+  EXPECT_LT(worst, 0.0431f);
+  EXPECT_GT(worst, 0.042f);
+  for (float rho : {0.5f, 1.0f, 2.0f, 16.0f})
+    EXPECT_FLOAT_EQ(query_lod(t, chord, {rho / 64, 0, 0}, {}), std::log2(rho));
+}
+
 TEST(Sampler, MipmapFiltersPickAndBlendLevels) {
   const Texture t = levels_of_their_index();
   auto sample = [&](TextureFilter min, float lambda, TextureFilter mag = TextureFilter::kLinear) {

@@ -14,6 +14,9 @@
 #include <glm/vec4.hpp>
 
 #include "facet/core/image.hpp"
+#include "facet/pipeline/sampler.hpp"
+#include "facet/pipeline/texture.hpp"
+#include "facet/pipeline/texture_environment.hpp"
 #include "facet/shading/fog.hpp"
 #include "facet/shading/light.hpp"
 #include "facet/shading/lighting.hpp"
@@ -48,6 +51,28 @@ struct OsmesaLitScene {
   bool flat = false;
   std::optional<shading::Fog> fog;  // GL_FOG with GL_FOG_HINT GL_NICEST
 };
+
+// Triangles in clip coordinates (identity matrices) with texture coordinates (s, t, r, q) and a
+// colour, textured by one unit with GL's fixed function.
+struct OsmesaTexturedVertex {
+  glm::vec4 position;  // clip space
+  glm::vec4 texcoord{0, 0, 0, 1};
+  glm::vec4 color{1, 1, 1, 1};
+};
+
+struct OsmesaTexturing {
+  const pipeline::Texture* texture = nullptr;  // every stored level (and face) is uploaded
+  pipeline::Sampler sampler;
+  pipeline::TextureFunction function = pipeline::TextureFunction::kModulate;
+  glm::vec4 env_color{0, 0, 0, 0};
+};
+
+ImageRgba8 osmesa_textured(int width, int height, std::span<const OsmesaTexturedVertex> vertices,
+                           const OsmesaTexturing& texturing, glm::vec4 clear_color);
+
+// The mipmap levels Mesa generates (GL_GENERATE_MIPMAP) from a 2D texture's level 0, read back
+// as floats.
+std::vector<pipeline::TextureLevel> osmesa_generated_mipmaps(const pipeline::Texture& texture);
 
 // Facet's lighting equation (lighting.hpp: directional, point and spot lights, either reflection
 // model, a local or infinite viewer) per fragment as a GLSL 1.20 program, made current in the

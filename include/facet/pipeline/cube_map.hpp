@@ -1,5 +1,6 @@
-// Cube-map lookup: a direction's face and face coordinates (GL 3.0 table 3.19), and sampling a
-// cube-map texture with the level of detail from the face coordinates' derivatives.
+// Cube-map lookup: a direction's face and face coordinates (the table in GL's specification since
+// 1.3), and sampling a cube-map texture with the level of detail from the face coordinates'
+// derivatives.
 //
 // The face is the one of the direction's largest-magnitude component ma; the other two, divided
 // by |ma|, lie in [−1, 1] and are remapped to [0, 1] by s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2,

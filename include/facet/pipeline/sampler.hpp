@@ -1,5 +1,5 @@
 // Sampler — how a shader reads a texture (texture.hpp): the wrap modes, the magnification and
-// minification filters, and the level of detail, as GL defines them (GL 3.0 §3.9.7–3.9.9).
+// minification filters, and the level of detail, as GL defines them (GL 2.1 §3.8.8–3.8.9).
 //
 //   coordinates (s, t, r) → λ from their screen-space derivatives → magnify or minify → level(s)
 //   → texel coordinates u = s·width … → wrap → nearest texel or the 2×2(×2) linear blend
@@ -30,6 +30,11 @@ enum class TextureFilter : std::uint8_t {
 
 enum class TextureWrap : std::uint8_t { kRepeat, kMirroredRepeat, kClampToEdge, kClampToBorder };
 
+// How λ's logarithm is taken: exactly, λ = log2 ρ as GL specifies, or as llvmpipe takes it,
+// ½·log2(ρ²) with log2 read off the float's bits, e + (m − 1) for ρ² = m·2^e (1 ≤ m < 2): exact at
+// powers of two and at most 0.043 low between them (half of the piecewise-linear log's 0.086).
+enum class LodLog2 : std::uint8_t { kExact, kPiecewiseLinear };
+
 struct Sampler {
   TextureFilter min_filter = TextureFilter::kNearestMipmapLinear;  // GL's defaults
   TextureFilter mag_filter = TextureFilter::kLinear;               // kNearest or kLinear
@@ -40,6 +45,7 @@ struct Sampler {
   float lod_bias = 0;  // GL_TEXTURE_LOD_BIAS, added to the shader's bias
   float min_lod = -1000, max_lod = 1000;
   int base_level = 0, max_level = 1000;
+  LodLog2 lod_log2 = LodLog2::kExact;
 
   // Throws kInvalidArgument for a mipmapped magnification filter, a negative base level, a max
   // level below the base level or a min LOD above the max LOD.
@@ -51,15 +57,17 @@ inline constexpr float kMaxLodBias = 16;
 
 // λ for coordinates changing by ddx per pixel in x and by ddy in y: log2 of
 // ρ = max(|∂(u, v, w)/∂x|, |∂(u, v, w)/∂y|), u = s·width (of the base level), v = t·height,
-// w = r·depth, plus the sampler's and the shader's bias, clamped to [min_lod, max_lod]. Only the
-// texture's dimensions take part (a 2D texture ignores r). For a cube map give the derivatives
-// of the face's (s, t) (cube_map.hpp).
+// w = r·depth (the logarithm as the sampler's lod_log2 says), plus the sampler's and the shader's
+// bias, clamped to [min_lod, max_lod]. Only the texture's dimensions take part (a 2D texture
+// ignores r). For a cube map give the derivatives of the face's (s, t) (cube_map.hpp).
 float query_lod(const Texture& texture, const Sampler& sampler, glm::vec3 ddx, glm::vec3 ddy,
                 float bias = 0) noexcept;
 
 // The filtered texel at (s, t, r) for level of detail λ (already biased and clamped): the
 // magnification filter on the base level when λ ≤ c (c = 0.5 for a linear magnification filter
-// with a NEAREST_MIPMAP_* minification filter, else 0), the minification filter otherwise.
+// with a NEAREST_MIPMAP_* minification filter, else 0: GL 1.1 to 2.1's switch-over point, which
+// keeps a minified texture from looking sharper than a magnified one; gallium drivers such as
+// llvmpipe switch at 0 always), the minification filter otherwise.
 // The texture must have its base level; a cube map samples `face` (texture_cube picks it).
 glm::vec4 texture_lod(const Texture& texture, const Sampler& sampler, glm::vec3 str, float lambda,
                       CubeFace face = CubeFace::kPositiveX) noexcept;

@@ -20,6 +20,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "facet/pipeline/sampler.hpp"
 #include "facet/pipeline/texture.hpp"
 
 namespace facet::pipeline {
@@ -28,5 +29,26 @@ enum class TextureFunction : std::uint8_t { kModulate, kDecal, kBlend, kReplace,
 
 glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format, glm::vec4 cf,
                                  glm::vec4 ct, glm::vec4 env_color = {0, 0, 0, 0}) noexcept;
+
+// One fixed-function texture unit: a texture, how it is sampled and how it combines.
+struct TextureUnit {
+  const Texture* texture = nullptr;
+  Sampler sampler;
+  TextureFunction function = TextureFunction::kModulate;
+  glm::vec4 env_color{0, 0, 0, 0};
+};
+
+// The unit's texel for interpolated coordinates (s, t, r, q) changing by ddx and ddy per pixel:
+// the projective division (s/q, t/q, r/q), whose derivatives are taken across the fragment's
+// 2×2 quad as a GPU takes them, then a lookup in the texture (cube maps by direction).
+glm::vec4 unit_texel(const TextureUnit& unit, glm::vec4 strq, glm::vec4 ddx,
+                     glm::vec4 ddy) noexcept;
+
+// The fragment colour after the unit: its function applied to cf and its texel.
+inline glm::vec4 apply_texture_unit(const TextureUnit& unit, glm::vec4 cf, glm::vec4 strq,
+                                    glm::vec4 ddx, glm::vec4 ddy) noexcept {
+  return apply_texture_function(unit.function, unit.texture->format(), cf,
+                                unit_texel(unit, strq, ddx, ddy), unit.env_color);
+}
 
 }  // namespace facet::pipeline
