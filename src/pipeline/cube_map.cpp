@@ -35,11 +35,18 @@ int major_axis(glm::vec3 r) noexcept {
 }  // namespace
 
 CubeCoordinates cube_coordinates(glm::vec3 r) noexcept {
-  CubeCoordinates c;
   const int axis = major_axis(r);
   const float ma = r[axis];
+  if (ma == 0) return {};
+  return cube_face_coordinates(static_cast<CubeFace>(2 * axis + (ma < 0 ? 1 : 0)), r);
+}
+
+CubeCoordinates cube_face_coordinates(CubeFace face, glm::vec3 r) noexcept {
+  CubeCoordinates c;
+  const int axis = static_cast<int>(face) / 2;
+  const float ma = r[axis];
   if (ma == 0) return c;
-  c.face = static_cast<CubeFace>(2 * axis + (ma < 0 ? 1 : 0));
+  c.face = face;
   const FaceAxes& f = kAxes[static_cast<int>(c.face)];
   c.sc = f.s_sign * r[f.s_axis];
   c.tc = f.t_sign * r[f.t_axis];

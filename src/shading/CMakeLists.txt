@@ -4,4 +4,6 @@ facet_add_module(shading
     light.cpp
     lighting.cpp
     lit_shaders.cpp
+    procedural_textures.cpp
+    texture_mapping.cpp
   DEPS facet::pipeline facet::geom)

@@ -28,6 +28,9 @@ struct CubeCoordinates {
 // Ties between components go to x, then y (GL leaves them open). The zero vector gives +X at
 // its centre.
 CubeCoordinates cube_coordinates(glm::vec3 r) noexcept;
+// The coordinates of r on a given face (its major component taken as that face's, whatever the
+// others are).
+CubeCoordinates cube_face_coordinates(CubeFace face, glm::vec3 r) noexcept;
 
 // The derivatives of a face's (s, t) for a direction r changing by dr, on r's face.
 glm::vec2 cube_face_derivative(const CubeCoordinates& c, glm::vec3 dr) noexcept;

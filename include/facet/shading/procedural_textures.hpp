@@ -1,0 +1,22 @@
+// Textures made by a formula rather than read from an image: the texts' checkerboard.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "facet/pipeline/texture.hpp"
+
+namespace facet::shading {
+
+struct Checkerboard {
+  int size = 64;   // texels per side
+  int square = 8;  // texels per square side
+  glm::vec3 dark{0, 0, 0}, light{1, 1, 1};
+};
+
+// An RGB8 checkerboard. The default is the texts' 64×64 image, texel (i, j) (row i, column j)
+// light where exactly one of i & 8 and j & 8 is zero: c = ((i & 0x8) == 0) ^ ((j & 0x8) == 0),
+// so texel (0, 0) is dark. Throws kInvalidArgument for a size outside the texture limits or a
+// square below 1.
+pipeline::Texture checkerboard_texture(const Checkerboard& board = {});
+
+}  // namespace facet::shading
