@@ -6,4 +6,5 @@ facet_add_module(shading
     lit_shaders.cpp
     procedural_textures.cpp
     texture_mapping.cpp
+    textured_shaders.cpp
   DEPS facet::pipeline facet::geom)

@@ -27,17 +27,17 @@ LitProgram::LitProgram(const LitUniforms& u)
 
 namespace {
 
-// The Phong shader over one batch in lanes of type F; lanes past `count` repeat the first
-// fragment.
-template <typename F>
-void phong_lanes(const LitProgram& program, const pipeline::Fragment<6>* f, int count,
+// The Phong lighting of one batch in lanes of type F, unfogged; lanes past `count` repeat the
+// first fragment.
+template <typename F, int N>
+void phong_lanes(const LitProgram& program, const pipeline::Fragment<N>* f, int count,
                  glm::vec4* colors) noexcept {
   using Mask = simd::Mask<F>;
   const LitUniforms& u = program.uniforms;
   F v[6];
   Mask back{};
   for (int i = 0; i < simd::kWidth<F>; ++i) {
-    const pipeline::Fragment<6>& g = f[i < count ? i : 0];
+    const pipeline::Fragment<N>& g = f[i < count ? i : 0];
     for (int k = 0; k < 6; ++k) v[k][i] = g.varyings[static_cast<std::size_t>(k)];
     back[i] = u.two_sided && !g.front_facing ? -1 : 0;
   }
@@ -55,31 +55,46 @@ void phong_lanes(const LitProgram& program, const pipeline::Fragment<6>* f, int 
   }
   for (int i = 0; i < count; ++i) {
     const float alpha = back[i] ? program.back.alpha : program.front.alpha;
-    colors[i] = fogged(u, {c.x[i], c.y[i], c.z[i], alpha}, std::abs(p.z[i]));
+    colors[i] = {c.x[i], c.y[i], c.z[i], alpha};
   }
 }
 
 // Flattened: the lighting equation and its pow inlined, their lane constants hoisted.
-[[gnu::flatten]] void phong4(const LitProgram& program, const pipeline::Fragment<6>* f, int count,
+template <int N>
+[[gnu::flatten]] void phong4(const LitProgram& program, const pipeline::Fragment<N>* f, int count,
                              glm::vec4* colors) noexcept {
   phong_lanes<simd::F4>(program, f, count, colors);
 }
 
+template <int N>
 FACET_TARGET_AVX2 [[gnu::flatten]] void phong8(const LitProgram& program,
-                                               const pipeline::Fragment<6>* f, int count,
+                                               const pipeline::Fragment<N>* f, int count,
                                                glm::vec4* colors) noexcept {
   phong_lanes<simd::F8>(program, f, count, colors);
 }
 
 }  // namespace
 
-void PhongFragmentShader::shade_batch(const pipeline::Fragment<6>* f, int count,
-                                      glm::vec4* colors) const noexcept {
+template <int N>
+void phong_batch(const LitProgram& program, const pipeline::Fragment<N>* f, int count,
+                 glm::vec4* colors) noexcept {
   if (simd::avx2()) {
-    phong8(*program, f, count, colors);
+    phong8(program, f, count, colors);
     return;
   }
-  for (int i = 0; i < count; i += 4) phong4(*program, f + i, std::min(4, count - i), colors + i);
+  for (int i = 0; i < count; i += 4) phong4(program, f + i, std::min(4, count - i), colors + i);
+}
+template void phong_batch<6>(const LitProgram&, const pipeline::Fragment<6>*, int,
+                             glm::vec4*) noexcept;
+template void phong_batch<8>(const LitProgram&, const pipeline::Fragment<8>*, int,
+                             glm::vec4*) noexcept;
+
+void PhongFragmentShader::shade_batch(const pipeline::Fragment<6>* f, int count,
+                                      glm::vec4* colors) const noexcept {
+  phong_batch(*program, f, count, colors);
+  if (!program->uniforms.fog) return;
+  for (int i = 0; i < count; ++i)
+    colors[i] = apply_fog(*program->uniforms.fog, colors[i], std::abs(f[i].varyings[2]));
 }
 
 void draw_lit(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const geom::Mesh& mesh,

@@ -134,6 +134,11 @@ ImageRgba8 osmesa_lit(int width, int height, const OsmesaLitScene& scene, glm::v
     glEnableClientState(GL_NORMAL_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, scene.positions.data());
     glNormalPointer(GL_FLOAT, 0, scene.normals.data());
+    if (scene.texture != nullptr) {
+      bind_osmesa_texture(*scene.texture);
+      glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+      glTexCoordPointer(2, GL_FLOAT, 0, scene.texcoords.data());
+    }
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(scene.indices.size()), GL_UNSIGNED_INT,
                    scene.indices.data());
   });

@@ -49,7 +49,9 @@ struct OsmesaLitScene {
   shading::Material material;
   shading::LightingModel model;  // its reflection model must be Blinn–Phong, GL's
   bool flat = false;
-  std::optional<shading::Fog> fog;  // GL_FOG with GL_FOG_HINT GL_NICEST
+  std::optional<shading::Fog> fog;                  // GL_FOG with GL_FOG_HINT GL_NICEST
+  std::span<const glm::vec2> texcoords;             // with `texture`: one per position
+  const struct OsmesaTexturing* texture = nullptr;  // one unit applied to the lit colour
 };
 
 // Triangles in clip coordinates (identity matrices) with texture coordinates (s, t, r, q) and a
@@ -66,6 +68,9 @@ struct OsmesaTexturing {
   pipeline::TextureFunction function = pipeline::TextureFunction::kModulate;
   glm::vec4 env_color{0, 0, 0, 0};
 };
+
+// Creates, binds, fills and enables the unit's texture in the current context; returns its name.
+unsigned bind_osmesa_texture(const OsmesaTexturing& texturing);
 
 ImageRgba8 osmesa_textured(int width, int height, std::span<const OsmesaTexturedVertex> vertices,
                            const OsmesaTexturing& texturing, glm::vec4 clear_color);

@@ -131,34 +131,40 @@ void upload(const pipeline::Texture& texture) {
 
 }  // namespace
 
+unsigned bind_osmesa_texture(const OsmesaTexturing& t) {
+  if (t.texture == nullptr) throw Error(ErrorKind::kInvalidArgument, "osmesa: no texture");
+  const GLenum target = target_of(t.texture->target());
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(target, name);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  upload(*t.texture);
+  const pipeline::Sampler& s = t.sampler;
+  glTexParameteri(target, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter_of(s.min_filter)));
+  glTexParameteri(target, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter_of(s.mag_filter)));
+  glTexParameteri(target, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap_of(s.wrap_s)));
+  glTexParameteri(target, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap_of(s.wrap_t)));
+  glTexParameteri(target, GL_TEXTURE_WRAP_R, static_cast<GLint>(wrap_of(s.wrap_r)));
+  glTexParameterfv(target, GL_TEXTURE_BORDER_COLOR, &s.border_color[0]);
+  glTexParameterf(target, GL_TEXTURE_LOD_BIAS, s.lod_bias);
+  glTexParameterf(target, GL_TEXTURE_MIN_LOD, s.min_lod);
+  glTexParameterf(target, GL_TEXTURE_MAX_LOD, s.max_lod);
+  glTexParameteri(target, GL_TEXTURE_BASE_LEVEL, s.base_level);
+  glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, s.max_level);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, static_cast<GLint>(function_of(t.function)));
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, &t.env_color[0]);
+  glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
+  glEnable(target);
+  return name;
+}
+
 ImageRgba8 osmesa_textured(int width, int height, std::span<const OsmesaTexturedVertex> v,
                            const OsmesaTexturing& t, glm::vec4 clear_color) {
   if (t.texture == nullptr) throw Error(ErrorKind::kInvalidArgument, "osmesa: no texture");
   return render_in_osmesa(width, height, [&] {
     glClearColor(clear_color.r, clear_color.g, clear_color.b, clear_color.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    const GLenum target = target_of(t.texture->target());
-    GLuint name = 0;
-    glGenTextures(1, &name);
-    glBindTexture(target, name);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    upload(*t.texture);
-    const pipeline::Sampler& s = t.sampler;
-    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter_of(s.min_filter)));
-    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter_of(s.mag_filter)));
-    glTexParameteri(target, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap_of(s.wrap_s)));
-    glTexParameteri(target, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap_of(s.wrap_t)));
-    glTexParameteri(target, GL_TEXTURE_WRAP_R, static_cast<GLint>(wrap_of(s.wrap_r)));
-    glTexParameterfv(target, GL_TEXTURE_BORDER_COLOR, &s.border_color[0]);
-    glTexParameterf(target, GL_TEXTURE_LOD_BIAS, s.lod_bias);
-    glTexParameterf(target, GL_TEXTURE_MIN_LOD, s.min_lod);
-    glTexParameterf(target, GL_TEXTURE_MAX_LOD, s.max_lod);
-    glTexParameteri(target, GL_TEXTURE_BASE_LEVEL, s.base_level);
-    glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, s.max_level);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, static_cast<GLint>(function_of(t.function)));
-    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, &t.env_color[0]);
-    glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
-    glEnable(target);
+    GLuint name = bind_osmesa_texture(t);
     if (!v.empty()) {
       glEnableClientState(GL_VERTEX_ARRAY);
       glEnableClientState(GL_TEXTURE_COORD_ARRAY);

@@ -108,6 +108,16 @@ struct PhongVertexShader {
   }
 };
 
+// Per-fragment lighting of a batch of up to pipeline::kFragmentBatch fragments whose varyings
+// 0–2 are the eye position and 3–5 the normal, in SIMD lanes, unfogged (N = 6 or 8).
+template <int N>
+void phong_batch(const LitProgram& program, const pipeline::Fragment<N>* f, int count,
+                 glm::vec4* colors) noexcept;
+extern template void phong_batch<6>(const LitProgram&, const pipeline::Fragment<6>*, int,
+                                    glm::vec4*) noexcept;
+extern template void phong_batch<8>(const LitProgram&, const pipeline::Fragment<8>*, int,
+                                    glm::vec4*) noexcept;
+
 // Lights batches of fragments in SIMD lanes (pipeline::BatchFragmentShader), eight at a time
 // where the processor has AVX2 and four otherwise, with the same result either way; a single
 // fragment is a batch of one.
