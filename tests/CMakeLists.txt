@@ -124,6 +124,7 @@ facet_add_test(facet_pipeline_tests
     pipeline/sampler_test.cpp
     pipeline/smooth_primitives_test.cpp
     pipeline/texture_environment_test.cpp
+    pipeline/texture_golden_test.cpp
     pipeline/texture_parity_test.cpp
     pipeline/texture_test.cpp
     pipeline/vertex_input_test.cpp

@@ -120,6 +120,39 @@ int dimensions_of(TextureTarget target) noexcept {
   return 2;
 }
 
+std::optional<TextureFilter> parse_texture_filter(std::string_view name) {
+  if (name == "nearest") return TextureFilter::kNearest;
+  if (name == "linear") return TextureFilter::kLinear;
+  if (name == "nearest-mipmap-nearest") return TextureFilter::kNearestMipmapNearest;
+  if (name == "linear-mipmap-nearest") return TextureFilter::kLinearMipmapNearest;
+  if (name == "nearest-mipmap-linear") return TextureFilter::kNearestMipmapLinear;
+  if (name == "linear-mipmap-linear") return TextureFilter::kLinearMipmapLinear;
+  return std::nullopt;
+}
+
+std::optional<TextureWrap> parse_texture_wrap(std::string_view name) {
+  if (name == "repeat") return TextureWrap::kRepeat;
+  if (name == "mirrored-repeat") return TextureWrap::kMirroredRepeat;
+  if (name == "clamp-to-edge") return TextureWrap::kClampToEdge;
+  if (name == "clamp-to-border") return TextureWrap::kClampToBorder;
+  return std::nullopt;
+}
+
+std::optional<Sampler> sampler_for_filtering(std::string_view name) {
+  Sampler s;
+  if (name == "nearest") {
+    s.min_filter = s.mag_filter = TextureFilter::kNearest;
+  } else if (name == "bilinear") {
+    s.min_filter = s.mag_filter = TextureFilter::kLinear;
+  } else if (name == "trilinear") {
+    s.min_filter = TextureFilter::kLinearMipmapLinear;
+    s.mag_filter = TextureFilter::kLinear;
+  } else {
+    return std::nullopt;
+  }
+  return s;
+}
+
 void Sampler::validate() const {
   auto fail = [](const std::string& what) {
     throw Error(ErrorKind::kInvalidArgument, "sampler: " + what);

@@ -292,4 +292,19 @@ void Texture::generate_mipmaps() {
   }
 }
 
+Texture texture_from_image(const ByteImageView& image) {
+  TextureFormat format = TextureFormat::kRgba8;
+  if (image.format == PixelFormat::kGray8) format = TextureFormat::kL8;
+  if (image.format == PixelFormat::kRgb8) format = TextureFormat::kRgb8;
+  if (image.width < 1 || image.height < 1) fail("the image is empty");
+  const std::size_t row = static_cast<std::size_t>(image.width) * image.channels();
+  std::vector<std::uint8_t> data;
+  data.reserve(row * static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) data.insert(data.end(), image.row(y), image.row(y) + row);
+  Texture t(TextureTarget::k2d, format);
+  t.set_image(0, image.width, image.height, 1, std::span<const std::uint8_t>(data));
+  t.generate_mipmaps();
+  return t;
+}
+
 }  // namespace facet::pipeline

@@ -7,6 +7,15 @@
 
 namespace facet::pipeline {
 
+std::optional<TextureFunction> parse_texture_function(std::string_view name) {
+  if (name == "modulate") return TextureFunction::kModulate;
+  if (name == "decal") return TextureFunction::kDecal;
+  if (name == "blend") return TextureFunction::kBlend;
+  if (name == "replace") return TextureFunction::kReplace;
+  if (name == "add") return TextureFunction::kAdd;
+  return std::nullopt;
+}
+
 glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format, glm::vec4 cf,
                                  glm::vec4 ct, glm::vec4 cc) noexcept {
   const bool luminance = format == TextureFormat::kL8 || format == TextureFormat::kLa8;

@@ -12,10 +12,13 @@
 
 #include "facet/core/error.hpp"
 #include "facet/core/file_io.hpp"
+#include "facet/core/image_file.hpp"
 #include "facet/core/image_limits.hpp"
 #include "facet/geom/mesh_file.hpp"
 #include "facet/geom/teapot.hpp"
 #include "facet/scene/mesh_sources.hpp"
+#include "facet/shading/procedural_textures.hpp"
+#include "facet/shading/texture_mapping.hpp"
 
 namespace facet::scene {
 namespace {
@@ -101,6 +104,14 @@ class Reader {
   void lights(const json& j, const std::string& path, const glm::mat4* node_model,
               Scene& scene) const;
   shading::Material material(const json& j, const std::string& path) const;
+  std::vector<ObjectTexture> textures(const json& j, const std::string& path);
+  ObjectTexture texture_unit(const json& j, const std::string& path);
+  std::shared_ptr<const geom::Mesh> mapped(std::shared_ptr<const geom::Mesh> mesh, const json& j,
+                                           const std::string& path) const;
+  std::string name(const json& j, const std::string& path, const std::string& expected) const {
+    if (!j.is_string()) fail(path, "expected " + expected);
+    return j.get<std::string>();
+  }
   glm::mat4 transform(const json& j, const std::string& path) const;
   std::shared_ptr<const geom::Mesh> mesh(const json& j, const std::string& path);
   std::shared_ptr<const geom::Mesh> base_mesh(const json& j, const std::string& path);
@@ -109,6 +120,7 @@ class Reader {
  private:
   std::string name_, base_;
   std::map<std::string, std::shared_ptr<const geom::Mesh>> files_;
+  std::map<std::string, std::shared_ptr<const pipeline::Texture>> images_;
 };
 
 Camera Reader::camera(const json& j, const std::string& path, float aspect) const {
@@ -409,10 +421,169 @@ shading::Material Reader::material(const json& j, const std::string& path) const
   return m;
 }
 
+std::vector<ObjectTexture> Reader::textures(const json& j, const std::string& path) {
+  if (j.is_object()) return {texture_unit(j, path)};
+  if (!j.is_array() || j.empty()) fail(path, "expected a texture or a list of textures");
+  if (j.size() > 8) fail(path, "at most 8 texture units");
+  std::vector<ObjectTexture> out;
+  for (std::size_t i = 0; i < j.size(); ++i)
+    out.push_back(texture_unit(j[i], str_cat(path, "[", i, "]")));
+  return out;
+}
+
+ObjectTexture Reader::texture_unit(const json& j, const std::string& path) {
+  only(j, path,
+       {"image", "checkerboard", "filter", "min_filter", "mag_filter", "wrap", "border", "lod_bias",
+        "min_lod", "max_lod", "function", "env_color"});
+  ObjectTexture t;
+  if (j.contains("image") == j.contains("checkerboard"))
+    fail(path, "give either \"image\" (a PNG or PNM file) or \"checkerboard\"");
+  if (j.contains("image")) {
+    const std::string file =
+        (std::filesystem::path(base_) / name(j["image"], path + ".image", "a file name")).string();
+    auto& cached = images_[file];
+    if (!cached) {
+      try {
+        cached = std::make_shared<const pipeline::Texture>(
+            pipeline::texture_from_image(ByteImageView(read_image(file))));
+      } catch (const Error& e) {
+        fail(path + ".image", e.what());
+      }
+    }
+    t.texture = cached;
+  } else {
+    const std::string p = path + ".checkerboard";
+    const json& c = j["checkerboard"];
+    shading::Checkerboard board;
+    if (!c.is_boolean()) {
+      only(c, p, {"size", "square", "dark", "light"});
+      auto whole = [&](const char* key, double lo, double hi) {
+        const double v = number_in(c[key], p + "." + key, lo, hi);
+        if (v != std::floor(v)) fail(p + "." + key, "must be a whole number");
+        return static_cast<int>(v);
+      };
+      if (c.contains("size")) board.size = whole("size", 1, 4096);
+      if (c.contains("square")) board.square = whole("square", 1, 4096);
+      if (c.contains("dark")) board.dark = rgb(c["dark"], p + ".dark");
+      if (c.contains("light")) board.light = rgb(c["light"], p + ".light");
+    } else if (!c.get<bool>()) {
+      fail(p, "expected true or {size, square, dark, light}");
+    }
+    t.texture = std::make_shared<const pipeline::Texture>(shading::checkerboard_texture(board));
+  }
+  pipeline::Sampler& s = t.sampler;
+  s.min_filter = pipeline::TextureFilter::kLinearMipmapLinear;  // trilinear unless told
+  if (j.contains("filter")) {
+    const std::optional<pipeline::Sampler> preset = pipeline::sampler_for_filtering(
+        name(j["filter"], path + ".filter", "\"nearest\", \"bilinear\" or \"trilinear\""));
+    if (!preset) fail(path + ".filter", "expected \"nearest\", \"bilinear\" or \"trilinear\"");
+    s = *preset;
+  }
+  const char* filters =
+      "a GL filter name (nearest, linear, nearest-mipmap-nearest, linear-mipmap-nearest, "
+      "nearest-mipmap-linear, linear-mipmap-linear)";
+  for (const char* key : {"min_filter", "mag_filter"}) {
+    if (!j.contains(key)) continue;
+    const std::optional<pipeline::TextureFilter> f =
+        pipeline::parse_texture_filter(name(j[key], path + "." + key, filters));
+    if (!f) fail(path + "." + key, str_cat("expected ", filters));
+    (std::string_view(key) == "min_filter" ? s.min_filter : s.mag_filter) = *f;
+  }
+  if (j.contains("wrap")) {
+    const json& w = j["wrap"];
+    const char* wraps = "repeat, mirrored-repeat, clamp-to-edge or clamp-to-border";
+    auto wrap = [&](const json& v, const std::string& p) {
+      const std::optional<pipeline::TextureWrap> m =
+          pipeline::parse_texture_wrap(name(v, p, wraps));
+      if (!m) fail(p, str_cat("expected ", wraps));
+      return *m;
+    };
+    if (w.is_array()) {
+      if (w.size() != 2) fail(path + ".wrap", "expected a mode or [s, t]");
+      s.wrap_s = wrap(w[0], path + ".wrap[0]");
+      s.wrap_t = wrap(w[1], path + ".wrap[1]");
+    } else {
+      s.wrap_s = s.wrap_t = s.wrap_r = wrap(w, path + ".wrap");
+    }
+  }
+  if (j.contains("border")) s.border_color = color(j["border"], path + ".border");
+  if (j.contains("lod_bias"))
+    s.lod_bias = static_cast<float>(number_in(j["lod_bias"], path + ".lod_bias", -16, 16));
+  if (j.contains("min_lod"))
+    s.min_lod = static_cast<float>(number_in(j["min_lod"], path + ".min_lod", -1000, 1000));
+  if (j.contains("max_lod"))
+    s.max_lod = static_cast<float>(number_in(j["max_lod"], path + ".max_lod", -1000, 1000));
+  try {
+    s.validate();
+  } catch (const Error& e) {
+    fail(path, e.what());
+  }
+  if (j.contains("function")) {
+    const std::optional<pipeline::TextureFunction> f = pipeline::parse_texture_function(
+        name(j["function"], path + ".function", "modulate, decal, blend, replace or add"));
+    if (!f) fail(path + ".function", "expected modulate, decal, blend, replace or add");
+    t.function = *f;
+  }
+  if (j.contains("env_color")) t.env_color = color(j["env_color"], path + ".env_color");
+  return t;
+}
+
+std::shared_ptr<const geom::Mesh> Reader::mapped(std::shared_ptr<const geom::Mesh> mesh,
+                                                 const json& j, const std::string& path) const {
+  const char* surfaces = "\"mesh\", \"plane\", \"cylinder\", \"sphere\" or \"box\"";
+  const json spec = j.is_string() ? json{{"surface", j}} : j;
+  only(spec, path, {"surface", "by", "axis", "seam", "scale"});
+  if (!spec.contains("surface")) fail(path, str_cat("expected a surface: ", surfaces));
+  const std::string surface = name(spec["surface"], path + ".surface", surfaces);
+  geom::Mesh out;
+  if (surface == "mesh") {
+    if (mesh->texcoords.empty() && !mesh->positions.empty())
+      fail(path, "the mesh has no texture coordinates of its own");
+    if (spec.contains("by") || spec.contains("axis") || spec.contains("seam"))
+      fail(path, "\"mesh\" keeps the mesh's coordinates: only \"scale\" applies");
+    out = *mesh;
+  } else {
+    std::optional<shading::IntermediateSurface> s;
+    if (surface == "plane") s = shading::IntermediateSurface::kPlane;
+    if (surface == "cylinder") s = shading::IntermediateSurface::kCylinder;
+    if (surface == "sphere") s = shading::IntermediateSurface::kSphere;
+    if (surface == "box") s = shading::IntermediateSurface::kBox;
+    if (!s) fail(path + ".surface", str_cat("expected ", surfaces));
+    shading::SecondMapping by = shading::SecondMapping::kIntermediateNormal;
+    if (spec.contains("by")) {
+      const char* ways = "\"intermediate-normal\", \"object-normal\" or \"centroid\"";
+      const std::string b = name(spec["by"], path + ".by", ways);
+      if (b == "object-normal")
+        by = shading::SecondMapping::kObjectNormal;
+      else if (b == "centroid")
+        by = shading::SecondMapping::kCentroid;
+      else if (b != "intermediate-normal")
+        fail(path + ".by", str_cat("expected ", ways));
+    }
+    const glm::vec3 axis =
+        spec.contains("axis") ? vec3(spec["axis"], path + ".axis") : glm::vec3(0, 1, 0);
+    const glm::vec3 seam =
+        spec.contains("seam") ? vec3(spec["seam"], path + ".seam") : glm::vec3(0, 0, -1);
+    if (!(glm::length(axis) > 1e-6f)) fail(path + ".axis", "must not be zero");
+    if (!(glm::length(glm::cross(axis, seam)) > 1e-6f * glm::length(axis) * glm::length(seam)))
+      fail(path + ".seam", "must not be zero or along the axis");
+    out = shading::with_texture_coordinates(
+        *mesh, shading::fit_mapping(*s, by, mesh->bounds(), axis, seam));
+  }
+  if (spec.contains("scale")) {
+    const json& k = spec["scale"];
+    const auto v = k.is_number() ? std::vector<double>{number(k, path + ".scale")}
+                                 : numbers(k, path + ".scale", 2, 2);
+    const glm::vec2 scale{v[0], v.size() == 2 ? v[1] : v[0]};
+    for (glm::vec2& st : out.texcoords) st *= scale;
+  }
+  return std::make_shared<const geom::Mesh>(std::move(out));
+}
+
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
   only(j, path,
        {"name", "mesh", "tessellation", "subdivide", "positions", "colors", "indices", "transform",
-        "matrix", "color", "shading", "material", "lights", "children"});
+        "matrix", "color", "shading", "material", "texture", "mapping", "lights", "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
@@ -435,6 +606,14 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
       o.shading = *s;
     } else if (j.contains("material")) {
       o.shading = Shading::kGouraud;
+    }
+    if (j.contains("mapping")) o.mesh = mapped(o.mesh, j["mapping"], path + ".mapping");
+    if (j.contains("texture")) {
+      o.textures = textures(j["texture"], path + ".texture");
+      if (o.mesh->texcoords.empty() && !o.mesh->positions.empty())
+        fail(path + ".texture",
+             "the mesh has no texture coordinates (give a \"mapping\": sphere, cylinder, box or "
+             "plane)");
     }
     scene.objects.push_back(std::move(o));
   }

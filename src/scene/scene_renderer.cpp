@@ -10,6 +10,7 @@
 #include "facet/geom/normals.hpp"
 #include "facet/pipeline/renderer.hpp"
 #include "facet/shading/lit_shaders.hpp"
+#include "facet/shading/textured_shaders.hpp"
 #include "facet/xform/normal_matrix.hpp"
 
 namespace facet::scene {
@@ -89,9 +90,18 @@ class ObjectDrawer {
 
   void draw(const Object& object, bool sort_triangles) {
     const glm::mat4 modelview = scene_.camera.view * object.model;
+    units_.clear();
+    for (const ObjectTexture& t : object.textures)
+      units_.push_back({t.texture.get(), t.sampler, t.function, t.env_color});
     if (object.shading == Shading::kUnlit) {
-      draw_unlit(sort_triangles ? back_to_front(*object.mesh, modelview) : *object.mesh, object,
-                 modelview);
+      const geom::Mesh sorted =
+          sort_triangles ? back_to_front(*object.mesh, modelview) : geom::Mesh{};
+      const geom::Mesh& mesh = sort_triangles ? sorted : *object.mesh;
+      if (units_.empty())
+        draw_unlit(mesh, object, modelview);
+      else
+        shading::draw_textured_unlit(renderer_, fb_, mesh, units_, scene_.camera.projection,
+                                     modelview, object.color, scene_.fog);
       return;
     }
     lit_.modelview = modelview;
@@ -113,7 +123,10 @@ class ObjectDrawer {
       faceted = back_to_front(*mesh, modelview);
       mesh = &faceted;
     }
-    shading::draw_lit(renderer_, fb_, *mesh, lit_, mode);
+    if (units_.empty())
+      shading::draw_lit(renderer_, fb_, *mesh, lit_, mode);
+    else
+      shading::draw_textured(renderer_, fb_, *mesh, units_, shading::LitProgram(lit_), mode);
   }
 
  private:
@@ -134,6 +147,7 @@ class ObjectDrawer {
   pipeline::Framebuffer& fb_;
   shading::LitUniforms lit_;
   std::vector<MeshVertex> vertices_;
+  std::vector<pipeline::TextureUnit> units_;
 };
 
 // The image encoded for display, from the float framebuffer.

@@ -101,16 +101,28 @@ bool normal_ray_point(const TextureMapping& m, glm::vec3 l, glm::vec3 n, glm::ve
 }  // namespace
 
 TextureMapping fit_mapping(IntermediateSurface surface, SecondMapping second,
-                           const geom::Bounds3& box) {
+                           const geom::Bounds3& box, glm::vec3 axis, glm::vec3 seam) {
   TextureMapping m;
   m.surface = surface;
   m.second = second;
+  m.axis = glm::normalize(axis);
+  m.seam = seam;
   m.center = 0.5f * (box.min + box.max);
-  const glm::vec3 size = glm::max(box.max - box.min, glm::vec3(1e-6f));
-  m.extent = {size.x, size.y, size.z};
-  m.height = size.y;
-  m.radius = surface == IntermediateSurface::kSphere ? 0.5f * glm::length(size)
-                                                     : 0.5f * std::hypot(size.x, size.z);
+  const Frame f = frame_of(m);
+  glm::vec3 lo{INFINITY}, hi{-INFINITY};
+  float across = 0, farthest = 0;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 corner{c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y,
+                           c & 4 ? box.max.z : box.min.z};
+    const glm::vec3 l = f.point(m, corner);
+    lo = glm::min(lo, l);
+    hi = glm::max(hi, l);
+    across = std::max(across, std::hypot(l.x, l.z));
+    farthest = std::max(farthest, glm::length(l));
+  }
+  m.extent = glm::max(hi - lo, glm::vec3(1e-6f));
+  m.height = m.extent.y;
+  m.radius = std::max(surface == IntermediateSurface::kSphere ? farthest : across, 1e-6f);
   return m;
 }
 

@@ -201,6 +201,14 @@ TEST(Render, GoldenSurfaces) {
                       "render_surfaces", facet::testing::GoldenTolerance{1, 32});
 }
 
+// Textures in the scene file: a trilinear checkerboard floor, sphere, box and the teapot's own
+// patch coordinates, lit (Phong and Gouraud) and modulated.
+TEST(Render, GoldenTextures) {
+  const std::string textures = std::string(FACET_EXAMPLES_DIR) + "/scenes/textures.json";
+  FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(textures, {480, 270}), {2}),
+                      "render_textures", facet::testing::GoldenTolerance{1, 32});
+}
+
 // `facet mesh`: built-in shapes and files, subdivided, written and read back, with the counts.
 TEST(MeshCommand, CountsConvertsAndSubdivides) {
   const facet::testing::TempDir dir;

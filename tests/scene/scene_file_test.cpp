@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "facet/core/error.hpp"
+#include "facet/core/image_file.hpp"
 #include "facet/scene/scene_renderer.hpp"
 #include "support/temp_dir.hpp"
 
@@ -258,6 +259,86 @@ TEST(SceneFile, EmptyAndDegenerateMeshesDrawNothing) {
                               "s.json", ".");
   const ImageRgba8 image = render_scene(s, {0});
   for (const Rgba8& p : image.pixels()) ASSERT_EQ(p, (Rgba8{0, 0, 0, 255}));
+}
+
+}  // namespace
+}  // namespace facet::scene
+
+namespace facet::scene {
+namespace {
+
+// An image texture on a quad filling an orthographic view: with NEAREST and REPLACE each
+// quadrant of the picture is one texel of the 2×2 image, the image's bottom row at the bottom.
+TEST(SceneFile, ImageTexturesAndMappings) {
+  const facet::testing::TempDir dir;
+  ImageRgba8 image(2, 2);
+  image.at(0, 0) = {255, 0, 0, 255};
+  image.at(1, 0) = {0, 255, 0, 255};
+  image.at(0, 1) = {0, 0, 255, 255};
+  image.at(1, 1) = {255, 255, 0, 255};
+  write_image(dir.path() + "/four.png", image);
+  const std::string path = dir.write("s.json", R"({"size": [64, 64],
+    "camera": {"type": "ortho", "left": 0, "right": 1, "bottom": 0, "top": 1, "near": -1, "far": 1},
+    "objects": [{"positions": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], "indices": [0, 1, 2, 0, 2, 3],
+                 "mapping": {"surface": "plane"}, "shading": "unlit",
+                 "texture": {"image": "four.png", "filter": "nearest", "function": "replace"}}]})");
+  const Scene s = load_scene(path);
+  ASSERT_EQ(s.objects[0].textures.size(), 1u);
+  const ImageRgba8 out = render_scene(s, {0});
+  EXPECT_EQ(out.at(10, 10), (Rgba8{255, 0, 0, 255}));
+  EXPECT_EQ(out.at(50, 10), (Rgba8{0, 255, 0, 255}));
+  EXPECT_EQ(out.at(10, 50), (Rgba8{0, 0, 255, 255}));
+  EXPECT_EQ(out.at(50, 50), (Rgba8{255, 255, 0, 255}));
+  // Two units: the picture modulated by a uniform grey checkerboard.
+  const std::string two = dir.write("t.json", R"({"size": [64, 64],
+    "camera": {"type": "ortho", "left": 0, "right": 1, "bottom": 0, "top": 1, "near": -1, "far": 1},
+    "objects": [{"positions": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], "indices": [0, 1, 2, 0, 2, 3],
+                 "mapping": {"surface": "plane", "scale": 2}, "shading": "unlit",
+                 "texture": [{"image": "four.png", "filter": "nearest", "function": "replace",
+                              "wrap": "repeat"},
+                             {"checkerboard": {"size": 2, "square": 1, "dark": [0.5, 0.5, 0.5],
+                                               "light": [0.5, 0.5, 0.5]}, "filter": "nearest"}]}]})");
+  const ImageRgba8 halves = render_scene(load_scene(two), {0});
+  EXPECT_EQ(halves.at(5, 5), (Rgba8{128, 0, 0, 255}));  // scale 2: the image four times
+  EXPECT_EQ(halves.at(21, 5), (Rgba8{0, 128, 0, 255}));
+  EXPECT_EQ(halves.at(37, 5), (Rgba8{128, 0, 0, 255}));
+}
+
+TEST(SceneFile, TextureErrorsNameTheMember) {
+  const std::string quad =
+      R"("positions": [[0, 0, 0], [1, 0, 0], [1, 1, 0]], "mapping": "plane", )";
+  auto object = [&](const std::string& members) {
+    return R"({"objects": [{)" + quad + members + "}]}";
+  };
+  EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "filter": "anisotropic"})")),
+            "s.json: objects[0].texture.filter: expected \"nearest\", \"bilinear\" or "
+            "\"trilinear\"");
+  EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "wrap": "clamp"})")),
+            "s.json: objects[0].texture.wrap: expected repeat, mirrored-repeat, clamp-to-edge or "
+            "clamp-to-border");
+  EXPECT_EQ(error_of(object(
+                R"("texture": {"checkerboard": true, "mag_filter": "linear-mipmap-linear"})")),
+            "s.json: objects[0].texture: sampler: the magnification filter is NEAREST or LINEAR");
+  EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "function": "multiply"})")),
+            "s.json: objects[0].texture.function: expected modulate, decal, blend, replace or add");
+  EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "image": "a.png"})")),
+            "s.json: objects[0].texture: give either \"image\" (a PNG or PNM file) or "
+            "\"checkerboard\"");
+  EXPECT_EQ(error_of(object(R"("texture": [{"checkerboard": {"square": 0}}])")),
+            "s.json: objects[0].texture[0].checkerboard.square: must be in [1, 4096]");
+  EXPECT_NE(error_of(object(R"("texture": {"image": "no-such.png"})")).find("no-such.png"),
+            std::string::npos);
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "texture": {"checkerboard": true}}]})"),
+            "s.json: objects[0].texture: the mesh has no texture coordinates (give a \"mapping\": "
+            "sphere, cylinder, box or plane)");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "mapping": "torus"}]})"),
+            "s.json: objects[0].mapping.surface: expected \"mesh\", \"plane\", \"cylinder\", "
+            "\"sphere\" or \"box\"");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "mapping": {"surface": "sphere",
+                                      "axis": [0, 1, 0], "seam": [0, 2, 0]}}]})"),
+            "s.json: objects[0].mapping.seam: must not be zero or along the axis");
+  EXPECT_EQ(error_of(R"({"objects": [{"mesh": "cube", "mapping": {"surface": "mesh"}}]})"),
+            "s.json: objects[0].mapping: the mesh has no texture coordinates of its own");
 }
 
 }  // namespace

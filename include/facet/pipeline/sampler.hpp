@@ -11,6 +11,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -76,6 +78,14 @@ inline glm::vec4 texture_grad(const Texture& texture, const Sampler& sampler, gl
                               glm::vec3 ddx, glm::vec3 ddy, float bias = 0) noexcept {
   return texture_lod(texture, sampler, str, query_lod(texture, sampler, ddx, ddy, bias));
 }
+
+// GL's names in lower case with hyphens ("linear-mipmap-linear", "clamp-to-edge"); nullopt for
+// anything else.
+std::optional<TextureFilter> parse_texture_filter(std::string_view name);
+std::optional<TextureWrap> parse_texture_wrap(std::string_view name);
+// The usual filter pairs by name: "nearest" (NEAREST both ways), "bilinear" (LINEAR both ways),
+// "trilinear" (LINEAR_MIPMAP_LINEAR, LINEAR); nullopt for anything else.
+std::optional<Sampler> sampler_for_filtering(std::string_view name);
 
 // The number of coordinates a target takes (1D: 1, 2D and cube faces: 2, 3D: 3).
 int dimensions_of(TextureTarget target) noexcept;

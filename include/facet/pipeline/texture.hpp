@@ -16,6 +16,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "facet/core/any_image.hpp"
 #include "facet/core/image.hpp"
 
 namespace facet::pipeline {
@@ -121,5 +122,9 @@ class Texture {
   int width_ = 0, height_ = 0, depth_ = 0;
   std::array<std::vector<TextureLevel>, kCubeFaces> faces_;
 };
+
+// A 2D texture of an 8-bit image as stored (gray: L8, RGB: RGB8, RGBA: RGBA8), its mipmaps
+// generated. Throws kInvalidArgument for an empty image or one past kMaxSize.
+Texture texture_from_image(const ByteImageView& image);
 
 }  // namespace facet::pipeline

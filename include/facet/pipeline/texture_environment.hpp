@@ -15,7 +15,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string_view>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -26,6 +28,9 @@
 namespace facet::pipeline {
 
 enum class TextureFunction : std::uint8_t { kModulate, kDecal, kBlend, kReplace, kAdd };
+
+// "modulate", "decal", "blend", "replace" or "add"; nullopt for anything else.
+std::optional<TextureFunction> parse_texture_function(std::string_view name);
 
 glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format, glm::vec4 cf,
                                  glm::vec4 ct, glm::vec4 env_color = {0, 0, 0, 0}) noexcept;

@@ -14,6 +14,9 @@
 #include <glm/vec4.hpp>
 
 #include "facet/geom/mesh.hpp"
+#include "facet/pipeline/sampler.hpp"
+#include "facet/pipeline/texture.hpp"
+#include "facet/pipeline/texture_environment.hpp"
 #include "facet/shading/fog.hpp"
 #include "facet/shading/light.hpp"
 #include "facet/shading/lighting.hpp"
@@ -30,6 +33,15 @@ struct Camera {
   glm::mat4 projection{1};
 };
 
+// One texture unit of an object: its texture (shared between objects that use the same image),
+// how it is sampled and how it combines with the colour before it.
+struct ObjectTexture {
+  std::shared_ptr<const pipeline::Texture> texture;
+  pipeline::Sampler sampler;
+  pipeline::TextureFunction function = pipeline::TextureFunction::kModulate;
+  glm::vec4 env_color{0, 0, 0, 0};
+};
+
 struct Object {
   std::shared_ptr<const geom::Mesh> mesh;
   glm::mat4 model{1};
@@ -37,6 +49,9 @@ struct Object {
   Shading shading = Shading::kUnlit;
   shading::Material material;  // for lit shading
   bool keep_shading = false;   // overrides of every object's shading leave it (a shadow)
+  // Applied in order to the lit (or unlit) colour, before fog, all from the mesh's texture
+  // coordinates (which the mesh must then have).
+  std::vector<ObjectTexture> textures;
 
   // Drawn after the opaque objects, blended, without depth writes: a lit object whose material's
   // alpha is below 1, an unlit one whose colour's or vertex colours' alpha is.

@@ -39,10 +39,12 @@ struct TextureMapping {
   glm::vec3 extent{2};       // plane and box: the sides along x, the axis and z
 };
 
-// The mapping of `surface` fitted around a box: centred on it, the radius reaching its corners
-// (a sphere) or its vertical edges (a cylinder), height and extent its sides, axis +y, seam −z.
+// The mapping of `surface` fitted around a box in the frame of `axis` and `seam`: centred on the
+// box, the radius reaching its farthest corner (a sphere) or its farthest corner across the axis
+// (a cylinder), the height and extents those of the box's corners in the frame.
 TextureMapping fit_mapping(IntermediateSurface surface, SecondMapping second,
-                           const geom::Bounds3& box);
+                           const geom::Bounds3& box, glm::vec3 axis = {0, 1, 0},
+                           glm::vec3 seam = {0, 0, -1});
 
 // (s, t) for the object point p with unit normal n (n is only read by kObjectNormal; where its
 // ray misses the surface, or n is zero, the intermediate's normal is used).
