@@ -21,3 +21,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(facet_osmesa_bench osmesa_triangles.cpp)
 target_link_libraries(facet_osmesa_bench PRIVATE facet_cli facet_osmesa_reference PkgConfig::OSMESA)
 facet_set_warnings(facet_osmesa_bench)
+
+add_executable(facet_texture_bench texture_bench.cpp)
+target_link_libraries(facet_texture_bench PRIVATE facet::pipeline benchmark::benchmark
+                                                  benchmark::benchmark_main)
+facet_set_warnings(facet_texture_bench)

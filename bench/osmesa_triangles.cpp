@@ -4,10 +4,12 @@
 //
 //   facet_osmesa_bench [--count N] [--size PX] [--width W] [--height H] [--threads T]
 //                      [--frames F] [--shading flat|gouraud|phong] [--lights L]
+//                      [--texture nearest|bilinear|trilinear]
 //
 // Flat and Gouraud use GL 1.x vertex arrays with colours. Phong runs a GLSL program that
 // evaluates the same lighting equation as Facet's Phong shader per fragment
-// (reference::use_osmesa_phong), with the same normals, lights and material.
+// (reference::use_osmesa_phong), with the same normals, lights and material. Textured runs
+// modulate the colours by the same texture and levels with the same filter (fixed function).
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
@@ -48,6 +50,9 @@ double time_osmesa(const facet::bench::TriangleWorkload& w, int frames,
   renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   const std::vector<TriangleVertex> v = facet::bench::make_triangles(w);
   const std::vector<glm::vec3> normals = facet::bench::make_normals(w);
+  std::vector<glm::vec2> texcoords;
+  facet::pipeline::Texture texture(facet::pipeline::TextureTarget::k2d,
+                                   facet::pipeline::TextureFormat::kRgba8);
   glViewport(0, 0, w.width, w.height);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -73,6 +78,13 @@ double time_osmesa(const facet::bench::TriangleWorkload& w, int frames,
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, sizeof(TriangleVertex), &v[0].position);
     glColorPointer(4, GL_FLOAT, sizeof(TriangleVertex), &v[0].color);
+    if (shader.texture) {
+      texcoords = facet::bench::make_texcoords(v);
+      texture = facet::bench::bench_texture();
+      facet::reference::bind_osmesa_texture({&texture, *shader.texture});
+      glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+      glTexCoordPointer(2, GL_FLOAT, 0, texcoords.data());
+    }
   }
   glClearColor(0, 0, 0, 1);
   auto frame = [&] {
@@ -94,7 +106,7 @@ double time_osmesa(const facet::bench::TriangleWorkload& w, int frames,
 int run(int argc, char** argv) {
   facet::bench::TriangleWorkload w;
   int threads = 2, frames = 10;
-  std::string shading = "gouraud";
+  std::string shading = "gouraud", texture;
   facet::bench::BenchShader shader;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
@@ -114,6 +126,8 @@ int run(int argc, char** argv) {
       shading = v;
     else if (k == "--lights")
       shader.lights = std::atoi(v.c_str());
+    else if (k == "--texture")
+      texture = v;
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -126,6 +140,13 @@ int run(int argc, char** argv) {
     return 2;
   }
   shader.shading = *s;
+  if (!texture.empty()) {
+    shader.texture = facet::bench::bench_sampler(texture);
+    if (!shader.texture || *s == BenchShading::kPhong) {
+      std::fprintf(stderr, "bad --texture (nearest, bilinear or trilinear; not with phong)\n");
+      return 2;
+    }
+  }
   // llvmpipe reads its thread count when the first context is created (0 = no worker threads).
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
   setenv("GALLIUM_DRIVER", "llvmpipe", 0);
@@ -145,6 +166,7 @@ int run(int argc, char** argv) {
   std::printf("workload: %d triangles, legs %g px, %dx%d, %d threads, %s", w.count, w.leg, w.width,
               w.height, threads, shading.c_str());
   if (shader.shading == BenchShading::kPhong) std::printf(" with %d lights", shader.lights);
+  if (shader.texture) std::printf(", %s texture", texture.c_str());
   std::printf(", %d frames\n", frames);
   std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s  (%s)\n", "osmesa", mesa * 1e3,
               w.count / mesa / 1e6, renderer.c_str());

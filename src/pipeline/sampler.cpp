@@ -2,7 +2,9 @@
 #include "facet/pipeline/sampler.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -17,13 +19,20 @@ bool is_mipmapped(TextureFilter f) noexcept {
   return f != TextureFilter::kNearest && f != TextureFilter::kLinear;
 }
 
+// i mod n in [0, n).
+inline int modulo(int i, int n) noexcept {
+  if ((n & (n - 1)) == 0) return i & (n - 1);  // a power of two (two's complement)
+  const int m = i % n;
+  return m < 0 ? m + n : m;
+}
+
 // The texel index a wrap mode gives index i on a side of n texels; −1 for the border.
-int wrap(int i, int n, TextureWrap mode) noexcept {
+inline int wrap(int i, int n, TextureWrap mode) noexcept {
   switch (mode) {
     case TextureWrap::kRepeat:
-      return ((i % n) + n) % n;
+      return modulo(i, n);
     case TextureWrap::kMirroredRepeat: {
-      const int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+      const int m = modulo(i, 2 * n);
       return m < n ? m : 2 * n - 1 - m;
     }
     case TextureWrap::kClampToEdge:
@@ -36,7 +45,7 @@ int wrap(int i, int n, TextureWrap mode) noexcept {
 
 // floor(u) as an int, with u kept where the conversion is defined (any texel index past ±2³⁰
 // wraps or clamps like one at ±2³⁰ would, to within the float's precision there).
-int floor_index(float u) noexcept {
+inline int floor_index(float u) noexcept {
   constexpr float kLimit = 1073741824.0f;
   return static_cast<int>(std::floor(std::clamp(u, -kLimit, kLimit)));
 }
@@ -57,52 +66,70 @@ glm::vec4 border_of(TextureFormat format, glm::vec4 c) noexcept {
   return c;
 }
 
-// One level's texel at (s, t, r) by NEAREST or LINEAR (GL 2.1 §3.8.8): u = s·width; NEAREST
-// takes texel floor(u), LINEAR blends floor(u − ½) and the next by the fraction of u − ½.
-glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, int dims, glm::vec3 str,
-                       bool linear, glm::vec4 border) noexcept {
+// One level's texel at (s, t, r) by NEAREST or LINEAR (GL 2.1 §3.8.8) in D dimensions:
+// u = s·width; NEAREST takes texel floor(u), LINEAR blends floor(u − ½) and the next by the
+// fraction of u − ½ (2D: first along s on both rows, then along t).
+template <int D>
+glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, glm::vec3 str,
+                       bool linear, const glm::vec4& border) noexcept {
   const int size[3] = {level.width, level.height, level.depth};
   const TextureWrap modes[3] = {sampler.wrap_s, sampler.wrap_t, sampler.wrap_r};
-  int index[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+  int i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
   float frac[3] = {0, 0, 0};
-  for (int k = 0; k < dims; ++k) {
+  bool outside = false;  // some index is the border's
+  for (int k = 0; k < D; ++k) {
     const float u = str[k] * static_cast<float>(size[k]);
     if (linear) {
       const float v = u - 0.5f;
       const int i = floor_index(v);
       frac[k] = v - std::floor(v);
-      index[k][0] = wrap(i, size[k], modes[k]);
-      index[k][1] = wrap(i + 1, size[k], modes[k]);
+      i0[k] = wrap(i, size[k], modes[k]);
+      i1[k] = wrap(i + 1, size[k], modes[k]);
+      outside = outside || i0[k] < 0 || i1[k] < 0;
     } else {
-      index[k][0] = wrap(floor_index(u), size[k], modes[k]);
+      i0[k] = wrap(floor_index(u), size[k], modes[k]);
+      outside = outside || i0[k] < 0;
     }
   }
-  auto texel = [&](int i, int j, int l) {
-    return i < 0 || j < 0 || l < 0 ? border : level.at(i, j, l);
+  const std::size_t w = static_cast<std::size_t>(level.width);
+  const std::size_t plane = w * static_cast<std::size_t>(level.height);
+  const glm::vec4* texels = level.texels.data();
+  auto texel = [&](int i, int j, int l) -> glm::vec4 {
+    if (outside && (i < 0 || j < 0 || l < 0)) return border;
+    return texels[static_cast<std::size_t>(l) * plane + static_cast<std::size_t>(j) * w +
+                  static_cast<std::size_t>(i)];
   };
-  if (!linear) return texel(index[0][0], index[1][0], index[2][0]);
-  glm::vec4 sum{0};
-  const int corners = 1 << dims;
-  for (int c = 0; c < corners; ++c) {
-    float w = 1;
-    int at[3] = {0, 0, 0};
-    for (int k = 0; k < dims; ++k) {
-      const int bit = (c >> k) & 1;
-      at[k] = index[k][bit];
-      w *= bit ? frac[k] : 1 - frac[k];
+  if (!linear) return texel(i0[0], i0[1], i0[2]);
+  const auto lerp = [](const glm::vec4& a, const glm::vec4& b, float f) {
+    return (1 - f) * a + f * b;
+  };
+  if constexpr (D == 1) {
+    return lerp(texel(i0[0], 0, 0), texel(i1[0], 0, 0), frac[0]);
+  } else if constexpr (D == 2) {
+    const glm::vec4 bottom = lerp(texel(i0[0], i0[1], 0), texel(i1[0], i0[1], 0), frac[0]);
+    const glm::vec4 top = lerp(texel(i0[0], i1[1], 0), texel(i1[0], i1[1], 0), frac[0]);
+    return lerp(bottom, top, frac[1]);
+  } else {
+    glm::vec4 layer[2];
+    for (int c = 0; c < 2; ++c) {
+      const int l = c ? i1[2] : i0[2];
+      const glm::vec4 bottom = lerp(texel(i0[0], i0[1], l), texel(i1[0], i0[1], l), frac[0]);
+      const glm::vec4 top = lerp(texel(i0[0], i1[1], l), texel(i1[0], i1[1], l), frac[0]);
+      layer[c] = lerp(bottom, top, frac[1]);
     }
-    if (w != 0) sum += w * texel(at[0], at[1], at[2]);
+    return lerp(layer[0], layer[1], frac[2]);
   }
-  return sum;
 }
 
 // log2 x read off the float's bits as e + (m − 1), x = m·2^e: the chord of log2 between powers
 // of two. Zero gives −∞, as log2 does; x is never negative here.
 float piecewise_linear_log2(float x) noexcept {
   if (!(x > 0)) return x == 0 ? -INFINITY : NAN;
-  int e = 0;
-  const float m = 2 * std::frexp(x, &e);  // frexp gives x = (m/2)·2^e with m/2 in [½, 1)
-  return static_cast<float>(e - 1) + (m - 1);
+  if (!std::isnormal(x)) return std::log2(x);  // infinite or subnormal: no exponent to read
+  const auto bits = std::bit_cast<std::uint32_t>(x);
+  const int e = static_cast<int>(bits >> 23) - 127;
+  const float m = std::bit_cast<float>((bits & 0x007fffffu) | 0x3f800000u);  // in [1, 2)
+  return static_cast<float>(e) + (m - 1);
 }
 
 }  // namespace
@@ -192,7 +219,10 @@ glm::vec4 texture_lod(const Texture& texture, const Sampler& sampler, glm::vec3 
   const int base = std::clamp(sampler.base_level, 0, count - 1);
   const int q = std::max(base, std::min(sampler.max_level, count - 1));
   auto at = [&](int level, bool linear) {
-    return sample_level(texture.level(level, face), sampler, dims, str, linear, border);
+    const TextureLevel& l = texture.level(level, face);
+    if (dims == 2) return sample_level<2>(l, sampler, str, linear, border);
+    if (dims == 1) return sample_level<1>(l, sampler, str, linear, border);
+    return sample_level<3>(l, sampler, str, linear, border);
   };
 
   const TextureFilter min = sampler.min_filter;

@@ -43,9 +43,13 @@ glm::vec4 unit_texel(const TextureUnit& unit, glm::vec4 strq, glm::vec4 ddx,
                      glm::vec4 ddy) noexcept {
   // The divided coordinates at the fragment and at its neighbours across the quad; their
   // differences are the derivatives of the divided coordinates.
-  const glm::vec3 p = glm::vec3(strq) / strq.q;
   const glm::vec4 px = strq + ddx, py = strq + ddy;
-  const glm::vec3 dx = glm::vec3(px) / px.q - p, dy = glm::vec3(py) / py.q - p;
+  glm::vec3 p = glm::vec3(strq), dx = glm::vec3(px) - p, dy = glm::vec3(py) - p;
+  if (strq.q != 1 || px.q != 1 || py.q != 1) {
+    p /= strq.q;
+    dx = glm::vec3(px) / px.q - p;
+    dy = glm::vec3(py) / py.q - p;
+  }
   if (unit.texture->target() == TextureTarget::kCubeMap)
     return texture_cube(*unit.texture, unit.sampler, glm::vec3(strq), glm::vec3(ddx),
                         glm::vec3(ddy));

@@ -7,6 +7,7 @@
 
 #include "facet/core/error.hpp"
 #include "facet/pipeline/renderer.hpp"
+#include "facet/pipeline/texture_environment.hpp"
 #include "facet/shading/lit_shaders.hpp"
 
 namespace facet::bench {
@@ -17,6 +18,22 @@ std::optional<BenchShading> parse_bench_shading(std::string_view name) {
   if (name == "phong") return BenchShading::kPhong;
   return std::nullopt;
 }
+
+std::optional<pipeline::Sampler> bench_sampler(std::string_view name) {
+  std::optional<pipeline::Sampler> s = pipeline::sampler_for_filtering(name);
+  if (s) s->lod_log2 = pipeline::LodLog2::kPiecewiseLinear;
+  return s;
+}
+
+namespace {
+
+struct TexturedTriangleVertex {
+  glm::vec3 position;
+  glm::vec3 color;
+  glm::vec2 st;
+};
+
+}  // namespace
 
 TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int frames,
                                     const BenchShader& shader, ImageRgba8* last_frame) {
@@ -45,12 +62,51 @@ TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int 
     lit_call.vertices = lit_vertices;
   }
   const shading::LitProgram program(lit);
+  // Textured: the colours modulated by the benchmark's texture.
+  std::vector<TexturedTriangleVertex> textured;
+  pipeline::Texture texture(pipeline::TextureTarget::k2d, pipeline::TextureFormat::kRgba8);
+  pipeline::TextureUnit unit;
+  pipeline::DrawCall<TexturedTriangleVertex> textured_call;
+  pipeline::VaryingLayout<5> textured_layout;
+  if (shader.texture) {
+    if (shader.shading == BenchShading::kPhong)
+      throw Error(ErrorKind::kInvalidArgument, "bench: textures go with flat or gouraud shading");
+    const std::vector<glm::vec2> st = make_texcoords(vertices);
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      textured.push_back({vertices[i].position, glm::vec3(vertices[i].color), st[i]});
+    texture = bench_texture();
+    unit.texture = &texture;
+    unit.sampler = *shader.texture;
+    textured_call.vertices = textured;
+    textured_layout.derivatives = true;
+    if (shader.shading == BenchShading::kFlat)
+      std::fill_n(textured_layout.modes.begin(), 3, pipeline::Interpolation::kFlat);
+  }
   auto frame = [&] {
     fb.clear_color({0, 0, 0, 1});
     fb.clear_depth(1);
     if (shader.shading == BenchShading::kPhong) {
       renderer.draw(fb, lit_call, shading::PhongVertexShader{&program},
                     shading::PhongFragmentShader{&program});
+      return;
+    }
+    if (shader.texture) {
+      renderer.draw(
+          fb, textured_call,
+          [ortho](const TexturedTriangleVertex& v) {
+            pipeline::ShadedVertex<5> out;
+            out.position = ortho * glm::vec4(v.position, 1);
+            out.varyings = {v.color.r, v.color.g, v.color.b, v.st.s, v.st.t};
+            return out;
+          },
+          [&unit](const pipeline::Fragment<5>& f, glm::vec4& color) {
+            const auto& a = f.varyings;
+            color = pipeline::apply_texture_unit(unit, {a[0], a[1], a[2], 1}, {a[3], a[4], 0, 1},
+                                                 {f.ddx[3], f.ddx[4], 0, 0},
+                                                 {f.ddy[3], f.ddy[4], 0, 0});
+            return true;
+          },
+          textured_layout);
       return;
     }
     renderer.draw(

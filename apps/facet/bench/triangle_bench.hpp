@@ -18,7 +18,14 @@ std::optional<BenchShading> parse_bench_shading(std::string_view name);
 struct BenchShader {
   BenchShading shading = BenchShading::kGouraud;
   int lights = 4;  // Phong: 1 to 8 lights (bench_lights)
+  // Gouraud and flat: the colour modulated by bench_texture() with this sampler (llvmpipe's
+  // logarithm for λ, so that both renderers do the same work).
+  std::optional<pipeline::Sampler> texture;
 };
+
+// "nearest", "bilinear" or "trilinear" (pipeline::sampler_for_filtering), with llvmpipe's λ
+// logarithm and REPEAT; nullopt for anything else.
+std::optional<pipeline::Sampler> bench_sampler(std::string_view name);
 
 struct TriangleTiming {
   double seconds_per_frame = 0;

@@ -59,4 +59,25 @@ shading::Material bench_material() {
   return m;
 }
 
+pipeline::Texture bench_texture() {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::uint8_t> data(static_cast<std::size_t>(kBenchTextureSize) * kBenchTextureSize *
+                                 4);
+  for (std::size_t i = 0; i < data.size(); ++i)
+    data[i] = i % 4 == 3 ? 255 : static_cast<std::uint8_t>(byte(rng));
+  pipeline::Texture t(pipeline::TextureTarget::k2d, pipeline::TextureFormat::kRgba8);
+  t.set_image(0, kBenchTextureSize, kBenchTextureSize, 1, std::span<const std::uint8_t>(data));
+  t.generate_mipmaps();
+  return t;
+}
+
+std::vector<glm::vec2> make_texcoords(const std::vector<TriangleVertex>& vertices) {
+  std::vector<glm::vec2> st;
+  st.reserve(vertices.size());
+  const float k = kBenchTexelsPerPixel / kBenchTextureSize;
+  for (const TriangleVertex& v : vertices) st.emplace_back(v.position.x * k, v.position.y * k);
+  return st;
+}
+
 }  // namespace facet::bench

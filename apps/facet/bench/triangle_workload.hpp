@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "facet/pipeline/sampler.hpp"
+#include "facet/pipeline/texture.hpp"
 #include "facet/shading/light.hpp"
 #include "facet/shading/material.hpp"
 
@@ -40,5 +42,15 @@ std::vector<glm::vec3> make_normals(const TriangleWorkload& w);
 // half its width, and the material they light.
 std::vector<shading::Light> bench_lights(const TriangleWorkload& w, int count);
 shading::Material bench_material();
+
+// Textured runs: a 256×256 RGBA8 texture of seeded random texels with its mipmaps, and texture
+// coordinates s = x·1.5/256, t = y·1.5/256 from each vertex's window position, so that a pixel
+// spans 1.5 texels (λ ≈ 0.58: trilinear filtering blends levels 0 and 1). The texture modulates
+// the vertex colour.
+inline constexpr int kBenchTextureSize = 256;
+inline constexpr float kBenchTexelsPerPixel = 1.5f;
+pipeline::Texture bench_texture();
+// One (s, t) per vertex of make_triangles.
+std::vector<glm::vec2> make_texcoords(const std::vector<TriangleVertex>& vertices);
 
 }  // namespace facet::bench

@@ -164,6 +164,7 @@ void add_bench_command(CLI::App& app, Context& context) {
     int frames = 10;
     std::string shading = "gouraud";
     int lights = 4;
+    std::string texture;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -178,6 +179,9 @@ void add_bench_command(CLI::App& app, Context& context) {
                   "flat, gouraud (default; both interpolate vertex colours) or phong (lit per "
                   "fragment)");
   cmd->add_option("--lights", options->lights, "point lights for phong, 1 to 8 (default 4)");
+  cmd->add_option("--texture", options->texture,
+                  "modulate the colours by a 256x256 texture, 1.5 texels per pixel: nearest, "
+                  "bilinear or trilinear (flat and gouraud only)");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->footer("Example: facet bench triangles --count 100000 --size 10 --threads 2 --frames 20");
   cmd->callback([options, &context] {
@@ -198,9 +202,19 @@ void add_bench_command(CLI::App& app, Context& context) {
         throw_invalid_argument("--shading", options->shading, "must be flat, gouraud or phong");
       if (options->lights < 1 || options->lights > 8)
         throw_invalid_argument("--lights", options->lights, "must be in [1, 8]");
+      bench::BenchShader shader{*shading, options->lights, std::nullopt};
+      if (!options->texture.empty()) {
+        shader.texture = bench::bench_sampler(options->texture);
+        if (!shader.texture)
+          throw_invalid_argument("--texture", options->texture,
+                                 "must be nearest, bilinear or trilinear");
+        if (*shading == bench::BenchShading::kPhong)
+          throw_invalid_argument("--texture", options->texture,
+                                 "goes with flat or gouraud shading");
+      }
       const int threads = options->threads < 0 ? ThreadPool::hardware_threads() : options->threads;
       const bench::TriangleTiming t =
-          bench::time_facet_triangles(w, threads, options->frames, {*shading, options->lights});
+          bench::time_facet_triangles(w, threads, options->frames, shader);
       if (options->json) {
         print_json(context.out,
                    {{"seconds_per_frame", t.seconds_per_frame},
@@ -212,6 +226,7 @@ void add_bench_command(CLI::App& app, Context& context) {
                     {"height", w.height},
                     {"frames", options->frames},
                     {"shading", options->shading},
+                    {"texture", options->texture.empty() ? "none" : options->texture},
                     {"lights", *shading == bench::BenchShading::kPhong ? options->lights : 0}});
       } else {
         context.out << w.count << " triangles (legs " << w.leg << " px) at " << w.width << "x"
@@ -219,6 +234,8 @@ void add_bench_command(CLI::App& app, Context& context) {
                     << (*shading == bench::BenchShading::kPhong
                             ? str_cat(" with ", options->lights, " lights")
                             : std::string())
+                    << (options->texture.empty() ? std::string()
+                                                 : str_cat(", ", options->texture, " texture"))
                     << ": " << t.seconds_per_frame * 1e3 << " ms per frame, " << t.mtris_per_second
                     << " M triangles/s\n";
       }
