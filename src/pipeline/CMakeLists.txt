@@ -1,5 +1,6 @@
 facet_add_module(pipeline
   SOURCES
+    accumulation_buffer.cpp
     cube_map.cpp
     framebuffer.cpp
     primitive_assembly.cpp

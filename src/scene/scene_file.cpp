@@ -583,7 +583,8 @@ std::shared_ptr<const geom::Mesh> Reader::mapped(std::shared_ptr<const geom::Mes
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
   only(j, path,
        {"name", "mesh", "tessellation", "subdivide", "positions", "colors", "indices", "transform",
-        "matrix", "color", "shading", "material", "texture", "mapping", "lights", "children"});
+        "matrix", "color", "shading", "material", "texture", "mapping", "motion", "lights",
+        "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
@@ -608,6 +609,21 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
       o.shading = Shading::kGouraud;
     }
     if (j.contains("mapping")) o.mesh = mapped(o.mesh, j["mapping"], path + ".mapping");
+    if (j.contains("motion")) {
+      const std::string p = path + ".motion";
+      const json& m = j["motion"];
+      only(m, p, {"translate", "rotate"});
+      Motion motion;
+      if (m.contains("translate")) motion.translate = vec3(m["translate"], p + ".translate");
+      if (m.contains("rotate")) {
+        const auto r = numbers(m["rotate"], p + ".rotate", 4, 4);
+        motion.rotate_degrees = static_cast<float>(r[0]);
+        motion.rotate_axis = {r[1], r[2], r[3]};
+        if (!(glm::length(motion.rotate_axis) > 1e-12f))
+          fail(p + ".rotate", "the axis must not be zero");
+      }
+      o.motion = motion;
+    }
     if (j.contains("texture")) {
       o.textures = textures(j["texture"], path + ".texture");
       if (o.mesh->texcoords.empty() && !o.mesh->positions.empty())

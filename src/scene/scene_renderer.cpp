@@ -5,9 +5,13 @@
 #include <cmath>
 #include <numeric>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "facet/core/any_image.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/transfer.hpp"
 #include "facet/geom/normals.hpp"
+#include "facet/pipeline/accumulation_buffer.hpp"
 #include "facet/pipeline/renderer.hpp"
 #include "facet/shading/lit_shaders.hpp"
 #include "facet/shading/textured_shaders.hpp"
@@ -168,19 +172,11 @@ ImageRgba8 encode(const ImageRgbaF32& linear, const RenderOptions& options) {
   return out;
 }
 
-}  // namespace
-
-ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options) {
-  if (options.encoding == OutputEncoding::kGamma && !(options.gamma > 0 && options.gamma <= 10))
-    throw_invalid_argument("gamma", options.gamma, "must be in (0, 10]");
-  pipeline::FramebufferFormat format;
-  format.samples = options.samples;
-  if (options.encoding != OutputEncoding::kLinear)
-    format.colors = {pipeline::ColorFormat::kRgba32F};
-  pipeline::Framebuffer fb(scene.width, scene.height, format);
+// Draws the scene into a cleared framebuffer: the opaque objects, then the translucent ones.
+void draw_scene(const Scene& scene, pipeline::Renderer& renderer, pipeline::Framebuffer& fb) {
   fb.clear_color(scene.background);
   fb.clear_depth(1);
-  pipeline::Renderer renderer(options.threads);
+  renderer.state() = {};
   renderer.state().depth_test = true;
   ObjectDrawer drawer(scene, renderer, fb);
   // The translucent objects with the eye depths of their centres.
@@ -205,7 +201,114 @@ ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options) {
     for (const auto& [depth, object] : translucent) drawer.draw(*object, true);
   }
   fb.resolve();
+}
+
+// The radical inverse of i in base b (the Halton sequence's coordinate).
+double radical_inverse(int i, int b) noexcept {
+  double f = 1, r = 0;
+  for (; i > 0; i /= b) {
+    f /= b;
+    r += f * (i % b);
+  }
+  return r;
+}
+
+}  // namespace
+
+glm::vec2 jitter_offset(int i, int n) noexcept {
+  const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+  if (k * k == n)
+    return {(static_cast<float>(i % k) + 0.5f) / static_cast<float>(k) - 0.5f,
+            (static_cast<float>(i / k) + 0.5f) / static_cast<float>(k) - 0.5f};
+  return {static_cast<float>(radical_inverse(i + 1, 2)) - 0.5f,
+          static_cast<float>(radical_inverse(i + 1, 3)) - 0.5f};
+}
+
+glm::vec2 lens_offset(int i, int n) noexcept {
+  if (n <= 1) return {0, 0};
+  constexpr double kGoldenAngle = 2.399963229728653;  // π(3 − √5)
+  const double r = std::sqrt((i + 0.5) / n), a = i * kGoldenAngle;
+  return {static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a))};
+}
+
+Scene pass_scene(const Scene& scene, const Accumulation& a, int i) {
+  Scene s = scene;
+  const int n = std::max(a.passes, 1);
+  glm::mat4& p = s.camera.projection;
+  if (a.jitter) {
+    // A translation in normalized device coordinates applied after the projection: 2/width per
+    // pixel, scaled by w so that it holds at every depth.
+    const glm::vec2 d = jitter_offset(i, n);
+    const float dx = 2 * d.x / static_cast<float>(scene.width),
+                dy = 2 * d.y / static_cast<float>(scene.height);
+    p = glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
+                  glm::vec4(dx, dy, 0, 1)) *
+        p;
+  }
+  if (a.aperture > 0) {
+    // The eye moves by o across the lens; the frustum is sheared so that eye depth
+    // −focal_distance maps where it did: x_ndc·(−z) = P00·(x − ox) + P20'·z at z = −focus
+    // gives P20' = P20 − P00·ox/focus (and likewise for y).
+    const glm::vec2 o = 0.5f * a.aperture * lens_offset(i, n);
+    s.camera.view = glm::translate(glm::mat4(1), glm::vec3(-o, 0)) * s.camera.view;
+    p[2][0] -= p[0][0] * o.x / a.focal_distance;
+    p[2][1] -= p[1][1] * o.y / a.focal_distance;
+    // The same shear for the translation column of an orthographic projection is none: the
+    // shift leaves parallel rays parallel, so depth of field needs a perspective camera.
+  }
+  if (a.motion_blur) {
+    const float t = (static_cast<float>(i) + 0.5f) / static_cast<float>(n);
+    for (Object& o : s.objects) {
+      if (!o.motion) continue;
+      o.model = o.model * glm::translate(glm::mat4(1), t * o.motion->translate);
+      if (o.motion->rotate_degrees != 0)
+        o.model =
+            glm::rotate(o.model, glm::radians(t * o.motion->rotate_degrees), o.motion->rotate_axis);
+    }
+  }
+  return s;
+}
+
+ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options) {
+  if (options.encoding == OutputEncoding::kGamma && !(options.gamma > 0 && options.gamma <= 10))
+    throw_invalid_argument("gamma", options.gamma, "must be in (0, 10]");
+  const Accumulation& a = options.accumulation;
+  if (a.passes < 1 || a.passes > 256)
+    throw_invalid_argument("accumulation passes", a.passes, "must be in [1, 256]");
+  if (!(a.aperture >= 0) || !(a.focal_distance > 0))
+    throw_invalid_argument("depth of field", a.aperture,
+                           "needs an aperture ≥ 0 and a focal distance > 0");
+  const bool accumulate = a.passes > 1;
+  pipeline::FramebufferFormat format;
+  format.samples = options.samples;
+  // Float colour for an encoding (which then loses no precision) and for the passes of an
+  // accumulation (each added unrounded).
+  const bool f32 = options.encoding != OutputEncoding::kLinear || accumulate;
+  if (f32) format.colors = {pipeline::ColorFormat::kRgba32F};
+  pipeline::Framebuffer fb(scene.width, scene.height, format);
+  pipeline::Renderer renderer(options.threads);
+  if (!accumulate) {
+    draw_scene(scene, renderer, fb);
+  } else {
+    pipeline::AccumulationBuffer accum(scene.width, scene.height);
+    const float weight = 1.0f / static_cast<float>(a.passes);
+    for (int i = 0; i < a.passes; ++i) {
+      draw_scene(pass_scene(scene, a, i), renderer, fb);
+      accum.apply(i == 0 ? pipeline::AccumOp::kLoad : pipeline::AccumOp::kAccum, weight, fb);
+    }
+    if (fb.samples() > 1) {
+      // RETURN into a single-sampled float image of the same size.
+      pipeline::Framebuffer out(
+          scene.width, scene.height,
+          pipeline::FramebufferFormat{.colors = {pipeline::ColorFormat::kRgba32F}});
+      accum.apply(pipeline::AccumOp::kReturn, 1, out);
+      if (options.encoding != OutputEncoding::kLinear) return encode(out.color_f32(), options);
+      return to_rgba8(out.color_f32().view());
+    }
+    accum.apply(pipeline::AccumOp::kReturn, 1, fb);
+  }
   if (options.encoding != OutputEncoding::kLinear) return encode(fb.color_f32(), options);
+  if (f32) return to_rgba8(fb.color_f32().view());
   return std::move(fb.color());
 }
 

@@ -209,6 +209,23 @@ TEST(Render, GoldenTextures) {
                       "render_textures", facet::testing::GoldenTolerance{1, 32});
 }
 
+// The accumulation buffer's effects on the textured scene: jittered antialiasing, depth of field
+// focused on the objects, and the spinning globe's motion blur.
+TEST(Render, GoldenAccumulationEffects) {
+  const std::string textures = std::string(FACET_EXAMPLES_DIR) + "/scenes/textures.json";
+  const scene::Scene s = scene::load_scene(textures, {240, 135});
+  scene::RenderOptions options{2};
+  options.accumulation = {.passes = 16, .jitter = true};
+  FACET_EXPECT_GOLDEN(scene::render_scene(s, options), "render_accum_jitter",
+                      facet::testing::GoldenTolerance{1, 16});
+  options.accumulation = {.passes = 16, .jitter = true, .aperture = 0.6f, .focal_distance = 8.5f};
+  FACET_EXPECT_GOLDEN(scene::render_scene(s, options), "render_accum_depth_of_field",
+                      facet::testing::GoldenTolerance{1, 16});
+  options.accumulation = {.passes = 16, .motion_blur = true};
+  FACET_EXPECT_GOLDEN(scene::render_scene(s, options), "render_accum_motion_blur",
+                      facet::testing::GoldenTolerance{1, 16});
+}
+
 // `facet mesh`: built-in shapes and files, subdivided, written and read back, with the counts.
 TEST(MeshCommand, CountsConvertsAndSubdivides) {
   const facet::testing::TempDir dir;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "facet/core/error.hpp"
 #include "facet/core/transfer.hpp"
 #include "facet/scene/scene_file.hpp"
 
@@ -132,6 +133,102 @@ TEST(SceneRenderer, ANodesLightsMoveWithIt) {
   EXPECT_NEAR(l.spot_direction.x, 0, 1e-6);
   EXPECT_NEAR(l.spot_direction.y, 1, 1e-6);
   EXPECT_FALSE(s.lights[0].in_eye_space);
+}
+
+}  // namespace
+}  // namespace facet::scene
+
+namespace facet::scene {
+namespace {
+
+// Jittered antialiasing: with 16 passes on a 4 × 4 grid of offsets, a pixel cut by a vertical
+// edge at x = 20.3 takes the share of the grid's columns inside: one of four (0.125 < 0.3 <
+// 0.375), where its exact area is 0.3; pixels away from the edge stay exact.
+TEST(SceneRenderer, JitteredPassesAntialiasEdges) {
+  const Scene s = scene_of(square(0, 0, 20.3f, 64, 0, "[1, 1, 1, 1]"));
+  RenderOptions options{0};
+  options.accumulation = {.passes = 16, .jitter = true};
+  const ImageRgba8 image = render_scene(s, options);
+  EXPECT_EQ(at(image, 19, 30).r, 255);
+  EXPECT_EQ(at(image, 21, 30).r, 0);
+  EXPECT_NEAR(at(image, 20, 30).r, 255 / 4.0, 1);
+  // A slanted edge: every pixel within 1/4 (a column of the grid) of its exact coverage.
+  const Scene t = parse_scene(R"({"size": [64, 64], "background": [0, 0, 0, 1],
+    "camera": {"type": "ortho", "left": 0, "right": 64, "bottom": 0, "top": 64, "near": -1, "far": 1},
+    "objects": [{"positions": [[0, 0, 0], [64, 0, 0], [0, 48, 0]], "color": [1, 1, 1, 1]}]})",
+                              "t.json", ".");
+  const ImageRgba8 slanted = render_scene(t, options);
+  for (int x = 0; x < 64; ++x)
+    for (int y = 0; y < 64; ++y) {
+      // Exact coverage of the pixel under the edge y = 48 − 0.75x, by fine sampling.
+      int inside = 0;
+      for (int j = 0; j < 32; ++j)
+        for (int i = 0; i < 32; ++i)
+          inside += (y + (j + 0.5) / 32) < 48 - 0.75 * (x + (i + 0.5) / 32);
+      EXPECT_NEAR(at(slanted, x, y).r / 255.0, inside / 1024.0, 0.25 + 1 / 255.0) << x << "," << y;
+    }
+}
+
+// Motion blur: a white 8 × 8 square moving 16 pixels right over the shutter leaves a trail whose
+// total brightness is the still square's, spread over 24 columns.
+TEST(SceneRenderer, MotionBlurSpreadsAMovingObjectOverItsPath) {
+  Scene s = scene_of(square(8, 28, 16, 36, 0, "[1, 1, 1, 1]"));
+  s.objects[0].motion = Motion{.translate = {16, 0, 0}};
+  RenderOptions options{0};
+  options.accumulation = {.passes = 32, .motion_blur = true};
+  const ImageRgba8 image = render_scene(s, options);
+  double total = 0;
+  int lit_columns = 0;
+  for (int x = 0; x < 64; ++x) {
+    total += at(image, x, 32).r / 255.0;
+    lit_columns += at(image, x, 32).r > 0;
+  }
+  EXPECT_NEAR(total, 8, 0.1);
+  EXPECT_EQ(lit_columns, 24);
+  EXPECT_LT(at(image, 8, 32).r, at(image, 16, 32).r);  // the ends of the trail are fainter
+  // Without --motion-blur the passes draw it in place.
+  options.accumulation.motion_blur = false;
+  options.accumulation.jitter = true;
+  EXPECT_EQ(at(render_scene(s, options), 12, 32).r, 255);
+}
+
+// Depth of field: with the lens open, what lies on the focal plane stays sharp and what lies far
+// behind it blurs.
+TEST(SceneRenderer, DepthOfFieldBlursAwayFromTheFocalPlane) {
+  const std::string sharp = R"({"positions": [[-1, -1, -5], [0, -1, -5], [0, 1, -5], [-1, 1, -5]],
+      "indices": [0, 1, 2, 0, 2, 3], "color": [1, 1, 1, 1]})";
+  const std::string far =
+      R"({"positions": [[0.5, -4, -20], [8, -4, -20], [8, 4, -20], [0.5, 4, -20]],
+      "indices": [0, 1, 2, 0, 2, 3], "color": [1, 1, 1, 1]})";
+  const Scene s = parse_scene(R"({"size": [64, 64], "background": [0, 0, 0, 1],
+    "camera": {"type": "perspective", "eye": [0, 0, 0], "at": [0, 0, -1], "fovy": 40, "near": 1,
+               "far": 50},
+    "objects": [)" + sharp + "," + far +
+                                  "]}",
+                              "s.json", ".");
+  RenderOptions pinhole{0}, lens{0};
+  lens.accumulation = {.passes = 32, .aperture = 0.6f, .focal_distance = 5};
+  const ImageRgba8 a = render_scene(s, pinhole), b = render_scene(s, lens);
+  // A row through both: the near square's edges keep their pixels; the far one's edge spreads.
+  auto edge_width = [](const ImageRgba8& image, int x0, int x1) {
+    int partial = 0;
+    for (int x = x0; x < x1; ++x) {
+      const int v = image(x, 32).r;
+      partial += v > 8 && v < 247;
+    }
+    return partial;
+  };
+  EXPECT_LE(edge_width(b, 0, 34), edge_width(a, 0, 34) + 2);
+  EXPECT_GE(edge_width(b, 33, 64), edge_width(a, 33, 64) + 3);
+}
+
+TEST(SceneRenderer, AccumulationRefusesBadPasses) {
+  const Scene s = scene_of(square(0, 0, 8, 8, 0, "[1, 1, 1, 1]"));
+  RenderOptions options{0};
+  options.accumulation.passes = 0;
+  EXPECT_THROW(render_scene(s, options), Error);
+  options.accumulation = {.passes = 4, .aperture = 1, .focal_distance = 0};
+  EXPECT_THROW(render_scene(s, options), Error);
 }
 
 }  // namespace

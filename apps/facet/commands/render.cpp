@@ -72,6 +72,9 @@ void add_render_command(CLI::App& app, Context& context) {
     int levels = 2;
     std::string hsr;
     bool cull = false, show_subdivision = false;
+    int passes = 0;
+    bool jitter = false, motion_blur = false;
+    double aperture = 0, focus = 0;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -103,9 +106,20 @@ void add_render_command(CLI::App& app, Context& context) {
   cmd->add_flag("--cull-back-faces", options->cull, "with --hsr: drop back faces first");
   cmd->add_flag("--show-subdivision", options->show_subdivision,
                 "with --hsr warnock: outline the areas it decided");
+  cmd->add_option("--passes", options->passes,
+                  "accumulation-buffer passes, 2 to 256, for --jitter, --aperture and "
+                  "--motion-blur (default 16 when one is given)");
+  cmd->add_flag("--jitter", options->jitter,
+                "antialias by accumulating passes jittered within each pixel");
+  cmd->add_option("--aperture", options->aperture,
+                  "depth of field: the lens diameter in scene units (with --focus)");
+  cmd->add_option("--focus", options->focus, "depth of field: the eye distance in focus");
+  cmd->add_flag("--motion-blur", options->motion_blur,
+                "blur the objects that have a \"motion\" over the shutter's passes");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->footer(
       "Example: facet render examples/scenes/cube.json -o cube.png --size 800x600\n"
+      "         facet render examples/scenes/textures.json --jitter --aperture 0.4 --focus 8.5\n"
       "         facet render examples/scenes/cubes.json --hsr bsp -o bsp.png");
   cmd->callback([options, &context] {
     context.action = [options, &context] {
@@ -132,6 +146,25 @@ void add_render_command(CLI::App& app, Context& context) {
         }
       }
       scene::RenderOptions render{options->threads, options->msaa};
+      scene::Accumulation& accumulation = render.accumulation;
+      accumulation.jitter = options->jitter;
+      accumulation.motion_blur = options->motion_blur;
+      if (options->aperture != 0 || options->focus != 0) {
+        if (!(options->aperture > 0 && options->aperture <= 1e6))
+          throw_invalid_argument("--aperture", options->aperture,
+                                 "must be in (0, 1e6] with --focus");
+        if (!(options->focus > 0 && options->focus <= 1e6))
+          throw_invalid_argument("--focus", options->focus, "must be in (0, 1e6] with --aperture");
+        accumulation.aperture = static_cast<float>(options->aperture);
+        accumulation.focal_distance = static_cast<float>(options->focus);
+      }
+      const bool effect = options->jitter || options->motion_blur || options->aperture != 0;
+      if (options->passes != 0 && !effect)
+        throw_invalid_argument("--passes", options->passes,
+                               "needs --jitter, --aperture or --motion-blur");
+      if (options->passes != 0 && (options->passes < 2 || options->passes > 256))
+        throw_invalid_argument("--passes", options->passes, "must be in [2, 256]");
+      if (effect) accumulation.passes = options->passes != 0 ? options->passes : 16;
       if (options->srgb && options->gamma != 0)
         throw_invalid_argument("--gamma", options->gamma, "conflicts with --srgb");
       if (options->srgb) render.encoding = scene::OutputEncoding::kSrgb;
@@ -142,8 +175,9 @@ void add_render_command(CLI::App& app, Context& context) {
           throw_invalid_argument(
               "--hsr", options->hsr,
               "must be zbuffer, painter, depth-sort, bsp, warnock, scanline or raycast");
-        if (options->msaa != 1 || options->srgb || options->gamma != 0)
-          throw_invalid_argument("--hsr", options->hsr, "takes no --msaa, --srgb or --gamma");
+        if (options->msaa != 1 || options->srgb || options->gamma != 0 || effect)
+          throw_invalid_argument("--hsr", options->hsr,
+                                 "takes no --msaa, --srgb, --gamma or accumulation passes");
       }
       if ((options->cull || options->show_subdivision) && !method)
         throw_invalid_argument(options->cull ? "--cull-back-faces" : "--show-subdivision", "",

@@ -42,6 +42,14 @@ struct ObjectTexture {
   glm::vec4 env_color{0, 0, 0, 0};
 };
 
+// How an object moves while the shutter is open (motion blur): at shutter time τ in [0, 1] its
+// model matrix is model · T(τ·translate) · R(τ·rotate_degrees about rotate_axis).
+struct Motion {
+  glm::vec3 translate{0};
+  float rotate_degrees = 0;
+  glm::vec3 rotate_axis{0, 1, 0};
+};
+
 struct Object {
   std::shared_ptr<const geom::Mesh> mesh;
   glm::mat4 model{1};
@@ -52,6 +60,7 @@ struct Object {
   // Applied in order to the lit (or unlit) colour, before fog, all from the mesh's texture
   // coordinates (which the mesh must then have).
   std::vector<ObjectTexture> textures;
+  std::optional<Motion> motion;
 
   // Drawn after the opaque objects, blended, without depth writes: a lit object whose material's
   // alpha is below 1, an unlit one whose colour's or vertex colours' alpha is.

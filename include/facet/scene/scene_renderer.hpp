@@ -9,6 +9,8 @@
 // a gamma (then the framebuffer holds floats, so the encoding loses no precision).
 #pragma once
 
+#include <glm/vec2.hpp>
+
 #include "facet/core/image.hpp"
 #include "facet/scene/scene.hpp"
 
@@ -16,12 +18,36 @@ namespace facet::scene {
 
 enum class OutputEncoding { kLinear, kSrgb, kGamma };
 
+// Multi-pass effects through the accumulation buffer (pipeline/accumulation_buffer.hpp): the
+// scene is drawn `passes` times and each pass added with weight 1/passes. Every pass may move
+// the projection by a sub-pixel offset (jittered antialiasing: the offsets stratified over the
+// pixel), the eye across a lens of the given aperture keeping the plane at `focal_distance` in
+// focus (depth of field: the texts' sheared frusta), and the moving objects to their place at
+// that pass's shutter time (motion blur).
+struct Accumulation {
+  int passes = 1;  // 1 to 256
+  bool jitter = false;
+  float aperture = 0;        // lens diameter in eye units; 0: a pinhole
+  float focal_distance = 1;  // eye distance of the plane in focus (> 0)
+  bool motion_blur = false;
+};
+
 struct RenderOptions {
   int threads = -1;  // −1: the hardware's threads; 0: the calling thread only
   int samples = 1;   // multisampling: 1, 4 or 8 samples per pixel
   OutputEncoding encoding = OutputEncoding::kLinear;
   double gamma = 2.2;  // kGamma: each colour channel becomes v^(1/γ); γ in (0, 10]
+  Accumulation accumulation;
 };
+
+// The sub-pixel offset (in pixels, within (−½, ½)²) of pass i of n: the centres of a k × k grid
+// when n = k², else the Halton (2, 3) sequence.
+glm::vec2 jitter_offset(int i, int n) noexcept;
+// The lens offset of pass i of n on the unit disc (Vogel's sunflower: even and unbiased).
+glm::vec2 lens_offset(int i, int n) noexcept;
+// The scene as pass i of n sees it: the camera jittered and moved across the lens, the moving
+// objects at their shutter time (i + ½)/n.
+Scene pass_scene(const Scene& scene, const Accumulation& a, int i);
 
 ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options = {});
 
