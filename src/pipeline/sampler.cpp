@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "facet/core/error.hpp"
+#include "facet/pipeline/blend.hpp"
 
 namespace facet::pipeline {
 
@@ -94,10 +95,14 @@ glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, glm::v
   const std::size_t w = static_cast<std::size_t>(level.width);
   const std::size_t plane = w * static_cast<std::size_t>(level.height);
   const glm::vec4* texels = level.texels.data();
+  const float reference = D < 3 ? str[D] : 0;
   auto texel = [&](int i, int j, int l) -> glm::vec4 {
-    if (outside && (i < 0 || j < 0 || l < 0)) return border;
-    return texels[static_cast<std::size_t>(l) * plane + static_cast<std::size_t>(j) * w +
-                  static_cast<std::size_t>(i)];
+    const glm::vec4 t = outside && (i < 0 || j < 0 || l < 0)
+                            ? border
+                            : texels[static_cast<std::size_t>(l) * plane +
+                                     static_cast<std::size_t>(j) * w + static_cast<std::size_t>(i)];
+    if (!sampler.compare) return t;
+    return glm::vec4(compare(*sampler.compare, reference, t.r) ? 1.0f : 0.0f);
   };
   if (!linear) return texel(i0[0], i0[1], i0[2]);
   const auto lerp = [](const glm::vec4& a, const glm::vec4& b, float f) {

@@ -104,6 +104,26 @@ class Reader {
   void lights(const json& j, const std::string& path, const glm::mat4* node_model,
               Scene& scene) const;
   shading::Material material(const json& j, const std::string& path) const;
+  Shadows shadows(const json& j, const std::string& path) const {
+    only(j, path, {"light", "size", "bias", "filter"});
+    Shadows s;
+    auto whole = [&](const char* key, double lo, double hi) {
+      const double v = number_in(j[key], path + "." + key, lo, hi);
+      if (v != std::floor(v)) fail(path + "." + key, "must be a whole number");
+      return static_cast<int>(v);
+    };
+    if (j.contains("light")) s.light = whole("light", 0, 7);
+    if (j.contains("size")) s.size = whole("size", 16, 8192);
+    if (j.contains("bias")) s.bias = static_cast<float>(number_in(j["bias"], path + ".bias", 0, 1));
+    if (j.contains("filter")) {
+      const std::string f = name(j["filter"], path + ".filter", "\"nearest\" or \"pcf\"");
+      if (f == "nearest")
+        s.filter = shading::ShadowFilter::kNearest;
+      else if (f != "pcf")
+        fail(path + ".filter", "expected \"nearest\" or \"pcf\"");
+    }
+    return s;
+  }
   std::vector<ObjectTexture> textures(const json& j, const std::string& path);
   ObjectTexture texture_unit(const json& j, const std::string& path);
   std::shared_ptr<const geom::Mesh> mapped(std::shared_ptr<const geom::Mesh> mesh, const json& j,
@@ -583,8 +603,8 @@ std::shared_ptr<const geom::Mesh> Reader::mapped(std::shared_ptr<const geom::Mes
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
   only(j, path,
        {"name", "mesh", "tessellation", "subdivide", "positions", "colors", "indices", "transform",
-        "matrix", "color", "shading", "material", "texture", "mapping", "motion", "lights",
-        "children"});
+        "matrix", "color", "shading", "material", "texture", "mapping", "motion", "casts_shadow",
+        "lights", "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
@@ -609,6 +629,8 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
       o.shading = Shading::kGouraud;
     }
     if (j.contains("mapping")) o.mesh = mapped(o.mesh, j["mapping"], path + ".mapping");
+    if (j.contains("casts_shadow"))
+      o.casts_shadow = boolean(j["casts_shadow"], path + ".casts_shadow");
     if (j.contains("motion")) {
       const std::string p = path + ".motion";
       const json& m = j["motion"];
@@ -658,7 +680,8 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
     throw Error(ErrorKind::kInput, str_cat(name, ": not valid JSON (a number is out of range)"));
   }
   Reader r(name, base_dir);
-  r.only(root, "scene", {"size", "background", "camera", "lights", "lighting", "fog", "objects"});
+  r.only(root, "scene",
+         {"size", "background", "camera", "lights", "lighting", "fog", "shadows", "objects"});
   Scene scene;
   if (root.contains("size")) {
     const auto v = r.numbers(root["size"], "size", 2, 2);
@@ -684,6 +707,7 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
   if (root.contains("lights")) r.lights(root["lights"], "lights", nullptr, scene);
   if (root.contains("lighting")) r.lighting(root["lighting"], "lighting", scene);
   if (root.contains("fog")) scene.fog = r.fog(root["fog"], "fog");
+  if (root.contains("shadows")) scene.shadows = r.shadows(root["shadows"], "shadows");
   if (root.contains("objects")) {
     const json& objects = root["objects"];
     if (!objects.is_array()) r.fail("objects", "expected a list");
@@ -691,6 +715,9 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
       r.node(objects[i], str_cat("objects[", i, "]"), glm::mat4(1), scene);
   }
   for (const Object& o : scene.objects) o.mesh->validate();
+  if (scene.shadows && !scene.lights.empty() &&
+      scene.shadows->light >= static_cast<int>(scene.lights.size()))
+    r.fail("shadows.light", str_cat("the scene has ", scene.lights.size(), " lights"));
   return scene;
 }
 

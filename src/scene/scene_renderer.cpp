@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -90,6 +91,7 @@ class ObjectDrawer {
     lit_.fog = scene.fog;
     for (const SceneLight& l : lights)
       lit_.lights.push_back(l.in_eye_space ? l.light : shading::to_eye(l.light, scene.camera.view));
+    if (scene.shadows) prepare_shadows(*scene.shadows, lights);
   }
 
   void draw(const Object& object, bool sort_triangles) {
@@ -134,6 +136,36 @@ class ObjectDrawer {
   }
 
  private:
+  // The depth pass from the shadowing light over every opaque object.
+  void prepare_shadows(const Shadows& shadows, const std::vector<SceneLight>& lights) {
+    if (shadows.light < 0 || shadows.light >= static_cast<int>(lights.size()))
+      throw_invalid_argument("shadows.light", shadows.light, "must name one of the lights");
+    const glm::mat4 eye_to_world = glm::inverse(scene_.camera.view);
+    const SceneLight& l = lights[static_cast<std::size_t>(shadows.light)];
+    const shading::Light world = l.in_eye_space ? shading::to_eye(l.light, eye_to_world) : l.light;
+    std::vector<shading::ShadowCaster> casters;
+    geom::Bounds3 box{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+    for (const Object& o : scene_.objects) {
+      if (!o.casts_shadow || o.translucent() || o.mesh->positions.empty()) continue;
+      casters.push_back({o.mesh.get(), o.model});
+      const geom::Bounds3 b = o.mesh->bounds();
+      for (int c = 0; c < 8; ++c) {
+        const glm::vec4 corner =
+            o.model * glm::vec4(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y,
+                                c & 4 ? b.max.z : b.min.z, 1);
+        box.min = glm::min(box.min, glm::vec3(corner) / corner.w);
+        box.max = glm::max(box.max, glm::vec3(corner) / corner.w);
+      }
+    }
+    if (casters.empty()) return;
+    glm::mat4 view, projection;
+    shading::light_camera(world, box, view, projection);
+    shadow_map_ = std::make_unique<shading::ShadowMap>(
+        shading::render_shadow_map(casters, view, projection, shadows.size, shadows.filter,
+                                   shadows.bias, renderer_.threads()));
+    lit_.shadow = shading::ShadowReceiver{shadow_map_.get(), shadows.light, eye_to_world};
+  }
+
   void draw_unlit(const geom::Mesh& mesh, const Object& object, const glm::mat4& modelview) {
     vertices_.clear();
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -152,6 +184,7 @@ class ObjectDrawer {
   shading::LitUniforms lit_;
   std::vector<MeshVertex> vertices_;
   std::vector<pipeline::TextureUnit> units_;
+  std::unique_ptr<shading::ShadowMap> shadow_map_;
 };
 
 // The image encoded for display, from the float framebuffer.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "facet/core/error.hpp"
 #include "facet/geom/normals.hpp"
 
 namespace facet::shading {
@@ -23,7 +24,20 @@ std::vector<LitVertex> lit_vertices(const geom::Mesh& mesh, std::vector<std::uin
 LitProgram::LitProgram(const LitUniforms& u)
     : uniforms(u),
       front(prepare_lighting(u.model, u.lights, u.front)),
-      back(prepare_lighting(u.model, u.lights, u.back)) {}
+      back(prepare_lighting(u.model, u.lights, u.back)) {
+  if (!u.shadow) return;
+  if (u.shadow->map == nullptr || u.shadow->light < 0 ||
+      u.shadow->light >= static_cast<int>(u.lights.size()))
+    throw_invalid_argument("shadow light", u.shadow->light, "must name one of the lights");
+  std::vector<Light> rest = u.lights;
+  rest.erase(rest.begin() + u.shadow->light);
+  const Light only[] = {u.lights[static_cast<std::size_t>(u.shadow->light)]};
+  front_rest = prepare_lighting(u.model, rest, u.front);
+  back_rest = prepare_lighting(u.model, rest, u.back);
+  front_shadowed = prepare_lighting(u.model, only, u.front);
+  back_shadowed = prepare_lighting(u.model, only, u.back);
+  front_shadowed.base = back_shadowed.base = glm::vec3(0);
+}
 
 namespace {
 
@@ -48,10 +62,30 @@ void phong_lanes(const LitProgram& program, const pipeline::Fragment<N>* f, int 
   bool any_back = false, any_front = false;
   for (int i = 0; i < count; ++i) (back[i] ? any_back : any_front) = true;
   simd::Vec3<F> c;
-  if (any_front) c = lit_color(program.front, p, n);
-  if (any_back) {
-    const simd::Vec3<F> b = lit_color(program.back, p, -n);
-    c = any_front ? simd::select(back, b, c) : b;
+  if (u.shadow) {
+    // The shadowing light's share scaled by each point's visibility, then the clamp.
+    F visibility;
+    for (int i = 0; i < simd::kWidth<F>; ++i) {
+      const glm::vec4 world = u.shadow->eye_to_world * glm::vec4(p.x[i], p.y[i], p.z[i], 1);
+      visibility[i] = i < count ? shadow_visibility(*u.shadow->map, glm::vec3(world)) : 1.0f;
+    }
+    auto shadowed = [&](const SurfaceLighting& rest, const SurfaceLighting& only,
+                        const simd::Vec3<F>& normal) {
+      const simd::Vec3<F> a = light_sum(rest, p, normal), b = light_sum(only, p, normal);
+      const simd::Vec3<F> sum = a + b * visibility;
+      return simd::Vec3<F>{simd::clamp01(sum.x), simd::clamp01(sum.y), simd::clamp01(sum.z)};
+    };
+    if (any_front) c = shadowed(program.front_rest, program.front_shadowed, n);
+    if (any_back) {
+      const simd::Vec3<F> b = shadowed(program.back_rest, program.back_shadowed, -n);
+      c = any_front ? simd::select(back, b, c) : b;
+    }
+  } else {
+    if (any_front) c = lit_color(program.front, p, n);
+    if (any_back) {
+      const simd::Vec3<F> b = lit_color(program.back, p, -n);
+      c = any_front ? simd::select(back, b, c) : b;
+    }
   }
   for (int i = 0; i < count; ++i) {
     const float alpha = back[i] ? program.back.alpha : program.front.alpha;

@@ -32,6 +32,15 @@ Scene scene_of(const std::string& objects, const std::string& extra = "") {
   return parse_scene(text, "s.json", ".");
 }
 
+std::string error_of_scene(const std::string& text) {
+  try {
+    parse_scene(text, "s.json", ".");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // A pixel of the image in scene coordinates (images have row 0 at the bottom, as the window).
 Rgba8 at(const ImageRgba8& image, int x, int y) {
   return image(x, y);
@@ -229,6 +238,46 @@ TEST(SceneRenderer, AccumulationRefusesBadPasses) {
   EXPECT_THROW(render_scene(s, options), Error);
   options.accumulation = {.passes = 4, .aperture = 1, .focal_distance = 0};
   EXPECT_THROW(render_scene(s, options), Error);
+}
+
+}  // namespace
+}  // namespace facet::scene
+
+namespace facet::scene {
+namespace {
+
+// Shadow mapping in a scene: a Phong-shaded floor under a small square, lit by one directional
+// light from +z tilted to +x. On the floor, the square's shadow falls 20 pixels to its left
+// (depth difference 80, tangent 0.25): there the floor has only the global ambient; beside it the
+// light's full diffuse term.
+TEST(SceneRenderer, ShadowMapsDarkenTheOccludedFloor) {
+  const std::string text = R"({"size": [64, 64], "background": [0, 0, 0, 1],
+    "camera": {"type": "ortho", "left": 0, "right": 64, "bottom": 0, "top": 64,
+               "near": -100, "far": 100},
+    "lights": [{"type": "directional", "direction": [0.25, 0, 1], "color": [1, 1, 1]}],
+    "lighting": {"ambient": [0.2, 0.2, 0.2]},
+    "shadows": {"light": 0, "size": 512, "filter": "nearest"},
+    "objects": [
+      {"positions": [[0, 0, -40], [64, 0, -40], [64, 64, -40], [0, 64, -40]],
+       "indices": [0, 1, 2, 0, 2, 3], "shading": "phong", "casts_shadow": false,
+       "material": {"ambient": [1, 1, 1], "diffuse": [1, 1, 1], "specular": [0, 0, 0]}},
+      {"positions": [[20, 24, 40], [36, 24, 40], [36, 40, 40], [20, 40, 40]],
+       "indices": [0, 1, 2, 0, 2, 3], "color": [0, 0, 1, 1]}]})";
+  const Scene s = parse_scene(text, "s.json", ".");
+  const ImageRgba8 image = render_scene(s, {0});
+  // Lit: 0.2 ambient + cos(angle) = 1/|(0.25, 0, 1)| ≈ 0.970 diffuse, clamped to 1.
+  expect_near(at(image, 50, 32), 255, 255, 255, "lit floor");
+  expect_near(at(image, 8, 32), 51, 51, 51, "floor in the square's shadow");
+  expect_near(at(image, 8, 10), 255, 255, 255, "below the shadow");
+  expect_near(at(image, 28, 32), 0, 0, 255, "the square itself");
+  // Without shadows the whole floor is lit.
+  Scene bright = s;
+  bright.shadows.reset();
+  expect_near(at(render_scene(bright, {0}), 8, 32), 255, 255, 255, "no shadows");
+  EXPECT_NE(error_of_scene(R"({"lights": [{"type": "directional", "direction": [0, 0, 1]}],
+                               "shadows": {"light": 1}})")
+                .find("shadows.light"),
+            std::string::npos);
 }
 
 }  // namespace

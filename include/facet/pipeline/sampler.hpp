@@ -17,6 +17,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "facet/pipeline/render_state.hpp"
 #include "facet/pipeline/texture.hpp"
 
 namespace facet::pipeline {
@@ -48,6 +49,11 @@ struct Sampler {
   float min_lod = -1000, max_lod = 1000;
   int base_level = 0, max_level = 1000;
   LodLog2 lod_log2 = LodLog2::kExact;
+  // A depth texture's comparison (GL_TEXTURE_COMPARE_MODE = COMPARE_REF_TO_TEXTURE): each texel
+  // fetched becomes 1 where func(reference, texel depth in red) passes and 0 where it fails,
+  // before filtering, so LINEAR weighs four comparisons (percentage-closer filtering). The
+  // reference is the coordinate after the texture's own: r for a 2D texture.
+  std::optional<CompareFunc> compare;
 
   // Throws kInvalidArgument for a mipmapped magnification filter, a negative base level, a max
   // level below the base level or a min LOD above the max LOD.

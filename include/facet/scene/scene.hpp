@@ -21,6 +21,7 @@
 #include "facet/shading/light.hpp"
 #include "facet/shading/lighting.hpp"
 #include "facet/shading/material.hpp"
+#include "facet/shading/shadow_map.hpp"
 
 namespace facet::scene {
 
@@ -61,6 +62,8 @@ struct Object {
   // coordinates (which the mesh must then have).
   std::vector<ObjectTexture> textures;
   std::optional<Motion> motion;
+  bool casts_shadow = true;  // with the scene's shadows (a ground need not: the map then fits
+                             // the objects above it)
 
   // Drawn after the opaque objects, blended, without depth writes: a lit object whose material's
   // alpha is below 1, an unlit one whose colour's or vertex colours' alpha is.
@@ -74,6 +77,15 @@ struct SceneLight {
   bool in_eye_space = false;
 };
 
+// Shadow mapping from one light (shading/shadow_map.hpp): every opaque object casts; Phong-shaded
+// objects receive (the test is per fragment).
+struct Shadows {
+  int light = 0;  // index into the scene's lights (or the default rig when it has none)
+  int size = 1024;
+  float bias = 0.002f;
+  shading::ShadowFilter filter = shading::ShadowFilter::kPercentageCloser;
+};
+
 struct Scene {
   int width = 640, height = 480;
   glm::vec4 background{0, 0, 0, 1};
@@ -82,6 +94,7 @@ struct Scene {
   shading::LightingModel lighting;
   bool two_sided = false;
   std::optional<shading::Fog> fog;  // for every object, lit or not
+  std::optional<Shadows> shadows;
   std::vector<Object> objects;
 };
 

@@ -24,6 +24,7 @@
 #include "facet/pipeline/renderer.hpp"
 #include "facet/shading/fog.hpp"
 #include "facet/shading/lighting.hpp"
+#include "facet/shading/shadow_map.hpp"
 
 namespace facet::shading {
 
@@ -32,6 +33,14 @@ enum class ShadingMode { kFlat, kGouraud, kPhong };
 struct LitVertex {
   glm::vec3 position;  // object coordinates
   glm::vec3 normal;
+};
+
+// Shadows from one of the lights (Phong shading only: the test is per fragment): that light's
+// diffuse and specular terms are scaled by the point's visibility in the map.
+struct ShadowReceiver {
+  const ShadowMap* map = nullptr;
+  int light = 0;              // index into LitUniforms::lights
+  glm::mat4 eye_to_world{1};  // the inverse of the camera's view
 };
 
 struct LitUniforms {
@@ -43,6 +52,7 @@ struct LitUniforms {
   Material front, back;
   bool two_sided = false;
   std::optional<Fog> fog;
+  std::optional<ShadowReceiver> shadow;
 };
 
 // The uniforms with the lighting prepared for each side (prepare_lighting), what the shaders
@@ -52,6 +62,9 @@ struct LitProgram {
 
   LitUniforms uniforms;
   SurfaceLighting front, back;
+  // With a shadow: the lighting without the shadowing light, and that light's terms alone (no
+  // emission or global ambient), for each side.
+  SurfaceLighting front_rest, back_rest, front_shadowed, back_shadowed;
 };
 
 // The fragment's colour fogged at eye depth `z` when the uniforms ask for fog.
