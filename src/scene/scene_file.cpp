@@ -604,7 +604,7 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
   only(j, path,
        {"name", "mesh", "tessellation", "subdivide", "positions", "colors", "indices", "transform",
         "matrix", "color", "shading", "material", "texture", "mapping", "motion", "casts_shadow",
-        "lights", "children"});
+        "environment", "lights", "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
@@ -629,6 +629,49 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
       o.shading = Shading::kGouraud;
     }
     if (j.contains("mapping")) o.mesh = mapped(o.mesh, j["mapping"], path + ".mapping");
+    if (j.contains("environment")) {
+      const std::string p = path + ".environment";
+      const json& e = j["environment"];
+      only(e, p, {"reflectivity", "refraction", "size", "faces"});
+      ObjectEnvironment env;
+      if (e.contains("reflectivity"))
+        env.reflectivity =
+            static_cast<float>(number_in(e["reflectivity"], p + ".reflectivity", 0, 1));
+      if (e.contains("refraction"))
+        env.refraction_ratio =
+            static_cast<float>(number_in(e["refraction"], p + ".refraction", 0.1, 10));
+      if (e.contains("size")) {
+        const double v = number_in(e["size"], p + ".size", 4, 2048);
+        if (v != std::floor(v)) fail(p + ".size", "must be a whole number");
+        env.size = static_cast<int>(v);
+      }
+      if (e.contains("faces")) {
+        const json& faces = e["faces"];
+        if (!faces.is_array() || faces.size() != 6)
+          fail(p + ".faces", "expected six image files: +x, -x, +y, -y, +z, -z");
+        auto cube = std::make_shared<pipeline::Texture>(pipeline::TextureTarget::kCubeMap,
+                                                        pipeline::TextureFormat::kRgba8);
+        for (std::size_t f = 0; f < 6; ++f) {
+          const std::string fp = str_cat(p, ".faces[", f, "]");
+          const std::string file =
+              (std::filesystem::path(base_) / name(faces[f], fp, "a file name")).string();
+          try {
+            cube->set_image(0, to_rgba8(ByteImageView(read_image(file))),
+                            static_cast<pipeline::CubeFace>(f));
+          } catch (const Error& err) {
+            fail(fp, err.what());
+          }
+        }
+        try {
+          cube->generate_mipmaps();
+        } catch (const Error& err) {
+          fail(p + ".faces", err.what());
+        }
+        env.cube = cube;
+      }
+      o.environment = env;
+      o.shading = Shading::kPhong;
+    }
     if (j.contains("casts_shadow"))
       o.casts_shadow = boolean(j["casts_shadow"], path + ".casts_shadow");
     if (j.contains("motion")) {

@@ -14,6 +14,7 @@
 #include "facet/geom/normals.hpp"
 #include "facet/pipeline/accumulation_buffer.hpp"
 #include "facet/pipeline/renderer.hpp"
+#include "facet/shading/environment_mapping.hpp"
 #include "facet/shading/lit_shaders.hpp"
 #include "facet/shading/textured_shaders.hpp"
 #include "facet/xform/normal_matrix.hpp"
@@ -116,6 +117,10 @@ class ObjectDrawer {
     shading::ShadingMode mode = object.shading == Shading::kPhong ? shading::ShadingMode::kPhong
                                                                   : shading::ShadingMode::kGouraud;
     const geom::Mesh* mesh = object.mesh.get();
+    if (object.environment) {
+      draw_environment_mapped(object, modelview);
+      return;
+    }
     geom::Mesh faceted;
     if (object.shading == Shading::kFlat) {
       // One normal per face: every face gets its own vertices.
@@ -136,6 +141,25 @@ class ObjectDrawer {
   }
 
  private:
+  void draw_environment_mapped(const Object& object, const glm::mat4& modelview) {
+    const ObjectEnvironment& env = *object.environment;
+    std::shared_ptr<const pipeline::Texture> cube = env.cube;
+    if (!cube) {
+      const geom::Bounds3 b = object.mesh->bounds();
+      const glm::vec4 c = object.model * glm::vec4(0.5f * (b.min + b.max), 1);
+      cube = render_cube_map(scene_, glm::vec3(c) / c.w, env.size, &object, renderer_.threads());
+    }
+    shading::Environment e;
+    e.cube = cube;
+    e.sampler.min_filter = pipeline::TextureFilter::kLinearMipmapLinear;
+    e.sampler.wrap_s = e.sampler.wrap_t = pipeline::TextureWrap::kClampToEdge;
+    e.reflectivity = env.reflectivity;
+    e.refraction_ratio = env.refraction_ratio;
+    e.eye_to_world = glm::mat3(glm::inverse(scene_.camera.view));
+    shading::draw_environment_mapped(renderer_, fb_, *object.mesh, shading::LitProgram(lit_), e);
+    (void)modelview;
+  }
+
   // The depth pass from the shadowing light over every opaque object.
   void prepare_shadows(const Shadows& shadows, const std::vector<SceneLight>& lights) {
     if (shadows.light < 0 || shadows.light >= static_cast<int>(lights.size()))
@@ -247,6 +271,62 @@ double radical_inverse(int i, int b) noexcept {
 }
 
 }  // namespace
+
+std::shared_ptr<pipeline::Texture> render_cube_map(const Scene& scene, glm::vec3 center, int size,
+                                                   const Object* exclude, int threads) {
+  if (size < 4 || size > 2048)
+    throw_invalid_argument("cube map size", size, "must be in [4, 2048]");
+  Scene around = scene;
+  around.width = around.height = size;
+  around.objects.clear();
+  // Lights fixed to the camera stay where the scene's camera puts them.
+  const glm::mat4 eye_to_world = glm::inverse(scene.camera.view);
+  around.lights = scene.lights.empty() ? default_lights() : scene.lights;
+  for (SceneLight& l : around.lights)
+    if (l.in_eye_space) l = {shading::to_eye(l.light, eye_to_world), false};
+  for (const Object& o : scene.objects) {
+    if (&o == exclude) continue;
+    Object copy = o;
+    if (copy.environment) {
+      copy.environment.reset();
+      copy.shading = Shading::kPhong;
+    }
+    around.objects.push_back(std::move(copy));
+  }
+  // The faces' cameras: looking along each axis with GL's up vectors, so that the rendered
+  // image (row 0 at the bottom) is the face as GL's table reads it.
+  const glm::vec3 forward[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+  const glm::vec3 up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+  // The view's own scale: near and far from the scene's extent.
+  float extent = 1;
+  for (const Object& o : around.objects) {
+    const geom::Bounds3 b = o.mesh->bounds();
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec4 corner =
+          o.model * glm::vec4(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y,
+                              c & 4 ? b.max.z : b.min.z, 1);
+      extent = std::max(extent, glm::length(glm::vec3(corner) / corner.w - center));
+    }
+  }
+  around.camera.projection =
+      glm::perspective(glm::radians(90.0f), 1.0f, 1e-3f * extent, 2 * extent);
+  auto cube = std::make_shared<pipeline::Texture>(pipeline::TextureTarget::kCubeMap,
+                                                  pipeline::TextureFormat::kRgba32f);
+  pipeline::Framebuffer fb(
+      size, size, pipeline::FramebufferFormat{.colors = {pipeline::ColorFormat::kRgba32F}});
+  pipeline::Renderer renderer(threads);
+  for (int f = 0; f < pipeline::kCubeFaces; ++f) {
+    around.camera.view = glm::lookAt(center, center + forward[f], up[f]);
+    draw_scene(around, renderer, fb);
+    const ImageRgbaF32& image = fb.color_f32();
+    cube->set_image(0, size, size, 1,
+                    std::span<const float>(&image.pixels()[0][0], image.pixel_count() * 4),
+                    static_cast<pipeline::CubeFace>(f));
+  }
+  cube->generate_mipmaps();
+  return cube;
+}
 
 glm::vec2 jitter_offset(int i, int n) noexcept {
   const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));

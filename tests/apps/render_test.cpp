@@ -209,6 +209,14 @@ TEST(Render, GoldenTextures) {
                       "render_textures", facet::testing::GoldenTolerance{1, 32});
 }
 
+// Environment mapping: a mirror ball and a glass ball, each with a cube map rendered from its
+// centre, among lit, textured and shadowed objects.
+TEST(Render, GoldenEnvironment) {
+  const std::string scene = std::string(FACET_EXAMPLES_DIR) + "/scenes/environment.json";
+  FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(scene, {480, 270}), {2}),
+                      "render_environment", facet::testing::GoldenTolerance{1, 32});
+}
+
 // The accumulation buffer's effects on the textured scene: jittered antialiasing, depth of field
 // focused on the objects, and the spinning globe's motion blur.
 TEST(Render, GoldenAccumulationEffects) {

@@ -10,6 +10,7 @@
 
 #include "facet/core/error.hpp"
 #include "facet/core/transfer.hpp"
+#include "facet/pipeline/cube_map.hpp"
 #include "facet/scene/scene_file.hpp"
 
 namespace facet::scene {
@@ -278,6 +279,53 @@ TEST(SceneRenderer, ShadowMapsDarkenTheOccludedFloor) {
                                "shadows": {"light": 1}})")
                 .find("shadows.light"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace facet::scene
+
+namespace facet::scene {
+namespace {
+
+// A cube map rendered from the origin of a room of six coloured walls, two of them split in
+// halves, reads back each wall in its direction: the faces are picked and oriented as GL's
+// cube-map table reads them.
+TEST(SceneRenderer, RenderedCubeMapsSeeEachDirection) {
+  auto wall = [](glm::vec3 c, glm::vec3 u, glm::vec3 v, const std::string& color) {
+    auto p = [&](float a, float b) {
+      const glm::vec3 q = c + a * u + b * v;
+      return "[" + std::to_string(q.x) + "," + std::to_string(q.y) + "," + std::to_string(q.z) +
+             "]";
+    };
+    return R"({"positions": [)" + p(-1, -1) + "," + p(1, -1) + "," + p(1, 1) + "," + p(-1, 1) +
+           R"(], "indices": [0, 1, 2, 0, 2, 3], "color": )" + color + "}";
+  };
+  const std::string walls =
+      // +x: z > 0 red, z < 0 orange.
+      wall({2, 0, 1}, {0, 2, 0}, {0, 0, 1}, "[1, 0, 0, 1]") + "," +
+      wall({2, 0, -1}, {0, 2, 0}, {0, 0, 1}, "[1, 0.5, 0, 1]") + "," +
+      wall({-2, 0, 0}, {0, 2, 0}, {0, 0, 2}, "[0, 1, 0, 1]") + "," +
+      wall({0, 2, 0}, {2, 0, 0}, {0, 0, 2}, "[0, 0, 1, 1]") + "," +
+      wall({0, -2, 0}, {2, 0, 0}, {0, 0, 2}, "[1, 1, 0, 1]") + "," +
+      // +z: y > 0 cyan, y < 0 white.
+      wall({0, 1, 2}, {2, 0, 0}, {0, 1, 0}, "[0, 1, 1, 1]") + "," +
+      wall({0, -1, 2}, {2, 0, 0}, {0, 1, 0}, "[1, 1, 1, 1]") + "," +
+      wall({0, 0, -2}, {2, 0, 0}, {0, 2, 0}, "[1, 0, 1, 1]");
+  const Scene s = scene_of(walls);
+  const auto cube = render_cube_map(s, glm::vec3(0), 16, nullptr, 0);
+  pipeline::Sampler sampler;
+  sampler.min_filter = sampler.mag_filter = pipeline::TextureFilter::kNearest;
+  auto seen = [&](glm::vec3 d) {
+    return glm::vec3(pipeline::texture_cube_lod(*cube, sampler, d, 0));
+  };
+  EXPECT_EQ(seen({1, 0, 0.5f}), glm::vec3(1, 0, 0));
+  EXPECT_EQ(seen({1, 0.3f, -0.5f}), glm::vec3(1, 0.5f, 0));
+  EXPECT_EQ(seen({-1, 0.2f, 0.1f}), glm::vec3(0, 1, 0));
+  EXPECT_EQ(seen({0.1f, 1, -0.2f}), glm::vec3(0, 0, 1));
+  EXPECT_EQ(seen({0.2f, -1, 0.3f}), glm::vec3(1, 1, 0));
+  EXPECT_EQ(seen({0.4f, 0.5f, 1}), glm::vec3(0, 1, 1));
+  EXPECT_EQ(seen({-0.4f, -0.5f, 1}), glm::vec3(1, 1, 1));
+  EXPECT_EQ(seen({0.3f, 0.1f, -1}), glm::vec3(1, 0, 1));
 }
 
 }  // namespace

@@ -51,6 +51,16 @@ struct Motion {
   glm::vec3 rotate_axis{0, 1, 0};
 };
 
+// A mirror or a glass: the object Phong-lit and mixed with its environment
+// (shading/environment_mapping.hpp) — a given cube map, or one rendered from the object's centre
+// (six 90° views of the rest of the scene, the texts' six cameras) each time the scene is drawn.
+struct ObjectEnvironment {
+  std::shared_ptr<const pipeline::Texture> cube;  // null: rendered from the scene
+  int size = 128;                                 // a rendered cube's side
+  float reflectivity = 0.8f;
+  float refraction_ratio = 0;  // η = n₁/n₂; 0: a mirror
+};
+
 struct Object {
   std::shared_ptr<const geom::Mesh> mesh;
   glm::mat4 model{1};
@@ -62,6 +72,7 @@ struct Object {
   // coordinates (which the mesh must then have).
   std::vector<ObjectTexture> textures;
   std::optional<Motion> motion;
+  std::optional<ObjectEnvironment> environment;
   bool casts_shadow = true;  // with the scene's shadows (a ground need not: the map then fits
                              // the objects above it)
 

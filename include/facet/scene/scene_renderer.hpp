@@ -11,6 +11,8 @@
 
 #include <glm/vec2.hpp>
 
+#include <memory>
+
 #include "facet/core/image.hpp"
 #include "facet/scene/scene.hpp"
 
@@ -50,5 +52,13 @@ glm::vec2 lens_offset(int i, int n) noexcept;
 Scene pass_scene(const Scene& scene, const Accumulation& a, int i);
 
 ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options = {});
+
+// The scene seen from `center` in the six directions of a cube map's faces (90° views, each
+// face's image oriented as GL's cube-map table reads it), `size` texels a side, mipmapped, with
+// `exclude` (the object the map is for) left out and environments drawn as plain Phong. Throws
+// kInvalidArgument for a size outside [4, 2048].
+std::shared_ptr<pipeline::Texture> render_cube_map(const Scene& scene, glm::vec3 center, int size,
+                                                   const Object* exclude = nullptr,
+                                                   int threads = -1);
 
 }  // namespace facet::scene
