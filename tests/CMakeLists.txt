@@ -140,7 +140,7 @@ facet_add_test(facet_geom_tests SOURCES geom/adaptive_tessellation_test.cpp geom
   LIBS facet::geom facet::xform)
 facet_add_test(facet_shading_tests SOURCES shading/fog_test.cpp shading/lighting_test.cpp
   shading/lit_shaders_test.cpp shading/texture_mapping_test.cpp
-  shading/environment_mapping_test.cpp shading/shadow_map_test.cpp
+  shading/bump_mapping_test.cpp shading/environment_mapping_test.cpp shading/shadow_map_test.cpp
   shading/textured_shaders_test.cpp
   LIBS facet::shading facet::xform facet_osmesa_reference)
 facet_add_test(facet_hsr_tests SOURCES hsr/hsr_test.cpp LIBS facet::hsr)

@@ -25,6 +25,7 @@ facet_add_module(geom
     sphere_subdivision.cpp
     subdivision_curves.cpp
     subdivision_surfaces.cpp
+    tangents.cpp
     teapot.cpp
   DEPS facet::core)
 

@@ -453,12 +453,25 @@ std::vector<ObjectTexture> Reader::textures(const json& j, const std::string& pa
 
 ObjectTexture Reader::texture_unit(const json& j, const std::string& path) {
   only(j, path,
-       {"image", "checkerboard", "filter", "min_filter", "mag_filter", "wrap", "border", "lod_bias",
-        "min_lod", "max_lod", "function", "env_color"});
+       {"image", "checkerboard", "bumps", "filter", "min_filter", "mag_filter", "wrap", "border",
+        "lod_bias", "min_lod", "max_lod", "function", "env_color"});
   ObjectTexture t;
-  if (j.contains("image") == j.contains("checkerboard"))
-    fail(path, "give either \"image\" (a PNG or PNM file) or \"checkerboard\"");
-  if (j.contains("image")) {
+  if (int(j.contains("image")) + int(j.contains("checkerboard")) + int(j.contains("bumps")) != 1)
+    fail(path, "give one of \"image\" (a PNG or PNM file), \"checkerboard\" or \"bumps\"");
+  if (j.contains("bumps")) {
+    const std::string p = path + ".bumps";
+    const json& b = j["bumps"];
+    only(b, p, {"size", "count"});
+    auto whole = [&](const char* key, double lo, double hi, int fallback) {
+      if (!b.contains(key)) return fallback;
+      const double v = number_in(b[key], p + "." + key, lo, hi);
+      if (v != std::floor(v)) fail(p + "." + key, "must be a whole number");
+      return static_cast<int>(v);
+    };
+    const int size = whole("size", 4, 4096, 128);
+    const int count = whole("count", 1, size / 4.0, 8);
+    t.texture = std::make_shared<const pipeline::Texture>(shading::bumps_texture(size, count));
+  } else if (j.contains("image")) {
     const std::string file =
         (std::filesystem::path(base_) / name(j["image"], path + ".image", "a file name")).string();
     auto& cached = images_[file];
@@ -602,9 +615,9 @@ std::shared_ptr<const geom::Mesh> Reader::mapped(std::shared_ptr<const geom::Mes
 
 void Reader::node(const json& j, const std::string& path, const glm::mat4& parent, Scene& scene) {
   only(j, path,
-       {"name", "mesh", "tessellation", "subdivide", "positions", "colors", "indices", "transform",
-        "matrix", "color", "shading", "material", "texture", "mapping", "motion", "casts_shadow",
-        "environment", "lights", "children"});
+       {"name",      "mesh",         "tessellation", "subdivide", "positions", "colors",  "indices",
+        "transform", "matrix",       "color",        "shading",   "material",  "texture", "mapping",
+        "motion",    "casts_shadow", "environment",  "bump",      "lights",    "children"});
   glm::mat4 model = parent;
   if (j.contains("transform")) model = model * transform(j["transform"], path + ".transform");
   if (j.contains("matrix")) model = model * matrix(j["matrix"], path + ".matrix");
@@ -670,6 +683,27 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
         env.cube = cube;
       }
       o.environment = env;
+      o.shading = Shading::kPhong;
+    }
+    if (j.contains("bump")) {
+      const std::string p = path + ".bump";
+      const json& b = j["bump"];
+      only(b, p, {"texture", "scale", "method"});
+      if (!b.contains("texture")) fail(p, "needs a \"texture\" (the heights or normals)");
+      const ObjectTexture t = texture_unit(b["texture"], p + ".texture");
+      ObjectBump bump{t.texture, t.sampler};
+      if (b.contains("scale"))
+        bump.scale = static_cast<float>(number_in(b["scale"], p + ".scale", -100, 100));
+      if (b.contains("method")) {
+        const std::string m = name(b["method"], p + ".method", "\"height\" or \"normal-map\"");
+        if (m == "normal-map")
+          bump.normal_map = true;
+        else if (m != "height")
+          fail(p + ".method", "expected \"height\" or \"normal-map\"");
+      }
+      if (o.mesh->texcoords.empty() && !o.mesh->positions.empty())
+        fail(p, "the mesh has no texture coordinates (give a \"mapping\")");
+      o.bump = bump;
       o.shading = Shading::kPhong;
     }
     if (j.contains("casts_shadow"))

@@ -14,6 +14,7 @@
 #include "facet/geom/normals.hpp"
 #include "facet/pipeline/accumulation_buffer.hpp"
 #include "facet/pipeline/renderer.hpp"
+#include "facet/shading/bump_mapping.hpp"
 #include "facet/shading/environment_mapping.hpp"
 #include "facet/shading/lit_shaders.hpp"
 #include "facet/shading/textured_shaders.hpp"
@@ -119,6 +120,16 @@ class ObjectDrawer {
     const geom::Mesh* mesh = object.mesh.get();
     if (object.environment) {
       draw_environment_mapped(object, modelview);
+      return;
+    }
+    if (object.bump) {
+      shading::BumpMap bump;
+      bump.texture = object.bump->texture;
+      bump.sampler = object.bump->sampler;
+      bump.method =
+          object.bump->normal_map ? shading::BumpMethod::kNormalMap : shading::BumpMethod::kHeight;
+      bump.scale = object.bump->scale;
+      shading::draw_bump_mapped(renderer_, fb_, *mesh, shading::LitProgram(lit_), bump);
       return;
     }
     geom::Mesh faceted;

@@ -1,5 +1,6 @@
 facet_add_module(shading
   SOURCES
+    bump_mapping.cpp
     environment_mapping.cpp
     fog.cpp
     light.cpp

@@ -33,4 +33,23 @@ pipeline::Texture checkerboard_texture(const Checkerboard& board) {
   return t;
 }
 
+pipeline::Texture bumps_texture(int size, int count) {
+  if (size < 4 || size > 4096) throw_invalid_argument("bumps size", size, "must be in [4, 4096]");
+  if (count < 1 || count > size / 4)
+    throw_invalid_argument("bumps count", count, "must be in [1, size / 4]");
+  std::vector<float> data;
+  data.reserve(static_cast<std::size_t>(size) * size * 4);
+  const double k = 3.14159265358979323846 * count;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double s = (x + 0.5) / size, t = (y + 0.5) / size;
+      const auto h = static_cast<float>(std::pow(std::sin(k * s) * std::sin(k * t), 2));
+      data.insert(data.end(), {h, h, h, 1});
+    }
+  pipeline::Texture out(pipeline::TextureTarget::k2d, pipeline::TextureFormat::kRgba32f);
+  out.set_image(0, size, size, 1, std::span<const float>(data));
+  out.generate_mipmaps();
+  return out;
+}
+
 }  // namespace facet::shading

@@ -61,6 +61,15 @@ struct ObjectEnvironment {
   float refraction_ratio = 0;  // η = n₁/n₂; 0: a mirror
 };
 
+// Bump or normal mapping (shading/bump_mapping.hpp): the object Phong-lit with its normals
+// perturbed by a height map or a tangent-space normal map, read with the mesh's coordinates.
+struct ObjectBump {
+  std::shared_ptr<const pipeline::Texture> texture;
+  pipeline::Sampler sampler;
+  bool normal_map = false;
+  float scale = 0.05f;
+};
+
 struct Object {
   std::shared_ptr<const geom::Mesh> mesh;
   glm::mat4 model{1};
@@ -73,6 +82,7 @@ struct Object {
   std::vector<ObjectTexture> textures;
   std::optional<Motion> motion;
   std::optional<ObjectEnvironment> environment;
+  std::optional<ObjectBump> bump;
   bool casts_shadow = true;  // with the scene's shadows (a ground need not: the map then fits
                              // the objects above it)
 

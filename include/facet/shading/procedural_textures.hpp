@@ -19,4 +19,9 @@ struct Checkerboard {
 // square below 1.
 pipeline::Texture checkerboard_texture(const Checkerboard& board = {});
 
+// A height map of round bumps, `count` × `count` of them: h = |sin(π·count·s)·sin(π·count·t)|²
+// in red (RGBA32F, mipmapped). Throws kInvalidArgument for a size outside [4, 4096] or a count
+// outside [1, size / 4].
+pipeline::Texture bumps_texture(int size = 128, int count = 8);
+
 }  // namespace facet::shading
