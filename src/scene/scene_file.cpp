@@ -453,12 +453,34 @@ std::vector<ObjectTexture> Reader::textures(const json& j, const std::string& pa
 
 ObjectTexture Reader::texture_unit(const json& j, const std::string& path) {
   only(j, path,
-       {"image", "checkerboard", "bumps", "filter", "min_filter", "mag_filter", "wrap", "border",
-        "lod_bias", "min_lod", "max_lod", "function", "env_color"});
+       {"image", "checkerboard", "bumps", "render", "filter", "min_filter", "mag_filter", "wrap",
+        "border", "lod_bias", "min_lod", "max_lod", "function", "env_color"});
   ObjectTexture t;
-  if (int(j.contains("image")) + int(j.contains("checkerboard")) + int(j.contains("bumps")) != 1)
-    fail(path, "give one of \"image\" (a PNG or PNM file), \"checkerboard\" or \"bumps\"");
-  if (j.contains("bumps")) {
+  if (int(j.contains("image")) + int(j.contains("checkerboard")) + int(j.contains("bumps")) +
+          int(j.contains("render")) !=
+      1)
+    fail(path,
+         "give one of \"image\" (a PNG or PNM file), \"checkerboard\", \"bumps\" or \"render\"");
+  if (j.contains("render")) {
+    const std::string p = path + ".render";
+    const json& r = j["render"];
+    only(r, p, {"camera", "size"});
+    RenderedView v;
+    if (r.contains("size")) {
+      const auto size = numbers(r["size"], p + ".size", 2, 2);
+      for (std::size_t k = 0; k < 2; ++k)
+        if (size[k] < 1 || size[k] > 4096 || size[k] != std::floor(size[k]))
+          fail(str_cat(p, ".size[", k, "]"), "sides are whole numbers in [1, 4096]");
+      v.width = static_cast<int>(size[0]);
+      v.height = static_cast<int>(size[1]);
+    }
+    if (!r.contains("camera")) fail(p, "needs a \"camera\"");
+    const Camera c = camera(r["camera"], p + ".camera",
+                            static_cast<float>(v.width) / static_cast<float>(v.height));
+    v.view = c.view;
+    v.projection = c.projection;
+    t.rendered = v;
+  } else if (j.contains("bumps")) {
     const std::string p = path + ".bumps";
     const json& b = j["bumps"];
     only(b, p, {"size", "count"});

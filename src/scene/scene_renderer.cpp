@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numeric>
 
@@ -100,7 +101,8 @@ class ObjectDrawer {
     const glm::mat4 modelview = scene_.camera.view * object.model;
     units_.clear();
     for (const ObjectTexture& t : object.textures)
-      units_.push_back({t.texture.get(), t.sampler, t.function, t.env_color});
+      units_.push_back(
+          {t.rendered ? rendered(t).get() : t.texture.get(), t.sampler, t.function, t.env_color});
     if (object.shading == Shading::kUnlit) {
       const geom::Mesh sorted =
           sort_triangles ? back_to_front(*object.mesh, modelview) : geom::Mesh{};
@@ -152,6 +154,26 @@ class ObjectDrawer {
   }
 
  private:
+  // A rendered view's texture for this frame: the scene from its camera, without the objects
+  // that show rendered views.
+  std::shared_ptr<const pipeline::Texture> rendered(const ObjectTexture& t) {
+    auto& cached = rendered_[&t];
+    if (cached) return cached;
+    Scene view = scene_;
+    view.width = t.rendered->width;
+    view.height = t.rendered->height;
+    view.camera = {t.rendered->view, t.rendered->projection};
+    std::erase_if(view.objects, [](const Object& o) {
+      return std::any_of(o.textures.begin(), o.textures.end(),
+                         [](const ObjectTexture& u) { return u.rendered.has_value(); });
+    });
+    RenderOptions options;
+    options.threads = renderer_.threads();
+    cached = std::make_shared<const pipeline::Texture>(
+        pipeline::texture_from_image(ByteImageView(render_scene(view, options))));
+    return cached;
+  }
+
   void draw_environment_mapped(const Object& object, const glm::mat4& modelview) {
     const ObjectEnvironment& env = *object.environment;
     std::shared_ptr<const pipeline::Texture> cube = env.cube;
@@ -220,6 +242,7 @@ class ObjectDrawer {
   std::vector<MeshVertex> vertices_;
   std::vector<pipeline::TextureUnit> units_;
   std::unique_ptr<shading::ShadowMap> shadow_map_;
+  std::map<const ObjectTexture*, std::shared_ptr<const pipeline::Texture>> rendered_;
 };
 
 // The image encoded for display, from the float framebuffer.

@@ -323,7 +323,7 @@ TEST(SceneFile, TextureErrorsNameTheMember) {
             "s.json: objects[0].texture.function: expected modulate, decal, blend, replace or add");
   EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "image": "a.png"})")),
             "s.json: objects[0].texture: give one of \"image\" (a PNG or PNM file), "
-            "\"checkerboard\" or \"bumps\"");
+            "\"checkerboard\", \"bumps\" or \"render\"");
   EXPECT_EQ(error_of(object(R"("texture": [{"checkerboard": {"square": 0}}])")),
             "s.json: objects[0].texture[0].checkerboard.square: must be in [1, 4096]");
   EXPECT_NE(error_of(object(R"("texture": {"image": "no-such.png"})")).find("no-such.png"),

@@ -330,3 +330,31 @@ TEST(SceneRenderer, RenderedCubeMapsSeeEachDirection) {
 
 }  // namespace
 }  // namespace facet::scene
+
+namespace facet::scene {
+namespace {
+
+// Render to texture: a screen showing the scene through a second camera. The second camera
+// looks at the red square alone (the screen itself is left out of its view), so the screen's
+// middle shows red and its rim the background.
+TEST(SceneRenderer, RenderedViewsTextureAScreen) {
+  const std::string text = R"({"size": [64, 64], "background": [0, 0, 0, 1],
+    "camera": {"type": "ortho", "left": 0, "right": 64, "bottom": 0, "top": 64, "near": -1, "far": 1},
+    "objects": [
+      {"positions": [[100, 100, 0], [104, 100, 0], [104, 104, 0], [100, 104, 0]],
+       "indices": [0, 1, 2, 0, 2, 3], "color": [1, 0, 0, 1]},
+      {"positions": [[0, 0, 0], [64, 0, 0], [64, 64, 0], [0, 64, 0]],
+       "indices": [0, 1, 2, 0, 2, 3], "mapping": "plane",
+       "texture": {"render": {"camera": {"type": "ortho", "left": 98, "right": 106, "bottom": 98,
+                                         "top": 106, "near": -1, "far": 1}, "size": [32, 32]},
+                   "filter": "nearest", "function": "replace"}}]})";
+  const Scene s = parse_scene(text, "s.json", ".");
+  ASSERT_TRUE(s.objects[1].textures[0].rendered.has_value());
+  const ImageRgba8 image = render_scene(s, {0});
+  expect_near(at(image, 32, 32), 255, 0, 0, "the red square, seen through the second camera");
+  expect_near(at(image, 4, 4), 0, 0, 0, "the second view's background");
+  expect_near(at(image, 60, 32), 0, 0, 0, "the second view's background");
+}
+
+}  // namespace
+}  // namespace facet::scene

@@ -36,8 +36,17 @@ struct Camera {
 
 // One texture unit of an object: its texture (shared between objects that use the same image),
 // how it is sampled and how it combines with the colour before it.
+// Render to texture: the scene seen by another camera, drawn into a texture each time the scene
+// is drawn (a picture in the picture: a screen, a security monitor). Objects textured this way
+// are left out of those views.
+struct RenderedView {
+  glm::mat4 view{1}, projection{1};
+  int width = 256, height = 256;
+};
+
 struct ObjectTexture {
-  std::shared_ptr<const pipeline::Texture> texture;
+  std::shared_ptr<const pipeline::Texture> texture;  // null for a rendered view
+  std::optional<RenderedView> rendered;
   pipeline::Sampler sampler;
   pipeline::TextureFunction function = pipeline::TextureFunction::kModulate;
   glm::vec4 env_color{0, 0, 0, 0};
