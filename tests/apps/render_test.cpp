@@ -86,7 +86,22 @@ TEST(Render, BadInputIsReportedAndWritesNothing) {
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--levels", "1"}), kExitUsage);
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--gamma", "-1"}), kExitUsage);
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--gamma", "2", "--srgb"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--passes", "4"}, &err), kExitUsage);
+  EXPECT_NE(err.find("needs --jitter, --aperture or --motion-blur"), std::string::npos) << err;
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--jitter", "--passes", "1"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--aperture", "0.5"}, &err), kExitUsage);
+  EXPECT_NE(err.find("--focus"), std::string::npos) << err;
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--jitter", "--hsr", "bsp"}), kExitUsage);
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Render, AccumulationPassesFromTheCommandLine) {
+  const facet::testing::TempDir dir;
+  const std::string out = dir.file("aa.png");
+  const nlohmann::json j = testing::run_json(
+      {"render", "--jitter", "--size", "64x36", "--threads", "1", "--passes", "4", "-o", out});
+  EXPECT_EQ(j["width"], 64);
+  EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 TEST(Render, EncodingsDitherAndHalftone) {
@@ -140,6 +155,15 @@ TEST(Render, BenchTrianglesReportsItsFigures) {
                          "--height", "48", "--frames", "1", "--shading", "phong", "--lights", "3"});
   EXPECT_EQ(p["lights"], 3);
   EXPECT_GT(p["mtris_per_second"].get<double>(), 0);
+  const nlohmann::json t =
+      testing::run_json({"bench", "triangles", "--count", "100", "--size", "8", "--width", "64",
+                         "--height", "48", "--frames", "1", "--texture", "trilinear"});
+  EXPECT_EQ(t["texture"], "trilinear");
+  EXPECT_GT(t["mtris_per_second"].get<double>(), 0);
+  EXPECT_EQ(testing::status_of({"bench", "triangles", "--texture", "anisotropic"}), kExitUsage);
+  EXPECT_EQ(
+      testing::status_of({"bench", "triangles", "--texture", "nearest", "--shading", "phong"}),
+      kExitUsage);
 }
 
 // The pictures are deterministic; the tolerance of one level on a few pixels allows a compiler
@@ -223,13 +247,13 @@ TEST(Render, GoldenAccumulationEffects) {
   const std::string textures = std::string(FACET_EXAMPLES_DIR) + "/scenes/textures.json";
   const scene::Scene s = scene::load_scene(textures, {240, 135});
   scene::RenderOptions options{2};
-  options.accumulation = {.passes = 16, .jitter = true};
+  options.accumulation = {.passes = 9, .jitter = true};
   FACET_EXPECT_GOLDEN(scene::render_scene(s, options), "render_accum_jitter",
                       facet::testing::GoldenTolerance{1, 16});
-  options.accumulation = {.passes = 16, .jitter = true, .aperture = 0.6f, .focal_distance = 8.5f};
+  options.accumulation = {.passes = 9, .jitter = true, .aperture = 0.6f, .focal_distance = 8.5f};
   FACET_EXPECT_GOLDEN(scene::render_scene(s, options), "render_accum_depth_of_field",
                       facet::testing::GoldenTolerance{1, 16});
-  options.accumulation = {.passes = 16, .motion_blur = true};
+  options.accumulation = {.passes = 9, .motion_blur = true};
   FACET_EXPECT_GOLDEN(scene::render_scene(s, options), "render_accum_motion_blur",
                       facet::testing::GoldenTolerance{1, 16});
 }
