@@ -76,7 +76,7 @@ void BumpFragmentShader::shade_batch(const pipeline::Fragment<14>* f, int count,
     n = length > 0 ? n / length : glm::vec3(0, 0, 1);
     const glm::vec3 pu{a[8], a[9], a[10]}, pv{a[11], a[12], a[13]};
     const glm::vec2 st{a[6], a[7]};
-    glm::vec3 perturbed;
+    glm::vec3 perturbed{0, 0, 1};
     if (bump->method == BumpMethod::kHeight) {
       const glm::vec2 d = height_gradient(*bump, st);
       perturbed = blinn_normal(n, pu, pv, d.x, d.y);

@@ -30,7 +30,7 @@ pipeline::Texture normalization_cube_map(int size) {
         // The direction through texel (x, y)'s centre: GL's table read backwards.
         const float sc = 2 * (static_cast<float>(x) + 0.5f) / static_cast<float>(size) - 1;
         const float tc = 2 * (static_cast<float>(y) + 0.5f) / static_cast<float>(size) - 1;
-        glm::vec3 d;
+        glm::vec3 d{0, 0, 1};
         switch (face) {
           case pipeline::CubeFace::kPositiveX:
             d = {1, -tc, -sc};

@@ -142,7 +142,7 @@ glm::vec2 map_point(const TextureMapping& m, glm::vec3 p, glm::vec3 n) noexcept 
     case IntermediateSurface::kSphere:
       break;
   }
-  glm::vec3 hit;
+  glm::vec3 hit{0};
   if (by_normal && normal_ray_point(m, l, ln, hit)) l = hit;
   if (m.surface == IntermediateSurface::kSphere) return sphere_st(l);
   if (m.second == SecondMapping::kCentroid) {
