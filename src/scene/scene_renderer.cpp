@@ -121,7 +121,7 @@ class ObjectDrawer {
                                                                   : shading::ShadingMode::kGouraud;
     const geom::Mesh* mesh = object.mesh.get();
     if (object.environment) {
-      draw_environment_mapped(object, modelview);
+      draw_environment_mapped(object);
       return;
     }
     if (object.bump) {
@@ -174,7 +174,7 @@ class ObjectDrawer {
     return cached;
   }
 
-  void draw_environment_mapped(const Object& object, const glm::mat4& modelview) {
+  void draw_environment_mapped(const Object& object) {
     const ObjectEnvironment& env = *object.environment;
     std::shared_ptr<const pipeline::Texture> cube = env.cube;
     if (!cube) {
@@ -190,7 +190,6 @@ class ObjectDrawer {
     e.refraction_ratio = env.refraction_ratio;
     e.eye_to_world = glm::mat3(glm::inverse(scene_.camera.view));
     shading::draw_environment_mapped(renderer_, fb_, *object.mesh, shading::LitProgram(lit_), e);
-    (void)modelview;
   }
 
   // The depth pass from the shadowing light over every opaque object.
