@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "facet/core/error.hpp"
+#include "facet/pipeline/color_shader.hpp"
 #include "facet/pipeline/renderer.hpp"
 #include "facet/pipeline/texture_environment.hpp"
 #include "facet/shading/lit_shaders.hpp"
@@ -117,11 +118,7 @@ TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int 
           out.varyings = {v.color.r, v.color.g, v.color.b};
           return out;
         },
-        [](const pipeline::Fragment<3>& f, glm::vec4& color) {
-          color = {f.varyings[0], f.varyings[1], f.varyings[2], 1};
-          return true;
-        },
-        layout);
+        pipeline::VaryingColorShader<3>{}, layout);
   };
   frame();  // warm-up: allocations and caches
   const auto start = std::chrono::steady_clock::now();

@@ -29,6 +29,10 @@
 #define FACET_SIMD_X86 0
 #define FACET_TARGET_AVX2
 #endif
+// For the templates that take or return lanes by value: always inlined, so that inside AVX2 code
+// an eight-float vector never crosses a call between code compiled with and without AVX (whose
+// conventions for passing it differ).
+#define FACET_LANE_INLINE [[gnu::always_inline]] inline
 
 namespace facet::simd {
 
@@ -70,7 +74,7 @@ inline float select(bool m, float a, float b) noexcept {
   return m ? a : b;
 }
 template <FloatLanes V>
-V select(Mask<V> m, V a, V b) noexcept {
+FACET_LANE_INLINE V select(Mask<V> m, V a, V b) noexcept {
   using I = Mask<V>;
   return reinterpret_cast<V>((reinterpret_cast<I>(a) & m) | (reinterpret_cast<I>(b) & ~m));
 }
@@ -79,18 +83,18 @@ inline float max(float a, float b) noexcept {
   return a > b ? a : b;
 }
 template <FloatLanes V>
-V max(V a, V b) noexcept {
+FACET_LANE_INLINE V max(V a, V b) noexcept {
   return select(a > b, a, b);
 }
 inline float min(float a, float b) noexcept {
   return a < b ? a : b;
 }
 template <FloatLanes V>
-V min(V a, V b) noexcept {
+FACET_LANE_INLINE V min(V a, V b) noexcept {
   return select(a < b, a, b);
 }
 template <typename T>
-T clamp01(T v) noexcept {
+FACET_LANE_INLINE T clamp01(T v) noexcept {
   return min(max(v, T{}), T{} + 1.0f);
 }
 
@@ -122,7 +126,7 @@ inline std::int32_t bits(float v) noexcept {
   return std::bit_cast<std::int32_t>(v);
 }
 template <FloatLanes V>
-Mask<V> bits(V v) noexcept {
+FACET_LANE_INLINE Mask<V> bits(V v) noexcept {
   return reinterpret_cast<Mask<V>>(v);
 }
 inline float from_bits(std::int32_t v) noexcept {
@@ -131,14 +135,14 @@ inline float from_bits(std::int32_t v) noexcept {
 inline F4 from_bits(I4 v) noexcept {
   return reinterpret_cast<F4>(v);
 }
-FACET_TARGET_AVX2 inline F8 from_bits(I8 v) noexcept {
+FACET_LANE_INLINE F8 from_bits(I8 v) noexcept {
   return reinterpret_cast<F8>(v);
 }
 inline std::int32_t truncate(float v) noexcept {
   return static_cast<std::int32_t>(v);
 }
 template <FloatLanes V>
-Mask<V> truncate(V v) noexcept {
+FACET_LANE_INLINE Mask<V> truncate(V v) noexcept {
   return __builtin_convertvector(v, Mask<V>);
 }
 inline float to_float(std::int32_t v) noexcept {
@@ -147,9 +151,40 @@ inline float to_float(std::int32_t v) noexcept {
 inline F4 to_float(I4 v) noexcept {
   return __builtin_convertvector(v, F4);
 }
-FACET_TARGET_AVX2 inline F8 to_float(I8 v) noexcept {
+FACET_LANE_INLINE F8 to_float(I8 v) noexcept {
   return __builtin_convertvector(v, F8);
 }
+}  // namespace detail
+
+// The lanes where a mask holds, as bits (lane i → bit i).
+FACET_LANE_INLINE unsigned lane_bits(I4 m) noexcept {
+#if FACET_SIMD_X86
+  return static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
+#else
+  unsigned b = 0;
+  for (int i = 0; i < 4; ++i) b |= m[i] ? 1u << i : 0u;
+  return b;
+#endif
+}
+// (Generic code, so that it inlines into code for either width: compiled inside AVX2 code it
+// becomes an extract and two SSE movemasks.)
+FACET_LANE_INLINE unsigned lane_bits(I8 m) noexcept {
+  const I4 lo = __builtin_shufflevector(m, m, 0, 1, 2, 3);
+  const I4 hi = __builtin_shufflevector(m, m, 4, 5, 6, 7);
+  return lane_bits(lo) | lane_bits(hi) << 4;
+}
+
+// 0, 1, 2, … in the lanes of V.
+template <typename V>
+FACET_LANE_INLINE V lane_index() noexcept {
+  V v{};
+  for (int i = 0; i < static_cast<int>(sizeof(V) / sizeof(v[0])); ++i)
+    v[i] = static_cast<std::remove_cvref_t<decltype(v[0])>>(i);
+  return v;
+}
+
+namespace detail {
+
 // 1 where the mask holds, 0 elsewhere, as integers.
 inline std::int32_t one_where(bool m) noexcept {
   return m ? 1 : 0;
@@ -157,7 +192,7 @@ inline std::int32_t one_where(bool m) noexcept {
 inline I4 one_where(I4 m) noexcept {
   return -m;
 }
-FACET_TARGET_AVX2 inline I8 one_where(I8 m) noexcept {
+FACET_LANE_INLINE I8 one_where(I8 m) noexcept {
   return -m;
 }
 
@@ -166,7 +201,7 @@ FACET_TARGET_AVX2 inline I8 one_where(I8 m) noexcept {
 // log2 of a positive, finite, normal x: x = m·2^e with m in [√½, √2), then
 // log2 m = (2 / ln 2)·(s + s³/3 + s⁵/5 + s⁷/7 + s⁹/9), s = (m − 1) / (m + 1), |s| ≤ 0.172.
 template <typename T>
-T log2(T x) noexcept {
+FACET_LANE_INLINE T log2(T x) noexcept {
   const auto b = detail::bits(x);
   T m = detail::from_bits((b & 0x007FFFFF) | 0x3F800000);  // [1, 2)
   const auto big = m > 1.41421356f;
@@ -183,7 +218,7 @@ T log2(T x) noexcept {
 // integer (adding and subtracting 1.5·2²³ rounds a float) and t = (y − i)·ln 2, |t| ≤ 0.347, by
 // its Taylor series to t⁶.
 template <typename T>
-T exp2(T y) noexcept {
+FACET_LANE_INLINE T exp2(T y) noexcept {
   y = min(max(y, T{} - 126.0f), T{} + 127.0f);
   const T i = (y + 12582912.0f) - 12582912.0f;
   const T t = (y - i) * 0.693147181f;
@@ -196,7 +231,7 @@ T exp2(T y) noexcept {
 // x^y for x ≥ 0 and y ≥ 0, with 0^0 = 1 and 0^y = 0 for y > 0 (GLSL leaves 0^y undefined; this
 // is what OpenGL's lighting needs).
 template <typename T>
-T pow(T x, float y) noexcept {
+FACET_LANE_INLINE T pow(T x, float y) noexcept {
   if (y == 0) return T{} + 1.0f;
   const T r = exp2(log2(max(x, T{} + 1e-30f)) * y);
   return select(x > 0.0f, r, T{});
@@ -209,36 +244,36 @@ struct Vec3 {
 };
 
 template <typename T>
-Vec3<T> broadcast(glm::vec3 v) noexcept {
+FACET_LANE_INLINE Vec3<T> broadcast(glm::vec3 v) noexcept {
   return {T{} + v.x, T{} + v.y, T{} + v.z};
 }
 template <typename T>
-Vec3<T> operator+(const Vec3<T>& a, const Vec3<T>& b) noexcept {
+FACET_LANE_INLINE Vec3<T> operator+(const Vec3<T>& a, const Vec3<T>& b) noexcept {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <typename T>
-Vec3<T> operator-(const Vec3<T>& a, const Vec3<T>& b) noexcept {
+FACET_LANE_INLINE Vec3<T> operator-(const Vec3<T>& a, const Vec3<T>& b) noexcept {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 template <typename T>
-Vec3<T> operator-(const Vec3<T>& a) noexcept {
+FACET_LANE_INLINE Vec3<T> operator-(const Vec3<T>& a) noexcept {
   return {-a.x, -a.y, -a.z};
 }
 template <typename T>
-Vec3<T> operator*(const Vec3<T>& a, T s) noexcept {
+FACET_LANE_INLINE Vec3<T> operator*(const Vec3<T>& a, T s) noexcept {
   return {a.x * s, a.y * s, a.z * s};
 }
 template <typename T>
-T dot(const Vec3<T>& a, const Vec3<T>& b) noexcept {
+FACET_LANE_INLINE T dot(const Vec3<T>& a, const Vec3<T>& b) noexcept {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 template <typename T>
-Vec3<T> select(Mask<T> m, const Vec3<T>& a, const Vec3<T>& b) noexcept {
+FACET_LANE_INLINE Vec3<T> select(Mask<T> m, const Vec3<T>& a, const Vec3<T>& b) noexcept {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
 // a · s + c, with a uniform colour a: the accumulation of the lighting equation.
 template <typename T>
-Vec3<T> add_scaled(const Vec3<T>& c, glm::vec3 a, T s) noexcept {
+FACET_LANE_INLINE Vec3<T> add_scaled(const Vec3<T>& c, glm::vec3 a, T s) noexcept {
   return {c.x + a.x * s, c.y + a.y * s, c.z + a.z * s};
 }
 

@@ -293,7 +293,7 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   };
   auto flush = [&] {
     flush_setups(triangles, [&](const TriangleSetup<N>& t, const PixelRect& r, auto& shader) {
-      rasterize_triangle(t, r, s, fb, shader);
+      rasterize_triangle(t, r, s, fb, shader, reference_);
     });
     flush_setups(lines, [&](const LineSetup<N>& l, const PixelRect& r, auto& shader) {
       rasterize_line(l, r, s, fb, shader);

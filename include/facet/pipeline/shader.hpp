@@ -14,6 +14,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "facet/core/lanes.hpp"
+
 namespace facet::pipeline {
 
 template <int N>
@@ -105,6 +107,39 @@ inline constexpr int kFragmentBatch = 8;
 template <typename FS, int N>
 concept BatchFragmentShader = requires(const FS& fs, const Fragment<N>* f, glm::vec4* c) {
   fs.shade_batch(f, 1, c);
+};
+
+// The fragments at consecutive pixels of one row of a triangle, one per lane of V (simd::F4 or
+// simd::F8): gl_FragCoord and the varyings, lane by lane. Lanes outside the triangle or failing
+// the depth test carry values too (the plane equations' values there, possibly infinite); their
+// colours are not written.
+template <int N, typename V>
+struct FragmentLanes {
+  V x, y, z, inv_w;  // gl_FragCoord
+  std::array<V, N> varyings;
+  bool front_facing = true;
+};
+
+template <typename V>
+struct ColorLanes {
+  V r, g, b, a;
+};
+
+// A fragment shader may shade lanes instead of (or as well as) batches:
+//
+//   template <typename V> void shade_lanes(const FragmentLanes<N, V>& f, ColorLanes<V>& c) const;
+//
+// for V = simd::F4 and simd::F8, discarding none and without derivatives; the single-sampled
+// rasterizer then interpolates, shades and writes whole lanes at once. As with batches, its
+// results must equal operator()'s for each fragment alone: the same IEEE operations in every lane
+// (simd's helpers have scalar overloads for exactly that).
+template <typename FS, int N>
+concept LaneFragmentShader = requires(const FS& fs, const FragmentLanes<N, simd::F4>& f4,
+                                      ColorLanes<simd::F4>& c4,
+                                      const FragmentLanes<N, simd::F8>& f8,
+                                      ColorLanes<simd::F8>& c8) {
+  fs.shade_lanes(f4, c4);
+  fs.shade_lanes(f8, c8);
 };
 
 }  // namespace facet::pipeline

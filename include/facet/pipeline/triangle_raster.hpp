@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "facet/pipeline/fragment_operations.hpp"
+#include "facet/pipeline/lane_raster.hpp"
 #include "facet/pipeline/sample_pattern.hpp"
 #include "facet/pipeline/triangle_setup.hpp"
 
@@ -83,74 +84,42 @@ void rasterize_triangle_samples(const TriangleSetup<N>& t, const PixelRect& r,
   }
 }
 
-// Single-sampled, without the stencil test, for a shader that shades batches: each fragment's
-// depth test first, then the shader over batches of the fragments that pass, then their depth
-// and colour writes. A triangle covers each pixel once, so deferring the writes of a batch
-// changes nothing that a later fragment of the triangle reads. The depth test is compiled into
-// the loop (with_compare) and counts the passing fragments without a branch: every fragment is
-// written into the next free slot, and the count advances only when it passes.
+// Fragment by fragment over each row's covered span: the reference rasterizer, and the path for
+// the stencil test.
 template <int N, typename FragmentShader, bool kSingle>
-void rasterize_triangle_batched(const TriangleSetup<N>& t, const PixelRect& r,
-                                const RenderState& state, const FramebufferPlanes& planes,
-                                FragmentShader& shader) {
-  struct Candidate {
-    int x, y;
-    float l1, l2, z, stored;
-    std::size_t pixel;
-  };
-  std::array<Candidate, kFragmentBatch + 1> candidates;
-  std::array<Fragment<N>, kFragmentBatch> batch;
-  for (Fragment<N>& f : batch) f.front_facing = t.front_facing;
-  std::array<glm::vec4, kFragmentBatch> colors;
-  const bool write_depth = state.depth_test && state.depth_write;
-  const auto base = PixelTarget<kSingle>::of(planes);
-  float* const depth = planes.depth[0];
-  const auto flush = [&](int count) {
-    for (int i = 0; i < count; ++i) {
-      const Candidate& c = candidates[static_cast<std::size_t>(i)];
-      interpolate(t, c.x, c.y, c.l1, c.l2, c.z, batch[static_cast<std::size_t>(i)]);
-    }
-    shader.shade_batch(batch.data(), count, colors.data());
-    for (int i = 0; i < count; ++i) {
-      const Candidate& c = candidates[static_cast<std::size_t>(i)];
-      if (write_depth) depth[c.pixel] = c.stored;
-      base.at(c.pixel).write(0, state, colors[static_cast<std::size_t>(i)]);
-    }
-  };
+void rasterize_triangle_scalar(const TriangleSetup<N>& t, const PixelRect& r,
+                               const RenderState& state, const FramebufferPlanes& planes,
+                               FragmentShader& shader) {
   const std::int64_t half = kSubpixel / 2;
   const std::int64_t px0 = r.x0 * kSubpixel + half;
-  const std::int64_t step1 = t.a[1] * kSubpixel, step2 = t.a[2] * kSubpixel;
-  with_compare(state.depth_test ? state.depth_func : CompareFunc::kAlways, [&](auto func) {
-    constexpr CompareFunc kFunc = decltype(func)::value;
-    int count = 0;  // a local, so that it stays in a register
-    for (int y = r.y0; y < r.y1; ++y) {
-      const std::int64_t py = y * kSubpixel + half;
-      std::int64_t e[3];
-      for (int k = 0; k < 3; ++k) e[k] = t.a[k] * px0 + t.b[k] * py + t.c[k];
-      const RowSpan span = inside_span(t, r, e);
-      std::int64_t e1 = e[1] + step1 * (span.x0 - r.x0), e2 = e[2] + step2 * (span.x0 - r.x0);
-      const std::size_t row = static_cast<std::size_t>(y) * planes.width;
-      for (int x = span.x0; x < span.x1; ++x, e1 += step1, e2 += step2) {
-        const float l1 = static_cast<float>(e1) * t.inv_area;
-        const float l2 = static_cast<float>(e2) * t.inv_area;
-        const float z = t.z.at(l1, l2) + t.depth_offset;
-        const float stored = store_depth(planes.d24, z);
-        const std::size_t pixel = row + static_cast<std::size_t>(x);
-        if (!compare(kFunc, stored, depth[pixel])) continue;
-        candidates[static_cast<std::size_t>(count)] = {x, y, l1, l2, z, stored, pixel};
-        if (++count == kFragmentBatch) {
-          flush(count);
-          count = 0;
-        }
-      }
+  Fragment<N> frag;
+  frag.front_facing = t.front_facing;
+  const StencilFace& face = t.front_facing ? state.stencil.front : state.stencil.back;
+  const auto base = PixelTarget<kSingle>::of(planes);
+  for (int y = r.y0; y < r.y1; ++y) {
+    const std::int64_t py = y * kSubpixel + half;
+    std::int64_t e[3];
+    for (int k = 0; k < 3; ++k) e[k] = t.a[k] * px0 + t.b[k] * py + t.c[k];
+    const RowSpan span = inside_span(t, r, e);
+    for (int k = 1; k < 3; ++k) e[k] += t.a[k] * kSubpixel * (span.x0 - r.x0);
+    const std::size_t row = static_cast<std::size_t>(y) * planes.width;
+    for (int x = span.x0; x < span.x1; ++x) {
+      const float l1 = static_cast<float>(e[1]) * t.inv_area;
+      const float l2 = static_cast<float>(e[2]) * t.inv_area;
+      const float z = t.z.at(l1, l2) + t.depth_offset;
+      process_fragment<N>(
+          z, state, face, shader, frag, [&](Fragment<N>& f) { interpolate(t, x, y, l1, l2, z, f); },
+          base.at(row + static_cast<std::size_t>(x)));
+      for (int k = 1; k < 3; ++k) e[k] += t.a[k] * kSubpixel;
     }
-    if (count > 0) flush(count);
-  });
+  }
 }
 
+// Draws the triangle's pixels inside `rect`: multisampled, in SIMD lanes (lane_raster.hpp), or
+// with the stencil test or as the reference (`scalar`) fragment by fragment.
 template <int N, typename FragmentShader>
 void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const RenderState& state,
-                        Framebuffer& fb, FragmentShader& shader) {
+                        Framebuffer& fb, FragmentShader& shader, bool scalar = false) {
   const PixelRect r = t.bounds.intersect(rect);
   if (r.empty()) return;
   const FramebufferPlanes& planes = fb.planes();
@@ -158,34 +127,12 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
     constexpr bool kSingle = decltype(single)::value;
     if (planes.samples > 1)
       return rasterize_triangle_samples<N, FragmentShader, kSingle>(t, r, state, planes, shader);
-    if constexpr (BatchFragmentShader<FragmentShader, N>) {
-      if (!state.stencil.enabled)
-        return rasterize_triangle_batched<N, FragmentShader, kSingle>(t, r, state, planes, shader);
-    }
-    const std::int64_t half = kSubpixel / 2;
-    const std::int64_t px0 = r.x0 * kSubpixel + half;
-    Fragment<N> frag;
-    frag.front_facing = t.front_facing;
-    const StencilFace& face = t.front_facing ? state.stencil.front : state.stencil.back;
-    const auto base = PixelTarget<kSingle>::of(planes);
-    for (int y = r.y0; y < r.y1; ++y) {
-      const std::int64_t py = y * kSubpixel + half;
-      std::int64_t e[3];
-      for (int k = 0; k < 3; ++k) e[k] = t.a[k] * px0 + t.b[k] * py + t.c[k];
-      const RowSpan span = inside_span(t, r, e);
-      for (int k = 1; k < 3; ++k) e[k] += t.a[k] * kSubpixel * (span.x0 - r.x0);
-      const std::size_t row = static_cast<std::size_t>(y) * planes.width;
-      for (int x = span.x0; x < span.x1; ++x) {
-        const float l1 = static_cast<float>(e[1]) * t.inv_area;
-        const float l2 = static_cast<float>(e[2]) * t.inv_area;
-        const float z = t.z.at(l1, l2) + t.depth_offset;
-        process_fragment<N>(
-            z, state, face, shader, frag,
-            [&](Fragment<N>& f) { interpolate(t, x, y, l1, l2, z, f); },
-            base.at(row + static_cast<std::size_t>(x)));
-        for (int k = 1; k < 3; ++k) e[k] += t.a[k] * kSubpixel;
-      }
-    }
+    if (scalar || state.stencil.enabled)
+      return rasterize_triangle_scalar<N, FragmentShader, kSingle>(t, r, state, planes, shader);
+    if (simd::avx2())
+      return rasterize_triangle_lanes8<N, FragmentShader, kSingle>(t, r, rect, state, planes,
+                                                                   shader);
+    return rasterize_triangle_lanes4<N, FragmentShader, kSingle>(t, r, rect, state, planes, shader);
   });
 }
 

@@ -1,0 +1,326 @@
+// Scan conversion in SIMD lanes: the single-sampled path for triangles without the stencil
+// test.
+//
+// Each row of the triangle's pixels is visited in chunks of four or eight pixels (the lanes of
+// simd::F4 or simd::F8) aligned to multiples of that width. For every lane of a chunk: the three
+// edge functions, exactly (integers held in doubles, whose magnitudes stay far below 2⁵³), the
+// coverage test with the top-left rule, the barycentrics and depth computed as the scalar code
+// computes them (the float of the integer edge value times 1/area), and the depth test. The
+// lanes that pass then go to one of three consumers, chosen by what the shader offers:
+//
+//   - a lane shader (LaneFragmentShader, without derivatives): varyings interpolated, shaded and
+//     written in lanes, the colour converted to 8 bits in lanes;
+//   - a batch shader (BatchFragmentShader): the passing fragments gathered into batches;
+//   - any other shader: fragment by fragment, as the scalar rasterizer does.
+//
+// Every lane performs the same IEEE operations, in the same order, as the scalar code of
+// triangle_setup.hpp and fragment_operations.hpp, so the image is identical for either lane
+// width and to the reference rasterizer's. A chunk reads and writes the buffers with vector
+// loads and stores only when all its pixels lie inside `owned` (the tile the calling thread
+// draws), so no thread touches another's pixels.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+
+#include "facet/core/lanes.hpp"
+#include "facet/pipeline/fragment_operations.hpp"
+#include "facet/pipeline/triangle_setup.hpp"
+
+namespace facet::pipeline {
+
+namespace detail {
+
+template <typename V>
+struct LaneTypes;
+template <>
+struct LaneTypes<simd::F4> {
+  using Half = float __attribute__((vector_size(8)));
+  using HalfDouble = double __attribute__((vector_size(16)));
+  using Unsigned = std::uint32_t __attribute__((vector_size(16)));
+};
+template <>
+struct LaneTypes<simd::F8> {
+  using Half = simd::F4;
+  using HalfDouble = double __attribute__((vector_size(32)));
+  using Unsigned = std::uint32_t __attribute__((vector_size(32)));
+};
+
+// The float of the exact integers e + steps, lanes 0 to kW − 1: each half in doubles of the
+// machine's width (exact below 2⁵³), rounded once to float, as a scalar int64 → float is.
+template <typename V, typename H>
+FACET_LANE_INLINE V edge_lanes(double e, H lo, H hi) noexcept {
+  using Half = typename LaneTypes<V>::Half;
+  const Half a = __builtin_convertvector(e + lo, Half), b = __builtin_convertvector(e + hi, Half);
+  if constexpr (simd::kWidth<V> == 8)
+    return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+  else
+    return __builtin_shufflevector(a, b, 0, 1, 2, 3);
+}
+
+template <CompareFunc F, typename V>
+FACET_LANE_INLINE simd::Mask<V> compare_lanes(V incoming, V stored) noexcept {
+  using I = simd::Mask<V>;
+  if constexpr (F == CompareFunc::kLess) return incoming < stored;
+  if constexpr (F == CompareFunc::kEqual) return incoming == stored;
+  if constexpr (F == CompareFunc::kLessEqual) return incoming <= stored;
+  if constexpr (F == CompareFunc::kGreater) return incoming > stored;
+  if constexpr (F == CompareFunc::kNotEqual) return incoming != stored;
+  if constexpr (F == CompareFunc::kGreaterEqual) return incoming >= stored;
+  if constexpr (F == CompareFunc::kAlways) return I{} - 1;
+  return I{};
+}
+
+// to_rgba8 of each lane: clamped to [0, 1] (NaN to 0), scaled and rounded.
+template <typename V>
+FACET_LANE_INLINE simd::Mask<V> to_unorm8(V v) noexcept {
+  const V one = V{} + 1.0f;
+  v = simd::select(v > 0.0f, simd::select(v < 1.0f, v, one), V{});
+  return __builtin_convertvector(v * 255.0f + 0.5f, simd::Mask<V>);
+}
+
+// The colours of every lane as 8-bit RGBA, packed as the bytes r, g, b, a of a little-endian
+// word.
+template <typename V>
+FACET_LANE_INLINE typename LaneTypes<V>::Unsigned pack_rgba8(const ColorLanes<V>& c) noexcept {
+  using U = typename LaneTypes<V>::Unsigned;
+  return reinterpret_cast<U>(to_unorm8(c.r)) | (reinterpret_cast<U>(to_unorm8(c.g)) << 8) |
+         (reinterpret_cast<U>(to_unorm8(c.b)) << 16) | (reinterpret_cast<U>(to_unorm8(c.a)) << 24);
+}
+
+inline bool plain_color_write(const RenderState& s) noexcept {
+  const auto& m = s.color_mask;
+  return !s.blend.enabled && !s.logic_op && m[0] && m[1] && m[2] && m[3];
+}
+
+template <typename T>
+FACET_LANE_INLINE T load_lanes(const void* p) noexcept {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <typename T>
+FACET_LANE_INLINE void store_lanes(void* p, const T& v) noexcept {
+  std::memcpy(p, &v, sizeof v);
+}
+
+}  // namespace detail
+
+template <typename V, CompareFunc kFunc, int N, typename FragmentShader, bool kSingle>
+FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const PixelRect& r,
+                                                const PixelRect& owned, const RenderState& state,
+                                                const FramebufferPlanes& planes,
+                                                FragmentShader& shader) {
+  using I = simd::Mask<V>;
+  using H = typename detail::LaneTypes<V>::HalfDouble;
+  constexpr int kW = simd::kWidth<V>;
+  constexpr bool kLaneShader = LaneFragmentShader<FragmentShader, N>;
+  constexpr bool kBatchShader = BatchFragmentShader<FragmentShader, N>;
+
+  // Edge k at lane i of a chunk: the chunk's value plus i·a_k·256. A pixel is covered when
+  // E_k + bias_k ≥ 0; float(E) keeps E's sign and zero, so that is float(E) ≥ 0 for bias 0 and
+  // float(E) ≥ ½ (E ≥ 1) for bias −1.
+  const H half_lanes = simd::lane_index<H>();
+  H steps_lo[3], steps_hi[3];
+  double chunk_step[3];
+  float threshold[3];
+  for (int k = 0; k < 3; ++k) {
+    const auto step = static_cast<double>(t.a[k] * kSubpixel);
+    steps_lo[k] = half_lanes * step;
+    steps_hi[k] = (half_lanes + kW / 2) * step;
+    chunk_step[k] = step * kW;
+    threshold[k] = t.bias[k] == 0 ? 0.0f : 0.5f;
+  }
+  const I lane_i = simd::lane_index<I>();
+  const bool write_depth = state.depth_test && state.depth_write;
+  const bool plain = kSingle && detail::plain_color_write(state);
+  const auto base = PixelTarget<kSingle>::of(planes);
+  float* const depth = planes.depth[0];
+  Rgba8* const color = static_cast<Rgba8*>(planes.color[0][0]);
+  const std::int64_t half = kSubpixel / 2;
+  const int cx0 = r.x0 - r.x0 % kW;  // r.x0 ≥ 0
+
+  // Batches for a batch shader (candidates that passed the depth test, written on flush).
+  struct Candidate {
+    int x, y;
+    float l1, l2, z, stored;
+    std::size_t pixel;
+  };
+  std::array<Candidate, kFragmentBatch> candidates;
+  std::array<Fragment<N>, kFragmentBatch> batch;
+  std::array<glm::vec4, kFragmentBatch> colors;
+  int pending = 0;
+  const auto flush = [&] {
+    for (int i = 0; i < pending; ++i) {
+      const Candidate& c = candidates[static_cast<std::size_t>(i)];
+      Fragment<N>& f = batch[static_cast<std::size_t>(i)];
+      f.front_facing = t.front_facing;
+      interpolate(t, c.x, c.y, c.l1, c.l2, c.z, f);
+    }
+    if constexpr (kBatchShader) shader.shade_batch(batch.data(), pending, colors.data());
+    for (int i = 0; i < pending; ++i) {
+      const Candidate& c = candidates[static_cast<std::size_t>(i)];
+      if (write_depth) depth[c.pixel] = c.stored;
+      base.at(c.pixel).write(0, state, colors[static_cast<std::size_t>(i)]);
+    }
+    pending = 0;
+  };
+  Fragment<N> frag;
+  frag.front_facing = t.front_facing;
+
+  if constexpr (kFunc == CompareFunc::kNever) return;
+  {
+    for (int y = r.y0; y < r.y1; ++y) {
+      const std::int64_t px = cx0 * kSubpixel + half, py = y * kSubpixel + half;
+      double e_row[3];
+      for (int k = 0; k < 3; ++k)
+        e_row[k] = static_cast<double>(t.a[k] * px + t.b[k] * py + t.c[k]);
+      const std::size_t row = static_cast<std::size_t>(y) * planes.width;
+      for (int cx = cx0; cx < r.x1; cx += kW) {
+        const V e0 = detail::edge_lanes<V>(e_row[0], steps_lo[0], steps_hi[0]);
+        const V e1 = detail::edge_lanes<V>(e_row[1], steps_lo[1], steps_hi[1]);
+        const V e2 = detail::edge_lanes<V>(e_row[2], steps_lo[2], steps_hi[2]);
+        for (int k = 0; k < 3; ++k) e_row[k] += chunk_step[k];
+        const I x = cx + lane_i;
+        const I cover = (e0 >= threshold[0]) & (e1 >= threshold[1]) & (e2 >= threshold[2]) &
+                        (x >= r.x0) & (x < r.x1);
+        if (simd::lane_bits(cover) == 0) continue;
+        const V l1 = e1 * t.inv_area;
+        const V l2 = e2 * t.inv_area;
+        const V z = t.z.f0 + l1 * t.z.d1 + l2 * t.z.d2 + t.depth_offset;
+        V stored = z;
+        if (planes.d24) {
+          for (int i = 0; i < kW; ++i) stored[i] = store_depth(true, z[i]);
+        }
+        const std::size_t pixel = row + static_cast<std::size_t>(cx);
+        const bool full = cx >= owned.x0 && cx + kW <= owned.x1;
+        V held{};
+        if constexpr (kFunc != CompareFunc::kAlways) {
+          if (full) {
+            held = detail::load_lanes<V>(depth + pixel);
+          } else {
+            for (int i = 0; i < kW; ++i) {
+              if (cover[i]) held[i] = depth[pixel + static_cast<std::size_t>(i)];
+            }
+          }
+        }
+        const I pass = cover & detail::compare_lanes<kFunc>(stored, held);
+        unsigned bits = simd::lane_bits(pass);
+        if (bits == 0) continue;
+
+        if (kLaneShader && !t.derivatives) {
+          if constexpr (kLaneShader) {
+            FragmentLanes<N, V> f;
+            f.front_facing = t.front_facing;
+            f.x = simd::detail::to_float(x) + 0.5f;
+            f.y = V{} + (static_cast<float>(y) + 0.5f);
+            f.z = z;
+            const V q = t.inv_w.f0 + l1 * t.inv_w.d1 + l2 * t.inv_w.d2;
+            const V w = 1.0f / q;
+            f.inv_w = q;
+            for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
+              const Plane& p = t.varyings[u];
+              const V v = p.f0 + l1 * p.d1 + l2 * p.d2;
+              f.varyings[u] = t.perspective[u] ? v * w : v;
+            }
+            ColorLanes<V> c;
+            shader.shade_lanes(f, c);
+            if (full && write_depth) {
+              if constexpr (kFunc == CompareFunc::kAlways)
+                held = detail::load_lanes<V>(depth + pixel);
+              detail::store_lanes(depth + pixel, simd::select(pass, stored, held));
+            }
+            if (full && plain) {
+              using U = typename detail::LaneTypes<V>::Unsigned;
+              const U packed = detail::pack_rgba8(c);
+              const U old = detail::load_lanes<U>(color + pixel);
+              const U m = reinterpret_cast<U>(pass);
+              detail::store_lanes(color + pixel, (packed & m) | (old & ~m));
+              continue;
+            }
+            for (; bits != 0; bits &= bits - 1) {
+              const int i = __builtin_ctz(bits);
+              const std::size_t p = pixel + static_cast<std::size_t>(i);
+              if (!full && write_depth) depth[p] = stored[i];
+              base.at(p).write(0, state, glm::vec4(c.r[i], c.g[i], c.b[i], c.a[i]));
+            }
+          }
+          continue;
+        }
+        for (; bits != 0; bits &= bits - 1) {
+          const int i = __builtin_ctz(bits);
+          const std::size_t p = pixel + static_cast<std::size_t>(i);
+          if constexpr (kBatchShader) {
+            candidates[static_cast<std::size_t>(pending)] = {cx + i, y,         l1[i], l2[i],
+                                                             z[i],   stored[i], p};
+            if (++pending == kFragmentBatch) flush();
+          } else {
+            interpolate(t, cx + i, y, l1[i], l2[i], z[i], frag);
+            FragmentOutput<FragmentShader, N> out;
+            reset_output(out);
+            if (!shader(frag, out)) continue;
+            if (write_depth) depth[p] = stored[i];
+            base.at(p).write(0, state, out);
+          }
+        }
+      }
+    }
+  }
+  if (pending > 0) flush();
+}
+
+// The lanes for the state's depth function, each compiled in (with_compare's switch, without
+// its lambda: everything here is inlined into the two entry points below).
+template <typename V, int N, typename FragmentShader, bool kSingle>
+FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const PixelRect& r,
+                                                const PixelRect& owned, const RenderState& state,
+                                                const FramebufferPlanes& planes,
+                                                FragmentShader& shader) {
+  using C = CompareFunc;
+  switch (state.depth_test ? state.depth_func : C::kAlways) {
+    case C::kNever:
+      return;
+    case C::kLess:
+      return rasterize_triangle_lanes<V, C::kLess, N, FragmentShader, kSingle>(t, r, owned, state,
+                                                                               planes, shader);
+    case C::kEqual:
+      return rasterize_triangle_lanes<V, C::kEqual, N, FragmentShader, kSingle>(t, r, owned, state,
+                                                                                planes, shader);
+    case C::kLessEqual:
+      return rasterize_triangle_lanes<V, C::kLessEqual, N, FragmentShader, kSingle>(
+          t, r, owned, state, planes, shader);
+    case C::kGreater:
+      return rasterize_triangle_lanes<V, C::kGreater, N, FragmentShader, kSingle>(
+          t, r, owned, state, planes, shader);
+    case C::kNotEqual:
+      return rasterize_triangle_lanes<V, C::kNotEqual, N, FragmentShader, kSingle>(
+          t, r, owned, state, planes, shader);
+    case C::kGreaterEqual:
+      return rasterize_triangle_lanes<V, C::kGreaterEqual, N, FragmentShader, kSingle>(
+          t, r, owned, state, planes, shader);
+    case C::kAlways:
+      break;
+  }
+  rasterize_triangle_lanes<V, C::kAlways, N, FragmentShader, kSingle>(t, r, owned, state, planes,
+                                                                      shader);
+}
+
+// The same compiled for four lanes (SSE) and for eight (AVX2, run only where simd::avx2()).
+template <int N, typename FragmentShader, bool kSingle>
+void rasterize_triangle_lanes4(const TriangleSetup<N>& t, const PixelRect& r,
+                               const PixelRect& owned, const RenderState& state,
+                               const FramebufferPlanes& planes, FragmentShader& shader) {
+  rasterize_triangle_lanes<simd::F4, N, FragmentShader, kSingle>(t, r, owned, state, planes,
+                                                                 shader);
+}
+template <int N, typename FragmentShader, bool kSingle>
+FACET_TARGET_AVX2 void rasterize_triangle_lanes8(const TriangleSetup<N>& t, const PixelRect& r,
+                                                 const PixelRect& owned, const RenderState& state,
+                                                 const FramebufferPlanes& planes,
+                                                 FragmentShader& shader) {
+  rasterize_triangle_lanes<simd::F8, N, FragmentShader, kSingle>(t, r, owned, state, planes,
+                                                                 shader);
+}
+
+}  // namespace facet::pipeline

@@ -1,0 +1,205 @@
+// The SIMD-lane rasterizer against the scalar reference: the same pixels and depths, bit for bit,
+// with four lanes (SSE) and eight (AVX2, where the processor has it), for lane, batch, plain and
+// discarding shaders, under every depth function, D24 and D32F, blending, colour masks, scissor
+// rectangles that cut chunks, float and multiple attachments, and triangles from a pixel wide to
+// far past the screen, with perspective.
+#include "facet/pipeline/lane_raster.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "facet/core/image_compare.hpp"
+#include "facet/pipeline/color_shader.hpp"
+#include "facet/pipeline/renderer.hpp"
+#include "support/pipeline_draw.hpp"
+
+namespace facet::pipeline {
+namespace {
+
+using testing::ColoredVertex;
+
+static_assert(LaneFragmentShader<VaryingColorShader<4>, 4>);
+static_assert(!LaneFragmentShader<decltype(&testing::vertex_color), 4>);
+
+// Colour from the varyings, discarding where red is above 0.7.
+bool discarding(const Fragment<4>& f, glm::vec4& color) {
+  if (f.varyings[0] > 0.7f) return false;
+  color = {f.varyings[0], f.varyings[1], f.varyings[2], f.varyings[3]};
+  return true;
+}
+
+struct BatchColor {
+  bool operator()(const Fragment<4>& f, glm::vec4& color) const {
+    return testing::vertex_color(f, color);
+  }
+  void shade_batch(const Fragment<4>* f, int count, glm::vec4* colors) const {
+    for (int i = 0; i < count; ++i) testing::vertex_color(f[i], colors[i]);
+  }
+};
+
+// Triangles of every size, some with vertices far outside the view (the guard band) and with w
+// between 0.5 and 2 (perspective-correct varyings), translucent colours.
+std::vector<ColoredVertex> scene(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0, 1), w(0.5f, 2);
+  std::vector<ColoredVertex> v;
+  for (int i = 0; i < 400; ++i) {
+    const float size = i % 50 == 0 ? 8.0f : 0.005f + 0.4f * c(rng) * c(rng);
+    const glm::vec2 centre{u(rng), u(rng)};
+    const float depth = u(rng) * 0.7f;
+    for (int k = 0; k < 3; ++k) {
+      const float wk = w(rng);
+      const glm::vec4 p{centre.x + size * u(rng), centre.y + size * u(rng), depth + 0.2f * u(rng),
+                        1};
+      v.push_back({p * wk, {c(rng), c(rng), c(rng), 0.4f + 0.6f * c(rng)}});
+    }
+  }
+  // A grid of quads with corners on pixel centres, split along diagonals through pixel centres:
+  // the top-left rule decides every edge pixel.
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 6; ++i) {
+      const double x0 = 10.5 + 20 * i, y0 = 12.5 + 18 * j, x1 = x0 + 20, y1 = y0 + 18;
+      const glm::vec4 a = testing::pixel(x0, y0, 157, 101, -0.9),
+                      b = testing::pixel(x1, y0, 157, 101, -0.9),
+                      e = testing::pixel(x1, y1, 157, 101, -0.9),
+                      d = testing::pixel(x0, y1, 157, 101, -0.9);
+      for (glm::vec4 p : {a, b, e, a, e, d}) v.push_back({p, {c(rng), c(rng), c(rng), 0.5f}});
+    }
+  }
+  return v;
+}
+
+struct RasterSetup {
+  FramebufferFormat format;
+  CompareFunc depth_func = CompareFunc::kLess;
+  bool depth_test = true, depth_write = true, blend = false;
+  std::array<bool, 4> color_mask{true, true, true, true};
+  std::optional<ScissorRect> scissor;
+};
+
+enum class Path { kReference, kLanes4, kLanes8 };
+
+template <typename FS>
+Framebuffer render(const std::vector<ColoredVertex>& v, const RasterSetup& s, Path path,
+                   int threads, FS shader) {
+  Framebuffer fb(157, 101, s.format);
+  fb.clear_color({0.1f, 0.2f, 0.3f, 1});
+  fb.clear_depth(s.depth_func == CompareFunc::kGreater || s.depth_func == CompareFunc::kGreaterEqual
+                     ? 0.0f
+                     : 1.0f);
+  Renderer r(threads);
+  r.set_reference(path == Path::kReference);
+  RenderState& st = r.state();
+  st.depth_test = s.depth_test;
+  st.depth_write = s.depth_write;
+  st.depth_func = s.depth_func;
+  st.color_mask = s.color_mask;
+  st.scissor = s.scissor;
+  if (s.blend) {
+    st.blend = {true, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha, BlendFactor::kOne,
+                BlendFactor::kOneMinusSrcAlpha};
+  }
+  simd::avx2_disabled() = path == Path::kLanes4;
+  DrawCall<ColoredVertex> call;
+  call.vertices = v;
+  r.draw(fb, call, &testing::pass_through, shader);
+  simd::avx2_disabled() = false;
+  return fb;
+}
+
+template <typename FS>
+void expect_identical(const RasterSetup& s, FS shader, const char* what) {
+  const std::vector<ColoredVertex> v = scene(7);
+  const Framebuffer reference = render(v, s, Path::kReference, 0, shader);
+  for (Path path : {Path::kLanes4, Path::kLanes8}) {
+    for (int threads : {0, 2}) {
+      const Framebuffer fb = render(v, s, path, threads, shader);
+      const std::string where = std::string(what) +
+                                (path == Path::kLanes4 ? ", 4 lanes, " : ", 8 lanes, ") +
+                                std::to_string(threads) + " threads";
+      for (int a = 0; a < fb.color_attachments(); ++a) {
+        if (fb.color_format(a) == ColorFormat::kRgba8) {
+          EXPECT_TRUE(compare(fb.color(a), reference.color(a)).identical()) << where;
+        } else {
+          EXPECT_TRUE(compare(fb.color_f32(a), reference.color_f32(a)).identical()) << where;
+        }
+      }
+      EXPECT_TRUE(compare(fb.depth(), reference.depth()).identical()) << where;
+    }
+  }
+}
+
+template <typename FS>
+void expect_identical_everywhere(FS shader) {
+  RasterSetup s;
+  expect_identical(s, shader, "less");
+  for (CompareFunc f :
+       {CompareFunc::kLessEqual, CompareFunc::kGreater, CompareFunc::kGreaterEqual,
+        CompareFunc::kEqual, CompareFunc::kNotEqual, CompareFunc::kAlways, CompareFunc::kNever}) {
+    RasterSetup d;
+    d.depth_func = f;
+    expect_identical(d, shader, "depth function");
+  }
+  RasterSetup off;
+  off.depth_test = false;
+  expect_identical(off, shader, "no depth test");
+  RasterSetup no_write;
+  no_write.depth_write = false;
+  expect_identical(no_write, shader, "no depth write");
+  RasterSetup d24;
+  d24.format.depth = DepthFormat::kD24;
+  expect_identical(d24, shader, "D24");
+  RasterSetup blended;
+  blended.blend = true;
+  expect_identical(blended, shader, "blending");
+  RasterSetup masked;
+  masked.color_mask = {true, false, true, false};
+  expect_identical(masked, shader, "colour mask");
+  RasterSetup scissored;
+  scissored.scissor = ScissorRect{13, 7, 131, 77};
+  expect_identical(scissored, shader, "scissor");
+  RasterSetup attachments;
+  attachments.format.colors = {ColorFormat::kRgba8, ColorFormat::kRgba32F};
+  attachments.blend = true;
+  expect_identical(attachments, shader, "RGBA8 and RGBA32F attachments");
+}
+
+TEST(LaneRaster, LaneShaderMatchesTheReference) {
+  expect_identical_everywhere(VaryingColorShader<4>{});
+}
+
+TEST(LaneRaster, PlainShaderMatchesTheReference) {
+  expect_identical_everywhere(&testing::vertex_color);
+}
+
+TEST(LaneRaster, DiscardingShaderMatchesTheReference) {
+  expect_identical_everywhere(&discarding);
+}
+
+TEST(LaneRaster, BatchShaderMatchesTheReference) {
+  expect_identical_everywhere(BatchColor{});
+}
+
+// The scene draws something under each setup (the comparisons above are not of empty images).
+TEST(LaneRaster, TheSceneCoversMostOfTheImage) {
+  const Framebuffer fb = render(scene(7), RasterSetup{}, Path::kLanes8, 2, VaryingColorShader<4>{});
+  int drawn = 0;
+  for (const Rgba8& p : fb.color().pixels()) drawn += p != Rgba8{26, 51, 77, 255};
+  EXPECT_GT(drawn, fb.width() * fb.height() * 9 / 10);
+}
+
+TEST(LaneRaster, PacksColoursAsTheScalarConversion) {
+  const simd::F8 v = {-1.0f, 0.0f, 0.001f, 0.5f, 0.998f, 1.0f, 7.0f, std::nanf("")};
+  const ColorLanes<simd::F8> c{v, v, v, v};
+  const auto packed = detail::pack_rgba8(c);
+  for (int i = 0; i < 8; ++i) {
+    const Rgba8 expected = to_rgba8(glm::vec4(v[i]));
+    const auto u = static_cast<std::uint32_t>(packed[i]);
+    EXPECT_EQ(u & 0xFF, expected.r) << i;
+    EXPECT_EQ(u >> 24, expected.a) << i;
+  }
+}
+
+}  // namespace
+}  // namespace facet::pipeline
