@@ -20,7 +20,9 @@
 // draws), so no thread touches another's pixels.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -94,6 +96,25 @@ inline bool plain_color_write(const RenderState& s) noexcept {
   return !s.blend.enabled && !s.logic_op && m[0] && m[1] && m[2] && m[3];
 }
 
+// Whether every edge function's magnitude stays below 2²⁹ at the pixel centres of columns
+// [x0, x1) and rows [y0, y1): the extremes of a linear function over a rectangle are at its
+// corners. Then the values, and their differences across a chunk, fit 32-bit integers.
+template <int N>
+bool edges_fit_int32(const TriangleSetup<N>& t, int x0, int x1, int y0, int y1) noexcept {
+  constexpr std::int64_t kLimit = std::int64_t{1} << 29;
+  const std::int64_t xs[2] = {x0 * kSubpixel + kSubpixel / 2, (x1 - 1) * kSubpixel + kSubpixel / 2};
+  const std::int64_t ys[2] = {y0 * kSubpixel + kSubpixel / 2, (y1 - 1) * kSubpixel + kSubpixel / 2};
+  for (int k = 0; k < 3; ++k) {
+    for (std::int64_t x : xs) {
+      for (std::int64_t y : ys) {
+        const std::int64_t e = t.a[k] * x + t.b[k] * y + t.c[k];
+        if (e >= kLimit || e <= -kLimit) return false;
+      }
+    }
+  }
+  return true;
+}
+
 template <typename T>
 FACET_LANE_INLINE T load_lanes(const void* p) noexcept {
   T v;
@@ -118,28 +139,40 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   constexpr bool kLaneShader = LaneFragmentShader<FragmentShader, N>;
   constexpr bool kBatchShader = BatchFragmentShader<FragmentShader, N>;
 
-  // Edge k at lane i of a chunk: the chunk's value plus i·a_k·256. A pixel is covered when
-  // E_k + bias_k ≥ 0; float(E) keeps E's sign and zero, so that is float(E) ≥ 0 for bias 0 and
-  // float(E) ≥ ½ (E ≥ 1) for bias −1.
+  // Edge k at lane i of a chunk: the chunk's first value plus i·a_k·256. A pixel is covered
+  // when E_k + bias_k ≥ 0. Where every |E| the chunks can meet stays below 2²⁹ (triangles up to
+  // some 4,000 pixels² in area), in 32-bit integer lanes; elsewhere in doubles, then rounded to
+  // float, which keeps E's sign and zero: float(E) ≥ 0 for bias 0, float(E) ≥ ½ for bias −1.
+  // Either way float(E) is what the scalar int64 → float conversion gives.
+  const int cx_first = r.x0 - r.x0 % kW;  // r.x0 ≥ 0
+  const bool narrow = detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW, r.y0, r.y1);
   const H half_lanes = simd::lane_index<H>();
+  const I lane_i = simd::lane_index<I>();
   H steps_lo[3], steps_hi[3];
-  double chunk_step[3];
+  I steps32[3];
+  double chunk_step[3], inv_step[3];
+  std::int32_t chunk_step32[3], above32[3];
   float threshold[3];
   for (int k = 0; k < 3; ++k) {
-    const auto step = static_cast<double>(t.a[k] * kSubpixel);
-    steps_lo[k] = half_lanes * step;
-    steps_hi[k] = (half_lanes + kW / 2) * step;
-    chunk_step[k] = step * kW;
+    const std::int64_t step = t.a[k] * kSubpixel;
+    const auto d = static_cast<double>(step);
+    steps_lo[k] = half_lanes * d;
+    steps_hi[k] = (half_lanes + kW / 2) * d;
+    chunk_step[k] = d * kW;
+    inv_step[k] = step != 0 ? 1.0 / d : 0.0;
     threshold[k] = t.bias[k] == 0 ? 0.0f : 0.5f;
+    if (narrow) {
+      steps32[k] = lane_i * static_cast<std::int32_t>(step);
+      chunk_step32[k] = static_cast<std::int32_t>(step * kW);
+      above32[k] = static_cast<std::int32_t>(-1 - t.bias[k]);  // covered iff E > this
+    }
   }
-  const I lane_i = simd::lane_index<I>();
   const bool write_depth = state.depth_test && state.depth_write;
   const bool plain = kSingle && detail::plain_color_write(state);
   const auto base = PixelTarget<kSingle>::of(planes);
   float* const depth = planes.depth[0];
   Rgba8* const color = static_cast<Rgba8*>(planes.color[0][0]);
   const std::int64_t half = kSubpixel / 2;
-  const int cx0 = r.x0 - r.x0 % kW;  // r.x0 ≥ 0
 
   // Batches for a batch shader (candidates that passed the depth test, written on flush).
   struct Candidate {
@@ -171,20 +204,65 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
 
   if constexpr (kFunc == CompareFunc::kNever) return;
   {
+    // Each edge at column cx_first's pixel centres, row by row.
+    std::int64_t e_first[3], row_step[3];
+    {
+      const std::int64_t px = cx_first * kSubpixel + half, py = r.y0 * kSubpixel + half;
+      for (int k = 0; k < 3; ++k) {
+        e_first[k] = t.a[k] * px + t.b[k] * py + t.c[k];
+        row_step[k] = t.b[k] * kSubpixel;
+      }
+    }
     for (int y = r.y0; y < r.y1; ++y) {
-      const std::int64_t px = cx0 * kSubpixel + half, py = y * kSubpixel + half;
+      // The row's covered pixels lie in [lo, hi): where each edge crosses zero, estimated in
+      // doubles and widened by two pixels each way (the lanes' exact tests decide).
+      int lo = r.x0, hi = r.x1;
+      for (int k = 0; k < 3; ++k) {
+        if (t.a[k] == 0) {
+          if (e_first[k] + t.bias[k] < 0) hi = lo;
+          continue;
+        }
+        const double cross = std::clamp(-static_cast<double>(e_first[k]) * inv_step[k], -1e9, 1e9);
+        const int at = cx_first + static_cast<int>(cross);  // within 1 of the floor
+        if (t.a[k] > 0)
+          lo = std::max(lo, at - 2);
+        else
+          hi = std::min(hi, at + 2);
+      }
+      std::int64_t e_start[3];
+      for (int k = 0; k < 3; ++k) {
+        e_start[k] = e_first[k];
+        e_first[k] += row_step[k];
+      }
+      if (lo >= hi) continue;
+      const int cx0 = lo - lo % kW;
       double e_row[3];
-      for (int k = 0; k < 3; ++k)
-        e_row[k] = static_cast<double>(t.a[k] * px + t.b[k] * py + t.c[k]);
+      std::int32_t e_row32[3];
+      for (int k = 0; k < 3; ++k) {
+        e_start[k] += (cx0 - cx_first) * t.a[k] * kSubpixel;
+        e_row[k] = static_cast<double>(e_start[k]);
+        e_row32[k] = narrow ? static_cast<std::int32_t>(e_start[k]) : 0;
+      }
       const std::size_t row = static_cast<std::size_t>(y) * planes.width;
-      for (int cx = cx0; cx < r.x1; cx += kW) {
-        const V e0 = detail::edge_lanes<V>(e_row[0], steps_lo[0], steps_hi[0]);
-        const V e1 = detail::edge_lanes<V>(e_row[1], steps_lo[1], steps_hi[1]);
-        const V e2 = detail::edge_lanes<V>(e_row[2], steps_lo[2], steps_hi[2]);
-        for (int k = 0; k < 3; ++k) e_row[k] += chunk_step[k];
+      for (int cx = cx0; cx < hi; cx += kW) {
         const I x = cx + lane_i;
-        const I cover = (e0 >= threshold[0]) & (e1 >= threshold[1]) & (e2 >= threshold[2]) &
-                        (x >= r.x0) & (x < r.x1);
+        V e1, e2;
+        I cover;
+        if (narrow) {
+          const I E0 = e_row32[0] + steps32[0], E1 = e_row32[1] + steps32[1],
+                  E2 = e_row32[2] + steps32[2];
+          for (int k = 0; k < 3; ++k) e_row32[k] += chunk_step32[k];
+          cover = (E0 > above32[0]) & (E1 > above32[1]) & (E2 > above32[2]);
+          e1 = simd::detail::to_float(E1);
+          e2 = simd::detail::to_float(E2);
+        } else {
+          const V e0 = detail::edge_lanes<V>(e_row[0], steps_lo[0], steps_hi[0]);
+          e1 = detail::edge_lanes<V>(e_row[1], steps_lo[1], steps_hi[1]);
+          e2 = detail::edge_lanes<V>(e_row[2], steps_lo[2], steps_hi[2]);
+          for (int k = 0; k < 3; ++k) e_row[k] += chunk_step[k];
+          cover = (e0 >= threshold[0]) & (e1 >= threshold[1]) & (e2 >= threshold[2]);
+        }
+        cover &= (x >= lo) & (x < hi);
         if (simd::lane_bits(cover) == 0) continue;
         const V l1 = e1 * t.inv_area;
         const V l2 = e2 * t.inv_area;

@@ -115,6 +115,17 @@ inline constexpr double kGuardBand = 8192;
 // Triangles binned before the tiles are drawn and the bins emptied (bounds bin memory).
 inline constexpr std::size_t kMaxBinnedTriangles = 1 << 16;
 
+namespace detail {
+
+// Asks for the cache lines of *p ahead of its use.
+template <typename T>
+void prefetch(const T* p) noexcept {
+  const char* bytes = reinterpret_cast<const char*>(p);
+  for (std::size_t o = 0; o < sizeof(T); o += 64) __builtin_prefetch(bytes + o);
+}
+
+}  // namespace detail
+
 class Renderer {
  public:
   // `threads` workers for vertex batches and tiles (−1: the hardware's threads; 0: everything on
@@ -168,6 +179,8 @@ class Renderer {
   RenderState state_;
   bool reference_ = false;
   TileBins bins_;
+  std::vector<TileBins> part_bins_;  // one per worker, for parallel setup
+  std::vector<std::uint32_t> tiles_;
   std::vector<AssembledTriangle> triangles_;
   std::vector<AssembledLine> lines_;
   std::vector<std::uint32_t> sequential_;
@@ -270,6 +283,16 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   lines.clear();
   points.clear();
   bins_.reset(fb.width(), fb.height());
+  // Draws a tile's primitives. The setups of a tile are scattered through the array: fetch a
+  // few ahead.
+  auto draw_binned = [](const auto& setups, std::span<const std::uint32_t> binned,
+                        const PixelRect& rect, auto& shader, auto& raster) {
+    constexpr std::size_t kAhead = 4;
+    for (std::size_t j = 0; j < binned.size(); ++j) {
+      if (j + kAhead < binned.size()) detail::prefetch(&setups[binned[j + kAhead]]);
+      raster(setups[binned[j]], rect, shader);
+    }
+  };
   // Draws the binned primitives: over the whole target on this thread for the reference path,
   // else tile by tile on the workers.
   auto flush_setups = [&](auto& setups, auto raster) {
@@ -282,19 +305,20 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       const std::vector<std::uint32_t>& tiles = bins_.occupied();
       pool_.run(tiles.size(), [&](std::size_t task, int) {
         const std::uint32_t tile = tiles[task];
-        const PixelRect rect = bins_.tile_rect(tile).intersect(target);
         // Each worker has its own copy of the shader, so shaders may keep per-fragment state.
         auto shader = fragment_shader;
-        for (std::uint32_t i : bins_.triangles(tile)) raster(setups[i], rect, shader);
+        draw_binned(setups, bins_.triangles(tile), bins_.tile_rect(tile).intersect(target), shader,
+                    raster);
       });
       bins_.clear();
     }
     setups.clear();
   };
+  auto raster_triangle = [&](const TriangleSetup<N>& t, const PixelRect& r, auto& shader) {
+    rasterize_triangle(t, r, s, fb, shader, reference_);
+  };
   auto flush = [&] {
-    flush_setups(triangles, [&](const TriangleSetup<N>& t, const PixelRect& r, auto& shader) {
-      rasterize_triangle(t, r, s, fb, shader, reference_);
-    });
+    flush_setups(triangles, raster_triangle);
     flush_setups(lines, [&](const LineSetup<N>& l, const PixelRect& r, auto& shader) {
       rasterize_line(l, r, s, fb, shader);
     });
@@ -329,22 +353,26 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     setup.depth_offset = offset;
     push(points, setup);
   };
+  // The triangles of a filled convex polygon, set up as a fan and passed to out(setup).
+  auto fill_polygon = [&](const WindowVertex<N>* w, int n, int provoking, auto&& out) {
+    // The fan's triangles of a convex polygon all face the same way.
+    for (int k = 1; k + 1 < n; ++k) {
+      TriangleSetup<N> t;
+      if (!setup_triangle(w[0], w[k], w[k + 1], n == 3 ? provoking : 0, layout, front_ccw, target,
+                          t)) {
+        continue;
+      }
+      if (culled(t.front_facing)) return;
+      t.depth_offset = offset_for(s.polygon_offset.fill, t.dzdx, t.dzdy);
+      out(t);
+    }
+  };
   // A convex polygon in window space (a triangle, or what clipping left of one): filled as a
   // fan, or in line or point mode as its flagged edges or the vertices that start them, facing
   // as its first triangle.
   auto add_polygon = [&](const WindowVertex<N>* w, const bool* edge, int n, int provoking) {
     if (s.polygon_mode == PolygonMode::kFill) {
-      // The fan's triangles of a convex polygon all face the same way.
-      for (int k = 1; k + 1 < n; ++k) {
-        TriangleSetup<N> t;
-        if (!setup_triangle(w[0], w[k], w[k + 1], n == 3 ? provoking : 0, layout, front_ccw, target,
-                            t)) {
-          continue;
-        }
-        if (culled(t.front_facing)) return;
-        t.depth_offset = offset_for(s.polygon_offset.fill, t.dzdx, t.dzdy);
-        push(triangles, t);
-      }
+      fill_polygon(w, n, provoking, [&](const TriangleSetup<N>& t) { push(triangles, t); });
       return;
     }
     TriangleSetup<N> first;
@@ -389,6 +417,39 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   thread_local std::vector<Shaded> shaded_storage;
   std::vector<Shaded>& shaded = shaded_storage;
   shaded.resize(vertex_count);
+  // Clips an assembled triangle and passes what is left, a convex polygon in window space with
+  // its edge flags, to emit(vertices, edges, count, provoking).
+  auto clip_triangle = [&](const AssembledTriangle& tri, auto&& emit) {
+    const Shaded* v[3] = {&shaded[tri.v[0]], &shaded[tri.v[1]], &shaded[tri.v[2]]};
+    const std::uint8_t codes[3] = {outcode(*v[0]), outcode(*v[1]), outcode(*v[2])};
+    if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) return;  // not finite
+    if (codes[0] & codes[1] & codes[2]) return;                            // all outside one plane
+    WindowVertex<N> w[10];
+    if ((codes[0] | codes[1] | codes[2]) == 0) {
+      for (int k = 0; k < 3; ++k) w[k] = to_window(*v[k]);
+      const bool edges[3] = {(tri.edges & 1) != 0, (tri.edges & 2) != 0, (tri.edges & 4) != 0};
+      emit(w, edges, 3, tri.provoking);
+      return;
+    }
+    // Crossing a plane: clip in homogeneous space.
+    clip::ClipPolygon<Shaded, 10> poly, scratch;
+    for (int k = 0; k < 3; ++k)
+      poly.push(with_flat(*v[k], *v[tri.provoking]), (tri.edges >> k) & 1);
+    const int n = clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp);
+    for (int k = 0; k < n; ++k) w[k] = to_window(poly.vertices[static_cast<std::size_t>(k)]);
+    emit(w, poly.edge.data(), n, 0);
+  };
+  // Filled triangles on several workers set up and bin in parallel.
+  const bool parallel_setup = !reference_ && pool_.thread_count() > 1 &&
+                              s.polygon_mode == PolygonMode::kFill &&
+                              !is_line_primitive(primitive) && !is_point_primitive(primitive);
+  thread_local std::vector<std::vector<TriangleSetup<N>>> part_storage;
+  std::vector<std::vector<TriangleSetup<N>>>& part_setups = part_storage;
+  if (parallel_setup) {
+    part_bins_.resize(static_cast<std::size_t>(pool_.thread_count()));
+    part_setups.resize(part_bins_.size());
+  }
+
   for (int instance = 0; instance < instances; ++instance) {
     pool_.parallel_for(0, shaded.size(), 1024, [&](std::size_t lo, std::size_t hi) {
       auto vs = vertex_shader;
@@ -418,26 +479,51 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       }
       continue;
     }
-    for (const AssembledTriangle& tri : triangles_) {
-      const Shaded* v[3] = {&shaded[tri.v[0]], &shaded[tri.v[1]], &shaded[tri.v[2]]};
-      const std::uint8_t codes[3] = {outcode(*v[0]), outcode(*v[1]), outcode(*v[2])};
-      if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) continue;  // not finite
-      if (codes[0] & codes[1] & codes[2]) continue;  // all outside one plane
-      WindowVertex<N> w[10];
-      if ((codes[0] | codes[1] | codes[2]) == 0) {
-        for (int k = 0; k < 3; ++k) w[k] = to_window(*v[k]);
-        const bool edges[3] = {(tri.edges & 1) != 0, (tri.edges & 2) != 0, (tri.edges & 4) != 0};
-        add_polygon(w, edges, 3, tri.provoking);
-        continue;
+    if (parallel_setup) {
+      // Setup and binning on every worker, each over its share of the triangles into its own
+      // setups and bins; then each tile draws the workers' triangles in worker order, which is
+      // submission order.
+      flush();
+      const std::size_t parts = part_bins_.size();
+      for (std::size_t b0 = 0; b0 < triangles_.size(); b0 += kMaxBinnedTriangles) {
+        const std::size_t count = std::min(kMaxBinnedTriangles, triangles_.size() - b0);
+        pool_.run(parts, [&](std::size_t part, int) {
+          std::vector<TriangleSetup<N>>& out = part_setups[part];
+          TileBins& bins = part_bins_[part];
+          out.clear();
+          bins.reset(fb.width(), fb.height());
+          const std::size_t lo = b0 + count * part / parts, hi = b0 + count * (part + 1) / parts;
+          for (std::size_t i = lo; i < hi; ++i) {
+            clip_triangle(triangles_[i], [&](const WindowVertex<N>* w, const bool*, int n,
+                                             int provoking) {
+              fill_polygon(w, n, provoking, [&](const TriangleSetup<N>& t) { out.push_back(t); });
+            });
+          }
+          for (std::size_t i = 0; i < out.size(); ++i)
+            bins.add(static_cast<std::uint32_t>(i), out[i].bounds);
+        });
+        tiles_.clear();
+        for (std::uint32_t tile = 0; tile < part_bins_[0].tile_count(); ++tile) {
+          for (const TileBins& bins : part_bins_) {
+            if (!bins.triangles(tile).empty()) {
+              tiles_.push_back(tile);
+              break;
+            }
+          }
+        }
+        pool_.run(tiles_.size(), [&](std::size_t task, int) {
+          const std::uint32_t tile = tiles_[task];
+          auto shader = fragment_shader;
+          const PixelRect rect = part_bins_[0].tile_rect(tile).intersect(target);
+          for (std::size_t part = 0; part < parts; ++part)
+            draw_binned(part_setups[part], part_bins_[part].triangles(tile), rect, shader,
+                        raster_triangle);
+        });
       }
-      // Crossing a plane: clip in homogeneous space.
-      clip::ClipPolygon<Shaded, 10> poly, scratch;
-      for (int k = 0; k < 3; ++k)
-        poly.push(with_flat(*v[k], *v[tri.provoking]), (tri.edges >> k) & 1);
-      const int n = clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp);
-      for (int k = 0; k < n; ++k) w[k] = to_window(poly.vertices[static_cast<std::size_t>(k)]);
-      add_polygon(w, poly.edge.data(), n, 0);
+      for (TileBins& bins : part_bins_) bins.clear();
+      continue;
     }
+    for (const AssembledTriangle& tri : triangles_) clip_triangle(tri, add_polygon);
   }
   flush();
 }

@@ -23,6 +23,7 @@ class TileBins {
     return bins_[tile];
   }
   PixelRect tile_rect(std::uint32_t tile) const noexcept;
+  std::uint32_t tile_count() const noexcept { return static_cast<std::uint32_t>(columns_ * rows_); }
   void clear();
 
  private:
