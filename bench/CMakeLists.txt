@@ -26,3 +26,8 @@ add_executable(facet_texture_bench texture_bench.cpp)
 target_link_libraries(facet_texture_bench PRIVATE facet::pipeline benchmark::benchmark
                                                   benchmark::benchmark_main)
 facet_set_warnings(facet_texture_bench)
+
+add_executable(facet_pipeline_bench pipeline_bench.cpp)
+target_link_libraries(facet_pipeline_bench PRIVATE facet::pipeline benchmark::benchmark
+                                                   benchmark::benchmark_main)
+facet_set_warnings(facet_pipeline_bench)

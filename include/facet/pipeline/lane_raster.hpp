@@ -115,6 +115,23 @@ bool edges_fit_int32(const TriangleSetup<N>& t, int x0, int x1, int y0, int y1) 
   return true;
 }
 
+// The fragments a batch shader is given, gathered as they pass the depth test (nothing for
+// other shaders: a triangle's setup should not pay for constructing them).
+template <int N, bool kOn>
+struct Batches {};
+template <int N>
+struct Batches<N, true> {
+  struct Candidate {
+    int x, y;
+    float l1, l2, z, stored;
+    std::size_t pixel;
+  };
+  std::array<Candidate, kFragmentBatch> candidates;
+  std::array<Fragment<N>, kFragmentBatch> fragments;
+  std::array<glm::vec4, kFragmentBatch> colors;
+  int pending = 0;
+};
+
 template <typename T>
 FACET_LANE_INLINE T load_lanes(const void* p) noexcept {
   T v;
@@ -146,20 +163,22 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   // Either way float(E) is what the scalar int64 → float conversion gives.
   const int cx_first = r.x0 - r.x0 % kW;  // r.x0 ≥ 0
   const bool narrow = detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW, r.y0, r.y1);
+  // Rows of a triangle more than two chunks wide are bounded by the edges' crossings.
+  const bool wide = r.x1 - r.x0 > 2 * kW;
   const H half_lanes = simd::lane_index<H>();
   const I lane_i = simd::lane_index<I>();
-  H steps_lo[3], steps_hi[3];
-  I steps32[3];
-  double chunk_step[3], inv_step[3];
-  std::int32_t chunk_step32[3], above32[3];
-  float threshold[3];
+  H steps_lo[3]{}, steps_hi[3]{};
+  I steps32[3]{};
+  double chunk_step[3]{}, inv_step[3]{};
+  std::int32_t chunk_step32[3]{}, above32[3]{};
+  float threshold[3]{};
   for (int k = 0; k < 3; ++k) {
     const std::int64_t step = t.a[k] * kSubpixel;
     const auto d = static_cast<double>(step);
     steps_lo[k] = half_lanes * d;
     steps_hi[k] = (half_lanes + kW / 2) * d;
     chunk_step[k] = d * kW;
-    inv_step[k] = step != 0 ? 1.0 / d : 0.0;
+    inv_step[k] = step != 0 && wide ? 1.0 / d : 0.0;
     threshold[k] = t.bias[k] == 0 ? 0.0f : 0.5f;
     if (narrow) {
       steps32[k] = lane_i * static_cast<std::int32_t>(step);
@@ -175,29 +194,23 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   const std::int64_t half = kSubpixel / 2;
 
   // Batches for a batch shader (candidates that passed the depth test, written on flush).
-  struct Candidate {
-    int x, y;
-    float l1, l2, z, stored;
-    std::size_t pixel;
-  };
-  std::array<Candidate, kFragmentBatch> candidates;
-  std::array<Fragment<N>, kFragmentBatch> batch;
-  std::array<glm::vec4, kFragmentBatch> colors;
-  int pending = 0;
+  detail::Batches<N, kBatchShader> batches;
   const auto flush = [&] {
-    for (int i = 0; i < pending; ++i) {
-      const Candidate& c = candidates[static_cast<std::size_t>(i)];
-      Fragment<N>& f = batch[static_cast<std::size_t>(i)];
-      f.front_facing = t.front_facing;
-      interpolate(t, c.x, c.y, c.l1, c.l2, c.z, f);
+    if constexpr (kBatchShader) {
+      for (int i = 0; i < batches.pending; ++i) {
+        const auto& c = batches.candidates[static_cast<std::size_t>(i)];
+        Fragment<N>& f = batches.fragments[static_cast<std::size_t>(i)];
+        f.front_facing = t.front_facing;
+        interpolate(t, c.x, c.y, c.l1, c.l2, c.z, f);
+      }
+      shader.shade_batch(batches.fragments.data(), batches.pending, batches.colors.data());
+      for (int i = 0; i < batches.pending; ++i) {
+        const auto& c = batches.candidates[static_cast<std::size_t>(i)];
+        if (write_depth) depth[c.pixel] = c.stored;
+        base.at(c.pixel).write(0, state, batches.colors[static_cast<std::size_t>(i)]);
+      }
+      batches.pending = 0;
     }
-    if constexpr (kBatchShader) shader.shade_batch(batch.data(), pending, colors.data());
-    for (int i = 0; i < pending; ++i) {
-      const Candidate& c = candidates[static_cast<std::size_t>(i)];
-      if (write_depth) depth[c.pixel] = c.stored;
-      base.at(c.pixel).write(0, state, colors[static_cast<std::size_t>(i)]);
-    }
-    pending = 0;
   };
   Fragment<N> frag;
   frag.front_facing = t.front_facing;
@@ -205,7 +218,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   if constexpr (kFunc == CompareFunc::kNever) return;
   {
     // Each edge at column cx_first's pixel centres, row by row.
-    std::int64_t e_first[3], row_step[3];
+    std::int64_t e_first[3]{}, row_step[3]{};
     {
       const std::int64_t px = cx_first * kSubpixel + half, py = r.y0 * kSubpixel + half;
       for (int k = 0; k < 3; ++k) {
@@ -217,7 +230,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       // The row's covered pixels lie in [lo, hi): where each edge crosses zero, estimated in
       // doubles and widened by two pixels each way (the lanes' exact tests decide).
       int lo = r.x0, hi = r.x1;
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 3 && wide; ++k) {
         if (t.a[k] == 0) {
           if (e_first[k] + t.bias[k] < 0) hi = lo;
           continue;
@@ -229,15 +242,15 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         else
           hi = std::min(hi, at + 2);
       }
-      std::int64_t e_start[3];
+      std::int64_t e_start[3]{};
       for (int k = 0; k < 3; ++k) {
         e_start[k] = e_first[k];
         e_first[k] += row_step[k];
       }
       if (lo >= hi) continue;
       const int cx0 = lo - lo % kW;
-      double e_row[3];
-      std::int32_t e_row32[3];
+      double e_row[3]{};
+      std::int32_t e_row32[3]{};
       for (int k = 0; k < 3; ++k) {
         e_start[k] += (cx0 - cx_first) * t.a[k] * kSubpixel;
         e_row[k] = static_cast<double>(e_start[k]);
@@ -246,8 +259,8 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       const std::size_t row = static_cast<std::size_t>(y) * planes.width;
       for (int cx = cx0; cx < hi; cx += kW) {
         const I x = cx + lane_i;
-        V e1, e2;
-        I cover;
+        V e1{}, e2{};
+        I cover{};
         if (narrow) {
           const I E0 = e_row32[0] + steps32[0], E1 = e_row32[1] + steps32[1],
                   E2 = e_row32[2] + steps32[2];
@@ -289,7 +302,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
 
         if (kLaneShader && !t.derivatives) {
           if constexpr (kLaneShader) {
-            FragmentLanes<N, V> f;
+            FragmentLanes<N, V> f{};
             f.front_facing = t.front_facing;
             f.x = simd::detail::to_float(x) + 0.5f;
             f.y = V{} + (static_cast<float>(y) + 0.5f);
@@ -302,7 +315,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
               const V v = p.f0 + l1 * p.d1 + l2 * p.d2;
               f.varyings[u] = t.perspective[u] ? v * w : v;
             }
-            ColorLanes<V> c;
+            ColorLanes<V> c{};
             shader.shade_lanes(f, c);
             if (full && write_depth) {
               if constexpr (kFunc == CompareFunc::kAlways)
@@ -330,9 +343,9 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
           const int i = __builtin_ctz(bits);
           const std::size_t p = pixel + static_cast<std::size_t>(i);
           if constexpr (kBatchShader) {
-            candidates[static_cast<std::size_t>(pending)] = {cx + i, y,         l1[i], l2[i],
-                                                             z[i],   stored[i], p};
-            if (++pending == kFragmentBatch) flush();
+            batches.candidates[static_cast<std::size_t>(batches.pending)] = {
+                cx + i, y, l1[i], l2[i], z[i], stored[i], p};
+            if (++batches.pending == kFragmentBatch) flush();
           } else {
             interpolate(t, cx + i, y, l1[i], l2[i], z[i], frag);
             FragmentOutput<FragmentShader, N> out;
@@ -345,7 +358,9 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       }
     }
   }
-  if (pending > 0) flush();
+  if constexpr (kBatchShader) {
+    if (batches.pending > 0) flush();
+  }
 }
 
 // The lanes for the state's depth function, each compiled in (with_compare's switch, without
