@@ -20,38 +20,10 @@ bool is_mipmapped(TextureFilter f) noexcept {
   return f != TextureFilter::kNearest && f != TextureFilter::kLinear;
 }
 
-// i mod n in [0, n).
-inline int modulo(int i, int n) noexcept {
-  if ((n & (n - 1)) == 0) return i & (n - 1);  // a power of two (two's complement)
-  const int m = i % n;
-  return m < 0 ? m + n : m;
-}
+}  // namespace
 
-// The texel index a wrap mode gives index i on a side of n texels; −1 for the border.
-inline int wrap(int i, int n, TextureWrap mode) noexcept {
-  switch (mode) {
-    case TextureWrap::kRepeat:
-      return modulo(i, n);
-    case TextureWrap::kMirroredRepeat: {
-      const int m = modulo(i, 2 * n);
-      return m < n ? m : 2 * n - 1 - m;
-    }
-    case TextureWrap::kClampToEdge:
-      return std::clamp(i, 0, n - 1);
-    case TextureWrap::kClampToBorder:
-      break;
-  }
-  return i >= 0 && i < n ? i : -1;
-}
+namespace detail {
 
-// floor(u) as an int, with u kept where the conversion is defined (any texel index past ±2³⁰
-// wraps or clamps like one at ±2³⁰ would, to within the float's precision there).
-inline int floor_index(float u) noexcept {
-  constexpr float kLimit = 1073741824.0f;
-  return static_cast<int>(std::floor(std::clamp(u, -kLimit, kLimit)));
-}
-
-// The border colour as the texture's format stores a colour (GL converts it to the base format).
 glm::vec4 border_of(TextureFormat format, glm::vec4 c) noexcept {
   switch (format) {
     case TextureFormat::kRgb8:
@@ -67,9 +39,28 @@ glm::vec4 border_of(TextureFormat format, glm::vec4 c) noexcept {
   return c;
 }
 
+// log2 x read off the float's bits as e + (m − 1), x = m·2^e: the chord of log2 between powers
+// of two. Zero gives −∞, as log2 does; x is never negative here.
+float piecewise_linear_log2(float x) noexcept {
+  if (!(x > 0)) return x == 0 ? -INFINITY : NAN;
+  if (!std::isnormal(x)) return std::log2(x);  // infinite or subnormal: no exponent to read
+  const auto bits = std::bit_cast<std::uint32_t>(x);
+  const int e = static_cast<int>(bits >> 23) - 127;
+  const float m = std::bit_cast<float>((bits & 0x007fffffu) | 0x3f800000u);  // in [1, 2)
+  return static_cast<float>(e) + (m - 1);
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::floor_index;
+using detail::wrap;
+
 // One level's texel at (s, t, r) by NEAREST or LINEAR (GL 2.1 §3.8.8) in D dimensions:
 // u = s·width; NEAREST takes texel floor(u), LINEAR blends floor(u − ½) and the next by the
-// fraction of u − ½ (2D: first along s on both rows, then along t).
+// fraction of u − ½ (2D: first along s on both rows, then along t). 2D textures without depth
+// comparison take detail::sample_2d, the same steps.
 template <int D>
 glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, glm::vec3 str,
                        bool linear, const glm::vec4& border) noexcept {
@@ -124,17 +115,6 @@ glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, glm::v
     }
     return lerp(layer[0], layer[1], frac[2]);
   }
-}
-
-// log2 x read off the float's bits as e + (m − 1), x = m·2^e: the chord of log2 between powers
-// of two. Zero gives −∞, as log2 does; x is never negative here.
-float piecewise_linear_log2(float x) noexcept {
-  if (!(x > 0)) return x == 0 ? -INFINITY : NAN;
-  if (!std::isnormal(x)) return std::log2(x);  // infinite or subnormal: no exponent to read
-  const auto bits = std::bit_cast<std::uint32_t>(x);
-  const int e = static_cast<int>(bits >> 23) - 127;
-  const float m = std::bit_cast<float>((bits & 0x007fffffu) | 0x3f800000u);  // in [1, 2)
-  return static_cast<float>(e) + (m - 1);
 }
 
 }  // namespace
@@ -205,13 +185,7 @@ float query_lod(const Texture& texture, const Sampler& sampler, glm::vec3 ddx, g
                        dims >= 2 ? static_cast<float>(std::max(1, texture.height() >> base)) : 0,
                        dims >= 3 ? static_cast<float>(std::max(1, texture.depth() >> base)) : 0};
   const glm::vec3 dx = ddx * size, dy = ddy * size;
-  const float rho2 = std::max(glm::dot(dx, dx), glm::dot(dy, dy));
-  const float log2_rho = sampler.lod_log2 == LodLog2::kExact ? 0.5f * std::log2(rho2)
-                                                             : 0.5f * piecewise_linear_log2(rho2);
-  const float total_bias = std::clamp(sampler.lod_bias + bias, -kMaxLodBias, kMaxLodBias);
-  const float lambda = log2_rho + total_bias;
-  if (std::isnan(lambda)) return sampler.min_lod;
-  return std::clamp(lambda, sampler.min_lod, sampler.max_lod);
+  return detail::lod_from_rho2(sampler, std::max(glm::dot(dx, dx), glm::dot(dy, dy)), bias);
 }
 
 glm::vec4 texture_lod(const Texture& texture, const Sampler& sampler, glm::vec3 str, float lambda,
@@ -220,48 +194,23 @@ glm::vec4 texture_lod(const Texture& texture, const Sampler& sampler, glm::vec3 
   const int count = texture.level_count(face);
   if (count == 0) return {0, 0, 0, 1};
   const int dims = dimensions_of(texture.target());
-  const glm::vec4 border = border_of(texture.format(), sampler.border_color);
+  const glm::vec4 border = detail::border_of(texture.format(), sampler.border_color);
   const int base = std::clamp(sampler.base_level, 0, count - 1);
   const int q = std::max(base, std::min(sampler.max_level, count - 1));
   auto at = [&](int level, bool linear) {
     const TextureLevel& l = texture.level(level, face);
+    if (dims == 2 && !sampler.compare) {
+      return detail::vec4_of(detail::sample_2d(l, sampler.wrap_s, sampler.wrap_t, str.s, str.t,
+                                               linear, detail::lanes_of(border)));
+    }
     if (dims == 2) return sample_level<2>(l, sampler, str, linear, border);
     if (dims == 1) return sample_level<1>(l, sampler, str, linear, border);
     return sample_level<3>(l, sampler, str, linear, border);
   };
-
-  const TextureFilter min = sampler.min_filter;
-  const bool mag_linear = sampler.mag_filter == TextureFilter::kLinear;
-  const float c = mag_linear && (min == TextureFilter::kNearestMipmapNearest ||
-                                 min == TextureFilter::kNearestMipmapLinear)
-                      ? 0.5f
-                      : 0.0f;
-  if (!(lambda > c)) return at(base, mag_linear);
-  // λ past the last level selects it under every rule below; keeping it small keeps the level
-  // arithmetic in range.
-  lambda = std::min(lambda, static_cast<float>(q - base + 1));
-  switch (min) {
-    case TextureFilter::kNearest:
-    case TextureFilter::kLinear:
-      return at(base, min == TextureFilter::kLinear);
-    case TextureFilter::kNearestMipmapNearest:
-    case TextureFilter::kLinearMipmapNearest: {
-      const bool linear = min == TextureFilter::kLinearMipmapNearest;
-      const int d = lambda <= 0.5f ? base : base + static_cast<int>(std::ceil(lambda + 0.5f)) - 1;
-      return at(std::min(d, q), linear);
-    }
-    case TextureFilter::kNearestMipmapLinear:
-    case TextureFilter::kLinearMipmapLinear: {
-      const bool linear = min == TextureFilter::kLinearMipmapLinear;
-      if (lambda >= static_cast<float>(q - base)) return at(q, linear);
-      const float whole = std::floor(lambda);
-      const int d1 = base + static_cast<int>(whole);
-      const float f = lambda - whole;
-      const glm::vec4 t1 = at(d1, linear);
-      return f == 0 ? t1 : (1 - f) * t1 + f * at(d1 + 1, linear);
-    }
-  }
-  return at(base, false);
+  const detail::LevelChoice c =
+      detail::choose_levels(sampler, base, q, detail::switch_over(sampler), lambda);
+  const glm::vec4 t1 = at(c.first, c.linear);
+  return c.weight == 0 ? t1 : (1 - c.weight) * t1 + c.weight * at(c.second, c.linear);
 }
 
 }  // namespace facet::pipeline

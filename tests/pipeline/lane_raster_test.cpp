@@ -6,12 +6,14 @@
 #include "facet/pipeline/lane_raster.hpp"
 
 #include <random>
+#include <set>
 
 #include <gtest/gtest.h>
 
 #include "facet/core/image_compare.hpp"
 #include "facet/pipeline/color_shader.hpp"
 #include "facet/pipeline/renderer.hpp"
+#include "facet/pipeline/textured_color_shader.hpp"
 #include "support/pipeline_draw.hpp"
 
 namespace facet::pipeline {
@@ -80,9 +82,19 @@ struct RasterSetup {
 
 enum class Path { kReference, kLanes4, kLanes8 };
 
-template <typename FS>
+// Texture coordinates from the colour, reaching past [0, 1] (every wrap mode takes part) and
+// shrinking or stretching the texture by up to some 6× per pixel (magnified and minified).
+pipeline::ShadedVertex<5> textured_vertex(const ColoredVertex& v) {
+  pipeline::ShadedVertex<5> out;
+  out.position = v.position;
+  out.varyings = {v.color.r, v.color.g, v.color.b, 3 * v.color.r * v.color.b - 0.7f,
+                  2.5f * v.color.g - 1.1f};
+  return out;
+}
+
+template <typename VS, typename FS, int N>
 Framebuffer render(const std::vector<ColoredVertex>& v, const RasterSetup& s, Path path,
-                   int threads, FS shader) {
+                   int threads, VS vertex_shader, FS shader, const VaryingLayout<N>& layout) {
   Framebuffer fb(157, 101, s.format);
   fb.clear_color({0.1f, 0.2f, 0.3f, 1});
   fb.clear_depth(s.depth_func == CompareFunc::kGreater || s.depth_func == CompareFunc::kGreaterEqual
@@ -103,18 +115,26 @@ Framebuffer render(const std::vector<ColoredVertex>& v, const RasterSetup& s, Pa
   simd::avx2_disabled() = path == Path::kLanes4;
   DrawCall<ColoredVertex> call;
   call.vertices = v;
-  r.draw(fb, call, &testing::pass_through, shader);
+  r.draw(fb, call, vertex_shader, shader, layout);
   simd::avx2_disabled() = false;
   return fb;
 }
 
 template <typename FS>
-void expect_identical(const RasterSetup& s, FS shader, const char* what) {
+Framebuffer render(const std::vector<ColoredVertex>& v, const RasterSetup& s, Path path,
+                   int threads, FS shader) {
+  return render(v, s, path, threads, &testing::pass_through, shader, VaryingLayout<4>{});
+}
+
+template <typename FS, typename VS = decltype(&testing::pass_through), int N = 4>
+void expect_identical(const RasterSetup& s, FS shader, const char* what,
+                      VS vertex_shader = &testing::pass_through,
+                      const VaryingLayout<N>& layout = {}) {
   const std::vector<ColoredVertex> v = scene(7);
-  const Framebuffer reference = render(v, s, Path::kReference, 0, shader);
+  const Framebuffer reference = render(v, s, Path::kReference, 0, vertex_shader, shader, layout);
   for (Path path : {Path::kLanes4, Path::kLanes8}) {
     for (int threads : {0, 2}) {
-      const Framebuffer fb = render(v, s, path, threads, shader);
+      const Framebuffer fb = render(v, s, path, threads, vertex_shader, shader, layout);
       const std::string where = std::string(what) +
                                 (path == Path::kLanes4 ? ", 4 lanes, " : ", 8 lanes, ") +
                                 std::to_string(threads) + " threads";
@@ -179,6 +199,103 @@ TEST(LaneRaster, DiscardingShaderMatchesTheReference) {
 
 TEST(LaneRaster, BatchShaderMatchesTheReference) {
   expect_identical_everywhere(BatchColor{});
+}
+
+// A texture with every texel different, its mipmaps generated: w × h in `format`.
+Texture make_texture(TextureFormat format, int w, int h,
+                     TextureTarget target = TextureTarget::k2d) {
+  Texture t(target, format);
+  const int channels = channels_of(format);
+  std::vector<std::uint8_t> data(static_cast<std::size_t>(w * h * channels));
+  for (std::size_t i = 0; i < data.size(); ++i)
+    data[i] = static_cast<std::uint8_t>((i * 37 + i / 5 * 11) % 256);
+  t.set_image(0, w, h, 1, data);
+  t.generate_mipmaps();
+  return t;
+}
+
+struct TextureCase {
+  const char* what;
+  TextureFormat format;
+  int width, height;
+  TextureFilter min, mag;
+  TextureWrap wrap_s, wrap_t;
+  TextureFunction function = TextureFunction::kModulate;
+  LodLog2 log2 = LodLog2::kPiecewiseLinear;
+  TextureTarget target = TextureTarget::k2d;
+};
+
+// The textured lane shader (derivatives across the chunks' quads, λ, levels, filters, wraps
+// and the texture function in lanes) against the reference, which shades fragment by fragment.
+TEST(LaneRaster, TexturedShaderMatchesTheReference) {
+  using F = TextureFilter;
+  using W = TextureWrap;
+  const TextureCase cases[] = {
+      {"trilinear, repeat", TextureFormat::kRgba8, 64, 64, F::kLinearMipmapLinear, F::kLinear,
+       W::kRepeat, W::kRepeat},
+      {"bilinear, mirrored, exact log2", TextureFormat::kRgba8, 32, 16, F::kLinear, F::kLinear,
+       W::kMirroredRepeat, W::kMirroredRepeat, TextureFunction::kDecal, LodLog2::kExact},
+      {"nearest, border", TextureFormat::kRgb8, 16, 32, F::kNearest, F::kNearest, W::kClampToBorder,
+       W::kClampToBorder, TextureFunction::kReplace},
+      {"linear-mipmap-nearest, not a power of two", TextureFormat::kL8, 37, 23,
+       F::kLinearMipmapNearest, F::kLinear, W::kRepeat, W::kMirroredRepeat,
+       TextureFunction::kBlend},
+      {"nearest-mipmap-linear, linear magnification (switch-over)", TextureFormat::kLa8, 40, 40,
+       F::kNearestMipmapLinear, F::kLinear, W::kClampToEdge, W::kRepeat, TextureFunction::kAdd},
+      {"nearest-mipmap-nearest, edge and border", TextureFormat::kRgba8, 8, 64,
+       F::kNearestMipmapNearest, F::kNearest, W::kClampToEdge, W::kClampToBorder},
+      {"1D (fragment by fragment)", TextureFormat::kRgba8, 64, 1, F::kLinearMipmapLinear,
+       F::kLinear, W::kRepeat, W::kRepeat, TextureFunction::kModulate, LodLog2::kExact,
+       TextureTarget::k1d},
+  };
+  VaryingLayout<5> layout;
+  layout.derivatives = true;
+  for (const TextureCase& c : cases) {
+    const Texture texture = make_texture(c.format, c.width, c.height, c.target);
+    TextureUnit unit;
+    unit.texture = &texture;
+    unit.sampler.min_filter = c.min;
+    unit.sampler.mag_filter = c.mag;
+    unit.sampler.wrap_s = c.wrap_s;
+    unit.sampler.wrap_t = c.wrap_t;
+    unit.sampler.border_color = {0.2f, 0.9f, 0.4f, 0.6f};
+    unit.sampler.lod_log2 = c.log2;
+    unit.function = c.function;
+    unit.env_color = {0.3f, 0.5f, 0.7f, 0.9f};
+    const TexturedColorShader shader(unit);
+    static_assert(LaneFragmentShader<TexturedColorShader, 5>);
+    expect_identical(RasterSetup{}, shader, c.what, &textured_vertex, layout);
+    RasterSetup blended;
+    blended.blend = true;
+    blended.scissor = ScissorRect{13, 7, 131, 77};
+    expect_identical(blended, shader, c.what, &textured_vertex, layout);
+  }
+}
+
+// The textured scene shows the texture.
+TEST(LaneRaster, TheTexturedSceneShowsTheTexture) {
+  const Texture texture = make_texture(TextureFormat::kRgba8, 64, 64);
+  TextureUnit unit;
+  unit.texture = &texture;
+  unit.sampler = *sampler_for_filtering("trilinear");
+  unit.function = TextureFunction::kReplace;
+  VaryingLayout<5> layout;
+  layout.derivatives = true;
+  const auto colours = [](const Framebuffer& fb) {
+    std::set<std::uint32_t> seen;
+    for (const Rgba8& p : fb.color().pixels())
+      seen.insert(std::uint32_t{p.r} | std::uint32_t{p.g} << 8 | std::uint32_t{p.b} << 16);
+    return seen.size();
+  };
+  const Framebuffer textured = render(scene(7), RasterSetup{}, Path::kLanes8, 0, &textured_vertex,
+                                      TexturedColorShader(unit), layout);
+  EXPECT_GT(colours(textured), 2000u);
+  // A texture of one texel replaces every colour by its own (and the background's).
+  const Texture one_texel = make_texture(TextureFormat::kRgba8, 1, 1);
+  unit.texture = &one_texel;
+  const Framebuffer constant = render(scene(7), RasterSetup{}, Path::kLanes8, 0, &textured_vertex,
+                                      TexturedColorShader(unit), layout);
+  EXPECT_EQ(colours(constant), 2u);
 }
 
 // The scene draws something under each setup (the comparisons above are not of empty images).

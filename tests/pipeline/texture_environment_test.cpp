@@ -1,5 +1,10 @@
-// The fixed-function texture functions, entry by entry against GL 1.5's tables 3.22 and 3.23.
+// The fixed-function texture functions, entry by entry against GL 1.5's tables 3.22 and 3.23;
+// texture units over lanes of fragments against the unit fragment by fragment.
 #include "facet/pipeline/texture_environment.hpp"
+
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -45,6 +50,94 @@ TEST(TextureEnvironment, LuminanceTexels) {
   EXPECT_EQ(apply(F::kModulate, TextureFormat::kLa8, lat), glm::vec4(0.25f, 0.125f, 0.5f, 0.25f));
   EXPECT_EQ(apply(F::kDecal, TextureFormat::kLa8, lat), kCf);  // undefined in GL: Cf
   EXPECT_EQ(apply(F::kBlend, TextureFormat::kL8, lt), glm::vec4(0.75f, 0.125f, 0.75f, 0.5f));
+}
+
+bool same_bits(float a, float b) {
+  std::uint32_t x, y;
+  std::memcpy(&x, &a, 4);
+  std::memcpy(&y, &b, 4);
+  return x == y;
+}
+
+// Every lane of LaneTextureUnit::apply is apply_texture_unit for that lane's fragment, bit for
+// bit: random coordinates (projective ones with q ≠ 1 too), derivatives from a thousandth of a
+// texel to hundreds, every filter, wrap and function, and lanes left out of `live`.
+template <typename V>
+void expect_lanes_match_the_unit() {
+  constexpr int kW = simd::kWidth<V>;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> coord(-2.5f, 2.5f), unit_interval(0, 1), scale(-12, 3);
+  Texture texture(TextureTarget::k2d, TextureFormat::kRgba8);
+  std::vector<std::uint8_t> data(32 * 16 * 4);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i * 73 % 256);
+  texture.set_image(0, 32, 16, 1, data);
+  texture.generate_mipmaps();
+  const TextureFilter filters[] = {TextureFilter::kNearest,
+                                   TextureFilter::kLinear,
+                                   TextureFilter::kNearestMipmapNearest,
+                                   TextureFilter::kLinearMipmapNearest,
+                                   TextureFilter::kNearestMipmapLinear,
+                                   TextureFilter::kLinearMipmapLinear};
+  const TextureWrap wraps[] = {TextureWrap::kRepeat, TextureWrap::kMirroredRepeat,
+                               TextureWrap::kClampToEdge, TextureWrap::kClampToBorder};
+  int checked = 0;
+  for (int round = 0; round < 400; ++round) {
+    TextureUnit unit;
+    unit.texture = &texture;
+    unit.sampler.min_filter = filters[round % 6];
+    unit.sampler.mag_filter = round % 4 < 2 ? TextureFilter::kLinear : TextureFilter::kNearest;
+    unit.sampler.wrap_s = wraps[round % 4];
+    unit.sampler.wrap_t = wraps[round / 4 % 4];
+    unit.sampler.border_color = {0.1f, 0.2f, 0.3f, 0.4f};
+    unit.sampler.lod_log2 = round % 3 == 0 ? LodLog2::kExact : LodLog2::kPiecewiseLinear;
+    unit.sampler.lod_bias = round % 5 == 0 ? 0.7f : 0.0f;
+    unit.function = static_cast<TextureFunction>(round % 5);
+    unit.env_color = {0.9f, 0.5f, 0.1f, 1};
+    const LaneTextureUnit lanes(unit);
+    std::array<V, 4> strq{}, ddx{}, ddy{};
+    ColorLanes<V> cf{};
+    const bool projective = round % 2 == 1;
+    for (int i = 0; i < kW; ++i) {
+      const float step = std::exp2(scale(rng)) / 8;
+      for (std::size_t k = 0; k < 3; ++k) {
+        strq[k][i] = coord(rng);
+        ddx[k][i] = step * coord(rng);
+        ddy[k][i] = step * coord(rng);
+      }
+      strq[3][i] = projective ? 0.5f + 2 * unit_interval(rng) : 1.0f;
+      ddx[3][i] = projective ? 0.01f * coord(rng) : 0.0f;
+      ddy[3][i] = projective ? 0.01f * coord(rng) : 0.0f;
+      cf.r[i] = unit_interval(rng);
+      cf.g[i] = unit_interval(rng);
+      cf.b[i] = unit_interval(rng);
+      cf.a[i] = unit_interval(rng);
+    }
+    const unsigned live = round % 7 == 0 ? 0x5u : (1u << kW) - 1;
+    const ColorLanes<V> out = lanes.apply(cf, strq, ddx, ddy, live);
+    for (int i = 0; i < kW; ++i) {
+      if (!((live >> i) & 1)) continue;
+      const auto at = [i](const std::array<V, 4>& v) {
+        return glm::vec4(v[0][i], v[1][i], v[2][i], v[3][i]);
+      };
+      const glm::vec4 expected = apply_texture_unit(unit, {cf.r[i], cf.g[i], cf.b[i], cf.a[i]},
+                                                    at(strq), at(ddx), at(ddy));
+      const bool same = same_bits(out.r[i], expected.r) && same_bits(out.g[i], expected.g) &&
+                        same_bits(out.b[i], expected.b) && same_bits(out.a[i], expected.a);
+      EXPECT_TRUE(same) << "round " << round << " lane " << i << ": " << out.r[i] << " " << out.g[i]
+                        << " " << out.b[i] << " " << out.a[i] << " vs " << expected.r << " "
+                        << expected.g << " " << expected.b << " " << expected.a;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 300 * kW);
+}
+
+TEST(LaneTextureUnit, FourLanesMatchTheUnit) {
+  expect_lanes_match_the_unit<simd::F4>();
+}
+
+TEST(LaneTextureUnit, EightLanesMatchTheUnit) {
+  expect_lanes_match_the_unit<simd::F8>();
 }
 
 }  // namespace

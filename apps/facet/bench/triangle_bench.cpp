@@ -9,6 +9,7 @@
 #include "facet/pipeline/color_shader.hpp"
 #include "facet/pipeline/renderer.hpp"
 #include "facet/pipeline/texture_environment.hpp"
+#include "facet/pipeline/textured_color_shader.hpp"
 #include "facet/shading/lit_shaders.hpp"
 
 namespace facet::bench {
@@ -100,14 +101,7 @@ TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int 
             out.varyings = {v.color.r, v.color.g, v.color.b, v.st.s, v.st.t};
             return out;
           },
-          [&unit](const pipeline::Fragment<5>& f, glm::vec4& color) {
-            const auto& a = f.varyings;
-            color = pipeline::apply_texture_unit(unit, {a[0], a[1], a[2], 1}, {a[3], a[4], 0, 1},
-                                                 {f.ddx[3], f.ddx[4], 0, 0},
-                                                 {f.ddy[3], f.ddy[4], 0, 0});
-            return true;
-          },
-          textured_layout);
+          pipeline::TexturedColorShader(unit), textured_layout);
       return;
     }
     renderer.draw(

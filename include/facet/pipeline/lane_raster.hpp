@@ -8,8 +8,9 @@
 // computes them (the float of the integer edge value times 1/area), and the depth test. The
 // lanes that pass then go to one of three consumers, chosen by what the shader offers:
 //
-//   - a lane shader (LaneFragmentShader, without derivatives): varyings interpolated, shaded and
-//     written in lanes, the colour converted to 8 bits in lanes;
+//   - a lane shader (LaneFragmentShader): varyings interpolated, shaded and written in lanes,
+//     the colour converted to 8 bits in lanes; with derivatives, the varyings are interpolated
+//     on both rows of the chunk's 2×2 quads as well and differenced across them;
 //   - a batch shader (BatchFragmentShader): the passing fragments gathered into batches;
 //   - any other shader: fragment by fragment, as the scalar rasterizer does.
 //
@@ -25,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "facet/core/lanes.hpp"
 #include "facet/pipeline/fragment_operations.hpp"
@@ -132,6 +134,38 @@ struct Batches<N, true> {
   int pending = 0;
 };
 
+// varyings_at in every lane: the varyings at barycentrics (λ1, λ2), smooth ones divided back by
+// the interpolated 1/w, which is returned.
+template <int N, typename V>
+FACET_LANE_INLINE V varyings_lanes(const TriangleSetup<N>& t, V l1, V l2,
+                                   std::type_identity_t<std::array<V, N>>& out) noexcept {
+  const V q = t.inv_w.f0 + l1 * t.inv_w.d1 + l2 * t.inv_w.d2;
+  const V w = 1.0f / q;
+  for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
+    const Plane& p = t.varyings[u];
+    const V v = p.f0 + l1 * p.d1 + l2 * p.d2;
+    out[u] = t.perspective[u] ? v * w : v;
+  }
+  return q;
+}
+
+// Each lane's 2×2-quad partner in the left column (lanes 0, 0, 2, 2, …) and in the right one
+// (1, 1, 3, 3, …).
+template <typename V>
+FACET_LANE_INLINE V quad_left(V v) noexcept {
+  if constexpr (simd::kWidth<V> == 8)
+    return __builtin_shufflevector(v, v, 0, 0, 2, 2, 4, 4, 6, 6);
+  else
+    return __builtin_shufflevector(v, v, 0, 0, 2, 2);
+}
+template <typename V>
+FACET_LANE_INLINE V quad_right(V v) noexcept {
+  if constexpr (simd::kWidth<V> == 8)
+    return __builtin_shufflevector(v, v, 1, 1, 3, 3, 5, 5, 7, 7);
+  else
+    return __builtin_shufflevector(v, v, 1, 1, 3, 3);
+}
+
 template <typename T>
 FACET_LANE_INLINE T load_lanes(const void* p) noexcept {
   T v;
@@ -161,8 +195,11 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   // some 4,000 pixels² in area), in 32-bit integer lanes; elsewhere in doubles, then rounded to
   // float, which keeps E's sign and zero: float(E) ≥ 0 for bias 0, float(E) ≥ ½ for bias −1.
   // Either way float(E) is what the scalar int64 → float conversion gives.
+  // With derivatives, a lane shader also needs the edges on the other row of each pixel's quad.
+  const bool quads = kLaneShader && t.derivatives;
   const int cx_first = r.x0 - r.x0 % kW;  // r.x0 ≥ 0
-  const bool narrow = detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW, r.y0, r.y1);
+  const bool narrow =
+      detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW, r.y0 - quads, r.y1 + quads);
   // Rows of a triangle more than two chunks wide are bounded by the edges' crossings.
   const bool wide = r.x1 - r.x0 > 2 * kW;
   const H half_lanes = simd::lane_index<H>();
@@ -256,10 +293,18 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         e_row[k] = static_cast<double>(e_start[k]);
         e_row32[k] = narrow ? static_cast<std::int32_t>(e_start[k]) : 0;
       }
+      // The quad's other row: y + 1 from an even row, y − 1 from an odd one.
+      const std::int64_t other = (y & 1) == 0 ? 1 : -1;
+      double other_step[3]{};
+      std::int32_t other32[3]{};
+      for (int k = 0; quads && k < 3; ++k) {
+        other_step[k] = static_cast<double>(other * row_step[k]);
+        other32[k] = narrow ? static_cast<std::int32_t>(other * row_step[k]) : 0;
+      }
       const std::size_t row = static_cast<std::size_t>(y) * planes.width;
       for (int cx = cx0; cx < hi; cx += kW) {
         const I x = cx + lane_i;
-        V e1{}, e2{};
+        V e1{}, e2{}, o1{}, o2{};  // o: edges 1 and 2 on the quad's other row
         I cover{};
         if (narrow) {
           const I E0 = e_row32[0] + steps32[0], E1 = e_row32[1] + steps32[1],
@@ -268,10 +313,18 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
           cover = (E0 > above32[0]) & (E1 > above32[1]) & (E2 > above32[2]);
           e1 = simd::detail::to_float(E1);
           e2 = simd::detail::to_float(E2);
+          if (quads) {
+            o1 = simd::detail::to_float(E1 + other32[1]);
+            o2 = simd::detail::to_float(E2 + other32[2]);
+          }
         } else {
           const V e0 = detail::edge_lanes<V>(e_row[0], steps_lo[0], steps_hi[0]);
           e1 = detail::edge_lanes<V>(e_row[1], steps_lo[1], steps_hi[1]);
           e2 = detail::edge_lanes<V>(e_row[2], steps_lo[2], steps_hi[2]);
+          if (quads) {
+            o1 = detail::edge_lanes<V>(e_row[1] + other_step[1], steps_lo[1], steps_hi[1]);
+            o2 = detail::edge_lanes<V>(e_row[2] + other_step[2], steps_lo[2], steps_hi[2]);
+          }
           for (int k = 0; k < 3; ++k) e_row[k] += chunk_step[k];
           cover = (e0 >= threshold[0]) & (e1 >= threshold[1]) & (e2 >= threshold[2]);
         }
@@ -282,7 +335,9 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         const V z = t.z.f0 + l1 * t.z.d1 + l2 * t.z.d2 + t.depth_offset;
         V stored = z;
         if (planes.d24) {
-          for (int i = 0; i < kW; ++i) stored[i] = store_depth(true, z[i]);
+          for (int i = 0; i < kW; ++i) {
+            if (cover[i]) stored[i] = store_depth(true, z[i]);
+          }
         }
         const std::size_t pixel = row + static_cast<std::size_t>(cx);
         const bool full = cx >= owned.x0 && cx + kW <= owned.x1;
@@ -300,20 +355,31 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         unsigned bits = simd::lane_bits(pass);
         if (bits == 0) continue;
 
-        if (kLaneShader && !t.derivatives) {
-          if constexpr (kLaneShader) {
+        if constexpr (kLaneShader) {
+          {
             FragmentLanes<N, V> f{};
             f.front_facing = t.front_facing;
+            f.live = bits;
             f.x = simd::detail::to_float(x) + 0.5f;
             f.y = V{} + (static_cast<float>(y) + 0.5f);
             f.z = z;
-            const V q = t.inv_w.f0 + l1 * t.inv_w.d1 + l2 * t.inv_w.d2;
-            const V w = 1.0f / q;
-            f.inv_w = q;
-            for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
-              const Plane& p = t.varyings[u];
-              const V v = p.f0 + l1 * p.d1 + l2 * p.d2;
-              f.varyings[u] = t.perspective[u] ? v * w : v;
+            if (quads) {
+              // interpolate's derivatives: the varyings on the quad's rows (even row a, odd
+              // row b), differenced across the quad's columns and rows.
+              const V m1 = o1 * t.inv_area, m2 = o2 * t.inv_area;
+              const bool even = other > 0;
+              std::array<V, N> a{}, b{};
+              const V qa = detail::varyings_lanes(t, even ? l1 : m1, even ? l2 : m2, a);
+              const V qb = detail::varyings_lanes(t, even ? m1 : l1, even ? m2 : l2, b);
+              f.inv_w = even ? qa : qb;
+              f.varyings = even ? a : b;
+              for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
+                const V left = detail::quad_left(a[u]);
+                f.ddx[u] = detail::quad_right(a[u]) - left;
+                f.ddy[u] = detail::quad_left(b[u]) - left;
+              }
+            } else {
+              f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
             }
             ColorLanes<V> c{};
             shader.shade_lanes(f, c);

@@ -112,11 +112,16 @@ concept BatchFragmentShader = requires(const FS& fs, const Fragment<N>* f, glm::
 // The fragments at consecutive pixels of one row of a triangle, one per lane of V (simd::F4 or
 // simd::F8): gl_FragCoord and the varyings, lane by lane. Lanes outside the triangle or failing
 // the depth test carry values too (the plane equations' values there, possibly infinite); their
-// colours are not written.
+// colours are not written, and `live` says which they are not (bit i for lane i), for shaders
+// whose work goes lane by lane. The lanes start at an even column, so lanes 2j and 2j + 1 are
+// the two columns of a 2×2 quad; with the layout's derivatives on, ddx and ddy are each lane's
+// Fragment::ddx and ddy.
 template <int N, typename V>
 struct FragmentLanes {
   V x, y, z, inv_w;  // gl_FragCoord
   std::array<V, N> varyings;
+  std::array<V, N> ddx, ddy;  // with derivatives on
+  unsigned live = 0;
   bool front_facing = true;
 };
 
@@ -129,7 +134,7 @@ struct ColorLanes {
 //
 //   template <typename V> void shade_lanes(const FragmentLanes<N, V>& f, ColorLanes<V>& c) const;
 //
-// for V = simd::F4 and simd::F8, discarding none and without derivatives; the single-sampled
+// for V = simd::F4 and simd::F8, discarding none; the single-sampled
 // rasterizer then interpolates, shades and writes whole lanes at once. As with batches, its
 // results must equal operator()'s for each fragment alone: the same IEEE operations in every lane
 // (simd's helpers have scalar overloads for exactly that).

@@ -14,6 +14,7 @@
 // Cc is the unit's environment colour. DECAL is undefined for L and LA; Facet passes Cf through.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -23,6 +24,8 @@
 #include <glm/vec4.hpp>
 
 #include "facet/pipeline/sampler.hpp"
+#include "facet/pipeline/sampler_lanes.hpp"
+#include "facet/pipeline/shader.hpp"
 #include "facet/pipeline/texture.hpp"
 
 namespace facet::pipeline {
@@ -55,5 +58,105 @@ inline glm::vec4 apply_texture_unit(const TextureUnit& unit, glm::vec4 cf, glm::
   return apply_texture_function(unit.function, unit.texture->format(), cf,
                                 unit_texel(unit, strq, ddx, ddy), unit.env_color);
 }
+
+// The same in lanes (lane shaders, shader.hpp): each lane takes apply_texture_function's
+// operations on its own fragment.
+template <typename V>
+FACET_LANE_INLINE ColorLanes<V> apply_texture_function(TextureFunction function,
+                                                       TextureFormat format,
+                                                       const ColorLanes<V>& cf,
+                                                       const ColorLanes<V>& ct,
+                                                       glm::vec4 cc = {0, 0, 0, 0}) noexcept {
+  const bool luminance = format == TextureFormat::kL8 || format == TextureFormat::kLa8;
+  const bool has_alpha = format != TextureFormat::kL8 && format != TextureFormat::kRgb8;
+  const V product_alpha = has_alpha ? cf.a * ct.a : cf.a;
+  switch (function) {
+    case TextureFunction::kReplace:
+      return {ct.r, ct.g, ct.b, has_alpha ? ct.a : cf.a};
+    case TextureFunction::kModulate:
+      return {cf.r * ct.r, cf.g * ct.g, cf.b * ct.b, product_alpha};
+    case TextureFunction::kDecal: {
+      if (luminance) return cf;
+      if (!has_alpha) return {ct.r, ct.g, ct.b, cf.a};
+      const V keep = 1.0f - ct.a;  // glm::mix(f, t, a) = f·(1 − a) + t·a
+      return {cf.r * keep + ct.r * ct.a, cf.g * keep + ct.g * ct.a, cf.b * keep + ct.b * ct.a,
+              cf.a};
+    }
+    case TextureFunction::kBlend:
+      return {cf.r * (1.0f - ct.r) + cc.r * ct.r, cf.g * (1.0f - ct.g) + cc.g * ct.g,
+              cf.b * (1.0f - ct.b) + cc.b * ct.b, product_alpha};
+    case TextureFunction::kAdd: {
+      const V one = V{} + 1.0f, r = cf.r + ct.r, g = cf.g + ct.g, b = cf.b + ct.b;
+      return {simd::select(one < r, one, r), simd::select(one < g, one, g),
+              simd::select(one < b, one, b), product_alpha};  // glm::min(f + t, 1)
+    }
+  }
+  return cf;
+}
+
+// A texture unit for lane shaders: unit_texel and apply_texture_unit over lanes of fragments,
+// each lane's result the one the unit gives that fragment alone. 2D textures sample in lanes
+// (LaneSampler); the others fragment by fragment through unit_texel.
+class LaneTextureUnit {
+ public:
+  // The unit's texture must outlive this.
+  explicit LaneTextureUnit(const TextureUnit& unit) : unit_(unit) {
+    if (LaneSampler::accepts(*unit.texture, unit.sampler))
+      lanes_.emplace(*unit.texture, unit.sampler);
+  }
+
+  const TextureUnit& unit() const noexcept { return unit_; }
+
+  // unit_texel for the lanes whose bit is set in `live` (the others are 0).
+  template <typename V>
+  FACET_LANE_INLINE ColorLanes<V> texel(const std::array<V, 4>& strq, const std::array<V, 4>& ddx,
+                                        const std::array<V, 4>& ddy, unsigned live) const noexcept {
+    constexpr int kW = simd::kWidth<V>;
+    if (!lanes_) {
+      std::array<simd::F4, kW> texels{};
+      for (; live != 0; live &= live - 1) {
+        const int i = __builtin_ctz(live);
+        const auto at = [i](const std::array<V, 4>& v) {
+          return glm::vec4(v[0][i], v[1][i], v[2][i], v[3][i]);
+        };
+        texels[static_cast<std::size_t>(i)] =
+            detail::lanes_of(unit_texel(unit_, at(strq), at(ddx), at(ddy)));
+      }
+      return detail::transpose_texels<V>(texels);
+    }
+    // unit_texel's projective division: the coordinates at the fragment and at its quad
+    // neighbours, divided where some q is not 1, their differences the derivatives.
+    std::array<V, 3> p{}, dx{}, dy{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      p[k] = strq[k];
+      dx[k] = (strq[k] + ddx[k]) - p[k];
+      dy[k] = (strq[k] + ddy[k]) - p[k];
+    }
+    const V qx = strq[3] + ddx[3], qy = strq[3] + ddy[3];
+    const auto divide = (strq[3] != 1.0f) | (qx != 1.0f) | (qy != 1.0f);
+    if (simd::lane_bits(divide) & live) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        const V pk = p[k] / strq[3];
+        dx[k] = simd::select(divide, (strq[k] + ddx[k]) / qx - pk, dx[k]);
+        dy[k] = simd::select(divide, (strq[k] + ddy[k]) / qy - pk, dy[k]);
+        p[k] = simd::select(divide, pk, p[k]);
+      }
+    }
+    return lanes_->grad(p[0], p[1], dx, dy, live);
+  }
+
+  // apply_texture_unit in lanes.
+  template <typename V>
+  FACET_LANE_INLINE ColorLanes<V> apply(const ColorLanes<V>& cf, const std::array<V, 4>& strq,
+                                        const std::array<V, 4>& ddx, const std::array<V, 4>& ddy,
+                                        unsigned live) const noexcept {
+    return apply_texture_function(unit_.function, unit_.texture->format(), cf,
+                                  texel(strq, ddx, ddy, live), unit_.env_color);
+  }
+
+ private:
+  TextureUnit unit_;
+  std::optional<LaneSampler> lanes_;
+};
 
 }  // namespace facet::pipeline
