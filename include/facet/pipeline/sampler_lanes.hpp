@@ -70,10 +70,10 @@ class LaneSampler {
     width_ = static_cast<float>(std::max(1, texture.width() >> query_base));
     height_ = static_cast<float>(std::max(1, texture.height() >> query_base));
     const auto power_of_two = [](int n) { return (n & (n - 1)) == 0; };
+    width0_ = texture.width();
+    height0_ = texture.height();
     for (int l = 0; l < count && l < kLevels; ++l) {
       const TextureLevel& level = texture.level(l);
-      widths_[static_cast<std::size_t>(l)] = level.width;
-      heights_[static_cast<std::size_t>(l)] = level.height;
       texels_[static_cast<std::size_t>(l)] = level.texels.data();
       power_of_two_ = power_of_two_ && power_of_two(level.width) && power_of_two(level.height);
     }
@@ -98,21 +98,14 @@ class LaneSampler {
     const V rho2 = simd::select(lx < ly, ly, lx);
     constexpr int kW = simd::kWidth<V>;
     using I = simd::Mask<V>;
-    // texture_lod's choice of levels, lane by lane.
+    // λ and texture_lod's choice of levels.
+    const V lambda = lod_lanes(rho2, bias, live);
     I first{}, second{};
     V weight{};
-    unsigned linear = 0, blended = 0;
-    for (unsigned m = live; m != 0; m &= m - 1) {
-      const int i = __builtin_ctz(m);
-      const float lambda = detail::lod_from_rho2(sampler_, rho2[i], bias);
-      const detail::LevelChoice c =
-          detail::choose_levels(sampler_, base_, last_, switch_over_, lambda);
-      first[i] = c.first;
-      second[i] = c.second;
-      weight[i] = c.weight;
-      linear |= c.linear ? 1u << i : 0u;
-      blended |= c.weight != 0 ? 1u << i : 0u;
-    }
+    I linear_lanes{};
+    choose_lanes(lambda, first, second, weight, linear_lanes);
+    const unsigned linear = simd::lane_bits(linear_lanes) & live;
+    unsigned blended = simd::lane_bits(weight != 0.0f) & live;
     std::array<simd::F4, kW> texels{};
     if (linear != 0 && linear != live) {
       // Lanes magnified and minified by different filters: one at a time.
@@ -148,12 +141,11 @@ class LaneSampler {
   FACET_LANE_INLINE void fetch(const simd::Mask<V>& level, V s, V t, bool linear, unsigned live,
                                std::array<simd::F4, simd::kWidth<V>>& out) const noexcept {
     using I = simd::Mask<V>;
-    constexpr int kW = simd::kWidth<V>;
-    I w{}, h{};
-    for (int i = 0; i < kW; ++i) {
-      w[i] = widths_[static_cast<std::size_t>(level[i])];
-      h[i] = heights_[static_cast<std::size_t>(level[i])];
-    }
+    // A level's sides are the base image's halved per level, down to 1 (Texture keeps GL's
+    // chain).
+    const I one = I{} + 1;
+    const I w0 = (I{} + width0_) >> level, h0 = (I{} + height0_) >> level;
+    const I w = w0 < one ? one : w0, h = h0 < one ? one : h0;
     const V u = s * simd::detail::to_float(w), v = t * simd::detail::to_float(h);
     if (!linear) {
       const I i = wrap_lanes(floor_index(u), w, sampler_.wrap_s);
@@ -187,6 +179,88 @@ class LaneSampler {
   simd::F4 texel(int level, int index, int outside) const noexcept {
     if (border_mode_ && outside) return border_;
     return detail::lanes_of(texels_[static_cast<std::size_t>(level)][index]);
+  }
+
+  // detail::lod_from_rho2 in lanes (std::log2, and the piecewise-linear log2 of values without
+  // an exponent to read, lane by lane).
+  template <typename V>
+  FACET_LANE_INLINE V lod_lanes(V rho2, float bias, unsigned live) const noexcept {
+    using I = simd::Mask<V>;
+    V log2{};
+    if (sampler_.lod_log2 == LodLog2::kExact) {
+      for (unsigned m = live; m != 0; m &= m - 1) {
+        const int i = __builtin_ctz(m);
+        log2[i] = std::log2(rho2[i]);
+      }
+    } else {
+      const I bits = simd::detail::bits(rho2);
+      const I exponent = (bits >> 23) & 0xff;
+      const V mantissa = simd::detail::from_bits((bits & 0x007fffff) | 0x3f800000);
+      log2 = simd::detail::to_float(exponent - 127) + (mantissa - 1.0f);
+      // Zero, subnormal, infinite, NaN or negative: not a positive normal float.
+      unsigned odd = simd::lane_bits((exponent == 0) | (exponent == 0xff) | (bits < 0)) & live;
+      for (; odd != 0; odd &= odd - 1) {
+        const int i = __builtin_ctz(odd);
+        log2[i] = detail::piecewise_linear_log2(rho2[i]);
+      }
+    }
+    const V log2_rho = 0.5f * log2;
+    const float total_bias = std::clamp(sampler_.lod_bias + bias, -kMaxLodBias, kMaxLodBias);
+    const V lambda = log2_rho + total_bias;
+    const V lo = V{} + sampler_.min_lod, hi = V{} + sampler_.max_lod;
+    const V clamped = simd::select(lambda < lo, lo, simd::select(hi < lambda, hi, lambda));
+    return simd::select(lambda != lambda, lo, clamped);  // NaN: the min LOD
+  }
+
+  // detail::choose_levels in lanes.
+  template <typename V>
+  FACET_LANE_INLINE void choose_lanes(V lambda, simd::Mask<V>& first, simd::Mask<V>& second,
+                                      V& weight, simd::Mask<V>& linear) const noexcept {
+    using I = simd::Mask<V>;
+    const I base = I{} + base_, last = I{} + last_;
+    const I magnified = !(lambda > switch_over_);
+    const I all = I{} - 1;
+    const TextureFilter min = sampler_.min_filter;
+    const bool mag_linear = sampler_.mag_filter == TextureFilter::kLinear;
+    const V limit = V{} + static_cast<float>(last_ - base_ + 1);
+    lambda = simd::select(limit < lambda, limit, lambda);  // std::min(λ, q − base + 1)
+    bool min_linear = false;
+    first = base;
+    second = base;
+    weight = V{};
+    switch (min) {
+      case TextureFilter::kNearest:
+      case TextureFilter::kLinear:
+        min_linear = min == TextureFilter::kLinear;
+        break;
+      case TextureFilter::kNearestMipmapNearest:
+      case TextureFilter::kLinearMipmapNearest: {
+        min_linear = min == TextureFilter::kLinearMipmapNearest;
+        // ⌈λ + ½⌉ (λ + ½ > ½ here): the truncation, one more where it was below.
+        const V x = lambda + 0.5f;
+        const I t = simd::detail::truncate(x);
+        const I up = t - (simd::detail::to_float(t) < x);
+        const I d = lambda <= 0.5f ? base : base + up - 1;
+        first = last < d ? last : d;  // std::min(d, q)
+        break;
+      }
+      case TextureFilter::kNearestMipmapLinear:
+      case TextureFilter::kLinearMipmapLinear: {
+        min_linear = min == TextureFilter::kLinearMipmapLinear;
+        const I past = lambda >= static_cast<float>(last_ - base_);
+        // ⌊λ⌋ (λ > c ≥ 0 here, so the truncation).
+        const V whole = simd::detail::to_float(simd::detail::truncate(lambda));
+        const I d1 = base + simd::detail::truncate(whole);
+        first = past ? last : d1;
+        second = past ? last : d1 + 1;
+        weight = simd::select(past, V{}, lambda - whole);
+        break;
+      }
+    }
+    first = magnified ? base : first;
+    second = magnified ? base : second;
+    weight = simd::select(magnified, V{}, weight);
+    linear = magnified ? (mag_linear ? all : I{}) : (min_linear ? all : I{});
   }
 
   // detail::floor_index in lanes: floor(clamp(u, ±2³⁰)) as integers (truncation, then one less
@@ -242,7 +316,7 @@ class LaneSampler {
   float switch_over_ = 0;
   float width_ = 1, height_ = 1;
   simd::F4 border_{};
-  std::array<int, kLevels> widths_{}, heights_{};
+  int width0_ = 1, height0_ = 1;  // level 0's sides
   std::array<const glm::vec4*, kLevels> texels_{};
   bool power_of_two_ = true, border_mode_ = false;
 };
