@@ -1,15 +1,17 @@
 // Sampling a 2D texture for lanes of fragments (simd::F4 or simd::F8 at once): a lane shader's
 // counterpart of texture_grad (sampler.hpp).
 //
-// The derivatives' scaling and ρ² are lane arithmetic; λ, the choice of levels and the fetch
-// with its bilinear blends run per lane through the very functions the fragment-at-a-time
-// sampler calls (sampler.hpp's detail), so every lane's texel is the one texture_grad returns for
-// that fragment, bit for bit. The sampler is prepared once per draw: the levels it may read, the
-// border colour in the texture's format, the switch-over point.
+// ρ², λ (with the piecewise-linear log2), the choice of levels, the texel coordinates, their
+// floors, fractions and wraps are lane arithmetic that mirrors sampler.hpp's detail functions
+// operation for operation; the texel loads and the bilinear blends go lane by lane (four floats
+// at once), and whatever is rare (exact log2, a filter that differs between lanes, sides that
+// are not powers of two under REPEAT) through those functions themselves. So every lane's texel
+// is the one texture_grad returns for that fragment, bit for bit (tests/pipeline/
+// texture_environment_test.cpp, lane_raster_test.cpp). The sampler is prepared once per draw:
+// the levels it may read, the border colour in the texture's format, the switch-over point.
 #pragma once
 
 #include <array>
-#include <vector>
 
 #include <glm/vec4.hpp>
 
