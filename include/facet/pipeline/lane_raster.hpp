@@ -149,21 +149,15 @@ FACET_LANE_INLINE V varyings_lanes(const TriangleSetup<N>& t, V l1, V l2,
   return q;
 }
 
-// Each lane's 2×2-quad partner in the left column (lanes 0, 0, 2, 2, …) and in the right one
-// (1, 1, 3, 3, …).
-template <typename V>
-FACET_LANE_INLINE V quad_left(V v) noexcept {
+// Each lane's 2×2-quad partner in the quad's left column (lanes 0, 0, 2, 2, …) or, with kRight,
+// in its right one (1, 1, 3, 3, …).
+template <bool kRight, typename V>
+FACET_LANE_INLINE V quad_column(V v) noexcept {
+  constexpr int c = kRight ? 1 : 0;
   if constexpr (simd::kWidth<V> == 8)
-    return __builtin_shufflevector(v, v, 0, 0, 2, 2, 4, 4, 6, 6);
+    return __builtin_shufflevector(v, v, c, c, 2 + c, 2 + c, 4 + c, 4 + c, 6 + c, 6 + c);
   else
-    return __builtin_shufflevector(v, v, 0, 0, 2, 2);
-}
-template <typename V>
-FACET_LANE_INLINE V quad_right(V v) noexcept {
-  if constexpr (simd::kWidth<V> == 8)
-    return __builtin_shufflevector(v, v, 1, 1, 3, 3, 5, 5, 7, 7);
-  else
-    return __builtin_shufflevector(v, v, 1, 1, 3, 3);
+    return __builtin_shufflevector(v, v, c, c, 2 + c, 2 + c);
 }
 
 template <typename T>
@@ -374,9 +368,9 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
               f.inv_w = even ? qa : qb;
               f.varyings = even ? a : b;
               for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
-                const V left = detail::quad_left(a[u]);
-                f.ddx[u] = detail::quad_right(a[u]) - left;
-                f.ddy[u] = detail::quad_left(b[u]) - left;
+                const V left = detail::quad_column<false>(a[u]);
+                f.ddx[u] = detail::quad_column<true>(a[u]) - left;
+                f.ddy[u] = detail::quad_column<false>(b[u]) - left;
               }
             } else {
               f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);

@@ -107,26 +107,19 @@ class LaneSampler {
     I linear_lanes{};
     choose_lanes(lambda, first, second, weight, linear_lanes);
     const unsigned linear = simd::lane_bits(linear_lanes) & live;
-    unsigned blended = simd::lane_bits(weight != 0.0f) & live;
-    std::array<simd::F4, kW> texels{};
-    if (linear != 0 && linear != live) {
-      // Lanes magnified and minified by different filters: one at a time.
-      for (unsigned m = live; m != 0; m &= m - 1) {
-        const int i = __builtin_ctz(m);
-        const auto k = static_cast<std::size_t>(i);
-        const simd::F4 t1 = at(first[i], s[i], t[i], (linear >> i) & 1);
-        texels[k] = weight[i] == 0
-                        ? t1
-                        : detail::lerp(t1, at(second[i], s[i], t[i], (linear >> i) & 1), weight[i]);
-      }
-      return detail::transpose_texels<V>(texels);
-    }
-    fetch<V>(first, s, t, linear != 0, live, texels);
-    if (blended != 0) {
-      std::array<simd::F4, kW> next{};
-      fetch<V>(second, s, t, linear != 0, blended, next);
-      for (; blended != 0; blended &= blended - 1) {
-        const auto i = static_cast<std::size_t>(__builtin_ctz(blended));
+    const unsigned blended = simd::lane_bits(weight != 0.0f) & live;
+    std::array<simd::F4, kW> texels{}, next{};
+    // Lanes magnified and minified by different filters (a switch-over inside the chunk) take
+    // two passes, one per filter.
+    for (const bool filter_linear : {false, true}) {
+      const unsigned lanes = filter_linear ? linear : live & ~linear;
+      if (lanes == 0) continue;
+      fetch<V>(first, s, t, filter_linear, lanes, texels);
+      unsigned both = blended & lanes;
+      if (both == 0) continue;
+      fetch<V>(second, s, t, filter_linear, both, next);
+      for (; both != 0; both &= both - 1) {
+        const auto i = static_cast<std::size_t>(__builtin_ctz(both));
         texels[i] = detail::lerp(texels[i], next[i], weight[static_cast<int>(i)]);
       }
     }
@@ -305,11 +298,6 @@ class LaneSampler {
     for (int k = 0; k < static_cast<int>(sizeof(I) / sizeof(i[0])); ++k)
       i[k] = detail::wrap(i[k], n[k], mode);
     return i;
-  }
-
-  simd::F4 at(int level, float s, float t, bool linear) const noexcept {
-    return detail::sample_2d(texture_->level(level), sampler_.wrap_s, sampler_.wrap_t, s, t, linear,
-                             border_);
   }
 
   const Texture* texture_;
