@@ -121,6 +121,7 @@ facet_add_test(facet_pipeline_tests
     pipeline/osmesa_parity_test.cpp
     pipeline/pipeline_golden_test.cpp
     pipeline/primitive_assembly_test.cpp
+    pipeline/depth_bounds_test.cpp
     pipeline/lane_raster_test.cpp
     pipeline/renderer_test.cpp
     pipeline/sampler_test.cpp

@@ -19,6 +19,10 @@
 // width and to the reference rasterizer's. A chunk reads and writes the buffers with vector
 // loads and stores only when all its pixels lie inside `owned` (the tile the calling thread
 // draws), so no thread touches another's pixels.
+//
+// With the tile's DepthBounds, a LESS or LEQUAL depth test first asks, once per triangle and
+// 8×8 block, whether the block's stored depths leave any of the triangle's pixels there a chance
+// (depth_bounds.hpp); the chunks of a block that leaves none are skipped.
 #pragma once
 
 #include <algorithm>
@@ -29,6 +33,7 @@
 #include <type_traits>
 
 #include "facet/core/lanes.hpp"
+#include "facet/pipeline/depth_bounds.hpp"
 #include "facet/pipeline/fragment_operations.hpp"
 #include "facet/pipeline/triangle_setup.hpp"
 
@@ -177,7 +182,7 @@ template <typename V, CompareFunc kFunc, int N, typename FragmentShader, bool kS
 FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const PixelRect& r,
                                                 const PixelRect& owned, const RenderState& state,
                                                 const FramebufferPlanes& planes,
-                                                FragmentShader& shader) {
+                                                FragmentShader& shader, DepthBounds* bounds) {
   using I = simd::Mask<V>;
   using H = typename detail::LaneTypes<V>::HalfDouble;
   constexpr int kW = simd::kWidth<V>;
@@ -247,6 +252,40 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   frag.front_facing = t.front_facing;
 
   if constexpr (kFunc == CompareFunc::kNever) return;
+  // Coarse depth culling: blocks asked about (`asked`) and found to hold nothing that can pass
+  // (`culled`), by DepthBounds::block.
+  // Triangles whose box in the tile is smaller than two blocks test their few chunks faster than
+  // they could ask about blocks (a block's bound is recomputed after each triangle that wrote
+  // there, some 170 instructions). Measured with callgrind on `facet bench triangles`: culling
+  // from two blocks up costs 10-pixel triangles nothing and 50-pixel ones 5% against culling
+  // all; from eight blocks up, 25%.
+  constexpr bool kCull = kFunc == CompareFunc::kLess || kFunc == CompareFunc::kLessEqual;
+  constexpr int kCullArea = 2 * DepthBounds::kBlock * DepthBounds::kBlock;
+  const bool cull = kCull && bounds != nullptr && (r.x1 - r.x0) * (r.y1 - r.y0) >= kCullArea;
+  const TriangleDepthFloor<N> depth_floor =
+      cull ? TriangleDepthFloor<N>(t, planes.d24) : TriangleDepthFloor<N>();
+  // The blocks written: each one as it is, where culling asks; else the whole box's.
+  if (bounds != nullptr && write_depth && !cull) bounds->wrote(r);
+  std::uint64_t asked = 0, culled = 0;
+  const auto culls_block = [&](int block) {
+    const std::uint64_t bit = std::uint64_t{1} << block;
+    if ((asked & bit) == 0) {
+      asked |= bit;
+      const float held_max = bounds->bound(block, depth, planes.width);
+      if (depth_floor.template culls<kFunc>(bounds->block_x(block), bounds->block_y(block),
+                                            held_max))
+        culled |= bit;
+    }
+    return (culled & bit) != 0;
+  };
+  // Whether every block of the 8-row band from row y on rules the triangle out.
+  const auto culls_band = [&](int y) {
+    constexpr int kBlock = DepthBounds::kBlock;
+    for (int x = r.x0 - r.x0 % kBlock; x < r.x1; x += kBlock) {
+      if (!culls_block(bounds->block(x, y))) return false;
+    }
+    return true;
+  };
   {
     // Each edge at column cx_first's pixel centres, row by row.
     std::int64_t e_first[3]{}, row_step[3]{};
@@ -258,6 +297,15 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       }
     }
     for (int y = r.y0; y < r.y1; ++y) {
+      if constexpr (kCull) {
+        constexpr int kBlock = DepthBounds::kBlock;
+        if (cull && (y == r.y0 || y % kBlock == 0) && culls_band(y)) {
+          const int band_end = std::min(r.y1, y - y % kBlock + kBlock);
+          for (int k = 0; k < 3; ++k) e_first[k] += row_step[k] * (band_end - y);
+          y = band_end - 1;
+          continue;
+        }
+      }
       // The row's covered pixels lie in [lo, hi): where each edge crosses zero, estimated in
       // doubles and widened by two pixels each way (the lanes' exact tests decide).
       int lo = r.x0, hi = r.x1;
@@ -297,6 +345,21 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       }
       const std::size_t row = static_cast<std::size_t>(y) * planes.width;
       for (int cx = cx0; cx < hi; cx += kW) {
+        const int block = cull ? bounds->block(cx, y) : 0;
+        if constexpr (kCull) {
+          // A ruled-out block: on to the next one.
+          if (cull && culls_block(block)) {
+            const int chunks = (DepthBounds::kBlock - cx % DepthBounds::kBlock) / kW;
+            for (int k = 0; k < 3; ++k) {
+              if (narrow)
+                e_row32[k] += chunk_step32[k] * chunks;
+              else
+                e_row[k] += chunk_step[k] * chunks;
+            }
+            cx += (chunks - 1) * kW;
+            continue;
+          }
+        }
         const I x = cx + lane_i;
         V e1{}, e2{}, o1{}, o2{};  // o: edges 1 and 2 on the quad's other row
         I cover{};
@@ -348,10 +411,12 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         const I pass = cover & detail::compare_lanes<kFunc>(stored, held);
         unsigned bits = simd::lane_bits(pass);
         if (bits == 0) continue;
+        if (cull && write_depth) bounds->wrote(block);
 
         if constexpr (kLaneShader) {
           {
-            FragmentLanes<N, V> f{};
+            // Each member the path fills in, and no more (ddx and ddy only with derivatives).
+            FragmentLanes<N, V> f;
             f.front_facing = t.front_facing;
             f.live = bits;
             f.x = simd::detail::to_float(x) + 0.5f;
@@ -362,7 +427,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
               // row b), differenced across the quad's columns and rows.
               const V m1 = o1 * t.inv_area, m2 = o2 * t.inv_area;
               const bool even = other > 0;
-              std::array<V, N> a{}, b{};
+              std::array<V, N> a, b;
               const V qa = detail::varyings_lanes(t, even ? l1 : m1, even ? l2 : m2, a);
               const V qb = detail::varyings_lanes(t, even ? m1 : l1, even ? m2 : l2, b);
               f.inv_w = even ? qa : qb;
@@ -429,51 +494,52 @@ template <typename V, int N, typename FragmentShader, bool kSingle>
 FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const PixelRect& r,
                                                 const PixelRect& owned, const RenderState& state,
                                                 const FramebufferPlanes& planes,
-                                                FragmentShader& shader) {
+                                                FragmentShader& shader, DepthBounds* bounds) {
   using C = CompareFunc;
   switch (state.depth_test ? state.depth_func : C::kAlways) {
     case C::kNever:
       return;
     case C::kLess:
-      return rasterize_triangle_lanes<V, C::kLess, N, FragmentShader, kSingle>(t, r, owned, state,
-                                                                               planes, shader);
+      return rasterize_triangle_lanes<V, C::kLess, N, FragmentShader, kSingle>(
+          t, r, owned, state, planes, shader, bounds);
     case C::kEqual:
-      return rasterize_triangle_lanes<V, C::kEqual, N, FragmentShader, kSingle>(t, r, owned, state,
-                                                                                planes, shader);
+      return rasterize_triangle_lanes<V, C::kEqual, N, FragmentShader, kSingle>(
+          t, r, owned, state, planes, shader, bounds);
     case C::kLessEqual:
       return rasterize_triangle_lanes<V, C::kLessEqual, N, FragmentShader, kSingle>(
-          t, r, owned, state, planes, shader);
+          t, r, owned, state, planes, shader, bounds);
     case C::kGreater:
       return rasterize_triangle_lanes<V, C::kGreater, N, FragmentShader, kSingle>(
-          t, r, owned, state, planes, shader);
+          t, r, owned, state, planes, shader, bounds);
     case C::kNotEqual:
       return rasterize_triangle_lanes<V, C::kNotEqual, N, FragmentShader, kSingle>(
-          t, r, owned, state, planes, shader);
+          t, r, owned, state, planes, shader, bounds);
     case C::kGreaterEqual:
       return rasterize_triangle_lanes<V, C::kGreaterEqual, N, FragmentShader, kSingle>(
-          t, r, owned, state, planes, shader);
+          t, r, owned, state, planes, shader, bounds);
     case C::kAlways:
       break;
   }
   rasterize_triangle_lanes<V, C::kAlways, N, FragmentShader, kSingle>(t, r, owned, state, planes,
-                                                                      shader);
+                                                                      shader, bounds);
 }
 
 // The same compiled for four lanes (SSE) and for eight (AVX2, run only where simd::avx2()).
 template <int N, typename FragmentShader, bool kSingle>
 void rasterize_triangle_lanes4(const TriangleSetup<N>& t, const PixelRect& r,
                                const PixelRect& owned, const RenderState& state,
-                               const FramebufferPlanes& planes, FragmentShader& shader) {
-  rasterize_triangle_lanes<simd::F4, N, FragmentShader, kSingle>(t, r, owned, state, planes,
-                                                                 shader);
+                               const FramebufferPlanes& planes, FragmentShader& shader,
+                               DepthBounds* bounds) {
+  rasterize_triangle_lanes<simd::F4, N, FragmentShader, kSingle>(t, r, owned, state, planes, shader,
+                                                                 bounds);
 }
 template <int N, typename FragmentShader, bool kSingle>
 FACET_TARGET_AVX2 void rasterize_triangle_lanes8(const TriangleSetup<N>& t, const PixelRect& r,
                                                  const PixelRect& owned, const RenderState& state,
                                                  const FramebufferPlanes& planes,
-                                                 FragmentShader& shader) {
-  rasterize_triangle_lanes<simd::F8, N, FragmentShader, kSingle>(t, r, owned, state, planes,
-                                                                 shader);
+                                                 FragmentShader& shader, DepthBounds* bounds) {
+  rasterize_triangle_lanes<simd::F8, N, FragmentShader, kSingle>(t, r, owned, state, planes, shader,
+                                                                 bounds);
 }
 
 }  // namespace facet::pipeline

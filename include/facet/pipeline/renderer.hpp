@@ -283,14 +283,15 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   lines.clear();
   points.clear();
   bins_.reset(fb.width(), fb.height());
-  // Draws a tile's primitives. The setups of a tile are scattered through the array: fetch a
-  // few ahead.
+  // Draws a tile's primitives, with the tile's depth bounds (depth_bounds.hpp) kept from one to
+  // the next. The setups of a tile are scattered through the array: fetch a few ahead.
   auto draw_binned = [](const auto& setups, std::span<const std::uint32_t> binned,
                         const PixelRect& rect, auto& shader, auto& raster) {
     constexpr std::size_t kAhead = 4;
+    DepthBounds bounds(rect);
     for (std::size_t j = 0; j < binned.size(); ++j) {
       if (j + kAhead < binned.size()) detail::prefetch(&setups[binned[j + kAhead]]);
-      raster(setups[binned[j]], rect, shader);
+      raster(setups[binned[j]], rect, shader, &bounds);
     }
   };
   // Draws the binned primitives: over the whole target on this thread for the reference path,
@@ -298,7 +299,7 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   auto flush_setups = [&](auto& setups, auto raster) {
     if (setups.empty()) return;
     if (reference_) {
-      for (const auto& p : setups) raster(p, target, fragment_shader);
+      for (const auto& p : setups) raster(p, target, fragment_shader, nullptr);
     } else {
       for (std::size_t i = 0; i < setups.size(); ++i)
         bins_.add(static_cast<std::uint32_t>(i), setups[i].bounds);
@@ -314,17 +315,18 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     }
     setups.clear();
   };
-  auto raster_triangle = [&](const TriangleSetup<N>& t, const PixelRect& r, auto& shader) {
-    rasterize_triangle(t, r, s, fb, shader, reference_);
+  auto raster_triangle = [&](const TriangleSetup<N>& t, const PixelRect& r, auto& shader,
+                             DepthBounds* bounds) {
+    rasterize_triangle(t, r, s, fb, shader, reference_, bounds);
   };
+  // Lines and points do not use the depth bounds (and are flushed apart from triangles).
   auto flush = [&] {
     flush_setups(triangles, raster_triangle);
-    flush_setups(lines, [&](const LineSetup<N>& l, const PixelRect& r, auto& shader) {
+    flush_setups(lines, [&](const LineSetup<N>& l, const PixelRect& r, auto& shader, DepthBounds*) {
       rasterize_line(l, r, s, fb, shader);
     });
-    flush_setups(points, [&](const PointSetup<N>& p, const PixelRect& r, auto& shader) {
-      rasterize_point(p, r, s, fb, shader);
-    });
+    flush_setups(points, [&](const PointSetup<N>& p, const PixelRect& r, auto& shader,
+                             DepthBounds*) { rasterize_point(p, r, s, fb, shader); });
   };
   auto push = [&](auto& setups, const auto& setup) {
     setups.push_back(setup);

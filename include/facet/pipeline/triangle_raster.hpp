@@ -116,24 +116,33 @@ void rasterize_triangle_scalar(const TriangleSetup<N>& t, const PixelRect& r,
 }
 
 // Draws the triangle's pixels inside `rect`: multisampled, in SIMD lanes (lane_raster.hpp), or
-// with the stencil test or as the reference (`scalar`) fragment by fragment.
+// with the stencil test or as the reference (`scalar`) fragment by fragment. `bounds`, where
+// given, are the depth bounds of the tile `rect` lies in, which the lanes use and keep.
 template <int N, typename FragmentShader>
 void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const RenderState& state,
-                        Framebuffer& fb, FragmentShader& shader, bool scalar = false) {
+                        Framebuffer& fb, FragmentShader& shader, bool scalar = false,
+                        DepthBounds* bounds = nullptr) {
   const PixelRect r = t.bounds.intersect(rect);
   if (r.empty()) return;
   const FramebufferPlanes& planes = fb.planes();
+  const bool lanes = planes.samples == 1 && !scalar && !state.stencil.enabled;
   with_targets(planes, [&](auto single) {
     constexpr bool kSingle = decltype(single)::value;
     if (planes.samples > 1)
       return rasterize_triangle_samples<N, FragmentShader, kSingle>(t, r, state, planes, shader);
-    if (scalar || state.stencil.enabled)
+    if (!lanes)
       return rasterize_triangle_scalar<N, FragmentShader, kSingle>(t, r, state, planes, shader);
     if (simd::avx2())
       return rasterize_triangle_lanes8<N, FragmentShader, kSingle>(t, r, rect, state, planes,
-                                                                   shader);
-    return rasterize_triangle_lanes4<N, FragmentShader, kSingle>(t, r, rect, state, planes, shader);
+                                                                   shader, bounds);
+    return rasterize_triangle_lanes4<N, FragmentShader, kSingle>(t, r, rect, state, planes, shader,
+                                                                 bounds);
   });
+  if (bounds == nullptr) return;
+  if (lanes)
+    bounds->end_primitive();
+  else
+    bounds->invalidate();
 }
 
 }  // namespace facet::pipeline
