@@ -252,13 +252,11 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   frag.front_facing = t.front_facing;
 
   if constexpr (kFunc == CompareFunc::kNever) return;
-  // Coarse depth culling: blocks asked about (`asked`) and found to hold nothing that can pass
-  // (`culled`), by DepthBounds::block.
-  // Triangles whose box in the tile is smaller than two blocks test their few chunks faster than
-  // they could ask about blocks (a block's bound is recomputed after each triangle that wrote
-  // there, some 170 instructions). Measured with callgrind on `facet bench triangles`: culling
-  // from two blocks up costs 10-pixel triangles nothing and 50-pixel ones 5% against culling
-  // all; from eight blocks up, 25%.
+  // Coarse depth culling (depth_bounds.hpp). Triangles whose box in the tile is smaller than two
+  // blocks test their few chunks faster than they could ask about blocks (a block's bound is
+  // recomputed after each triangle that wrote there, some 170 instructions). Measured with
+  // callgrind on `facet bench triangles`: culling from two blocks up costs 10-pixel triangles
+  // nothing and 50-pixel ones 5% against culling all; from eight blocks up, 25%.
   constexpr bool kCull = kFunc == CompareFunc::kLess || kFunc == CompareFunc::kLessEqual;
   constexpr int kCullArea = 2 * DepthBounds::kBlock * DepthBounds::kBlock;
   const bool cull = kCull && bounds != nullptr && (r.x1 - r.x0) * (r.y1 - r.y0) >= kCullArea;
@@ -266,6 +264,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       cull ? TriangleDepthFloor<N>(t, planes.d24) : TriangleDepthFloor<N>();
   // The blocks written: each one as it is, where culling asks; else the whole box's.
   if (bounds != nullptr && write_depth && !cull) bounds->wrote(r);
+  // Blocks asked about, and those found to hold nothing that can pass (by DepthBounds::block).
   std::uint64_t asked = 0, culled = 0;
   const auto culls_block = [&](int block) {
     const std::uint64_t bit = std::uint64_t{1} << block;

@@ -108,7 +108,7 @@ class LaneSampler {
     choose_lanes(lambda, first, second, weight, linear_lanes);
     const unsigned linear = simd::lane_bits(linear_lanes) & live;
     const unsigned blended = simd::lane_bits(weight != 0.0f) & live;
-    std::array<simd::F4, kW> texels{}, next{};
+    std::array<simd::F4, kW> texels{};
     // Lanes magnified and minified by different filters (a switch-over inside the chunk) take
     // two passes, one per filter.
     for (const bool filter_linear : {false, true}) {
@@ -117,6 +117,7 @@ class LaneSampler {
       fetch<V>(first, s, t, filter_linear, lanes, texels);
       unsigned both = blended & lanes;
       if (both == 0) continue;
+      std::array<simd::F4, kW> next{};  // the second level's texels, only where blended
       fetch<V>(second, s, t, filter_linear, both, next);
       for (; both != 0; both &= both - 1) {
         const auto i = static_cast<std::size_t>(__builtin_ctz(both));
