@@ -143,7 +143,7 @@ facet_add_test(facet_geom_tests SOURCES geom/adaptive_tessellation_test.cpp geom
 facet_add_test(facet_shading_tests SOURCES shading/fog_test.cpp shading/lighting_test.cpp
   shading/lit_shaders_test.cpp shading/texture_mapping_test.cpp
   shading/bump_mapping_test.cpp shading/environment_mapping_test.cpp shading/shadow_map_test.cpp
-  shading/textured_shaders_test.cpp
+  shading/projector_test.cpp shading/textured_shaders_test.cpp
   LIBS facet::shading facet::xform facet_osmesa_reference)
 facet_add_test(facet_hsr_tests SOURCES hsr/hsr_test.cpp LIBS facet::hsr)
 facet_add_test(facet_proc_tests SOURCES proc/sierpinski_gasket_test.cpp LIBS facet::proc)

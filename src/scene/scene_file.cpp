@@ -124,6 +124,30 @@ class Reader {
     }
     return s;
   }
+  SceneProjector projector(const json& j, const std::string& path) {
+    only(j, path, {"light", "at", "up", "fovy", "texture"});
+    SceneProjector out;
+    if (j.contains("light")) {
+      const double v = number_in(j["light"], path + ".light", 0, 7);
+      if (v != std::floor(v)) fail(path + ".light", "must be a whole number");
+      out.light = static_cast<int>(v);
+    }
+    if (!j.contains("at")) fail(path, "needs \"at\": where it aims");
+    out.at = vec3(j["at"], path + ".at");
+    if (j.contains("up")) out.up = vec3(j["up"], path + ".up");
+    if (j.contains("fovy"))
+      out.fovy = static_cast<float>(number_in(j["fovy"], path + ".fovy", 1, 170));
+    if (!j.contains("texture")) fail(path, "needs a \"texture\": the slide");
+    const json& t = j["texture"];
+    if (t.is_object() && t.contains("render"))
+      fail(path + ".texture", "a slide cannot be a rendered view");
+    out.slide = texture_unit(t, path + ".texture");
+    if (!t.contains("wrap")) {
+      out.slide.sampler.wrap_s = out.slide.sampler.wrap_t = pipeline::TextureWrap::kClampToBorder;
+      out.slide.sampler.border_color = glm::vec4(0);
+    }
+    return out;
+  }
   std::vector<ObjectTexture> textures(const json& j, const std::string& path);
   ObjectTexture texture_unit(const json& j, const std::string& path);
   std::shared_ptr<const geom::Mesh> mapped(std::shared_ptr<const geom::Mesh> mesh, const json& j,
@@ -780,7 +804,8 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
   }
   Reader r(name, base_dir);
   r.only(root, "scene",
-         {"size", "background", "camera", "lights", "lighting", "fog", "shadows", "objects"});
+         {"size", "background", "camera", "lights", "lighting", "fog", "shadows", "projector",
+          "objects"});
   Scene scene;
   if (root.contains("size")) {
     const auto v = r.numbers(root["size"], "size", 2, 2);
@@ -807,6 +832,7 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
   if (root.contains("lighting")) r.lighting(root["lighting"], "lighting", scene);
   if (root.contains("fog")) scene.fog = r.fog(root["fog"], "fog");
   if (root.contains("shadows")) scene.shadows = r.shadows(root["shadows"], "shadows");
+  if (root.contains("projector")) scene.projector = r.projector(root["projector"], "projector");
   if (root.contains("objects")) {
     const json& objects = root["objects"];
     if (!objects.is_array()) r.fail("objects", "expected a list");
@@ -817,6 +843,22 @@ Scene parse_scene(std::string_view text, const std::string& name, const std::str
   if (scene.shadows && !scene.lights.empty() &&
       scene.shadows->light >= static_cast<int>(scene.lights.size()))
     r.fail("shadows.light", str_cat("the scene has ", scene.lights.size(), " lights"));
+  if (scene.projector) {
+    const std::vector<SceneLight> defaults = default_lights();
+    const std::vector<SceneLight>& lights = scene.lights.empty() ? defaults : scene.lights;
+    const int l = scene.projector->light;
+    if (l >= static_cast<int>(lights.size()))
+      r.fail("projector.light", str_cat("the scene has ", lights.size(), " lights"));
+    const SceneLight& light = lights[static_cast<std::size_t>(l)];
+    if (light.light.directional())
+      r.fail("projector.light", "must be a point or spot light (a projector has a position)");
+    const glm::vec3 position(light.light.position);
+    const glm::vec3 d = scene.projector->at - position;
+    if (glm::length(d) == 0) r.fail("projector.at", "is the light's position");
+    if (glm::length(glm::cross(d, scene.projector->up)) <=
+        1e-6f * glm::length(d) * glm::length(scene.projector->up))
+      r.fail("projector.up", "must not be along the direction it aims");
+  }
   return scene;
 }
 

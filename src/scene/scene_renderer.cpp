@@ -95,6 +95,7 @@ class ObjectDrawer {
     for (const SceneLight& l : lights)
       lit_.lights.push_back(l.in_eye_space ? l.light : shading::to_eye(l.light, scene.camera.view));
     if (scene.shadows) prepare_shadows(*scene.shadows, lights);
+    if (scene.projector) prepare_projector(*scene.projector, lights);
   }
 
   void draw(const Object& object, bool sort_triangles) {
@@ -222,6 +223,28 @@ class ObjectDrawer {
     lit_.shadow = shading::ShadowReceiver{shadow_map_.get(), shadows.light, eye_to_world};
   }
 
+  // The slide projector's matrix, from its light's position in the world.
+  void prepare_projector(const SceneProjector& p, const std::vector<SceneLight>& lights) {
+    if (p.light < 0 || p.light >= static_cast<int>(lights.size()))
+      throw_invalid_argument("projector.light", p.light, "must name one of the lights");
+    const glm::mat4 eye_to_world = glm::inverse(scene_.camera.view);
+    const SceneLight& l = lights[static_cast<std::size_t>(p.light)];
+    glm::vec3 position(l.light.position), at = p.at, up = p.up;
+    if (l.in_eye_space) {
+      position = glm::vec3(eye_to_world * glm::vec4(position, 1));
+      at = glm::vec3(eye_to_world * glm::vec4(at, 1));
+      up = glm::vec3(eye_to_world * glm::vec4(up, 0));
+    }
+    const pipeline::Texture& slide = *p.slide.texture;
+    projector_ = std::make_unique<shading::Projector>();
+    projector_->slide = p.slide.texture;
+    projector_->sampler = p.slide.sampler;
+    projector_->world_to_slide = shading::projector_matrix(
+        position, at, up, p.fovy,
+        static_cast<float>(slide.width()) / static_cast<float>(slide.height()));
+    lit_.projector = shading::ProjectorReceiver{projector_.get(), p.light, eye_to_world};
+  }
+
   void draw_unlit(const geom::Mesh& mesh, const Object& object, const glm::mat4& modelview) {
     vertices_.clear();
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -241,6 +264,7 @@ class ObjectDrawer {
   std::vector<MeshVertex> vertices_;
   std::vector<pipeline::TextureUnit> units_;
   std::unique_ptr<shading::ShadowMap> shadow_map_;
+  std::unique_ptr<shading::Projector> projector_;
   std::map<const ObjectTexture*, std::shared_ptr<const pipeline::Texture>> rendered_;
 };
 
@@ -315,6 +339,14 @@ std::shared_ptr<pipeline::Texture> render_cube_map(const Scene& scene, glm::vec3
   // Lights fixed to the camera stay where the scene's camera puts them.
   const glm::mat4 eye_to_world = glm::inverse(scene.camera.view);
   around.lights = scene.lights.empty() ? default_lights() : scene.lights;
+  const auto eye_light = [&](int i) {
+    return i >= 0 && i < static_cast<int>(around.lights.size()) &&
+           around.lights[static_cast<std::size_t>(i)].in_eye_space;
+  };
+  if (around.projector && eye_light(around.projector->light)) {  // its aim goes with its light
+    around.projector->at = glm::vec3(eye_to_world * glm::vec4(around.projector->at, 1));
+    around.projector->up = glm::vec3(eye_to_world * glm::vec4(around.projector->up, 0));
+  }
   for (SceneLight& l : around.lights)
     if (l.in_eye_space) l = {shading::to_eye(l.light, eye_to_world), false};
   for (const Object& o : scene.objects) {

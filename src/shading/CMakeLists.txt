@@ -7,6 +7,7 @@ facet_add_module(shading
     lighting.cpp
     lit_shaders.cpp
     procedural_textures.cpp
+    projector.cpp
     shadow_map.cpp
     texture_mapping.cpp
     textured_shaders.cpp

@@ -1,6 +1,7 @@
 // Perturbed normals from height maps and normal maps.
 #include "facet/shading/bump_mapping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -97,6 +98,8 @@ void BumpFragmentShader::shade_batch(const pipeline::Fragment<14>* f, int count,
     g.front_facing = f[i].front_facing;
     g.frag_coord = f[i].frag_coord;
     g.varyings = {a[0], a[1], a[2], perturbed.x, perturbed.y, perturbed.z};
+    std::copy_n(f[i].ddx.begin(), 3, g.ddx.begin());  // the position's, for a projector
+    std::copy_n(f[i].ddy.begin(), 3, g.ddy.begin());
   }
   phong_batch(*program, lit.data(), count, colors);
   for (int i = 0; i < count; ++i)

@@ -2,6 +2,7 @@
 #include "facet/shading/lit_shaders.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "facet/core/error.hpp"
 #include "facet/geom/normals.hpp"
@@ -25,18 +26,107 @@ LitProgram::LitProgram(const LitUniforms& u)
     : uniforms(u),
       front(prepare_lighting(u.model, u.lights, u.front)),
       back(prepare_lighting(u.model, u.lights, u.back)) {
-  if (!u.shadow) return;
-  if (u.shadow->map == nullptr || u.shadow->light < 0 ||
-      u.shadow->light >= static_cast<int>(u.lights.size()))
-    throw_invalid_argument("shadow light", u.shadow->light, "must name one of the lights");
-  std::vector<Light> rest = u.lights;
-  rest.erase(rest.begin() + u.shadow->light);
-  const Light only[] = {u.lights[static_cast<std::size_t>(u.shadow->light)]};
+  const int n = static_cast<int>(u.lights.size());
+  if (u.shadow && (u.shadow->map == nullptr || u.shadow->light < 0 || u.shadow->light >= n))
+    throw_invalid_argument("shadow light", u.shadow ? u.shadow->light : 0,
+                           "must name one of the lights");
+  if (u.projector) {
+    const int l = u.projector->light;
+    if (u.projector->projector == nullptr || !u.projector->projector->slide || l < 0 || l >= n)
+      throw_invalid_argument("projector light", l, "must name one of the lights");
+    if (u.lights[static_cast<std::size_t>(l)].position.w == 0)
+      throw_invalid_argument("projector light", l, "must be a point or spot light");
+  }
+  std::vector<int> lights;
+  if (u.shadow) lights.push_back(u.shadow->light);
+  if (u.projector && (!u.shadow || u.projector->light != u.shadow->light))
+    lights.push_back(u.projector->light);
+  if (lights.empty()) return;
+  std::vector<Light> rest;
+  for (int i = 0; i < n; ++i)
+    if (std::find(lights.begin(), lights.end(), i) == lights.end())
+      rest.push_back(u.lights[static_cast<std::size_t>(i)]);
   front_rest = prepare_lighting(u.model, rest, u.front);
   back_rest = prepare_lighting(u.model, rest, u.back);
-  front_shadowed = prepare_lighting(u.model, only, u.front);
-  back_shadowed = prepare_lighting(u.model, only, u.back);
-  front_shadowed.base = back_shadowed.base = glm::vec3(0);
+  for (int l : lights) {
+    const Light only[] = {u.lights[static_cast<std::size_t>(l)]};
+    FilteredLight f{l, prepare_lighting(u.model, only, u.front),
+                    prepare_lighting(u.model, only, u.back)};
+    f.front.base = f.back.base = glm::vec3(0);
+    if (u.projector && u.projector->light == l)
+      f.eye_to_slide = u.projector->projector->world_to_slide * u.projector->eye_to_world;
+    filtered.push_back(std::move(f));
+  }
+}
+
+glm::vec3 light_filter(const LitProgram& program, std::size_t k, glm::vec3 p, glm::vec3 dpdx,
+                       glm::vec3 dpdy) noexcept {
+  const LitUniforms& u = program.uniforms;
+  const LitProgram::FilteredLight& light = program.filtered[k];
+  glm::vec3 s(1);
+  if (u.shadow && u.shadow->light == light.light)
+    s *= shadow_visibility(*u.shadow->map, glm::vec3(u.shadow->eye_to_world * glm::vec4(p, 1)));
+  if (u.projector && u.projector->light == light.light) {
+    // The position's derivatives carried linearly (w = 0) give the slide coordinates' own.
+    const glm::mat4& m = light.eye_to_slide;
+    s *= projected_color(*u.projector->projector, m * glm::vec4(p, 1), m * glm::vec4(dpdx, 0),
+                         m * glm::vec4(dpdy, 0));
+  }
+  return s;
+}
+
+pipeline::ShadedVertex<kFilteredGouraudVaryings> FilteredGouraudVertexShader::operator()(
+    const LitVertex& v) const noexcept {
+  const LitUniforms& u = program->uniforms;
+  const glm::vec4 eye = u.modelview * glm::vec4(v.position, 1);
+  const glm::vec3 p = glm::vec3(eye) / eye.w;
+  const glm::vec3 n = glm::normalize(u.normal_matrix * v.normal);
+  pipeline::ShadedVertex<kFilteredGouraudVaryings> out;
+  out.position = u.projection * eye;
+  out.varyings.fill(0);
+  auto put = [&](std::size_t at, const SurfaceLighting& s, glm::vec3 normal, bool alpha) {
+    const glm::vec4 c = lit_color(s, p, normal);
+    for (std::size_t i = 0; i < (alpha ? 4u : 3u); ++i)
+      out.varyings[at + i] = c[static_cast<glm::length_t>(i)];
+  };
+  put(0, program->front_rest, n, true);
+  put(4, u.two_sided ? program->back_rest : program->front_rest, u.two_sided ? -n : n, true);
+  out.varyings[3] = program->front.alpha;
+  out.varyings[7] = u.two_sided ? program->back.alpha : program->front.alpha;
+  out.varyings[8] = -p.z;
+  out.varyings[9] = p.x;
+  out.varyings[10] = p.y;
+  out.varyings[11] = p.z;
+  for (std::size_t k = 0; k < program->filtered.size(); ++k) {
+    const LitProgram::FilteredLight& light = program->filtered[k];
+    put(12 + 6 * k, light.front, n, false);
+    put(15 + 6 * k, u.two_sided ? light.back : light.front, u.two_sided ? -n : n, false);
+  }
+  return out;
+}
+
+glm::vec4 filtered_gouraud_color(const LitProgram& program, const float* v, const float* ddx,
+                                 const float* ddy, bool front_facing) noexcept {
+  const std::size_t o = front_facing ? 0 : 4;
+  glm::vec3 c(v[o], v[o + 1], v[o + 2]);
+  const glm::vec3 p(v[9], v[10], v[11]);
+  for (std::size_t k = 0; k < program.filtered.size(); ++k) {
+    const float* terms = v + 12 + 6 * k + (front_facing ? 0 : 3);
+    c += glm::vec3(terms[0], terms[1], terms[2]) *
+         light_filter(program, k, p, {ddx[9], ddx[10], ddx[11]}, {ddy[9], ddy[10], ddy[11]});
+  }
+  return {glm::clamp(c, 0.0f, 1.0f), v[o + 3]};
+}
+
+pipeline::VaryingLayout<kFilteredGouraudVaryings> filtered_gouraud_layout(ShadingMode mode) {
+  pipeline::VaryingLayout<kFilteredGouraudVaryings> layout;
+  layout.derivatives = true;  // the position's, for a slide's mipmaps
+  if (mode == ShadingMode::kFlat) {
+    // The colours from the provoking vertex; depth and position still vary across the face.
+    std::fill(layout.modes.begin(), layout.modes.begin() + 8, pipeline::Interpolation::kFlat);
+    std::fill(layout.modes.begin() + 12, layout.modes.end(), pipeline::Interpolation::kFlat);
+  }
+  return layout;
 }
 
 namespace {
@@ -62,22 +152,35 @@ void phong_lanes(const LitProgram& program, const pipeline::Fragment<N>* f, int 
   bool any_back = false, any_front = false;
   for (int i = 0; i < count; ++i) (back[i] ? any_back : any_front) = true;
   simd::Vec3<F> c;
-  if (u.shadow) {
-    // The shadowing light's share scaled by each point's visibility, then the clamp.
-    F visibility;
-    for (int i = 0; i < simd::kWidth<F>; ++i) {
-      const glm::vec4 world = u.shadow->eye_to_world * glm::vec4(p.x[i], p.y[i], p.z[i], 1);
-      visibility[i] = i < count ? shadow_visibility(*u.shadow->map, glm::vec3(world)) : 1.0f;
+  if (!program.filtered.empty()) {
+    // Each filtered light's share scaled per point — by its visibility in the shadow map, by
+    // the slide's colour — then the clamp.
+    std::array<simd::Vec3<F>, 2> scale;
+    for (std::size_t k = 0; k < program.filtered.size(); ++k) {
+      for (int i = 0; i < simd::kWidth<F>; ++i) {
+        glm::vec3 s(1);
+        if (i < count) {
+          const pipeline::Fragment<N>& g = f[i];
+          s = light_filter(program, k, {p.x[i], p.y[i], p.z[i]}, {g.ddx[0], g.ddx[1], g.ddx[2]},
+                           {g.ddy[0], g.ddy[1], g.ddy[2]});
+        }
+        scale[k].x[i] = s.x;
+        scale[k].y[i] = s.y;
+        scale[k].z[i] = s.z;
+      }
     }
-    auto shadowed = [&](const SurfaceLighting& rest, const SurfaceLighting& only,
-                        const simd::Vec3<F>& normal) {
-      const simd::Vec3<F> a = light_sum(rest, p, normal), b = light_sum(only, p, normal);
-      const simd::Vec3<F> sum = a + b * visibility;
+    auto filtered = [&](bool front_side, const simd::Vec3<F>& normal) {
+      simd::Vec3<F> sum = light_sum(front_side ? program.front_rest : program.back_rest, p, normal);
+      for (std::size_t k = 0; k < program.filtered.size(); ++k) {
+        const LitProgram::FilteredLight& light = program.filtered[k];
+        const simd::Vec3<F> b = light_sum(front_side ? light.front : light.back, p, normal);
+        sum = sum + simd::Vec3<F>{b.x * scale[k].x, b.y * scale[k].y, b.z * scale[k].z};
+      }
       return simd::Vec3<F>{simd::clamp01(sum.x), simd::clamp01(sum.y), simd::clamp01(sum.z)};
     };
-    if (any_front) c = shadowed(program.front_rest, program.front_shadowed, n);
+    if (any_front) c = filtered(true, n);
     if (any_back) {
-      const simd::Vec3<F> b = shadowed(program.back_rest, program.back_shadowed, -n);
+      const simd::Vec3<F> b = filtered(false, -n);
       c = any_front ? simd::select(back, b, c) : b;
     }
   } else {
@@ -145,7 +248,14 @@ void draw_lit(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const geo
   call.vertices = vertices;
   call.indices = indices;
   if (mode == ShadingMode::kPhong) {
-    renderer.draw(fb, call, PhongVertexShader{&program}, PhongFragmentShader{&program});
+    pipeline::VaryingLayout<6> layout;
+    layout.derivatives = program.uniforms.projector.has_value();  // for the slide's mipmaps
+    renderer.draw(fb, call, PhongVertexShader{&program}, PhongFragmentShader{&program}, layout);
+    return;
+  }
+  if (!program.filtered.empty()) {
+    renderer.draw(fb, call, FilteredGouraudVertexShader{&program},
+                  FilteredGouraudFragmentShader{&program}, filtered_gouraud_layout(mode));
     return;
   }
   pipeline::VaryingLayout<9> layout;

@@ -57,6 +57,10 @@ ShadowMap render_shadow_map(std::span<const ShadowCaster> casters, const glm::ma
   fb.clear_depth(1);
   pipeline::Renderer renderer(threads);
   renderer.state().depth_test = true;
+  // Slope-scaled bias (glPolygonOffset(2, 0)): a surface the light grazes changes depth fast
+  // across a texel, more than the constant bias covers; pushing its stored depths back by two
+  // texels' change keeps it from shadowing itself in stripes (shadow acne).
+  renderer.state().polygon_offset = {.factor = 2, .units = 0, .fill = true};
   std::vector<CasterVertex> vertices;
   for (const ShadowCaster& c : casters) {
     c.mesh->validate();

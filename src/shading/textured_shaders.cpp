@@ -65,6 +65,15 @@ void draw_textured(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, cons
                   TexturedPhongFragmentShader{&program, units}, layout);
     return;
   }
+  if (!program.filtered.empty()) {
+    pipeline::VaryingLayout<kTexturedFilteredGouraudVaryings> layout;
+    const auto lit = filtered_gouraud_layout(mode);
+    std::copy(lit.modes.begin(), lit.modes.end(), layout.modes.begin());
+    layout.derivatives = true;
+    renderer.draw(fb, call, TexturedFilteredGouraudVertexShader{&program},
+                  TexturedFilteredGouraudFragmentShader{&program, units}, layout);
+    return;
+  }
   pipeline::VaryingLayout<11> layout;
   layout.derivatives = true;
   if (mode == ShadingMode::kFlat)  // the colours from the provoking vertex

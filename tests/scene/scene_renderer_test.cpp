@@ -4,13 +4,17 @@
 #include "facet/scene/scene_renderer.hpp"
 
 #include <cmath>
+#include <memory>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
+#include "facet/core/any_image.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/transfer.hpp"
 #include "facet/pipeline/cube_map.hpp"
+#include "facet/pipeline/texture.hpp"
 #include "facet/scene/scene_file.hpp"
 
 namespace facet::scene {
@@ -252,7 +256,9 @@ namespace {
 // (depth difference 80, tangent 0.25): there the floor has only the global ambient; beside it the
 // light's full diffuse term.
 TEST(SceneRenderer, ShadowMapsDarkenTheOccludedFloor) {
-  const std::string text = R"({"size": [64, 64], "background": [0, 0, 0, 1],
+  for (const char* shading : {"phong", "gouraud", "flat"}) {
+    SCOPED_TRACE(shading);
+    const std::string text = std::string(R"({"size": [64, 64], "background": [0, 0, 0, 1],
     "camera": {"type": "ortho", "left": 0, "right": 64, "bottom": 0, "top": 64,
                "near": -100, "far": 100},
     "lights": [{"type": "directional", "direction": [0.25, 0, 1], "color": [1, 1, 1]}],
@@ -260,24 +266,98 @@ TEST(SceneRenderer, ShadowMapsDarkenTheOccludedFloor) {
     "shadows": {"light": 0, "size": 512, "filter": "nearest"},
     "objects": [
       {"positions": [[0, 0, -40], [64, 0, -40], [64, 64, -40], [0, 64, -40]],
-       "indices": [0, 1, 2, 0, 2, 3], "shading": "phong", "casts_shadow": false,
+       "indices": [0, 1, 2, 0, 2, 3], "shading": ")") +
+                             shading + R"(", "casts_shadow": false,
        "material": {"ambient": [1, 1, 1], "diffuse": [1, 1, 1], "specular": [0, 0, 0]}},
       {"positions": [[20, 24, 40], [36, 24, 40], [36, 40, 40], [20, 40, 40]],
        "indices": [0, 1, 2, 0, 2, 3], "color": [0, 0, 1, 1]}]})";
-  const Scene s = parse_scene(text, "s.json", ".");
-  const ImageRgba8 image = render_scene(s, {0});
-  // Lit: 0.2 ambient + cos(angle) = 1/|(0.25, 0, 1)| ≈ 0.970 diffuse, clamped to 1.
-  expect_near(at(image, 50, 32), 255, 255, 255, "lit floor");
-  expect_near(at(image, 8, 32), 51, 51, 51, "floor in the square's shadow");
-  expect_near(at(image, 8, 10), 255, 255, 255, "below the shadow");
-  expect_near(at(image, 28, 32), 0, 0, 255, "the square itself");
-  // Without shadows the whole floor is lit.
-  Scene bright = s;
-  bright.shadows.reset();
-  expect_near(at(render_scene(bright, {0}), 8, 32), 255, 255, 255, "no shadows");
-  EXPECT_NE(error_of_scene(R"({"lights": [{"type": "directional", "direction": [0, 0, 1]}],
+    const Scene s = parse_scene(text, "s.json", ".");
+    const ImageRgba8 image = render_scene(s, {0});
+    // Lit: 0.2 ambient + cos(angle) = 1/|(0.25, 0, 1)| ≈ 0.970 diffuse, clamped to 1.
+    expect_near(at(image, 50, 32), 255, 255, 255, "lit floor");
+    expect_near(at(image, 8, 32), 51, 51, 51, "floor in the square's shadow");
+    expect_near(at(image, 8, 10), 255, 255, 255, "below the shadow");
+    expect_near(at(image, 28, 32), 0, 0, 255, "the square itself");
+    // Without shadows the whole floor is lit.
+    Scene bright = s;
+    bright.shadows.reset();
+    expect_near(at(render_scene(bright, {0}), 8, 32), 255, 255, 255, "no shadows");
+    EXPECT_NE(error_of_scene(R"({"lights": [{"type": "directional", "direction": [0, 0, 1]}],
                                "shadows": {"light": 1}})")
-                .find("shadows.light"),
+                  .find("shadows.light"),
+              std::string::npos);
+  }
+}
+
+// A slide projector straight above a floor (eye = world coordinates) throws a 2×2 slide onto the
+// square its frustum meets the floor in, each quadrant the colour of its texel and the right way
+// round, lit as its light lights (the cosine of each point's angle to the light); outside the
+// frustum, and on every object type that is lit, the projector's light does not fall.
+TEST(SceneRenderer, AProjectorThrowsItsSlideIntoTheFrustum) {
+  // Distance 100 to the floor, tan(fovy/2) = 0.16: the slide covers [16, 48]².
+  const float fovy = static_cast<float>(2 * std::atan(0.16) * 180 / 3.14159265358979323846);
+  for (const char* shading : {"phong", "gouraud", "flat"}) {
+    SCOPED_TRACE(shading);
+    const std::string text = std::string(R"({"size": [64, 64], "background": [0, 0, 0, 1],
+      "camera": {"type": "ortho", "left": 0, "right": 64, "bottom": 0, "top": 64,
+                 "near": -100, "far": 100},
+      "lights": [{"type": "point", "position": [32, 32, 60], "color": [1, 1, 1]}],
+      "lighting": {"ambient": [0, 0, 0]},
+      "projector": {"light": 0, "at": [32, 32, -40], "fovy": )") +
+                             std::to_string(fovy) + R"(,
+                    "texture": {"checkerboard": true, "filter": "nearest"}},
+      "objects": [
+        {"positions": [[0, 0, -40], [64, 0, -40], [64, 64, -40], [0, 64, -40]],
+         "indices": [0, 1, 2, 0, 2, 3], "shading": ")" +
+                             shading + R"(",
+         "material": {"diffuse": [1, 1, 1], "specular": [0, 0, 0]}}]})";
+    Scene s = parse_scene(text, "s.json", ".");
+    ASSERT_TRUE(s.projector.has_value());
+    EXPECT_EQ(s.projector->slide.sampler.wrap_s, pipeline::TextureWrap::kClampToBorder);
+    // The slide: red, green along s (x); blue, white along t (y).
+    ImageRgba8 slide(2, 2);
+    slide(0, 0) = {255, 0, 0, 255};
+    slide(1, 0) = {0, 255, 0, 255};
+    slide(0, 1) = {0, 0, 255, 255};
+    slide(1, 1) = {255, 255, 255, 255};
+    s.projector->slide.texture = std::make_shared<const pipeline::Texture>(
+        pipeline::texture_from_image(ByteImageView(slide)));
+    const ImageRgba8 image = render_scene(s, {0});
+    // Gouraud lights the floor's corners: the cosine there, interpolated.
+    const bool per_vertex = std::string(shading) != "phong";
+    auto lit = [&](int x, int y) {
+      const double dx = 32 - (x + 0.5), dy = 32 - (y + 0.5);
+      if (!per_vertex) return 255 * 100 / std::sqrt(dx * dx + dy * dy + 100 * 100);
+      return 255 * 100 / std::sqrt(2 * 32.0 * 32.0 + 100 * 100);  // corners, all alike
+    };
+    const int a = static_cast<int>(std::lround(lit(24, 24)));
+    expect_near(at(image, 24, 24), a, 0, 0, "lower left: red");
+    expect_near(at(image, 40, 24), 0, static_cast<int>(std::lround(lit(40, 24))), 0,
+                "lower right: green");
+    expect_near(at(image, 24, 40), 0, 0, static_cast<int>(std::lround(lit(24, 40))),
+                "upper left: blue");
+    const int w = static_cast<int>(std::lround(lit(40, 40)));
+    expect_near(at(image, 40, 40), w, w, w, "upper right: white");
+    for (const auto& [x, y] : {std::pair{8, 32}, {56, 32}, {32, 8}, {32, 56}, {15, 15}})
+      expect_near(at(image, x, y), 0, 0, 0, "outside the frustum");
+  }
+  // The projector's light must have a position, and the named light must exist.
+  EXPECT_NE(error_of_scene(R"({"lights": [{"type": "directional", "direction": [0, 0, 1]}],
+                               "projector": {"at": [0, 0, 0], "texture": {"checkerboard": true}}})")
+                .find("projector.light"),
+            std::string::npos);
+  EXPECT_NE(error_of_scene(R"({"lights": [{"type": "point", "position": [0, 0, 1]}],
+                               "projector": {"light": 1, "at": [0, 0, 0],
+                                             "texture": {"checkerboard": true}}})")
+                .find("projector.light"),
+            std::string::npos);
+  EXPECT_NE(error_of_scene(R"({"lights": [{"type": "point", "position": [0, 0, 1]}],
+                               "projector": {"at": [0, 0, 0]}})")
+                .find("projector"),
+            std::string::npos);
+  EXPECT_NE(error_of_scene(R"({"lights": [{"type": "point", "position": [0, 1, 0]}],
+                               "projector": {"at": [0, 0, 0], "texture": {"checkerboard": true}}})")
+                .find("projector.up"),
             std::string::npos);
 }
 

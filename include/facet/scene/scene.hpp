@@ -116,6 +116,16 @@ struct Shadows {
   shading::ShadowFilter filter = shading::ShadowFilter::kPercentageCloser;
 };
 
+// A slide projector on one of the lights (shading/projector.hpp): the slide's colour scales that
+// light's diffuse and specular terms on Phong-shaded objects, and only inside its frustum when
+// the slide clamps to a black border (the default).
+struct SceneProjector {
+  int light = 0;                 // a point or spot light of the scene's
+  glm::vec3 at{0}, up{0, 1, 0};  // where it aims, in the light's space (world or eye)
+  float fovy = 30;               // the frustum's height in degrees; its width from the slide's
+  ObjectTexture slide;
+};
+
 struct Scene {
   int width = 640, height = 480;
   glm::vec4 background{0, 0, 0, 1};
@@ -125,6 +135,7 @@ struct Scene {
   bool two_sided = false;
   std::optional<shading::Fog> fog;  // for every object, lit or not
   std::optional<Shadows> shadows;
+  std::optional<SceneProjector> projector;
   std::vector<Object> objects;
 };
 

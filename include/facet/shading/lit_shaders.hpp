@@ -24,6 +24,7 @@
 #include "facet/pipeline/renderer.hpp"
 #include "facet/shading/fog.hpp"
 #include "facet/shading/lighting.hpp"
+#include "facet/shading/projector.hpp"
 #include "facet/shading/shadow_map.hpp"
 
 namespace facet::shading {
@@ -43,6 +44,14 @@ struct ShadowReceiver {
   glm::mat4 eye_to_world{1};  // the inverse of the camera's view
 };
 
+// A slide projector (projector.hpp) on one of the lights (Phong shading only, as for shadows):
+// that light's diffuse and specular terms are scaled by the slide's colour at each point.
+struct ProjectorReceiver {
+  const Projector* projector = nullptr;
+  int light = 0;              // index into LitUniforms::lights: a positional light
+  glm::mat4 eye_to_world{1};  // the inverse of the camera's view
+};
+
 struct LitUniforms {
   glm::mat4 modelview{1};
   glm::mat4 projection{1};
@@ -53,18 +62,26 @@ struct LitUniforms {
   bool two_sided = false;
   std::optional<Fog> fog;
   std::optional<ShadowReceiver> shadow;
+  std::optional<ProjectorReceiver> projector;
 };
 
 // The uniforms with the lighting prepared for each side (prepare_lighting), what the shaders
 // read.
 struct LitProgram {
   explicit LitProgram(const LitUniforms& u);
-
   LitUniforms uniforms;
   SurfaceLighting front, back;
-  // With a shadow: the lighting without the shadowing light, and that light's terms alone (no
-  // emission or global ambient), for each side.
-  SurfaceLighting front_rest, back_rest, front_shadowed, back_shadowed;
+  // A light whose share is scaled per fragment (by a shadow's visibility, a slide's colour or
+  // both): its terms alone, without emission or global ambient, for each side.
+  struct FilteredLight {
+    int light;
+    SurfaceLighting front, back;
+    glm::mat4 eye_to_slide{1};  // with a projector on it: eye → slide coordinates
+  };
+  // With a shadow or a projector: the lighting without their lights, and those lights (one or
+  // two) apart.
+  SurfaceLighting front_rest, back_rest;
+  std::vector<FilteredLight> filtered;
 };
 
 // The fragment's colour fogged at eye depth `z` when the uniforms ask for fog.
@@ -101,6 +118,42 @@ struct GouraudFragmentShader {
     const std::size_t o = f.front_facing ? 0 : 4;
     color = fogged(program->uniforms,
                    {f.varyings[o], f.varyings[o + 1], f.varyings[o + 2], f.varyings[o + 3]},
+                   std::abs(f.varyings[8]));
+    return true;
+  }
+};
+
+// The scale of filtered light k (LitProgram::filtered) at eye point p: its visibility in the
+// shadow map times the slide's colour, with p's screen derivatives for the slide's mipmaps.
+glm::vec3 light_filter(const LitProgram& program, std::size_t k, glm::vec3 p, glm::vec3 dpdx,
+                       glm::vec3 dpdy) noexcept;
+
+// Gouraud (and flat) under shadows or a projector (LitProgram::filtered not empty), GL's
+// two-pass shadows in one: per vertex the lighting without the filtered lights (front 0–3,
+// back 4–7, clamped), the eye depth (8), the eye position (9–11) and each filtered light's terms
+// alone (front RGB then back RGB, clamped: 12–17 and 18–23); per fragment each light's terms
+// scaled by light_filter at the interpolated position, added, and the sum clamped.
+inline constexpr int kFilteredGouraudVaryings = 24;
+
+struct FilteredGouraudVertexShader {
+  const LitProgram* program;
+  pipeline::ShadedVertex<kFilteredGouraudVaryings> operator()(const LitVertex& v) const noexcept;
+};
+
+// The unfogged colour from those varyings and their derivatives.
+glm::vec4 filtered_gouraud_color(const LitProgram& program, const float* varyings, const float* ddx,
+                                 const float* ddy, bool front_facing) noexcept;
+
+// Derivatives on; the colours and light terms flat for kFlat.
+pipeline::VaryingLayout<kFilteredGouraudVaryings> filtered_gouraud_layout(ShadingMode mode);
+
+struct FilteredGouraudFragmentShader {
+  const LitProgram* program;
+  bool operator()(const pipeline::Fragment<kFilteredGouraudVaryings>& f,
+                  glm::vec4& color) const noexcept {
+    color = fogged(program->uniforms,
+                   filtered_gouraud_color(*program, f.varyings.data(), f.ddx.data(), f.ddy.data(),
+                                          f.front_facing),
                    std::abs(f.varyings[8]));
     return true;
   }

@@ -84,6 +84,38 @@ struct TexturedGouraudFragmentShader {
   }
 };
 
+// Gouraud (and flat) under shadows or a projector: FilteredGouraudVertexShader's varyings,
+// then s and t.
+inline constexpr int kTexturedFilteredGouraudVaryings = kFilteredGouraudVaryings + 2;
+
+struct TexturedFilteredGouraudVertexShader {
+  const LitProgram* program;
+  pipeline::ShadedVertex<kTexturedFilteredGouraudVaryings> operator()(
+      const TexturedVertex& v) const noexcept {
+    const auto lit = FilteredGouraudVertexShader{program}({v.position, v.normal});
+    pipeline::ShadedVertex<kTexturedFilteredGouraudVaryings> out;
+    out.position = lit.position;
+    std::copy(lit.varyings.begin(), lit.varyings.end(), out.varyings.begin());
+    out.varyings[kFilteredGouraudVaryings] = v.texcoord.s;
+    out.varyings[kFilteredGouraudVaryings + 1] = v.texcoord.t;
+    return out;
+  }
+};
+
+struct TexturedFilteredGouraudFragmentShader {
+  const LitProgram* program;
+  std::span<const pipeline::TextureUnit> units;
+  bool operator()(const pipeline::Fragment<kTexturedFilteredGouraudVaryings>& f,
+                  glm::vec4& color) const noexcept {
+    constexpr std::size_t s = kFilteredGouraudVaryings, t = s + 1;
+    const auto& v = f.varyings;
+    color = filtered_gouraud_color(*program, v.data(), f.ddx.data(), f.ddy.data(), f.front_facing);
+    color = apply_textures(units, color, {v[s], v[t]}, {f.ddx[s], f.ddx[t]}, {f.ddy[s], f.ddy[t]});
+    color = fogged(program->uniforms, color, std::abs(v[8]));
+    return true;
+  }
+};
+
 // Phong: PhongVertexShader's six varyings, then s and t (6, 7); the lighting in SIMD batches.
 struct TexturedPhongVertexShader {
   const LitProgram* program;
