@@ -691,8 +691,26 @@ void Reader::node(const json& j, const std::string& path, const glm::mat4& paren
     if (j.contains("environment")) {
       const std::string p = path + ".environment";
       const json& e = j["environment"];
-      only(e, p, {"reflectivity", "refraction", "size", "faces"});
+      only(e, p, {"map", "reflectivity", "refraction", "size", "faces", "image"});
       ObjectEnvironment env;
+      if (e.contains("map")) {
+        const std::string m = name(e["map"], p + ".map", "\"cube\" or \"sphere\"");
+        if (m != "cube" && m != "sphere") fail(p + ".map", "expected \"cube\" or \"sphere\"");
+        env.sphere_map = m == "sphere";
+      }
+      if (e.contains("faces") && env.sphere_map)
+        fail(p + ".faces", "a sphere map is one \"image\", not six faces");
+      if (e.contains("image")) {
+        if (!env.sphere_map) fail(p + ".image", "is a sphere map's: give \"map\": \"sphere\"");
+        const std::string file =
+            (std::filesystem::path(base_) / name(e["image"], p + ".image", "a file name")).string();
+        try {
+          env.sphere = std::make_shared<const pipeline::Texture>(
+              pipeline::texture_from_image(ByteImageView(read_image(file))));
+        } catch (const Error& err) {
+          fail(p + ".image", err.what());
+        }
+      }
       if (e.contains("reflectivity"))
         env.reflectivity =
             static_cast<float>(number_in(e["reflectivity"], p + ".reflectivity", 0, 1));

@@ -177,19 +177,26 @@ class ObjectDrawer {
 
   void draw_environment_mapped(const Object& object) {
     const ObjectEnvironment& env = *object.environment;
+    const glm::mat3 eye_to_world = glm::mat3(glm::inverse(scene_.camera.view));
     std::shared_ptr<const pipeline::Texture> cube = env.cube;
-    if (!cube) {
+    if (!cube && !env.sphere) {
       const geom::Bounds3 b = object.mesh->bounds();
       const glm::vec4 c = object.model * glm::vec4(0.5f * (b.min + b.max), 1);
       cube = render_cube_map(scene_, glm::vec3(c) / c.w, env.size, &object, renderer_.threads());
     }
     shading::Environment e;
     e.cube = cube;
+    if (env.sphere_map) {
+      // A sphere map covers every direction on a disc: twice the cube's side keeps its detail.
+      e.sphere = env.sphere ? env.sphere
+                            : std::make_shared<const pipeline::Texture>(
+                                  shading::sphere_map_from_cube(*cube, eye_to_world, 2 * env.size));
+    }
     e.sampler.min_filter = pipeline::TextureFilter::kLinearMipmapLinear;
     e.sampler.wrap_s = e.sampler.wrap_t = pipeline::TextureWrap::kClampToEdge;
     e.reflectivity = env.reflectivity;
     e.refraction_ratio = env.refraction_ratio;
-    e.eye_to_world = glm::mat3(glm::inverse(scene_.camera.view));
+    e.eye_to_world = eye_to_world;
     shading::draw_environment_mapped(renderer_, fb_, *object.mesh, shading::LitProgram(lit_), e);
   }
 

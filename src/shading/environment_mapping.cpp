@@ -1,6 +1,7 @@
 // Reflection and refraction of an environment map.
 #include "facet/shading/environment_mapping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -15,6 +16,40 @@ glm::vec2 sphere_map_coordinates(glm::vec3 r) noexcept {
   const float m = 2 * std::sqrt(r.x * r.x + r.y * r.y + (r.z + 1) * (r.z + 1));
   if (m == 0) return {0.5f, 0.5f};  // straight back at the eye: the map's rim
   return {r.x / m + 0.5f, r.y / m + 0.5f};
+}
+
+glm::vec3 sphere_map_direction(glm::vec2 st) noexcept {
+  glm::vec2 xy = 2.0f * st - 1.0f;
+  const float r2 = glm::dot(xy, xy);
+  if (r2 > 1) xy /= std::sqrt(r2);
+  const float z = std::sqrt(std::max(1 - glm::dot(xy, xy), 0.0f));
+  return {2 * z * xy.x, 2 * z * xy.y, 2 * z * z - 1};
+}
+
+pipeline::Texture sphere_map_from_cube(const pipeline::Texture& cube, const glm::mat3& eye_to_world,
+                                       int size) {
+  if (size < 4 || size > 4096)
+    throw_invalid_argument("sphere map size", size, "must be in [4, 4096]");
+  if (cube.target() != pipeline::TextureTarget::kCubeMap)
+    throw Error(ErrorKind::kInvalidArgument, "sphere map: needs a cube map to make it from");
+  pipeline::Sampler linear;
+  linear.min_filter = linear.mag_filter = pipeline::TextureFilter::kLinear;
+  linear.wrap_s = linear.wrap_t = pipeline::TextureWrap::kClampToEdge;
+  const std::size_t n = static_cast<std::size_t>(size);
+  std::vector<float> texels(n * n * 4);
+  const glm::vec3 zero(0);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const glm::vec2 st{(static_cast<float>(x) + 0.5f) / static_cast<float>(size),
+                         (static_cast<float>(y) + 0.5f) / static_cast<float>(size)};
+      const glm::vec4 c =
+          pipeline::texture_cube(cube, linear, eye_to_world * sphere_map_direction(st), zero, zero);
+      std::copy_n(&c[0], 4, &texels[(static_cast<std::size_t>(y) * n + x) * 4]);
+    }
+  pipeline::Texture map(pipeline::TextureTarget::k2d, pipeline::TextureFormat::kRgba32f);
+  map.set_image(0, size, size, 1, std::span<const float>(texels));
+  map.generate_mipmaps();
+  return map;
 }
 
 pipeline::Texture normalization_cube_map(int size) {
@@ -64,6 +99,13 @@ namespace {
 
 glm::vec4 lookup(const Environment& e, glm::vec3 eye_direction, glm::vec3 dx,
                  glm::vec3 dy) noexcept {
+  if (e.sphere) {
+    // The coordinates' derivatives from the direction's change across the quad.
+    const glm::vec2 st = sphere_map_coordinates(eye_direction);
+    const glm::vec2 sx = sphere_map_coordinates(eye_direction + dx) - st,
+                    sy = sphere_map_coordinates(eye_direction + dy) - st;
+    return pipeline::texture_grad(*e.sphere, e.sampler, {st, 0}, {sx, 0}, {sy, 0});
+  }
   return pipeline::texture_cube(*e.cube, e.sampler, e.eye_to_world * eye_direction,
                                 e.eye_to_world * dx, e.eye_to_world * dy);
 }
@@ -118,8 +160,11 @@ void EnvironmentPhongFragmentShader::shade_batch(const pipeline::Fragment<6>* f,
 void draw_environment_mapped(pipeline::Renderer& renderer, pipeline::Framebuffer& fb,
                              const geom::Mesh& mesh, const LitProgram& program,
                              const Environment& environment) {
-  if (!environment.cube || environment.cube->target() != pipeline::TextureTarget::kCubeMap)
-    throw Error(ErrorKind::kInvalidArgument, "environment map: needs a cube map");
+  if (environment.sphere
+          ? environment.sphere->target() != pipeline::TextureTarget::k2d
+          : !environment.cube || environment.cube->target() != pipeline::TextureTarget::kCubeMap)
+    throw Error(ErrorKind::kInvalidArgument,
+                "environment map: needs a cube map or a 2D sphere map");
   std::vector<std::uint32_t> indices;
   const std::vector<LitVertex> vertices = lit_vertices(mesh, indices);
   if (indices.empty()) return;

@@ -3,12 +3,14 @@
 // down −z from the origin, so z = 0.5 lies in front of z = −0.5 and an object's fog depth is −z.
 #include "facet/scene/scene_renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
 
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "facet/core/any_image.hpp"
 #include "facet/core/error.hpp"
@@ -16,6 +18,7 @@
 #include "facet/pipeline/cube_map.hpp"
 #include "facet/pipeline/texture.hpp"
 #include "facet/scene/scene_file.hpp"
+#include "facet/shading/environment_mapping.hpp"
 
 namespace facet::scene {
 namespace {
@@ -370,7 +373,8 @@ namespace {
 // A cube map rendered from the origin of a room of six coloured walls, two of them split in
 // halves, reads back each wall in its direction: the faces are picked and oriented as GL's
 // cube-map table reads them.
-TEST(SceneRenderer, RenderedCubeMapsSeeEachDirection) {
+// A room of six coloured walls at ±2 about the origin, two of them split in halves.
+std::string room_walls() {
   auto wall = [](glm::vec3 c, glm::vec3 u, glm::vec3 v, const std::string& color) {
     auto p = [&](float a, float b) {
       const glm::vec3 q = c + a * u + b * v;
@@ -380,7 +384,7 @@ TEST(SceneRenderer, RenderedCubeMapsSeeEachDirection) {
     return R"({"positions": [)" + p(-1, -1) + "," + p(1, -1) + "," + p(1, 1) + "," + p(-1, 1) +
            R"(], "indices": [0, 1, 2, 0, 2, 3], "color": )" + color + "}";
   };
-  const std::string walls =
+  return
       // +x: z > 0 red, z < 0 orange.
       wall({2, 0, 1}, {0, 2, 0}, {0, 0, 1}, "[1, 0, 0, 1]") + "," +
       wall({2, 0, -1}, {0, 2, 0}, {0, 0, 1}, "[1, 0.5, 0, 1]") + "," +
@@ -391,6 +395,10 @@ TEST(SceneRenderer, RenderedCubeMapsSeeEachDirection) {
       wall({0, 1, 2}, {2, 0, 0}, {0, 1, 0}, "[0, 1, 1, 1]") + "," +
       wall({0, -1, 2}, {2, 0, 0}, {0, 1, 0}, "[1, 1, 1, 1]") + "," +
       wall({0, 0, -2}, {2, 0, 0}, {0, 2, 0}, "[1, 0, 1, 1]");
+}
+
+TEST(SceneRenderer, RenderedCubeMapsSeeEachDirection) {
+  const std::string walls = room_walls();
   const Scene s = scene_of(walls);
   const auto cube = render_cube_map(s, glm::vec3(0), 16, nullptr, 0);
   pipeline::Sampler sampler;
@@ -406,6 +414,73 @@ TEST(SceneRenderer, RenderedCubeMapsSeeEachDirection) {
   EXPECT_EQ(seen({0.4f, 0.5f, 1}), glm::vec3(0, 1, 1));
   EXPECT_EQ(seen({-0.4f, -0.5f, 1}), glm::vec3(1, 1, 1));
   EXPECT_EQ(seen({0.3f, 0.1f, -1}), glm::vec3(1, 0, 1));
+
+  // The sphere map made from it: the mirror ball seen along −z in eye coordinates, each point
+  // of the disc showing the wall its reflection meets; a camera turned 90° about y sees
+  // another wall at the same point.
+  const pipeline::Texture sphere = shading::sphere_map_from_cube(*cube, glm::mat3(1), 64);
+  auto on_ball = [&](const pipeline::Texture& map, glm::vec2 st) {
+    return glm::vec3(pipeline::texture_lod(map, sampler, {st, 0}, 0));
+  };
+  EXPECT_EQ(on_ball(sphere, {0.5f, 0.6f}), glm::vec3(0, 1, 1));   // +z, above: cyan
+  EXPECT_EQ(on_ball(sphere, {0.5f, 0.4f}), glm::vec3(1, 1, 1));   // +z, below: white
+  EXPECT_EQ(on_ball(sphere, {0.84f, 0.5f}), glm::vec3(1, 0, 0));  // +x, in front: red
+  EXPECT_EQ(on_ball(sphere, {0.15f, 0.5f}), glm::vec3(0, 1, 0));  // −x
+  EXPECT_EQ(on_ball(sphere, {0.5f, 0.85f}), glm::vec3(0, 0, 1));  // +y
+  EXPECT_EQ(on_ball(sphere, {0.5f, 0.15f}), glm::vec3(1, 1, 0));  // −y
+  EXPECT_EQ(on_ball(sphere, {0.99f, 0.5f}), glm::vec3(1, 0, 1));  // near the rim: behind, −z
+  const glm::mat3 turned = glm::mat3(glm::rotate(glm::mat4(1), glm::radians(90.0f), {0, 1, 0}));
+  const pipeline::Texture side = shading::sphere_map_from_cube(*cube, turned, 64);
+  EXPECT_EQ(on_ball(side, {0.6f, 0.5f}), glm::vec3(1, 0.5f, 0));  // eye +z is world +x
+  EXPECT_THROW(shading::sphere_map_from_cube(sphere, turned, 64), Error);
+  EXPECT_THROW(shading::sphere_map_from_cube(*cube, turned, 2), Error);
+}
+
+// A mirror ball in the middle of the room shows the same walls through a sphere map as through
+// the cube map it is made from, away from its silhouette (where a sphere map's rim squeezes the
+// whole back hemisphere into a ring): within 16/255 on 86% of the pixels whose normal is within
+// 45° of the view (measured; the rest lie on the walls' edges, which the sphere map's second
+// resampling softens), and the room around the ball identical.
+TEST(SceneRenderer, ASphereMappedMirrorShowsWhatTheCubeMappedOneDoes) {
+  auto render = [](const char* map) {
+    const std::string text = std::string(R"({"size": [96, 96], "background": [0, 0, 0, 1],
+      "camera": {"type": "perspective", "eye": [0, 0, 1.9], "at": [0, 0, 0], "fovy": 60,
+                 "near": 0.05, "far": 10},
+      "lights": [{"type": "directional", "direction": [0, 0, 1], "color": [0, 0, 0]}],
+      "lighting": {"ambient": [0, 0, 0]},
+      "objects": [)") + room_walls() +
+                             R"(, {"mesh": "sphere", "transform": [{"scale": [0.5, 0.5, 0.5]}],
+          "material": {"diffuse": [0, 0, 0], "specular": [0, 0, 0]},
+          "environment": {"map": ")" +
+                             map + R"(", "reflectivity": 1, "size": 64}}]})";
+    return render_scene(parse_scene(text, "s.json", "."), {0});
+  };
+  const ImageRgba8 cube = render("cube"), sphere = render("sphere");
+  // The ball covers 22.7 pixels' radius around the centre (asin(0.5 / 1.9) against 30°); inside
+  // 16 of them its normal is within 45° of the view.
+  int inside = 0, close = 0;
+  for (int y = 0; y < 96; ++y)
+    for (int x = 0; x < 96; ++x) {
+      const double r = std::hypot(x + 0.5 - 48, y + 0.5 - 48);
+      const Rgba8 a = cube(x, y), b = sphere(x, y);
+      const int d = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+      if (r > 24) {
+        EXPECT_EQ(d, 0) << "the room itself at " << x << ", " << y;
+      } else if (r < 16) {
+        ++inside;
+        close += d <= 16;
+      }
+    }
+  EXPECT_GT(inside, 700);
+  EXPECT_GE(close, inside * 80 / 100);
+  EXPECT_NE(error_of_scene(R"({"objects": [{"mesh": "sphere",
+      "environment": {"map": "sphere", "faces": ["a", "b", "c", "d", "e", "f"]}}]})")
+                .find("environment.faces"),
+            std::string::npos);
+  EXPECT_NE(error_of_scene(R"({"objects": [{"mesh": "sphere",
+      "environment": {"image": "ball.png"}}]})")
+                .find("environment.image"),
+            std::string::npos);
 }
 
 }  // namespace

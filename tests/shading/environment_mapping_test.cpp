@@ -31,6 +31,26 @@ TEST(EnvironmentMapping, SphereMapCoordinatesAsGlDefinesThem) {
   EXPECT_NEAR(up.y, 0.5f + 0.6f / (2 * std::sqrt(0.36f + 3.24f)), 1e-6f);
 }
 
+TEST(EnvironmentMapping, SphereMapDirectionsInvertTheCoordinates) {
+  EXPECT_EQ(sphere_map_direction({0.5f, 0.5f}), glm::vec3(0, 0, 1));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.02f, 0.98f);
+  int tried = 0;
+  while (tried < 500) {
+    const glm::vec2 st{u(rng), u(rng)};
+    if (glm::length(st - 0.5f) > 0.48f) continue;  // the disc, short of its rim
+    ++tried;
+    const glm::vec3 r = sphere_map_direction(st);
+    EXPECT_NEAR(glm::length(r), 1, 1e-5f);
+    const glm::vec2 back = sphere_map_coordinates(r);
+    EXPECT_NEAR(back.x, st.x, 2e-5f);
+    EXPECT_NEAR(back.y, st.y, 2e-5f);
+  }
+  // Beyond the rim: the rim's direction, straight away from the viewer.
+  const glm::vec3 beyond = sphere_map_direction({1, 0.5f});
+  EXPECT_NEAR(beyond.z, -1, 1e-6f);
+}
+
 TEST(EnvironmentMapping, NormalizationCubeMapHoldsUnitDirections) {
   const pipeline::Texture cube = normalization_cube_map(16);
   pipeline::Sampler s;

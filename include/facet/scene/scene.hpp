@@ -63,9 +63,13 @@ struct Motion {
 // A mirror or a glass: the object Phong-lit and mixed with its environment
 // (shading/environment_mapping.hpp) — a given cube map, or one rendered from the object's centre
 // (six 90° views of the rest of the scene, the texts' six cameras) each time the scene is drawn.
+// With `sphere_map`, a sphere map (GL's SPHERE_MAP) is looked up instead: a given picture of a
+// mirror ball, or one made from the rendered cube for the camera's view each time.
 struct ObjectEnvironment {
   std::shared_ptr<const pipeline::Texture> cube;  // null: rendered from the scene
   int size = 128;                                 // a rendered cube's side
+  bool sphere_map = false;
+  std::shared_ptr<const pipeline::Texture> sphere;  // a given sphere map; null: made
   float reflectivity = 0.8f;
   float refraction_ratio = 0;  // η = n₁/n₂; 0: a mirror
 };

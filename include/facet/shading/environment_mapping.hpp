@@ -36,12 +36,26 @@ inline glm::vec3 reflection_direction(glm::vec3 n, glm::vec3 v) noexcept {
 // m = 2·√(rx² + ry² + (rz + 1)²), s = rx/m + ½, t = ry/m + ½.
 glm::vec2 sphere_map_coordinates(glm::vec3 r) noexcept;
 
+// The eye-space reflection direction whose sphere-map coordinates are (s, t): the mirror ball's
+// normal n = (2s − 1, 2t − 1, √(1 − x² − y²)) reflecting the view (0, 0, 1), r = 2·n_z·n − (0, 0,
+// 1); points beyond the ball's rim are taken at the rim.
+glm::vec3 sphere_map_direction(glm::vec2 st) noexcept;
+
+// A sphere map (size × size, RGBA32F, mipmapped) of the surroundings a cube map holds, seen by a
+// camera whose eye-to-world rotation is `eye_to_world`: GL's SPHERE_MAP texture is the mirror
+// ball photographed along the view, so it is made again when the camera turns. Throws
+// kInvalidArgument for a size outside [4, 4096] or a texture that is not a cube map.
+pipeline::Texture sphere_map_from_cube(const pipeline::Texture& cube, const glm::mat3& eye_to_world,
+                                       int size);
+
 // A cube map whose texel in each direction holds that direction normalized, (d + 1)/2 in RGB
 // (the texts' normalization cube map: a lookup instead of a square root per fragment).
 pipeline::Texture normalization_cube_map(int size);
 
 struct Environment {
   std::shared_ptr<const pipeline::Texture> cube;  // a cube map in world directions
+  // A 2D sphere map in eye directions (GL's SPHERE_MAP), looked up instead of the cube when set.
+  std::shared_ptr<const pipeline::Texture> sphere;
   pipeline::Sampler sampler;
   float reflectivity = 1;      // k: how much of the colour the environment gives
   float refraction_ratio = 0;  // η = n₁/n₂; 0: a mirror, no refraction
