@@ -112,6 +112,7 @@ facet_add_test(facet_raster_tests
 facet_add_test(facet_pipeline_tests
   SOURCES
     pipeline/accumulation_buffer_test.cpp
+    pipeline/convolution_test.cpp
     pipeline/cube_map_test.cpp
     pipeline/derivatives_test.cpp
     pipeline/fragment_operations_test.cpp

@@ -7,6 +7,7 @@ add_library(facet_cli STATIC
   bench/triangle_bench.cpp
   bench/triangle_workload.cpp
   commands/bench.cpp
+  commands/composite.cpp
   commands/convert.cpp
   commands/demo.cpp
   commands/draw.cpp

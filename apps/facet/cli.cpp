@@ -18,6 +18,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   app.require_subcommand(1);
   app.fallthrough(false);
   add_bench_command(app, context);
+  add_composite_command(app, context);
   add_convert_command(app, context);
   add_demo_command(app, context);
   add_draw_command(app, context);

@@ -1,6 +1,7 @@
 facet_add_module(pipeline
   SOURCES
     accumulation_buffer.cpp
+    convolution.cpp
     cube_map.cpp
     framebuffer.cpp
     primitive_assembly.cpp

@@ -91,6 +91,10 @@ Scene scene_for_mesh(std::shared_ptr<const geom::Mesh> mesh, int width, int heig
 }
 
 bool Object::translucent() const noexcept {
+  if (std::any_of(textures.begin(), textures.end(), [](const ObjectTexture& t) {
+        return t.translucent_texels && t.function != pipeline::TextureFunction::kDecal;
+      }))
+    return true;
   if (shading != Shading::kUnlit) return material.alpha < 1;
   if (color.a < 1) return true;
   return mesh && std::any_of(mesh->colors.begin(), mesh->colors.end(),

@@ -1,6 +1,7 @@
 // Parsing the JSON scene format into a Scene.
 #include "facet/scene/scene_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -17,6 +18,7 @@
 #include "facet/geom/mesh_file.hpp"
 #include "facet/geom/teapot.hpp"
 #include "facet/scene/mesh_sources.hpp"
+#include "facet/shading/bump_mapping.hpp"
 #include "facet/shading/procedural_textures.hpp"
 #include "facet/shading/texture_mapping.hpp"
 
@@ -478,7 +480,7 @@ std::vector<ObjectTexture> Reader::textures(const json& j, const std::string& pa
 ObjectTexture Reader::texture_unit(const json& j, const std::string& path) {
   only(j, path,
        {"image", "checkerboard", "bumps", "render", "filter", "min_filter", "mag_filter", "wrap",
-        "border", "lod_bias", "min_lod", "max_lod", "function", "env_color"});
+        "border", "lod_bias", "min_lod", "max_lod", "function", "env_color", "height_to_normals"});
   ObjectTexture t;
   if (int(j.contains("image")) + int(j.contains("checkerboard")) + int(j.contains("bumps")) +
           int(j.contains("render")) !=
@@ -530,6 +532,11 @@ ObjectTexture Reader::texture_unit(const json& j, const std::string& path) {
       }
     }
     t.texture = cached;
+    const int channels = pipeline::channels_of(cached->format());
+    const std::vector<glm::vec4>& texels = cached->level(0).texels;
+    t.translucent_texels =
+        (channels == 2 || channels == 4) &&
+        std::any_of(texels.begin(), texels.end(), [](const glm::vec4& c) { return c.a < 1; });
   } else {
     const std::string p = path + ".checkerboard";
     const json& c = j["checkerboard"];
@@ -549,6 +556,14 @@ ObjectTexture Reader::texture_unit(const json& j, const std::string& path) {
       fail(p, "expected true or {size, square, dark, light}");
     }
     t.texture = std::make_shared<const pipeline::Texture>(shading::checkerboard_texture(board));
+  }
+  if (j.contains("height_to_normals")) {
+    if (t.rendered) fail(path + ".height_to_normals", "needs a texture, not a rendered view");
+    const auto scale = static_cast<float>(
+        number_in(j["height_to_normals"], path + ".height_to_normals", -1000, 1000));
+    t.texture = std::make_shared<const pipeline::Texture>(
+        shading::normal_map_from_height(*t.texture, scale));
+    t.translucent_texels = false;
   }
   pipeline::Sampler& s = t.sampler;
   s.min_filter = pipeline::TextureFilter::kLinearMipmapLinear;  // trilinear unless told

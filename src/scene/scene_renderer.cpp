@@ -464,36 +464,41 @@ ImageRgba8 render_scene(const Scene& scene, const RenderOptions& options) {
     throw_invalid_argument("depth of field", a.aperture,
                            "needs an aperture ≥ 0 and a focal distance > 0");
   const bool accumulate = a.passes > 1;
+  if (options.convolution) options.convolution->validate();
   pipeline::FramebufferFormat format;
   format.samples = options.samples;
   // Float colour for an encoding (which then loses no precision) and for the passes of an
-  // accumulation (each added unrounded).
-  const bool f32 = options.encoding != OutputEncoding::kLinear || accumulate;
+  // accumulation or a convolution (each added unrounded).
+  const bool f32 = options.encoding != OutputEncoding::kLinear || accumulate || options.convolution;
   if (f32) format.colors = {pipeline::ColorFormat::kRgba32F};
   pipeline::Framebuffer fb(scene.width, scene.height, format);
   pipeline::Renderer renderer(options.threads);
-  if (!accumulate) {
-    draw_scene(scene, renderer, fb);
-  } else {
+  if (!accumulate) draw_scene(scene, renderer, fb);
+  // The finished image: fb, or a single-sampled float copy where the accumulation buffer must
+  // RETURN its result into one (RETURN cannot write a multisampled float attachment).
+  pipeline::Framebuffer* image = &fb;
+  std::optional<pipeline::Framebuffer> single;
+  if (accumulate || (options.convolution && fb.samples() > 1)) {
     pipeline::AccumulationBuffer accum(scene.width, scene.height);
-    const float weight = 1.0f / static_cast<float>(a.passes);
-    for (int i = 0; i < a.passes; ++i) {
-      draw_scene(pass_scene(scene, a, i), renderer, fb);
-      accum.apply(i == 0 ? pipeline::AccumOp::kLoad : pipeline::AccumOp::kAccum, weight, fb);
+    if (accumulate) {
+      const float weight = 1.0f / static_cast<float>(a.passes);
+      for (int i = 0; i < a.passes; ++i) {
+        draw_scene(pass_scene(scene, a, i), renderer, fb);
+        accum.apply(i == 0 ? pipeline::AccumOp::kLoad : pipeline::AccumOp::kAccum, weight, fb);
+      }
+    } else {
+      accum.apply(pipeline::AccumOp::kLoad, 1, fb);  // the samples' average
     }
     if (fb.samples() > 1) {
-      // RETURN into a single-sampled float image of the same size.
-      pipeline::Framebuffer out(
-          scene.width, scene.height,
-          pipeline::FramebufferFormat{.colors = {pipeline::ColorFormat::kRgba32F}});
-      accum.apply(pipeline::AccumOp::kReturn, 1, out);
-      if (options.encoding != OutputEncoding::kLinear) return encode(out.color_f32(), options);
-      return to_rgba8(out.color_f32().view());
+      single.emplace(scene.width, scene.height,
+                     pipeline::FramebufferFormat{.colors = {pipeline::ColorFormat::kRgba32F}});
+      image = &*single;
     }
-    accum.apply(pipeline::AccumOp::kReturn, 1, fb);
+    accum.apply(pipeline::AccumOp::kReturn, 1, *image);
   }
-  if (options.encoding != OutputEncoding::kLinear) return encode(fb.color_f32(), options);
-  if (f32) return to_rgba8(fb.color_f32().view());
+  if (options.convolution) pipeline::convolve(*options.convolution, *image);
+  if (options.encoding != OutputEncoding::kLinear) return encode(image->color_f32(), options);
+  if (f32) return to_rgba8(image->color_f32().view());
   return std::move(fb.color());
 }
 

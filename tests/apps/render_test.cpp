@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
+#include "facet/core/any_image.hpp"
 #include "facet/core/image_compare.hpp"
 #include "facet/core/image_file.hpp"
 #include "facet/scene/scene_file.hpp"
@@ -92,6 +93,43 @@ TEST(Render, BadInputIsReportedAndWritesNothing) {
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--aperture", "0.5"}, &err), kExitUsage);
   EXPECT_NE(err.find("--focus"), std::string::npos) << err;
   EXPECT_EQ(testing::status_of({"render", "-o", out, "--jitter", "--hsr", "bsp"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--convolve", "blur"}, &err), kExitUsage);
+  EXPECT_NE(err.find("--convolve"), std::string::npos) << err;
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--convolve", "1,2;3,4"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"render", "-o", out, "--convolve", "box3", "--hsr", "bsp"}),
+            kExitUsage);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// `facet composite`: the images' weighted sum in the accumulation buffer, rounded once —
+// the average by default — and inputs that cannot be added are refused with nothing written.
+TEST(Composite, AddsImagesWithWeights) {
+  const facet::testing::TempDir dir;
+  auto write = [&](const std::string& name, Rgba8 c, int w = 3, int h = 2) {
+    ImageRgba8 image(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) image(x, y) = c;
+    const std::string path = dir.file(name);
+    write_image(path, ByteImageView(image));
+    return path;
+  };
+  const std::string a = write("a.png", {10, 20, 30, 255}), b = write("b.png", {11, 20, 40, 255}),
+                    c = write("c.png", {12, 50, 0, 255}), wide = write("wide.png", {0, 0, 0, 0}, 4);
+  const std::string out = dir.file("out.png");
+  auto pixel = [&] { return to_rgba8(ByteImageView(read_image(out)))(2, 1); };
+  EXPECT_EQ(testing::status_of({"composite", a, b, c, "-o", out}), kExitOk);
+  EXPECT_EQ(pixel(), (Rgba8{11, 30, 23, 255}));  // 70/3 = 23.3
+  EXPECT_EQ(testing::status_of({"composite", a, b, c, "-o", out, "--weights", "1,-1,0.5"}),
+            kExitOk);
+  EXPECT_EQ(pixel(), (Rgba8{5, 25, 0, 128}));  // blue −10 clamps; alpha 255·0.5
+  std::filesystem::remove(out);
+  std::string err;
+  EXPECT_EQ(testing::status_of({"composite", a, wide, "-o", out}, &err), kExitInput);
+  EXPECT_NE(err.find("4x2, but"), std::string::npos) << err;
+  EXPECT_EQ(testing::status_of({"composite", a, "-o", out}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"composite", a, b, "-o", out, "--weights", "1"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"composite", a, b, "-o", out, "--weights", "1,20"}), kExitUsage);
+  EXPECT_EQ(testing::status_of({"composite", a, dir.file("none.png"), "-o", out}), kExitInput);
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
@@ -241,8 +279,16 @@ TEST(Render, GoldenEnvironment) {
                       "render_environment", facet::testing::GoldenTolerance{1, 32});
 }
 
+// A slide projector (projective texturing) shadowed on Phong and Gouraud objects, a sphere-mapped
+// mirror, and a normal map made from a height map.
+TEST(Render, GoldenMapping) {
+  const std::string scene = std::string(FACET_EXAMPLES_DIR) + "/scenes/mapping.json";
+  FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(scene, {480, 270}), {2}),
+                      "render_mapping", facet::testing::GoldenTolerance{1, 32});
+}
+
 // The accumulation buffer's effects on the textured scene: jittered antialiasing, depth of field
-// focused on the objects, and the spinning globe's motion blur.
+// focused on the objects, the spinning globe's motion blur and an edge-finding convolution.
 TEST(Render, GoldenAccumulationEffects) {
   const std::string textures = std::string(FACET_EXAMPLES_DIR) + "/scenes/textures.json";
   const scene::Scene s = scene::load_scene(textures, {240, 135});
@@ -255,6 +301,11 @@ TEST(Render, GoldenAccumulationEffects) {
                       facet::testing::GoldenTolerance{1, 16});
   options.accumulation = {.passes = 9, .motion_blur = true};
   FACET_EXPECT_GOLDEN(scene::render_scene(s, options), "render_accum_motion_blur",
+                      facet::testing::GoldenTolerance{1, 16});
+  // Image filtering by convolution: the edges kernel, one pass per tap.
+  options.accumulation = {};
+  options.convolution = pipeline::parse_kernel("edges");
+  FACET_EXPECT_GOLDEN(scene::render_scene(s, options), "render_accum_convolution",
                       facet::testing::GoldenTolerance{1, 16});
 }
 

@@ -324,6 +324,11 @@ TEST(SceneFile, TextureErrorsNameTheMember) {
   EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "image": "a.png"})")),
             "s.json: objects[0].texture: give one of \"image\" (a PNG or PNM file), "
             "\"checkerboard\", \"bumps\" or \"render\"");
+  EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "height_to_normals": "x"})")),
+            "s.json: objects[0].texture.height_to_normals: expected a number");
+  EXPECT_EQ(error_of(object(R"("texture": {"render": {"camera": {"type": "perspective"}},
+                                           "height_to_normals": 1})")),
+            "s.json: objects[0].texture.height_to_normals: needs a texture, not a rendered view");
   EXPECT_EQ(error_of(object(R"("texture": [{"checkerboard": {"square": 0}}])")),
             "s.json: objects[0].texture[0].checkerboard.square: must be in [1, 4096]");
   EXPECT_NE(error_of(object(R"("texture": {"image": "no-such.png"})")).find("no-such.png"),

@@ -14,11 +14,13 @@
 
 #include "facet/core/any_image.hpp"
 #include "facet/core/error.hpp"
+#include "facet/core/image_file.hpp"
 #include "facet/core/transfer.hpp"
 #include "facet/pipeline/cube_map.hpp"
 #include "facet/pipeline/texture.hpp"
 #include "facet/scene/scene_file.hpp"
 #include "facet/shading/environment_mapping.hpp"
+#include "support/temp_dir.hpp"
 
 namespace facet::scene {
 namespace {
@@ -75,6 +77,40 @@ TEST(SceneRenderer, TranslucentObjectsBlendOverOpaqueOnesAndHideNothing) {
   expect_near(at(image, 44, 44), 0, 0, 255, "blue, green hidden");
   expect_near(at(image, 56, 56), 0, 128, 0, "green over the background");
   expect_near(at(image, 20, 20), 128, 0, 128, "red over blue");
+}
+
+// A texture whose texels' alpha is below 1 makes its object translucent: drawn after the opaque
+// ones and blended, so the opaque square behind it shows through — except with DECAL, which
+// keeps the fragment's own alpha.
+TEST(SceneRenderer, TextureAlphaMakesAnObjectTranslucent) {
+  const facet::testing::TempDir dir;
+  ImageRgba8 glass(2, 2);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x) glass(x, y) = {255, 255, 255, 64};
+  write_image(dir.file("glass.png"), ByteImageView(glass));
+  auto scene = [&](const char* function) {
+    const std::string text = std::string(R"({"size": [64, 64], "background": [0, 0, 0, 1],
+      "camera": {"type": "ortho", "left": 0, "right": 64, "bottom": 0, "top": 64,
+                 "near": -1, "far": 1},
+      "objects": [
+        {"positions": [[0, 0, 0.5], [64, 0, 0.5], [64, 64, 0.5], [0, 64, 0.5]],
+         "indices": [0, 1, 2, 0, 2, 3], "mapping": "plane",
+         "texture": {"image": "glass.png", "function": ")") +
+                             function + R"("}},
+        )" + square(16, 16, 48, 48, -0.5f, "[0, 0, 1, 1]") +
+                             "]}";
+    return parse_scene(text, dir.file("s.json"), dir.path());
+  };
+  const Scene modulated = scene("modulate");
+  ASSERT_TRUE(modulated.objects[0].textures[0].translucent_texels);
+  EXPECT_TRUE(modulated.objects[0].translucent());
+  const ImageRgba8 image = render_scene(modulated, {0});
+  // 64/255 of white over blue, and over the black background.
+  expect_near(at(image, 32, 32), 64, 64, 255, "white glass over the blue square");
+  expect_near(at(image, 4, 4), 64, 64, 64, "white glass over the background");
+  const Scene decal = scene("decal");
+  EXPECT_FALSE(decal.objects[0].translucent());
+  expect_near(at(render_scene(decal, {0}), 32, 32), 255, 255, 255, "decal: opaque, hides blue");
 }
 
 TEST(SceneRenderer, TranslucentObjectsAreDrawnFarthestFirst) {

@@ -17,6 +17,7 @@ struct Context {
 };
 
 void add_bench_command(CLI::App& app, Context& context);
+void add_composite_command(CLI::App& app, Context& context);
 void add_convert_command(CLI::App& app, Context& context);
 void add_demo_command(CLI::App& app, Context& context);
 void add_draw_command(CLI::App& app, Context& context);

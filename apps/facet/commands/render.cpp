@@ -15,6 +15,7 @@
 #include "facet/hsr/back_face.hpp"
 #include "facet/hsr/hsr_renderer.hpp"
 #include "facet/hsr/warnock.hpp"
+#include "facet/pipeline/convolution.hpp"
 #include "facet/scene/hsr_scene.hpp"
 #include "facet/scene/scene_file.hpp"
 #include "facet/scene/scene_renderer.hpp"
@@ -75,6 +76,7 @@ void add_render_command(CLI::App& app, Context& context) {
     int passes = 0;
     bool jitter = false, motion_blur = false;
     double aperture = 0, focus = 0;
+    std::string convolve;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -116,6 +118,10 @@ void add_render_command(CLI::App& app, Context& context) {
   cmd->add_option("--focus", options->focus, "depth of field: the eye distance in focus");
   cmd->add_flag("--motion-blur", options->motion_blur,
                 "blur the objects that have a \"motion\" over the shutter's passes");
+  cmd->add_option(
+      "--convolve", options->convolve,
+      "filter the image by convolution in the accumulation buffer: box3, gaussian3, "
+      "gaussian5, sharpen, edges, emboss, or rows of weights like \"1,2,1;2,4,2;1,2,1\"");
   cmd->add_flag("--json", options->json, "print JSON instead of text");
   cmd->footer(
       "Example: facet render examples/scenes/cube.json -o cube.png --size 800x600\n"
@@ -165,6 +171,13 @@ void add_render_command(CLI::App& app, Context& context) {
       if (options->passes != 0 && (options->passes < 2 || options->passes > 256))
         throw_invalid_argument("--passes", options->passes, "must be in [2, 256]");
       if (effect) accumulation.passes = options->passes != 0 ? options->passes : 16;
+      if (!options->convolve.empty()) {
+        render.convolution = pipeline::parse_kernel(options->convolve);
+        if (!render.convolution)
+          throw_invalid_argument("--convolve", options->convolve,
+                                 "must be box3, gaussian3, gaussian5, sharpen, edges, emboss or "
+                                 "rows of weights (odd sides up to 15) like 1,2,1;2,4,2;1,2,1");
+      }
       if (options->srgb && options->gamma != 0)
         throw_invalid_argument("--gamma", options->gamma, "conflicts with --srgb");
       if (options->srgb) render.encoding = scene::OutputEncoding::kSrgb;
@@ -175,9 +188,11 @@ void add_render_command(CLI::App& app, Context& context) {
           throw_invalid_argument(
               "--hsr", options->hsr,
               "must be zbuffer, painter, depth-sort, bsp, warnock, scanline or raycast");
-        if (options->msaa != 1 || options->srgb || options->gamma != 0 || effect)
-          throw_invalid_argument("--hsr", options->hsr,
-                                 "takes no --msaa, --srgb, --gamma or accumulation passes");
+        if (options->msaa != 1 || options->srgb || options->gamma != 0 || effect ||
+            render.convolution)
+          throw_invalid_argument(
+              "--hsr", options->hsr,
+              "takes no --msaa, --srgb, --gamma, --convolve or accumulation passes");
       }
       if ((options->cull || options->show_subdivision) && !method)
         throw_invalid_argument(options->cull ? "--cull-back-faces" : "--show-subdivision", "",

@@ -50,6 +50,7 @@ struct ObjectTexture {
   pipeline::Sampler sampler;
   pipeline::TextureFunction function = pipeline::TextureFunction::kModulate;
   glm::vec4 env_color{0, 0, 0, 0};
+  bool translucent_texels = false;  // the texture has alpha and some texel's is below 1
 };
 
 // How an object moves while the shutter is open (motion blur): at shutter time τ in [0, 1] its
@@ -100,7 +101,9 @@ struct Object {
                              // the objects above it)
 
   // Drawn after the opaque objects, blended, without depth writes: a lit object whose material's
-  // alpha is below 1, an unlit one whose colour's or vertex colours' alpha is.
+  // alpha is below 1, an unlit one whose colour's or vertex colours' alpha is, and either with a
+  // texture unit whose texels' alpha is below 1 where its function passes that alpha on (all but
+  // DECAL).
   bool translucent() const noexcept;
 };
 

@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "facet/core/image.hpp"
+#include "facet/pipeline/convolution.hpp"
 #include "facet/scene/scene.hpp"
 
 namespace facet::scene {
@@ -40,6 +41,9 @@ struct RenderOptions {
   OutputEncoding encoding = OutputEncoding::kLinear;
   double gamma = 2.2;  // kGamma: each colour channel becomes v^(1/γ); γ in (0, 10]
   Accumulation accumulation;
+  // The finished image filtered by convolution through the accumulation buffer
+  // (pipeline/convolution.hpp), before the encoding.
+  std::optional<pipeline::Kernel> convolution;
 };
 
 // The sub-pixel offset (in pixels, within (−½, ½)²) of pass i of n: the centres of a k × k grid
