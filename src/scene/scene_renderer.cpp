@@ -132,7 +132,7 @@ class ObjectDrawer {
       bump.method =
           object.bump->normal_map ? shading::BumpMethod::kNormalMap : shading::BumpMethod::kHeight;
       bump.scale = object.bump->scale;
-      shading::draw_bump_mapped(renderer_, fb_, *mesh, shading::LitProgram(lit_), bump);
+      shading::draw_bump_mapped(renderer_, fb_, *mesh, shading::LitProgram(lit_), bump, units_);
       return;
     }
     geom::Mesh faceted;

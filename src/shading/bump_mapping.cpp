@@ -102,13 +102,21 @@ void BumpFragmentShader::shade_batch(const pipeline::Fragment<14>* f, int count,
     std::copy_n(f[i].ddy.begin(), 3, g.ddy.begin());
   }
   phong_batch(*program, lit.data(), count, colors);
-  for (int i = 0; i < count; ++i)
-    colors[i] = fogged(program->uniforms, colors[i], std::abs(f[i].varyings[2]));
+  for (int i = 0; i < count; ++i) {
+    const pipeline::Fragment<14>& g = f[i];
+    const glm::vec4 c = apply_textures(units, colors[i], {g.varyings[6], g.varyings[7]},
+                                       {g.ddx[6], g.ddx[7]}, {g.ddy[6], g.ddy[7]});
+    colors[i] = fogged(program->uniforms, c, std::abs(g.varyings[2]));
+  }
 }
 
 void draw_bump_mapped(pipeline::Renderer& renderer, pipeline::Framebuffer& fb,
-                      const geom::Mesh& mesh, const LitProgram& program, const BumpMap& bump) {
+                      const geom::Mesh& mesh, const LitProgram& program, const BumpMap& bump,
+                      std::span<const pipeline::TextureUnit> units) {
   if (!bump.texture) throw Error(ErrorKind::kInvalidArgument, "bump map: no texture");
+  for (const pipeline::TextureUnit& u : units)
+    if (u.texture == nullptr)
+      throw Error(ErrorKind::kInvalidArgument, "bump map: a texture unit has no texture");
   const geom::Mesh smooth = mesh.normals.empty() ? geom::with_vertex_normals(mesh) : mesh;
   const std::vector<geom::SurfaceTangents> tangents = geom::surface_tangents(smooth);
   if (smooth.indices.empty()) return;
@@ -121,7 +129,8 @@ void draw_bump_mapped(pipeline::Renderer& renderer, pipeline::Framebuffer& fb,
   call.indices = smooth.indices;
   pipeline::VaryingLayout<14> layout;
   layout.derivatives = true;
-  renderer.draw(fb, call, BumpVertexShader{&program}, BumpFragmentShader{&program, &bump}, layout);
+  renderer.draw(fb, call, BumpVertexShader{&program}, BumpFragmentShader{&program, &bump, units},
+                layout);
 }
 
 }  // namespace facet::shading

@@ -4,6 +4,7 @@
 #include "facet/shading/bump_mapping.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -105,6 +106,33 @@ TEST(BumpMapping, AHeightRampShadesThePlaneAsATiltedOne) {
       ASSERT_NEAR(bumped.at(x, y).r, want.at(x, y).r, 1) << x << "," << y;
   // Without bumps it would be lit head-on: brighter on this side of the light.
   EXPECT_NE(render(plane(2, 2), nullptr).at(48, 48).r, want.at(48, 48).r);
+}
+
+TEST(BumpMapping, TextureUnitsColourTheBumpedLighting) {
+  // The ramp's bumped lighting, then a one-texel colour MODULATEd into it: each channel the
+  // lighting times the texel's (within rounding).
+  BumpMap bump;
+  bump.texture = ramp();
+  bump.sampler.min_filter = bump.sampler.mag_filter = pipeline::TextureFilter::kLinear;
+  bump.sampler.wrap_s = bump.sampler.wrap_t = pipeline::TextureWrap::kClampToEdge;
+  bump.scale = 0.5f;
+  pipeline::Texture tint(pipeline::TextureTarget::k2d, pipeline::TextureFormat::kRgba32f);
+  const float texel[] = {1, 0.5f, 0.25f, 1};
+  tint.set_image(0, 1, 1, 1, texel);
+  const pipeline::TextureUnit units[] = {{&tint, {}}};
+  pipeline::Framebuffer fb(kSize, kSize);
+  fb.clear_color({0, 0, 0, 1});
+  pipeline::Renderer r(2);
+  draw_bump_mapped(r, fb, plane(2, 2), LitProgram(lighting()), bump, units);
+  const ImageRgba8 plain = render(plane(2, 2), &bump);
+  for (const auto& [x, y] : {std::pair{20, 20}, {40, 30}, {50, 50}}) {
+    const Rgba8 lit = plain.at(x, y), textured = fb.color().at(x, y);
+    EXPECT_NEAR(textured.r, lit.r, 1);
+    EXPECT_NEAR(textured.g, lit.g * 0.5, 1);
+    EXPECT_NEAR(textured.b, lit.b * 0.25, 1);
+  }
+  const pipeline::TextureUnit empty[] = {{nullptr, {}}};
+  EXPECT_THROW(draw_bump_mapped(r, fb, plane(2, 2), LitProgram(lighting()), bump, empty), Error);
 }
 
 TEST(BumpMapping, ANormalMapFromTheHeightsShadesLikeTheHeights) {

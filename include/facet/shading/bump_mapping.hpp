@@ -23,6 +23,7 @@
 #include "facet/pipeline/sampler.hpp"
 #include "facet/pipeline/texture.hpp"
 #include "facet/shading/lit_shaders.hpp"
+#include "facet/shading/textured_shaders.hpp"
 
 namespace facet::shading {
 
@@ -59,9 +60,12 @@ struct BumpVertexShader {
   pipeline::ShadedVertex<14> operator()(const BumpVertex& v) const noexcept;
 };
 
+// The bumped lighting, then the texture units (textured_shaders.hpp) with the same (s, t), then
+// fog.
 struct BumpFragmentShader {
   const LitProgram* program;
   const BumpMap* bump;
+  std::span<const pipeline::TextureUnit> units;
   void shade_batch(const pipeline::Fragment<14>* f, int count, glm::vec4* colors) const noexcept;
   bool operator()(const pipeline::Fragment<14>& f, glm::vec4& color) const noexcept {
     shade_batch(&f, 1, &color);
@@ -69,9 +73,11 @@ struct BumpFragmentShader {
   }
 };
 
-// Draws a textured mesh Phong-lit with its normals bumped. Throws kInvalidArgument for a mesh
-// without texture coordinates or a bump map without a texture.
+// Draws a textured mesh Phong-lit with its normals bumped, and coloured by `units` after the
+// lighting. Throws kInvalidArgument for a mesh without texture coordinates, a bump map without a
+// texture or a unit without one.
 void draw_bump_mapped(pipeline::Renderer& renderer, pipeline::Framebuffer& fb,
-                      const geom::Mesh& mesh, const LitProgram& program, const BumpMap& bump);
+                      const geom::Mesh& mesh, const LitProgram& program, const BumpMap& bump,
+                      std::span<const pipeline::TextureUnit> units = {});
 
 }  // namespace facet::shading
