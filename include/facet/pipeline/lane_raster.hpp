@@ -141,12 +141,14 @@ struct Batches<N, true> {
 
 // varyings_at in every lane: the varyings at barycentrics (λ1, λ2), smooth ones divided back by
 // the interpolated 1/w, which is returned.
-template <int N, typename V>
+// (Only the varyings whose bits are set in kOnly.)
+template <int N, typename V, unsigned kOnly = ~0u>
 FACET_LANE_INLINE V varyings_lanes(const TriangleSetup<N>& t, V l1, V l2,
                                    std::type_identity_t<std::array<V, N>>& out) noexcept {
   const V q = t.inv_w.f0 + l1 * t.inv_w.d1 + l2 * t.inv_w.d2;
   const V w = 1.0f / q;
   for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
+    if (((kOnly >> u) & 1) == 0) continue;
     const Plane& p = t.varyings[u];
     const V v = p.f0 + l1 * p.d1 + l2 * p.d2;
     out[u] = t.perspective[u] ? v * w : v;
@@ -422,16 +424,19 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
             f.y = V{} + (static_cast<float>(y) + 0.5f);
             f.z = z;
             if (quads) {
-              // interpolate's derivatives: the varyings on the quad's rows (even row a, odd
-              // row b), differenced across the quad's columns and rows.
+              // interpolate's derivatives: the varyings on the quad's rows (the fragment's own
+              // row, and on the other only those the shader takes derivatives of), differenced
+              // across the quad's columns (on its even row) and rows.
+              constexpr unsigned kD = lane_derivatives<FragmentShader, N>();
               const V m1 = o1 * t.inv_area, m2 = o2 * t.inv_area;
               const bool even = other > 0;
-              std::array<V, N> a, b;
-              const V qa = detail::varyings_lanes(t, even ? l1 : m1, even ? l2 : m2, a);
-              const V qb = detail::varyings_lanes(t, even ? m1 : l1, even ? m2 : l2, b);
-              f.inv_w = even ? qa : qb;
-              f.varyings = even ? a : b;
+              std::array<V, N> o;
+              f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
+              detail::varyings_lanes<N, V, kD>(t, m1, m2, o);
+              const std::array<V, N>& a = even ? f.varyings : o;
+              const std::array<V, N>& b = even ? o : f.varyings;
               for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
+                if (((kD >> u) & 1) == 0) continue;
                 const V left = detail::quad_column<false>(a[u]);
                 f.ddx[u] = detail::quad_column<true>(a[u]) - left;
                 f.ddy[u] = detail::quad_column<false>(b[u]) - left;

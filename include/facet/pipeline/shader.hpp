@@ -120,7 +120,7 @@ template <int N, typename V>
 struct FragmentLanes {
   V x, y, z, inv_w;  // gl_FragCoord
   std::array<V, N> varyings;
-  std::array<V, N> ddx, ddy;  // with derivatives on
+  std::array<V, N> ddx, ddy;  // with derivatives on, for the shader's lane_derivatives()
   unsigned live = 0;
   bool front_facing = true;
 };
@@ -138,6 +138,20 @@ struct ColorLanes {
 // rasterizer then interpolates, shades and writes whole lanes at once. As with batches, its
 // results must equal operator()'s for each fragment alone: the same IEEE operations in every lane
 // (simd's helpers have scalar overloads for exactly that).
+// A lane shader may name the varyings it takes derivatives of, as bits (varying u → bit u):
+//
+//   static constexpr unsigned kLaneDerivatives = …;
+//
+// and the rasterizer then fills in FragmentLanes::ddx and ddy for those alone (interpolating
+// the others on the quad's other row too would be work thrown away). Without it, all of them.
+template <typename FS, int N>
+constexpr unsigned lane_derivatives() noexcept {
+  if constexpr (requires { FS::kLaneDerivatives; })
+    return FS::kLaneDerivatives;
+  else
+    return N >= 32 ? ~0u : (1u << N) - 1;
+}
+
 template <typename FS, int N>
 concept LaneFragmentShader = requires(const FS& fs, const FragmentLanes<N, simd::F4>& f4,
                                       ColorLanes<simd::F4>& c4,

@@ -17,6 +17,9 @@ class TexturedColorShader {
   // The unit's texture must outlive the shader.
   explicit TexturedColorShader(const TextureUnit& unit) : unit_(unit) {}
 
+  // The lanes read the derivatives of s and t alone.
+  static constexpr unsigned kLaneDerivatives = 1u << 3 | 1u << 4;
+
   bool operator()(const Fragment<5>& f, glm::vec4& color) const noexcept {
     const auto& v = f.varyings;
     color = apply_texture_unit(unit_.unit(), {v[0], v[1], v[2], 1}, {v[3], v[4], 0, 1},
