@@ -138,6 +138,15 @@ struct ColorLanes {
 // rasterizer then interpolates, shades and writes whole lanes at once. As with batches, its
 // results must equal operator()'s for each fragment alone: the same IEEE operations in every lane
 // (simd's helpers have scalar overloads for exactly that).
+template <typename FS, int N>
+concept LaneFragmentShader = requires(const FS& fs, const FragmentLanes<N, simd::F4>& f4,
+                                      ColorLanes<simd::F4>& c4,
+                                      const FragmentLanes<N, simd::F8>& f8,
+                                      ColorLanes<simd::F8>& c8) {
+  fs.shade_lanes(f4, c4);
+  fs.shade_lanes(f8, c8);
+};
+
 // A lane shader may name the varyings it takes derivatives of, as bits (varying u → bit u):
 //
 //   static constexpr unsigned kLaneDerivatives = …;
@@ -151,14 +160,5 @@ constexpr unsigned lane_derivatives() noexcept {
   else
     return N >= 32 ? ~0u : (1u << N) - 1;
 }
-
-template <typename FS, int N>
-concept LaneFragmentShader = requires(const FS& fs, const FragmentLanes<N, simd::F4>& f4,
-                                      ColorLanes<simd::F4>& c4,
-                                      const FragmentLanes<N, simd::F8>& f8,
-                                      ColorLanes<simd::F8>& c8) {
-  fs.shade_lanes(f4, c4);
-  fs.shade_lanes(f8, c8);
-};
 
 }  // namespace facet::pipeline

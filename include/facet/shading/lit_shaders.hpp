@@ -36,16 +36,16 @@ struct LitVertex {
   glm::vec3 normal;
 };
 
-// Shadows from one of the lights (Phong shading only: the test is per fragment): that light's
-// diffuse and specular terms are scaled by the point's visibility in the map.
+// Shadows from one of the lights: that light's terms are scaled by each fragment's visibility in
+// the map (Phong: in the per-fragment lighting; Gouraud and flat: FilteredGouraudVertexShader).
 struct ShadowReceiver {
   const ShadowMap* map = nullptr;
   int light = 0;              // index into LitUniforms::lights
   glm::mat4 eye_to_world{1};  // the inverse of the camera's view
 };
 
-// A slide projector (projector.hpp) on one of the lights (Phong shading only, as for shadows):
-// that light's diffuse and specular terms are scaled by the slide's colour at each point.
+// A slide projector (projector.hpp) on one of the lights: that light's terms are scaled by the
+// slide's colour at each fragment, as a shadow's visibility scales them.
 struct ProjectorReceiver {
   const Projector* projector = nullptr;
   int light = 0;              // index into LitUniforms::lights: a positional light
