@@ -166,7 +166,12 @@ class Reader {
  private:
   std::string name_, base_;
   std::map<std::string, std::shared_ptr<const geom::Mesh>> files_;
-  std::map<std::string, std::shared_ptr<const pipeline::Texture>> images_;
+  // Each image file read once, with whether some texel's alpha is below 1.
+  struct CachedImage {
+    std::shared_ptr<const pipeline::Texture> texture;
+    bool translucent = false;
+  };
+  std::map<std::string, CachedImage> images_;
 };
 
 Camera Reader::camera(const json& j, const std::string& path, float aspect) const {
@@ -522,21 +527,22 @@ ObjectTexture Reader::texture_unit(const json& j, const std::string& path) {
   } else if (j.contains("image")) {
     const std::string file =
         (std::filesystem::path(base_) / name(j["image"], path + ".image", "a file name")).string();
-    auto& cached = images_[file];
-    if (!cached) {
+    CachedImage& cached = images_[file];
+    if (!cached.texture) {
       try {
-        cached = std::make_shared<const pipeline::Texture>(
+        cached.texture = std::make_shared<const pipeline::Texture>(
             pipeline::texture_from_image(ByteImageView(read_image(file))));
       } catch (const Error& e) {
         fail(path + ".image", e.what());
       }
+      const int channels = pipeline::channels_of(cached.texture->format());
+      const std::vector<glm::vec4>& texels = cached.texture->level(0).texels;
+      cached.translucent =
+          (channels == 2 || channels == 4) &&
+          std::any_of(texels.begin(), texels.end(), [](const glm::vec4& c) { return c.a < 1; });
     }
-    t.texture = cached;
-    const int channels = pipeline::channels_of(cached->format());
-    const std::vector<glm::vec4>& texels = cached->level(0).texels;
-    t.translucent_texels =
-        (channels == 2 || channels == 4) &&
-        std::any_of(texels.begin(), texels.end(), [](const glm::vec4& c) { return c.a < 1; });
+    t.texture = cached.texture;
+    t.translucent_texels = cached.translucent;
   } else {
     const std::string p = path + ".checkerboard";
     const json& c = j["checkerboard"];

@@ -89,14 +89,20 @@ std::shared_ptr<pipeline::Texture> ramp() {
   return t;
 }
 
-TEST(BumpMapping, AHeightRampShadesThePlaneAsATiltedOne) {
-  // d = 0.5·s on a plane 2 wide (x = 2s − 1): the surface rises by ∂z/∂x = 0.25; its normal is
-  // (−0.25, 0, 1) everywhere a texel away from the ramp's ends.
+// The ramp as bumps of d = 0.5·h, read bilinearly and clamped to its edges.
+BumpMap ramp_bumps() {
   BumpMap bump;
   bump.texture = ramp();
   bump.sampler.min_filter = bump.sampler.mag_filter = pipeline::TextureFilter::kLinear;
   bump.sampler.wrap_s = bump.sampler.wrap_t = pipeline::TextureWrap::kClampToEdge;
   bump.scale = 0.5f;
+  return bump;
+}
+
+TEST(BumpMapping, AHeightRampShadesThePlaneAsATiltedOne) {
+  // d = 0.5·s on a plane 2 wide (x = 2s − 1): the surface rises by ∂z/∂x = 0.25; its normal is
+  // (−0.25, 0, 1) everywhere a texel away from the ramp's ends.
+  const BumpMap bump = ramp_bumps();
   const ImageRgba8 bumped = render(plane(2, 2), &bump);
   geom::Mesh tilted = plane(2, 2);
   tilted.normals.assign(4, glm::normalize(glm::vec3(-0.25f, 0, 1)));
@@ -111,11 +117,7 @@ TEST(BumpMapping, AHeightRampShadesThePlaneAsATiltedOne) {
 TEST(BumpMapping, TextureUnitsColourTheBumpedLighting) {
   // The ramp's bumped lighting, then a one-texel colour MODULATEd into it: each channel the
   // lighting times the texel's (within rounding).
-  BumpMap bump;
-  bump.texture = ramp();
-  bump.sampler.min_filter = bump.sampler.mag_filter = pipeline::TextureFilter::kLinear;
-  bump.sampler.wrap_s = bump.sampler.wrap_t = pipeline::TextureWrap::kClampToEdge;
-  bump.scale = 0.5f;
+  const BumpMap bump = ramp_bumps();
   pipeline::Texture tint(pipeline::TextureTarget::k2d, pipeline::TextureFormat::kRgba32f);
   const float texel[] = {1, 0.5f, 0.25f, 1};
   tint.set_image(0, 1, 1, 1, texel);
