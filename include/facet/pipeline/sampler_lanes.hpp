@@ -4,9 +4,10 @@
 // ρ², λ (with the piecewise-linear log2), the choice of levels, the texel coordinates, their
 // floors, fractions and wraps are lane arithmetic that mirrors sampler.hpp's detail functions
 // operation for operation; the texel loads and the bilinear blends go lane by lane (four floats
-// at once), and whatever is rare (exact log2, a filter that differs between lanes, sides that
-// are not powers of two under REPEAT) through those functions themselves. So every lane's texel
-// is the one texture_grad returns for that fragment, bit for bit (tests/pipeline/
+// at once, or eight where a lane blends two levels: both levels' blends in one operation), and
+// whatever is rare (exact log2, a filter that differs between lanes, sides that are not powers
+// of two under REPEAT) through those functions themselves. So every lane's texel is the one
+// texture_grad returns for that fragment, bit for bit (tests/pipeline/
 // texture_environment_test.cpp, lane_raster_test.cpp). The sampler is prepared once per draw:
 // the levels it may read, the border colour in the texture's format, the switch-over point.
 #pragma once
@@ -109,10 +110,21 @@ class LaneSampler {
     const unsigned linear = simd::lane_bits(linear_lanes) & live;
     const unsigned blended = simd::lane_bits(weight != 0.0f) & live;
     std::array<simd::F4, kW> texels{};
+    // Lanes blending two levels, LINEAR in each (LINEAR_MIPMAP_LINEAR between levels), blend
+    // all three ways at once; the rest by their filter, a level at a time.
+    const unsigned trilinear = linear & blended;
+    if (trilinear != 0) {
+      const Taps<V> a = taps(first, s, t), b = taps(second, s, t);
+      if (border_mode_)
+        blend_trilinear<true>(a, b, first, second, weight, trilinear, texels);
+      else
+        blend_trilinear<false>(a, b, first, second, weight, trilinear, texels);
+    }
+    live &= ~trilinear;
     // Lanes magnified and minified by different filters (a switch-over inside the chunk) take
     // two passes, one per filter.
     for (const bool filter_linear : {false, true}) {
-      const unsigned lanes = filter_linear ? linear : live & ~linear;
+      const unsigned lanes = filter_linear ? linear & live : live & ~linear;
       if (lanes == 0) continue;
       fetch<V>(first, s, t, filter_linear, lanes, texels);
       unsigned both = blended & lanes;
@@ -130,6 +142,43 @@ class LaneSampler {
  private:
   static constexpr int kLevels = 16;  // 1 + log2 Texture::kMaxSize, and one to spare
 
+  // sample_2d's LINEAR taps at each lane's level: the four texels' indices, (i0, j0), (i1, j0),
+  // (i0, j1) and (i1, j1), −1 where CLAMP_TO_BORDER puts one outside; the fractions along s
+  // and t.
+  template <typename V>
+  struct Taps {
+    std::array<simd::Mask<V>, 4> index;
+    V fx, fy;
+  };
+
+  // A level's sides are the base image's halved per level, down to 1 (Texture keeps GL's
+  // chain).
+  template <typename I>
+  FACET_LANE_INLINE void level_sides(const I& level, I& w, I& h) const noexcept {
+    const I one = I{} + 1;
+    const I w0 = (I{} + width0_) >> level, h0 = (I{} + height0_) >> level;
+    w = w0 < one ? one : w0;
+    h = h0 < one ? one : h0;
+  }
+
+  template <typename V>
+  FACET_LANE_INLINE Taps<V> taps(const simd::Mask<V>& level, V s, V t) const noexcept {
+    using I = simd::Mask<V>;
+    I w{}, h{};
+    level_sides(level, w, h);
+    const V uu = s * simd::detail::to_float(w) - 0.5f, vv = t * simd::detail::to_float(h) - 0.5f;
+    const I i = floor_index(uu), j = floor_index(vv);
+    const I i0 = wrap_lanes(i, w, sampler_.wrap_s), i1 = wrap_lanes(i + 1, w, sampler_.wrap_s);
+    const I j0 = wrap_lanes(j, h, sampler_.wrap_t), j1 = wrap_lanes(j + 1, h, sampler_.wrap_t);
+    const I row0 = j0 * w, row1 = j1 * w;
+    const I none = I{} - 1;
+    // A wrapped index is negative only outside a CLAMP_TO_BORDER side.
+    return {{(i0 | j0) < 0 ? none : row0 + i0, (i1 | j0) < 0 ? none : row0 + i1,
+             (i0 | j1) < 0 ? none : row1 + i0, (i1 | j1) < 0 ? none : row1 + i1},
+            uu - floor(uu),
+            vv - floor(vv)};
+  }
+
   // detail::sample_2d in lanes, for the lanes set in `live`, each at its own level: the texel
   // coordinates, their floors and fractions and the wrap in lanes, the texel loads and the
   // blends (with each lane's fractions, as sample_2d blends them) lane by lane.
@@ -137,44 +186,82 @@ class LaneSampler {
   FACET_LANE_INLINE void fetch(const simd::Mask<V>& level, V s, V t, bool linear, unsigned live,
                                std::array<simd::F4, simd::kWidth<V>>& out) const noexcept {
     using I = simd::Mask<V>;
-    // A level's sides are the base image's halved per level, down to 1 (Texture keeps GL's
-    // chain).
-    const I one = I{} + 1;
-    const I w0 = (I{} + width0_) >> level, h0 = (I{} + height0_) >> level;
-    const I w = w0 < one ? one : w0, h = h0 < one ? one : h0;
-    const V u = s * simd::detail::to_float(w), v = t * simd::detail::to_float(h);
     if (!linear) {
+      I w{}, h{};
+      level_sides(level, w, h);
+      const V u = s * simd::detail::to_float(w), v = t * simd::detail::to_float(h);
       const I i = wrap_lanes(floor_index(u), w, sampler_.wrap_s);
       const I j = wrap_lanes(floor_index(v), h, sampler_.wrap_t);
-      const I index = j * w + i;
-      const I outside = (i < 0) | (j < 0);
+      const I index = (i | j) < 0 ? I{} - 1 : j * w + i;
       for (; live != 0; live &= live - 1) {
         const int k = __builtin_ctz(live);
-        out[static_cast<std::size_t>(k)] = texel(level[k], index[k], outside[k]);
+        out[static_cast<std::size_t>(k)] = texel<true>(texels_[level_at(level, k)], index[k]);
       }
       return;
     }
-    const V uu = u - 0.5f, vv = v - 0.5f;
-    const I i = floor_index(uu), j = floor_index(vv);
-    const V fx = uu - floor(uu), fy = vv - floor(vv);
-    const I i0 = wrap_lanes(i, w, sampler_.wrap_s), i1 = wrap_lanes(i + 1, w, sampler_.wrap_s);
-    const I j0 = wrap_lanes(j, h, sampler_.wrap_t), j1 = wrap_lanes(j + 1, h, sampler_.wrap_t);
-    const I row0 = j0 * w, row1 = j1 * w;
-    const I out_i0 = i0 < 0, out_i1 = i1 < 0, out_j0 = j0 < 0, out_j1 = j1 < 0;
+    const Taps<V> a = taps(level, s, t);
+    if (border_mode_)
+      blend_bilinear<true>(a, level, live, out);
+    else
+      blend_bilinear<false>(a, level, live, out);
+  }
+
+  // sample_2d's LINEAR blend of taps a on each lane's level, for the lanes set in `live`.
+  template <bool kBorder, typename V>
+  FACET_LANE_INLINE void blend_bilinear(const Taps<V>& a, const simd::Mask<V>& level, unsigned live,
+                                        std::array<simd::F4, simd::kWidth<V>>& out) const noexcept {
     for (; live != 0; live &= live - 1) {
       const int k = __builtin_ctz(live);
-      const int l = level[k];
-      const simd::F4 bottom = detail::lerp(texel(l, row0[k] + i0[k], out_i0[k] | out_j0[k]),
-                                           texel(l, row0[k] + i1[k], out_i1[k] | out_j0[k]), fx[k]);
-      const simd::F4 top = detail::lerp(texel(l, row1[k] + i0[k], out_i0[k] | out_j1[k]),
-                                        texel(l, row1[k] + i1[k], out_i1[k] | out_j1[k]), fx[k]);
-      out[static_cast<std::size_t>(k)] = detail::lerp(bottom, top, fy[k]);
+      const glm::vec4* p = texels_[level_at(level, k)];
+      const auto& x = a.index;
+      const simd::F4 bottom =
+          detail::lerp(texel<kBorder>(p, x[0][k]), texel<kBorder>(p, x[1][k]), a.fx[k]);
+      const simd::F4 top =
+          detail::lerp(texel<kBorder>(p, x[2][k]), texel<kBorder>(p, x[3][k]), a.fx[k]);
+      out[static_cast<std::size_t>(k)] = detail::lerp(bottom, top, a.fy[k]);
     }
   }
 
-  simd::F4 texel(int level, int index, int outside) const noexcept {
-    if (border_mode_ && outside) return border_;
-    return detail::lanes_of(texels_[static_cast<std::size_t>(level)][index]);
+  // fetch's LINEAR blends on the levels `first` (taps a) and `second` (taps b), and grad's blend
+  // between them by `weight`, for the lanes set in `live`: the two levels' texels side by side
+  // in eight floats, so that one operation blends both (each element as sample_2d has it).
+  template <bool kBorder, typename V>
+  FACET_LANE_INLINE void blend_trilinear(
+      const Taps<V>& a, const Taps<V>& b, const simd::Mask<V>& first, const simd::Mask<V>& second,
+      const V& weight, unsigned live, std::array<simd::F4, simd::kWidth<V>>& out) const noexcept {
+    using simd::F4;
+    using simd::F8;
+    for (; live != 0; live &= live - 1) {
+      const int k = __builtin_ctz(live);
+      const glm::vec4* p = texels_[level_at(first, k)];
+      const glm::vec4* q = texels_[level_at(second, k)];
+      const F4 p0 = texel<kBorder>(p, a.index[0][k]), q0 = texel<kBorder>(q, b.index[0][k]);
+      const F4 p1 = texel<kBorder>(p, a.index[1][k]), q1 = texel<kBorder>(q, b.index[1][k]);
+      const F4 p2 = texel<kBorder>(p, a.index[2][k]), q2 = texel<kBorder>(q, b.index[2][k]);
+      const F4 p3 = texel<kBorder>(p, a.index[3][k]), q3 = texel<kBorder>(q, b.index[3][k]);
+      const float ax = a.fx[k], bx = b.fx[k], ay = a.fy[k], by = b.fy[k];
+      const F8 fx{ax, ax, ax, ax, bx, bx, bx, bx}, fy{ay, ay, ay, ay, by, by, by, by};
+      const F8 bottom = (1.0f - fx) * __builtin_shufflevector(p0, q0, 0, 1, 2, 3, 4, 5, 6, 7) +
+                        fx * __builtin_shufflevector(p1, q1, 0, 1, 2, 3, 4, 5, 6, 7);
+      const F8 top = (1.0f - fx) * __builtin_shufflevector(p2, q2, 0, 1, 2, 3, 4, 5, 6, 7) +
+                     fx * __builtin_shufflevector(p3, q3, 0, 1, 2, 3, 4, 5, 6, 7);
+      const F8 levels = (1.0f - fy) * bottom + fy * top;
+      out[static_cast<std::size_t>(k)] =
+          detail::lerp(__builtin_shufflevector(levels, levels, 0, 1, 2, 3),
+                       __builtin_shufflevector(levels, levels, 4, 5, 6, 7), weight[k]);
+    }
+  }
+
+  template <typename I>
+  FACET_LANE_INLINE static std::size_t level_at(const I& level, int k) noexcept {
+    return static_cast<std::size_t>(level[k]);
+  }
+
+  // A level's texel; with kBorder, the border colour at index −1.
+  template <bool kBorder>
+  FACET_LANE_INLINE simd::F4 texel(const glm::vec4* level, int index) const noexcept {
+    if (kBorder && index < 0) return border_;
+    return detail::lanes_of(level[index]);
   }
 
   // detail::lod_from_rho2 in lanes (std::log2, and the piecewise-linear log2 of values without
