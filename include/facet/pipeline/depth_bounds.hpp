@@ -41,8 +41,8 @@ class DepthBounds {
                             (static_cast<unsigned>(x - x0_) >> 3));
   }
   // Block b's top-left pixel.
-  int block_x(int b) const noexcept { return x0_ + b % kBlocks * kBlock; }
-  int block_y(int b) const noexcept { return y0_ + b / kBlocks * kBlock; }
+  int block_x(int b) const noexcept { return x0_ + (b & (kBlocks - 1)) * kBlock; }
+  int block_y(int b) const noexcept { return y0_ + (b >> 3) * kBlock; }
 
   // The largest depth stored in block b's owned pixels (NaNs left out: they pass no LESS or
   // LEQUAL test), recomputed if a primitive wrote there since it was last known.

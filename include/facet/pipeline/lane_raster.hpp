@@ -147,6 +147,7 @@ FACET_LANE_INLINE V varyings_lanes(const TriangleSetup<N>& t, V l1, V l2,
                                    std::type_identity_t<std::array<V, N>>& out) noexcept {
   const V q = t.inv_w.f0 + l1 * t.inv_w.d1 + l2 * t.inv_w.d2;
   const V w = 1.0f / q;
+#pragma GCC unroll 32
   for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
     if (((kOnly >> u) & 1) == 0) continue;
     const Plane& p = t.varyings[u];
@@ -290,11 +291,19 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   {
     // Each edge at column cx_first's pixel centres, row by row.
     std::int64_t e_first[3]{}, row_step[3]{};
+    // Each edge's step to the quad's other row, from an even row (down) and from an odd one (up).
+    double other_steps[2][3]{};
+    std::int32_t other_steps32[2][3]{};
     {
       const std::int64_t px = cx_first * kSubpixel + half, py = r.y0 * kSubpixel + half;
       for (int k = 0; k < 3; ++k) {
         e_first[k] = t.a[k] * px + t.b[k] * py + t.c[k];
         row_step[k] = t.b[k] * kSubpixel;
+        for (int parity = 0; quads && parity < 2; ++parity) {
+          const std::int64_t step = parity == 0 ? row_step[k] : -row_step[k];
+          other_steps[parity][k] = static_cast<double>(step);
+          other_steps32[parity][k] = narrow ? static_cast<std::int32_t>(step) : 0;
+        }
       }
     }
     for (int y = r.y0; y < r.y1; ++y) {
@@ -337,13 +346,9 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         e_row32[k] = narrow ? static_cast<std::int32_t>(e_start[k]) : 0;
       }
       // The quad's other row: y + 1 from an even row, y − 1 from an odd one.
-      const std::int64_t other = (y & 1) == 0 ? 1 : -1;
-      double other_step[3]{};
-      std::int32_t other32[3]{};
-      for (int k = 0; quads && k < 3; ++k) {
-        other_step[k] = static_cast<double>(other * row_step[k]);
-        other32[k] = narrow ? static_cast<std::int32_t>(other * row_step[k]) : 0;
-      }
+      const bool even = (y & 1) == 0;
+      const double* other_step = other_steps[even ? 0 : 1];
+      const std::int32_t* other32 = other_steps32[even ? 0 : 1];
       const std::size_t row = static_cast<std::size_t>(y) * planes.width;
       for (int cx = cx0; cx < hi; cx += kW) {
         const int block = cull ? bounds->block(cx, y) : 0;
@@ -429,12 +434,12 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
               // across the quad's columns (on its even row) and rows.
               constexpr unsigned kD = lane_derivatives<FragmentShader, N>();
               const V m1 = o1 * t.inv_area, m2 = o2 * t.inv_area;
-              const bool even = other > 0;
               std::array<V, N> o;
               f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
               detail::varyings_lanes<N, V, kD>(t, m1, m2, o);
               const std::array<V, N>& a = even ? f.varyings : o;
               const std::array<V, N>& b = even ? o : f.varyings;
+#pragma GCC unroll 32
               for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
                 if (((kD >> u) & 1) == 0) continue;
                 const V left = detail::quad_column<false>(a[u]);
