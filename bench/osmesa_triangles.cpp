@@ -1,6 +1,6 @@
 // The triangle workload of `facet bench triangles` through Mesa's OSMesa (llvmpipe) and through
-// Facet, in one run, with the same thread count for both; prints both figures, the ratio, and
-// how closely the two last frames agree.
+// Facet, in one run, with the same thread count for both, their frames in turn; prints each
+// one's median frame time, the ratio, and how closely the two last frames agree.
 //
 //   facet_osmesa_bench [--count N] [--size PX] [--width W] [--height H] [--threads T]
 //                      [--frames F] [--shading flat|gouraud|phong] [--lights L]
@@ -39,66 +39,89 @@ using facet::bench::TriangleVertex;
   std::exit(1);
 }
 
-double time_osmesa(const facet::bench::TriangleWorkload& w, int frames,
-                   const facet::bench::BenchShader& shader, std::string& renderer,
-                   std::vector<unsigned char>& buffer) {
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (!ctx) die("cannot create a context");
-  buffer.assign(static_cast<std::size_t>(w.width) * w.height * 4, 0);
-  if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w.width, w.height))
-    die("cannot make the context current");
-  renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const std::vector<TriangleVertex> v = facet::bench::make_triangles(w);
-  const std::vector<glm::vec3> normals = facet::bench::make_normals(w);
-  std::vector<glm::vec2> texcoords;
-  facet::pipeline::Texture texture(facet::pipeline::TextureTarget::k2d,
-                                   facet::pipeline::TextureFormat::kRgba8);
-  glViewport(0, 0, w.width, w.height);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
-  if (shader.shading == BenchShading::kPhong) {
-    // Facet's Phong shader in GLSL, with the same lights and material as Facet's side.
-    const std::vector<facet::shading::Light> lights = facet::bench::bench_lights(w, shader.lights);
-    facet::reference::OsmesaPhongInputs in;
-    in.positions = &v[0].position;
-    in.position_stride = sizeof(TriangleVertex);
-    in.normals = normals.data();
-    in.projection = glm::ortho(0.0f, float(w.width), 0.0f, float(w.height), -1.0f, 1.0f);
-    in.lighting = facet::shading::prepare_lighting({}, lights, facet::bench::bench_material());
-    facet::reference::use_osmesa_phong(in);
-  } else {
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, w.width, 0, w.height, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glShadeModel(shader.shading == BenchShading::kFlat ? GL_FLAT : GL_SMOOTH);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(3, GL_FLOAT, sizeof(TriangleVertex), &v[0].position);
-    glColorPointer(4, GL_FLOAT, sizeof(TriangleVertex), &v[0].color);
-    if (shader.texture) {
-      texcoords = facet::bench::make_texcoords(v);
-      texture = facet::bench::bench_texture();
-      facet::reference::bind_osmesa_texture({&texture, *shader.texture});
-      glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-      glTexCoordPointer(2, GL_FLOAT, 0, texcoords.data());
+// The workload through OSMesa a frame at a time; the context stays current while it lives.
+class OsmesaFrames {
+ public:
+  OsmesaFrames(const facet::bench::TriangleWorkload& w, const facet::bench::BenchShader& shader)
+      : ctx_(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr)),
+        v_(facet::bench::make_triangles(w)) {
+    if (!ctx_) die("cannot create a context");
+    buffer_.assign(static_cast<std::size_t>(w.width) * w.height * 4, 0);
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w.width, w.height))
+      die("cannot make the context current");
+    renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    glViewport(0, 0, w.width, w.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    if (shader.shading == BenchShading::kPhong) {
+      // Facet's Phong shader in GLSL, with the same lights and material as Facet's side.
+      const std::vector<facet::shading::Light> lights =
+          facet::bench::bench_lights(w, shader.lights);
+      normals_ = facet::bench::make_normals(w);
+      facet::reference::OsmesaPhongInputs in;
+      in.positions = &v_[0].position;
+      in.position_stride = sizeof(TriangleVertex);
+      in.normals = normals_.data();
+      in.projection = glm::ortho(0.0f, float(w.width), 0.0f, float(w.height), -1.0f, 1.0f);
+      in.lighting = facet::shading::prepare_lighting({}, lights, facet::bench::bench_material());
+      facet::reference::use_osmesa_phong(in);
+    } else {
+      glMatrixMode(GL_PROJECTION);
+      glLoadIdentity();
+      glOrtho(0, w.width, 0, w.height, -1, 1);
+      glMatrixMode(GL_MODELVIEW);
+      glLoadIdentity();
+      glShadeModel(shader.shading == BenchShading::kFlat ? GL_FLAT : GL_SMOOTH);
+      glEnableClientState(GL_VERTEX_ARRAY);
+      glEnableClientState(GL_COLOR_ARRAY);
+      glVertexPointer(3, GL_FLOAT, sizeof(TriangleVertex), &v_[0].position);
+      glColorPointer(4, GL_FLOAT, sizeof(TriangleVertex), &v_[0].color);
+      if (shader.texture) {
+        texcoords_ = facet::bench::make_texcoords(v_);
+        texture_ = facet::bench::bench_texture();
+        facet::reference::bind_osmesa_texture({&texture_, *shader.texture});
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(2, GL_FLOAT, 0, texcoords_.data());
+      }
     }
+    glClearColor(0, 0, 0, 1);
   }
-  glClearColor(0, 0, 0, 1);
-  auto frame = [&] {
+  ~OsmesaFrames() { OSMesaDestroyContext(ctx_); }
+  OsmesaFrames(const OsmesaFrames&) = delete;
+  OsmesaFrames& operator=(const OsmesaFrames&) = delete;
+
+  void frame() {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v_.size()));
     glFinish();
-  };
-  frame();
+  }
+  const std::vector<unsigned char>& buffer() const { return buffer_; }
+  const std::string& renderer() const { return renderer_; }
+
+ private:
+  OSMesaContext ctx_;
+  std::vector<unsigned char> buffer_;
+  std::string renderer_;
+  std::vector<TriangleVertex> v_;
+  std::vector<glm::vec3> normals_;
+  std::vector<glm::vec2> texcoords_;
+  facet::pipeline::Texture texture_{facet::pipeline::TextureTarget::k2d,
+                                    facet::pipeline::TextureFormat::kRgba8};
+};
+
+// Seconds that f() takes.
+template <typename F>
+double seconds_of(F&& f) {
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < frames; ++i) frame();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  OSMesaDestroyContext(ctx);
-  return seconds / frames;
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace
@@ -150,12 +173,20 @@ int run(int argc, char** argv) {
   // llvmpipe reads its thread count when the first context is created (0 = no worker threads).
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
   setenv("GALLIUM_DRIVER", "llvmpipe", 0);
-  std::string renderer;
-  std::vector<unsigned char> mesa_frame;
-  const double mesa = time_osmesa(w, frames, shader, renderer, mesa_frame);
-  facet::ImageRgba8 facet_frame;
-  const facet::bench::TriangleTiming facet =
-      facet::bench::time_facet_triangles(w, threads, frames, shader, &facet_frame);
+  // One warm-up frame each, then the two renderers' frames in turn, so that a change in the
+  // machine's speed while the benchmark runs (other work on the host) falls on both alike.
+  OsmesaFrames mesa(w, shader);
+  facet::bench::TriangleFrames ours(w, threads, shader);
+  mesa.frame();
+  ours.frame();
+  std::vector<double> mesa_times, facet_times;
+  for (int i = 0; i < frames; ++i) {
+    mesa_times.push_back(seconds_of([&] { mesa.frame(); }));
+    facet_times.push_back(seconds_of([&] { ours.frame(); }));
+  }
+  const double mesa_time = median(mesa_times), facet_time = median(facet_times);
+  const std::vector<unsigned char>& mesa_frame = mesa.buffer();
+  const facet::ImageRgba8& facet_frame = ours.color();
   // Both frames have row 0 at the bottom.
   std::size_t close = 0;
   for (std::size_t i = 0; i < facet_frame.pixel_count(); ++i) {
@@ -167,12 +198,12 @@ int run(int argc, char** argv) {
               w.height, threads, shading.c_str());
   if (shader.shading == BenchShading::kPhong) std::printf(" with %d lights", shader.lights);
   if (shader.texture) std::printf(", %s texture", texture.c_str());
-  std::printf(", %d frames\n", frames);
-  std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s  (%s)\n", "osmesa", mesa * 1e3,
-              w.count / mesa / 1e6, renderer.c_str());
-  std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s\n", "facet", facet.seconds_per_frame * 1e3,
-              facet.mtris_per_second);
-  std::printf("facet speed / osmesa speed: %.3f\n", mesa / facet.seconds_per_frame);
+  std::printf(", %d frames each, alternating (medians)\n", frames);
+  std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s  (%s)\n", "osmesa", mesa_time * 1e3,
+              w.count / mesa_time / 1e6, mesa.renderer().c_str());
+  std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s\n", "facet", facet_time * 1e3,
+              w.count / facet_time / 1e6);
+  std::printf("facet speed / osmesa speed: %.3f\n", mesa_time / facet_time);
   std::printf("last frames agree within 2/255 on %.2f%% of pixels\n",
               100.0 * double(close) / double(facet_frame.pixel_count()));
   return 0;

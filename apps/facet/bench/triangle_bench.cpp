@@ -37,67 +37,61 @@ struct TexturedTriangleVertex {
 
 }  // namespace
 
-TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int frames,
-                                    const BenchShader& shader, ImageRgba8* last_frame) {
-  if (shader.shading == BenchShading::kPhong && (shader.lights < 1 || shader.lights > 8))
-    throw_invalid_argument("lights", shader.lights, "must be in [1, 8]");
-  const std::vector<TriangleVertex> vertices = make_triangles(w);
-  pipeline::Framebuffer fb(w.width, w.height);
-  pipeline::Renderer renderer(threads);
-  renderer.state().depth_test = true;
-  const glm::mat4 ortho = glm::ortho(0.0f, float(w.width), 0.0f, float(w.height), -1.0f, 1.0f);
-  pipeline::DrawCall<TriangleVertex> call;
-  call.vertices = vertices;
-  pipeline::VaryingLayout<3> layout;
-  if (shader.shading == BenchShading::kFlat) layout.modes.fill(pipeline::Interpolation::kFlat);
-  // Phong: the same triangles with normals, in eye coordinates equal to window ones.
-  std::vector<shading::LitVertex> lit_vertices;
-  shading::LitUniforms lit;
-  pipeline::DrawCall<shading::LitVertex> lit_call;
-  if (shader.shading == BenchShading::kPhong) {
-    const std::vector<glm::vec3> normals = make_normals(w);
-    for (std::size_t i = 0; i < vertices.size(); ++i)
-      lit_vertices.push_back({vertices[i].position, normals[i]});
-    lit.projection = ortho;
-    lit.lights = bench_lights(w, shader.lights);
-    lit.front = lit.back = bench_material();
-    lit_call.vertices = lit_vertices;
-  }
-  const shading::LitProgram program(lit);
-  // Textured: the colours modulated by the benchmark's texture.
-  std::vector<TexturedTriangleVertex> textured;
-  pipeline::Texture texture(pipeline::TextureTarget::k2d, pipeline::TextureFormat::kRgba8);
-  pipeline::TextureUnit unit;
-  pipeline::DrawCall<TexturedTriangleVertex> textured_call;
-  pipeline::VaryingLayout<5> textured_layout;
-  if (shader.texture) {
-    if (shader.shading == BenchShading::kPhong)
+// Everything a frame draws from, built once: the vertices, the framebuffer, the renderer, and
+// the shader's program, texture and draw call.
+struct TriangleFrames::State {
+  State(const TriangleWorkload& w, int threads, const BenchShader& s)
+      : shader(s), vertices(make_triangles(w)), fb(w.width, w.height), renderer(threads) {
+    if (shader.shading == BenchShading::kPhong && (shader.lights < 1 || shader.lights > 8))
+      throw_invalid_argument("lights", shader.lights, "must be in [1, 8]");
+    if (shader.texture && shader.shading == BenchShading::kPhong)
       throw Error(ErrorKind::kInvalidArgument, "bench: textures go with flat or gouraud shading");
-    const std::vector<glm::vec2> st = make_texcoords(vertices);
-    for (std::size_t i = 0; i < vertices.size(); ++i)
-      textured.push_back({vertices[i].position, glm::vec3(vertices[i].color), st[i]});
-    texture = bench_texture();
-    unit.texture = &texture;
-    unit.sampler = *shader.texture;
-    textured_call.vertices = textured;
-    textured_layout.derivatives = true;
-    if (shader.shading == BenchShading::kFlat)
-      std::fill_n(textured_layout.modes.begin(), 3, pipeline::Interpolation::kFlat);
+    renderer.state().depth_test = true;
+    ortho = glm::ortho(0.0f, float(w.width), 0.0f, float(w.height), -1.0f, 1.0f);
+    call.vertices = vertices;
+    if (shader.shading == BenchShading::kFlat) layout.modes.fill(pipeline::Interpolation::kFlat);
+    // Phong: the same triangles with normals, in eye coordinates equal to window ones.
+    shading::LitUniforms lit;
+    if (shader.shading == BenchShading::kPhong) {
+      const std::vector<glm::vec3> normals = make_normals(w);
+      for (std::size_t i = 0; i < vertices.size(); ++i)
+        lit_vertices.push_back({vertices[i].position, normals[i]});
+      lit.projection = ortho;
+      lit.lights = bench_lights(w, shader.lights);
+      lit.front = lit.back = bench_material();
+      lit_call.vertices = lit_vertices;
+    }
+    program.emplace(lit);
+    // Textured: the colours modulated by the benchmark's texture.
+    if (shader.texture) {
+      const std::vector<glm::vec2> st = make_texcoords(vertices);
+      for (std::size_t i = 0; i < vertices.size(); ++i)
+        textured.push_back({vertices[i].position, glm::vec3(vertices[i].color), st[i]});
+      texture = bench_texture();
+      unit.texture = &texture;
+      unit.sampler = *shader.texture;
+      textured_call.vertices = textured;
+      textured_layout.derivatives = true;
+      if (shader.shading == BenchShading::kFlat)
+        std::fill_n(textured_layout.modes.begin(), 3, pipeline::Interpolation::kFlat);
+    }
   }
-  auto frame = [&] {
+
+  void frame() {
     fb.clear_color({0, 0, 0, 1});
     fb.clear_depth(1);
     if (shader.shading == BenchShading::kPhong) {
-      renderer.draw(fb, lit_call, shading::PhongVertexShader{&program},
-                    shading::PhongFragmentShader{&program});
+      renderer.draw(fb, lit_call, shading::PhongVertexShader{&*program},
+                    shading::PhongFragmentShader{&*program});
       return;
     }
+    const glm::mat4 m = ortho;
     if (shader.texture) {
       renderer.draw(
           fb, textured_call,
-          [ortho](const TexturedTriangleVertex& v) {
+          [m](const TexturedTriangleVertex& v) {
             pipeline::ShadedVertex<5> out;
-            out.position = ortho * glm::vec4(v.position, 1);
+            out.position = m * glm::vec4(v.position, 1);
             out.varyings = {v.color.r, v.color.g, v.color.b, v.st.s, v.st.t};
             return out;
           },
@@ -106,20 +100,53 @@ TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int 
     }
     renderer.draw(
         fb, call,
-        [ortho](const TriangleVertex& v) {
+        [m](const TriangleVertex& v) {
           pipeline::ShadedVertex<3> out;
-          out.position = ortho * glm::vec4(v.position, 1);
+          out.position = m * glm::vec4(v.position, 1);
           out.varyings = {v.color.r, v.color.g, v.color.b};
           return out;
         },
         pipeline::VaryingColorShader<3>{}, layout);
-  };
-  frame();  // warm-up: allocations and caches
+  }
+
+  BenchShader shader;
+  std::vector<TriangleVertex> vertices;
+  pipeline::Framebuffer fb;
+  pipeline::Renderer renderer;
+  glm::mat4 ortho{1};
+  pipeline::DrawCall<TriangleVertex> call;
+  pipeline::VaryingLayout<3> layout;
+  std::vector<shading::LitVertex> lit_vertices;
+  pipeline::DrawCall<shading::LitVertex> lit_call;
+  std::optional<shading::LitProgram> program;
+  std::vector<TexturedTriangleVertex> textured;
+  pipeline::Texture texture{pipeline::TextureTarget::k2d, pipeline::TextureFormat::kRgba8};
+  pipeline::TextureUnit unit;
+  pipeline::DrawCall<TexturedTriangleVertex> textured_call;
+  pipeline::VaryingLayout<5> textured_layout;
+};
+
+TriangleFrames::TriangleFrames(const TriangleWorkload& w, int threads, const BenchShader& shader)
+    : state_(std::make_unique<State>(w, threads, shader)) {}
+TriangleFrames::~TriangleFrames() = default;
+
+void TriangleFrames::frame() {
+  state_->frame();
+}
+
+const ImageRgba8& TriangleFrames::color() const {
+  return state_->fb.color();
+}
+
+TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int frames,
+                                    const BenchShader& shader, ImageRgba8* last_frame) {
+  TriangleFrames f(w, threads, shader);
+  f.frame();  // warm-up: allocations and caches
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < frames; ++i) frame();
+  for (int i = 0; i < frames; ++i) f.frame();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (last_frame) *last_frame = fb.color();
+  if (last_frame) *last_frame = f.color();
   TriangleTiming t;
   t.seconds_per_frame = seconds / frames;
   t.mtris_per_second = w.count / t.seconds_per_frame / 1e6;

@@ -1,6 +1,7 @@
 // Timing the triangle workload through Facet's pipeline.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string_view>
 
@@ -30,6 +31,25 @@ std::optional<pipeline::Sampler> bench_sampler(std::string_view name);
 struct TriangleTiming {
   double seconds_per_frame = 0;
   double mtris_per_second = 0;
+};
+
+// The workload through Facet's pipeline a frame at a time (for a benchmark that alternates
+// frames with a peer's, so that both see the same machine).
+class TriangleFrames {
+ public:
+  TriangleFrames(const TriangleWorkload& w, int threads, const BenchShader& shader);
+  ~TriangleFrames();
+  TriangleFrames(const TriangleFrames&) = delete;
+  TriangleFrames& operator=(const TriangleFrames&) = delete;
+
+  // Clears colour and depth and draws every triangle with the depth test.
+  void frame();
+  // The last frame's colours.
+  const ImageRgba8& color() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 // Renders `frames` frames (each: clear colour and depth, draw every triangle with the depth
