@@ -131,6 +131,7 @@ facet_add_test(facet_pipeline_tests
     pipeline/texture_golden_test.cpp
     pipeline/texture_parity_test.cpp
     pipeline/texture_test.cpp
+    pipeline/triangle_setup_test.cpp
     pipeline/vertex_input_test.cpp
   LIBS facet::pipeline facet_osmesa_reference)
 

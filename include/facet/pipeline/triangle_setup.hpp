@@ -110,6 +110,14 @@ void interpolate(const TriangleSetup<N>& t, int x, int y, float l1, float l2, fl
   }
 }
 
+// std::llround (halves away from zero) inline, for |v| < 2⁶³: the integer part, then the
+// fraction, which v − trunc(v) gives exactly.
+constexpr std::int64_t round_half_away(double v) noexcept {
+  const auto whole = static_cast<std::int64_t>(v);
+  const double fraction = v - static_cast<double>(whole);
+  return whole + (fraction >= 0.5 ? 1 : 0) - (fraction <= -0.5 ? 1 : 0);
+}
+
 // ⌊n / d⌋ for d > 0.
 constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) noexcept {
   return n >= 0 ? n / d : -((-n + d - 1) / d);
@@ -125,8 +133,8 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
   const WindowVertex<N>* v[3] = {&w0, &w1, &w2};
   std::int64_t X[3], Y[3];
   for (int k = 0; k < 3; ++k) {
-    X[k] = std::llround(v[k]->x * kSubpixel);
-    Y[k] = std::llround(v[k]->y * kSubpixel);
+    X[k] = round_half_away(v[k]->x * kSubpixel);
+    Y[k] = round_half_away(v[k]->y * kSubpixel);
   }
   std::int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
   if (area == 0) return false;
