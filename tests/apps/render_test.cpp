@@ -31,6 +31,8 @@ TEST(Render, DefaultSceneSceneFilesAndModels) {
   const nlohmann::json d = json_of({"render", "-o", out, "--size", "96x54", "--threads", "1"});
   EXPECT_EQ(d["width"], 96);
   EXPECT_EQ(d["objects"], 3);  // the teapot, its shadow and the ground
+  ASSERT_TRUE(d["render_ms"].is_number());
+  EXPECT_GT(d["render_ms"].get<double>(), 0.0);  // the frame's time, in milliseconds
   // `facet render teapot` is the same scene, at a chosen tessellation.
   const nlohmann::json t = json_of(
       {"render", "teapot", "-o", dir.file("teapot.png"), "--size", "96x54", "--tessellation", "3"});

@@ -1,5 +1,6 @@
 // `facet render [SCENE.json | MODEL.obj | MODEL.ply]`: renders a scene file, a model framed by a
 // camera of its own, or (with no argument) the default scene, through the 3D pipeline.
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -122,7 +123,9 @@ void add_render_command(CLI::App& app, Context& context) {
       "--convolve", options->convolve,
       "filter the image by convolution in the accumulation buffer: box3, gaussian3, "
       "gaussian5, sharpen, edges, emboss, or rows of weights like \"1,2,1;2,4,2;1,2,1\"");
-  cmd->add_flag("--json", options->json, "print JSON instead of text");
+  cmd->add_flag("--json", options->json,
+                "print JSON instead of text (with render_ms, the time from the scene in memory to "
+                "the image)");
   cmd->footer(
       "Example: facet render examples/scenes/cube.json -o cube.png --size 800x600\n"
       "         facet render examples/scenes/textures.json --jitter --aperture 0.4 --focus 8.5\n"
@@ -227,9 +230,15 @@ void add_render_command(CLI::App& app, Context& context) {
           if (!o.keep_shading) o.shading = *shading;
         }
       }
+      // The frame's time: from the scene in memory to the image, without reading the input
+      // or encoding and writing the output.
+      const auto start = std::chrono::steady_clock::now();
       ImageRgba8 image = method
                              ? hidden_surfaces(s, *method, options->cull, options->show_subdivision)
                              : scene::render_scene(s, render);
+      const double render_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
       AnyImage written;
       if (!dither)
         written = std::move(image);
@@ -244,7 +253,8 @@ void add_render_command(CLI::App& app, Context& context) {
         print_json(context.out, {{"output", output},
                                  {"width", width_of(written)},
                                  {"height", height_of(written)},
-                                 {"objects", s.objects.size()}});
+                                 {"objects", s.objects.size()},
+                                 {"render_ms", render_ms}});
       } else {
         context.out << output << "\n";
       }
