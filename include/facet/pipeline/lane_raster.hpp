@@ -255,21 +255,14 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   frag.front_facing = t.front_facing;
 
   if constexpr (kFunc == CompareFunc::kNever) return;
-  // Small triangles — boxes in the tile of at most 2·kW columns and 16 rows, on the 32-bit path —
-  // are stepped across and down by vector adds alone: the box's columns are tested by masks
-  // made once, and no row estimates where its edges cross.
-  constexpr int kSmallRows = 16;
-  const bool small = narrow && !wide && r.y1 - r.y0 <= kSmallRows;
   // Coarse depth culling (depth_bounds.hpp). Triangles whose box in the tile is smaller than two
   // blocks test their few chunks faster than they could ask about blocks (a block's bound is
   // recomputed after each triangle that wrote there, some 170 instructions). Measured with
   // callgrind on `facet bench triangles`: culling from two blocks up costs 10-pixel triangles
-  // nothing and 50-pixel ones 5% against culling all; from eight blocks up, 25%. Small
-  // triangles (above) are never culled: their chunks cost less than asking.
+  // nothing and 50-pixel ones 5% against culling all; from eight blocks up, 25%.
   constexpr bool kCull = kFunc == CompareFunc::kLess || kFunc == CompareFunc::kLessEqual;
   constexpr int kCullArea = 2 * DepthBounds::kBlock * DepthBounds::kBlock;
-  const bool cull =
-      kCull && bounds != nullptr && !small && (r.x1 - r.x0) * (r.y1 - r.y0) >= kCullArea;
+  const bool cull = kCull && bounds != nullptr && (r.x1 - r.x0) * (r.y1 - r.y0) >= kCullArea;
   const TriangleDepthFloor<N> depth_floor =
       cull ? TriangleDepthFloor<N>(t, planes.d24) : TriangleDepthFloor<N>();
   // The blocks written: each one as it is, where culling asks; else the whole box's.
@@ -295,164 +288,24 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
     }
     return true;
   };
-
-  // Each edge at column cx_first's pixel centres on row r.y0, and its step from row to row.
-  std::int64_t e_first[3]{}, row_step[3]{};
-  // Each edge's step to the quad's other row, from an even row (down) and from an odd one (up).
-  double other_steps[2][3]{};
-  std::int32_t other_steps32[2][3]{};
   {
-    const std::int64_t px = cx_first * kSubpixel + half, py = r.y0 * kSubpixel + half;
-    for (int k = 0; k < 3; ++k) {
-      e_first[k] = t.a[k] * px + t.b[k] * py + t.c[k];
-      row_step[k] = t.b[k] * kSubpixel;
-      for (int parity = 0; quads && parity < 2; ++parity) {
-        const std::int64_t step = parity == 0 ? row_step[k] : -row_step[k];
-        other_steps[parity][k] = static_cast<double>(step);
-        other_steps32[parity][k] = narrow ? static_cast<std::int32_t>(step) : 0;
-      }
-    }
-  }
-
-  // Everything after the coverage test, for the chunk of kW pixels from column cx on row y:
-  // `cover` its covered lanes, e1 and e2 the floats of edges 1 and 2 there, o1 and o2 the same on
-  // the quad's other row (with quads), `block` its depth block (with culling).
-  const auto shade_chunk = [&](int cx, int y, I cover, V e1, V e2, V o1, V o2, int block)
-      __attribute__((always_inline)) {
-    const I x = cx + lane_i;
-    const bool even = (y & 1) == 0;
-    const std::size_t row = static_cast<std::size_t>(y) * planes.width;
-    const V l1 = e1 * t.inv_area;
-    const V l2 = e2 * t.inv_area;
-    const V z = t.z.f0 + l1 * t.z.d1 + l2 * t.z.d2 + t.depth_offset;
-    V stored = z;
-    if (planes.d24) {
-      for (int i = 0; i < kW; ++i) {
-        if (cover[i]) stored[i] = store_depth(true, z[i]);
-      }
-    }
-    const std::size_t pixel = row + static_cast<std::size_t>(cx);
-    const bool full = cx >= owned.x0 && cx + kW <= owned.x1;
-    V held{};
-    if constexpr (kFunc != CompareFunc::kAlways) {
-      if (full) {
-        held = detail::load_lanes<V>(depth + pixel);
-      } else {
-        for (int i = 0; i < kW; ++i) {
-          if (cover[i]) held[i] = depth[pixel + static_cast<std::size_t>(i)];
+    // Each edge at column cx_first's pixel centres, row by row.
+    std::int64_t e_first[3]{}, row_step[3]{};
+    // Each edge's step to the quad's other row, from an even row (down) and from an odd one (up).
+    double other_steps[2][3]{};
+    std::int32_t other_steps32[2][3]{};
+    {
+      const std::int64_t px = cx_first * kSubpixel + half, py = r.y0 * kSubpixel + half;
+      for (int k = 0; k < 3; ++k) {
+        e_first[k] = t.a[k] * px + t.b[k] * py + t.c[k];
+        row_step[k] = t.b[k] * kSubpixel;
+        for (int parity = 0; quads && parity < 2; ++parity) {
+          const std::int64_t step = parity == 0 ? row_step[k] : -row_step[k];
+          other_steps[parity][k] = static_cast<double>(step);
+          other_steps32[parity][k] = narrow ? static_cast<std::int32_t>(step) : 0;
         }
       }
     }
-    const I pass = cover & detail::compare_lanes<kFunc>(stored, held);
-    unsigned bits = simd::lane_bits(pass);
-    if (bits == 0) return;
-    if (cull && write_depth) bounds->wrote(block);
-
-    if constexpr (kLaneShader) {
-      // Each member the path fills in, and no more (ddx and ddy only with derivatives).
-      FragmentLanes<N, V> f;
-      f.front_facing = t.front_facing;
-      f.live = bits;
-      f.x = simd::detail::to_float(x) + 0.5f;
-      f.y = V{} + (static_cast<float>(y) + 0.5f);
-      f.z = z;
-      if (quads) {
-        // interpolate's derivatives: the varyings on the quad's rows (the fragment's own row,
-        // and on the other only those the shader takes derivatives of), differenced across the
-        // quad's columns (on its even row) and rows.
-        constexpr unsigned kD = lane_derivatives<FragmentShader, N>();
-        const V m1 = o1 * t.inv_area, m2 = o2 * t.inv_area;
-        std::array<V, N> o;
-        f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
-        detail::varyings_lanes<N, V, kD>(t, m1, m2, o);
-        const std::array<V, N>& a = even ? f.varyings : o;
-        const std::array<V, N>& b = even ? o : f.varyings;
-#pragma GCC unroll 32
-        for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
-          if (((kD >> u) & 1) == 0) continue;
-          const V left = detail::quad_column<false>(a[u]);
-          f.ddx[u] = detail::quad_column<true>(a[u]) - left;
-          f.ddy[u] = detail::quad_column<false>(b[u]) - left;
-        }
-      } else {
-        f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
-      }
-      ColorLanes<V> c{};
-      shader.shade_lanes(f, c);
-      using U = typename detail::LaneTypes<V>::Unsigned;
-      // The colours held are read before the depths are written: the two planes' pixels often
-      // lie a multiple of 4 KiB apart, and a load behind a store to such an address waits for it.
-      const U old = full && plain ? detail::load_lanes<U>(color + pixel) : U{};
-      if (full && write_depth) {
-        if constexpr (kFunc == CompareFunc::kAlways) held = detail::load_lanes<V>(depth + pixel);
-        detail::store_lanes(depth + pixel, simd::select(pass, stored, held));
-      }
-      if (full && plain) {
-        const U packed = detail::pack_rgba8(c);
-        const U m = reinterpret_cast<U>(pass);
-        detail::store_lanes(color + pixel, (packed & m) | (old & ~m));
-        return;
-      }
-      for (; bits != 0; bits &= bits - 1) {
-        const int i = __builtin_ctz(bits);
-        const std::size_t p = pixel + static_cast<std::size_t>(i);
-        if (!full && write_depth) depth[p] = stored[i];
-        base.at(p).write(0, state, glm::vec4(c.r[i], c.g[i], c.b[i], c.a[i]));
-      }
-      return;
-    }
-    for (; bits != 0; bits &= bits - 1) {
-      const int i = __builtin_ctz(bits);
-      const std::size_t p = pixel + static_cast<std::size_t>(i);
-      if constexpr (kBatchShader) {
-        batches.candidates[static_cast<std::size_t>(batches.pending)] = {
-            cx + i, y, l1[i], l2[i], z[i], stored[i], p};
-        if (++batches.pending == kFragmentBatch) flush();
-      } else {
-        interpolate(t, cx + i, y, l1[i], l2[i], z[i], frag);
-        FragmentOutput<FragmentShader, N> out;
-        reset_output(out);
-        if (!shader(frag, out)) continue;
-        if (write_depth) depth[p] = stored[i];
-        base.at(p).write(0, state, out);
-      }
-    }
-  };
-
-  if (small) {
-    // Up to three chunks a row: the edges on the row's first chunk, stepped by vectors.
-    const int chunks = (r.x1 - cx_first + kW - 1) / kW;
-    I row_e[3], row_step32[3], chunk_step_lanes[3], column_mask[3];
-    for (int k = 0; k < 3; ++k) {
-      row_e[k] = static_cast<std::int32_t>(e_first[k]) + steps32[k];
-      row_step32[k] = I{} + static_cast<std::int32_t>(row_step[k]);
-      chunk_step_lanes[k] = I{} + chunk_step32[k];
-    }
-    for (int c = 0; c < 3; ++c) {
-      const I x = cx_first + c * kW + lane_i;
-      column_mask[c] = (x >= r.x0) & (x < r.x1);
-    }
-    for (int y = r.y0; y < r.y1; ++y) {
-      const std::int32_t* other32 = other_steps32[(y & 1) == 0 ? 0 : 1];
-      I E0 = row_e[0], E1 = row_e[1], E2 = row_e[2];
-      for (int c = 0; c < chunks; ++c) {
-        const I cover = column_mask[c] & (E0 > above32[0]) & (E1 > above32[1]) & (E2 > above32[2]);
-        if (simd::lane_bits(cover) != 0) {
-          V o1{}, o2{};
-          if (quads) {
-            o1 = simd::detail::to_float(E1 + other32[1]);
-            o2 = simd::detail::to_float(E2 + other32[2]);
-          }
-          shade_chunk(cx_first + c * kW, y, cover, simd::detail::to_float(E1),
-                      simd::detail::to_float(E2), o1, o2, 0);
-        }
-        E0 += chunk_step_lanes[0];
-        E1 += chunk_step_lanes[1];
-        E2 += chunk_step_lanes[2];
-      }
-      for (int k = 0; k < 3; ++k) row_e[k] += row_step32[k];
-    }
-  } else {
     for (int y = r.y0; y < r.y1; ++y) {
       if constexpr (kCull) {
         constexpr int kBlock = DepthBounds::kBlock;
@@ -496,6 +349,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       const bool even = (y & 1) == 0;
       const double* other_step = other_steps[even ? 0 : 1];
       const std::int32_t* other32 = other_steps32[even ? 0 : 1];
+      const std::size_t row = static_cast<std::size_t>(y) * planes.width;
       for (int cx = cx0; cx < hi; cx += kW) {
         const int block = cull ? bounds->block(cx, y) : 0;
         if constexpr (kCull) {
@@ -539,7 +393,105 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         }
         cover &= (x >= lo) & (x < hi);
         if (simd::lane_bits(cover) == 0) continue;
-        shade_chunk(cx, y, cover, e1, e2, o1, o2, block);
+        const V l1 = e1 * t.inv_area;
+        const V l2 = e2 * t.inv_area;
+        const V z = t.z.f0 + l1 * t.z.d1 + l2 * t.z.d2 + t.depth_offset;
+        V stored = z;
+        if (planes.d24) {
+          for (int i = 0; i < kW; ++i) {
+            if (cover[i]) stored[i] = store_depth(true, z[i]);
+          }
+        }
+        const std::size_t pixel = row + static_cast<std::size_t>(cx);
+        const bool full = cx >= owned.x0 && cx + kW <= owned.x1;
+        V held{};
+        if constexpr (kFunc != CompareFunc::kAlways) {
+          if (full) {
+            held = detail::load_lanes<V>(depth + pixel);
+          } else {
+            for (int i = 0; i < kW; ++i) {
+              if (cover[i]) held[i] = depth[pixel + static_cast<std::size_t>(i)];
+            }
+          }
+        }
+        const I pass = cover & detail::compare_lanes<kFunc>(stored, held);
+        unsigned bits = simd::lane_bits(pass);
+        if (bits == 0) continue;
+        if (cull && write_depth) bounds->wrote(block);
+
+        if constexpr (kLaneShader) {
+          {
+            // Each member the path fills in, and no more (ddx and ddy only with derivatives).
+            FragmentLanes<N, V> f;
+            f.front_facing = t.front_facing;
+            f.live = bits;
+            f.x = simd::detail::to_float(x) + 0.5f;
+            f.y = V{} + (static_cast<float>(y) + 0.5f);
+            f.z = z;
+            if (quads) {
+              // interpolate's derivatives: the varyings on the quad's rows (the fragment's own
+              // row, and on the other only those the shader takes derivatives of), differenced
+              // across the quad's columns (on its even row) and rows.
+              constexpr unsigned kD = lane_derivatives<FragmentShader, N>();
+              const V m1 = o1 * t.inv_area, m2 = o2 * t.inv_area;
+              std::array<V, N> o;
+              f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
+              detail::varyings_lanes<N, V, kD>(t, m1, m2, o);
+              const std::array<V, N>& a = even ? f.varyings : o;
+              const std::array<V, N>& b = even ? o : f.varyings;
+#pragma GCC unroll 32
+              for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
+                if (((kD >> u) & 1) == 0) continue;
+                const V left = detail::quad_column<false>(a[u]);
+                f.ddx[u] = detail::quad_column<true>(a[u]) - left;
+                f.ddy[u] = detail::quad_column<false>(b[u]) - left;
+              }
+            } else {
+              f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
+            }
+            ColorLanes<V> c{};
+            shader.shade_lanes(f, c);
+            using U = typename detail::LaneTypes<V>::Unsigned;
+            // The colours held are read before the depths are written: the two planes' pixels
+            // often lie a multiple of 4 KiB apart, and a load behind a store to such an address
+            // waits for it.
+            const U old = full && plain ? detail::load_lanes<U>(color + pixel) : U{};
+            if (full && write_depth) {
+              if constexpr (kFunc == CompareFunc::kAlways)
+                held = detail::load_lanes<V>(depth + pixel);
+              detail::store_lanes(depth + pixel, simd::select(pass, stored, held));
+            }
+            if (full && plain) {
+              const U packed = detail::pack_rgba8(c);
+              const U m = reinterpret_cast<U>(pass);
+              detail::store_lanes(color + pixel, (packed & m) | (old & ~m));
+              continue;
+            }
+            for (; bits != 0; bits &= bits - 1) {
+              const int i = __builtin_ctz(bits);
+              const std::size_t p = pixel + static_cast<std::size_t>(i);
+              if (!full && write_depth) depth[p] = stored[i];
+              base.at(p).write(0, state, glm::vec4(c.r[i], c.g[i], c.b[i], c.a[i]));
+            }
+          }
+          continue;
+        }
+        for (; bits != 0; bits &= bits - 1) {
+          const int i = __builtin_ctz(bits);
+          const std::size_t p = pixel + static_cast<std::size_t>(i);
+          if constexpr (kBatchShader) {
+            batches.candidates[static_cast<std::size_t>(batches.pending)] = {
+                cx + i, y, l1[i], l2[i], z[i], stored[i], p};
+            if (++batches.pending == kFragmentBatch) flush();
+          } else {
+            interpolate(t, cx + i, y, l1[i], l2[i], z[i], frag);
+            FragmentOutput<FragmentShader, N> out;
+            reset_output(out);
+            if (!shader(frag, out)) continue;
+            if (write_depth) depth[p] = stored[i];
+            base.at(p).write(0, state, out);
+          }
+        }
       }
     }
   }
