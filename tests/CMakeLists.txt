@@ -33,6 +33,7 @@ facet_add_test(facet_core_tests
     core/palette_test.cpp
     core/png_test.cpp
     core/pnm_test.cpp
+    core/rounding_test.cpp
     core/thread_pool_test.cpp
     core/trace_test.cpp
     core/transfer_test.cpp

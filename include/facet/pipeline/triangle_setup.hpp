@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "facet/core/rounding.hpp"
 #include "facet/pipeline/shader.hpp"
 
 namespace facet::pipeline {
@@ -108,14 +109,6 @@ void interpolate(const TriangleSetup<N>& t, int x, int y, float l1, float l2, fl
     f.ddx[u] = v10[u] - v00[u];
     f.ddy[u] = v01[u] - v00[u];
   }
-}
-
-// std::llround (halves away from zero) inline, for |v| < 2⁶³: the integer part, then the
-// fraction, which v − trunc(v) gives exactly.
-constexpr std::int64_t round_half_away(double v) noexcept {
-  const auto whole = static_cast<std::int64_t>(v);
-  const double fraction = v - static_cast<double>(whole);
-  return whole + (fraction >= 0.5 ? 1 : 0) - (fraction <= -0.5 ? 1 : 0);
 }
 
 // ⌊n / d⌋ for d > 0.
