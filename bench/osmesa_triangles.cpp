@@ -14,7 +14,6 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +25,7 @@
 #include "bench/triangle_bench.hpp"
 #include "bench/triangle_workload.hpp"
 #include "facet/core/error.hpp"
+#include "facet/core/timing.hpp"
 #include "facet/shading/lighting.hpp"
 #include "reference/osmesa_reference.hpp"
 
@@ -110,14 +110,6 @@ class OsmesaFrames {
                                     facet::pipeline::TextureFormat::kRgba8};
 };
 
-// Seconds that f() takes.
-template <typename F>
-double seconds_of(F&& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -181,8 +173,8 @@ int run(int argc, char** argv) {
   ours.frame();
   std::vector<double> mesa_times, facet_times;
   for (int i = 0; i < frames; ++i) {
-    mesa_times.push_back(seconds_of([&] { mesa.frame(); }));
-    facet_times.push_back(seconds_of([&] { ours.frame(); }));
+    mesa_times.push_back(facet::seconds_of([&] { mesa.frame(); }));
+    facet_times.push_back(facet::seconds_of([&] { ours.frame(); }));
   }
   const double mesa_time = median(mesa_times), facet_time = median(facet_times);
   const std::vector<unsigned char>& mesa_frame = mesa.buffer();

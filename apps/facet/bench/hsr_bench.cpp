@@ -2,11 +2,11 @@
 #include "bench/hsr_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <random>
 
 #include "facet/core/error.hpp"
+#include "facet/core/timing.hpp"
 #include "facet/raster/bitmap_font.hpp"
 #include "facet/raster/canvas.hpp"
 
@@ -46,10 +46,8 @@ HsrTimings time_hsr(const std::vector<int>& counts, const std::vector<hsr::HsrMe
       }
       double best = 1e300;
       for (int r = 0; r < repeats; ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        const ImageRgba8 image = hsr::render_hsr(scene, methods[m]);
         const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            seconds_of([&] { const ImageRgba8 image = hsr::render_hsr(scene, methods[m]); });
         best = std::min(best, s);
         if (s > budget_seconds) break;
       }

@@ -1,11 +1,10 @@
 // Facet's side of the triangle benchmark.
 #include "bench/triangle_bench.hpp"
 
-#include <chrono>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "facet/core/error.hpp"
+#include "facet/core/timing.hpp"
 #include "facet/pipeline/color_shader.hpp"
 #include "facet/pipeline/renderer.hpp"
 #include "facet/pipeline/texture_environment.hpp"
@@ -142,10 +141,9 @@ TriangleTiming time_facet_triangles(const TriangleWorkload& w, int threads, int 
                                     const BenchShader& shader, ImageRgba8* last_frame) {
   TriangleFrames f(w, threads, shader);
   f.frame();  // warm-up: allocations and caches
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < frames; ++i) f.frame();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = seconds_of([&] {
+    for (int i = 0; i < frames; ++i) f.frame();
+  });
   if (last_frame) *last_frame = f.color();
   TriangleTiming t;
   t.seconds_per_frame = seconds / frames;

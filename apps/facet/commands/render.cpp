@@ -1,6 +1,5 @@
 // `facet render [SCENE.json | MODEL.obj | MODEL.ply]`: renders a scene file, a model framed by a
 // camera of its own, or (with no argument) the default scene, through the 3D pipeline.
-#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -12,6 +11,7 @@
 #include "facet/core/dither.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/image_file.hpp"
+#include "facet/core/timing.hpp"
 #include "facet/geom/mesh_file.hpp"
 #include "facet/hsr/back_face.hpp"
 #include "facet/hsr/hsr_renderer.hpp"
@@ -232,13 +232,12 @@ void add_render_command(CLI::App& app, Context& context) {
       }
       // The frame's time: from the scene in memory to the image, without reading the input
       // or encoding and writing the output.
-      const auto start = std::chrono::steady_clock::now();
-      ImageRgba8 image = method
-                             ? hidden_surfaces(s, *method, options->cull, options->show_subdivision)
-                             : scene::render_scene(s, render);
+      ImageRgba8 image;
       const double render_ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
+          1e3 * seconds_of([&] {
+            image = method ? hidden_surfaces(s, *method, options->cull, options->show_subdivision)
+                           : scene::render_scene(s, render);
+          });
       AnyImage written;
       if (!dither)
         written = std::move(image);
