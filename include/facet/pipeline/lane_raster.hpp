@@ -105,22 +105,47 @@ inline bool plain_color_write(const RenderState& s) noexcept {
 
 // Whether every edge function's magnitude stays below 2²⁹ at the pixel centres of columns
 // [x0, x1) and rows [y0, y1): the extremes of a linear function over a rectangle are at its
-// corners. Then the values, and their differences across a chunk, fit 32-bit integers.
+// corners, E(x0, y0) plus none, one or both of a·width and b·height. Then the values, and their
+// differences across a chunk, fit 32-bit integers.
 template <int N>
 bool edges_fit_int32(const TriangleSetup<N>& t, int x0, int x1, int y0, int y1) noexcept {
   constexpr std::int64_t kLimit = std::int64_t{1} << 29;
-  const std::int64_t xs[2] = {x0 * kSubpixel + kSubpixel / 2, (x1 - 1) * kSubpixel + kSubpixel / 2};
-  const std::int64_t ys[2] = {y0 * kSubpixel + kSubpixel / 2, (y1 - 1) * kSubpixel + kSubpixel / 2};
+  const std::int64_t px = x0 * kSubpixel + kSubpixel / 2, py = y0 * kSubpixel + kSubpixel / 2;
+  const std::int64_t w = (x1 - 1 - x0) * kSubpixel, h = (y1 - 1 - y0) * kSubpixel;
   for (int k = 0; k < 3; ++k) {
-    for (std::int64_t x : xs) {
-      for (std::int64_t y : ys) {
-        const std::int64_t e = t.a[k] * x + t.b[k] * y + t.c[k];
-        if (e >= kLimit || e <= -kLimit) return false;
-      }
-    }
+    const std::int64_t e = t.a[k] * px + t.b[k] * py + t.c[k];
+    const std::int64_t across = t.a[k] * w, down = t.b[k] * h;
+    const std::int64_t most =
+        e + std::max<std::int64_t>(across, 0) + std::max<std::int64_t>(down, 0);
+    const std::int64_t least =
+        e + std::min<std::int64_t>(across, 0) + std::min<std::int64_t>(down, 0);
+    if (most >= kLimit || least <= -kLimit) return false;
   }
   return true;
 }
+
+// The three edge functions at a chunk's lanes in 32-bit integers, or their steps or thresholds:
+// named members rather than an array, so that they stay in registers through the chunk loop.
+template <typename I>
+struct EdgeLanes32 {
+  I e0, e1, e2;
+
+  // f(k) for edge k.
+  template <typename F>
+  FACET_LANE_INLINE static EdgeLanes32 of(F&& f) noexcept {
+    return {f(0), f(1), f(2)};
+  }
+  FACET_LANE_INLINE EdgeLanes32 operator+(const EdgeLanes32& d) const noexcept {
+    return {e0 + d.e0, e1 + d.e1, e2 + d.e2};
+  }
+  FACET_LANE_INLINE EdgeLanes32 operator*(std::int32_t n) const noexcept {
+    return {e0 * n, e1 * n, e2 * n};
+  }
+  // The lanes where every edge exceeds its threshold.
+  FACET_LANE_INLINE I above(const EdgeLanes32& threshold) const noexcept {
+    return (e0 > threshold.e0) & (e1 > threshold.e1) & (e2 > threshold.e2);
+  }
+};
 
 // The fragments a batch shader is given, gathered as they pass the depth test (nothing for
 // other shaders: a triangle's setup should not pay for constructing them).
@@ -204,26 +229,36 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW, r.y0 - quads, r.y1 + quads);
   // Rows of a triangle more than two chunks wide are bounded by the edges' crossings.
   const bool wide = r.x1 - r.x0 > 2 * kW;
-  const H half_lanes = simd::lane_index<H>();
+  // Small triangles (boxes in the tile of at most 2·kW columns and 16 rows, on the 32-bit path)
+  // step their edges down the box by vector adds alone, without each row's scalar start values.
+  constexpr int kSmallRows = 16;
+  const bool small = narrow && !wide && r.y1 - r.y0 <= kSmallRows;
   const I lane_i = simd::lane_index<I>();
+  // The steps across a chunk's lanes and from chunk to chunk, of the path taken: in doubles, or
+  // in 32-bit lanes with the coverage threshold (covered iff E > above32).
+  using Edges32 = detail::EdgeLanes32<I>;
+  Edges32 steps32{}, chunk_step32{}, above32{};
+  if (narrow) {
+    steps32 =
+        Edges32::of([&](int k) { return lane_i * static_cast<std::int32_t>(t.a[k] * kSubpixel); });
+    chunk_step32 = Edges32::of(
+        [&](int k) { return I{} + static_cast<std::int32_t>(t.a[k] * kSubpixel * kW); });
+    above32 = Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(-1 - t.bias[k]); });
+  }
   H steps_lo[3]{}, steps_hi[3]{};
-  I steps32[3]{};
   double chunk_step[3]{}, inv_step[3]{};
-  std::int32_t chunk_step32[3]{}, above32[3]{};
   float threshold[3]{};
   for (int k = 0; k < 3; ++k) {
     const std::int64_t step = t.a[k] * kSubpixel;
-    const auto d = static_cast<double>(step);
-    steps_lo[k] = half_lanes * d;
-    steps_hi[k] = (half_lanes + kW / 2) * d;
-    chunk_step[k] = d * kW;
-    inv_step[k] = step != 0 && wide ? 1.0 / d : 0.0;
-    threshold[k] = t.bias[k] == 0 ? 0.0f : 0.5f;
-    if (narrow) {
-      steps32[k] = lane_i * static_cast<std::int32_t>(step);
-      chunk_step32[k] = static_cast<std::int32_t>(step * kW);
-      above32[k] = static_cast<std::int32_t>(-1 - t.bias[k]);  // covered iff E > this
+    if (!narrow) {
+      const H half_lanes = simd::lane_index<H>();
+      const auto d = static_cast<double>(step);
+      steps_lo[k] = half_lanes * d;
+      steps_hi[k] = (half_lanes + kW / 2) * d;
+      chunk_step[k] = d * kW;
+      threshold[k] = t.bias[k] == 0 ? 0.0f : 0.5f;
     }
+    inv_step[k] = step != 0 && wide ? 1.0 / static_cast<double>(step) : 0.0;
   }
   const bool write_depth = state.depth_test && state.depth_write;
   const bool plain = kSingle && detail::plain_color_write(state);
@@ -259,10 +294,12 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   // blocks test their few chunks faster than they could ask about blocks (a block's bound is
   // recomputed after each triangle that wrote there, some 170 instructions). Measured with
   // callgrind on `facet bench triangles`: culling from two blocks up costs 10-pixel triangles
-  // nothing and 50-pixel ones 5% against culling all; from eight blocks up, 25%.
+  // nothing and 50-pixel ones 5% against culling all; from eight blocks up, 25%. Small triangles
+  // are not culled: their chunks cost less than asking.
   constexpr bool kCull = kFunc == CompareFunc::kLess || kFunc == CompareFunc::kLessEqual;
   constexpr int kCullArea = 2 * DepthBounds::kBlock * DepthBounds::kBlock;
-  const bool cull = kCull && bounds != nullptr && (r.x1 - r.x0) * (r.y1 - r.y0) >= kCullArea;
+  const bool cull =
+      kCull && bounds != nullptr && !small && (r.x1 - r.x0) * (r.y1 - r.y0) >= kCullArea;
   const TriangleDepthFloor<N> depth_floor =
       cull ? TriangleDepthFloor<N>(t, planes.d24) : TriangleDepthFloor<N>();
   // The blocks written: each one as it is, where culling asks; else the whole box's.
@@ -306,44 +343,60 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         }
       }
     }
+    // The small path's edges on row y's first chunk (column cx_first), and their step down.
+    Edges32 small_e{}, small_down{};
+    if (small) {
+      small_e =
+          steps32 + Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(e_first[k]); });
+      small_down = Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(row_step[k]); });
+    }
     for (int y = r.y0; y < r.y1; ++y) {
-      if constexpr (kCull) {
-        constexpr int kBlock = DepthBounds::kBlock;
-        if (cull && (y == r.y0 || y % kBlock == 0) && culls_band(y)) {
-          const int band_end = std::min(r.y1, y - y % kBlock + kBlock);
-          for (int k = 0; k < 3; ++k) e_first[k] += row_step[k] * (band_end - y);
-          y = band_end - 1;
-          continue;
-        }
-      }
-      // The row's covered pixels lie in [lo, hi): where each edge crosses zero, estimated in
-      // doubles and widened by two pixels each way (the lanes' exact tests decide).
-      int lo = r.x0, hi = r.x1;
-      for (int k = 0; k < 3 && wide; ++k) {
-        if (t.a[k] == 0) {
-          if (e_first[k] + t.bias[k] < 0) hi = lo;
-          continue;
-        }
-        const double cross = std::clamp(-static_cast<double>(e_first[k]) * inv_step[k], -1e9, 1e9);
-        const int at = cx_first + static_cast<int>(cross);  // within 1 of the floor
-        if (t.a[k] > 0)
-          lo = std::max(lo, at - 2);
-        else
-          hi = std::min(hi, at + 2);
-      }
-      std::int64_t e_start[3]{};
-      for (int k = 0; k < 3; ++k) {
-        e_start[k] = e_first[k];
-        e_first[k] += row_step[k];
-      }
-      if (lo >= hi) continue;
-      const int cx0 = lo - lo % kW;
+      // The row's covered pixels lie in [lo, hi), its chunks from column cx0; on the 32-bit
+      // path E holds the edges at the chunk's lanes, else e_row at its first pixel.
+      int lo = r.x0, hi = r.x1, cx0 = cx_first;
+      Edges32 E = small_e;
       double e_row[3]{};
-      std::int32_t e_row32[3]{};
-      for (int k = 0; k < 3; ++k) {
-        e_start[k] += (cx0 - cx_first) * t.a[k] * kSubpixel;
-        e_row[k] = static_cast<double>(e_start[k]);
-        e_row32[k] = narrow ? static_cast<std::int32_t>(e_start[k]) : 0;
+      if (small) {
+        small_e = small_e + small_down;
+      } else {
+        if constexpr (kCull) {
+          constexpr int kBlock = DepthBounds::kBlock;
+          if (cull && (y == r.y0 || y % kBlock == 0) && culls_band(y)) {
+            const int band_end = std::min(r.y1, y - y % kBlock + kBlock);
+            for (int k = 0; k < 3; ++k) e_first[k] += row_step[k] * (band_end - y);
+            y = band_end - 1;
+            continue;
+          }
+        }
+        // Bounded by where each edge crosses zero, estimated in doubles and widened by two
+        // pixels each way (the lanes' exact tests decide).
+        for (int k = 0; k < 3 && wide; ++k) {
+          if (t.a[k] == 0) {
+            if (e_first[k] + t.bias[k] < 0) hi = lo;
+            continue;
+          }
+          const double cross =
+              std::clamp(-static_cast<double>(e_first[k]) * inv_step[k], -1e9, 1e9);
+          const int at = cx_first + static_cast<int>(cross);  // within 1 of the floor
+          if (t.a[k] > 0)
+            lo = std::max(lo, at - 2);
+          else
+            hi = std::min(hi, at + 2);
+        }
+        std::int64_t e_start[3]{};
+        for (int k = 0; k < 3; ++k) {
+          e_start[k] = e_first[k];
+          e_first[k] += row_step[k];
+        }
+        if (lo >= hi) continue;
+        cx0 = lo - lo % kW;
+        for (int k = 0; k < 3; ++k) e_start[k] += (cx0 - cx_first) * t.a[k] * kSubpixel;
+        if (narrow) {
+          E = steps32 +
+              Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(e_start[k]); });
+        } else {
+          for (int k = 0; k < 3; ++k) e_row[k] = static_cast<double>(e_start[k]);
+        }
       }
       // The quad's other row: y + 1 from an even row, y − 1 from an odd one.
       const bool even = (y & 1) == 0;
@@ -356,12 +409,10 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
           // A ruled-out block: on to the next one.
           if (cull && culls_block(block)) {
             const int chunks = (DepthBounds::kBlock - cx % DepthBounds::kBlock) / kW;
-            for (int k = 0; k < 3; ++k) {
-              if (narrow)
-                e_row32[k] += chunk_step32[k] * chunks;
-              else
-                e_row[k] += chunk_step[k] * chunks;
-            }
+            if (narrow)
+              E = E + chunk_step32 * chunks;
+            else
+              for (int k = 0; k < 3; ++k) e_row[k] += chunk_step[k] * chunks;
             cx += (chunks - 1) * kW;
             continue;
           }
@@ -370,16 +421,14 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         V e1{}, e2{}, o1{}, o2{};  // o: edges 1 and 2 on the quad's other row
         I cover{};
         if (narrow) {
-          const I E0 = e_row32[0] + steps32[0], E1 = e_row32[1] + steps32[1],
-                  E2 = e_row32[2] + steps32[2];
-          for (int k = 0; k < 3; ++k) e_row32[k] += chunk_step32[k];
-          cover = (E0 > above32[0]) & (E1 > above32[1]) & (E2 > above32[2]);
-          e1 = simd::detail::to_float(E1);
-          e2 = simd::detail::to_float(E2);
+          cover = E.above(above32);
+          e1 = simd::detail::to_float(E.e1);
+          e2 = simd::detail::to_float(E.e2);
           if (quads) {
-            o1 = simd::detail::to_float(E1 + other32[1]);
-            o2 = simd::detail::to_float(E2 + other32[2]);
+            o1 = simd::detail::to_float(E.e1 + other32[1]);
+            o2 = simd::detail::to_float(E.e2 + other32[2]);
           }
+          E = E + chunk_step32;
         } else {
           const V e0 = detail::edge_lanes<V>(e_row[0], steps_lo[0], steps_hi[0]);
           e1 = detail::edge_lanes<V>(e_row[1], steps_lo[1], steps_hi[1]);
