@@ -4,12 +4,19 @@
 // size has been checked against ImageLimits (a request above them throws before allocating).
 // A default-constructed image is empty and allocates nothing. Row y = 0 is the bottom row; the
 // file readers and writers turn that into the files' top-first order (image_file.hpp).
+//
+// The pixels start on a cache-line boundary (64 bytes): the rasterizers load and store rows in
+// vectors of 16 or 32 bytes at multiples of their size from a row's start, and a block aligned
+// only to malloc's 16 bytes would make every other such vector straddle two lines.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <new>
 #include <span>
+#include <type_traits>
 
 #include "facet/core/image_limits.hpp"
 #include "facet/core/image_view.hpp"
@@ -31,7 +38,7 @@ class Image {
       : Image(width, height, Pixel{}, limits) {}
   Image(int width, int height, const Pixel& value, const ImageLimits& limits = {}) {
     check_image_size(width, height, limits);
-    pixels_ = std::make_unique_for_overwrite<Pixel[]>(std::size_t(width) * std::size_t(height));
+    pixels_ = allocate(std::size_t(width) * std::size_t(height));
     width_ = width;
     height_ = height;
     std::fill_n(pixels_.get(), pixel_count(), value);
@@ -39,7 +46,7 @@ class Image {
 
   Image(const Image& other) : width_(other.width_), height_(other.height_) {
     if (other.pixels_) {
-      pixels_ = std::make_unique_for_overwrite<Pixel[]>(other.pixel_count());
+      pixels_ = allocate(other.pixel_count());
       std::copy_n(other.pixels_.get(), other.pixel_count(), pixels_.get());
     }
   }
@@ -90,7 +97,21 @@ class Image {
   void fill(const Pixel& value) noexcept { std::fill_n(pixels_.get(), pixel_count(), value); }
 
  private:
-  std::unique_ptr<Pixel[]> pixels_;
+  static_assert(std::is_trivially_copyable_v<Pixel> && std::is_trivially_destructible_v<Pixel>,
+                "pixels are created by the allocation and never destroyed");
+  static constexpr std::align_val_t kAlignment{64};
+  struct Free {
+    void operator()(Pixel* p) const noexcept { ::operator delete[](p, kAlignment); }
+  };
+  using Pixels = std::unique_ptr<Pixel[], Free>;
+  // Storage for n pixels, uninitialized; throws as new Pixel[n] does.
+  static Pixels allocate(std::size_t n) {
+    if (n > static_cast<std::size_t>(PTRDIFF_MAX) / sizeof(Pixel))
+      throw std::bad_array_new_length();
+    return Pixels(static_cast<Pixel*>(::operator new[](n * sizeof(Pixel), kAlignment)));
+  }
+
+  Pixels pixels_;
   int width_ = 0;
   int height_ = 0;
 };
