@@ -1,5 +1,7 @@
 #include "facet/core/image.hpp"
 
+#include <cstdint>
+
 #include <gtest/gtest.h>
 
 #include "facet/core/error.hpp"
@@ -48,6 +50,22 @@ TEST(Image, RejectsSizesBeyondTheLimitsBeforeAllocating) {
   // Limits can be raised explicitly.
   ImageLimits big{.max_side = 40000, .max_pixels = 1LL << 28};
   EXPECT_NO_THROW(ImageGray8(40000, 1, big));
+}
+
+TEST(Image, PixelsStartOnACacheLine) {
+  const auto line_aligned = [](const void* p) {
+    return reinterpret_cast<std::uintptr_t>(p) % 64 == 0;
+  };
+  for (int size : {1, 3, 17, 640, 1920}) {
+    const ImageRgba8 rgba(size, size / 2 + 1);
+    const DepthImage depth(size, 1, 1.0f);
+    const ImageGray8 gray(size, 3);
+    EXPECT_TRUE(line_aligned(rgba.data())) << size;
+    EXPECT_TRUE(line_aligned(depth.data())) << size;
+    EXPECT_TRUE(line_aligned(gray.data())) << size;
+    const ImageRgba8 copy = rgba;
+    EXPECT_TRUE(line_aligned(copy.data())) << size;
+  }
 }
 
 TEST(Image, CheckedAccessThrowsOutsideAndUncheckedAccessAddressesRows) {
