@@ -350,6 +350,13 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
           steps32 + Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(e_first[k]); });
       small_down = Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(row_step[k]); });
     }
+    // The box's columns in each of a small triangle's chunks (at most three: its box is at most
+    // 2·kW wide from column r.x0 ≥ cx_first).
+    I small_columns[3]{};
+    for (int c = 0; small && c < 3; ++c) {
+      const I x = cx_first + c * kW + lane_i;
+      small_columns[c] = (x >= r.x0) & (x < r.x1);
+    }
     for (int y = r.y0; y < r.y1; ++y) {
       // The row's covered pixels lie in [lo, hi), its chunks from column cx0; on the 32-bit
       // path E holds the edges at the chunk's lanes, else e_row at its first pixel.
@@ -403,11 +410,11 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       const double* other_step = other_steps[even ? 0 : 1];
       const std::int32_t* other32 = other_steps32[even ? 0 : 1];
       const std::size_t row = static_cast<std::size_t>(y) * planes.width;
-      for (int cx = cx0; cx < hi; cx += kW) {
-        const int block = cull ? bounds->block(cx, y) : 0;
+      // (chunk counts the chunks of a small triangle's row, which no culling skips.)
+      for (int cx = cx0, chunk = 0; cx < hi; cx += kW, ++chunk) {
         if constexpr (kCull) {
           // A ruled-out block: on to the next one.
-          if (cull && culls_block(block)) {
+          if (cull && culls_block(bounds->block(cx, y))) {
             const int chunks = (DepthBounds::kBlock - cx % DepthBounds::kBlock) / kW;
             if (narrow)
               E = E + chunk_step32 * chunks;
@@ -440,7 +447,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
           for (int k = 0; k < 3; ++k) e_row[k] += chunk_step[k];
           cover = (e0 >= threshold[0]) & (e1 >= threshold[1]) & (e2 >= threshold[2]);
         }
-        cover &= (x >= lo) & (x < hi);
+        cover &= small ? small_columns[chunk] : (x >= lo) & (x < hi);
         if (simd::lane_bits(cover) == 0) continue;
         const V l1 = e1 * t.inv_area;
         const V l2 = e2 * t.inv_area;
@@ -466,7 +473,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         const I pass = cover & detail::compare_lanes<kFunc>(stored, held);
         unsigned bits = simd::lane_bits(pass);
         if (bits == 0) continue;
-        if (cull && write_depth) bounds->wrote(block);
+        if (cull && write_depth) bounds->wrote(bounds->block(cx, y));
 
         if constexpr (kLaneShader) {
           {
