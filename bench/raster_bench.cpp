@@ -2,7 +2,6 @@
 // a 4096×4096 region, and Facet's canvas side by side with Cairo on the same fills at 1920×1080
 // (a 100-point star, and 10,000 small random polygons), with and without antialiasing.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -10,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "facet/core/image.hpp"
+#include "facet/core/timing.hpp"
 #include "facet/raster/bresenham_line.hpp"
 #include "facet/raster/canvas.hpp"
 #include "facet/raster/midpoint_circle.hpp"
@@ -116,7 +116,6 @@ const Rgba8 kBenchInk{240, 180, 40, 255};
 // both see the same machine state; the counters give each one's time per pass and the ratio
 // (speedup > 1: Facet is faster). Args: workload (0 star, 1 small polygons), antialiasing.
 void BM_FacetVsCairoFill(benchmark::State& state) {
-  using Clock = std::chrono::steady_clock;
   const auto shapes = state.range(0) == 0 ? star_workload() : small_polygons_workload();
   const bool antialias = state.range(1) == 1;
   ImageRgba8 image(1920, 1080, Rgba8{0, 0, 0, 255});
@@ -128,16 +127,16 @@ void BM_FacetVsCairoFill(benchmark::State& state) {
   cairo.set_antialias(antialias);
   double facet_seconds = 0, cairo_seconds = 0;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
-    for (const Path& p : shapes) canvas.fill(p, FillRule::kNonZero);
-    benchmark::DoNotOptimize(image.data());
-    const auto t1 = Clock::now();
-    for (const Path& p : shapes) cairo.fill(p, FillRule::kNonZero);
-    cairo.flush();
-    const auto t2 = Clock::now();
-    facet_seconds += std::chrono::duration<double>(t1 - t0).count();
-    cairo_seconds += std::chrono::duration<double>(t2 - t1).count();
-    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    const double facet_pass = seconds_of([&] {
+      for (const Path& p : shapes) canvas.fill(p, FillRule::kNonZero);
+      benchmark::DoNotOptimize(image.data());
+    });
+    cairo_seconds += seconds_of([&] {
+      for (const Path& p : shapes) cairo.fill(p, FillRule::kNonZero);
+      cairo.flush();
+    });
+    facet_seconds += facet_pass;
+    state.SetIterationTime(facet_pass);
   }
   const auto n = static_cast<double>(state.iterations());
   state.counters["facet_us"] = 1e6 * facet_seconds / n;
