@@ -139,6 +139,43 @@ TEST(Renderer, TiledAndReferenceImagesAreIdentical) {
   }
 }
 
+// More triangles than one flush of the bins holds (kMaxBinned setups): the tiles are drawn, the
+// bins emptied and binning goes on, in submission order, which blending without the depth test
+// makes visible. The tiled renderer on 0, 1 and 2 threads gives the reference's pixels.
+TEST(Renderer, DrawsPastTheBinLimitInSubmissionOrder) {
+  constexpr std::size_t kTriangles = kMaxBinned<TriangleSetup<4>> + 5000;
+  constexpr int kSize = 48;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> at(0, kSize), leg(-3, 3), c(0, 1);
+  std::vector<ColoredVertex> v;
+  v.reserve(3 * kTriangles);
+  for (std::size_t i = 0; i < kTriangles; ++i) {
+    const double x = at(rng), y = at(rng);
+    const glm::vec4 color(c(rng), c(rng), c(rng), 0.3 + 0.4 * c(rng));
+    v.push_back({pixel(x, y, kSize, kSize), color});
+    v.push_back({pixel(x + leg(rng), y + leg(rng), kSize, kSize), color});
+    v.push_back({pixel(x + leg(rng), y + leg(rng), kSize, kSize), color});
+  }
+  auto render = [&](const std::vector<ColoredVertex>& vertices, int threads, bool reference) {
+    Framebuffer fb(kSize, kSize);
+    fb.clear_color({0, 0, 0, 1});
+    Renderer r(threads);
+    r.set_reference(reference);
+    r.state().blend = {true, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha,
+                       BlendFactor::kOne, BlendFactor::kOneMinusSrcAlpha};
+    draw(r, fb, vertices);
+    return fb;
+  };
+  const Framebuffer reference = render(v, 0, true);
+  // The triangles past the first flush show: the first flush's alone give another image.
+  const std::vector<ColoredVertex> first(v.begin(), v.begin() + 3 * kMaxBinned<TriangleSetup<4>>);
+  EXPECT_FALSE(compare(render(first, 0, true).color(), reference.color()).identical());
+  for (int threads : {0, 1, 2}) {
+    const Framebuffer tiled = render(v, threads, false);
+    EXPECT_TRUE(compare(tiled.color(), reference.color()).identical()) << threads;
+  }
+}
+
 // A shader that shades batches too, counting them (from every tile's thread); a batch's colours
 // are the single fragments'.
 struct BatchedColor {

@@ -112,8 +112,15 @@ struct BufferSource {
 
 // How far beyond the viewport, in pixels, triangles are left unclipped at the sides.
 inline constexpr double kGuardBand = 8192;
-// Triangles binned before the tiles are drawn and the bins emptied (bounds bin memory).
-inline constexpr std::size_t kMaxBinnedTriangles = 1 << 16;
+// The bytes of primitive setups binned before the tiles are drawn and the bins emptied. Each
+// flush is a pass over the cache lines of every tile its primitives touch, so few large flushes
+// draw faster than many small ones (measured on `facet bench triangles`, 100,000 triangles of
+// 10 pixels: a flush every 16,384 triangles took 60% longer than every 65,536, and one flush
+// for all 10% less); this bounds the memory they hold instead.
+inline constexpr std::size_t kMaxBinnedBytes = std::size_t{32} << 20;
+// How many setups of that type kMaxBinnedBytes holds.
+template <typename Setup>
+inline constexpr std::size_t kMaxBinned = kMaxBinnedBytes / sizeof(Setup);
 
 namespace detail {
 
@@ -122,6 +129,26 @@ template <typename T>
 void prefetch(const T* p) noexcept {
   const char* bytes = reinterpret_cast<const char*>(p);
   for (std::size_t o = 0; o < sizeof(T); o += 64) __builtin_prefetch(bytes + o);
+}
+
+// Asks for the cache lines of a single-sampled framebuffer's depths and RGBA8 colours inside
+// `rect`, ahead of drawing there: a tile's first touches of its lines then overlap instead of
+// each stalling the rasterizer in turn.
+inline void prefetch_pixels(const FramebufferPlanes& planes, const PixelRect& rect) noexcept {
+  if (planes.samples != 1 || rect.empty()) return;
+  const auto span = [&](const void* plane, int y, std::size_t pixel_size) {
+    const char* p = static_cast<const char*>(plane) +
+                    (static_cast<std::size_t>(y) * static_cast<std::size_t>(planes.width) +
+                     static_cast<std::size_t>(rect.x0)) *
+                        pixel_size;
+    const char* end = p + static_cast<std::size_t>(rect.x1 - rect.x0) * pixel_size;
+    for (const char* line = p; line < end; line += 64) __builtin_prefetch(line, 1);
+    __builtin_prefetch(end - 1, 1);
+  };
+  for (int y = rect.y0; y < rect.y1; ++y) {
+    if (planes.depth[0] != nullptr) span(planes.depth[0], y, sizeof(float));
+    if (planes.single_rgba8) span(planes.color[0][0], y, 4);
+  }
 }
 
 }  // namespace detail
@@ -284,10 +311,12 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   points.clear();
   bins_.reset(fb.width(), fb.height());
   // Draws a tile's primitives, with the tile's depth bounds (depth_bounds.hpp) kept from one to
-  // the next. The setups of a tile are scattered through the array: fetch a few ahead.
-  auto draw_binned = [](const auto& setups, std::span<const std::uint32_t> binned,
-                        const PixelRect& rect, auto& shader, auto& raster) {
+  // the next. The tile's pixels are fetched before its first primitive; its setups, scattered
+  // through the array, a few ahead.
+  auto draw_binned = [&fb](const auto& setups, std::span<const std::uint32_t> binned,
+                           const PixelRect& rect, auto& shader, auto& raster) {
     constexpr std::size_t kAhead = 4;
+    if (!binned.empty()) detail::prefetch_pixels(fb.planes(), rect);
     DepthBounds bounds(rect);
     for (std::size_t j = 0; j < binned.size(); ++j) {
       if (j + kAhead < binned.size()) detail::prefetch(&setups[binned[j + kAhead]]);
@@ -330,7 +359,7 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   };
   auto push = [&](auto& setups, const auto& setup) {
     setups.push_back(setup);
-    if (setups.size() >= kMaxBinnedTriangles) flush();
+    if (setups.size() >= kMaxBinned<std::remove_cvref_t<decltype(setup)>>) flush();
   };
   // Polygon offset for a primitive of the given polygon mode, from its depth slopes.
   auto offset_for = [&](bool enabled, float dzdx, float dzdy) {
@@ -426,9 +455,9 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     const std::uint8_t codes[3] = {outcode(*v[0]), outcode(*v[1]), outcode(*v[2])};
     if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) return;  // not finite
     if (codes[0] & codes[1] & codes[2]) return;                            // all outside one plane
-    WindowVertex<N> w[10];
     if ((codes[0] | codes[1] | codes[2]) == 0) {
-      for (int k = 0; k < 3; ++k) w[k] = to_window(*v[k]);
+      // (Initialized from to_window directly: default-constructing them first costs as much.)
+      const WindowVertex<N> w[3] = {to_window(*v[0]), to_window(*v[1]), to_window(*v[2])};
       const bool edges[3] = {(tri.edges & 1) != 0, (tri.edges & 2) != 0, (tri.edges & 4) != 0};
       emit(w, edges, 3, tri.provoking);
       return;
@@ -438,6 +467,7 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     for (int k = 0; k < 3; ++k)
       poly.push(with_flat(*v[k], *v[tri.provoking]), (tri.edges >> k) & 1);
     const int n = clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp);
+    WindowVertex<N> w[10];
     for (int k = 0; k < n; ++k) w[k] = to_window(poly.vertices[static_cast<std::size_t>(k)]);
     emit(w, poly.edge.data(), n, 0);
   };
@@ -487,8 +517,9 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       // submission order.
       flush();
       const std::size_t parts = part_bins_.size();
-      for (std::size_t b0 = 0; b0 < triangles_.size(); b0 += kMaxBinnedTriangles) {
-        const std::size_t count = std::min(kMaxBinnedTriangles, triangles_.size() - b0);
+      constexpr std::size_t kBatch = kMaxBinned<TriangleSetup<N>>;
+      for (std::size_t b0 = 0; b0 < triangles_.size(); b0 += kBatch) {
+        const std::size_t count = std::min(kBatch, triangles_.size() - b0);
         pool_.run(parts, [&](std::size_t part, int) {
           std::vector<TriangleSetup<N>>& out = part_setups[part];
           TileBins& bins = part_bins_[part];
