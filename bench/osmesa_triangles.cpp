@@ -166,8 +166,9 @@ int run(int argc, char** argv) {
   // glibc's malloc maps each block above its mmap threshold afresh, and page-faults it in, and
   // raises the threshold when such a block is freed: whether a renderer's per-frame blocks of
   // some megabytes come from the heap or from new mappings would depend on what the process
-  // freed before (llvmpipe's 10-pixel frame took 105 ms after Facet had freed a 6.5 MB block
-  // and 68 ms after a 13 MB one). Fixed thresholds keep both renderers' blocks on the heap.
+  // freed before. (llvmpipe's 10-pixel frame took 105 ms beside one version of Facet and 68 ms
+  // beside the next, whose setup storage grows to twice the size; with these thresholds, 68 ms
+  // beside both.) Fixed thresholds keep both renderers' blocks on the heap.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   // llvmpipe reads its thread count when the first context is created (0 = no worker threads).
