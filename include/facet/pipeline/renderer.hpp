@@ -115,8 +115,8 @@ inline constexpr double kGuardBand = 8192;
 // The bytes of primitive setups binned before the tiles are drawn and the bins emptied. Each
 // flush is a pass over the cache lines of every tile its primitives touch, so few large flushes
 // draw faster than many small ones (measured on `facet bench triangles`, 100,000 triangles of
-// 10 pixels: a flush every 16,384 triangles took 60% longer than every 65,536, and one flush
-// for all 10% less); this bounds the memory they hold instead.
+// 10 pixels: a flush every 16,384 triangles took 35-75% longer than every 65,536, and one
+// flush for all some 10% less); this bounds the memory they hold instead.
 inline constexpr std::size_t kMaxBinnedBytes = std::size_t{32} << 20;
 // How many setups of that type kMaxBinnedBytes holds.
 template <typename Setup>
