@@ -124,11 +124,15 @@ inline constexpr std::size_t kMaxBinned = kMaxBinnedBytes / sizeof(Setup);
 
 namespace detail {
 
-// Asks for the cache lines of *p ahead of its use.
+// Asks for the cache lines of the `size` bytes from p (size > 0) ahead of their use.
+inline void prefetch_bytes(const void* p, std::size_t size) noexcept {
+  const char* bytes = static_cast<const char*>(p);
+  for (std::size_t o = 0; o < size; o += 64) __builtin_prefetch(bytes + o);
+  __builtin_prefetch(bytes + size - 1);  // the last line, where p is not on a line boundary
+}
 template <typename T>
 void prefetch(const T* p) noexcept {
-  const char* bytes = reinterpret_cast<const char*>(p);
-  for (std::size_t o = 0; o < sizeof(T); o += 64) __builtin_prefetch(bytes + o);
+  prefetch_bytes(p, sizeof(T));
 }
 
 // Asks for the cache lines of a single-sampled framebuffer's depths and RGBA8 colours inside
@@ -136,18 +140,13 @@ void prefetch(const T* p) noexcept {
 // each stalling the rasterizer in turn.
 inline void prefetch_pixels(const FramebufferPlanes& planes, const PixelRect& rect) noexcept {
   if (planes.samples != 1 || rect.empty()) return;
-  const auto span = [&](const void* plane, int y, std::size_t pixel_size) {
-    const char* p = static_cast<const char*>(plane) +
-                    (static_cast<std::size_t>(y) * static_cast<std::size_t>(planes.width) +
-                     static_cast<std::size_t>(rect.x0)) *
-                        pixel_size;
-    const char* end = p + static_cast<std::size_t>(rect.x1 - rect.x0) * pixel_size;
-    for (const char* line = p; line < end; line += 64) __builtin_prefetch(line, 1);
-    __builtin_prefetch(end - 1, 1);
-  };
+  const auto width = static_cast<std::size_t>(rect.x1 - rect.x0);
   for (int y = rect.y0; y < rect.y1; ++y) {
-    if (planes.depth[0] != nullptr) span(planes.depth[0], y, sizeof(float));
-    if (planes.single_rgba8) span(planes.color[0][0], y, 4);
+    const std::size_t first = static_cast<std::size_t>(y) * static_cast<std::size_t>(planes.width) +
+                              static_cast<std::size_t>(rect.x0);
+    if (planes.depth[0] != nullptr) prefetch_bytes(planes.depth[0] + first, width * sizeof(float));
+    if (planes.single_rgba8)
+      prefetch_bytes(static_cast<const Rgba8*>(planes.color[0][0]) + first, width * sizeof(Rgba8));
   }
 }
 
@@ -311,12 +310,11 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   points.clear();
   bins_.reset(fb.width(), fb.height());
   // Draws a tile's primitives, with the tile's depth bounds (depth_bounds.hpp) kept from one to
-  // the next. The tile's pixels are fetched before its first primitive; its setups, scattered
-  // through the array, a few ahead.
-  auto draw_binned = [&fb](const auto& setups, std::span<const std::uint32_t> binned,
-                           const PixelRect& rect, auto& shader, auto& raster) {
+  // the next. The setups of a tile are scattered through the array: fetch a few ahead. (Each
+  // tile's task fetches the tile's pixels, once, before its first primitive.)
+  auto draw_binned = [](const auto& setups, std::span<const std::uint32_t> binned,
+                        const PixelRect& rect, auto& shader, auto& raster) {
     constexpr std::size_t kAhead = 4;
-    if (!binned.empty()) detail::prefetch_pixels(fb.planes(), rect);
     DepthBounds bounds(rect);
     for (std::size_t j = 0; j < binned.size(); ++j) {
       if (j + kAhead < binned.size()) detail::prefetch(&setups[binned[j + kAhead]]);
@@ -337,8 +335,9 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
         const std::uint32_t tile = tiles[task];
         // Each worker has its own copy of the shader, so shaders may keep per-fragment state.
         auto shader = fragment_shader;
-        draw_binned(setups, bins_.triangles(tile), bins_.tile_rect(tile).intersect(target), shader,
-                    raster);
+        const PixelRect rect = bins_.tile_rect(tile).intersect(target);
+        detail::prefetch_pixels(fb.planes(), rect);
+        draw_binned(setups, bins_.triangles(tile), rect, shader, raster);
       });
       bins_.clear();
     }
@@ -548,6 +547,7 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
           const std::uint32_t tile = tiles_[task];
           auto shader = fragment_shader;
           const PixelRect rect = part_bins_[0].tile_rect(tile).intersect(target);
+          detail::prefetch_pixels(fb.planes(), rect);
           for (std::size_t part = 0; part < parts; ++part)
             draw_binned(part_setups[part], part_bins_[part].triangles(tile), rect, shader,
                         raster_triangle);
