@@ -482,11 +482,14 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   }
 
   for (int instance = 0; instance < instances; ++instance) {
-    pool_.parallel_for(0, shaded.size(), 1024, [&](std::size_t lo, std::size_t hi) {
-      auto vs = vertex_shader;
-      for (std::size_t i = lo; i < hi; ++i)
-        shaded[i] = detail::shade(vs, source(i, instance), instance);
-    });
+    // (flatten: everything the shader calls is inlined into the loop, glm's matrix product
+    // included, which GCC otherwise leaves a call.)
+    pool_.parallel_for(
+        0, shaded.size(), 1024, [&](std::size_t lo, std::size_t hi) __attribute__((flatten)) {
+          auto vs = vertex_shader;
+          for (std::size_t i = lo; i < hi; ++i)
+            shaded[i] = detail::shade(vs, source(i, instance), instance);
+        });
     if (is_point_primitive(primitive)) {
       for (std::uint32_t i : indices) {
         if (restart_index && i == *restart_index) continue;
