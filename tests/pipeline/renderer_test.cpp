@@ -396,6 +396,27 @@ TEST(Renderer, ViewportAndScissorBoundTheImage) {
   EXPECT_EQ(lit, 15 * 20);
 }
 
+TEST(Renderer, ViewportsBeyondTheLimitAreClamped) {
+  // Half the viewport, corner to corner: with a viewport 2²⁴ pixels wide its far vertices lie
+  // beyond the coordinates setup represents; clamped to kMaxViewport, as GL clamps, the triangle
+  // still covers the framebuffer.
+  const std::vector<ColoredVertex> half = {
+      {{-1, -1, 0, 1}, {1, 1, 1, 1}}, {{1, -1, 0, 1}, {1, 1, 1, 1}}, {{-1, 1, 0, 1}, {1, 1, 1, 1}}};
+  const auto render = [&](Viewport vp) {
+    Framebuffer fb(40, 40);
+    fb.clear_color({0, 0, 0, 1});
+    Renderer r(1);
+    r.state().viewport = vp;
+    draw(r, fb, half);
+    return fb.color();
+  };
+  const ImageRgba8 huge = render({0, 0, 1 << 24, 1 << 24});
+  EXPECT_TRUE(compare(huge, render({0, 0, kMaxViewport, kMaxViewport})).identical());
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 40; ++x) ASSERT_EQ(huge(x, y).r, 255) << x << "," << y;
+  }
+}
+
 TEST(Renderer, BadInput) {
   Framebuffer fb(8, 8);
   fb.clear_color({0, 0, 0, 1});

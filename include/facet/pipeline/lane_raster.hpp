@@ -397,7 +397,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         }
         if (lo >= hi) continue;
         cx0 = lo - lo % kW;
-        for (int k = 0; k < 3; ++k) e_start[k] += (cx0 - cx_first) * t.a[k] * kSubpixel;
+        for (int k = 0; k < 3; ++k) e_start[k] += t.a[k] * kSubpixel * (cx0 - cx_first);
         if (narrow) {
           E = steps32 +
               Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(e_start[k]); });

@@ -112,6 +112,20 @@ struct BufferSource {
 
 // How far beyond the viewport, in pixels, triangles are left unclipped at the sides.
 inline constexpr double kGuardBand = 8192;
+// The largest viewport size and origin, in pixels: larger ones are clamped, as GL clamps to its
+// implementation's GL_MAX_VIEWPORT_DIMS and GL_VIEWPORT_BOUNDS_RANGE. With the guard band, every
+// vertex then lies inside the coordinates triangle setup represents.
+inline constexpr int kMaxViewport = 1 << 19;
+static_assert(2.0 * kMaxViewport + kGuardBand < kMaxWindowCoordinate);
+
+// The viewport with its origin and size clamped to kMaxViewport.
+inline Viewport clamped_viewport(Viewport vp) noexcept {
+  vp.x = std::clamp(vp.x, -kMaxViewport, kMaxViewport);
+  vp.y = std::clamp(vp.y, -kMaxViewport, kMaxViewport);
+  vp.width = std::min(vp.width, kMaxViewport);
+  vp.height = std::min(vp.height, kMaxViewport);
+  return vp;
+}
 // The bytes of primitive setups binned before the tiles are drawn and the bins emptied. Each
 // flush is a pass over the cache lines of every tile its primitives touch, so few large flushes
 // draw faster than many small ones (measured on `facet bench triangles`, 100,000 triangles of
@@ -243,10 +257,10 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   if (instances == 0 || indices.empty()) return;
 
   const RenderState& s = state_;
-  const Viewport vp =
+  const Viewport vp = clamped_viewport(
       s.viewport.width > 0 && s.viewport.height > 0
           ? s.viewport
-          : Viewport{0, 0, fb.width(), fb.height(), s.viewport.near, s.viewport.far};
+          : Viewport{0, 0, fb.width(), fb.height(), s.viewport.near, s.viewport.far});
   // Nothing is drawn outside the viewport (the guard band only spares clipping work), the
   // scissor rectangle or the framebuffer.
   const PixelRect target =
@@ -361,9 +375,10 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     if (setups.size() >= kMaxBinned<std::remove_cvref_t<decltype(setup)>>) flush();
   };
   // Polygon offset for a primitive of the given polygon mode, from its depth slopes.
-  auto offset_for = [&](bool enabled, float dzdx, float dzdy) {
+  auto offset_for = [&](bool enabled, const TriangleSetup<N>& t) {
     if (!enabled) return 0.0f;
-    return s.polygon_offset.factor * std::max(std::abs(dzdx), std::abs(dzdy)) +
+    const glm::vec2 slopes = depth_slopes(t);
+    return s.polygon_offset.factor * std::max(std::abs(slopes.x), std::abs(slopes.y)) +
            s.polygon_offset.units * 0x1p-24f;
   };
   const bool region_lines = fb.samples() > 1 || s.line_smooth;
@@ -393,7 +408,7 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
         continue;
       }
       if (culled(t.front_facing)) return;
-      t.depth_offset = offset_for(s.polygon_offset.fill, t.dzdx, t.dzdy);
+      t.depth_offset = offset_for(s.polygon_offset.fill, t);
       out(t);
     }
   };
@@ -414,12 +429,12 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     if (!have_first || culled(first.front_facing)) return;
     const bool front = first.front_facing;
     if (s.polygon_mode == PolygonMode::kLine) {
-      const float offset = offset_for(s.polygon_offset.line, first.dzdx, first.dzdy);
+      const float offset = offset_for(s.polygon_offset.line, first);
       for (int k = 0; k < n; ++k) {
         if (edge[k]) add_line(w[k], w[(k + 1) % n], 0, front, offset);
       }
     } else {
-      const float offset = offset_for(s.polygon_offset.point, first.dzdx, first.dzdy);
+      const float offset = offset_for(s.polygon_offset.point, first);
       for (int k = 0; k < n; ++k) {
         if (edge[k]) add_point(w[k], front, offset);
       }

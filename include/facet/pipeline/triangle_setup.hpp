@@ -50,20 +50,37 @@ struct Plane {
   static Plane through(float v0, float v1, float v2) noexcept { return {v0, v1 - v0, v2 - v0}; }
 };
 
+// Window coordinates setup represents: |x|, |y| below 2²¹ pixels (the renderer's viewport
+// bounds keep every vertex inside), so that the edges' coefficients fit 32 bits and their values
+// at any such pixel 64.
+inline constexpr double kMaxWindowCoordinate = 0x1p21;
+
+// (Ordered by alignment, without padding but at the end: the tiles read every setup they draw
+// from memory, so its size is what a small triangle's rasterization waits for. For N = 3, 144
+// bytes.)
 template <int N>
 struct TriangleSetup {
-  std::int64_t a[3], b[3], c[3];  // E_k(X, Y) = a_k·X + b_k·Y + c_k, X and Y in 1/256 pixel
-  std::int64_t bias[3];  // 0 on top-left edges, −1 elsewhere: covered iff E_k + bias ≥ 0
-  float inv_area = 0;    // 1 / E_k(v_k)
+  std::int64_t c[3];        // E_k(X, Y) = a_k·X + b_k·Y + c_k, X and Y in 1/256 pixel
+  std::int32_t a[3], b[3];  // (|a_k|, |b_k| < 2³¹; a product with X or Y needs 64 bits)
+  float inv_area = 0;       // 1 / E_k(v_k)
   PixelRect bounds;
   Plane z, inv_w;
   std::array<Plane, N> varyings;
+  float depth_offset = 0;  // polygon offset
+  std::int8_t bias[3];     // 0 on top-left edges, −1 elsewhere: covered iff E_k + bias ≥ 0
   std::array<bool, N> perspective{};  // smooth varyings: interpolate v/w, then multiply by w
   bool front_facing = true;
   bool derivatives = false;  // fill in the fragments' ddx and ddy
-  float depth_offset = 0;    // polygon offset
-  float dzdx = 0, dzdy = 0;  // window depth per pixel
 };
+
+// The window depth's change per pixel in x and in y (polygon offset's slopes): ∂λ_k/∂x is
+// a_k·256 / area per pixel (a_k per sub-pixel unit), likewise for y with b_k.
+template <int N>
+glm::vec2 depth_slopes(const TriangleSetup<N>& t) noexcept {
+  const float px = static_cast<float>(kSubpixel) * t.inv_area;
+  return {(t.z.d1 * static_cast<float>(t.a[1]) + t.z.d2 * static_cast<float>(t.a[2])) * px,
+          (t.z.d1 * static_cast<float>(t.b[1]) + t.z.d2 * static_cast<float>(t.b[2])) * px};
+}
 
 // The barycentrics (λ1, λ2) of pixel (x, y)'s centre, inside the triangle or not.
 template <int N>
@@ -116,7 +133,8 @@ constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) noexcept {
   return n >= 0 ? n / d : -((-n + d - 1) / d);
 }
 
-// Sets up the triangle; returns false for one with zero area or no pixel inside `clip`.
+// Sets up the triangle; returns false for one with zero area, no pixel inside `clip` or a
+// vertex beyond kMaxWindowCoordinate.
 // `provoking` (0..2) is the vertex whose values flat varyings take. `front_ccw` says which
 // winding is front-facing; the caller culls from front_facing.
 template <int N>
@@ -126,6 +144,8 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
   const WindowVertex<N>* v[3] = {&w0, &w1, &w2};
   std::int64_t X[3], Y[3];
   for (int k = 0; k < 3; ++k) {
+    if (!(std::abs(v[k]->x) < kMaxWindowCoordinate && std::abs(v[k]->y) < kMaxWindowCoordinate))
+      return false;
     X[k] = round_half_away(v[k]->x * kSubpixel);
     Y[k] = round_half_away(v[k]->y * kSubpixel);
   }
@@ -142,8 +162,8 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
   for (int k = 0; k < 3; ++k) {
     const int i = (k + 1) % 3, j = (k + 2) % 3;
     const std::int64_t dx = X[j] - X[i], dy = Y[j] - Y[i];
-    t.a[k] = -dy;
-    t.b[k] = dx;
+    t.a[k] = static_cast<std::int32_t>(-dy);
+    t.b[k] = static_cast<std::int32_t>(dx);
     t.c[k] = dy * X[i] - dx * Y[i];
     const bool top_left = dy < 0 || (dy == 0 && dx < 0);
     t.bias[k] = top_left ? 0 : -1;
@@ -161,10 +181,6 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
   t.inv_area = 1.0f / static_cast<float>(area);
   t.derivatives = layout.derivatives;
   t.z = Plane::through(v[0]->z, v[1]->z, v[2]->z);
-  // ∂λ_k/∂x = a_k·256 / area per pixel (a_k per sub-pixel unit), likewise for y with b_k.
-  const float px = static_cast<float>(kSubpixel) * t.inv_area;
-  t.dzdx = (t.z.d1 * static_cast<float>(t.a[1]) + t.z.d2 * static_cast<float>(t.a[2])) * px;
-  t.dzdy = (t.z.d1 * static_cast<float>(t.b[1]) + t.z.d2 * static_cast<float>(t.b[2])) * px;
   t.inv_w = Plane::through(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w);
   for (int i = 0; i < N; ++i) {
     const auto u = static_cast<std::size_t>(i);
