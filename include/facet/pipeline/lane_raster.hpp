@@ -204,6 +204,78 @@ FACET_LANE_INLINE void store_lanes(void* p, const T& v) noexcept {
   std::memcpy(p, &v, sizeof v);
 }
 
+// The small triangles' path: a box in the tile of at most three chunks' columns and 16 rows,
+// every chunk inside the tile, edges on the 32-bit path, a lane shader without derivatives
+// writing plain colours to the single RGBA8 attachment, and no 24-bit depth (rasterize_triangle_
+// lanes below chooses it). The same values as the general path, with less to do per chunk: each
+// edge is held plus its bias, E_k + bias_k, whose sign bit is clear exactly where the pixel is
+// covered, so one OR of the three gives the coverage; every load and store is a vector one.
+template <typename V, CompareFunc kFunc, int N, typename FragmentShader>
+FACET_LANE_INLINE void rasterize_small_lanes(const TriangleSetup<N>& t, const PixelRect& r,
+                                             int cx_first, const RenderState& state,
+                                             const FramebufferPlanes& planes,
+                                             FragmentShader& shader) {
+  using I = simd::Mask<V>;
+  using U = typename LaneTypes<V>::Unsigned;
+  using Edges32 = EdgeLanes32<I>;
+  constexpr int kW = simd::kWidth<V>;
+  const I lane_i = simd::lane_index<I>();
+  // Each edge plus its bias at the lanes of row r.y0's first chunk, and its steps to the next
+  // chunk and to the next row.
+  const std::int64_t px = cx_first * kSubpixel + kSubpixel / 2;
+  const std::int64_t py = r.y0 * kSubpixel + kSubpixel / 2;
+  Edges32 row_edges = Edges32::of([&](int k) {
+    return lane_i * static_cast<std::int32_t>(t.a[k] * kSubpixel) +
+           static_cast<std::int32_t>(t.a[k] * px + t.b[k] * py + t.c[k] + t.bias[k]);
+  });
+  const Edges32 across =
+      Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(t.a[k] * kSubpixel * kW); });
+  const Edges32 down =
+      Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(t.b[k] * kSubpixel); });
+  const I bias1 = I{} + t.bias[1], bias2 = I{} + t.bias[2];
+  const int chunks = (r.x1 - cx_first + kW - 1) / kW;  // at most three
+  I columns[3]{};                                      // the box's columns in each chunk of a row
+  for (int c = 0; c < chunks; ++c) {
+    const I x = cx_first + c * kW + lane_i;
+    columns[c] = (x >= r.x0) & (x < r.x1);
+  }
+  const bool write_depth = state.depth_test && state.depth_write;
+  float* const depth = planes.depth[0];
+  Rgba8* const color = static_cast<Rgba8*>(planes.color[0][0]);
+  for (int y = r.y0; y < r.y1; ++y, row_edges = row_edges + down) {
+    const std::size_t row = static_cast<std::size_t>(y) * planes.width;
+    Edges32 e = row_edges;
+    for (int c = 0; c < chunks; ++c, e = e + across) {
+      const I cover = ~((e.e0 | e.e1 | e.e2) >> 31) & columns[c];
+      if (simd::lane_bits(cover) == 0) continue;
+      const V l1 = simd::detail::to_float(e.e1 - bias1) * t.inv_area;
+      const V l2 = simd::detail::to_float(e.e2 - bias2) * t.inv_area;
+      const V z = t.z.f0 + l1 * t.z.d1 + l2 * t.z.d2 + t.depth_offset;
+      const int cx = cx_first + c * kW;
+      const std::size_t pixel = row + static_cast<std::size_t>(cx);
+      V held{};
+      if (kFunc != CompareFunc::kAlways || write_depth) held = load_lanes<V>(depth + pixel);
+      const I pass = cover & compare_lanes<kFunc>(z, held);
+      const unsigned bits = simd::lane_bits(pass);
+      if (bits == 0) continue;
+      FragmentLanes<N, V> f{};  // (ddx and ddy zero: no derivatives here)
+      f.front_facing = t.front_facing;
+      f.live = bits;
+      f.x = simd::detail::to_float(cx + lane_i) + 0.5f;
+      f.y = V{} + (static_cast<float>(y) + 0.5f);
+      f.z = z;
+      f.inv_w = varyings_lanes(t, l1, l2, f.varyings);
+      ColorLanes<V> shaded{};
+      shader.shade_lanes(f, shaded);
+      // (The colours held are read before the depths are written, as in the general path.)
+      const U old = load_lanes<U>(color + pixel);
+      if (write_depth) store_lanes(depth + pixel, simd::select(pass, z, held));
+      const U m = reinterpret_cast<U>(pass);
+      store_lanes(color + pixel, (pack_rgba8(shaded) & m) | (old & ~m));
+    }
+  }
+}
+
 }  // namespace detail
 
 template <typename V, CompareFunc kFunc, int N, typename FragmentShader, bool kSingle>
@@ -233,6 +305,15 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   // step their edges down the box by vector adds alone, without each row's scalar start values.
   constexpr int kSmallRows = 16;
   const bool small = narrow && !wide && r.y1 - r.y0 <= kSmallRows;
+  if constexpr (kLaneShader && kSingle && kFunc != CompareFunc::kNever) {
+    const int chunks_end = cx_first + (r.x1 - cx_first + kW - 1) / kW * kW;
+    if (small && !quads && !planes.d24 && detail::plain_color_write(state) &&
+        cx_first >= owned.x0 && chunks_end <= owned.x1) {
+      if (bounds != nullptr && state.depth_test && state.depth_write) bounds->wrote(r);
+      detail::rasterize_small_lanes<V, kFunc>(t, r, cx_first, state, planes, shader);
+      return;
+    }
+  }
   const I lane_i = simd::lane_index<I>();
   // The steps across a chunk's lanes and from chunk to chunk, of the path taken: in doubles, or
   // in 32-bit lanes with the coverage threshold (covered iff E > above32).
