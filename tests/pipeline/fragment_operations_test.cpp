@@ -158,5 +158,31 @@ TEST(FragmentOperations, ClearsHonourScissorAndMasks) {
   EXPECT_FLOAT_EQ(fb.depth()(3, 3), 0.25f);  // the depth mask holds
 }
 
+TEST(FragmentOperations, ClearsEveryRowOfTheScissorOnAnyThreadCount) {
+  // Rows in bands on the workers: every row of a scissor rectangle taller than several bands is
+  // cleared, and nothing outside it, through full and partial masks alike.
+  for (int threads : {0, 2}) {
+    Framebuffer fb(50, 203);
+    fb.clear_color({0, 0, 0, 0});
+    fb.clear_depth(1);
+    fb.clear_stencil(0);
+    Renderer r(threads);
+    r.state().scissor = ScissorRect{3, 5, 40, 190};
+    r.clear(fb, {glm::vec4(0, 1, 0, 1), 0.5f, std::uint8_t{9}});
+    r.state().color_mask = {true, false, false, false};
+    r.state().stencil.front.write_mask = 0x0C;
+    r.clear(fb, {glm::vec4(1, 0, 0, 0), std::nullopt, std::uint8_t{0xFF}});
+    for (int y = 0; y < fb.height(); ++y) {
+      for (int x = 0; x < fb.width(); ++x) {
+        const bool inside = x >= 3 && x < 43 && y >= 5 && y < 195;
+        ASSERT_EQ(fb.color()(x, y), inside ? (Rgba8{255, 255, 0, 255}) : (Rgba8{0, 0, 0, 0}))
+            << x << "," << y << ", " << threads << " threads";
+        ASSERT_FLOAT_EQ(fb.depth()(x, y), inside ? 0.5f : 1.0f) << x << "," << y;
+        ASSERT_EQ(fb.stencil()(x, y), inside ? 0x0D : 0) << x << "," << y;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace facet::pipeline

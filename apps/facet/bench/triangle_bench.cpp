@@ -77,8 +77,7 @@ struct TriangleFrames::State {
   }
 
   void frame() {
-    fb.clear_color({0, 0, 0, 1});
-    fb.clear_depth(1);
+    renderer.clear(fb, {glm::vec4(0, 0, 0, 1), 1.0f, {}});
     if (shader.shading == BenchShading::kPhong) {
       renderer.draw(fb, lit_call, shading::PhongVertexShader{&*program},
                     shading::PhongFragmentShader{&*program});

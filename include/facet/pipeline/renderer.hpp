@@ -179,8 +179,8 @@ class Renderer {
   int threads() const noexcept { return pool_.thread_count(); }
 
   // Clears as glClear does: inside the scissor rectangle, through the colour mask, the depth
-  // write mask and the front stencil write mask.
-  void clear(Framebuffer& fb, const ClearValues& values) const;
+  // write mask and the front stencil write mask; rows in parallel on the workers.
+  void clear(Framebuffer& fb, const ClearValues& values);
 
   // Throws kInvalidArgument for an index past the vertex array (before drawing anything) or a
   // negative instance count.
