@@ -108,7 +108,8 @@ inline bool plain_color_write(const RenderState& s) noexcept {
 // corners, E(x0, y0) plus none, one or both of a·width and b·height. Then the values, and their
 // differences across a chunk, fit 32-bit integers.
 template <int N>
-bool edges_fit_int32(const TriangleSetup<N>& t, int x0, int x1, int y0, int y1) noexcept {
+FACET_LANE_INLINE bool edges_fit_int32(const TriangleSetup<N>& t, int x0, int x1, int y0,
+                                       int y1) noexcept {
   constexpr std::int64_t kLimit = std::int64_t{1} << 29;
   const std::int64_t px = x0 * kSubpixel + kSubpixel / 2, py = y0 * kSubpixel + kSubpixel / 2;
   const std::int64_t w = (x1 - 1 - x0) * kSubpixel, h = (y1 - 1 - y0) * kSubpixel;
@@ -210,18 +211,25 @@ FACET_LANE_INLINE void store_lanes(void* p, const T& v) noexcept {
 // lanes below chooses it). The same values as the general path, with less to do per chunk: each
 // edge is held plus its bias, E_k + bias_k, whose sign bit is clear exactly where the pixel is
 // covered, so one OR of the three gives the coverage; every load and store is a vector one.
+// Returns false, having drawn nothing, where the edges at the box's chunks do not fit 32 bits
+// (edges_fit_int32, over those chunks alone).
 template <typename V, CompareFunc kFunc, int N, typename FragmentShader>
-FACET_LANE_INLINE void rasterize_small_lanes(const TriangleSetup<N>& t, const PixelRect& r,
+FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const PixelRect& r,
                                              int cx_first, const RenderState& state,
                                              const FramebufferPlanes& planes,
-                                             FragmentShader& shader) {
+                                             FragmentShader& shader, DepthBounds* bounds) {
   using I = simd::Mask<V>;
   using U = typename LaneTypes<V>::Unsigned;
   using Edges32 = EdgeLanes32<I>;
   constexpr int kW = simd::kWidth<V>;
+  const int chunks = (r.x1 - cx_first + kW - 1) / kW;  // at most three
+  // (Over the chunks, and the steps past the last chunk and row.)
+  if (!edges_fit_int32(t, cx_first, cx_first + chunks * kW + 1, r.y0, r.y1 + 1)) return false;
+  const bool write_depth = state.depth_test && state.depth_write;
+  if (bounds != nullptr && write_depth) bounds->wrote(r);
   const I lane_i = simd::lane_index<I>();
-  // Each edge plus its bias at the lanes of row r.y0's first chunk, and its steps to the next
-  // chunk and to the next row.
+  // The edges at the lanes of row r.y0's first chunk, and their steps to the next chunk and to
+  // the next row.
   const std::int64_t px = cx_first * kSubpixel + kSubpixel / 2;
   const std::int64_t py = r.y0 * kSubpixel + kSubpixel / 2;
   Edges32 row_edges = Edges32::of([&](int k) {
@@ -233,13 +241,11 @@ FACET_LANE_INLINE void rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
   const Edges32 down =
       Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(t.b[k] * kSubpixel); });
   const I bias1 = I{} + t.bias[1], bias2 = I{} + t.bias[2];
-  const int chunks = (r.x1 - cx_first + kW - 1) / kW;  // at most three
-  I columns[3]{};                                      // the box's columns in each chunk of a row
+  I columns[3]{};  // the box's columns in each chunk of a row
   for (int c = 0; c < chunks; ++c) {
     const I x = cx_first + c * kW + lane_i;
     columns[c] = (x >= r.x0) & (x < r.x1);
   }
-  const bool write_depth = state.depth_test && state.depth_write;
   float* const depth = planes.depth[0];
   Rgba8* const color = static_cast<Rgba8*>(planes.color[0][0]);
   for (int y = r.y0; y < r.y1; ++y, row_edges = row_edges + down) {
@@ -274,6 +280,7 @@ FACET_LANE_INLINE void rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
       store_lanes(color + pixel, (pack_rgba8(shaded) & m) | (old & ~m));
     }
   }
+  return true;
 }
 
 }  // namespace detail
@@ -297,23 +304,23 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   // With derivatives, a lane shader also needs the edges on the other row of each pixel's quad.
   const bool quads = kLaneShader && t.derivatives;
   const int cx_first = r.x0 - r.x0 % kW;  // r.x0 ≥ 0
-  const bool narrow =
-      detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW, r.y0 - quads, r.y1 + quads);
   // Rows of a triangle more than two chunks wide are bounded by the edges' crossings.
   const bool wide = r.x1 - r.x0 > 2 * kW;
   // Small triangles (boxes in the tile of at most 2·kW columns and 16 rows, on the 32-bit path)
   // step their edges down the box by vector adds alone, without each row's scalar start values.
   constexpr int kSmallRows = 16;
-  const bool small = narrow && !wide && r.y1 - r.y0 <= kSmallRows;
+  const bool small_box = !wide && r.y1 - r.y0 <= kSmallRows;
   if constexpr (kLaneShader && kSingle && kFunc != CompareFunc::kNever) {
     const int chunks_end = cx_first + (r.x1 - cx_first + kW - 1) / kW * kW;
-    if (small && !quads && !planes.d24 && detail::plain_color_write(state) &&
-        cx_first >= owned.x0 && chunks_end <= owned.x1) {
-      if (bounds != nullptr && state.depth_test && state.depth_write) bounds->wrote(r);
-      detail::rasterize_small_lanes<V, kFunc>(t, r, cx_first, state, planes, shader);
+    if (small_box && !quads && !planes.d24 && detail::plain_color_write(state) &&
+        cx_first >= owned.x0 && chunks_end <= owned.x1 &&
+        detail::rasterize_small_lanes<V, kFunc>(t, r, cx_first, state, planes, shader, bounds)) {
       return;
     }
   }
+  const bool narrow =
+      detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW, r.y0 - quads, r.y1 + quads);
+  const bool small = narrow && small_box;
   const I lane_i = simd::lane_index<I>();
   // The steps across a chunk's lanes and from chunk to chunk, of the path taken: in doubles, or
   // in 32-bit lanes with the coverage threshold (covered iff E > above32).
