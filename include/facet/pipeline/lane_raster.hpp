@@ -223,8 +223,8 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
   using Edges32 = EdgeLanes32<I>;
   constexpr int kW = simd::kWidth<V>;
   const int chunks = (r.x1 - cx_first + kW - 1) / kW;  // at most three
-  // (Over the chunks, and the steps past the last chunk and row.)
-  if (!edges_fit_int32(t, cx_first, cx_first + chunks * kW + 1, r.y0, r.y1 + 1)) return false;
+  // (Over the chunks, and the lanes the steps past the last chunk and the last row reach.)
+  if (!edges_fit_int32(t, cx_first, cx_first + (chunks + 1) * kW, r.y0, r.y1 + 1)) return false;
   const bool write_depth = state.depth_test && state.depth_write;
   if (bounds != nullptr && write_depth) bounds->wrote(r);
   const I lane_i = simd::lane_index<I>();
