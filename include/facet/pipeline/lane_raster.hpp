@@ -232,14 +232,18 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
   // the next row.
   const std::int64_t px = cx_first * kSubpixel + kSubpixel / 2;
   const std::int64_t py = r.y0 * kSubpixel + kSubpixel / 2;
-  Edges32 row_edges = Edges32::of([&](int k) {
-    return lane_i * static_cast<std::int32_t>(t.a[k] * kSubpixel) +
-           static_cast<std::int32_t>(t.a[k] * px + t.b[k] * py + t.c[k] + t.bias[k]);
-  });
-  const Edges32 across =
-      Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(t.a[k] * kSubpixel * kW); });
-  const Edges32 down =
-      Edges32::of([&](int k) { return I{} + static_cast<std::int32_t>(t.b[k] * kSubpixel); });
+  // (Plain loops, not Edges32::of's lambdas: GCC's UBSan at -O1 reports their closure as a null
+  // pointer here.)
+  I first[3], step_across[3], step_down[3];
+  for (int k = 0; k < 3; ++k) {
+    first[k] = lane_i * static_cast<std::int32_t>(t.a[k] * kSubpixel) +
+               static_cast<std::int32_t>(t.a[k] * px + t.b[k] * py + t.c[k] + t.bias[k]);
+    step_across[k] = I{} + static_cast<std::int32_t>(t.a[k] * kSubpixel * kW);
+    step_down[k] = I{} + static_cast<std::int32_t>(t.b[k] * kSubpixel);
+  }
+  Edges32 row_edges{first[0], first[1], first[2]};
+  const Edges32 across{step_across[0], step_across[1], step_across[2]};
+  const Edges32 down{step_down[0], step_down[1], step_down[2]};
   const I bias1 = I{} + t.bias[1], bias2 = I{} + t.bias[2];
   I columns[3]{};  // the box's columns in each chunk of a row
   for (int c = 0; c < chunks; ++c) {
