@@ -46,6 +46,35 @@ TEST(DepthBounds, KeepTheLargestDepthOfEachBlock) {
   EXPECT_EQ(bounds.bound(8, d, 100), 6.0f);
 }
 
+// wrote(rect) marks exactly the blocks the rectangle reaches: after the primitive ends, those
+// recompute their bounds from the depths and the others keep what they knew.
+TEST(DepthBounds, AWrittenRectangleMarksTheBlocksItReaches) {
+  Framebuffer fb(192, 128, FramebufferFormat{});
+  DepthImage& depth = fb.depth();
+  const float* d = fb.planes().depth[0];
+  const PixelRect owned{64, 64, 128, 128};
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> pick(0, 63);
+  for (int trial = 0; trial < 200; ++trial) {
+    int x0 = 64 + pick(rng), x1 = 64 + pick(rng), y0 = 64 + pick(rng), y1 = 64 + pick(rng);
+    if (x0 > x1) std::swap(x0, x1);
+    if (y0 > y1) std::swap(y0, y1);
+    const PixelRect r{x0, y0, x1 + 1, y1 + 1};
+    depth.fill(1.0f);
+    DepthBounds bounds(owned);
+    for (int b = 0; b < 64; ++b) ASSERT_EQ(bounds.bound(b, d, 192), 1.0f);
+    depth.fill(0.5f);
+    bounds.wrote(r);
+    bounds.end_primitive();
+    for (int b = 0; b < 64; ++b) {
+      const int bx = bounds.block_x(b), by = bounds.block_y(b);
+      const bool reached = bx < r.x1 && bx + 8 > r.x0 && by < r.y1 && by + 8 > r.y0;
+      ASSERT_EQ(bounds.bound(b, d, 192), reached ? 0.5f : 1.0f)
+          << "block " << b << ", rect " << r.x0 << "," << r.y0 << " to " << r.x1 << "," << r.y1;
+    }
+  }
+}
+
 // A triangle through window-space corners, depths given per vertex.
 TriangleSetup<4> triangle(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::vec3 z, float offset,
                           const PixelRect& clip) {

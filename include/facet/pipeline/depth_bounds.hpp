@@ -57,10 +57,18 @@ class DepthBounds {
 
   // The current primitive may have written block b's depths, or those of the blocks `r` (inside
   // the tile) reaches.
+  static_assert(kBlocks == 8, "a row of blocks is a byte of the masks");
   void wrote(int b) noexcept { written_ |= std::uint64_t{1} << b; }
   void wrote(const PixelRect& r) noexcept {
-    for (int y = r.y0 - r.y0 % kBlock; y < r.y1; y += kBlock)
-      for (int x = r.x0 - r.x0 % kBlock; x < r.x1; x += kBlock) wrote(block(x, y));
+    if (r.empty()) return;
+    // The blocks of columns c0..c1 in one row of blocks, repeated in rows r0..r1 (one byte per
+    // row: the product has no carries).
+    const int c0 = (r.x0 - x0_) >> 3, c1 = (r.x1 - 1 - x0_) >> 3;
+    const int r0 = (r.y0 - y0_) >> 3, r1 = (r.y1 - 1 - y0_) >> 3;
+    const std::uint64_t columns = (std::uint64_t{2} << c1) - (std::uint64_t{1} << c0);
+    const std::uint64_t rows = (std::uint64_t{0x0101010101010101} >> (8 * (7 - (r1 - r0))))
+                               << (8 * r0);
+    written_ |= columns * rows;
   }
   // The current primitive is done: the blocks it wrote are recomputed when next asked for.
   // (A primitive never culls against its own writes, which only lower LESS/LEQUAL bounds.)
