@@ -38,19 +38,19 @@ void Renderer::clear(Framebuffer& fb, const ClearValues& values) {
         const std::size_t first = y * planes.width + static_cast<std::size_t>(r.x0);
         if (values.color) {
           // Every attachment, through the colour mask.
+          auto fill_row = [&](auto* row, auto value) {
+            if (all_channels) {
+              std::fill_n(row, width, value);
+            } else {
+              for (std::size_t x = 0; x < width; ++x) store_masked(m, value, row[x]);
+            }
+          };
           for (int k = 0; k < planes.attachments; ++k) {
             const auto a = static_cast<std::size_t>(k);
-            if (planes.formats[a] == ColorFormat::kRgba8) {
-              Rgba8* row = static_cast<Rgba8*>(planes.color[a][s]) + first;
-              if (all_channels) {
-                std::fill_n(row, width, c8);
-              } else {
-                for (std::size_t x = 0; x < width; ++x) store_masked(m, c8, row[x]);
-              }
-            } else {
-              glm::vec4* row = static_cast<glm::vec4*>(planes.color[a][s]) + first;
-              for (std::size_t x = 0; x < width; ++x) store_masked(m, c, row[x]);
-            }
+            if (planes.formats[a] == ColorFormat::kRgba8)
+              fill_row(static_cast<Rgba8*>(planes.color[a][s]) + first, c8);
+            else
+              fill_row(static_cast<glm::vec4*>(planes.color[a][s]) + first, c);
           }
         }
         if (values.depth && state_.depth_write) std::fill_n(planes.depth[s] + first, width, depth);

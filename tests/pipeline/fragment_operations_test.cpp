@@ -160,9 +160,12 @@ TEST(FragmentOperations, ClearsHonourScissorAndMasks) {
 
 TEST(FragmentOperations, ClearsEveryRowOfTheScissorOnAnyThreadCount) {
   // Rows in bands on the workers: every row of a scissor rectangle taller than several bands is
-  // cleared, and nothing outside it, through full and partial masks alike.
+  // cleared, and nothing outside it, through full and partial masks alike, in an RGBA8 and an
+  // RGBA32F attachment.
+  FramebufferFormat format;
+  format.colors = {ColorFormat::kRgba8, ColorFormat::kRgba32F};
   for (int threads : {0, 2}) {
-    Framebuffer fb(50, 203);
+    Framebuffer fb(50, 203, format);
     fb.clear_color({0, 0, 0, 0});
     fb.clear_depth(1);
     fb.clear_stencil(0);
@@ -176,6 +179,8 @@ TEST(FragmentOperations, ClearsEveryRowOfTheScissorOnAnyThreadCount) {
       for (int x = 0; x < fb.width(); ++x) {
         const bool inside = x >= 3 && x < 43 && y >= 5 && y < 195;
         ASSERT_EQ(fb.color()(x, y), inside ? (Rgba8{255, 255, 0, 255}) : (Rgba8{0, 0, 0, 0}))
+            << x << "," << y << ", " << threads << " threads";
+        ASSERT_EQ(fb.color_f32(1)(x, y), inside ? glm::vec4(1, 1, 0, 1) : glm::vec4(0))
             << x << "," << y << ", " << threads << " threads";
         ASSERT_FLOAT_EQ(fb.depth()(x, y), inside ? 0.5f : 1.0f) << x << "," << y;
         ASSERT_EQ(fb.stencil()(x, y), inside ? 0x0D : 0) << x << "," << y;
