@@ -205,6 +205,34 @@ FACET_LANE_INLINE void store_lanes(void* p, const T& v) noexcept {
   std::memcpy(p, &v, sizeof v);
 }
 
+// A chunk's fragments for a lane shader: position, depth, and the varyings at barycentrics
+// (λ1, λ2), in the lanes `live` marks (ddx and ddy left for the callers that take derivatives).
+template <int N, typename V>
+FACET_LANE_INLINE void fragment_lanes(const TriangleSetup<N>& t, unsigned live, simd::Mask<V> x,
+                                      int y, V z, V l1, V l2, FragmentLanes<N, V>& f) noexcept {
+  f.front_facing = t.front_facing;
+  f.live = live;
+  f.x = simd::detail::to_float(x) + 0.5f;
+  f.y = V{} + (static_cast<float>(y) + 0.5f);
+  f.z = z;
+  f.inv_w = varyings_lanes(t, l1, l2, f.varyings);
+}
+
+// A whole chunk's plain colour write to the RGBA8 attachment, and its depth write: the lanes in
+// `pass` take the shaded colours and the depths `z`, the others keep what they hold (`held`, the
+// depths read before). The colours held are read before the depths are written: the two planes'
+// pixels often lie a multiple of 4 KiB apart, and a load behind a store to such an address
+// waits for it.
+template <typename V>
+FACET_LANE_INLINE void write_chunk(const ColorLanes<V>& shaded, simd::Mask<V> pass, V z, V held,
+                                   bool write_depth, float* depth, Rgba8* color) noexcept {
+  using U = typename LaneTypes<V>::Unsigned;
+  const U old = load_lanes<U>(color);
+  if (write_depth) store_lanes(depth, simd::select(pass, z, held));
+  const U m = reinterpret_cast<U>(pass);
+  store_lanes(color, (pack_rgba8(shaded) & m) | (old & ~m));
+}
+
 // The small triangles' path: a box in the tile of at most three chunks' columns and 16 rows,
 // every chunk inside the tile, edges on the 32-bit path, a lane shader without derivatives
 // writing plain colours to the single RGBA8 attachment, and no 24-bit depth (rasterize_triangle_
@@ -219,7 +247,6 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
                                              const FramebufferPlanes& planes,
                                              FragmentShader& shader, DepthBounds* bounds) {
   using I = simd::Mask<V>;
-  using U = typename LaneTypes<V>::Unsigned;
   using Edges32 = EdgeLanes32<I>;
   constexpr int kW = simd::kWidth<V>;
   const int chunks = (r.x1 - cx_first + kW - 1) / kW;  // at most three
@@ -252,6 +279,11 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
   }
   float* const depth = planes.depth[0];
   Rgba8* const color = static_cast<Rgba8*>(planes.color[0][0]);
+  // The chunks' fragments, whose ddx and ddy stay zero (no derivatives here): zeroed once, not
+  // with the whole fragment for every chunk.
+  FragmentLanes<N, V> f;
+  f.ddx.fill(V{});
+  f.ddy.fill(V{});
   for (int y = r.y0; y < r.y1; ++y, row_edges = row_edges + down) {
     const std::size_t row = static_cast<std::size_t>(y) * planes.width;
     Edges32 e = row_edges;
@@ -268,20 +300,10 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
       const I pass = cover & compare_lanes<kFunc>(z, held);
       const unsigned bits = simd::lane_bits(pass);
       if (bits == 0) continue;
-      FragmentLanes<N, V> f{};  // (ddx and ddy zero: no derivatives here)
-      f.front_facing = t.front_facing;
-      f.live = bits;
-      f.x = simd::detail::to_float(cx + lane_i) + 0.5f;
-      f.y = V{} + (static_cast<float>(y) + 0.5f);
-      f.z = z;
-      f.inv_w = varyings_lanes(t, l1, l2, f.varyings);
+      fragment_lanes(t, bits, cx + lane_i, y, z, l1, l2, f);
       ColorLanes<V> shaded{};
       shader.shade_lanes(f, shaded);
-      // (The colours held are read before the depths are written, as in the general path.)
-      const U old = load_lanes<U>(color + pixel);
-      if (write_depth) store_lanes(depth + pixel, simd::select(pass, z, held));
-      const U m = reinterpret_cast<U>(pass);
-      store_lanes(color + pixel, (pack_rgba8(shaded) & m) | (old & ~m));
+      write_chunk(shaded, pass, z, held, write_depth, depth + pixel, color + pixel);
     }
   }
   return true;
@@ -571,11 +593,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
           {
             // Each member the path fills in, and no more (ddx and ddy only with derivatives).
             FragmentLanes<N, V> f;
-            f.front_facing = t.front_facing;
-            f.live = bits;
-            f.x = simd::detail::to_float(x) + 0.5f;
-            f.y = V{} + (static_cast<float>(y) + 0.5f);
-            f.z = z;
+            detail::fragment_lanes(t, bits, x, y, z, l1, l2, f);
             if (quads) {
               // interpolate's derivatives: the varyings on the quad's rows (the fragment's own
               // row, and on the other only those the shader takes derivatives of), differenced
@@ -583,7 +601,6 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
               constexpr unsigned kD = lane_derivatives<FragmentShader, N>();
               const V m1 = o1 * t.inv_area, m2 = o2 * t.inv_area;
               std::array<V, N> o;
-              f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
               detail::varyings_lanes<N, V, kD>(t, m1, m2, o);
               const std::array<V, N>& a = even ? f.varyings : o;
               const std::array<V, N>& b = even ? o : f.varyings;
@@ -594,26 +611,19 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
                 f.ddx[u] = detail::quad_column<true>(a[u]) - left;
                 f.ddy[u] = detail::quad_column<false>(b[u]) - left;
               }
-            } else {
-              f.inv_w = detail::varyings_lanes(t, l1, l2, f.varyings);
             }
             ColorLanes<V> c{};
             shader.shade_lanes(f, c);
-            using U = typename detail::LaneTypes<V>::Unsigned;
-            // The colours held are read before the depths are written: the two planes' pixels
-            // often lie a multiple of 4 KiB apart, and a load behind a store to such an address
-            // waits for it.
-            const U old = full && plain ? detail::load_lanes<U>(color + pixel) : U{};
-            if (full && write_depth) {
-              if constexpr (kFunc == CompareFunc::kAlways)
-                held = detail::load_lanes<V>(depth + pixel);
-              detail::store_lanes(depth + pixel, simd::select(pass, stored, held));
-            }
-            if (full && plain) {
-              const U packed = detail::pack_rgba8(c);
-              const U m = reinterpret_cast<U>(pass);
-              detail::store_lanes(color + pixel, (packed & m) | (old & ~m));
-              continue;
+            if (full) {
+              if constexpr (kFunc == CompareFunc::kAlways) {
+                if (write_depth) held = detail::load_lanes<V>(depth + pixel);
+              }
+              if (plain) {
+                detail::write_chunk(c, pass, stored, held, write_depth, depth + pixel,
+                                    color + pixel);
+                continue;
+              }
+              if (write_depth) detail::store_lanes(depth + pixel, simd::select(pass, stored, held));
             }
             for (; bits != 0; bits &= bits - 1) {
               const int i = __builtin_ctz(bits);
