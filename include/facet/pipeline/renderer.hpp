@@ -15,6 +15,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -148,19 +149,34 @@ template <typename T>
 void prefetch(const T* p) noexcept {
   prefetch_bytes(p, sizeof(T));
 }
+// Reads a byte of each cache line of the `size` bytes from p (size > 0): unlike prefetches,
+// which the core may drop when too many are in flight, loads are never dropped, and independent
+// ones overlap.
+inline void touch_bytes(const void* p, std::size_t size) noexcept {
+  const char* bytes = static_cast<const char*>(p);
+  auto touch = [](const char* b) {
+    char c;
+    std::memcpy(&c, b, 1);
+    asm volatile("" : : "r"(c));
+  };
+  for (std::size_t o = 0; o < size; o += 64) touch(bytes + o);
+  touch(bytes + size - 1);  // the last line, where p is not on a line boundary
+}
 
-// Asks for the cache lines of a single-sampled framebuffer's depths and RGBA8 colours inside
-// `rect`, ahead of drawing there: a tile's first touches of its lines then overlap instead of
-// each stalling the rasterizer in turn.
+// Reads the cache lines of a single-sampled framebuffer's depths and RGBA8 colours inside
+// `rect`, ahead of drawing there: the tile's lines arrive together, their loads overlapping,
+// instead of each first touch stalling the rasterizer in turn. (Prefetch instructions for the
+// whole tile did not do it: issued 512 at once, most are dropped. With them, 10,000 triangles of
+// 10 pixels at 1080p took 1.9 times as long; 100,000 took 15% longer.)
 inline void prefetch_pixels(const FramebufferPlanes& planes, const PixelRect& rect) noexcept {
   if (planes.samples != 1 || rect.empty()) return;
   const auto width = static_cast<std::size_t>(rect.x1 - rect.x0);
   for (int y = rect.y0; y < rect.y1; ++y) {
     const std::size_t first = static_cast<std::size_t>(y) * static_cast<std::size_t>(planes.width) +
                               static_cast<std::size_t>(rect.x0);
-    if (planes.depth[0] != nullptr) prefetch_bytes(planes.depth[0] + first, width * sizeof(float));
+    if (planes.depth[0] != nullptr) touch_bytes(planes.depth[0] + first, width * sizeof(float));
     if (planes.single_rgba8)
-      prefetch_bytes(static_cast<const Rgba8*>(planes.color[0][0]) + first, width * sizeof(Rgba8));
+      touch_bytes(static_cast<const Rgba8*>(planes.color[0][0]) + first, width * sizeof(Rgba8));
   }
 }
 
