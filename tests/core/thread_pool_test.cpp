@@ -1,8 +1,11 @@
 #include "facet/core/thread_pool.hpp"
 
 #include <atomic>
+#include <barrier>
+#include <chrono>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -16,16 +19,74 @@ class ThreadPoolTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(ThreadPoolTest, RunsEveryTaskExactlyOnce) {
   ThreadPool pool(GetParam());
-  constexpr std::size_t kTasks = 1000;
-  std::vector<std::atomic<int>> hits(kTasks);
-  std::atomic<int> bad_worker{0};
-  pool.run(kTasks, [&](std::size_t task, int worker) {
-    hits[task].fetch_add(1);
-    if (worker < 0 || worker >= pool.concurrency()) bad_worker.fetch_add(1);
-  });
-  for (std::size_t i = 0; i < kTasks; ++i) ASSERT_EQ(hits[i].load(), 1) << "task " << i;
-  EXPECT_EQ(bad_worker.load(), 0);
-  pool.run(0, [&](std::size_t, int) { FAIL() << "no tasks to run"; });
+  for (Schedule schedule : {Schedule::kShared, Schedule::kAffine}) {
+    for (std::size_t tasks : {1, 3, 1000}) {
+      std::vector<std::atomic<int>> hits(tasks);
+      std::atomic<int> bad_worker{0};
+      pool.run(
+          tasks,
+          [&](std::size_t task, int worker) {
+            hits[task].fetch_add(1);
+            if (worker < 0 || worker >= pool.concurrency()) bad_worker.fetch_add(1);
+          },
+          schedule);
+      for (std::size_t i = 0; i < tasks; ++i) ASSERT_EQ(hits[i].load(), 1) << "task " << i;
+      EXPECT_EQ(bad_worker.load(), 0);
+    }
+    pool.run(
+        0, [&](std::size_t, int) { FAIL() << "no tasks to run"; }, schedule);
+  }
+}
+
+TEST_P(ThreadPoolTest, AffineSharesStartOnTheirOwnWorkers) {
+  // One task per worker, each waiting for all the others to start: no worker can finish its
+  // own share and take another's first, so task w runs on worker w.
+  ThreadPool pool(GetParam());
+  const auto n = static_cast<std::size_t>(pool.concurrency());
+  for (int batch = 0; batch < 20; ++batch) {
+    std::barrier all_started(static_cast<std::ptrdiff_t>(n));
+    std::vector<int> ran_on(n, -1);
+    pool.run(
+        n,
+        [&](std::size_t task, int worker) {
+          all_started.arrive_and_wait();
+          ran_on[task] = worker;
+        },
+        Schedule::kAffine);
+    for (std::size_t w = 0; w < n; ++w) ASSERT_EQ(ran_on[w], static_cast<int>(w)) << batch;
+  }
+}
+
+TEST_P(ThreadPoolTest, AffineWorkersHelpFromTheBacksOfTheOthersShares) {
+  // Worker 0's first task waits until another worker has taken a task of its share; whatever
+  // the timing, each share's owner runs a prefix of it and the helpers the rest.
+  ThreadPool pool(GetParam());
+  const auto n = static_cast<std::size_t>(pool.concurrency());
+  const std::size_t tasks = 40 * n, share0 = tasks / n;
+  std::vector<int> ran_on(tasks, -1);
+  std::atomic<bool> helped{false};
+  pool.run(
+      tasks,
+      [&](std::size_t task, int worker) {
+        if (task < share0 && worker != 0) {
+          helped = true;  // (and slowly, so that worker 0 takes more of its own share)
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (task == 0 && n > 1 && !helped && std::chrono::steady_clock::now() < deadline)
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        ran_on[task] = worker;
+      },
+      Schedule::kAffine);
+  for (std::size_t w = 0; w < n; ++w) {
+    const std::size_t front = tasks * w / n, back = tasks * (w + 1) / n;
+    std::size_t own = front;
+    while (own < back && ran_on[own] == static_cast<int>(w)) ++own;
+    for (std::size_t i = own; i < back; ++i) {
+      EXPECT_NE(ran_on[i], static_cast<int>(w)) << "share " << w << ", task " << i;
+    }
+  }
+  EXPECT_EQ(helped.load(), n > 1);
 }
 
 TEST_P(ThreadPoolTest, ParallelForChunksDependOnlyOnRangeAndGrain) {

@@ -5,6 +5,13 @@
 // written per task are the same for any thread count (parallel_for's chunks depend only on the
 // range and the grain). With 0 threads everything runs synchronously on the calling thread, for
 // debugging and as the reference. The first exception a task throws is rethrown by run().
+//
+// Tasks are handed out in one of two ways (Schedule). Shared: each worker takes the next task
+// nobody has taken. Affine: the tasks are cut into concurrency() contiguous shares, worker w
+// takes the tasks of share w from its front, and a worker whose share is done takes tasks from
+// the backs of the others'. Batches of the same count then run each task on the same worker
+// from one batch to the next, as far as the load allows, so data a task touched last time is
+// still in that core's caches: tiles of a framebuffer drawn frame after frame, for instance.
 #pragma once
 
 #include <atomic>
@@ -12,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <type_traits>
@@ -19,6 +27,8 @@
 #include <vector>
 
 namespace facet {
+
+enum class Schedule : std::uint8_t { kShared, kAffine };
 
 class ThreadPool {
  public:
@@ -35,24 +45,29 @@ class ThreadPool {
   // Calls fn(std::size_t task, int worker) for each task in [0, count). A call from inside one of
   // this pool's tasks runs its tasks inline on that worker rather than deadlocking.
   template <typename F>
-  void run(std::size_t count, F&& fn) {
+  void run(std::size_t count, F&& fn, Schedule schedule = Schedule::kShared) {
     using Fn = std::remove_reference_t<F>;
-    run_tasks(count, {&fn, [](void* f, std::size_t task, int worker) {
-                        (*static_cast<Fn*>(f))(task, worker);
-                      }});
+    run_tasks(
+        count,
+        {&fn, [](void* f, std::size_t task, int worker) { (*static_cast<Fn*>(f))(task, worker); }},
+        schedule);
   }
 
   // Splits [begin, end) into consecutive chunks of `grain` elements (the last may be shorter)
   // and calls fn(chunk_begin, chunk_end) for each, in parallel.
   template <typename F>
-  void parallel_for(std::size_t begin, std::size_t end, std::size_t grain, F&& fn) {
+  void parallel_for(std::size_t begin, std::size_t end, std::size_t grain, F&& fn,
+                    Schedule schedule = Schedule::kShared) {
     if (end <= begin) return;
     if (grain == 0) grain = 1;
     const std::size_t chunks = (end - begin + grain - 1) / grain;
-    run(chunks, [&](std::size_t chunk, int) {
-      const std::size_t lo = begin + chunk * grain;
-      fn(lo, lo + grain < end ? lo + grain : end);
-    });
+    run(
+        chunks,
+        [&](std::size_t chunk, int) {
+          const std::size_t lo = begin + chunk * grain;
+          fn(lo, lo + grain < end ? lo + grain : end);
+        },
+        schedule);
   }
 
   // A default for callers with no preference: the machine's hardware threads.
@@ -64,9 +79,18 @@ class ThreadPool {
     void (*call)(void*, std::size_t, int) = nullptr;
   };
 
-  void run_tasks(std::size_t count, TaskRef task);
+  // An affine share: the tasks [front, back) not yet taken, as front | back << 32, on a cache
+  // line of its own.
+  struct alignas(64) Share {
+    std::atomic<std::uint64_t> range{0};
+  };
+  static constexpr std::size_t kNoTask = ~std::size_t{0};
+
+  void run_tasks(std::size_t count, TaskRef task, Schedule schedule);
   void worker_loop(int index);
   void work_on_current_job(int worker);
+  void run_task(std::size_t i, int worker);
+  std::size_t take_from_share(int share, bool front) noexcept;
 
   std::vector<std::thread> workers_;
   std::mutex submit_mutex_;  // one batch at a time from outside the pool
@@ -77,7 +101,9 @@ class ThreadPool {
   bool stop_ = false;
   TaskRef job_;
   std::size_t job_count_ = 0;
+  bool job_affine_ = false;
   std::atomic<std::size_t> next_task_{0};
+  std::unique_ptr<Share[]> shares_;  // one per worker
   std::atomic<bool> failed_{false};
   std::size_t busy_workers_ = 0;
   std::exception_ptr error_;
