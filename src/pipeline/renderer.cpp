@@ -29,40 +29,46 @@ void Renderer::clear(Framebuffer& fb, const ClearValues& values) {
   const auto width = static_cast<std::size_t>(r.x1 - r.x0);
   // Rows in bands on the workers (a whole-frame clear is some megabytes of stores, which one
   // core alone takes milliseconds for); a row is one fill where no channel or bit is masked.
+  // Affine, as the tiles are drawn (renderer.hpp): a worker clears about the rows of the tiles
+  // it will draw.
   constexpr std::size_t kRowsPerTask = 32;
   const auto y0 = static_cast<std::size_t>(r.y0), y1 = static_cast<std::size_t>(r.y1);
-  pool_.parallel_for(y0, y1, kRowsPerTask, [&](std::size_t lo, std::size_t hi) {
-    for (int sample = 0; sample < fb.samples(); ++sample) {
-      const auto s = static_cast<std::size_t>(sample);
-      for (std::size_t y = lo; y < hi; ++y) {
-        const std::size_t first = y * planes.width + static_cast<std::size_t>(r.x0);
-        if (values.color) {
-          // Every attachment, through the colour mask.
-          auto fill_row = [&](auto* row, auto value) {
-            if (all_channels) {
-              std::fill_n(row, width, value);
-            } else {
-              for (std::size_t x = 0; x < width; ++x) store_masked(m, value, row[x]);
+  pool_.parallel_for(
+      y0, y1, kRowsPerTask,
+      [&](std::size_t lo, std::size_t hi) {
+        for (int sample = 0; sample < fb.samples(); ++sample) {
+          const auto s = static_cast<std::size_t>(sample);
+          for (std::size_t y = lo; y < hi; ++y) {
+            const std::size_t first = y * planes.width + static_cast<std::size_t>(r.x0);
+            if (values.color) {
+              // Every attachment, through the colour mask.
+              auto fill_row = [&](auto* row, auto value) {
+                if (all_channels) {
+                  std::fill_n(row, width, value);
+                } else {
+                  for (std::size_t x = 0; x < width; ++x) store_masked(m, value, row[x]);
+                }
+              };
+              for (int k = 0; k < planes.attachments; ++k) {
+                const auto a = static_cast<std::size_t>(k);
+                if (planes.formats[a] == ColorFormat::kRgba8)
+                  fill_row(static_cast<Rgba8*>(planes.color[a][s]) + first, c8);
+                else
+                  fill_row(static_cast<glm::vec4*>(planes.color[a][s]) + first, c);
+              }
             }
-          };
-          for (int k = 0; k < planes.attachments; ++k) {
-            const auto a = static_cast<std::size_t>(k);
-            if (planes.formats[a] == ColorFormat::kRgba8)
-              fill_row(static_cast<Rgba8*>(planes.color[a][s]) + first, c8);
-            else
-              fill_row(static_cast<glm::vec4*>(planes.color[a][s]) + first, c);
+            if (values.depth && state_.depth_write)
+              std::fill_n(planes.depth[s] + first, width, depth);
+            if (values.stencil) {
+              std::uint8_t* row = planes.stencil[s] + first;
+              for (std::size_t x = 0; x < width; ++x)
+                row[x] =
+                    static_cast<std::uint8_t>((*values.stencil & smask) | (row[x] & ~smask & 0xFF));
+            }
           }
         }
-        if (values.depth && state_.depth_write) std::fill_n(planes.depth[s] + first, width, depth);
-        if (values.stencil) {
-          std::uint8_t* row = planes.stencil[s] + first;
-          for (std::size_t x = 0; x < width; ++x)
-            row[x] =
-                static_cast<std::uint8_t>((*values.stencil & smask) | (row[x] & ~smask & 0xFF));
-        }
-      }
-    }
-  });
+      },
+      Schedule::kAffine);
   // A multisampled framebuffer's images show the clear at once, as a resolve would (the
   // cleared samples all hold sample 0's value).
   if (values.color && fb.samples() > 1) {

@@ -361,14 +361,18 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       for (std::size_t i = 0; i < setups.size(); ++i)
         bins_.add(static_cast<std::uint32_t>(i), setups[i].bounds);
       const std::vector<std::uint32_t>& tiles = bins_.occupied();
-      pool_.run(tiles.size(), [&](std::size_t task, int) {
-        const std::uint32_t tile = tiles[task];
-        // Each worker has its own copy of the shader, so shaders may keep per-fragment state.
-        auto shader = fragment_shader;
-        const PixelRect rect = bins_.tile_rect(tile).intersect(target);
-        detail::prefetch_pixels(fb.planes(), rect);
-        draw_binned(setups, bins_.triangles(tile), rect, shader, raster);
-      });
+      pool_.run(
+          tiles.size(),
+          [&](std::size_t task, int) {
+            const std::uint32_t tile = tiles[task];
+            // Each worker has its own copy of the shader, so shaders may keep per-fragment
+            // state.
+            auto shader = fragment_shader;
+            const PixelRect rect = bins_.tile_rect(tile).intersect(target);
+            detail::prefetch_pixels(fb.planes(), rect);
+            draw_binned(setups, bins_.triangles(tile), rect, shader, raster);
+          },
+          Schedule::kAffine);
       bins_.clear();
     }
     setups.clear();
@@ -516,11 +520,13 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     // (flatten: everything the shader calls is inlined into the loop, glm's matrix product
     // included, which GCC otherwise leaves a call.)
     pool_.parallel_for(
-        0, shaded.size(), 1024, [&](std::size_t lo, std::size_t hi) __attribute__((flatten)) {
+        0, shaded.size(), 1024,
+        [&](std::size_t lo, std::size_t hi) __attribute__((flatten)) {
           auto vs = vertex_shader;
           for (std::size_t i = lo; i < hi; ++i)
             shaded[i] = detail::shade(vs, source(i, instance), instance);
-        });
+        },
+        Schedule::kAffine);
     if (is_point_primitive(primitive)) {
       for (std::uint32_t i : indices) {
         if (restart_index && i == *restart_index) continue;
@@ -553,21 +559,28 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       constexpr std::size_t kBatch = kMaxBinned<TriangleSetup<N>>;
       for (std::size_t b0 = 0; b0 < triangles_.size(); b0 += kBatch) {
         const std::size_t count = std::min(kBatch, triangles_.size() - b0);
-        pool_.run(parts, [&](std::size_t part, int) {
-          std::vector<TriangleSetup<N>>& out = part_setups[part];
-          TileBins& bins = part_bins_[part];
-          out.clear();
-          bins.reset(fb.width(), fb.height());
-          const std::size_t lo = b0 + count * part / parts, hi = b0 + count * (part + 1) / parts;
-          for (std::size_t i = lo; i < hi; ++i) {
-            clip_triangle(triangles_[i], [&](const WindowVertex<N>* w, const bool*, int n,
-                                             int provoking) {
-              fill_polygon(w, n, provoking, [&](const TriangleSetup<N>& t) { out.push_back(t); });
-            });
-          }
-          for (std::size_t i = 0; i < out.size(); ++i)
-            bins.add(static_cast<std::uint32_t>(i), out[i].bounds);
-        });
+        pool_.run(
+            parts,
+            // (Affine: worker w sets up part w, whose vertices it shaded when the mesh's
+            // triangles come in the order of their vertices.)
+            [&](std::size_t part, int) {
+              std::vector<TriangleSetup<N>>& out = part_setups[part];
+              TileBins& bins = part_bins_[part];
+              out.clear();
+              bins.reset(fb.width(), fb.height());
+              const std::size_t lo = b0 + count * part / parts,
+                                hi = b0 + count * (part + 1) / parts;
+              for (std::size_t i = lo; i < hi; ++i) {
+                clip_triangle(triangles_[i],
+                              [&](const WindowVertex<N>* w, const bool*, int n, int provoking) {
+                                fill_polygon(w, n, provoking,
+                                             [&](const TriangleSetup<N>& t) { out.push_back(t); });
+                              });
+              }
+              for (std::size_t i = 0; i < out.size(); ++i)
+                bins.add(static_cast<std::uint32_t>(i), out[i].bounds);
+            },
+            Schedule::kAffine);
         tiles_.clear();
         for (std::uint32_t tile = 0; tile < part_bins_[0].tile_count(); ++tile) {
           for (const TileBins& bins : part_bins_) {
@@ -577,15 +590,24 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
             }
           }
         }
-        pool_.run(tiles_.size(), [&](std::size_t task, int) {
-          const std::uint32_t tile = tiles_[task];
-          auto shader = fragment_shader;
-          const PixelRect rect = part_bins_[0].tile_rect(tile).intersect(target);
-          detail::prefetch_pixels(fb.planes(), rect);
-          for (std::size_t part = 0; part < parts; ++part)
-            draw_binned(part_setups[part], part_bins_[part].triangles(tile), rect, shader,
-                        raster_triangle);
-        });
+        // Affine: the same worker draws a tile from one frame to the next, as far as the load
+        // allows, and with it the rows the clear gave that worker (renderer.cpp), so the tile's
+        // pixels are still in that core's caches. (Handing tiles out in turn made the 2-thread
+        // frames of 100,000 triangles a quarter slower at 10 and at 50 pixels: on this
+        // machine each core has caches of its own, and a tile's pixels were mostly in the
+        // other one's.)
+        pool_.run(
+            tiles_.size(),
+            [&](std::size_t task, int) {
+              const std::uint32_t tile = tiles_[task];
+              auto shader = fragment_shader;
+              const PixelRect rect = part_bins_[0].tile_rect(tile).intersect(target);
+              detail::prefetch_pixels(fb.planes(), rect);
+              for (std::size_t part = 0; part < parts; ++part)
+                draw_binned(part_setups[part], part_bins_[part].triangles(tile), rect, shader,
+                            raster_triangle);
+            },
+            Schedule::kAffine);
       }
       for (TileBins& bins : part_bins_) bins.clear();
       continue;
