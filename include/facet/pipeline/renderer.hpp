@@ -139,11 +139,16 @@ inline constexpr std::size_t kMaxBinned = kMaxBinnedBytes / sizeof(Setup);
 
 namespace detail {
 
+// Calls f(address) once in each cache line of the `size` bytes from p (size > 0).
+template <typename F>
+void for_each_line(const void* p, std::size_t size, F f) noexcept {
+  const char* bytes = static_cast<const char*>(p);
+  for (std::size_t o = 0; o < size; o += 64) f(bytes + o);
+  f(bytes + size - 1);  // the last line, where p is not on a line boundary
+}
 // Asks for the cache lines of the `size` bytes from p (size > 0) ahead of their use.
 inline void prefetch_bytes(const void* p, std::size_t size) noexcept {
-  const char* bytes = static_cast<const char*>(p);
-  for (std::size_t o = 0; o < size; o += 64) __builtin_prefetch(bytes + o);
-  __builtin_prefetch(bytes + size - 1);  // the last line, where p is not on a line boundary
+  for_each_line(p, size, [](const char* b) { __builtin_prefetch(b); });
 }
 template <typename T>
 void prefetch(const T* p) noexcept {
@@ -153,14 +158,11 @@ void prefetch(const T* p) noexcept {
 // which the core may drop when too many are in flight, loads are never dropped, and independent
 // ones overlap.
 inline void touch_bytes(const void* p, std::size_t size) noexcept {
-  const char* bytes = static_cast<const char*>(p);
-  auto touch = [](const char* b) {
+  for_each_line(p, size, [](const char* b) {
     char c;
     std::memcpy(&c, b, 1);
     asm volatile("" : : "r"(c));
-  };
-  for (std::size_t o = 0; o < size; o += 64) touch(bytes + o);
-  touch(bytes + size - 1);  // the last line, where p is not on a line boundary
+  });
 }
 
 // Reads the cache lines of a single-sampled framebuffer's depths and RGBA8 colours inside
@@ -351,6 +353,26 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       raster(setups[binned[j]], rect, shader, &bounds);
     }
   };
+  // Draws `tiles` (of `grid`) on the workers: draw(tile, rect, shader) for each, with the
+  // tile's part of the target, after reading its pixels' cache lines. Each worker has its own
+  // copy of the shader, so shaders may keep per-fragment state. Affine: the same worker draws a
+  // tile from one frame to the next, as far as the load allows, and with it the rows the clear
+  // gave that worker (renderer.cpp), so the tile's pixels are still in that core's caches.
+  // (Handing tiles out in turn made the 2-thread frames of 100,000 triangles a quarter slower at
+  // 10 and at 50 pixels: on this machine each core has caches of its own, and a tile's pixels
+  // were mostly in the other one's.)
+  auto draw_tiles = [&](std::span<const std::uint32_t> tiles, const TileBins& grid, auto&& draw) {
+    pool_.run(
+        tiles.size(),
+        [&](std::size_t task, int) {
+          const std::uint32_t tile = tiles[task];
+          auto shader = fragment_shader;
+          const PixelRect rect = grid.tile_rect(tile).intersect(target);
+          detail::prefetch_pixels(fb.planes(), rect);
+          draw(tile, rect, shader);
+        },
+        Schedule::kAffine);
+  };
   // Draws the binned primitives: over the whole target on this thread for the reference path,
   // else tile by tile on the workers.
   auto flush_setups = [&](auto& setups, auto raster) {
@@ -360,19 +382,10 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     } else {
       for (std::size_t i = 0; i < setups.size(); ++i)
         bins_.add(static_cast<std::uint32_t>(i), setups[i].bounds);
-      const std::vector<std::uint32_t>& tiles = bins_.occupied();
-      pool_.run(
-          tiles.size(),
-          [&](std::size_t task, int) {
-            const std::uint32_t tile = tiles[task];
-            // Each worker has its own copy of the shader, so shaders may keep per-fragment
-            // state.
-            auto shader = fragment_shader;
-            const PixelRect rect = bins_.tile_rect(tile).intersect(target);
-            detail::prefetch_pixels(fb.planes(), rect);
-            draw_binned(setups, bins_.triangles(tile), rect, shader, raster);
-          },
-          Schedule::kAffine);
+      draw_tiles(bins_.occupied(), bins_,
+                 [&](std::uint32_t tile, const PixelRect& rect, auto& shader) {
+                   draw_binned(setups, bins_.triangles(tile), rect, shader, raster);
+                 });
       bins_.clear();
     }
     setups.clear();
@@ -590,24 +603,12 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
             }
           }
         }
-        // Affine: the same worker draws a tile from one frame to the next, as far as the load
-        // allows, and with it the rows the clear gave that worker (renderer.cpp), so the tile's
-        // pixels are still in that core's caches. (Handing tiles out in turn made the 2-thread
-        // frames of 100,000 triangles a quarter slower at 10 and at 50 pixels: on this
-        // machine each core has caches of its own, and a tile's pixels were mostly in the
-        // other one's.)
-        pool_.run(
-            tiles_.size(),
-            [&](std::size_t task, int) {
-              const std::uint32_t tile = tiles_[task];
-              auto shader = fragment_shader;
-              const PixelRect rect = part_bins_[0].tile_rect(tile).intersect(target);
-              detail::prefetch_pixels(fb.planes(), rect);
-              for (std::size_t part = 0; part < parts; ++part)
-                draw_binned(part_setups[part], part_bins_[part].triangles(tile), rect, shader,
-                            raster_triangle);
-            },
-            Schedule::kAffine);
+        draw_tiles(tiles_, part_bins_[0],
+                   [&](std::uint32_t tile, const PixelRect& rect, auto& shader) {
+                     for (std::size_t part = 0; part < parts; ++part)
+                       draw_binned(part_setups[part], part_bins_[part].triangles(tile), rect,
+                                   shader, raster_triangle);
+                   });
       }
       for (TileBins& bins : part_bins_) bins.clear();
       continue;
