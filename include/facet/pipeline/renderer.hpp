@@ -182,6 +182,17 @@ inline void prefetch_pixels(const FramebufferPlanes& planes, const PixelRect& re
   }
 }
 
+// One worker's part of a parallel setup: its triangles' setups and their bins, on cache lines of
+// their own. (Side by side in arrays of their own, the parts' vectors shared the cache line that
+// holds their ends, which each worker writes at every triangle, whenever the allocation put
+// them in one line: 100,000 triangles of 10 pixels then took 2.3 times as long to set up on two
+// threads, 7.8 ms instead of 3.4, in one process out of two or three.)
+template <int N>
+struct alignas(64) SetupPart {
+  std::vector<TriangleSetup<N>> setups;
+  TileBins bins;
+};
+
 }  // namespace detail
 
 class Renderer {
@@ -237,7 +248,6 @@ class Renderer {
   RenderState state_;
   bool reference_ = false;
   TileBins bins_;
-  std::vector<TileBins> part_bins_;  // one per worker, for parallel setup
   std::vector<std::uint32_t> tiles_;
   std::vector<AssembledTriangle> triangles_;
   std::vector<AssembledLine> lines_;
@@ -522,12 +532,9 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   const bool parallel_setup = !reference_ && pool_.thread_count() > 1 &&
                               s.polygon_mode == PolygonMode::kFill &&
                               !is_line_primitive(primitive) && !is_point_primitive(primitive);
-  thread_local std::vector<std::vector<TriangleSetup<N>>> part_storage;
-  std::vector<std::vector<TriangleSetup<N>>>& part_setups = part_storage;
-  if (parallel_setup) {
-    part_bins_.resize(static_cast<std::size_t>(pool_.thread_count()));
-    part_setups.resize(part_bins_.size());
-  }
+  thread_local std::vector<detail::SetupPart<N>> part_storage;
+  std::vector<detail::SetupPart<N>>& parts = part_storage;
+  if (parallel_setup) parts.resize(static_cast<std::size_t>(pool_.thread_count()));
 
   for (int instance = 0; instance < instances; ++instance) {
     // (flatten: everything the shader calls is inlined into the loop, glm's matrix product
@@ -568,21 +575,21 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       // setups and bins; then each tile draws the workers' triangles in worker order, which is
       // submission order.
       flush();
-      const std::size_t parts = part_bins_.size();
+      const std::size_t part_count = parts.size();
       constexpr std::size_t kBatch = kMaxBinned<TriangleSetup<N>>;
       for (std::size_t b0 = 0; b0 < triangles_.size(); b0 += kBatch) {
         const std::size_t count = std::min(kBatch, triangles_.size() - b0);
         pool_.run(
-            parts,
+            part_count,
             // (Affine: worker w sets up part w, whose vertices it shaded when the mesh's
             // triangles come in the order of their vertices.)
             [&](std::size_t part, int) {
-              std::vector<TriangleSetup<N>>& out = part_setups[part];
-              TileBins& bins = part_bins_[part];
+              std::vector<TriangleSetup<N>>& out = parts[part].setups;
+              TileBins& bins = parts[part].bins;
               out.clear();
               bins.reset(fb.width(), fb.height());
-              const std::size_t lo = b0 + count * part / parts,
-                                hi = b0 + count * (part + 1) / parts;
+              const std::size_t lo = b0 + count * part / part_count,
+                                hi = b0 + count * (part + 1) / part_count;
               for (std::size_t i = lo; i < hi; ++i) {
                 clip_triangle(triangles_[i],
                               [&](const WindowVertex<N>* w, const bool*, int n, int provoking) {
@@ -595,22 +602,22 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
             },
             Schedule::kAffine);
         tiles_.clear();
-        for (std::uint32_t tile = 0; tile < part_bins_[0].tile_count(); ++tile) {
-          for (const TileBins& bins : part_bins_) {
-            if (!bins.triangles(tile).empty()) {
+        for (std::uint32_t tile = 0; tile < parts[0].bins.tile_count(); ++tile) {
+          for (const detail::SetupPart<N>& p : parts) {
+            if (!p.bins.triangles(tile).empty()) {
               tiles_.push_back(tile);
               break;
             }
           }
         }
-        draw_tiles(tiles_, part_bins_[0],
+        draw_tiles(tiles_, parts[0].bins,
                    [&](std::uint32_t tile, const PixelRect& rect, auto& shader) {
-                     for (std::size_t part = 0; part < parts; ++part)
-                       draw_binned(part_setups[part], part_bins_[part].triangles(tile), rect,
+                     for (std::size_t part = 0; part < part_count; ++part)
+                       draw_binned(parts[part].setups, parts[part].bins.triangles(tile), rect,
                                    shader, raster_triangle);
                    });
       }
-      for (TileBins& bins : part_bins_) bins.clear();
+      for (detail::SetupPart<N>& p : parts) p.bins.clear();
       continue;
     }
     for (const AssembledTriangle& tri : triangles_) clip_triangle(tri, add_polygon);
