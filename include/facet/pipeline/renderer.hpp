@@ -528,8 +528,11 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     for (int k = 0; k < n; ++k) w[k] = to_window(poly.vertices[static_cast<std::size_t>(k)]);
     emit(w, poly.edge.data(), n, 0);
   };
-  // Filled triangles on several workers set up and bin in parallel.
-  const bool parallel_setup = !reference_ && pool_.thread_count() > 1 &&
+  // Filled triangles are set up and binned on the workers, in parallel where there are several.
+  // (With one, too: there it sets up on the core that shaded the vertices and draws the tiles,
+  // not on the calling thread's, which made 1-thread frames of 100,000 triangles 3-4% faster at
+  // 10 pixels and 1.5% at 50.)
+  const bool parallel_setup = !reference_ && pool_.thread_count() > 0 &&
                               s.polygon_mode == PolygonMode::kFill &&
                               !is_line_primitive(primitive) && !is_point_primitive(primitive);
   thread_local std::vector<detail::SetupPart<N>> part_storage;
