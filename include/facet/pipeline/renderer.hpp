@@ -532,12 +532,12 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   // (With one, too: there it sets up on the core that shaded the vertices and draws the tiles,
   // not on the calling thread's, which made 1-thread frames of 100,000 triangles 3-4% faster at
   // 10 pixels and 1.5% at 50.)
-  const bool parallel_setup = !reference_ && pool_.thread_count() > 0 &&
-                              s.polygon_mode == PolygonMode::kFill &&
-                              !is_line_primitive(primitive) && !is_point_primitive(primitive);
+  const bool setup_on_workers = !reference_ && pool_.thread_count() > 0 &&
+                                s.polygon_mode == PolygonMode::kFill &&
+                                !is_line_primitive(primitive) && !is_point_primitive(primitive);
   thread_local std::vector<detail::SetupPart<N>> part_storage;
   std::vector<detail::SetupPart<N>>& parts = part_storage;
-  if (parallel_setup) parts.resize(static_cast<std::size_t>(pool_.thread_count()));
+  if (setup_on_workers) parts.resize(static_cast<std::size_t>(pool_.thread_count()));
 
   for (int instance = 0; instance < instances; ++instance) {
     // (flatten: everything the shader calls is inlined into the loop, glm's matrix product
@@ -573,7 +573,7 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       }
       continue;
     }
-    if (parallel_setup) {
+    if (setup_on_workers) {
       // Setup and binning on every worker, each over its share of the triangles into its own
       // setups and bins; then each tile draws the workers' triangles in worker order, which is
       // submission order.
