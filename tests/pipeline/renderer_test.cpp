@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -174,6 +175,67 @@ TEST(Renderer, DrawsPastTheBinLimitInSubmissionOrder) {
     const Framebuffer tiled = render(v, threads, false);
     EXPECT_TRUE(compare(tiled.color(), reference.color()).identical()) << threads;
   }
+}
+
+// A list of triangles without indices is shaded and set up on the workers a batch at a time
+// (renderer.hpp): with instances (the vertex shader placing each instance apart), flat varyings
+// from either provoking vertex, a vertex count that leaves two vertices over, and a restart
+// index among the vertices (which sends the draw through primitive assembly), the tiled
+// renderer on 1 and 2 threads gives the reference's pixels.
+TEST(Renderer, TriangleListsWithoutIndicesMatchTheReference) {
+  constexpr int kSize = 96;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> at(0, kSize), leg(-9, 9), c(0, 1);
+  std::vector<ColoredVertex> v;
+  for (int i = 0; i < 700; ++i) {
+    const double x = at(rng), y = at(rng), z = 2 * c(rng) - 1;
+    for (int k = 0; k < 3; ++k) {
+      v.push_back({pixel(x + leg(rng), y + leg(rng), kSize, kSize, z),
+                   {c(rng), c(rng), c(rng), 0.4 + 0.5 * c(rng)}});
+    }
+  }
+  v.push_back(v[0]);
+  v.push_back(v[4]);
+  auto shift = [](const ColoredVertex& in, int instance) {
+    ShadedVertex<4> out = testing::pass_through(in);
+    out.position.x += 0.3f * static_cast<float>(instance);
+    return out;
+  };
+  auto render = [&](int threads, bool reference, ProvokingVertex pv,
+                    std::optional<std::uint32_t> restart) {
+    Framebuffer fb(kSize, kSize);
+    fb.clear_color({0, 0, 0, 1});
+    fb.clear_depth(1);
+    Renderer r(threads);
+    r.set_reference(reference);
+    r.state().depth_test = true;
+    r.state().provoking_vertex = pv;
+    r.state().blend = {true, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha,
+                       BlendFactor::kOne, BlendFactor::kOneMinusSrcAlpha};
+    DrawCall<ColoredVertex> call;
+    call.vertices = v;
+    call.instances = 2;
+    call.restart_index = restart;
+    VaryingLayout<4> layout;
+    layout.modes[0] = Interpolation::kFlat;
+    r.draw(fb, call, shift, vertex_color, layout);
+    return fb;
+  };
+  for (ProvokingVertex pv : {ProvokingVertex::kLast, ProvokingVertex::kFirst}) {
+    for (std::optional<std::uint32_t> restart :
+         {std::optional<std::uint32_t>{}, std::optional<std::uint32_t>{301}}) {
+      const Framebuffer reference = render(0, true, pv, restart);
+      for (int threads : {1, 2}) {
+        const Framebuffer tiled = render(threads, false, pv, restart);
+        EXPECT_TRUE(compare(tiled.color(), reference.color()).identical()) << threads;
+        EXPECT_TRUE(compare(tiled.depth(), reference.depth()).identical()) << threads;
+      }
+    }
+  }
+  // The restart index changes which vertices make triangles, so the two images differ.
+  EXPECT_FALSE(compare(render(1, false, ProvokingVertex::kLast, {}).color(),
+                       render(1, false, ProvokingVertex::kLast, 301).color())
+                   .identical());
 }
 
 // A shader that shades batches too, counting them (from every tile's thread); a batch's colours

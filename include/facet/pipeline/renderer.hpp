@@ -264,7 +264,14 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   using Shaded = detail::ShadedOf<VS, typename Source::Value>;
   constexpr int N = detail::ShadedVertexSize<Shaded>::value;
   if (instances < 0) throw_invalid_argument("instances", instances, "must be ≥ 0");
-  if (indices.empty()) {
+  // A list of triangles without indices (none of whose vertices is the restart index): on the
+  // workers, each shades the vertices of its own triangles in small batches and sets them up
+  // at once (below), without the index stream, the assembled triangles or the array of shaded
+  // vertices.
+  const bool listed = indices.empty() && primitive == Primitive::kTriangles &&
+                      !(restart_index && *restart_index < vertex_count) && !reference_ &&
+                      pool_.thread_count() > 0 && state_.polygon_mode == PolygonMode::kFill;
+  if (indices.empty() && !listed) {
     sequential_.resize(vertex_count);
     std::iota(sequential_.begin(), sequential_.end(), 0u);
     indices = sequential_;
@@ -275,14 +282,17 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   }
   triangles_.clear();
   lines_.clear();
-  if (is_line_primitive(primitive)) {
+  const std::size_t listed_triangles = listed ? vertex_count / 3 : 0;
+  if (listed) {
+    if (listed_triangles == 0) return;
+  } else if (is_line_primitive(primitive)) {
     assemble_lines(primitive, indices, restart_index, state_.provoking_vertex, lines_);
     if (lines_.empty()) return;
   } else if (!is_point_primitive(primitive)) {
     assemble_triangles(primitive, indices, restart_index, state_.provoking_vertex, triangles_);
     if (triangles_.empty()) return;
   }
-  if (instances == 0 || indices.empty()) return;
+  if (instances == 0 || (indices.empty() && !listed)) return;
 
   const RenderState& s = state_;
   const Viewport vp = clamped_viewport(
@@ -504,11 +514,10 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
 
   thread_local std::vector<Shaded> shaded_storage;
   std::vector<Shaded>& shaded = shaded_storage;
-  shaded.resize(vertex_count);
-  // Clips an assembled triangle and passes what is left, a convex polygon in window space with
-  // its edge flags, to emit(vertices, edges, count, provoking).
-  auto clip_triangle = [&](const AssembledTriangle& tri, auto&& emit) {
-    const Shaded* v[3] = {&shaded[tri.v[0]], &shaded[tri.v[1]], &shaded[tri.v[2]]};
+  shaded.resize(listed ? 0 : vertex_count);
+  // Clips a triangle of shaded vertices and passes what is left, a convex polygon in window
+  // space with its edge flags, to emit(vertices, edges, count, provoking).
+  auto clip_triangle = [&](const Shaded* const* v, const AssembledTriangle& tri, auto&& emit) {
     const std::uint8_t codes[3] = {outcode(*v[0]), outcode(*v[1]), outcode(*v[2])};
     if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) return;  // not finite
     if (codes[0] & codes[1] & codes[2]) return;                            // all outside one plane
@@ -539,17 +548,22 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   std::vector<detail::SetupPart<N>>& parts = part_storage;
   if (setup_on_workers) parts.resize(static_cast<std::size_t>(pool_.thread_count()));
 
+  // Shades vertices [lo, hi) of the instance into out[0, hi − lo). (flatten: everything the
+  // shader calls is inlined into the loop, glm's matrix product included, which GCC otherwise
+  // leaves a call.)
+  auto shade_vertices = [&](std::size_t lo, std::size_t hi, int instance, Shaded* out)
+      __attribute__((flatten)) {
+    auto vs = vertex_shader;
+    for (std::size_t i = lo; i < hi; ++i)
+      out[i - lo] = detail::shade(vs, source(i, instance), instance);
+  };
   for (int instance = 0; instance < instances; ++instance) {
-    // (flatten: everything the shader calls is inlined into the loop, glm's matrix product
-    // included, which GCC otherwise leaves a call.)
-    pool_.parallel_for(
-        0, shaded.size(), 1024,
-        [&](std::size_t lo, std::size_t hi) __attribute__((flatten)) {
-          auto vs = vertex_shader;
-          for (std::size_t i = lo; i < hi; ++i)
-            shaded[i] = detail::shade(vs, source(i, instance), instance);
-        },
-        Schedule::kAffine);
+    if (!listed) {
+      pool_.parallel_for(
+          0, shaded.size(), 1024,
+          [&](std::size_t lo, std::size_t hi) { shade_vertices(lo, hi, instance, &shaded[lo]); },
+          Schedule::kAffine);
+    }
     if (is_point_primitive(primitive)) {
       for (std::uint32_t i : indices) {
         if (restart_index && i == *restart_index) continue;
@@ -580,8 +594,9 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       flush();
       const std::size_t part_count = parts.size();
       constexpr std::size_t kBatch = kMaxBinned<TriangleSetup<N>>;
-      for (std::size_t b0 = 0; b0 < triangles_.size(); b0 += kBatch) {
-        const std::size_t count = std::min(kBatch, triangles_.size() - b0);
+      const std::size_t triangle_count = listed ? listed_triangles : triangles_.size();
+      for (std::size_t b0 = 0; b0 < triangle_count; b0 += kBatch) {
+        const std::size_t count = std::min(kBatch, triangle_count - b0);
         pool_.run(
             part_count,
             // (Affine: worker w sets up part w, whose vertices it shaded when the mesh's
@@ -593,12 +608,34 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
               bins.reset(fb.width(), fb.height());
               const std::size_t lo = b0 + count * part / part_count,
                                 hi = b0 + count * (part + 1) / part_count;
-              for (std::size_t i = lo; i < hi; ++i) {
-                clip_triangle(triangles_[i],
-                              [&](const WindowVertex<N>* w, const bool*, int n, int provoking) {
-                                fill_polygon(w, n, provoking,
-                                             [&](const TriangleSetup<N>& t) { out.push_back(t); });
-                              });
+              auto set_up = [&](const WindowVertex<N>* w, const bool*, int n, int provoking) {
+                fill_polygon(w, n, provoking, [&](const TriangleSetup<N>& t) { out.push_back(t); });
+              };
+              if (listed) {
+                // The triangles' vertices shaded kListedBatch triangles at a time, into storage
+                // of this worker's own that stays in its cache.
+                constexpr std::size_t kListedBatch = 128;
+                thread_local std::vector<Shaded> batch_storage;
+                std::vector<Shaded>& batch = batch_storage;
+                batch.resize(3 * kListedBatch);
+                const AssembledTriangle tri{
+                    {0, 1, 2},
+                    static_cast<std::uint8_t>(s.provoking_vertex == ProvokingVertex::kLast ? 2
+                                                                                           : 0)};
+                for (std::size_t i0 = lo; i0 < hi; i0 += kListedBatch) {
+                  const std::size_t i1 = std::min(hi, i0 + kListedBatch);
+                  shade_vertices(3 * i0, 3 * i1, instance, batch.data());
+                  for (std::size_t i = 0; i < i1 - i0; ++i) {
+                    const Shaded* v[3] = {&batch[3 * i], &batch[3 * i + 1], &batch[3 * i + 2]};
+                    clip_triangle(v, tri, set_up);
+                  }
+                }
+              } else {
+                for (std::size_t i = lo; i < hi; ++i) {
+                  const AssembledTriangle& tri = triangles_[i];
+                  const Shaded* v[3] = {&shaded[tri.v[0]], &shaded[tri.v[1]], &shaded[tri.v[2]]};
+                  clip_triangle(v, tri, set_up);
+                }
               }
               for (std::size_t i = 0; i < out.size(); ++i)
                 bins.add(static_cast<std::uint32_t>(i), out[i].bounds);
@@ -623,7 +660,10 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
       for (detail::SetupPart<N>& p : parts) p.bins.clear();
       continue;
     }
-    for (const AssembledTriangle& tri : triangles_) clip_triangle(tri, add_polygon);
+    for (const AssembledTriangle& tri : triangles_) {
+      const Shaded* v[3] = {&shaded[tri.v[0]], &shaded[tri.v[1]], &shaded[tri.v[2]]};
+      clip_triangle(v, tri, add_polygon);
+    }
   }
   flush();
 }
