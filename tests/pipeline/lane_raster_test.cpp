@@ -5,6 +5,7 @@
 // far past the screen, with perspective.
 #include "facet/pipeline/lane_raster.hpp"
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -304,6 +305,38 @@ TEST(LaneRaster, TheSceneCoversMostOfTheImage) {
   int drawn = 0;
   for (const Rgba8& p : fb.color().pixels()) drawn += p != Rgba8{26, 51, 77, 255};
   EXPECT_GT(drawn, fb.width() * fb.height() * 9 / 10);
+}
+
+// A compact triangle's edges fit 32 bits over all that the small path may evaluate (the
+// columns from 7 left of its pixel box to 30 right of it, in its rows and the one above), so
+// that path skips the check: for triangles of all shapes and sizes around the bound, at any
+// sub-pixel offset, the exact check over that whole domain agrees wherever the flag is set, and the
+// flag is set on the small triangles the path is for.
+TEST(LaneRaster, CompactTrianglesEdgesFit32Bits) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> at(0, 2000), unit(0, 1);
+  const PixelRect anywhere{-(1 << 30), -(1 << 30), 1 << 30, 1 << 30};
+  int compact = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // Extents from under a pixel to some hundreds of pixels (the bound is crossed near 100).
+    const double size = std::exp2(-2 + 11 * unit(rng));
+    WindowVertex<0> v[3];
+    const double x = at(rng), y = at(rng);
+    for (WindowVertex<0>& w : v) {
+      w.x = x + size * (unit(rng) - 0.5);
+      w.y = y + size * (unit(rng) - 0.5);
+    }
+    TriangleSetup<0> t;
+    if (!setup_triangle(v[0], v[1], v[2], 0, VaryingLayout<0>{}, true, anywhere, t)) continue;
+    if (size < 16) {
+      EXPECT_TRUE(t.compact) << size;
+    }
+    if (!t.compact) continue;
+    ++compact;
+    const PixelRect& b = t.bounds;
+    EXPECT_TRUE(detail::edges_fit_int32(t, b.x0 - 7, b.x1 + 31, b.y0, b.y1 + 1)) << size;
+  }
+  EXPECT_GT(compact, 5000);
 }
 
 TEST(LaneRaster, PacksColoursAsTheScalarConversion) {

@@ -240,7 +240,7 @@ FACET_LANE_INLINE void write_chunk(const ColorLanes<V>& shaded, simd::Mask<V> pa
 // edge is held plus its bias, E_k + bias_k, whose sign bit is clear exactly where the pixel is
 // covered, so one OR of the three gives the coverage; every load and store is a vector one.
 // Returns false, having drawn nothing, where the edges at the box's chunks do not fit 32 bits
-// (edges_fit_int32, over those chunks alone).
+// (edges_fit_int32, over those chunks alone; a compact triangle's always fit).
 template <typename V, CompareFunc kFunc, int N, typename FragmentShader>
 FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const PixelRect& r,
                                              int cx_first, const RenderState& state,
@@ -251,7 +251,8 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
   constexpr int kW = simd::kWidth<V>;
   const int chunks = (r.x1 - cx_first + kW - 1) / kW;  // at most three
   // (Over the chunks, and the lanes the steps past the last chunk and the last row reach.)
-  if (!edges_fit_int32(t, cx_first, cx_first + (chunks + 1) * kW, r.y0, r.y1 + 1)) return false;
+  if (!t.compact && !edges_fit_int32(t, cx_first, cx_first + (chunks + 1) * kW, r.y0, r.y1 + 1))
+    return false;
   const bool write_depth = state.depth_test && state.depth_write;
   if (bounds != nullptr && write_depth) bounds->wrote(r);
   const I lane_i = simd::lane_index<I>();

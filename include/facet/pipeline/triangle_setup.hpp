@@ -71,6 +71,10 @@ struct TriangleSetup {
   std::array<bool, N> perspective{};  // smooth varyings: interpolate v/w, then multiply by w
   bool front_facing = true;
   bool derivatives = false;  // fill in the fragments' ddx and ddy
+  // Every edge function stays below 2²⁹ in magnitude at the pixel centres of the columns from 7
+  // left of the vertices' pixel box to 30 right of it, in the box's rows and the one above: all
+  // that the lane rasterizer's small path evaluates, which then need not check (edges_fit_int32).
+  bool compact = false;
 };
 
 // The window depth's change per pixel in x and in y (polygon offset's slopes): ∂λ_k/∂x is
@@ -178,6 +182,13 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
                       static_cast<int>(floor_div(ymax, kSubpixel)) + 1};
   t.bounds = box.intersect(clip);
   if (t.bounds.empty()) return false;
+  // |E_k| = |a_k·(X − X_i) + b_k·(Y − Y_i)|, where |a_k| is at most the extent's height h and
+  // |b_k| its width w (in sub-pixels), and the pixel centres above lie less than w + 32 pixels
+  // across and h + 2 pixels up or down from vertex i.
+  {
+    const std::int64_t w = xmax - xmin, h = ymax - ymin;
+    t.compact = h * (w + 32 * kSubpixel) + w * (h + 2 * kSubpixel) < (std::int64_t{1} << 29);
+  }
   t.inv_area = 1.0f / static_cast<float>(area);
   t.derivatives = layout.derivatives;
   t.z = Plane::through(v[0]->z, v[1]->z, v[2]->z);
