@@ -264,13 +264,19 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   using Shaded = detail::ShadedOf<VS, typename Source::Value>;
   constexpr int N = detail::ShadedVertexSize<Shaded>::value;
   if (instances < 0) throw_invalid_argument("instances", instances, "must be ≥ 0");
-  // A list of triangles without indices (none of whose vertices is the restart index): on the
-  // workers, each shades the vertices of its own triangles in small batches and sets them up
-  // at once (below), without the index stream, the assembled triangles or the array of shaded
+  // Filled triangles are set up and binned on the workers, in parallel where there are several.
+  // (With one, too: there it sets up on the core that shaded the vertices and draws the tiles,
+  // not on the calling thread's, which made 1-thread frames of 100,000 triangles 3-4% faster at
+  // 10 pixels and 1.5% at 50.)
+  const bool setup_on_workers = !reference_ && pool_.thread_count() > 0 &&
+                                state_.polygon_mode == PolygonMode::kFill &&
+                                !is_line_primitive(primitive) && !is_point_primitive(primitive);
+  // Of those, a list of triangles without indices (none of whose vertices is the restart index):
+  // each worker shades the vertices of its own triangles in small batches and sets them up at
+  // once (below), without the index stream, the assembled triangles or the array of shaded
   // vertices.
-  const bool listed = indices.empty() && primitive == Primitive::kTriangles &&
-                      !(restart_index && *restart_index < vertex_count) && !reference_ &&
-                      pool_.thread_count() > 0 && state_.polygon_mode == PolygonMode::kFill;
+  const bool listed = setup_on_workers && indices.empty() && primitive == Primitive::kTriangles &&
+                      !(restart_index && *restart_index < vertex_count);
   if (indices.empty() && !listed) {
     sequential_.resize(vertex_count);
     std::iota(sequential_.begin(), sequential_.end(), 0u);
@@ -284,7 +290,10 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   lines_.clear();
   const std::size_t listed_triangles = listed ? vertex_count / 3 : 0;
   if (listed) {
+    // Every triangle of the list is assembled as its first one is, vertices 0, 1 and 2.
     if (listed_triangles == 0) return;
+    constexpr std::uint32_t kFirst[3] = {0, 1, 2};
+    assemble_triangles(primitive, kFirst, restart_index, state_.provoking_vertex, triangles_);
   } else if (is_line_primitive(primitive)) {
     assemble_lines(primitive, indices, restart_index, state_.provoking_vertex, lines_);
     if (lines_.empty()) return;
@@ -537,13 +546,6 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
     for (int k = 0; k < n; ++k) w[k] = to_window(poly.vertices[static_cast<std::size_t>(k)]);
     emit(w, poly.edge.data(), n, 0);
   };
-  // Filled triangles are set up and binned on the workers, in parallel where there are several.
-  // (With one, too: there it sets up on the core that shaded the vertices and draws the tiles,
-  // not on the calling thread's, which made 1-thread frames of 100,000 triangles 3-4% faster at
-  // 10 pixels and 1.5% at 50.)
-  const bool setup_on_workers = !reference_ && pool_.thread_count() > 0 &&
-                                s.polygon_mode == PolygonMode::kFill &&
-                                !is_line_primitive(primitive) && !is_point_primitive(primitive);
   thread_local std::vector<detail::SetupPart<N>> part_storage;
   std::vector<detail::SetupPart<N>>& parts = part_storage;
   if (setup_on_workers) parts.resize(static_cast<std::size_t>(pool_.thread_count()));
@@ -618,15 +620,13 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
                 thread_local std::vector<Shaded> batch_storage;
                 std::vector<Shaded>& batch = batch_storage;
                 batch.resize(3 * kListedBatch);
-                const AssembledTriangle tri{
-                    {0, 1, 2},
-                    static_cast<std::uint8_t>(s.provoking_vertex == ProvokingVertex::kLast ? 2
-                                                                                           : 0)};
+                const AssembledTriangle& tri = triangles_[0];
                 for (std::size_t i0 = lo; i0 < hi; i0 += kListedBatch) {
                   const std::size_t i1 = std::min(hi, i0 + kListedBatch);
                   shade_vertices(3 * i0, 3 * i1, instance, batch.data());
                   for (std::size_t i = 0; i < i1 - i0; ++i) {
-                    const Shaded* v[3] = {&batch[3 * i], &batch[3 * i + 1], &batch[3 * i + 2]};
+                    const Shaded* first = &batch[3 * i];
+                    const Shaded* v[3] = {first + tri.v[0], first + tri.v[1], first + tri.v[2]};
                     clip_triangle(v, tri, set_up);
                   }
                 }
