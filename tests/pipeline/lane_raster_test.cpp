@@ -307,9 +307,9 @@ TEST(LaneRaster, TheSceneCoversMostOfTheImage) {
   EXPECT_GT(drawn, fb.width() * fb.height() * 9 / 10);
 }
 
-// A compact triangle's edges fit 32 bits over all that the small path may evaluate (the
-// columns from 7 left of its pixel box to 30 right of it, in its rows and the one above), so
-// that path skips the check: for triangles of all shapes and sizes around the bound, at any
+// A compact triangle's edges fit 32 bits over all that the lane paths may evaluate for a tile
+// (within 30 columns of its pixel box, in its rows and the one below and above), so they skip
+// the check: for triangles of all shapes and sizes around the bound, at any
 // sub-pixel offset, the exact check over that whole domain agrees wherever the flag is set, and the
 // flag is set on the small triangles the path is for.
 TEST(LaneRaster, CompactTrianglesEdgesFit32Bits) {
@@ -334,7 +334,7 @@ TEST(LaneRaster, CompactTrianglesEdgesFit32Bits) {
     if (!t.compact) continue;
     ++compact;
     const PixelRect& b = t.bounds;
-    EXPECT_TRUE(detail::edges_fit_int32(t, b.x0 - 7, b.x1 + 31, b.y0, b.y1 + 1)) << size;
+    EXPECT_TRUE(detail::edges_fit_int32(t, b.x0 - 30, b.x1 + 30, b.y0 - 1, b.y1 + 1)) << size;
   }
   EXPECT_GT(compact, 5000);
 }

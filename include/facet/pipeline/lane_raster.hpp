@@ -345,8 +345,10 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
       return;
     }
   }
-  const bool narrow =
-      detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW, r.y0 - quads, r.y1 + quads);
+  // (Columns from a chunk before the first to two past the box, rows one either side with
+  // quads: within a compact triangle's reach.)
+  const bool narrow = t.compact || detail::edges_fit_int32(t, cx_first - kW, r.x1 + 2 * kW,
+                                                           r.y0 - quads, r.y1 + quads);
   const bool small = narrow && small_box;
   const I lane_i = simd::lane_index<I>();
   // The steps across a chunk's lanes and from chunk to chunk, of the path taken: in doubles, or

@@ -71,9 +71,10 @@ struct TriangleSetup {
   std::array<bool, N> perspective{};  // smooth varyings: interpolate v/w, then multiply by w
   bool front_facing = true;
   bool derivatives = false;  // fill in the fragments' ddx and ddy
-  // Every edge function stays below 2²⁹ in magnitude at the pixel centres of the columns from 7
-  // left of the vertices' pixel box to 30 right of it, in the box's rows and the one above: all
-  // that the lane rasterizer's small path evaluates, which then need not check (edges_fit_int32).
+  // Every edge function stays below 2²⁹ in magnitude at the pixel centres within 30 columns of
+  // the vertices' pixel box, in its rows and the one below and above: all that the lane
+  // rasterizer evaluates for a tile, which then need not check that its edges fit 32-bit lanes
+  // (edges_fit_int32).
   bool compact = false;
 };
 
@@ -184,7 +185,7 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
   if (t.bounds.empty()) return false;
   // |E_k| = |a_k·(X − X_i) + b_k·(Y − Y_i)|, where |a_k| is at most the extent's height h and
   // |b_k| its width w (in sub-pixels), and the pixel centres above lie less than w + 32 pixels
-  // across and h + 2 pixels up or down from vertex i.
+  // across and h + 2 pixels up or down from vertex i (the extent lies inside the pixel box).
   {
     const std::int64_t w = xmax - xmin, h = ymax - ymin;
     t.compact = h * (w + 32 * kSubpixel) + w * (h + 2 * kSubpixel) < (std::int64_t{1} << 29);
