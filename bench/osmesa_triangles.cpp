@@ -4,8 +4,10 @@
 //
 //   facet_osmesa_bench [--count N] [--size PX] [--width W] [--height H] [--threads T]
 //                      [--frames F] [--shading flat|gouraud|phong] [--lights L]
-//                      [--texture nearest|bilinear|trilinear]
+//                      [--texture nearest|bilinear|trilinear] [--isa sse|avx2|avx512]
 //
+// --isa caps the instruction set of Facet's lanes (default: the widest the processor has); the
+// line for Facet names the one its lanes ran with.
 // Flat and Gouraud use GL 1.x vertex arrays with colours. Phong runs a GLSL program that
 // evaluates the same lighting equation as Facet's Phong shader per fragment
 // (reference::use_osmesa_phong), with the same normals, lights and material. Textured runs
@@ -26,6 +28,7 @@
 #include "bench/triangle_bench.hpp"
 #include "bench/triangle_workload.hpp"
 #include "facet/core/error.hpp"
+#include "facet/core/lanes.hpp"
 #include "facet/core/timing.hpp"
 #include "facet/shading/lighting.hpp"
 #include "reference/osmesa_reference.hpp"
@@ -122,7 +125,7 @@ double median(std::vector<double> v) {
 int run(int argc, char** argv) {
   facet::bench::TriangleWorkload w;
   int threads = 2, frames = 10;
-  std::string shading = "gouraud", texture;
+  std::string shading = "gouraud", texture, isa = "avx512";
   facet::bench::BenchShader shader;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
@@ -144,6 +147,8 @@ int run(int argc, char** argv) {
       shader.lights = std::atoi(v.c_str());
     else if (k == "--texture")
       texture = v;
+    else if (k == "--isa")
+      isa = v;
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -153,6 +158,14 @@ int run(int argc, char** argv) {
   if (w.count < 1 || frames < 1 || threads < 0 || w.width < 1 || w.height < 1 || w.leg <= 0 || !s ||
       shader.lights < 1 || shader.lights > 8) {
     std::fprintf(stderr, "bad arguments\n");
+    return 2;
+  }
+  if (isa == "sse") {
+    facet::simd::isa_limit() = facet::simd::Isa::kSse;
+  } else if (isa == "avx2") {
+    facet::simd::isa_limit() = facet::simd::Isa::kAvx2;
+  } else if (isa != "avx512") {
+    std::fprintf(stderr, "bad --isa (sse, avx2 or avx512)\n");
     return 2;
   }
   shader.shading = *s;
@@ -202,8 +215,11 @@ int run(int argc, char** argv) {
   std::printf(", %d frames each, alternating (medians)\n", frames);
   std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s  (%s)\n", "osmesa", mesa_time * 1e3,
               w.count / mesa_time / 1e6, mesa.renderer().c_str());
-  std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s\n", "facet", facet_time * 1e3,
-              w.count / facet_time / 1e6);
+  const char* lanes = facet::simd::avx512() ? "8 lanes, AVX-512"
+                      : facet::simd::avx2() ? "8 lanes, AVX2"
+                                            : "4 lanes, SSE";
+  std::printf("%-10s %10.3f ms/frame %10.3f Mtri/s  (%s)\n", "facet", facet_time * 1e3,
+              w.count / facet_time / 1e6, lanes);
   std::printf("facet speed / osmesa speed: %.3f\n", mesa_time / facet_time);
   std::printf("last frames agree within 2/255 on %.2f%% of pixels\n",
               100.0 * double(close) / double(facet_frame.pixel_count()));

@@ -209,12 +209,22 @@ FACET_TARGET_AVX2 [[gnu::flatten]] void phong8(const LitProgram& program,
                                                glm::vec4* colors) noexcept {
   phong_lanes<simd::F8>(program, f, count, colors);
 }
+template <int N>
+FACET_TARGET_AVX512 [[gnu::flatten]] void phong8_avx512(const LitProgram& program,
+                                                        const pipeline::Fragment<N>* f, int count,
+                                                        glm::vec4* colors) noexcept {
+  phong_lanes<simd::F8>(program, f, count, colors);
+}
 
 }  // namespace
 
 template <int N>
 void phong_batch(const LitProgram& program, const pipeline::Fragment<N>* f, int count,
                  glm::vec4* colors) noexcept {
+  if (simd::avx512()) {
+    phong8_avx512(program, f, count, colors);
+    return;
+  }
   if (simd::avx2()) {
     phong8(program, f, count, colors);
     return;

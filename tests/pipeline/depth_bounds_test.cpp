@@ -149,8 +149,8 @@ TEST(DepthBounds, TheLanesSkipTheBlocksTheyRuleOut) {
   RenderState state;
   state.depth_test = true;
   state.depth_func = CompareFunc::kLess;
-  for (bool avx2 : {false, true}) {
-    simd::avx2_disabled() = !avx2;
+  for (simd::Isa isa : {simd::Isa::kSse, simd::Isa::kAvx2, simd::Isa::kAvx512}) {
+    simd::isa_limit() = isa;
     Framebuffer fb(64, 64, FramebufferFormat{});
     VaryingColorShader<4> shader;
     fb.clear_depth(0.25f);
@@ -170,7 +170,7 @@ TEST(DepthBounds, TheLanesSkipTheBlocksTheyRuleOut) {
     EXPECT_NE(fb.color().at(5, 5), (Rgba8{0, 0, 0, 0}));
     state.depth_func = CompareFunc::kLess;
   }
-  simd::avx2_disabled() = false;
+  simd::isa_limit() = simd::Isa::kAvx512;
 }
 
 }  // namespace

@@ -81,7 +81,9 @@ struct RasterSetup {
   std::optional<ScissorRect> scissor;
 };
 
-enum class Path { kReference, kLanes4, kLanes8 };
+// The reference, and the lanes as SSE (four), AVX2 and AVX-512 (eight; on a processor without
+// them, the widest it has).
+enum class Path { kReference, kLanes4, kLanes8, kLanes8Avx512 };
 
 // Texture coordinates from the colour, reaching past [0, 1] (every wrap mode takes part) and
 // shrinking or stretching the texture by up to some 6× per pixel (magnified and minified).
@@ -113,11 +115,13 @@ Framebuffer render(const std::vector<ColoredVertex>& v, const RasterSetup& s, Pa
     st.blend = {true, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha, BlendFactor::kOne,
                 BlendFactor::kOneMinusSrcAlpha};
   }
-  simd::avx2_disabled() = path == Path::kLanes4;
+  simd::isa_limit() = path == Path::kLanes4   ? simd::Isa::kSse
+                      : path == Path::kLanes8 ? simd::Isa::kAvx2
+                                              : simd::Isa::kAvx512;
   DrawCall<ColoredVertex> call;
   call.vertices = v;
   r.draw(fb, call, vertex_shader, shader, layout);
-  simd::avx2_disabled() = false;
+  simd::isa_limit() = simd::Isa::kAvx512;
   return fb;
 }
 
@@ -133,11 +137,13 @@ void expect_identical(const RasterSetup& s, FS shader, const char* what,
                       const VaryingLayout<N>& layout = {}) {
   const std::vector<ColoredVertex> v = scene(7);
   const Framebuffer reference = render(v, s, Path::kReference, 0, vertex_shader, shader, layout);
-  for (Path path : {Path::kLanes4, Path::kLanes8}) {
+  for (Path path : {Path::kLanes4, Path::kLanes8, Path::kLanes8Avx512}) {
     for (int threads : {0, 2}) {
       const Framebuffer fb = render(v, s, path, threads, vertex_shader, shader, layout);
       const std::string where = std::string(what) +
-                                (path == Path::kLanes4 ? ", 4 lanes, " : ", 8 lanes, ") +
+                                (path == Path::kLanes4   ? ", 4 lanes, "
+                                 : path == Path::kLanes8 ? ", 8 lanes (AVX2), "
+                                                         : ", 8 lanes (AVX-512), ") +
                                 std::to_string(threads) + " threads";
       for (int a = 0; a < fb.color_attachments(); ++a) {
         if (fb.color_format(a) == ColorFormat::kRgba8) {

@@ -115,18 +115,22 @@ TEST(LitShaders, PhongFogsByTheFragmentsEyeDepth) {
 }
 
 TEST(LitShaders, PhongGivesTheSameImageInFourAndEightLanes) {
-  // Eight lanes where the processor has AVX2, four without: the same operations in every lane,
-  // so the same pixels. (Without AVX2 both images come from four lanes.)
+  // Eight lanes as AVX-512 and as AVX2 where the processor has them, four as SSE: the same
+  // operations in every lane, so the same pixels. (Without them the images come from fewer
+  // forms.)
   const geom::Mesh mesh = sphere_and_floor();
   for (const Case& c : cases()) {
     const LitUniforms u = uniforms_for(c);
-    const ImageRgba8 wide = facet_image(mesh, u, ShadingMode::kPhong);
-    simd::avx2_disabled() = true;
+    simd::isa_limit() = simd::Isa::kSse;
     const ImageRgba8 narrow = facet_image(mesh, u, ShadingMode::kPhong);
-    simd::avx2_disabled() = false;
-    ASSERT_EQ(wide.pixel_count(), narrow.pixel_count());
-    for (std::size_t i = 0; i < wide.pixel_count(); ++i)
-      ASSERT_EQ(wide.pixels()[i], narrow.pixels()[i]) << i;
+    for (simd::Isa isa : {simd::Isa::kAvx2, simd::Isa::kAvx512}) {
+      simd::isa_limit() = isa;
+      const ImageRgba8 wide = facet_image(mesh, u, ShadingMode::kPhong);
+      ASSERT_EQ(wide.pixel_count(), narrow.pixel_count());
+      for (std::size_t i = 0; i < wide.pixel_count(); ++i)
+        ASSERT_EQ(wide.pixels()[i], narrow.pixels()[i]) << i << ", ISA " << int(isa);
+    }
+    simd::isa_limit() = simd::Isa::kAvx512;
   }
 }
 

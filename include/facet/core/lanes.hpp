@@ -6,8 +6,15 @@
 // it holds and 0 where not. The helpers below have scalar overloads too, so one template serves
 // a single fragment (T = float) and a batch (T = F4 or F8) with the same sequence of IEEE
 // operations in every lane; that is what keeps a batch's results identical to the single
-// fragment's, whatever the width. (No fused multiply-adds: code for the wider lanes is compiled
-// for AVX2 without FMA, see kAvx2.)
+// fragment's, whatever the width. (No fused multiply-adds: AVX2 code is compiled without FMA,
+// and AVX-512 brings FMA with it, so Facet compiles with -ffp-contract=off, a usage requirement
+// of facet::core, which keeps the compilers from fusing a product and a sum on their own.)
+//
+// The eight-lane code runs in one of two forms, chosen at run time: AVX2, and, where the
+// processor has AVX-512 with its 256-bit forms (VL, BW, DQ), the same source compiled for
+// AVX-512 — the same operations on the same eight lanes, in fewer instructions (a select in one
+// ternary-logic instruction instead of three, comparisons into mask registers, broadcasts folded
+// into the arithmetic, 32 vector registers instead of 16).
 //
 // pow, exp2 and log2 are polynomial approximations accurate to a few units in the sixth
 // significant digit (far below 1/255), the precision GLSL asks of its built-ins.
@@ -23,11 +30,14 @@
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define FACET_SIMD_X86 1
-// Code for eight lanes: functions with this attribute run only where avx2() is true.
+// Code for eight lanes: functions with the first attribute run only where avx2() is true, with
+// the second only where avx512() is.
 #define FACET_TARGET_AVX2 [[gnu::target("avx2")]]
+#define FACET_TARGET_AVX512 [[gnu::target("avx2,avx512f,avx512vl,avx512bw,avx512dq")]]
 #else
 #define FACET_SIMD_X86 0
 #define FACET_TARGET_AVX2
+#define FACET_TARGET_AVX512
 #endif
 // For the templates that take or return lanes by value: always inlined, so that inside AVX2 code
 // an eight-float vector never crosses a call between code compiled with and without AVX (whose
@@ -43,18 +53,35 @@ using I4 = std::int32_t __attribute__((vector_size(16)));
 using F8 = float __attribute__((vector_size(32)));
 using I8 = std::int32_t __attribute__((vector_size(32)));
 
-// Set to keep to four lanes even where the processor has AVX2 (tests compare the two widths).
-inline bool& avx2_disabled() noexcept {
-  static bool disabled = false;
-  return disabled;
+// The instruction sets lane code may use, each including the ones before it.
+enum class Isa : std::uint8_t { kSse, kAvx2, kAvx512 };
+
+// The widest set lane code may use whatever the processor has: tests lower it to compare the
+// forms, benchmarks to time them.
+inline Isa& isa_limit() noexcept {
+  static Isa limit = Isa::kAvx512;
+  return limit;
 }
 
 // Whether to run AVX2 code (eight lanes in one instruction): the processor has it (checked
-// once) and avx2_disabled() is false.
+// once) and isa_limit() allows it.
 inline bool avx2() noexcept {
 #if FACET_SIMD_X86
   static const bool has = __builtin_cpu_supports("avx2");
-  return has && !avx2_disabled();
+  return has && isa_limit() >= Isa::kAvx2;
+#else
+  return false;
+#endif
+}
+
+// Whether to run eight-lane code compiled for AVX-512: the processor has AVX2 and AVX-512F with
+// VL, BW and DQ (checked once), and isa_limit() allows it.
+inline bool avx512() noexcept {
+#if FACET_SIMD_X86
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avx512f") &&
+                          __builtin_cpu_supports("avx512vl") &&
+                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+  return has && isa_limit() >= Isa::kAvx512;
 #else
   return false;
 #endif

@@ -697,7 +697,8 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
                                                                       shader, bounds);
 }
 
-// The same compiled for four lanes (SSE) and for eight (AVX2, run only where simd::avx2()).
+// The same compiled for four lanes (SSE) and for eight, as AVX2 (run only where simd::avx2())
+// and as AVX-512 (only where simd::avx512()).
 template <int N, typename FragmentShader, bool kSingle>
 void rasterize_triangle_lanes4(const TriangleSetup<N>& t, const PixelRect& r,
                                const PixelRect& owned, const RenderState& state,
@@ -711,6 +712,13 @@ FACET_TARGET_AVX2 void rasterize_triangle_lanes8(const TriangleSetup<N>& t, cons
                                                  const PixelRect& owned, const RenderState& state,
                                                  const FramebufferPlanes& planes,
                                                  FragmentShader& shader, DepthBounds* bounds) {
+  rasterize_triangle_lanes<simd::F8, N, FragmentShader, kSingle>(t, r, owned, state, planes, shader,
+                                                                 bounds);
+}
+template <int N, typename FragmentShader, bool kSingle>
+FACET_TARGET_AVX512 void rasterize_triangle_lanes8_avx512(
+    const TriangleSetup<N>& t, const PixelRect& r, const PixelRect& owned, const RenderState& state,
+    const FramebufferPlanes& planes, FragmentShader& shader, DepthBounds* bounds) {
   rasterize_triangle_lanes<simd::F8, N, FragmentShader, kSingle>(t, r, owned, state, planes, shader,
                                                                  bounds);
 }

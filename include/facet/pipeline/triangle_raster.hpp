@@ -132,6 +132,9 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
       return rasterize_triangle_samples<N, FragmentShader, kSingle>(t, r, state, planes, shader);
     if (!lanes)
       return rasterize_triangle_scalar<N, FragmentShader, kSingle>(t, r, state, planes, shader);
+    if (simd::avx512())
+      return rasterize_triangle_lanes8_avx512<N, FragmentShader, kSingle>(t, r, rect, state, planes,
+                                                                          shader, bounds);
     if (simd::avx2())
       return rasterize_triangle_lanes8<N, FragmentShader, kSingle>(t, r, rect, state, planes,
                                                                    shader, bounds);
