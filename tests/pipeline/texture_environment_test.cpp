@@ -59,6 +59,21 @@ bool same_bits(float a, float b) {
   return x == y;
 }
 
+// LaneTextureUnit::apply on four lanes, and on eight compiled for AVX2 (where eight-lane code
+// runs: lanes.hpp), into `out`.
+void apply_lanes(const LaneTextureUnit& lanes, const ColorLanes<simd::F4>& cf,
+                 const std::array<simd::F4, 4>& strq, const std::array<simd::F4, 4>& ddx,
+                 const std::array<simd::F4, 4>& ddy, unsigned live, ColorLanes<simd::F4>& out) {
+  out = lanes.apply(cf, strq, ddx, ddy, live);
+}
+FACET_TARGET_AVX2 void apply_lanes(const LaneTextureUnit& lanes, const ColorLanes<simd::F8>& cf,
+                                   const std::array<simd::F8, 4>& strq,
+                                   const std::array<simd::F8, 4>& ddx,
+                                   const std::array<simd::F8, 4>& ddy, unsigned live,
+                                   ColorLanes<simd::F8>& out) {
+  out = lanes.apply(cf, strq, ddx, ddy, live);
+}
+
 // Every lane of LaneTextureUnit::apply is apply_texture_unit for that lane's fragment, bit for
 // bit: random coordinates (projective ones with q ≠ 1 too), derivatives from a thousandth of a
 // texel to hundreds, every filter, wrap and function, and lanes left out of `live`.
@@ -113,7 +128,8 @@ void expect_lanes_match_the_unit() {
       cf.a[i] = unit_interval(rng);
     }
     const unsigned live = round % 7 == 0 ? 0x5u : (1u << kW) - 1;
-    const ColorLanes<V> out = lanes.apply(cf, strq, ddx, ddy, live);
+    ColorLanes<V> out;
+    apply_lanes(lanes, cf, strq, ddx, ddy, live, out);
     for (int i = 0; i < kW; ++i) {
       if (!((live >> i) & 1)) continue;
       const auto at = [i](const std::array<V, 4>& v) {
@@ -137,6 +153,7 @@ TEST(LaneTextureUnit, FourLanesMatchTheUnit) {
 }
 
 TEST(LaneTextureUnit, EightLanesMatchTheUnit) {
+  if (!simd::avx2()) GTEST_SKIP() << "eight lanes run only with AVX2";
   expect_lanes_match_the_unit<simd::F8>();
 }
 

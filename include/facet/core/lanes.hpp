@@ -193,12 +193,18 @@ FACET_LANE_INLINE unsigned lane_bits(I4 m) noexcept {
   return b;
 #endif
 }
-// (Generic code, so that it inlines into code for either width: compiled inside AVX2 code it
-// becomes an extract and two SSE movemasks.)
+// One instruction (vmovmskps). Only for code compiled for AVX2 or AVX-512 — a FACET_TARGET_AVX2
+// or FACET_TARGET_AVX512 function and what it inlines, where all eight-lane code runs — since
+// GCC expands the builtin only there. (Generic code instead compiles to two SSE movemasks of the
+// halves, an extract and a shift.)
 FACET_LANE_INLINE unsigned lane_bits(I8 m) noexcept {
+#if FACET_SIMD_X86
+  return static_cast<unsigned>(__builtin_ia32_movmskps256(reinterpret_cast<F8>(m)));
+#else
   const I4 lo = __builtin_shufflevector(m, m, 0, 1, 2, 3);
   const I4 hi = __builtin_shufflevector(m, m, 4, 5, 6, 7);
   return lane_bits(lo) | lane_bits(hi) << 4;
+#endif
 }
 
 // 0, 1, 2, … in the lanes of V.

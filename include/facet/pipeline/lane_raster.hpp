@@ -273,10 +273,10 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
   const Edges32 across{step_across[0], step_across[1], step_across[2]};
   const Edges32 down{step_down[0], step_down[1], step_down[2]};
   const I bias1 = I{} + t.bias[1], bias2 = I{} + t.bias[2];
-  I columns[3]{};  // the box's columns in each chunk of a row
+  I off_columns[3]{};  // −1 in the lanes of each chunk of a row outside the box's columns
   for (int c = 0; c < chunks; ++c) {
     const I x = cx_first + c * kW + lane_i;
-    columns[c] = (x >= r.x0) & (x < r.x1);
+    off_columns[c] = (x < r.x0) | (x >= r.x1);
   }
   float* const depth = planes.depth[0];
   Rgba8* const color = static_cast<Rgba8*>(planes.color[0][0]);
@@ -289,8 +289,11 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
     const std::size_t row = static_cast<std::size_t>(y) * planes.width;
     Edges32 e = row_edges;
     for (int c = 0; c < chunks; ++c, e = e + across) {
-      const I cover = ~((e.e0 | e.e1 | e.e2) >> 31) & columns[c];
-      if (simd::lane_bits(cover) == 0) continue;
+      // (The coverage and depth tests as lane bits, a lane's sign bit set where an edge or the
+      // box leaves it out; the lanes' mask only for the chunks that pass.)
+      const I outside = e.e0 | e.e1 | e.e2 | off_columns[c];
+      const unsigned covered = ~simd::lane_bits(outside) & ((1u << kW) - 1);
+      if (covered == 0) continue;
       const V l1 = simd::detail::to_float(e.e1 - bias1) * t.inv_area;
       const V l2 = simd::detail::to_float(e.e2 - bias2) * t.inv_area;
       const V z = t.z.f0 + l1 * t.z.d1 + l2 * t.z.d2 + t.depth_offset;
@@ -298,9 +301,10 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
       const std::size_t pixel = row + static_cast<std::size_t>(cx);
       V held{};
       if (kFunc != CompareFunc::kAlways || write_depth) held = load_lanes<V>(depth + pixel);
-      const I pass = cover & compare_lanes<kFunc>(z, held);
-      const unsigned bits = simd::lane_bits(pass);
+      const I depth_pass = compare_lanes<kFunc>(z, held);
+      const unsigned bits = covered & simd::lane_bits(depth_pass);
       if (bits == 0) continue;
+      const I pass = ~(outside >> 31) & depth_pass;
       fragment_lanes(t, bits, cx + lane_i, y, z, l1, l2, f);
       ColorLanes<V> shaded{};
       shader.shade_lanes(f, shaded);
