@@ -12,6 +12,7 @@
 #include "facet/pipeline/color_shader.hpp"
 #include "facet/pipeline/framebuffer.hpp"
 #include "facet/pipeline/triangle_raster.hpp"
+#include "support/isa_limit.hpp"
 
 namespace facet::pipeline {
 namespace {
@@ -150,7 +151,7 @@ TEST(DepthBounds, TheLanesSkipTheBlocksTheyRuleOut) {
   state.depth_test = true;
   state.depth_func = CompareFunc::kLess;
   for (simd::Isa isa : {simd::Isa::kSse, simd::Isa::kAvx2, simd::Isa::kAvx512}) {
-    simd::isa_limit() = isa;
+    const testing::ScopedIsaLimit limit(isa);
     Framebuffer fb(64, 64, FramebufferFormat{});
     VaryingColorShader<4> shader;
     fb.clear_depth(0.25f);
@@ -170,7 +171,6 @@ TEST(DepthBounds, TheLanesSkipTheBlocksTheyRuleOut) {
     EXPECT_NE(fb.color().at(5, 5), (Rgba8{0, 0, 0, 0}));
     state.depth_func = CompareFunc::kLess;
   }
-  simd::isa_limit() = simd::Isa::kAvx512;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "facet/pipeline/color_shader.hpp"
 #include "facet/pipeline/renderer.hpp"
 #include "facet/pipeline/textured_color_shader.hpp"
+#include "support/isa_limit.hpp"
 #include "support/pipeline_draw.hpp"
 
 namespace facet::pipeline {
@@ -85,6 +86,18 @@ struct RasterSetup {
 // them, the widest it has).
 enum class Path { kReference, kLanes4, kLanes8, kLanes8Avx512 };
 
+// The instruction set a path's lanes are limited to, and its name in failure messages.
+simd::Isa isa_of(Path path) {
+  return path == Path::kLanes4   ? simd::Isa::kSse
+         : path == Path::kLanes8 ? simd::Isa::kAvx2
+                                 : simd::Isa::kAvx512;
+}
+const char* name_of(Path path) {
+  return path == Path::kLanes4   ? "4 lanes"
+         : path == Path::kLanes8 ? "8 lanes (AVX2)"
+                                 : "8 lanes (AVX-512)";
+}
+
 // Texture coordinates from the colour, reaching past [0, 1] (every wrap mode takes part) and
 // shrinking or stretching the texture by up to some 6× per pixel (magnified and minified).
 pipeline::ShadedVertex<5> textured_vertex(const ColoredVertex& v) {
@@ -115,13 +128,10 @@ Framebuffer render(const std::vector<ColoredVertex>& v, const RasterSetup& s, Pa
     st.blend = {true, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha, BlendFactor::kOne,
                 BlendFactor::kOneMinusSrcAlpha};
   }
-  simd::isa_limit() = path == Path::kLanes4   ? simd::Isa::kSse
-                      : path == Path::kLanes8 ? simd::Isa::kAvx2
-                                              : simd::Isa::kAvx512;
+  const testing::ScopedIsaLimit limit(isa_of(path));
   DrawCall<ColoredVertex> call;
   call.vertices = v;
   r.draw(fb, call, vertex_shader, shader, layout);
-  simd::isa_limit() = simd::Isa::kAvx512;
   return fb;
 }
 
@@ -140,11 +150,8 @@ void expect_identical(const RasterSetup& s, FS shader, const char* what,
   for (Path path : {Path::kLanes4, Path::kLanes8, Path::kLanes8Avx512}) {
     for (int threads : {0, 2}) {
       const Framebuffer fb = render(v, s, path, threads, vertex_shader, shader, layout);
-      const std::string where = std::string(what) +
-                                (path == Path::kLanes4   ? ", 4 lanes, "
-                                 : path == Path::kLanes8 ? ", 8 lanes (AVX2), "
-                                                         : ", 8 lanes (AVX-512), ") +
-                                std::to_string(threads) + " threads";
+      const std::string where =
+          std::string(what) + ", " + name_of(path) + ", " + std::to_string(threads) + " threads";
       for (int a = 0; a < fb.color_attachments(); ++a) {
         if (fb.color_format(a) == ColorFormat::kRgba8) {
           EXPECT_TRUE(compare(fb.color(a), reference.color(a)).identical()) << where;

@@ -15,6 +15,7 @@
 #include "facet/geom/builtin_meshes.hpp"
 #include "facet/xform/normal_matrix.hpp"
 #include "reference/osmesa_reference.hpp"
+#include "support/isa_limit.hpp"
 #include "support/lit_scenes.hpp"
 
 namespace facet::shading {
@@ -121,16 +122,17 @@ TEST(LitShaders, PhongGivesTheSameImageInFourAndEightLanes) {
   const geom::Mesh mesh = sphere_and_floor();
   for (const Case& c : cases()) {
     const LitUniforms u = uniforms_for(c);
-    simd::isa_limit() = simd::Isa::kSse;
-    const ImageRgba8 narrow = facet_image(mesh, u, ShadingMode::kPhong);
+    const ImageRgba8 narrow = [&] {
+      const testing::ScopedIsaLimit sse(simd::Isa::kSse);
+      return facet_image(mesh, u, ShadingMode::kPhong);
+    }();
     for (simd::Isa isa : {simd::Isa::kAvx2, simd::Isa::kAvx512}) {
-      simd::isa_limit() = isa;
+      const testing::ScopedIsaLimit limit(isa);
       const ImageRgba8 wide = facet_image(mesh, u, ShadingMode::kPhong);
       ASSERT_EQ(wide.pixel_count(), narrow.pixel_count());
       for (std::size_t i = 0; i < wide.pixel_count(); ++i)
         ASSERT_EQ(wide.pixels()[i], narrow.pixels()[i]) << i << ", ISA " << int(isa);
     }
-    simd::isa_limit() = simd::Isa::kAvx512;
   }
 }
 
