@@ -134,6 +134,7 @@ facet_add_test(facet_pipeline_tests
     pipeline/texture_test.cpp
     pipeline/triangle_setup_test.cpp
     pipeline/vertex_input_test.cpp
+    support/pipeline_draw.cpp
   LIBS facet::pipeline facet_osmesa_reference)
 
 facet_add_test(facet_geom_tests SOURCES geom/adaptive_tessellation_test.cpp geom/bezier_patch_test.cpp geom/bspline_test.cpp

@@ -3,6 +3,10 @@ facet_add_module(pipeline
     accumulation_buffer.cpp
     convolution.cpp
     cube_map.cpp
+    fragment_stages.cpp
+    fragment_stages_avx2.cpp
+    fragment_stages_avx512.cpp
+    fragment_stages_sse.cpp
     framebuffer.cpp
     primitive_assembly.cpp
     renderer.cpp

@@ -3,6 +3,10 @@ facet_add_module(shading
     bump_mapping.cpp
     environment_mapping.cpp
     fog.cpp
+    fragment_stages.cpp
+    fragment_stages_avx2.cpp
+    fragment_stages_avx512.cpp
+    fragment_stages_sse.cpp
     light.cpp
     lighting.cpp
     lit_shaders.cpp

@@ -28,13 +28,16 @@ inline bool vertex_color(const pipeline::Fragment<4>& f, glm::vec4& color) {
   return true;
 }
 
+// The type of vertex_color and of the tests' other shaders that are plain functions.
+using ColorFunction = bool (*)(const pipeline::Fragment<4>&, glm::vec4&);
+
 // Pixel coordinates (x, y in [0, W] × [0, H]) to clip space for an identity-w orthographic view.
 inline glm::vec4 pixel(double x, double y, int w, int h, double z = 0) {
   return {static_cast<float>(2 * x / w - 1), static_cast<float>(2 * y / h - 1),
           static_cast<float>(z), 1};
 }
 
-template <typename FragmentShader = decltype(&vertex_color)>
+template <typename FragmentShader = ColorFunction>
 void draw(pipeline::Renderer& r, pipeline::Framebuffer& fb, const std::vector<ColoredVertex>& v,
           pipeline::Primitive p = pipeline::Primitive::kTriangles,
           FragmentShader fs = &vertex_color) {
@@ -45,3 +48,6 @@ void draw(pipeline::Renderer& r, pipeline::Framebuffer& fb, const std::vector<Co
 }
 
 }  // namespace facet::testing
+
+// Compiled once for the tests, in pipeline_draw.cpp.
+FACET_EXTERN_FRAGMENT_STAGE(4, facet::testing::ColorFunction);

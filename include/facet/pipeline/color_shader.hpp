@@ -4,6 +4,7 @@
 // in SIMD lanes from edge test to colour store.
 #pragma once
 
+#include "facet/pipeline/fragment_stage.hpp"
 #include "facet/pipeline/shader.hpp"
 
 namespace facet::pipeline {
@@ -35,3 +36,7 @@ struct VaryingColorShader {
 };
 
 }  // namespace facet::pipeline
+
+// Compiled in src/pipeline/fragment_stages*.cpp.
+FACET_EXTERN_FRAGMENT_STAGE(3, facet::pipeline::VaryingColorShader<3>);
+FACET_EXTERN_FRAGMENT_STAGE(4, facet::pipeline::VaryingColorShader<4>);

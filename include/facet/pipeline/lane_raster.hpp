@@ -68,15 +68,43 @@ FACET_LANE_INLINE V edge_lanes(double e, H lo, H hi) noexcept {
     return __builtin_shufflevector(a, b, 0, 1, 2, 3);
 }
 
+// The depth functions the lanes are compiled for, each on its own (the common ones: LESS and
+// LEQUAL, which also cull by the depth bounds, and ALWAYS, for draws without the depth test),
+// and kAnyCompare for the others, chosen per triangle from the state. Compiling each function
+// apart multiplies the lanes' code by their number, for every shader and SIMD form.
+inline constexpr auto kAnyCompare = static_cast<CompareFunc>(-1);
+
+// For kAnyCompare: a function as the lanes where incoming < stored, == and > it selects, and
+// whether it is the complement of those (NOTEQUAL: neither equal nor unordered; ALWAYS). A NaN
+// compares false all three ways, so only the complemented functions pass it, as compare()
+// does.
+template <typename V>
+struct CompareSelect {
+  simd::Mask<V> less{}, equal{}, greater{}, invert{};
+};
+template <typename V>
+FACET_LANE_INLINE CompareSelect<V> compare_select(CompareFunc f) noexcept {
+  using C = CompareFunc;
+  const simd::Mask<V> all = simd::Mask<V>{} - 1;
+  CompareSelect<V> s;
+  if (f == C::kLess || f == C::kLessEqual) s.less = all;
+  if (f == C::kEqual || f == C::kLessEqual || f == C::kNotEqual || f == C::kGreaterEqual)
+    s.equal = all;
+  if (f == C::kGreater || f == C::kGreaterEqual) s.greater = all;
+  if (f == C::kNotEqual || f == C::kAlways) s.invert = all;
+  return s;
+}
+
 template <CompareFunc F, typename V>
-FACET_LANE_INLINE simd::Mask<V> compare_lanes(V incoming, V stored) noexcept {
+FACET_LANE_INLINE simd::Mask<V> compare_lanes(V incoming, V stored,
+                                              const CompareSelect<V>& any) noexcept {
   using I = simd::Mask<V>;
+  if constexpr (F == kAnyCompare)
+    return (((incoming < stored) & any.less) | ((incoming == stored) & any.equal) |
+            ((incoming > stored) & any.greater)) ^
+           any.invert;
   if constexpr (F == CompareFunc::kLess) return incoming < stored;
-  if constexpr (F == CompareFunc::kEqual) return incoming == stored;
   if constexpr (F == CompareFunc::kLessEqual) return incoming <= stored;
-  if constexpr (F == CompareFunc::kGreater) return incoming > stored;
-  if constexpr (F == CompareFunc::kNotEqual) return incoming != stored;
-  if constexpr (F == CompareFunc::kGreaterEqual) return incoming >= stored;
   if constexpr (F == CompareFunc::kAlways) return I{} - 1;
   return I{};
 }
@@ -255,6 +283,7 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
     return false;
   const bool write_depth = state.depth_test && state.depth_write;
   if (bounds != nullptr && write_depth) bounds->wrote(r);
+  const CompareSelect<V> any_compare = compare_select<V>(state.depth_func);
   const I lane_i = simd::lane_index<I>();
   // The edges at the lanes of row r.y0's first chunk, and their steps to the next chunk and to
   // the next row.
@@ -301,7 +330,7 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
       const std::size_t pixel = row + static_cast<std::size_t>(cx);
       V held{};
       if (kFunc != CompareFunc::kAlways || write_depth) held = load_lanes<V>(depth + pixel);
-      const I depth_pass = compare_lanes<kFunc>(z, held);
+      const I depth_pass = compare_lanes<kFunc>(z, held, any_compare);
       const unsigned bits = covered & simd::lane_bits(depth_pass);
       if (bits == 0) continue;
       const I pass = ~(outside >> 31) & depth_pass;
@@ -341,7 +370,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   // step their edges down the box by vector adds alone, without each row's scalar start values.
   constexpr int kSmallRows = 16;
   const bool small_box = !wide && r.y1 - r.y0 <= kSmallRows;
-  if constexpr (kLaneShader && kSingle && kFunc != CompareFunc::kNever) {
+  if constexpr (kLaneShader && kSingle) {
     const int chunks_end = cx_first + (r.x1 - cx_first + kW - 1) / kW * kW;
     if (small_box && !quads && !planes.d24 && detail::plain_color_write(state) &&
         cx_first >= owned.x0 && chunks_end <= owned.x1 &&
@@ -382,6 +411,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
     inv_step[k] = step != 0 && wide ? 1.0 / static_cast<double>(step) : 0.0;
   }
   const bool write_depth = state.depth_test && state.depth_write;
+  const detail::CompareSelect<V> any_compare = detail::compare_select<V>(state.depth_func);
   const bool plain = kSingle && detail::plain_color_write(state);
   const auto base = PixelTarget<kSingle>::of(planes);
   float* const depth = planes.depth[0];
@@ -410,7 +440,6 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   Fragment<N> frag;
   frag.front_facing = t.front_facing;
 
-  if constexpr (kFunc == CompareFunc::kNever) return;
   // Coarse depth culling (depth_bounds.hpp). Triangles whose box in the tile is smaller than two
   // blocks test their few chunks faster than they could ask about blocks (a block's bound is
   // recomputed after each triangle that wrote there, some 170 instructions). Measured with
@@ -591,7 +620,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
             }
           }
         }
-        const I pass = cover & detail::compare_lanes<kFunc>(stored, held);
+        const I pass = cover & detail::compare_lanes<kFunc>(stored, held, any_compare);
         unsigned bits = simd::lane_bits(pass);
         if (bits == 0) continue;
         if (cull && write_depth) bounds->wrote(bounds->block(cx, y));
@@ -665,8 +694,9 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   }
 }
 
-// The lanes for the state's depth function, each compiled in (with_compare's switch, without
-// its lambda: everything here is inlined into the two entry points below).
+// The lanes for the state's depth function: LESS, LEQUAL and ALWAYS (or no depth test) each
+// compiled on its own, the others through kAnyCompare (with_compare's switch, without its
+// lambda: everything here is inlined into the entry points below).
 template <typename V, int N, typename FragmentShader, bool kSingle>
 FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const PixelRect& r,
                                                 const PixelRect& owned, const RenderState& state,
@@ -679,51 +709,83 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
     case C::kLess:
       return rasterize_triangle_lanes<V, C::kLess, N, FragmentShader, kSingle>(
           t, r, owned, state, planes, shader, bounds);
-    case C::kEqual:
-      return rasterize_triangle_lanes<V, C::kEqual, N, FragmentShader, kSingle>(
-          t, r, owned, state, planes, shader, bounds);
     case C::kLessEqual:
       return rasterize_triangle_lanes<V, C::kLessEqual, N, FragmentShader, kSingle>(
           t, r, owned, state, planes, shader, bounds);
-    case C::kGreater:
-      return rasterize_triangle_lanes<V, C::kGreater, N, FragmentShader, kSingle>(
-          t, r, owned, state, planes, shader, bounds);
-    case C::kNotEqual:
-      return rasterize_triangle_lanes<V, C::kNotEqual, N, FragmentShader, kSingle>(
-          t, r, owned, state, planes, shader, bounds);
-    case C::kGreaterEqual:
-      return rasterize_triangle_lanes<V, C::kGreaterEqual, N, FragmentShader, kSingle>(
-          t, r, owned, state, planes, shader, bounds);
     case C::kAlways:
+      return rasterize_triangle_lanes<V, C::kAlways, N, FragmentShader, kSingle>(
+          t, r, owned, state, planes, shader, bounds);
+    case C::kEqual:
+    case C::kGreater:
+    case C::kNotEqual:
+    case C::kGreaterEqual:
       break;
   }
-  rasterize_triangle_lanes<V, C::kAlways, N, FragmentShader, kSingle>(t, r, owned, state, planes,
-                                                                      shader, bounds);
+  rasterize_triangle_lanes<V, detail::kAnyCompare, N, FragmentShader, kSingle>(
+      t, r, owned, state, planes, shader, bounds);
 }
 
-// The same compiled for four lanes (SSE) and for eight, as AVX2 (run only where simd::avx2())
-// and as AVX-512 (only where simd::avx512()).
-template <int N, typename FragmentShader, bool kSingle>
-void rasterize_triangle_lanes4(const TriangleSetup<N>& t, const PixelRect& r,
-                               const PixelRect& owned, const RenderState& state,
-                               const FramebufferPlanes& planes, FragmentShader& shader,
-                               DepthBounds* bounds) {
-  rasterize_triangle_lanes<simd::F4, N, FragmentShader, kSingle>(t, r, owned, state, planes, shader,
+// The same compiled for four lanes (SSE), and for eight as AVX2 (run only where simd::avx2())
+// and as AVX-512 (only where simd::avx512()), each for single RGBA8 targets and for any others.
+// A class per form, so that a shader's forms can each be compiled once, in a translation unit of
+// their own, instead of in every file that draws with the shader (FACET_EXTERN_FRAGMENT_STAGE,
+// fragment_stage.hpp). The members are defined outside the classes: an inline member would still
+// be compiled wherever it is used.
+template <int N, typename FragmentShader>
+struct LanesSse {
+  static void draw(const TriangleSetup<N>& t, const PixelRect& r, const PixelRect& owned,
+                   const RenderState& state, const FramebufferPlanes& planes,
+                   FragmentShader& shader, DepthBounds* bounds);
+};
+template <int N, typename FragmentShader>
+struct LanesAvx2 {
+  FACET_TARGET_AVX2 static void draw(const TriangleSetup<N>& t, const PixelRect& r,
+                                     const PixelRect& owned, const RenderState& state,
+                                     const FramebufferPlanes& planes, FragmentShader& shader,
+                                     DepthBounds* bounds);
+};
+template <int N, typename FragmentShader>
+struct LanesAvx512 {
+  FACET_TARGET_AVX512 static void draw(const TriangleSetup<N>& t, const PixelRect& r,
+                                       const PixelRect& owned, const RenderState& state,
+                                       const FramebufferPlanes& planes, FragmentShader& shader,
+                                       DepthBounds* bounds);
+};
+
+// (Each chooses the target type with an if rather than with_targets: a lambda would not carry
+// the function's instruction set, and the lanes inlined into it need that.)
+template <int N, typename FragmentShader>
+void LanesSse<N, FragmentShader>::draw(const TriangleSetup<N>& t, const PixelRect& r,
+                                       const PixelRect& owned, const RenderState& state,
+                                       const FramebufferPlanes& planes, FragmentShader& shader,
+                                       DepthBounds* bounds) {
+  if (planes.single_rgba8)
+    rasterize_triangle_lanes<simd::F4, N, FragmentShader, true>(t, r, owned, state, planes, shader,
+                                                                bounds);
+  else
+    rasterize_triangle_lanes<simd::F4, N, FragmentShader, false>(t, r, owned, state, planes, shader,
                                                                  bounds);
 }
-template <int N, typename FragmentShader, bool kSingle>
-FACET_TARGET_AVX2 void rasterize_triangle_lanes8(const TriangleSetup<N>& t, const PixelRect& r,
-                                                 const PixelRect& owned, const RenderState& state,
-                                                 const FramebufferPlanes& planes,
-                                                 FragmentShader& shader, DepthBounds* bounds) {
-  rasterize_triangle_lanes<simd::F8, N, FragmentShader, kSingle>(t, r, owned, state, planes, shader,
-                                                                 bounds);
-}
-template <int N, typename FragmentShader, bool kSingle>
-FACET_TARGET_AVX512 void rasterize_triangle_lanes8_avx512(
+template <int N, typename FragmentShader>
+FACET_TARGET_AVX2 void LanesAvx2<N, FragmentShader>::draw(
     const TriangleSetup<N>& t, const PixelRect& r, const PixelRect& owned, const RenderState& state,
     const FramebufferPlanes& planes, FragmentShader& shader, DepthBounds* bounds) {
-  rasterize_triangle_lanes<simd::F8, N, FragmentShader, kSingle>(t, r, owned, state, planes, shader,
+  if (planes.single_rgba8)
+    rasterize_triangle_lanes<simd::F8, N, FragmentShader, true>(t, r, owned, state, planes, shader,
+                                                                bounds);
+  else
+    rasterize_triangle_lanes<simd::F8, N, FragmentShader, false>(t, r, owned, state, planes, shader,
+                                                                 bounds);
+}
+template <int N, typename FragmentShader>
+FACET_TARGET_AVX512 void LanesAvx512<N, FragmentShader>::draw(
+    const TriangleSetup<N>& t, const PixelRect& r, const PixelRect& owned, const RenderState& state,
+    const FramebufferPlanes& planes, FragmentShader& shader, DepthBounds* bounds) {
+  if (planes.single_rgba8)
+    rasterize_triangle_lanes<simd::F8, N, FragmentShader, true>(t, r, owned, state, planes, shader,
+                                                                bounds);
+  else
+    rasterize_triangle_lanes<simd::F8, N, FragmentShader, false>(t, r, owned, state, planes, shader,
                                                                  bounds);
 }
 

@@ -9,6 +9,10 @@
 // the same for any number of threads. The reference path skips the tiles and the threads: it
 // rasterizes every triangle over its whole bounding box on the calling thread, the oracle that
 // tests hold the tiled path to.
+//
+// The shaders reach the renderer bound to stages (vertex_stage.hpp, fragment_stage.hpp), which
+// it calls per batch of vertices and per tile: the renderer is compiled once per varying count,
+// the loops that inline the shaders once per shader type.
 #pragma once
 
 #include <algorithm>
@@ -25,6 +29,8 @@
 #include "facet/clip/homogeneous_clip.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/thread_pool.hpp"
+#include "facet/pipeline/cache_lines.hpp"
+#include "facet/pipeline/fragment_stage.hpp"
 #include "facet/pipeline/framebuffer.hpp"
 #include "facet/pipeline/line_raster.hpp"
 #include "facet/pipeline/primitive_assembly.hpp"
@@ -34,6 +40,7 @@
 #include "facet/pipeline/triangle_raster.hpp"
 #include "facet/pipeline/triangle_setup.hpp"
 #include "facet/pipeline/vertex_input.hpp"
+#include "facet/pipeline/vertex_stage.hpp"
 
 namespace facet::pipeline {
 
@@ -75,14 +82,6 @@ template <int N>
 struct ShadedVertexSize<ShadedVertex<N>> {
   static constexpr int value = N;
 };
-
-template <typename VS, typename Vertex>
-auto shade(VS& vs, const Vertex& v, int instance) {
-  if constexpr (std::is_invocable_v<VS&, const Vertex&, int>)
-    return vs(v, instance);
-  else
-    return vs(v);
-}
 
 template <typename VS, typename Vertex>
 using ShadedOf =
@@ -139,32 +138,6 @@ inline constexpr std::size_t kMaxBinned = kMaxBinnedBytes / sizeof(Setup);
 
 namespace detail {
 
-// Calls f(address) once in each cache line of the `size` bytes from p (size > 0).
-template <typename F>
-void for_each_line(const void* p, std::size_t size, F f) noexcept {
-  const char* bytes = static_cast<const char*>(p);
-  for (std::size_t o = 0; o < size; o += 64) f(bytes + o);
-  f(bytes + size - 1);  // the last line, where p is not on a line boundary
-}
-// Asks for the cache lines of the `size` bytes from p (size > 0) ahead of their use.
-inline void prefetch_bytes(const void* p, std::size_t size) noexcept {
-  for_each_line(p, size, [](const char* b) { __builtin_prefetch(b); });
-}
-template <typename T>
-void prefetch(const T* p) noexcept {
-  prefetch_bytes(p, sizeof(T));
-}
-// Reads a byte of each cache line of the `size` bytes from p (size > 0): unlike prefetches,
-// which the core may drop when too many are in flight, loads are never dropped, and independent
-// ones overlap.
-inline void touch_bytes(const void* p, std::size_t size) noexcept {
-  for_each_line(p, size, [](const char* b) {
-    char c;
-    std::memcpy(&c, b, 1);
-    asm volatile("" : : "r"(c));
-  });
-}
-
 // Reads the cache lines of a single-sampled framebuffer's depths and RGBA8 colours inside
 // `rect`, ahead of drawing there: the tile's lines arrive together, their loads overlapping,
 // instead of each first touch stalling the rasterizer in turn. (Prefetch instructions for the
@@ -216,9 +189,10 @@ class Renderer {
   template <typename Vertex, typename VS, typename FS>
   void draw(Framebuffer& fb, const DrawCall<Vertex>& call, VS&& vertex_shader, FS&& fragment_shader,
             const detail::LayoutOf<VS, Vertex>& layout = {}) {
-    draw_from(fb, detail::ArraySource<Vertex>{call.vertices}, call.vertices.size(), call.indices,
-              call.primitive, call.restart_index, call.instances, vertex_shader, fragment_shader,
-              layout);
+    const detail::ArraySource<Vertex> source{call.vertices};
+    draw_with<std::decay_t<VS>, std::decay_t<FS>>(
+        fb, source, call.vertices.size(), call.indices, call.primitive, call.restart_index,
+        call.instances, vertex_shader, fragment_shader, layout);
   }
   // The same from buffers, with K attribute locations. Also throws kInvalidArgument for
   // attributes that are malformed or read past their buffers, before drawing anything.
@@ -231,17 +205,36 @@ class Renderer {
       widen_indices(call.indices, call.index_type, widened_);
       indices = widened_;
     }
-    draw_from(fb, detail::BufferSource<K>{call.attributes, call.buffers}, call.vertex_count,
-              indices, call.primitive, call.restart_index, call.instances, vertex_shader,
-              fragment_shader, layout);
+    const detail::BufferSource<K> source{call.attributes, call.buffers};
+    draw_with<std::decay_t<VS>, std::decay_t<FS>>(
+        fb, source, call.vertex_count, indices, call.primitive, call.restart_index, call.instances,
+        vertex_shader, fragment_shader, layout);
   }
 
+  // A draw with its shaders bound to stages (vertex_stage.hpp, fragment_stage.hpp): what every
+  // draw comes to, compiled once per varying count N, and the way to draw with shaders chosen
+  // at run time. `vertices` shades vertices [0, vertex_count); `indices` (empty: the vertices
+  // in order) assemble the primitives. Throws as draw does.
+  template <int N>
+  void draw_stages(Framebuffer& fb, const VertexStage<N>& vertices, std::size_t vertex_count,
+                   std::span<const std::uint32_t> indices, Primitive primitive,
+                   std::optional<std::uint32_t> restart_index, int instances,
+                   const FragmentStage<N>& fragments, const VaryingLayout<N>& layout);
+
  private:
-  template <typename Source, typename VS, typename FS>
-  void draw_from(Framebuffer& fb, const Source& source, std::size_t vertex_count,
+  // Binds copies of the shaders, made once per draw, to their stages.
+  template <typename VS, typename FS, typename Source>
+  void draw_with(Framebuffer& fb, const Source& source, std::size_t vertex_count,
                  std::span<const std::uint32_t> indices, Primitive primitive,
-                 std::optional<std::uint32_t> restart_index, int instances, VS& vertex_shader,
-                 FS& fragment_shader, const detail::LayoutOf<VS, typename Source::Value>& layout);
+                 std::optional<std::uint32_t> restart_index, int instances, const VS& vertex_shader,
+                 const FS& fragment_shader,
+                 const detail::LayoutOf<VS, typename Source::Value>& layout) {
+    constexpr int N = detail::ShadedVertexSize<detail::ShadedOf<VS, typename Source::Value>>::value;
+    const VS vs(vertex_shader);
+    const FS fs(fragment_shader);
+    draw_stages<N>(fb, VertexStage<N>::of(source, vs), vertex_count, indices, primitive,
+                   restart_index, instances, FragmentStage<N>::of(fs), layout);
+  }
   PixelRect target_rect(const Framebuffer& fb) const noexcept;
 
   ThreadPool pool_;
@@ -253,16 +246,16 @@ class Renderer {
   std::vector<AssembledLine> lines_;
   std::vector<std::uint32_t> sequential_;
   std::vector<std::uint32_t> widened_;
+  std::vector<std::uint32_t> order_;  // the reference path's: every setup, in submission order
 };
 
-template <typename Source, typename VS, typename FS>
-void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vertex_count,
-                         std::span<const std::uint32_t> indices, Primitive primitive,
-                         std::optional<std::uint32_t> restart_index, int instances,
-                         VS& vertex_shader, FS& fragment_shader,
-                         const detail::LayoutOf<VS, typename Source::Value>& layout) {
-  using Shaded = detail::ShadedOf<VS, typename Source::Value>;
-  constexpr int N = detail::ShadedVertexSize<Shaded>::value;
+template <int N>
+void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
+                           std::size_t vertex_count, std::span<const std::uint32_t> indices,
+                           Primitive primitive, std::optional<std::uint32_t> restart_index,
+                           int instances, const FragmentStage<N>& fragments,
+                           const VaryingLayout<N>& layout) {
+  using Shaded = ShadedVertex<N>;
   if (instances < 0) throw_invalid_argument("instances", instances, "must be ≥ 0");
   // Filled triangles are set up and binned on the workers, in parallel where there are several.
   // (With one, too: there it sets up on the core that shaded the vertices and draws the tiles,
@@ -370,23 +363,11 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   lines.clear();
   points.clear();
   bins_.reset(fb.width(), fb.height());
-  // Draws a tile's primitives, with the tile's depth bounds (depth_bounds.hpp) kept from one to
-  // the next. The setups of a tile are scattered through the array: fetch a few ahead. (Each
-  // tile's task fetches the tile's pixels, once, before its first primitive.)
-  auto draw_binned = [](const auto& setups, std::span<const std::uint32_t> binned,
-                        const PixelRect& rect, auto& shader, auto& raster) {
-    constexpr std::size_t kAhead = 4;
-    DepthBounds bounds(rect);
-    for (std::size_t j = 0; j < binned.size(); ++j) {
-      if (j + kAhead < binned.size()) detail::prefetch(&setups[binned[j + kAhead]]);
-      raster(setups[binned[j]], rect, shader, &bounds);
-    }
-  };
-  // Draws `tiles` (of `grid`) on the workers: draw(tile, rect, shader) for each, with the
-  // tile's part of the target, after reading its pixels' cache lines. Each worker has its own
-  // copy of the shader, so shaders may keep per-fragment state. Affine: the same worker draws a
-  // tile from one frame to the next, as far as the load allows, and with it the rows the clear
-  // gave that worker (renderer.cpp), so the tile's pixels are still in that core's caches.
+  // Draws `tiles` (of `grid`) on the workers: draw(tile, rect) for each, with the tile's part
+  // of the target, after reading its pixels' cache lines. (The fragment stage gives each call
+  // its own copy of the shader, so shaders may keep per-fragment state.) Affine: the same worker
+  // draws a tile from one frame to the next, as far as the load allows, and with it the rows the
+  // clear gave that worker (renderer.cpp), so the tile's pixels are still in that core's caches.
   // (Handing tiles out in turn made the 2-thread frames of 100,000 triangles a quarter slower at
   // 10 and at 50 pixels: on this machine each core has caches of its own, and a tile's pixels
   // were mostly in the other one's.)
@@ -395,42 +376,34 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
         tiles.size(),
         [&](std::size_t task, int) {
           const std::uint32_t tile = tiles[task];
-          auto shader = fragment_shader;
           const PixelRect rect = grid.tile_rect(tile).intersect(target);
           detail::prefetch_pixels(fb.planes(), rect);
-          draw(tile, rect, shader);
+          draw(tile, rect);
         },
         Schedule::kAffine);
   };
   // Draws the binned primitives: over the whole target on this thread for the reference path,
-  // else tile by tile on the workers.
-  auto flush_setups = [&](auto& setups, auto raster) {
+  // else tile by tile on the workers. (Lines and points are flushed apart from triangles.)
+  auto flush_setups = [&](auto& setups) {
     if (setups.empty()) return;
     if (reference_) {
-      for (const auto& p : setups) raster(p, target, fragment_shader, nullptr);
+      order_.resize(setups.size());
+      std::iota(order_.begin(), order_.end(), 0u);
+      fragments.draw(setups, order_, target, s, fb, true);
     } else {
       for (std::size_t i = 0; i < setups.size(); ++i)
         bins_.add(static_cast<std::uint32_t>(i), setups[i].bounds);
-      draw_tiles(bins_.occupied(), bins_,
-                 [&](std::uint32_t tile, const PixelRect& rect, auto& shader) {
-                   draw_binned(setups, bins_.triangles(tile), rect, shader, raster);
-                 });
+      draw_tiles(bins_.occupied(), bins_, [&](std::uint32_t tile, const PixelRect& rect) {
+        fragments.draw(setups, bins_.triangles(tile), rect, s, fb, false);
+      });
       bins_.clear();
     }
     setups.clear();
   };
-  auto raster_triangle = [&](const TriangleSetup<N>& t, const PixelRect& r, auto& shader,
-                             DepthBounds* bounds) {
-    rasterize_triangle(t, r, s, fb, shader, reference_, bounds);
-  };
-  // Lines and points do not use the depth bounds (and are flushed apart from triangles).
   auto flush = [&] {
-    flush_setups(triangles, raster_triangle);
-    flush_setups(lines, [&](const LineSetup<N>& l, const PixelRect& r, auto& shader, DepthBounds*) {
-      rasterize_line(l, r, s, fb, shader);
-    });
-    flush_setups(points, [&](const PointSetup<N>& p, const PixelRect& r, auto& shader,
-                             DepthBounds*) { rasterize_point(p, r, s, fb, shader); });
+    flush_setups(triangles);
+    flush_setups(lines);
+    flush_setups(points);
   };
   auto push = [&](auto& setups, const auto& setup) {
     setups.push_back(setup);
@@ -550,20 +523,11 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
   std::vector<detail::SetupPart<N>>& parts = part_storage;
   if (setup_on_workers) parts.resize(static_cast<std::size_t>(pool_.thread_count()));
 
-  // Shades vertices [lo, hi) of the instance into out[0, hi − lo). (flatten: everything the
-  // shader calls is inlined into the loop, glm's matrix product included, which GCC otherwise
-  // leaves a call.)
-  auto shade_vertices = [&](std::size_t lo, std::size_t hi, int instance, Shaded* out)
-      __attribute__((flatten)) {
-    auto vs = vertex_shader;
-    for (std::size_t i = lo; i < hi; ++i)
-      out[i - lo] = detail::shade(vs, source(i, instance), instance);
-  };
   for (int instance = 0; instance < instances; ++instance) {
     if (!listed) {
       pool_.parallel_for(
           0, shaded.size(), 1024,
-          [&](std::size_t lo, std::size_t hi) { shade_vertices(lo, hi, instance, &shaded[lo]); },
+          [&](std::size_t lo, std::size_t hi) { vertices.shade(lo, hi, instance, &shaded[lo]); },
           Schedule::kAffine);
     }
     if (is_point_primitive(primitive)) {
@@ -623,7 +587,7 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
                 const AssembledTriangle& tri = triangles_[0];
                 for (std::size_t i0 = lo; i0 < hi; i0 += kListedBatch) {
                   const std::size_t i1 = std::min(hi, i0 + kListedBatch);
-                  shade_vertices(3 * i0, 3 * i1, instance, batch.data());
+                  vertices.shade(3 * i0, 3 * i1, instance, batch.data());
                   for (std::size_t i = 0; i < i1 - i0; ++i) {
                     const Shaded* first = &batch[3 * i];
                     const Shaded* v[3] = {first + tri.v[0], first + tri.v[1], first + tri.v[2]};
@@ -650,12 +614,10 @@ void Renderer::draw_from(Framebuffer& fb, const Source& source, std::size_t vert
             }
           }
         }
-        draw_tiles(tiles_, parts[0].bins,
-                   [&](std::uint32_t tile, const PixelRect& rect, auto& shader) {
-                     for (std::size_t part = 0; part < part_count; ++part)
-                       draw_binned(parts[part].setups, parts[part].bins.triangles(tile), rect,
-                                   shader, raster_triangle);
-                   });
+        draw_tiles(tiles_, parts[0].bins, [&](std::uint32_t tile, const PixelRect& rect) {
+          for (const detail::SetupPart<N>& p : parts)
+            fragments.draw(p.setups, p.bins.triangles(tile), rect, s, fb, false);
+        });
       }
       for (detail::SetupPart<N>& p : parts) p.bins.clear();
       continue;

@@ -7,6 +7,7 @@
 // same result per fragment as operator()'s.
 #pragma once
 
+#include "facet/pipeline/fragment_stage.hpp"
 #include "facet/pipeline/shader.hpp"
 #include "facet/pipeline/texture_environment.hpp"
 
@@ -41,3 +42,6 @@ class TexturedColorShader {
 };
 
 }  // namespace facet::pipeline
+
+// Compiled in src/pipeline/fragment_stages*.cpp.
+FACET_EXTERN_FRAGMENT_STAGE(5, facet::pipeline::TexturedColorShader);

@@ -126,21 +126,21 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
   if (r.empty()) return;
   const FramebufferPlanes& planes = fb.planes();
   const bool lanes = planes.samples == 1 && !scalar && !state.stencil.enabled;
-  with_targets(planes, [&](auto single) {
-    constexpr bool kSingle = decltype(single)::value;
-    if (planes.samples > 1)
-      return rasterize_triangle_samples<N, FragmentShader, kSingle>(t, r, state, planes, shader);
-    if (!lanes)
-      return rasterize_triangle_scalar<N, FragmentShader, kSingle>(t, r, state, planes, shader);
+  if (lanes) {
     if (simd::avx512())
-      return rasterize_triangle_lanes8_avx512<N, FragmentShader, kSingle>(t, r, rect, state, planes,
-                                                                          shader, bounds);
-    if (simd::avx2())
-      return rasterize_triangle_lanes8<N, FragmentShader, kSingle>(t, r, rect, state, planes,
-                                                                   shader, bounds);
-    return rasterize_triangle_lanes4<N, FragmentShader, kSingle>(t, r, rect, state, planes, shader,
-                                                                 bounds);
-  });
+      LanesAvx512<N, FragmentShader>::draw(t, r, rect, state, planes, shader, bounds);
+    else if (simd::avx2())
+      LanesAvx2<N, FragmentShader>::draw(t, r, rect, state, planes, shader, bounds);
+    else
+      LanesSse<N, FragmentShader>::draw(t, r, rect, state, planes, shader, bounds);
+  } else {
+    with_targets(planes, [&](auto single) {
+      constexpr bool kSingle = decltype(single)::value;
+      if (planes.samples > 1)
+        return rasterize_triangle_samples<N, FragmentShader, kSingle>(t, r, state, planes, shader);
+      return rasterize_triangle_scalar<N, FragmentShader, kSingle>(t, r, state, planes, shader);
+    });
+  }
   if (bounds == nullptr) return;
   if (lanes)
     bounds->end_primitive();

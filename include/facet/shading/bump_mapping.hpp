@@ -81,3 +81,6 @@ void draw_bump_mapped(pipeline::Renderer& renderer, pipeline::Framebuffer& fb,
                       std::span<const pipeline::TextureUnit> units = {});
 
 }  // namespace facet::shading
+
+// Compiled in src/shading/fragment_stages*.cpp.
+FACET_EXTERN_FRAGMENT_STAGE(14, facet::shading::BumpFragmentShader);

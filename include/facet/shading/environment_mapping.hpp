@@ -84,3 +84,6 @@ void draw_environment_mapped(pipeline::Renderer& renderer, pipeline::Framebuffer
                              const Environment& environment);
 
 }  // namespace facet::shading
+
+// Compiled in src/shading/fragment_stages*.cpp.
+FACET_EXTERN_FRAGMENT_STAGE(6, facet::shading::EnvironmentPhongFragmentShader);

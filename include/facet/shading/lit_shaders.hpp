@@ -207,3 +207,9 @@ void draw_lit(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const geo
               const LitProgram& program, ShadingMode mode);
 
 }  // namespace facet::shading
+
+// Compiled in src/shading/fragment_stages*.cpp.
+FACET_EXTERN_FRAGMENT_STAGE(9, facet::shading::GouraudFragmentShader);
+FACET_EXTERN_FRAGMENT_STAGE(facet::shading::kFilteredGouraudVaryings,
+                            facet::shading::FilteredGouraudFragmentShader);
+FACET_EXTERN_FRAGMENT_STAGE(6, facet::shading::PhongFragmentShader);

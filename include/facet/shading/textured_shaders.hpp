@@ -156,3 +156,10 @@ void draw_textured_unlit(pipeline::Renderer& renderer, pipeline::Framebuffer& fb
                          const std::optional<Fog>& fog);
 
 }  // namespace facet::shading
+
+// Compiled in src/shading/fragment_stages*.cpp.
+FACET_EXTERN_FRAGMENT_STAGE(7, facet::shading::TexturedUnlitFragmentShader);
+FACET_EXTERN_FRAGMENT_STAGE(11, facet::shading::TexturedGouraudFragmentShader);
+FACET_EXTERN_FRAGMENT_STAGE(facet::shading::kTexturedFilteredGouraudVaryings,
+                            facet::shading::TexturedFilteredGouraudFragmentShader);
+FACET_EXTERN_FRAGMENT_STAGE(8, facet::shading::TexturedPhongFragmentShader);
