@@ -5,14 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "facet/core/cross.hpp"
 #include "facet/core/error.hpp"
 
 namespace facet::clip {
 namespace {
 
-double cross(glm::dvec2 a, glm::dvec2 b) noexcept {
-  return a.x * b.y - a.y * b.x;
-}
 double dot(glm::dvec2 a, glm::dvec2 b) noexcept {
   return a.x * b.x + a.y * b.y;
 }

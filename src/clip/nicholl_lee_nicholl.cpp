@@ -4,12 +4,10 @@
 #include <algorithm>
 #include <utility>
 
+#include "facet/core/cross.hpp"
+
 namespace facet::clip {
 namespace {
-
-double cross(glm::dvec2 a, glm::dvec2 b) noexcept {
-  return a.x * b.y - a.y * b.x;
-}
 
 // A symmetry of the plane that maps the window onto another axis-aligned window: optional
 // transposition (x ↔ y), then optional negation of x and of y. It is exact in floating point.

@@ -3,14 +3,11 @@
 
 #include <cmath>
 
+#include "facet/core/cross.hpp"
 #include "facet/core/error.hpp"
 
 namespace facet::clip {
 namespace {
-
-double cross(glm::dvec2 a, glm::dvec2 b) noexcept {
-  return a.x * b.y - a.y * b.x;
-}
 
 // Removes repeated vertices and "spikes" (a vertex where the outline turns back on itself by
 // 180°), which clipping a concave polygon leaves along the clip edges.

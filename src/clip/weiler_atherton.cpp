@@ -6,14 +6,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "facet/core/cross.hpp"
 #include "facet/core/error.hpp"
 
 namespace facet::clip {
 namespace {
-
-double cross(glm::dvec2 a, glm::dvec2 b) noexcept {
-  return a.x * b.y - a.y * b.x;
-}
 
 // One vertex of a contour's circular list: an original vertex or a crossing, which then knows
 // its twin in the other polygon's lists.

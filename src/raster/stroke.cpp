@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "facet/core/cross.hpp"
 #include "facet/core/error.hpp"
 
 namespace facet::raster {
@@ -16,10 +17,6 @@ namespace {
 glm::dvec2 left_of(glm::dvec2 d) {
   return {-d.y, d.x};
 }
-double cross(glm::dvec2 a, glm::dvec2 b) {
-  return a.x * b.y - a.y * b.x;
-}
-
 class Stroker {
  public:
   explicit Stroker(const StrokeStyle& style) : style_(style), half_(0.5 * style.width) {}

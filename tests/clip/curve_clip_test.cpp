@@ -11,28 +11,26 @@
 namespace facet::clip {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 TEST(CurveClip, CircleInsideOutsideAndHalved) {
   const ClipWindow w = ClipWindow::make(-10, -10, 10, 10);
   auto all = clip_circle({0, 0}, 5, w);
   ASSERT_EQ(all.size(), 1u);
-  EXPECT_DOUBLE_EQ(all[0].t1 - all[0].t0, 2 * kPi);
+  EXPECT_DOUBLE_EQ(all[0].t1 - all[0].t0, 2 * std::numbers::pi);
   EXPECT_TRUE(clip_circle({50, 0}, 5, w).empty());
   EXPECT_TRUE(clip_circle({0, 0}, 50, w).empty());  // the window is inside the circle
   // A circle centred on the right edge: its left half, from 90° to 270°.
   auto half = clip_circle({10, 0}, 5, w);
   ASSERT_EQ(half.size(), 1u);
-  EXPECT_NEAR(half[0].t0, kPi / 2, 1e-12);
-  EXPECT_NEAR(half[0].t1, 3 * kPi / 2, 1e-12);
+  EXPECT_NEAR(half[0].t0, std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(half[0].t1, 3 * std::numbers::pi / 2, 1e-12);
 }
 
 TEST(CurveClip, ArcAcrossZeroIsOneInterval) {
   // Centred on the left edge: the right half, from 270° through 0° to 90°.
   auto half = clip_circle({-10, 0}, 5, ClipWindow::make(-10, -10, 10, 10));
   ASSERT_EQ(half.size(), 1u);
-  EXPECT_NEAR(half[0].t0, 3 * kPi / 2, 1e-12);
-  EXPECT_NEAR(half[0].t1, 5 * kPi / 2, 1e-12);
+  EXPECT_NEAR(half[0].t0, 3 * std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(half[0].t1, 5 * std::numbers::pi / 2, 1e-12);
 }
 
 TEST(CurveClip, EllipseCornersGiveSeveralArcsMatchingSampling) {
@@ -44,11 +42,12 @@ TEST(CurveClip, EllipseCornersGiveSeveralArcsMatchingSampling) {
     const double rx = r(rng), ry = r(rng);
     const auto arcs = clip_ellipse(c, rx, ry, w);
     for (int k = 0; k < 720; ++k) {
-      const double t = (k + 0.37) * kPi / 360;
+      const double t = (k + 0.37) * std::numbers::pi / 360;
       const glm::dvec2 p = c + glm::dvec2(rx * std::cos(t), ry * std::sin(t));
       bool in_arc = false;
       for (const ArcInterval& a : arcs) {
-        for (double tt : {t, t + 2 * kPi}) in_arc = in_arc || (tt >= a.t0 && tt <= a.t1);
+        for (double tt : {t, t + 2 * std::numbers::pi})
+          in_arc = in_arc || (tt >= a.t0 && tt <= a.t1);
       }
       const double margin = std::min({p.x - w.xmin, w.xmax - p.x, p.y - w.ymin, w.ymax - p.y});
       if (std::abs(margin) < 1e-9) continue;

@@ -11,23 +11,11 @@
 #include <gtest/gtest.h>
 #include <polyclipping/clipper.hpp>
 
+#include "clip/clipper_paths.hpp"
 #include "facet/core/error.hpp"
 
 namespace facet::clip {
 namespace {
-
-// Clipper works on integers; coordinates are scaled by 2^20, so its vertices are within 2^-21 of
-// ours and areas agree to about 1e-5 of a unit square for polygons of size 10.
-constexpr double kScale = 1 << 20;
-
-ClipperLib::Path to_path(std::span<const glm::dvec2> p) {
-  ClipperLib::Path path;
-  for (glm::dvec2 v : p) {
-    path.push_back({static_cast<ClipperLib::cInt>(std::llround(v.x * kScale)),
-                    static_cast<ClipperLib::cInt>(std::llround(v.y * kScale))});
-  }
-  return path;
-}
 
 bool inside_even_odd(std::span<const glm::dvec2> poly, glm::dvec2 p) {
   bool in = false;
@@ -117,13 +105,14 @@ TEST(SutherlandHodgman, AgreesWithClipperOnRandomPolygons) {
     const Polygon ours = sutherland_hodgman(subject, ConvexWindow(clip_poly));
 
     ClipperLib::Clipper clipper;
-    clipper.AddPath(to_path(subject), ClipperLib::ptSubject, true);
-    clipper.AddPath(to_path(clip_poly), ClipperLib::ptClip, true);
+    clipper.AddPath(oracle::to_path(subject), ClipperLib::ptSubject, true);
+    clipper.AddPath(oracle::to_path(clip_poly), ClipperLib::ptClip, true);
     ClipperLib::Paths theirs;
     clipper.Execute(ClipperLib::ctIntersection, theirs, ClipperLib::pftNonZero,
                     ClipperLib::pftNonZero);
     double their_area = 0;
-    for (const auto& path : theirs) their_area += ClipperLib::Area(path) / (kScale * kScale);
+    for (const auto& path : theirs)
+      their_area += ClipperLib::Area(path) / (oracle::kScale * oracle::kScale);
     ASSERT_NEAR(signed_area(ours) / 2, their_area, 1e-4) << "case " << n;
 
     for (int k = 0; k < 100; ++k) {
@@ -131,10 +120,11 @@ TEST(SutherlandHodgman, AgreesWithClipperOnRandomPolygons) {
       if (!ours.empty() && distance_to_outline(ours, p) < 1e-4) continue;
       bool in_theirs = false;
       for (const auto& path : theirs) {
-        in_theirs = in_theirs ^ (ClipperLib::PointInPolygon(
-                                     {static_cast<ClipperLib::cInt>(std::llround(p.x * kScale)),
-                                      static_cast<ClipperLib::cInt>(std::llround(p.y * kScale))},
-                                     path) != 0);
+        in_theirs =
+            in_theirs ^ (ClipperLib::PointInPolygon(
+                             {static_cast<ClipperLib::cInt>(std::llround(p.x * oracle::kScale)),
+                              static_cast<ClipperLib::cInt>(std::llround(p.y * oracle::kScale))},
+                             path) != 0);
       }
       const bool in_ours = !ours.empty() && inside_even_odd(ours, p);
       ASSERT_EQ(in_ours, in_theirs) << "case " << n << " point (" << p.x << ", " << p.y << ")";

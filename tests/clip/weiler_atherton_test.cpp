@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <polyclipping/clipper.hpp>
 
+#include "clip/clipper_paths.hpp"
 #include "facet/core/error.hpp"
 
 namespace facet::clip {
@@ -92,19 +93,9 @@ TEST(WeilerAtherton, TraceListsCrossingsAndContours) {
   EXPECT_EQ(trace.steps()[0].values[0].value, 2);
 }
 
-// Random star-shaped polygons (concave, simple) against each other, compared with Clipper.
-constexpr double kScale = 1 << 20;
-
-ClipperLib::Path to_path(const Polygon& p) {
-  ClipperLib::Path path;
-  for (glm::dvec2 v : p) {
-    path.push_back({static_cast<ClipperLib::cInt>(std::llround(v.x * kScale)),
-                    static_cast<ClipperLib::cInt>(std::llround(v.y * kScale))});
-  }
-  return path;
-}
-
-Polygon random_star(std::mt19937& rng, glm::dvec2 centre, double radius, int n) {
+// Random star-shaped polygons (concave, simple) against each other, compared with Clipper: the
+// vertices at jittered angles.
+Polygon random_jittered_star(std::mt19937& rng, glm::dvec2 centre, double radius, int n) {
   std::uniform_real_distribution<double> r(0.25 * radius, radius), jitter(-0.3, 0.3);
   Polygon p;
   for (int i = 0; i < n; ++i) {
@@ -119,24 +110,26 @@ TEST(WeilerAtherton, AgreesWithClipperOnRandomConcavePolygons) {
   std::uniform_real_distribution<double> u(-3, 3);
   int pieces = 0;
   for (int n = 0; n < 300; ++n) {
-    const Polygon s = random_star(rng, {u(rng), u(rng)}, 5, 5 + n % 17);
-    const Polygon c = random_star(rng, {u(rng), u(rng)}, 5, 4 + n % 13);
+    const Polygon s = random_jittered_star(rng, {u(rng), u(rng)}, 5, 5 + n % 17);
+    const Polygon c = random_jittered_star(rng, {u(rng), u(rng)}, 5, 4 + n % 13);
     const Contours ours = weiler_atherton({s}, {c});
     pieces += static_cast<int>(ours.size());
 
     ClipperLib::Clipper clipper;
-    clipper.AddPath(to_path(s), ClipperLib::ptSubject, true);
-    clipper.AddPath(to_path(c), ClipperLib::ptClip, true);
+    clipper.AddPath(oracle::to_path(s), ClipperLib::ptSubject, true);
+    clipper.AddPath(oracle::to_path(c), ClipperLib::ptClip, true);
     ClipperLib::Paths theirs;
     clipper.Execute(ClipperLib::ctIntersection, theirs, ClipperLib::pftNonZero,
                     ClipperLib::pftNonZero);
     double their_area = 0;
-    for (const auto& path : theirs) their_area += ClipperLib::Area(path) / (kScale * kScale);
+    for (const auto& path : theirs)
+      their_area += ClipperLib::Area(path) / (oracle::kScale * oracle::kScale);
     ASSERT_NEAR(contours_area(ours), their_area, 1e-4) << "case " << n;
     for (int k = 0; k < 100; ++k) {
       const glm::dvec2 p{u(rng) * 3, u(rng) * 3};
-      const ClipperLib::IntPoint ip{static_cast<ClipperLib::cInt>(std::llround(p.x * kScale)),
-                                    static_cast<ClipperLib::cInt>(std::llround(p.y * kScale))};
+      const ClipperLib::IntPoint ip{
+          static_cast<ClipperLib::cInt>(std::llround(p.x * oracle::kScale)),
+          static_cast<ClipperLib::cInt>(std::llround(p.y * oracle::kScale))};
       int on_edge = 0;
       bool in_theirs = false;
       for (const auto& path : theirs) {

@@ -3,15 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "facet/core/transfer.hpp"
+#include "support/matrix_near.hpp"
 
 namespace facet {
 namespace {
 
-void expect_near3(const glm::dvec3& got, const glm::dvec3& want, double eps) {
-  EXPECT_NEAR(got.x, want.x, eps);
-  EXPECT_NEAR(got.y, want.y, eps);
-  EXPECT_NEAR(got.z, want.z, eps);
-}
+using testing::expect_near3;
 
 TEST(Cie, D65WhitePoint) {
   expect_near3(d65_white_xyz(), {0.9505, 1.0, 1.089}, 1e-3);

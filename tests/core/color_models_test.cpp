@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/matrix_near.hpp"
+
 namespace facet {
 namespace {
 
@@ -9,11 +11,7 @@ namespace {
 // 1e-12 of full scale.
 constexpr double kEps = 1e-12;
 
-void expect_near3(const glm::dvec3& got, const glm::dvec3& want, double eps) {
-  EXPECT_NEAR(got.x, want.x, eps) << "component 0";
-  EXPECT_NEAR(got.y, want.y, eps) << "component 1";
-  EXPECT_NEAR(got.z, want.z, eps) << "component 2";
-}
+using testing::expect_near3;
 
 TEST(ColorModels, HsvKnownValues) {
   expect_near3(rgb_to_hsv({1, 0, 0}), {0, 1, 1}, kEps);

@@ -25,22 +25,18 @@ BezierPatch random_patch(unsigned seed) {
   return p;
 }
 
-double distance(glm::dvec3 a, glm::dvec3 b) {
-  return glm::length(a - b);
-}
-
 TEST(BezierPatch, CornersAndCornerDerivatives) {
   const BezierPatch p = random_patch(1);
-  EXPECT_LT(distance(patch_point(p, 0, 0), p.at(0, 0)), 1e-14);
-  EXPECT_LT(distance(patch_point(p, 0, 1), p.at(0, 3)), 1e-14);
-  EXPECT_LT(distance(patch_point(p, 1, 0), p.at(3, 0)), 1e-14);
-  EXPECT_LT(distance(patch_point(p, 1, 1), p.at(3, 3)), 1e-14);
-  EXPECT_LT(distance(patch_du(p, 0, 0), 3.0 * (p.at(1, 0) - p.at(0, 0))), 1e-13);
-  EXPECT_LT(distance(patch_dv(p, 0, 0), 3.0 * (p.at(0, 1) - p.at(0, 0))), 1e-13);
+  EXPECT_LT(glm::distance(patch_point(p, 0, 0), p.at(0, 0)), 1e-14);
+  EXPECT_LT(glm::distance(patch_point(p, 0, 1), p.at(0, 3)), 1e-14);
+  EXPECT_LT(glm::distance(patch_point(p, 1, 0), p.at(3, 0)), 1e-14);
+  EXPECT_LT(glm::distance(patch_point(p, 1, 1), p.at(3, 3)), 1e-14);
+  EXPECT_LT(glm::distance(patch_du(p, 0, 0), 3.0 * (p.at(1, 0) - p.at(0, 0))), 1e-13);
+  EXPECT_LT(glm::distance(patch_dv(p, 0, 0), 3.0 * (p.at(0, 1) - p.at(0, 0))), 1e-13);
   // The twist at a corner: 9(P11 − P10 − P01 + P00).
-  EXPECT_LT(
-      distance(patch_twist(p, 0, 0), 9.0 * (p.at(1, 1) - p.at(1, 0) - p.at(0, 1) + p.at(0, 0))),
-      1e-12);
+  EXPECT_LT(glm::distance(patch_twist(p, 0, 0),
+                          9.0 * (p.at(1, 1) - p.at(1, 0) - p.at(0, 1) + p.at(0, 0))),
+            1e-12);
 }
 
 TEST(BezierPatch, EqualsTheMatrixForm) {
@@ -53,14 +49,14 @@ TEST(BezierPatch, EqualsTheMatrixForm) {
       for (int i = 0; i < 4; ++i) {
         for (int j = 0; j < 4; ++j) sum += bu[i] * bv[j] * p.at(i, j);
       }
-      EXPECT_LT(distance(patch_point(p, u, v), sum), 1e-13);
+      EXPECT_LT(glm::distance(patch_point(p, u, v), sum), 1e-13);
       // Derivatives against central differences; the normal is their cross product.
       const double h = 1e-6;
       const glm::dvec3 du = (patch_point(p, u + h, v) - patch_point(p, u - h, v)) / (2 * h);
       const glm::dvec3 dv = (patch_point(p, u, v + h) - patch_point(p, u, v - h)) / (2 * h);
-      EXPECT_LT(distance(patch_du(p, u, v), du), 1e-6);
-      EXPECT_LT(distance(patch_dv(p, u, v), dv), 1e-6);
-      EXPECT_LT(distance(patch_normal(p, u, v), glm::normalize(glm::cross(du, dv))), 1e-6);
+      EXPECT_LT(glm::distance(patch_du(p, u, v), du), 1e-6);
+      EXPECT_LT(glm::distance(patch_dv(p, u, v), dv), 1e-6);
+      EXPECT_LT(glm::distance(patch_normal(p, u, v), glm::normalize(glm::cross(du, dv))), 1e-6);
     }
   }
 }
@@ -71,10 +67,10 @@ TEST(BezierPatch, SubdivisionKeepsTheSurface) {
   const auto [below, above] = split_patch_v(p, 0.7);
   for (double s = 0; s <= 1; s += 0.2) {
     for (double t = 0; t <= 1; t += 0.2) {
-      EXPECT_LT(distance(patch_point(left, s, t), patch_point(p, 0.4 * s, t)), 1e-13);
-      EXPECT_LT(distance(patch_point(right, s, t), patch_point(p, 0.4 + 0.6 * s, t)), 1e-13);
-      EXPECT_LT(distance(patch_point(below, s, t), patch_point(p, s, 0.7 * t)), 1e-13);
-      EXPECT_LT(distance(patch_point(above, s, t), patch_point(p, s, 0.7 + 0.3 * t)), 1e-13);
+      EXPECT_LT(glm::distance(patch_point(left, s, t), patch_point(p, 0.4 * s, t)), 1e-13);
+      EXPECT_LT(glm::distance(patch_point(right, s, t), patch_point(p, 0.4 + 0.6 * s, t)), 1e-13);
+      EXPECT_LT(glm::distance(patch_point(below, s, t), patch_point(p, s, 0.7 * t)), 1e-13);
+      EXPECT_LT(glm::distance(patch_point(above, s, t), patch_point(p, s, 0.7 + 0.3 * t)), 1e-13);
     }
   }
 }

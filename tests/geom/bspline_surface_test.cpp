@@ -12,20 +12,13 @@
 
 #include "facet/core/error.hpp"
 #include "facet/geom/bezier_patch.hpp"
+#include "support/random_points.hpp"
 
 namespace facet::geom {
 namespace {
 
-std::vector<glm::dvec3> random_points(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> c(-2, 2);
-  std::vector<glm::dvec3> p;
-  for (int i = 0; i < n; ++i) p.push_back({c(rng), c(rng), c(rng)});
-  return p;
-}
-
 TEST(BSplineSurface, ClampedBicubicIsTheBezierPatch) {
-  const std::vector<glm::dvec3> p = random_points(16, 1);
+  const std::vector<glm::dvec3> p = testing::random_points(16, 1, 2);
   BezierPatch patch{3, 3, p};
   BSplineSurface s{3, 3, clamped_knots(4, 3), clamped_knots(4, 3), 4, 4, p, {}};
   for (double u = 0; u <= 1; u += 0.125) {
@@ -49,7 +42,7 @@ TEST(BSplineSurface, DerivativesMatchFiniteDifferences) {
     for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(d[k], (b[k] - a[k]) / (2 * h), 1e-6) << u;
   }
   // A rational surface with random weights, both partials.
-  BSplineSurface s{2, 3, knots, clamped_knots(5, 3), 7, 5, random_points(35, 2), {}};
+  BSplineSurface s{2, 3, knots, clamped_knots(5, 3), 7, 5, testing::random_points(35, 2, 2), {}};
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> w(0.3, 3);
   for (int i = 0; i < 35; ++i) s.weights.push_back(w(rng));
@@ -110,7 +103,8 @@ TEST(BSplineSurface, ExactCylinderAndSphere) {
 }
 
 TEST(BSplineSurface, BadSurfacesAreRejected) {
-  BSplineSurface s{3, 3, clamped_knots(4, 3), clamped_knots(4, 3), 4, 4, random_points(15, 4), {}};
+  BSplineSurface s{
+      3, 3, clamped_knots(4, 3), clamped_knots(4, 3), 4, 4, testing::random_points(15, 4, 2), {}};
   EXPECT_THROW(s.validate(), Error);
   s.points.push_back({0, 0, 0});
   s.validate();

@@ -12,17 +12,10 @@
 #include "facet/core/error.hpp"
 #include "facet/geom/bezier.hpp"
 #include "facet/geom/cubic_basis.hpp"
+#include "support/random_points.hpp"
 
 namespace facet::geom {
 namespace {
-
-std::vector<glm::dvec3> random_points(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> c(-4, 4);
-  std::vector<glm::dvec3> p;
-  for (int i = 0; i < n; ++i) p.push_back({c(rng), c(rng), c(rng)});
-  return p;
-}
 
 TEST(BSpline, ClampedCubicBasisIsBernstein) {
   const std::vector<double> t = {0, 0, 0, 0, 1, 1, 1, 1};
@@ -30,7 +23,7 @@ TEST(BSpline, ClampedCubicBasisIsBernstein) {
   for (double u = 0; u <= 1; u += 1.0 / 32) {
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(cox_de_boor(t, i, 3, u), bernstein(3, i, u), 1e-14);
   }
-  const std::vector<glm::dvec3> p = random_points(4, 1);
+  const std::vector<glm::dvec3> p = testing::random_points(4, 1, 4);
   BSpline c{3, t, p, {}};
   for (double u = 0; u <= 1; u += 0.1)
     EXPECT_LT(glm::length(evaluate_bspline(c, u) - de_casteljau_point(p, u)), 1e-12);
@@ -69,7 +62,7 @@ TEST(BSpline, BasisIsAPartitionOfUnity) {
 }
 
 TEST(BSpline, DeBoorEqualsTheBasisSumAndTheMatrixForm) {
-  const std::vector<glm::dvec3> p = random_points(8, 2);
+  const std::vector<glm::dvec3> p = testing::random_points(8, 2, 4);
   BSpline c{3, {0, 0, 0, 0, 0.2, 0.5, 0.5, 0.7, 1, 1, 1, 1}, p, {}};
   for (double u = 0; u <= 1; u += 1.0 / 50) {
     glm::dvec3 sum(0);
@@ -79,7 +72,7 @@ TEST(BSpline, DeBoorEqualsTheBasisSumAndTheMatrixForm) {
   }
   // Uniform knots: the segment over [3, 4] is the uniform cubic B-spline of the first four points
   // in the texts' matrix form (M_S).
-  BSpline uniform{3, uniform_knots(4, 3), random_points(4, 3), {}};
+  BSpline uniform{3, uniform_knots(4, 3), testing::random_points(4, 3, 4), {}};
   const std::array<glm::dvec3, 4> q = {uniform.points[0], uniform.points[1], uniform.points[2],
                                        uniform.points[3]};
   for (double u = 0; u <= 1; u += 0.125) {
@@ -94,7 +87,7 @@ TEST(BSpline, DeBoorEqualsTheBasisSumAndTheMatrixForm) {
 }
 
 TEST(BSpline, KnotInsertionKeepsTheCurve) {
-  BSpline c{3, clamped_knots(7, 3), random_points(7, 4), {1, 2, 0.5, 1, 3, 1, 1}};
+  BSpline c{3, clamped_knots(7, 3), testing::random_points(7, 4, 4), {1, 2, 0.5, 1, 3, 1, 1}};
   BSpline refined = c;
   for (double u : {0.1, 0.5, 0.5, 0.77, 0.9}) refined = insert_knot(refined, u);
   EXPECT_EQ(refined.points.size(), 12u);
@@ -127,9 +120,10 @@ glm::dvec3 project(const glm::dvec4& h) {
 // quadratic quarter circles, middle weight √½.
 TEST(BSpline, BezierSegmentsDrawTheSameCurve) {
   for (const BSpline& c :
-       {BSpline{3, {0, 0, 0, 0, 0.2, 0.5, 0.5, 0.7, 1, 1, 1, 1}, random_points(8, 2), {}},
-        BSpline{2, uniform_knots(6, 2), random_points(6, 7), {}},
-        BSpline{3, clamped_knots(7, 3), random_points(7, 4), {1, 2, 0.5, 1, 3, 1, 1}},
+       {BSpline{
+            3, {0, 0, 0, 0, 0.2, 0.5, 0.5, 0.7, 1, 1, 1, 1}, testing::random_points(8, 2, 4), {}},
+        BSpline{2, uniform_knots(6, 2), testing::random_points(6, 7, 4), {}},
+        BSpline{3, clamped_knots(7, 3), testing::random_points(7, 4, 4), {1, 2, 0.5, 1, 3, 1, 1}},
         nurbs_circle(2)}) {
     const std::vector<std::vector<glm::dvec4>> segments = bezier_segments(c);
     std::vector<double> spans;
@@ -150,7 +144,7 @@ TEST(BSpline, BezierSegmentsDrawTheSameCurve) {
       }
     }
   }
-  const BSpline uniform{3, uniform_knots(4, 3), random_points(4, 3), {}};
+  const BSpline uniform{3, uniform_knots(4, 3), testing::random_points(4, 3, 4), {}};
   const std::array<glm::dvec3, 4> q = {uniform.points[0], uniform.points[1], uniform.points[2],
                                        uniform.points[3]};
   const std::array<glm::dvec3, 4> expected = to_bezier(CubicBasis::kBSpline, q);
@@ -184,7 +178,7 @@ TEST(BSpline, FlatteningStaysWithinTheTolerance) {
 }
 
 TEST(BSpline, BadCurvesAreRejected) {
-  const std::vector<glm::dvec3> p = random_points(4, 5);
+  const std::vector<glm::dvec3> p = testing::random_points(4, 5, 4);
   EXPECT_THROW((BSpline{0, {0, 1, 2, 3, 4}, p, {}}.validate()), Error);
   EXPECT_THROW((BSpline{3, {0, 0, 0, 0, 1, 1, 1}, p, {}}.validate()), Error);
   EXPECT_THROW((BSpline{3, {0, 0, 0, 1, 0, 1, 1, 1}, p, {}}.validate()), Error);

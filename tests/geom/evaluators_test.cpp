@@ -11,20 +11,13 @@
 #include "facet/core/error.hpp"
 #include "facet/geom/bezier.hpp"
 #include "facet/geom/bezier_patch.hpp"
+#include "support/random_points.hpp"
 
 namespace facet::geom {
 namespace {
 
-std::vector<glm::dvec3> random_points(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> c(-2, 2);
-  std::vector<glm::dvec3> p;
-  for (int i = 0; i < n; ++i) p.push_back({c(rng), c(rng), c(rng)});
-  return p;
-}
-
 TEST(Evaluators, Map1IsABezierCurveOverItsDomain) {
-  const std::vector<glm::dvec3> p = random_points(4, 1);
+  const std::vector<glm::dvec3> p = testing::random_points(4, 1, 2);
   // Stride 5: two padding values after each point.
   std::vector<double> data;
   for (const glm::dvec3& q : p) data.insert(data.end(), {q.x, q.y, q.z, 99, 99});
@@ -61,7 +54,8 @@ TEST(Evaluators, Map1IsABezierCurveOverItsDomain) {
 
 TEST(Evaluators, Map2IsTheBezierPatchWithGlStrides) {
   // The red book's layout: ctrlpoints[v][u][3] with ustride 3, vstride 12.
-  const std::vector<glm::dvec3> p = random_points(16, 2);  // P(i,j) at i·4 + j, i along u
+  const std::vector<glm::dvec3> p =
+      testing::random_points(16, 2, 2);  // P(i,j) at i·4 + j, i along u
   std::vector<double> data(48);
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)

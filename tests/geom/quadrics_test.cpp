@@ -19,8 +19,6 @@
 namespace facet::geom {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 glm::dvec3 centroid(const Mesh& m, std::size_t t) {
   return (glm::dvec3(m.positions[m.indices[t]]) + glm::dvec3(m.positions[m.indices[t + 1]]) +
           glm::dvec3(m.positions[m.indices[t + 2]])) /
@@ -71,7 +69,7 @@ TEST(QuadricMeshes, SphereIsGluSphere) {
   for (int j = 0; j <= stacks; ++j) {
     for (int i = 0; i <= slices; ++i) {
       const std::size_t v = static_cast<std::size_t>(j * (slices + 1) + i);
-      const double theta = 2 * kPi * i / slices, phi = kPi * j / stacks;
+      const double theta = 2 * std::numbers::pi * i / slices, phi = std::numbers::pi * j / stacks;
       const glm::dvec3 expected = 2.0 * glm::dvec3(std::sin(phi) * std::sin(theta),
                                                    std::sin(phi) * std::cos(theta), std::cos(phi));
       EXPECT_LT(glm::length(glm::dvec3(m.positions[v]) - expected), 1e-6);
@@ -99,7 +97,7 @@ TEST(QuadricMeshes, CylinderAndCone) {
   for (int j = 0; j <= 4; ++j) {
     for (int i = 0; i <= 16; ++i) {
       const std::size_t v = static_cast<std::size_t>(j * 17 + i);
-      const double theta = 2 * kPi * i / 16, rho = 1 - 0.5 * j / 4;
+      const double theta = 2 * std::numbers::pi * i / 16, rho = 1 - 0.5 * j / 4;
       EXPECT_LT(glm::length(glm::dvec3(m.positions[v]) -
                             glm::dvec3(rho * std::sin(theta), rho * std::cos(theta), 2.0 * j / 4)),
                 1e-6);
@@ -129,16 +127,16 @@ TEST(QuadricMeshes, DisksFaceUpAndCoverTheirArea) {
   };
   const Mesh disk = quadric_disk(0, 1, 64, 3);
   // A regular 64-gon's area, all triangles facing +z.
-  EXPECT_NEAR(area(disk), 32 * std::sin(2 * kPi / 64), 1e-6);
+  EXPECT_NEAR(area(disk), 32 * std::sin(2 * std::numbers::pi / 64), 1e-6);
   expect_winding_matches_normals(disk);
   EXPECT_EQ(disk.triangle_count(), 2u * 64 * 3 - 64);
   const Mesh ring = quadric_disk(0.5, 1, 64, 2);
-  EXPECT_NEAR(area(ring), (1 - 0.25) * 32 * std::sin(2 * kPi / 64), 1e-6);
+  EXPECT_NEAR(area(ring), (1 - 0.25) * 32 * std::sin(2 * std::numbers::pi / 64), 1e-6);
   // GLU's texture mapping: the outer rim on the circle of radius ½ about (½, ½).
   EXPECT_NEAR(glm::length(glm::dvec2(disk.texcoords[3]) - glm::dvec2(0.5)), 0.5, 1e-6);
   // A partial disk from 90° (+x) sweeping 90° (to −y): a quarter, in the fourth quadrant.
   const Mesh quarter = quadric_partial_disk(0, 1, 32, 1, 90, 90);
-  EXPECT_NEAR(area(quarter), 16 * std::sin(kPi / 64), 1e-6);
+  EXPECT_NEAR(area(quarter), 16 * std::sin(std::numbers::pi / 64), 1e-6);
   for (const glm::vec3& p : quarter.positions) {
     EXPECT_GE(p.x, -1e-6);
     EXPECT_LE(p.y, 1e-6);
@@ -204,7 +202,7 @@ TEST(Quadric, RayIntersectionsAndNormals) {
   EXPECT_EQ(intersect_parameters(cylinder_z(1), {-5, 0, 0}, {1, 0, 0}),
             (std::vector<double>{4, 6}));
   // The cone and the hyperboloid through their standard points.
-  EXPECT_NEAR(cone_z(kPi / 4).value({1, 0, 1}), 0, 1e-15);
+  EXPECT_NEAR(cone_z(std::numbers::pi / 4).value({1, 0, 1}), 0, 1e-15);
   EXPECT_NEAR(hyperboloid_z().value({1, 0, 0}), 0, 1e-15);
   EXPECT_LT(glm::length(glm::normalize(cylinder_z(2).gradient({0, 2, 7})) - glm::dvec3(0, 1, 0)),
             1e-15);

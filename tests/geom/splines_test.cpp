@@ -15,10 +15,6 @@ namespace {
 
 const std::vector<glm::dvec3> kPoints = {{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {5, 1, 0}, {6, 0, 2}};
 
-double distance(glm::dvec3 a, glm::dvec3 b) {
-  return glm::length(a - b);
-}
-
 TEST(Splines, CatmullRomInterpolatesWithNeighbourTangents) {
   const auto segments = catmull_rom(kPoints);
   ASSERT_EQ(segments.size(), 4u);
@@ -31,8 +27,8 @@ TEST(Splines, CatmullRomInterpolatesWithNeighbourTangents) {
     const glm::dvec3 want = (kPoints[k + 1] - kPoints[k - 1]) / 2.0;
     const std::array<glm::dvec3, 4>& before = segments[k - 1];
     const std::array<glm::dvec3, 4>& after = segments[k];
-    EXPECT_LT(distance(bezier_tangent(before, 1), want), 1e-12);
-    EXPECT_LT(distance(bezier_tangent(after, 0), want), 1e-12);
+    EXPECT_LT(glm::distance(bezier_tangent(before, 1), want), 1e-12);
+    EXPECT_LT(glm::distance(bezier_tangent(after, 0), want), 1e-12);
     EXPECT_TRUE(join_continuity(before, after).c1);
   }
 }
@@ -41,8 +37,8 @@ TEST(Splines, TensionAndKochanekBartels) {
   // Tension 1: zero tangents, straight segments with the inner points at a third.
   const auto tight = cardinal_spline(kPoints, 1);
   for (const auto& s : tight) {
-    EXPECT_LT(distance(s[1], s[0]), 1e-12);
-    EXPECT_LT(distance(s[2], s[3]), 1e-12);
+    EXPECT_LT(glm::distance(s[1], s[0]), 1e-12);
+    EXPECT_LT(glm::distance(s[2], s[3]), 1e-12);
   }
   // Zero parameters are Catmull–Rom; continuity ≠ 0 breaks C¹ but keeps C⁰.
   const auto cr = catmull_rom(kPoints), kb = kochanek_bartels(kPoints, {});
@@ -62,7 +58,7 @@ TEST(Splines, LagrangeInterpolation) {
   // and sums to 1; a cubic through four of its own points is itself.
   const std::vector<double> u = {0, 0.2, 0.5, 0.9, 1};
   for (std::size_t k = 0; k < u.size(); ++k) {
-    EXPECT_LT(distance(lagrange_point(kPoints, u, u[k]), kPoints[k]), 1e-12);
+    EXPECT_LT(glm::distance(lagrange_point(kPoints, u, u[k]), kPoints[k]), 1e-12);
     for (std::size_t j = 0; j < u.size(); ++j)
       EXPECT_NEAR(lagrange_basis(u, k, u[j]), k == j ? 1 : 0, 1e-12);
   }
@@ -72,7 +68,7 @@ TEST(Splines, LagrangeInterpolation) {
     EXPECT_NEAR(sum, 1, 1e-12);
     const auto f = [](double s) { return glm::dvec3(s, s * s * s - s, 2 * s * s); };
     const std::vector<glm::dvec3> cubic = {f(0), f(1.0 / 3), f(2.0 / 3), f(1)};
-    EXPECT_LT(distance(lagrange_point(cubic, {}, t), f(t)), 1e-12);
+    EXPECT_LT(glm::distance(lagrange_point(cubic, {}, t), f(t)), 1e-12);
   }
   const std::vector<double> bad = {0, 0.5, 0.5, 0.7, 1};
   EXPECT_THROW(lagrange_point(kPoints, bad, 0.3), Error);
@@ -96,7 +92,7 @@ TEST(SubdivisionCurves, ChaikinConvergesToTheQuadraticBSpline) {
   }
   for (std::size_t k = 1; k + 1 < c.size(); ++k) {
     double best = 1e9;
-    for (const glm::dvec3& q : curve) best = std::min(best, distance(c[k], q));
+    for (const glm::dvec3& q : curve) best = std::min(best, glm::distance(c[k], q));
     EXPECT_LT(best, 0.01) << k;
   }
   // Closed: a square becomes a rounder polygon of 4·2^rounds points around the same centre.
@@ -105,7 +101,7 @@ TEST(SubdivisionCurves, ChaikinConvergesToTheQuadraticBSpline) {
   EXPECT_EQ(round.size(), 64u);
   glm::dvec3 centre(0);
   for (const glm::dvec3& q : round) centre += q / 64.0;
-  EXPECT_LT(distance(centre, {0.5, 0.5, 0}), 1e-12);
+  EXPECT_LT(glm::distance(centre, {0.5, 0.5, 0}), 1e-12);
 }
 
 TEST(SubdivisionCurves, FourPointInterpolates) {
@@ -117,7 +113,7 @@ TEST(SubdivisionCurves, FourPointInterpolates) {
   const std::vector<glm::dvec3> line = {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}};
   const std::vector<glm::dvec3> l = four_point(line, 2);
   for (std::size_t k = 0; k < l.size(); ++k)
-    EXPECT_LT(distance(l[k], glm::dvec3(static_cast<double>(k) / 4)), 1e-12) << k;
+    EXPECT_LT(glm::distance(l[k], glm::dvec3(static_cast<double>(k) / 4)), 1e-12) << k;
   EXPECT_THROW(four_point(std::span(kPoints.data(), 1), 1), Error);
   EXPECT_THROW(chaikin(kPoints, 17), Error);
 }

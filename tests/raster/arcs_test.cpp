@@ -12,10 +12,8 @@
 namespace facet::raster {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 TEST(Arcs, ParametricArcHasNPlusOnePointsOnTheCircle) {
-  const auto p = parametric_arc({5, 5}, 10, 0, kPi / 2);
+  const auto p = parametric_arc({5, 5}, 10, 0, std::numbers::pi / 2);
   ASSERT_EQ(p.size(), 31u);  // n = 30 segments, as in the slides
   EXPECT_NEAR(p.front().x, 15, 1e-12);
   EXPECT_NEAR(p.back().y, 15, 1e-12);
@@ -27,18 +25,18 @@ TEST(Arcs, ParametricArcHasNPlusOnePointsOnTheCircle) {
 }
 
 TEST(Arcs, SectorAreaApproachesTheTrueArea) {
-  const auto s = sector_polygon({0, 0}, 10, 0, kPi / 3, 2000);
+  const auto s = sector_polygon({0, 0}, 10, 0, std::numbers::pi / 3, 2000);
   double area2 = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const glm::dvec2 a = s[i], b = s[(i + 1) % s.size()];
     area2 += a.x * b.y - a.y * b.x;
   }
-  EXPECT_NEAR(area2 / 2, 100 * kPi / 6, 1e-3);
+  EXPECT_NEAR(area2 / 2, 100 * std::numbers::pi / 6, 1e-3);
 }
 
 TEST(Arcs, DdaTrueCurveStaysOnTheCircleAndIsConnected) {
   for (double r : {3.0, 10.0, 57.0}) {
-    const auto p = dda_arc_pixels({0, 0}, r, 0, 2 * kPi);
+    const auto p = dda_arc_pixels({0, 0}, r, 0, 2 * std::numbers::pi);
     for (std::size_t i = 0; i < p.size(); ++i) {
       EXPECT_NEAR(std::hypot(p[i].x, p[i].y), r, 0.75) << "r " << r;
       if (i > 0) {

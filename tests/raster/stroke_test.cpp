@@ -12,8 +12,6 @@
 namespace facet::raster {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // The area the stroke covers: its coverage summed over a canvas that holds it (the union of its
 // pieces, whatever their overlaps, because the fill is non-zero).
 double covered_area(const Path& path) {
@@ -36,8 +34,8 @@ TEST(Stroke, ButtSquareAndRoundCapsOfASegment) {
   // Two half discs of radius 5, flattened to within 0.1 px: the polygon is inscribed, so a
   // little smaller than π r².
   const double round = covered_area(stroke(seg, false, style));
-  EXPECT_LT(round, 1000 + kPi * 25);
-  EXPECT_GT(round, 1000 + kPi * 25 - 2 * kPi * 5 * 0.1);
+  EXPECT_LT(round, 1000 + std::numbers::pi * 25);
+  EXPECT_GT(round, 1000 + std::numbers::pi * 25 - 2 * std::numbers::pi * 5 * 0.1);
 }
 
 TEST(Stroke, JoinsOfARightAngle) {
@@ -55,13 +53,13 @@ TEST(Stroke, JoinsOfARightAngle) {
   // the arc's length times that.
   style.join = LineJoin::kRound;
   const double round = covered_area(stroke(ell, false, style));
-  EXPECT_LT(round, arms + kPi * 25 / 4);
-  EXPECT_GT(round, arms + kPi * 25 / 4 - kPi * 5 / 2 * 0.1);
+  EXPECT_LT(round, arms + std::numbers::pi * 25 / 4);
+  EXPECT_GT(round, arms + std::numbers::pi * 25 / 4 - std::numbers::pi * 5 / 2 * 0.1);
 }
 
 TEST(Stroke, MiterLimitTurnsSharpMitersIntoBevels) {
   // A 20° turn back: the miter is width / sin(10°) ≈ 5.76 widths long.
-  const double a = 20 * kPi / 180;
+  const double a = 20 * std::numbers::pi / 180;
   const std::vector<glm::dvec2> v = {
       {20, 100}, {120, 100}, {120 - 100 * std::cos(a), 100 + 100 * std::sin(a)}};
   StrokeStyle style{.width = 4, .join = LineJoin::kMiter, .miter_limit = 6};
@@ -97,8 +95,8 @@ TEST(Stroke, LonePointsDrawDotsExceptWithButtCaps) {
   EXPECT_NEAR(covered_area(stroke(dot, false, {.width = 6, .cap = LineCap::kSquare})), 36, 1e-3);
   // An inscribed polygon within 0.1 px of the circle: at most the perimeter × 0.1 smaller.
   const double disc = covered_area(stroke(dot, false, {.width = 6, .cap = LineCap::kRound}));
-  EXPECT_LT(disc, kPi * 9);
-  EXPECT_GT(disc, kPi * 9 - 2 * kPi * 3 * 0.1);
+  EXPECT_LT(disc, std::numbers::pi * 9);
+  EXPECT_GT(disc, std::numbers::pi * 9 - 2 * std::numbers::pi * 3 * 0.1);
 }
 
 TEST(Stroke, ReversalGetsAHalfDiscUnderRoundJoins) {
@@ -106,8 +104,8 @@ TEST(Stroke, ReversalGetsAHalfDiscUnderRoundJoins) {
   const StrokeStyle style{.width = 10, .join = LineJoin::kRound};
   EXPECT_NEAR(bounds_of(back, false, style).max.x, 155, 1e-6);
   const double area = covered_area(stroke(back, false, style));
-  EXPECT_LT(area, 1000 + kPi * 25 / 2);
-  EXPECT_GT(area, 1000 + kPi * 25 / 2 - kPi * 5 * 0.1);
+  EXPECT_LT(area, 1000 + std::numbers::pi * 25 / 2);
+  EXPECT_GT(area, 1000 + std::numbers::pi * 25 / 2 - std::numbers::pi * 5 * 0.1);
 }
 
 TEST(Stroke, RejectsBadStyles) {

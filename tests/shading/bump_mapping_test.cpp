@@ -49,7 +49,7 @@ TEST(BumpMapping, SurfaceTangentsAreTheParametricDerivatives) {
   EXPECT_THROW(geom::surface_tangents(bare), Error);
 }
 
-constexpr int kSize = 96;
+constexpr int kImageSize = 96;
 
 LitUniforms lighting() {
   LitUniforms u;
@@ -64,7 +64,7 @@ LitUniforms lighting() {
 }
 
 ImageRgba8 render(const geom::Mesh& mesh, const BumpMap* bump) {
-  pipeline::Framebuffer fb(kSize, kSize);
+  pipeline::Framebuffer fb(kImageSize, kImageSize);
   fb.clear_color({0, 0, 0, 1});
   pipeline::Renderer r(2);
   const LitProgram program(lighting());
@@ -107,8 +107,8 @@ TEST(BumpMapping, AHeightRampShadesThePlaneAsATiltedOne) {
   geom::Mesh tilted = plane(2, 2);
   tilted.normals.assign(4, glm::normalize(glm::vec3(-0.25f, 0, 1)));
   const ImageRgba8 want = render(tilted, nullptr);
-  for (int y = 4; y < kSize - 4; ++y)
-    for (int x = 4; x < kSize - 4; ++x)
+  for (int y = 4; y < kImageSize - 4; ++y)
+    for (int x = 4; x < kImageSize - 4; ++x)
       ASSERT_NEAR(bumped.at(x, y).r, want.at(x, y).r, 1) << x << "," << y;
   // Without bumps it would be lit head-on: brighter on this side of the light.
   EXPECT_NE(render(plane(2, 2), nullptr).at(48, 48).r, want.at(48, 48).r);
@@ -122,7 +122,7 @@ TEST(BumpMapping, TextureUnitsColourTheBumpedLighting) {
   const float texel[] = {1, 0.5f, 0.25f, 1};
   tint.set_image(0, 1, 1, 1, texel);
   const pipeline::TextureUnit units[] = {{&tint, {}}};
-  pipeline::Framebuffer fb(kSize, kSize);
+  pipeline::Framebuffer fb(kImageSize, kImageSize);
   fb.clear_color({0, 0, 0, 1});
   pipeline::Renderer r(2);
   draw_bump_mapped(r, fb, plane(2, 2), LitProgram(lighting()), bump, units);
@@ -162,16 +162,16 @@ TEST(BumpMapping, ANormalMapFromTheHeightsShadesLikeTheHeights) {
   // length (|pᵤ| = |pᵥ| = 1) both methods describe the same surface.
   const ImageRgba8 a = render(plane(1, 1), &bump), b = render(plane(1, 1), &normals);
   int covered = 0, close = 0, varied = 0;
-  const int centre = a.at(kSize / 2, kSize / 2).r;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
+  const int centre = a.at(kImageSize / 2, kImageSize / 2).r;
+  for (int y = 0; y < kImageSize; ++y)
+    for (int x = 0; x < kImageSize; ++x) {
       if (a.at(x, y).r == 0 && b.at(x, y).r == 0) continue;
       ++covered;
       close += std::abs(a.at(x, y).r - b.at(x, y).r) <= 3;
       varied += std::abs(a.at(x, y).r - centre) > 20;
     }
   // 8-bit normals and texel-centred differences: within 3/255 on nearly every pixel.
-  EXPECT_GT(covered, kSize * kSize / 5);
+  EXPECT_GT(covered, kImageSize * kImageSize / 5);
   EXPECT_GE(close, covered * 99 / 100);
   EXPECT_GT(varied, covered / 10);  // the bumps show
 }

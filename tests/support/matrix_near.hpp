@@ -9,6 +9,10 @@
 
 namespace facet::testing {
 
+// The tolerance of results that are exact but for the rounding of a few double operations on
+// values near 1.
+inline constexpr double kRoundoff = 1e-12;
+
 template <int C, int R>
 std::string to_string(const glm::mat<C, R, double>& m) {
   std::ostringstream out;
@@ -50,6 +54,13 @@ template <int N>
              << to_string(a) << " vs " << to_string(b) << " differ by more than " << eps;
     }
   return ::testing::AssertionSuccess();
+}
+
+// EXPECT_NEAR on each component of a three-component vector.
+inline void expect_near3(const glm::dvec3& got, const glm::dvec3& want, double eps) {
+  EXPECT_NEAR(got.x, want.x, eps) << "component 0";
+  EXPECT_NEAR(got.y, want.y, eps) << "component 1";
+  EXPECT_NEAR(got.z, want.z, eps) << "component 2";
 }
 
 }  // namespace facet::testing

@@ -15,7 +15,6 @@ namespace {
 
 using facet::testing::matrices_near;
 using facet::testing::vectors_near;
-constexpr double kPi = std::numbers::pi;
 
 TEST(Camera, LookAtMatchesGluLookAt) {
   std::mt19937 rng(1);
@@ -64,10 +63,12 @@ TEST(Camera, YawPitchRoll) {
   EXPECT_TRUE(matrices_near(yaw_pitch_roll_view({1, 2, 3}, 0, 0, 0),
                             translate(glm::dvec3(-1, -2, -3)), 1e-15));
   // Yaw 90°: the camera turns left to look down −x, so a point at −x is straight ahead.
-  const glm::dvec3 p = transform_point(yaw_pitch_roll_view({0, 0, 0}, kPi / 2, 0, 0), {-5, 0, 0});
+  const glm::dvec3 p =
+      transform_point(yaw_pitch_roll_view({0, 0, 0}, std::numbers::pi / 2, 0, 0), {-5, 0, 0});
   EXPECT_TRUE(vectors_near(p, {0, 0, -5}, 1e-12));
   // Pitch up 90°: looking at +y.
-  const glm::dvec3 q = transform_point(yaw_pitch_roll_view({0, 0, 0}, 0, kPi / 2, 0), {0, 5, 0});
+  const glm::dvec3 q =
+      transform_point(yaw_pitch_roll_view({0, 0, 0}, 0, std::numbers::pi / 2, 0), {0, 5, 0});
   EXPECT_TRUE(vectors_near(q, {0, 0, -5}, 1e-12));
 }
 
@@ -79,8 +80,9 @@ TEST(Camera, AzimuthElevationTwistAgreesWithLookAt) {
   EXPECT_TRUE(matrices_near(azimuth_elevation_twist_view(at, d, az, el, 0),
                             look_at(eye, at, {0, 1, 0}), 1e-12));
   // Twist turns the picture about the line of sight.
-  const glm::dmat4 twisted = azimuth_elevation_twist_view(at, d, az, el, kPi / 2);
-  EXPECT_TRUE(matrices_near(twisted, rotate_z(-kPi / 2) * look_at(eye, at, {0, 1, 0}), 1e-12));
+  const glm::dmat4 twisted = azimuth_elevation_twist_view(at, d, az, el, std::numbers::pi / 2);
+  EXPECT_TRUE(
+      matrices_near(twisted, rotate_z(-std::numbers::pi / 2) * look_at(eye, at, {0, 1, 0}), 1e-12));
   EXPECT_THROW(azimuth_elevation_twist_view(at, 0, 0, 0, 0), Error);
 }
 

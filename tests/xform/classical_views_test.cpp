@@ -12,8 +12,7 @@ namespace facet::xform {
 namespace {
 
 using facet::testing::vectors_near;
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180;
+constexpr double kDeg = std::numbers::pi / 180;
 
 TEST(ClassicalViews, Multiview) {
   const glm::dvec3 p{1, 2, 3};
@@ -32,7 +31,7 @@ TEST(ClassicalViews, CavalierAndCabinet) {
   // Faces parallel to the projection plane keep their true shape.
   EXPECT_TRUE(vectors_near(transform_point(cabinet(0.3), {2, 3, 0}), {2, 3, 0}, 1e-12));
   EXPECT_THROW(oblique(0, 0), Error);
-  EXPECT_THROW(oblique(kPi / 2, 0), Error);
+  EXPECT_THROW(oblique(std::numbers::pi / 2, 0), Error);
 }
 
 TEST(ClassicalViews, AxonometricForeshortening) {

@@ -14,7 +14,6 @@ namespace facet::xform {
 namespace {
 
 using facet::testing::matrices_near;
-constexpr double kPi = std::numbers::pi;
 
 TEST(Euler, OrdersComposeInTheOrderWritten) {
   const glm::dvec3 a{0.3, -0.7, 1.1};
@@ -29,7 +28,7 @@ TEST(Euler, OrdersComposeInTheOrderWritten) {
 
 TEST(Euler, DecompositionRoundTripsForEveryOrder) {
   std::mt19937 rng(17);
-  std::uniform_real_distribution<double> u(-kPi, kPi);
+  std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi);
   for (EulerOrder order : all_euler_orders()) {
     for (int n = 0; n < 300; ++n) {
       const glm::dmat3 r = euler_to_matrix(order, {u(rng), u(rng), u(rng)});
@@ -41,7 +40,8 @@ TEST(Euler, DecompositionRoundTripsForEveryOrder) {
     const std::string_view name = to_string(order);
     const bool proper = name[0] == name[2];
     const std::array<double, 2> limits =
-        proper ? std::array<double, 2>{0.0, kPi} : std::array<double, 2>{kPi / 2, -kPi / 2};
+        proper ? std::array<double, 2>{0.0, std::numbers::pi}
+               : std::array<double, 2>{std::numbers::pi / 2, -std::numbers::pi / 2};
     for (double b : limits) {
       const glm::dmat3 r = euler_to_matrix(order, {0.4, b, -1.2});
       ASSERT_TRUE(matrices_near(euler_to_matrix(order, matrix_to_euler(order, r)), r, 1e-9))

@@ -26,15 +26,13 @@ std::optional<pipeline::Sampler> bench_sampler(std::string_view name) {
   return s;
 }
 
-namespace {
-
+// (Not in an anonymous namespace: members of TriangleFrames::State, a class of the header, have
+// this type.)
 struct TexturedTriangleVertex {
   glm::vec3 position;
   glm::vec3 color;
   glm::vec2 st;
 };
-
-}  // namespace
 
 // Everything a frame draws from, built once: the vertices, the framebuffer, the renderer, and
 // the shader's program, texture and draw call.

@@ -2,7 +2,6 @@
 // matrix, the homogeneous results, the divided points and — for perspective projections — the
 // vanishing points of the principal axes.
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +9,7 @@
 #include "commands/command.hpp"
 #include "commands/matrix_text.hpp"
 #include "commands/options.hpp"
+#include "degrees.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/trace.hpp"
 #include "facet/xform/classical_views.hpp"
@@ -17,8 +17,6 @@
 
 namespace facet::cli {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180;
 
 struct Options {
   std::string proj;

@@ -1,11 +1,11 @@
 // Parsing of the textual transformation operations into xform matrices.
 #include "commands/transform_ops.hpp"
 
-#include <numbers>
 #include <sstream>
 #include <vector>
 
 #include "commands/options.hpp"
+#include "degrees.hpp"
 #include "facet/core/error.hpp"
 #include "facet/xform/axis_rotation.hpp"
 #include "facet/xform/transform2d.hpp"
@@ -13,8 +13,6 @@
 
 namespace facet::cli {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180;
 
 class Tokens {
  public:

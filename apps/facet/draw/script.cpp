@@ -9,6 +9,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "degrees.hpp"
 #include "draw/clip_region.hpp"
 #include "draw/script_reader.hpp"
 #include "facet/clip/liang_barsky.hpp"
@@ -30,11 +31,10 @@
 namespace facet::draw {
 namespace {
 
+using cli::kDegree;
 using raster::Canvas;
 using raster::FillRule;
 using raster::Path;
-
-constexpr double kDegrees = std::numbers::pi / 180;
 
 std::vector<glm::dvec2> points_of(const std::vector<double>& v) {
   std::vector<glm::dvec2> p;
@@ -442,7 +442,7 @@ void Interpreter::arc(Arguments& a) {
   a.accept("parametric");
   const glm::dvec2 centre{a.number("centre x"), a.number("centre y")};
   const double r = a.number("radius");
-  const double a0 = a.number("start angle") * kDegrees, a1 = a.number("end angle") * kDegrees;
+  const double a0 = a.number("start angle") * kDegree, a1 = a.number("end angle") * kDegree;
   if (dda) {
     const Rgba8 color = canvas_->color();
     const ImageView<Rgba8> target = canvas_->target();
@@ -460,7 +460,7 @@ void Interpreter::sector(Arguments& a) {
   canvas(a);
   const glm::dvec2 centre{a.number("centre x"), a.number("centre y")};
   const double r = a.number("radius");
-  const double a0 = a.number("start angle") * kDegrees, a1 = a.number("end angle") * kDegrees;
+  const double a0 = a.number("start angle") * kDegree, a1 = a.number("end angle") * kDegree;
   const int n = a.empty() ? 30 : a.integer("segments", 1, 100000);
   fill(Path(raster::sector_polygon(centre, r, a0, a1, n)), FillRule::kNonZero);
 }
