@@ -1,12 +1,12 @@
 include(GoogleTest)
 
-# Helpers shared by every test binary: golden images and temporary files.
-add_library(facet_test_support STATIC support/golden.cpp support/temp_dir.cpp)
+# Helpers shared by every test binary: golden images, temporary files and the project's folders
+# (compiled into paths.cpp alone: support/paths.hpp).
+add_library(facet_test_support STATIC support/golden.cpp support/paths.cpp support/temp_dir.cpp)
 target_include_directories(facet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facet_test_support PUBLIC facet::core GTest::gtest)
-target_compile_definitions(facet_test_support PUBLIC
-  FACET_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-  FACET_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FACET_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\";FACET_EXAMPLES_DIR=\"${PROJECT_SOURCE_DIR}/examples\";FACET_TEST_OUTPUT_DIR=\"${CMAKE_BINARY_DIR}/test-output\"")
 facet_set_warnings(facet_test_support)
 
 # facet_add_test(NAME SOURCES ... LIBS ...): one test binary per module, tests discovered by ctest.
@@ -44,8 +44,6 @@ facet_add_test(facet_cli_tests
   SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/draw_test.cpp apps/render_test.cpp apps/trace_xform_test.cpp
           apps/trace_clip_test.cpp apps/trace_curves_test.cpp apps/trace_raster_test.cpp apps/hsr_cli_test.cpp
   LIBS facet_cli)
-target_compile_definitions(facet_cli_tests PRIVATE
-  FACET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # The real executable: exit statuses as a shell sees them.
 add_test(NAME facet_exe.version COMMAND facet --version)

@@ -18,6 +18,7 @@
 #include "facet/raster/bresenham_line.hpp"
 #include "facet/raster/dda_line.hpp"
 #include "support/golden.hpp"
+#include "support/paths.hpp"
 #include "support/temp_dir.hpp"
 
 namespace facet::draw {
@@ -253,7 +254,7 @@ TEST(Draw, CurveErrorsNameTheArgument) {
 // differently.
 TEST(Draw, GoldenExamples) {
   for (const char* name : {"strokes", "text", "showcase", "curves"}) {
-    const std::string path = std::string(FACET_EXAMPLES_DIR) + "/draw/" + name + ".draw";
+    const std::string path = facet::testing::examples_dir() + "/draw/" + name + ".draw";
     std::ifstream in(path);
     ASSERT_TRUE(in) << path;
     const std::string script((std::istreambuf_iterator<char>(in)), {});

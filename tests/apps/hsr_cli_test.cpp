@@ -10,13 +10,14 @@
 #include "facet/hsr/hsr_renderer.hpp"
 #include "facet/scene/hsr_scene.hpp"
 #include "facet/scene/scene_file.hpp"
+#include "support/paths.hpp"
 #include "support/temp_dir.hpp"
 
 namespace facet::cli {
 namespace {
 
-const std::string kCubes = std::string(FACET_EXAMPLES_DIR) + "/scenes/cubes.json";
-const std::string kLit = std::string(FACET_EXAMPLES_DIR) + "/scenes/lit.json";
+const std::string kCubes = facet::testing::examples_dir() + "/scenes/cubes.json";
+const std::string kLit = facet::testing::examples_dir() + "/scenes/lit.json";
 
 // Differing pixels away from any boundary of the reference's visible regions (a pixel whose 8
 // neighbours show its colour), and all differing pixels.

@@ -11,6 +11,7 @@
 #include "facet/scene/scene_file.hpp"
 #include "facet/scene/scene_renderer.hpp"
 #include "support/golden.hpp"
+#include "support/paths.hpp"
 #include "support/temp_dir.hpp"
 
 namespace facet::cli {
@@ -212,18 +213,18 @@ TEST(Render, GoldenScenes) {
   const scene::Scene s = scene::default_scene(480, 270);
   FACET_EXPECT_GOLDEN(scene::render_scene(s, {2}), "render_default_scene",
                       facet::testing::GoldenTolerance{1, 32});
-  const std::string cubes = std::string(FACET_EXAMPLES_DIR) + "/scenes/cubes.json";
+  const std::string cubes = facet::testing::examples_dir() + "/scenes/cubes.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(cubes, {400, 300}), {2}),
                       "render_cubes", facet::testing::GoldenTolerance{1, 32});
   // Flat, Gouraud and Phong spheres on a Phong floor, under directional, point and spot lights.
-  const std::string lit = std::string(FACET_EXAMPLES_DIR) + "/scenes/lit.json";
+  const std::string lit = facet::testing::examples_dir() + "/scenes/lit.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(lit, {450, 210}), {2}), "render_lit",
                       facet::testing::GoldenTolerance{1, 32});
 }
 
 // The lit scene under each of its three lights alone.
 TEST(Render, GoldenLightTypes) {
-  const std::string lit = std::string(FACET_EXAMPLES_DIR) + "/scenes/lit.json";
+  const std::string lit = facet::testing::examples_dir() + "/scenes/lit.json";
   const scene::Scene s = scene::load_scene(lit, {300, 140});
   ASSERT_EQ(s.lights.size(), 3u);
   const char* names[3] = {"render_light_directional", "render_light_point", "render_light_spot"};
@@ -238,7 +239,7 @@ TEST(Render, GoldenLightTypes) {
 // Fog in each mode (the scene's exp2, then linear and exp at comparable depths), and translucent
 // glass spheres and an unlit veil over opaque objects.
 TEST(Render, GoldenFogAndTransparency) {
-  const std::string fog = std::string(FACET_EXAMPLES_DIR) + "/scenes/fog.json";
+  const std::string fog = facet::testing::examples_dir() + "/scenes/fog.json";
   scene::Scene s = scene::load_scene(fog, {320, 160});
   ASSERT_TRUE(s.fog.has_value());
   FACET_EXPECT_GOLDEN(scene::render_scene(s, {2}), "render_fog_exp2",
@@ -252,7 +253,7 @@ TEST(Render, GoldenFogAndTransparency) {
   s.fog->density = 0.1f;
   FACET_EXPECT_GOLDEN(scene::render_scene(s, {2}), "render_fog_exp",
                       facet::testing::GoldenTolerance{1, 32});
-  const std::string glass = std::string(FACET_EXAMPLES_DIR) + "/scenes/transparency.json";
+  const std::string glass = facet::testing::examples_dir() + "/scenes/transparency.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(glass, {400, 200}), {2}),
                       "render_transparency", facet::testing::GoldenTolerance{1, 32});
 }
@@ -260,7 +261,7 @@ TEST(Render, GoldenFogAndTransparency) {
 // Subdivision surfaces (Catmull–Clark from the cube's quads at 1 and 4 levels, Loop from its
 // triangles) and GLUT's torus and GLU's cone.
 TEST(Render, GoldenSurfaces) {
-  const std::string surfaces = std::string(FACET_EXAMPLES_DIR) + "/scenes/surfaces.json";
+  const std::string surfaces = facet::testing::examples_dir() + "/scenes/surfaces.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(surfaces, {480, 210}), {2}),
                       "render_surfaces", facet::testing::GoldenTolerance{1, 32});
 }
@@ -268,7 +269,7 @@ TEST(Render, GoldenSurfaces) {
 // Textures in the scene file: a trilinear checkerboard floor, sphere, box and the teapot's own
 // patch coordinates, lit (Phong and Gouraud) and modulated.
 TEST(Render, GoldenTextures) {
-  const std::string textures = std::string(FACET_EXAMPLES_DIR) + "/scenes/textures.json";
+  const std::string textures = facet::testing::examples_dir() + "/scenes/textures.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(textures, {480, 270}), {2}),
                       "render_textures", facet::testing::GoldenTolerance{1, 32});
 }
@@ -276,7 +277,7 @@ TEST(Render, GoldenTextures) {
 // Environment mapping: a mirror ball and a glass ball, each with a cube map rendered from its
 // centre, among lit, textured and shadowed objects.
 TEST(Render, GoldenEnvironment) {
-  const std::string scene = std::string(FACET_EXAMPLES_DIR) + "/scenes/environment.json";
+  const std::string scene = facet::testing::examples_dir() + "/scenes/environment.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(scene, {480, 270}), {2}),
                       "render_environment", facet::testing::GoldenTolerance{1, 32});
 }
@@ -284,7 +285,7 @@ TEST(Render, GoldenEnvironment) {
 // A slide projector (projective texturing) shadowed on Phong and Gouraud objects, a sphere-mapped
 // mirror, and a normal map made from a height map.
 TEST(Render, GoldenMapping) {
-  const std::string scene = std::string(FACET_EXAMPLES_DIR) + "/scenes/mapping.json";
+  const std::string scene = facet::testing::examples_dir() + "/scenes/mapping.json";
   FACET_EXPECT_GOLDEN(scene::render_scene(scene::load_scene(scene, {480, 270}), {2}),
                       "render_mapping", facet::testing::GoldenTolerance{1, 32});
 }
@@ -292,7 +293,7 @@ TEST(Render, GoldenMapping) {
 // The accumulation buffer's effects on the textured scene: jittered antialiasing, depth of field
 // focused on the objects, the spinning globe's motion blur and an edge-finding convolution.
 TEST(Render, GoldenAccumulationEffects) {
-  const std::string textures = std::string(FACET_EXAMPLES_DIR) + "/scenes/textures.json";
+  const std::string textures = facet::testing::examples_dir() + "/scenes/textures.json";
   const scene::Scene s = scene::load_scene(textures, {240, 135});
   scene::RenderOptions options{2};
   options.accumulation = {.passes = 9, .jitter = true};

@@ -7,6 +7,7 @@
 #include "facet/core/error.hpp"
 #include "facet/core/image_compare.hpp"
 #include "facet/core/png.hpp"
+#include "support/paths.hpp"
 
 namespace facet::testing {
 namespace {
@@ -20,12 +21,12 @@ bool updating() {
 
 ::testing::AssertionResult matches_golden(const ByteImageView& actual, const std::string& name,
                                           const GoldenTolerance& tolerance) {
-  const std::string golden = std::string(FACET_GOLDEN_DIR) + "/" + name + ".png";
+  const std::string golden = golden_dir() + "/" + name + ".png";
   if (updating()) {
     write_png(golden, actual);
     return ::testing::AssertionSuccess() << "updated " << golden;
   }
-  const std::string out_dir = FACET_TEST_OUTPUT_DIR;
+  const std::string out_dir = test_output_dir();
   std::filesystem::create_directories(out_dir);
   const std::string actual_path = out_dir + "/" + name + ".actual.png";
   const ImageRgba8 got = to_rgba8(actual);
