@@ -10,6 +10,26 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FACET_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(FACET_BUILD_TESTS "Build the test suite" ON)
 option(FACET_BUILD_BENCH "Build the benchmarks" ON)
+option(FACET_THREADED_TESTS_ONLY
+       "Build and run only the test binaries whose tests start threads (the TSan preset)" OFF)
+option(FACET_CCACHE "Compile through ccache where it is installed" ON)
+# Unity builds: each target's sources compiled in batches of eight files, which parse the headers
+# they share (the standard library, glm, GoogleTest, CLI11, JSON) once a batch instead of once a
+# file; a release build takes about half the time. Files that compile the SIMD lanes for many
+# shaders stay on their own, so that they compile in parallel (docs/testing.md).
+option(FACET_UNITY_BUILD "Compile each target's sources in batches (a unity build)" ON)
+set(CMAKE_UNITY_BUILD ${FACET_UNITY_BUILD})
+
+# ccache, with the paths under the source folder hashed relative to it and the build folder left
+# out of the hash, so that a checkout in another folder (CI's fresh clone) is served what this
+# one compiled. (Nothing compiled depends on where the checkout lies but tests/support/paths.cpp.)
+find_program(FACET_CCACHE_PROGRAM ccache)
+if(FACET_CCACHE AND FACET_CCACHE_PROGRAM)
+  set(facet_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR}
+                     CCACHE_NOHASHDIR=1 ${FACET_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${facet_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${facet_launcher})
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FacetModule)

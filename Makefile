@@ -22,7 +22,9 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+# Builds the CLI alone (and the libraries it links), not the tests and benchmarks.
+run: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target facet
 	@mkdir -p out
 	@$(FACET) render -o out/default.png --msaa 4
 

@@ -5,8 +5,8 @@
 set -euo pipefail
 
 packages=(
-  # toolchain
-  g++ cmake make pkg-config
+  # toolchain; ccache serves unchanged files from earlier builds, in this checkout or another
+  g++ cmake make pkg-config ccache
   # libraries the modules link
   libglm-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev libfreetype-dev
   # the outline font that text uses by default

@@ -9,16 +9,32 @@ set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "FACET_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\";FACET_EXAMPLES_DIR=\"${PROJECT_SOURCE_DIR}/examples\";FACET_TEST_OUTPUT_DIR=\"${CMAKE_BINARY_DIR}/test-output\"")
 facet_set_warnings(facet_test_support)
 
-# facet_add_test(NAME SOURCES ... LIBS ...): one test binary per module, tests discovered by ctest.
+# facet_add_test(NAME [THREADS] SOURCES ... LIBS ...): one test binary per module, tests
+# discovered by ctest. THREADS marks a binary whose tests start threads (the renderer's workers,
+# the thread pool): those alone are built and run where FACET_THREADED_TESTS_ONLY is on, which
+# the ThreadSanitizer preset sets (docs/testing.md).
 function(facet_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "THREADS" "" "SOURCES;LIBS" ${ARGN})
+  if(FACET_THREADED_TESTS_ONLY AND NOT ARG_THREADS)
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} facet_test_support GTest::gtest_main)
   facet_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # A binary not marked THREADS is run once more with pthread_create replaced by a failure
+  # (support/no_threads.c), so that one that starts threads cannot miss the ThreadSanitizer
+  # build unnoticed. (Not under the sanitizers, whose runtimes must come first.)
+  if(NOT ARG_THREADS AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_test(NAME ${name}.starts_no_threads
+             COMMAND ${CMAKE_COMMAND} -E env LD_PRELOAD=$<TARGET_FILE:facet_no_threads>
+                     $<TARGET_FILE:${name}> --gtest_brief=1)
+  endif()
 endfunction()
 
-facet_add_test(facet_core_tests
+add_library(facet_no_threads SHARED support/no_threads.c)
+
+facet_add_test(facet_core_tests THREADS
   SOURCES
     core/any_image_test.cpp
     core/cie_test.cpp
@@ -40,7 +56,7 @@ facet_add_test(facet_core_tests
   LIBS facet::core)
 
 
-facet_add_test(facet_cli_tests
+facet_add_test(facet_cli_tests THREADS
   SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/draw_test.cpp apps/render_test.cpp apps/trace_xform_test.cpp
           apps/trace_clip_test.cpp apps/trace_curves_test.cpp apps/trace_raster_test.cpp apps/hsr_cli_test.cpp
   LIBS facet_cli)
@@ -108,7 +124,7 @@ facet_add_test(facet_raster_tests
     raster/text_test.cpp
   LIBS facet::raster facet::clip facet_cairo_reference Freetype::Freetype)
 
-facet_add_test(facet_pipeline_tests
+facet_add_test(facet_pipeline_tests THREADS
   SOURCES
     pipeline/accumulation_buffer_test.cpp
     pipeline/convolution_test.cpp
@@ -135,6 +151,10 @@ facet_add_test(facet_pipeline_tests
     support/pipeline_draw.cpp
   LIBS facet::pipeline facet_osmesa_reference)
 
+# Most of its files compile the SIMD lanes of shaders of their own, which unity batches would
+# compile one after another.
+set_target_properties(facet_pipeline_tests PROPERTIES UNITY_BUILD OFF)
+
 facet_add_test(facet_geom_tests SOURCES geom/adaptive_tessellation_test.cpp geom/bezier_patch_test.cpp geom/bspline_test.cpp
   geom/bspline_surface_test.cpp
   geom/curves_test.cpp geom/splines_test.cpp geom/evaluators_test.cpp
@@ -142,12 +162,12 @@ facet_add_test(facet_geom_tests SOURCES geom/adaptive_tessellation_test.cpp geom
   geom/obj_reader_test.cpp geom/quadrics_test.cpp
   geom/subdivision_surfaces_test.cpp geom/mesh_files_test.cpp
   LIBS facet::geom facet::xform)
-facet_add_test(facet_shading_tests SOURCES shading/fog_test.cpp shading/lighting_test.cpp
+facet_add_test(facet_shading_tests THREADS SOURCES shading/fog_test.cpp shading/lighting_test.cpp
   shading/lit_shaders_test.cpp shading/texture_mapping_test.cpp
   shading/bump_mapping_test.cpp shading/environment_mapping_test.cpp shading/shadow_map_test.cpp
   shading/projector_test.cpp shading/textured_shaders_test.cpp
   LIBS facet::shading facet::xform facet_osmesa_reference)
 facet_add_test(facet_hsr_tests SOURCES hsr/hsr_test.cpp LIBS facet::hsr)
 facet_add_test(facet_proc_tests SOURCES proc/sierpinski_gasket_test.cpp LIBS facet::proc)
-facet_add_test(facet_scene_tests SOURCES scene/scene_file_test.cpp scene/scene_renderer_test.cpp
+facet_add_test(facet_scene_tests THREADS SOURCES scene/scene_file_test.cpp scene/scene_renderer_test.cpp
   LIBS facet::scene)
