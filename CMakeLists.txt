@@ -30,6 +30,11 @@ if(FACET_CCACHE AND FACET_CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER ${facet_launcher})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${facet_launcher})
 endif()
+# __FILE__ (which GoogleTest's assertions expand) and the debug information name files relative
+# to the checkout, so that what a file compiles to does not depend on where the checkout lies.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-ffile-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FacetModule)
