@@ -5,7 +5,7 @@ namespace facet::pipeline {
 namespace {
 
 void assemble_run(Primitive primitive, std::span<const std::uint32_t> v, bool last,
-                  std::vector<AssembledTriangle>& out) {
+                  QuadDiagonal diagonal, std::vector<AssembledTriangle>& out) {
   const std::size_t n = v.size();
   auto emit = [&](std::size_t a, std::size_t b, std::size_t c, std::uint8_t provoking,
                   std::uint8_t edges = 0b111) {
@@ -29,12 +29,17 @@ void assemble_run(Primitive primitive, std::span<const std::uint32_t> v, bool la
       for (std::size_t i = 1; i + 1 < n; ++i) emit(0, i, i + 1, last ? 2 : 1);
       return;
     case Primitive::kQuads:
-      // A quad's provoking vertex is its last under either convention (GL 1.x), so it is split
-      // along its 1–3 diagonal, which both halves share with that vertex.
-      // The diagonal, 3→1 in the first half and 1→3 in the second, is no edge of the quad.
+      // A quad's provoking vertex is its last under either convention (GL 1.x): split along its
+      // 1–3 diagonal, both halves share that vertex. The diagonal, 3→1 in the first half and
+      // 1→3 in the second, is no edge of the quad; nor is 0–2 in the other split.
       for (std::size_t i = 0; i + 3 < n; i += 4) {
-        emit(i, i + 1, i + 3, 2, 0b101);
-        emit(i + 1, i + 2, i + 3, 2, 0b011);
+        if (diagonal == QuadDiagonal::kThroughLast) {
+          emit(i, i + 1, i + 3, 2, 0b101);
+          emit(i + 1, i + 2, i + 3, 2, 0b011);
+        } else {
+          emit(i, i + 1, i + 2, 2, 0b011);
+          emit(i, i + 2, i + 3, 2, 0b110);
+        }
       }
       return;
     case Primitive::kQuadStrip:
@@ -89,12 +94,12 @@ void assemble_lines(Primitive primitive, std::span<const std::uint32_t> indices,
 
 void assemble_triangles(Primitive primitive, std::span<const std::uint32_t> indices,
                         std::optional<std::uint32_t> restart, ProvokingVertex provoking,
-                        std::vector<AssembledTriangle>& out) {
+                        QuadDiagonal diagonal, std::vector<AssembledTriangle>& out) {
   const bool last = provoking == ProvokingVertex::kLast;
   std::size_t start = 0;
   for (std::size_t i = 0; i <= indices.size(); ++i) {
     if (i == indices.size() || (restart && indices[i] == *restart)) {
-      assemble_run(primitive, indices.subspan(start, i - start), last, out);
+      assemble_run(primitive, indices.subspan(start, i - start), last, diagonal, out);
       start = i + 1;
     }
   }

@@ -10,9 +10,10 @@ namespace {
 
 std::vector<AssembledTriangle> assemble(Primitive p, std::vector<std::uint32_t> indices,
                                         std::optional<std::uint32_t> restart = std::nullopt,
-                                        ProvokingVertex provoking = ProvokingVertex::kLast) {
+                                        ProvokingVertex provoking = ProvokingVertex::kLast,
+                                        QuadDiagonal diagonal = QuadDiagonal::kThroughLast) {
   std::vector<AssembledTriangle> out;
-  assemble_triangles(p, indices, restart, provoking, out);
+  assemble_triangles(p, indices, restart, provoking, diagonal, out);
   return out;
 }
 
@@ -55,6 +56,14 @@ TEST(PrimitiveAssembly, QuadsQuadStripsAndPolygons) {
   ASSERT_EQ(quads.size(), 2u);
   expect_triangle(quads[0], 0, 1, 3, 3);
   expect_triangle(quads[1], 1, 2, 3, 3);
+  // Without flat varyings, through the first vertex, keeping the winding and the outline.
+  const auto smooth = assemble(Primitive::kQuads, {0, 1, 2, 3}, std::nullopt,
+                               ProvokingVertex::kLast, QuadDiagonal::kThroughFirst);
+  ASSERT_EQ(smooth.size(), 2u);
+  expect_triangle(smooth[0], 0, 1, 2, 2);
+  expect_triangle(smooth[1], 0, 2, 3, 3);
+  EXPECT_EQ(smooth[0].edges, 0b011);
+  EXPECT_EQ(smooth[1].edges, 0b110);
   const auto strip = assemble(Primitive::kQuadStrip, {0, 1, 2, 3, 4, 5});
   ASSERT_EQ(strip.size(), 4u);  // two quads: 0 1 3 2 and 2 3 5 4
   expect_triangle(strip[0], 0, 1, 3, 3);

@@ -160,11 +160,20 @@ class Framebuffer {
   FramebufferPlanes planes_;
 };
 
-// A colour in [0, 1] as 8-bit RGBA (rounded, clamped), and back.
+// Rounds v in [0, 2²³) to the nearest integer, ties to even (IEEE's default rounding, which
+// Mesa's conversions to 8 bits use too): adding 2²³ leaves no bits below the units, so the sum
+// is rounded there, and subtracting it again is exact. The lanes round the same way
+// (lane_raster.hpp), so both paths give the same bytes.
+inline float round_to_even(float v) noexcept {
+  constexpr float kUnitsOnly = 8388608.0f;  // 2²³
+  return (v + kUnitsOnly) - kUnitsOnly;
+}
+
+// A colour in [0, 1] as 8-bit RGBA (clamped, rounded to nearest, ties to even), and back.
 inline Rgba8 to_rgba8(glm::vec4 c) noexcept {
   auto u8 = [](float v) {
     v = v > 0 ? (v < 1 ? v : 1) : 0;  // NaN → 0
-    return static_cast<std::uint8_t>(v * 255.0f + 0.5f);
+    return static_cast<std::uint8_t>(round_to_even(v * 255.0f));
   };
   return {u8(c.r), u8(c.g), u8(c.b), u8(c.a)};
 }

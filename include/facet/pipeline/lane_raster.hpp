@@ -109,12 +109,14 @@ FACET_LANE_INLINE simd::Mask<V> compare_lanes(V incoming, V stored,
   return I{};
 }
 
-// to_rgba8 of each lane: clamped to [0, 1] (NaN to 0), scaled and rounded.
+// to_rgba8 of each lane: clamped to [0, 1] (NaN to 0), scaled and rounded to nearest, ties to
+// even (round_to_even, framebuffer.hpp).
 template <typename V>
 FACET_LANE_INLINE simd::Mask<V> to_unorm8(V v) noexcept {
   const V one = V{} + 1.0f;
   v = simd::select(v > 0.0f, simd::select(v < 1.0f, v, one), V{});
-  return __builtin_convertvector(v * 255.0f + 0.5f, simd::Mask<V>);
+  constexpr float kUnitsOnly = 8388608.0f;  // 2²³
+  return __builtin_convertvector((v * 255.0f + kUnitsOnly) - kUnitsOnly, simd::Mask<V>);
 }
 
 // The colours of every lane as 8-bit RGBA, packed as the bytes r, g, b, a of a little-endian

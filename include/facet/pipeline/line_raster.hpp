@@ -6,7 +6,7 @@
 // last pixel is left for the next segment of a strip, and the same segment drawn either way
 // covers the same pixels except at its ends. Wide lines extend `width` pixels in the minor
 // direction, centred on the line. A point of size s covers the pixels whose centres lie in the
-// s × s square about it.
+// s × s square about it (its right and top edges included, its left and bottom ones not).
 //
 // Antialiased (smooth) and multisampled lines and points are regions instead (render_state.hpp):
 // a line is the rectangle of its width about the segment from one endpoint to the other, a point
@@ -100,16 +100,17 @@ bool setup_point(const WindowVertex<N>& p, float size, bool region, bool disc,
   if (!std::isfinite(size)) size = 1;
   out.size = region ? std::max(size, 1.0f / kSubpixel) : std::max(1.0f, std::round(size));
   const double h = out.size / 2.0;
-  // Aliased: the pixels whose centres lie in [x − h, x + h) × [y − h, y + h); a region: every
-  // pixel it overlaps.
+  // Aliased: the pixels whose centres lie in (x − h, x + h] × (y − h, y + h], which is GL's
+  // rule (GL 1.5 §3.3.1: a point of odd size centred on pixel (⌊x⌋, ⌊y⌋), of even size on the
+  // pixel corner nearest (x, y)); a region: every pixel it overlaps.
   const PixelRect box = region ? PixelRect{static_cast<int>(std::floor(out.p.x - h)),
                                            static_cast<int>(std::floor(out.p.y - h)),
                                            static_cast<int>(std::floor(out.p.x + h)) + 1,
                                            static_cast<int>(std::floor(out.p.y + h)) + 1}
-                               : PixelRect{static_cast<int>(std::ceil(out.p.x - h - 0.5)),
-                                           static_cast<int>(std::ceil(out.p.y - h - 0.5)),
-                                           static_cast<int>(std::ceil(out.p.x + h - 0.5)),
-                                           static_cast<int>(std::ceil(out.p.y + h - 0.5))};
+                               : PixelRect{static_cast<int>(std::floor(out.p.x - h + 0.5)),
+                                           static_cast<int>(std::floor(out.p.y - h + 0.5)),
+                                           static_cast<int>(std::floor(out.p.x + h + 0.5)),
+                                           static_cast<int>(std::floor(out.p.y + h + 0.5))};
   out.bounds = box.intersect(clip);
   return !out.bounds.empty();
 }
@@ -269,7 +270,10 @@ void rasterize_line(const LineSetup<N>& l, const PixelRect& rect, const RenderSt
     for (int i = first; i <= last; ++i) {
       const double t = (i + 0.5 - ua) / du;
       const double v = va + t * dv;
-      const int j0 = static_cast<int>(std::floor(v - l.width / 2.0 + 0.5));
+      // The first of `width` pixels centred on v; where v lies on a pixel boundary, the pixel
+      // below it (x-major lines) or left of it (y-major ones): the diamond rule leaves the
+      // choice open there, and Mesa's llvmpipe chooses so.
+      const int j0 = static_cast<int>(std::ceil(v - l.width / 2.0 + 0.5)) - 1;
       const auto tf = static_cast<float>(t);
       const float z = l.a.z + (l.b.z - l.a.z) * tf + l.depth_offset;
       for (int j = j0; j < j0 + l.width; ++j) {

@@ -57,8 +57,15 @@ void assemble_lines(Primitive primitive, std::span<const std::uint32_t> indices,
 
 // `indices` are positions in the vertex stream (0 … count − 1 when drawing without an index
 // buffer). An index equal to `restart` ends the current strip, fan or polygon and starts anew.
+//
+// A quad is split along one of its diagonals (GL leaves which to the implementation). Through
+// its last vertex (1–3) when some varying is flat, so that both halves hold the vertex flat
+// shading takes; else through its first (0–2), as Mesa and GPUs split quads, so that smooth
+// colours interpolate across a quad as they do there.
+enum class QuadDiagonal { kThroughLast, kThroughFirst };
+
 void assemble_triangles(Primitive primitive, std::span<const std::uint32_t> indices,
                         std::optional<std::uint32_t> restart, ProvokingVertex provoking,
-                        std::vector<AssembledTriangle>& out);
+                        QuadDiagonal diagonal, std::vector<AssembledTriangle>& out);
 
 }  // namespace facet::pipeline

@@ -281,17 +281,21 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
   }
   triangles_.clear();
   lines_.clear();
+  const bool any_flat = std::ranges::find(layout.modes, Interpolation::kFlat) != layout.modes.end();
+  const QuadDiagonal diagonal = any_flat ? QuadDiagonal::kThroughLast : QuadDiagonal::kThroughFirst;
   const std::size_t listed_triangles = listed ? vertex_count / 3 : 0;
   if (listed) {
     // Every triangle of the list is assembled as its first one is, vertices 0, 1 and 2.
     if (listed_triangles == 0) return;
     constexpr std::uint32_t kFirst[3] = {0, 1, 2};
-    assemble_triangles(primitive, kFirst, restart_index, state_.provoking_vertex, triangles_);
+    assemble_triangles(primitive, kFirst, restart_index, state_.provoking_vertex, diagonal,
+                       triangles_);
   } else if (is_line_primitive(primitive)) {
     assemble_lines(primitive, indices, restart_index, state_.provoking_vertex, lines_);
     if (lines_.empty()) return;
   } else if (!is_point_primitive(primitive)) {
-    assemble_triangles(primitive, indices, restart_index, state_.provoking_vertex, triangles_);
+    assemble_triangles(primitive, indices, restart_index, state_.provoking_vertex, diagonal,
+                       triangles_);
     if (triangles_.empty()) return;
   }
   if (instances == 0 || (indices.empty() && !listed)) return;
