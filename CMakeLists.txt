@@ -36,6 +36,14 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-ffile-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=)
 endif()
 
+# Position-independent code everywhere, so that the modules link into the drop-in shared
+# libraries (src/dropin/) as well as into programs; without semantic interposition, so that
+# calls between a library's own functions stay direct and inlinable, as in a program.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FacetModule)
 
@@ -56,6 +64,9 @@ add_subdirectory(src/shading)
 add_subdirectory(src/hsr)
 add_subdirectory(src/proc)
 add_subdirectory(src/scene)
+add_subdirectory(src/gl)
+add_subdirectory(src/glu)
+add_subdirectory(src/dropin)
 
 add_subdirectory(apps/facet)
 

@@ -22,9 +22,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Builds the CLI alone (and the libraries it links), not the tests and benchmarks.
+# Builds the CLI and the drop-in GL libraries (and the libraries they link), not the tests and
+# benchmarks.
 run: configure
-	@cmake --build $(BUILD) -j $(JOBS) --target facet
+	@cmake --build $(BUILD) -j $(JOBS) --target facet facet_dropin
 	@mkdir -p out
 	@$(FACET) render -o out/default.png --msaa 4
 

@@ -13,8 +13,11 @@ packages=(
   fonts-dejavu-core
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the GL headers Facet's GL is compiled against (its ABI is theirs)
+  libgl-dev libglu1-mesa-dev
   # reference implementations the tests compare against: Clipper (polygon clipping), Cairo
-  # (2D fills and strokes), Mesa's OSMesa (the 3D pipeline)
+  # (2D fills and strokes), Mesa's OSMesa (the 3D pipeline, and the GL test programs' GL) with
+  # Mesa's GLU
   libpolyclipping-dev libcairo2-dev libosmesa6-dev
   # make format
   clang-format

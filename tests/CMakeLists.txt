@@ -6,7 +6,7 @@ add_library(facet_test_support STATIC support/golden.cpp support/paths.cpp suppo
 target_include_directories(facet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facet_test_support PUBLIC facet::core GTest::gtest)
 set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
-  "FACET_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\";FACET_EXAMPLES_DIR=\"${PROJECT_SOURCE_DIR}/examples\";FACET_TEST_OUTPUT_DIR=\"${CMAKE_BINARY_DIR}/test-output\"")
+  "FACET_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\";FACET_EXAMPLES_DIR=\"${PROJECT_SOURCE_DIR}/examples\";FACET_TEST_OUTPUT_DIR=\"${CMAKE_BINARY_DIR}/test-output\";FACET_BUILD_DIR=\"${CMAKE_BINARY_DIR}\"")
 facet_set_warnings(facet_test_support)
 
 # facet_add_test(NAME [THREADS] SOURCES ... LIBS ...): one test binary per module, tests
@@ -171,3 +171,13 @@ facet_add_test(facet_hsr_tests SOURCES hsr/hsr_test.cpp LIBS facet::hsr)
 facet_add_test(facet_proc_tests SOURCES proc/sierpinski_gasket_test.cpp LIBS facet::proc)
 facet_add_test(facet_scene_tests THREADS SOURCES scene/scene_file_test.cpp scene/scene_renderer_test.cpp
   LIBS facet::scene)
+
+# GL: C programs built against Debian's Mesa (gl/programs/), run on Mesa and on the drop-in
+# libraries by gl_programs_test.cpp; the context's own tests run in this process.
+add_subdirectory(gl/programs)
+facet_add_test(facet_gl_tests THREADS
+  SOURCES gl/context_test.cpp gl/gl_programs_test.cpp
+  LIBS facet::gl facet::glu)
+if(TARGET facet_gl_tests)
+  add_dependencies(facet_gl_tests facet_dropin facet_gl_programs)
+endif()

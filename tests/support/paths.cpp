@@ -15,4 +15,8 @@ std::string test_output_dir() {
   return FACET_TEST_OUTPUT_DIR;
 }
 
+std::string build_dir() {
+  return FACET_BUILD_DIR;
+}
+
 }  // namespace facet::testing

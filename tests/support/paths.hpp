@@ -13,5 +13,7 @@ std::string golden_dir();
 std::string examples_dir();
 // The build's test-output/ folder, for actual and diff images.
 std::string test_output_dir();
+// The build folder (build/<preset>/): the drop-in libraries, the GL test programs.
+std::string build_dir();
 
 }  // namespace facet::testing

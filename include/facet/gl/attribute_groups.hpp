@@ -1,0 +1,158 @@
+// The state of a GL context, one struct per glPushAttrib group (GL 1.5 §6.1.14, table 6.5 on):
+// what glPushAttrib saves, glGet* reads and a draw turns into pipeline state. Values are kept
+// as GL gives them (enums as GLenum, colours as floats), defaults are the spec's initial values.
+// The enables live in the groups they belong to; GL_ENABLE_BIT saves them from there.
+#pragma once
+
+#include <array>
+
+#include <GL/gl.h>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "facet/gl/limits.hpp"
+
+namespace facet::gl {
+
+// GL_CURRENT_BIT: the attributes the next vertex takes.
+struct CurrentGroup {
+  glm::vec4 color{1, 1, 1, 1};
+  glm::vec4 secondary_color{0, 0, 0, 1};
+  glm::vec3 normal{0, 0, 1};
+  std::array<glm::vec4, kMaxTextureUnits> tex_coords = filled(glm::vec4{0, 0, 0, 1});
+  float fog_coord = 0;
+  bool edge_flag = true;
+
+  template <typename T>
+  static constexpr std::array<T, kMaxTextureUnits> filled(T value) {
+    std::array<T, kMaxTextureUnits> a{};
+    a.fill(value);
+    return a;
+  }
+};
+
+// GL_POINT_BIT.
+struct PointGroup {
+  float size = 1;
+  bool smooth = false;
+};
+
+// GL_LINE_BIT.
+struct LineGroup {
+  float width = 1;
+  bool smooth = false;
+  bool stipple = false;
+  GLint stipple_factor = 1;
+  GLushort stipple_pattern = 0xFFFF;
+};
+
+// GL_POLYGON_BIT.
+struct PolygonGroup {
+  bool cull = false;
+  GLenum cull_face = GL_BACK;
+  GLenum front_face = GL_CCW;
+  GLenum front_mode = GL_FILL, back_mode = GL_FILL;
+  float offset_factor = 0, offset_units = 0;
+  bool offset_fill = false, offset_line = false, offset_point = false;
+  bool smooth = false;
+  bool stipple = false;
+};
+
+// GL_LIGHTING_BIT (the shade model; lights and materials come with lighting).
+struct LightingGroup {
+  GLenum shade_model = GL_SMOOTH;
+};
+
+// GL_DEPTH_BUFFER_BIT.
+struct DepthGroup {
+  bool test = false;
+  GLenum func = GL_LESS;
+  bool write_mask = true;
+  double clear = 1;
+};
+
+// GL_STENCIL_BUFFER_BIT, both faces as GL 2.0's separate stencil has them.
+struct StencilFaceState {
+  GLenum func = GL_ALWAYS;
+  GLint ref = 0;
+  GLuint value_mask = ~0u;
+  GLuint write_mask = ~0u;
+  GLenum fail = GL_KEEP, depth_fail = GL_KEEP, depth_pass = GL_KEEP;
+};
+struct StencilGroup {
+  bool test = false;
+  StencilFaceState front, back;
+  GLint clear = 0;
+};
+
+// GL_VIEWPORT_BIT.
+struct ViewportGroup {
+  GLint x = 0, y = 0;
+  GLsizei width = 0, height = 0;
+  double near = 0, far = 1;
+};
+
+// GL_TRANSFORM_BIT.
+struct TransformGroup {
+  GLenum matrix_mode = GL_MODELVIEW;
+  bool normalize = false;
+  bool rescale_normal = false;
+  std::array<glm::dvec4, kMaxClipPlanes> clip_planes{};  // in eye space
+  std::array<bool, kMaxClipPlanes> clip_enabled{};
+};
+
+// GL_COLOR_BUFFER_BIT.
+struct ColorBufferGroup {
+  bool alpha_test = false;
+  GLenum alpha_func = GL_ALWAYS;
+  float alpha_ref = 0;
+  bool blend = false;
+  GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO;
+  GLenum blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;
+  GLenum blend_equation_rgb = GL_FUNC_ADD, blend_equation_alpha = GL_FUNC_ADD;
+  glm::vec4 blend_color{0, 0, 0, 0};
+  bool dither = true;
+  bool logic_op = false;
+  GLenum logic_op_mode = GL_COPY;
+  std::array<bool, 4> color_mask{true, true, true, true};
+  glm::vec4 clear_color{0, 0, 0, 0};
+  GLenum draw_buffer = GL_BACK;
+};
+
+// GL_SCISSOR_BIT.
+struct ScissorGroup {
+  bool test = false;
+  GLint x = 0, y = 0;
+  GLsizei width = 0, height = 0;
+};
+
+// GL_HINT_BIT.
+struct HintGroup {
+  GLenum perspective_correction = GL_DONT_CARE;
+  GLenum point_smooth = GL_DONT_CARE;
+  GLenum line_smooth = GL_DONT_CARE;
+  GLenum polygon_smooth = GL_DONT_CARE;
+  GLenum fog = GL_DONT_CARE;
+  GLenum generate_mipmap = GL_DONT_CARE;
+};
+
+// GL_LIST_BIT.
+struct ListGroup {
+  GLuint base = 0;
+};
+
+// glPixelStore's pack and unpack state (client state: glPushClientAttrib's
+// GL_CLIENT_PIXEL_STORE_BIT).
+struct PixelStoreModes {
+  bool swap_bytes = false;
+  bool lsb_first = false;
+  GLint row_length = 0;
+  GLint image_height = 0;
+  GLint skip_rows = 0;
+  GLint skip_pixels = 0;
+  GLint skip_images = 0;
+  GLint alignment = 4;
+};
+
+}  // namespace facet::gl

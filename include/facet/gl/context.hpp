@@ -1,0 +1,149 @@
+// Context — one GL rendering context: all of its state and objects, and the draws that turn
+// that state into pipeline state and shaders (DESIGN.md, "The GL libraries").
+//
+// What the context owns: the state, in one struct per glPushAttrib group (attribute_groups.hpp),
+// the matrix stacks, the error flag, glBegin/glEnd's gathered vertices, display lists, and the
+// default framebuffer a surface gives it (OSMesa's client buffer, later a GLUT window). What the
+// rest of Facet owns: vertex processing, clipping, rasterization and the fragment operations
+// (pipeline), which a draw reaches through pipeline::Renderer (fixed_function.cpp). The C entry
+// points (src/gl/*.cpp, one file per state group, as Mesa's main/ has them) validate their
+// arguments, record an error and return, or set the state here; nothing but glEnd, the array
+// draws, glClear and the pixel operations draws.
+//
+// A context is current on at most one thread (make_current); entry points find it through
+// current_context(). GLSL programs and GLUT windows will live here too: a program object is
+// context state like a texture, and a window is one more kind of surface.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <GL/gl.h>
+
+#include "facet/gl/attribute_groups.hpp"
+#include "facet/gl/display_list.hpp"
+#include "facet/gl/error_flag.hpp"
+#include "facet/gl/fixed_vertex.hpp"
+#include "facet/gl/matrix_stack.hpp"
+#include "facet/pipeline/framebuffer.hpp"
+#include "facet/pipeline/primitive_assembly.hpp"
+#include "facet/pipeline/render_state.hpp"
+#include "facet/pipeline/renderer.hpp"
+
+namespace facet::gl {
+
+// The buffers a context's default framebuffer has, as the context was created with them (the
+// OSMesa or GLUT display mode). Zero bits: no such buffer, and its tests pass as GL says.
+struct SurfaceConfig {
+  int depth_bits = 24;   // 0, 24 or 32
+  int stencil_bits = 8;  // 0 or 8
+  int accum_bits = 0;    // per component: 0 or 16
+  bool double_buffered = false;
+};
+
+class Context {
+ public:
+  // Worker threads: `threads` (−1: FACET_THREADS when set, else every core).
+  explicit Context(const SurfaceConfig& config, int threads = -1);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  // --- the surface: the default framebuffer's size and colour format ---
+  // Gives the context a default framebuffer of this size (keeping the one it has when size and
+  // format are the same). The first time, the viewport and scissor become the whole surface,
+  // as GL sets them when a context is first made current.
+  void bind_surface(int width, int height, pipeline::ColorFormat format);
+  bool has_surface() const noexcept { return framebuffer_ != nullptr; }
+  pipeline::Framebuffer& framebuffer() { return *framebuffer_; }
+  const SurfaceConfig& config() const noexcept { return config_; }
+  // Called by glFlush, glFinish and a single-buffered surface's swap: where the surface shows
+  // what was drawn (OSMesa copies it into the client's buffer).
+  void set_presenter(std::function<void(Context&)> present) { present_ = std::move(present); }
+  void present();
+
+  // --- errors ---
+  // Records `code` (when no error is pending) for the entry point running now, and prints it
+  // with FACET_GL_DEBUG=1. `why` says what was wrong.
+  void error(GLenum code, std::string_view why);
+  void invalid_enum(std::string_view what, GLenum value);
+  GLenum take_error() noexcept { return errors_.take(); }
+  // The entry point running now, for error messages (set by the entry-point helpers).
+  const char* function() const noexcept { return function_; }
+  void set_function(const char* name) noexcept { function_ = name; }
+
+  // --- glBegin/glEnd ---
+  bool inside_begin_end() const noexcept { return begin_mode_.has_value(); }
+  void begin(GLenum mode);
+  void end();
+  // glVertex: the position with a copy of the current attributes.
+  void vertex(const glm::vec4& position);
+
+  // --- matrices ---
+  // The stack of the current matrix mode (glMatrixMode), and its top.
+  MatrixStack& matrix_stack();
+  glm::mat4& matrix() { return matrix_stack().top(); }
+  // Multiplies the current matrix by m on the right (glMultMatrix, glRotate, ...).
+  void multiply_matrix(const glm::mat4& m);
+  const glm::mat4& modelview() const noexcept { return modelview_.top(); }
+  const glm::mat4& projection() const noexcept { return projection_.top(); }
+  MatrixStack& stack(GLenum mode);
+
+  // --- display lists ---
+  DisplayLists& lists() noexcept { return lists_; }
+
+  // --- drawing ---
+  // Draws `vertices` (assembled through `indices`, or in order when empty) with the fixed-
+  // function pipeline under the current state.
+  void draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+            std::span<const std::uint32_t> indices = {});
+  // glClear's `mask`, under the scissor and the write masks.
+  void clear(GLbitfield mask);
+  // The pipeline state the current GL state gives (the surface's buffers taken into account).
+  pipeline::RenderState render_state() const;
+  pipeline::Renderer& renderer() noexcept { return renderer_; }
+
+  // --- state: one struct per attribute group, read and written by the entry points ---
+  CurrentGroup current;
+  PointGroup point;
+  LineGroup line;
+  PolygonGroup polygon;
+  LightingGroup lighting;
+  DepthGroup depth;
+  StencilGroup stencil;
+  ViewportGroup viewport;
+  TransformGroup transform;
+  ColorBufferGroup color_buffer;
+  ScissorGroup scissor;
+  HintGroup hints;
+  ListGroup list;
+  PixelStoreModes pack, unpack;
+  GLenum read_buffer = GL_BACK;
+  GLenum active_texture = GL_TEXTURE0;
+
+ private:
+  SurfaceConfig config_;
+  std::unique_ptr<pipeline::Framebuffer> framebuffer_;
+  std::function<void(Context&)> present_;
+  pipeline::Renderer renderer_;
+  ErrorFlag errors_;
+  const char* function_ = "";
+  std::optional<GLenum> begin_mode_;
+  std::vector<FixedVertex> immediate_;
+  MatrixStack modelview_{kMaxModelviewStackDepth};
+  MatrixStack projection_{kMaxProjectionStackDepth};
+  std::vector<MatrixStack> texture_matrices_;
+  DisplayLists lists_;
+};
+
+// The context current on this thread, or null.
+Context* current_context() noexcept;
+void make_current(Context* context) noexcept;
+
+}  // namespace facet::gl

@@ -1,0 +1,26 @@
+// A vertex as the fixed-function pipeline takes it: its object-space position and every current
+// attribute it was given (glVertex takes a copy of the current values, GL 1.5 §2.7). Immediate
+// mode gathers these between glBegin and glEnd, and vertex arrays are read into them, so both
+// reach the renderer the same way (fixed_function.hpp).
+#pragma once
+
+#include <array>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "facet/gl/limits.hpp"
+
+namespace facet::gl {
+
+struct FixedVertex {
+  glm::vec4 position{0, 0, 0, 1};  // object coordinates
+  glm::vec4 color{1, 1, 1, 1};
+  glm::vec4 secondary_color{0, 0, 0, 1};
+  glm::vec3 normal{0, 0, 1};
+  float fog_coord = 0;
+  std::array<glm::vec4, kMaxTextureUnits> tex_coords{};
+  bool edge_flag = true;
+};
+
+}  // namespace facet::gl

@@ -1,0 +1,33 @@
+# The OpenGL 1.5 API on Facet's pipeline: the context and its state, one file per state group,
+# and the OSMesa context API (docs/gl.md). The drop-in libraries (src/dropin/) export it.
+facet_add_module(gl
+  SOURCES
+    begin_end.cpp
+    blend.cpp
+    buffers.cpp
+    context.cpp
+    current.cpp
+    depth.cpp
+    display_list.cpp
+    enable.cpp
+    error_flag.cpp
+    fixed_function.cpp
+    get.cpp
+    get_string.cpp
+    hint.cpp
+    lighting.cpp
+    matrix.cpp
+    osmesa.cpp
+    point_line.cpp
+    polygon.cpp
+    read_pixels.cpp
+    stencil.cpp
+    viewport.cpp
+  DEPS facet::pipeline facet::shading facet::geom
+  PRIVATE_LIBS ${CMAKE_DL_LIBS})
+set_source_files_properties(get_string.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "FACET_VERSION=\"${PROJECT_VERSION}\"")
+# Every entry point is defined against the prototype Debian's headers declare for it (glext.h
+# declares those of GL 1.2 on only with this), so a signature that differs from the ABI fails
+# to compile.
+target_compile_definitions(facet_gl PRIVATE GL_GLEXT_PROTOTYPES)

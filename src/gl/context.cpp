@@ -1,0 +1,130 @@
+// The context's own work: creation, the surface, the error flag, the current context of each
+// thread, the matrix stacks and glBegin/glEnd's gathering of vertices.
+#include "facet/gl/context.hpp"
+
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "enums.hpp"
+#include "facet/core/error.hpp"
+
+namespace facet::gl {
+
+namespace {
+
+thread_local Context* t_current = nullptr;
+
+// FACET_THREADS=N: N worker threads (0: draw on the calling thread); unset or malformed: every
+// core.
+int threads_from_environment() {
+  const char* env = std::getenv("FACET_THREADS");
+  if (env == nullptr || *env == '\0') return -1;
+  int n = -1;
+  const char* end = env + std::strlen(env);
+  const auto [ptr, ec] = std::from_chars(env, end, n);
+  if (ec != std::errc() || ptr != end || n < 0 || n > 256) return -1;
+  return n;
+}
+
+}  // namespace
+
+Context* current_context() noexcept {
+  return t_current;
+}
+
+void make_current(Context* context) noexcept {
+  t_current = context;
+}
+
+Context::Context(const SurfaceConfig& config, int threads)
+    : config_(config), renderer_(threads >= 0 ? threads : threads_from_environment()) {
+  texture_matrices_.reserve(kMaxTextureUnits);
+  for (int i = 0; i < kMaxTextureUnits; ++i) texture_matrices_.emplace_back(kMaxTextureStackDepth);
+  color_buffer.draw_buffer = config.double_buffered ? GL_BACK : GL_FRONT;
+  read_buffer = color_buffer.draw_buffer;
+}
+
+Context::~Context() {
+  if (t_current == this) t_current = nullptr;
+}
+
+void Context::bind_surface(int width, int height, pipeline::ColorFormat format) {
+  const bool first = framebuffer_ == nullptr;
+  if (first || framebuffer_->width() != width || framebuffer_->height() != height ||
+      framebuffer_->color_format(0) != format) {
+    pipeline::FramebufferFormat f;
+    f.colors = {format};
+    // A 24-bit depth buffer rounds each depth to 24 bits; 32 bits are kept as floats.
+    f.depth = config_.depth_bits > 24 ? pipeline::DepthFormat::kD32F : pipeline::DepthFormat::kD24;
+    framebuffer_ = std::make_unique<pipeline::Framebuffer>(width, height, f);
+  }
+  if (first) {
+    viewport.width = width;
+    viewport.height = height;
+    scissor.width = width;
+    scissor.height = height;
+  }
+}
+
+void Context::present() {
+  if (present_ && framebuffer_) present_(*this);
+}
+
+void Context::error(GLenum code, std::string_view why) {
+  errors_.record(code, function_, why);
+}
+
+void Context::invalid_enum(std::string_view what, GLenum value) {
+  char hex[16];
+  const auto [end, ec] = std::to_chars(hex, hex + sizeof hex, value, 16);
+  error(GL_INVALID_ENUM,
+        str_cat(what, " 0x", std::string_view(hex, end - hex), " is not accepted"));
+}
+
+MatrixStack& Context::stack(GLenum mode) {
+  switch (mode) {
+    case GL_PROJECTION:
+      return projection_;
+    case GL_TEXTURE:
+      return texture_matrices_[static_cast<std::size_t>(active_texture - GL_TEXTURE0)];
+    default:
+      return modelview_;
+  }
+}
+
+MatrixStack& Context::matrix_stack() {
+  return stack(transform.matrix_mode);
+}
+
+void Context::multiply_matrix(const glm::mat4& m) {
+  glm::mat4& top = matrix();
+  top = top * m;
+}
+
+void Context::begin(GLenum mode) {
+  if (!primitive(mode)) return invalid_enum("mode", mode);
+  begin_mode_ = mode;
+  immediate_.clear();
+}
+
+void Context::end() {
+  const GLenum mode = *begin_mode_;
+  begin_mode_.reset();
+  draw(*primitive(mode), immediate_);
+  immediate_.clear();
+}
+
+void Context::vertex(const glm::vec4& position) {
+  FixedVertex& v = immediate_.emplace_back();
+  v.position = position;
+  v.color = current.color;
+  v.secondary_color = current.secondary_color;
+  v.normal = current.normal;
+  v.fog_coord = current.fog_coord;
+  v.tex_coords = current.tex_coords;
+  v.edge_flag = current.edge_flag;
+}
+
+}  // namespace facet::gl

@@ -1,0 +1,94 @@
+// glEnable, glDisable and glIsEnabled (GL 1.5 table 6.x's capabilities): each capability is a
+// flag in the attribute group it belongs to.
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include "entry.hpp"
+
+namespace facet::gl {
+
+namespace {
+
+// The flag a capability names, or null for one Facet's GL does not have.
+bool* capability(Context& c, GLenum cap) {
+  if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes)
+    return &c.transform.clip_enabled[cap - GL_CLIP_PLANE0];
+  switch (cap) {
+    case GL_DEPTH_TEST:
+      return &c.depth.test;
+    case GL_STENCIL_TEST:
+      return &c.stencil.test;
+    case GL_SCISSOR_TEST:
+      return &c.scissor.test;
+    case GL_BLEND:
+      return &c.color_buffer.blend;
+    case GL_ALPHA_TEST:
+      return &c.color_buffer.alpha_test;
+    case GL_DITHER:
+      return &c.color_buffer.dither;
+    case GL_COLOR_LOGIC_OP:
+      return &c.color_buffer.logic_op;
+    case GL_CULL_FACE:
+      return &c.polygon.cull;
+    case GL_POLYGON_OFFSET_FILL:
+      return &c.polygon.offset_fill;
+    case GL_POLYGON_OFFSET_LINE:
+      return &c.polygon.offset_line;
+    case GL_POLYGON_OFFSET_POINT:
+      return &c.polygon.offset_point;
+    case GL_POLYGON_SMOOTH:
+      return &c.polygon.smooth;
+    case GL_POLYGON_STIPPLE:
+      return &c.polygon.stipple;
+    case GL_LINE_SMOOTH:
+      return &c.line.smooth;
+    case GL_LINE_STIPPLE:
+      return &c.line.stipple;
+    case GL_POINT_SMOOTH:
+      return &c.point.smooth;
+    case GL_NORMALIZE:
+      return &c.transform.normalize;
+    case GL_RESCALE_NORMAL:
+      return &c.transform.rescale_normal;
+    default:
+      return nullptr;
+  }
+}
+
+}  // namespace
+
+}  // namespace facet::gl
+
+using facet::gl::Context;
+namespace entry = facet::gl::entry;
+
+extern "C" {
+
+void glEnable(GLenum cap) {
+  entry::command("glEnable", [=](Context& c) {
+    bool* flag = facet::gl::capability(c, cap);
+    if (flag == nullptr) return c.invalid_enum("capability", cap);
+    *flag = true;
+  });
+}
+
+void glDisable(GLenum cap) {
+  entry::command("glDisable", [=](Context& c) {
+    bool* flag = facet::gl::capability(c, cap);
+    if (flag == nullptr) return c.invalid_enum("capability", cap);
+    *flag = false;
+  });
+}
+
+GLboolean glIsEnabled(GLenum cap) {
+  return entry::query<GLboolean>("glIsEnabled", GL_FALSE, [=](Context& c) -> GLboolean {
+    bool* flag = facet::gl::capability(c, cap);
+    if (flag == nullptr) {
+      c.invalid_enum("capability", cap);
+      return GL_FALSE;
+    }
+    return *flag ? GL_TRUE : GL_FALSE;
+  });
+}
+
+}  // extern "C"

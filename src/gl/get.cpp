@@ -1,0 +1,531 @@
+// glGetBooleanv, glGetIntegerv, glGetFloatv and glGetDoublev (GL 1.5 §6.1.2): one table, from
+// a name to its values with their kind, and the spec's conversions from each kind to each type
+// asked for: to boolean, zero is false; an integer from a floating-point value is the nearest
+// one, and from a colour (or depth range, normal) the linear map of [−1, 1] onto the integers.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <glm/matrix.hpp>
+
+#include "entry.hpp"
+
+namespace facet::gl {
+
+namespace {
+
+enum class Kind : std::uint8_t { kBool, kInt, kFloat, kNormalized };
+
+struct Value {
+  Kind kind;
+  double value;
+};
+
+class Values {
+ public:
+  void flag(bool b) { values_.push_back({Kind::kBool, b ? 1.0 : 0.0}); }
+  void integer(double i) { values_.push_back({Kind::kInt, i}); }
+  void real(double f) { values_.push_back({Kind::kFloat, f}); }
+  void normalized(double f) { values_.push_back({Kind::kNormalized, f}); }
+  void color(const glm::vec4& c) {
+    for (int i = 0; i < 4; ++i) normalized(c[i]);
+  }
+  void matrix(const glm::mat4& m) {
+    for (int i = 0; i < 16; ++i) real(m[i / 4][i % 4]);
+  }
+  const std::vector<Value>& values() const { return values_; }
+
+ private:
+  std::vector<Value> values_;
+};
+
+// The values of `pname`; false when Facet's GL has no such state.
+bool state(Context& c, GLenum pname, Values& out) {
+  if (pname >= GL_CLIP_PLANE0 && pname < GL_CLIP_PLANE0 + kMaxClipPlanes) {
+    out.flag(c.transform.clip_enabled[pname - GL_CLIP_PLANE0]);
+    return true;
+  }
+  const auto& cb = c.color_buffer;
+  const bool fb = c.has_surface();
+  switch (pname) {
+    // current values
+    case GL_CURRENT_COLOR:
+      out.color(c.current.color);
+      return true;
+    case GL_CURRENT_SECONDARY_COLOR:
+      out.color(c.current.secondary_color);
+      return true;
+    case GL_CURRENT_NORMAL:
+      for (int i = 0; i < 3; ++i) out.normalized(c.current.normal[i]);
+      return true;
+    case GL_CURRENT_TEXTURE_COORDS:
+      for (int i = 0; i < 4; ++i) out.real(c.current.tex_coords[c.active_texture - GL_TEXTURE0][i]);
+      return true;
+    case GL_CURRENT_FOG_COORD:
+      out.real(c.current.fog_coord);
+      return true;
+    case GL_EDGE_FLAG:
+      out.flag(c.current.edge_flag);
+      return true;
+    // transformation
+    case GL_MATRIX_MODE:
+      out.integer(c.transform.matrix_mode);
+      return true;
+    case GL_MODELVIEW_MATRIX:
+      out.matrix(c.stack(GL_MODELVIEW).top());
+      return true;
+    case GL_PROJECTION_MATRIX:
+      out.matrix(c.stack(GL_PROJECTION).top());
+      return true;
+    case GL_TEXTURE_MATRIX:
+      out.matrix(c.stack(GL_TEXTURE).top());
+      return true;
+    case GL_TRANSPOSE_MODELVIEW_MATRIX:
+      out.matrix(glm::transpose(c.stack(GL_MODELVIEW).top()));
+      return true;
+    case GL_TRANSPOSE_PROJECTION_MATRIX:
+      out.matrix(glm::transpose(c.stack(GL_PROJECTION).top()));
+      return true;
+    case GL_TRANSPOSE_TEXTURE_MATRIX:
+      out.matrix(glm::transpose(c.stack(GL_TEXTURE).top()));
+      return true;
+    case GL_MODELVIEW_STACK_DEPTH:
+      out.integer(c.stack(GL_MODELVIEW).depth());
+      return true;
+    case GL_PROJECTION_STACK_DEPTH:
+      out.integer(c.stack(GL_PROJECTION).depth());
+      return true;
+    case GL_TEXTURE_STACK_DEPTH:
+      out.integer(c.stack(GL_TEXTURE).depth());
+      return true;
+    case GL_NORMALIZE:
+      out.flag(c.transform.normalize);
+      return true;
+    case GL_RESCALE_NORMAL:
+      out.flag(c.transform.rescale_normal);
+      return true;
+    case GL_VIEWPORT:
+      out.integer(c.viewport.x), out.integer(c.viewport.y);
+      out.integer(c.viewport.width), out.integer(c.viewport.height);
+      return true;
+    case GL_DEPTH_RANGE:
+      out.normalized(c.viewport.near), out.normalized(c.viewport.far);
+      return true;
+    case GL_ACTIVE_TEXTURE:
+      out.integer(c.active_texture);
+      return true;
+    // rasterization
+    case GL_POINT_SIZE:
+      out.real(c.point.size);
+      return true;
+    case GL_POINT_SMOOTH:
+      out.flag(c.point.smooth);
+      return true;
+    case GL_LINE_WIDTH:
+      out.real(c.line.width);
+      return true;
+    case GL_LINE_SMOOTH:
+      out.flag(c.line.smooth);
+      return true;
+    case GL_LINE_STIPPLE:
+      out.flag(c.line.stipple);
+      return true;
+    case GL_LINE_STIPPLE_PATTERN:
+      out.integer(c.line.stipple_pattern);
+      return true;
+    case GL_LINE_STIPPLE_REPEAT:
+      out.integer(c.line.stipple_factor);
+      return true;
+    case GL_CULL_FACE:
+      out.flag(c.polygon.cull);
+      return true;
+    case GL_CULL_FACE_MODE:
+      out.integer(c.polygon.cull_face);
+      return true;
+    case GL_FRONT_FACE:
+      out.integer(c.polygon.front_face);
+      return true;
+    case GL_POLYGON_MODE:
+      out.integer(c.polygon.front_mode), out.integer(c.polygon.back_mode);
+      return true;
+    case GL_POLYGON_SMOOTH:
+      out.flag(c.polygon.smooth);
+      return true;
+    case GL_POLYGON_STIPPLE:
+      out.flag(c.polygon.stipple);
+      return true;
+    case GL_POLYGON_OFFSET_FACTOR:
+      out.real(c.polygon.offset_factor);
+      return true;
+    case GL_POLYGON_OFFSET_UNITS:
+      out.real(c.polygon.offset_units);
+      return true;
+    case GL_POLYGON_OFFSET_FILL:
+      out.flag(c.polygon.offset_fill);
+      return true;
+    case GL_POLYGON_OFFSET_LINE:
+      out.flag(c.polygon.offset_line);
+      return true;
+    case GL_POLYGON_OFFSET_POINT:
+      out.flag(c.polygon.offset_point);
+      return true;
+    case GL_SHADE_MODEL:
+      out.integer(c.lighting.shade_model);
+      return true;
+    // fragment operations
+    case GL_SCISSOR_TEST:
+      out.flag(c.scissor.test);
+      return true;
+    case GL_SCISSOR_BOX:
+      out.integer(c.scissor.x), out.integer(c.scissor.y);
+      out.integer(c.scissor.width), out.integer(c.scissor.height);
+      return true;
+    case GL_ALPHA_TEST:
+      out.flag(cb.alpha_test);
+      return true;
+    case GL_ALPHA_TEST_FUNC:
+      out.integer(cb.alpha_func);
+      return true;
+    case GL_ALPHA_TEST_REF:
+      out.normalized(cb.alpha_ref);
+      return true;
+    case GL_STENCIL_TEST:
+      out.flag(c.stencil.test);
+      return true;
+    case GL_STENCIL_FUNC:
+      out.integer(c.stencil.front.func);
+      return true;
+    // Masks read back with the stencil buffer's 8 bits, as Mesa's do.
+    case GL_STENCIL_VALUE_MASK:
+      out.integer(c.stencil.front.value_mask & 0xFF);
+      return true;
+    case GL_STENCIL_REF:
+      out.integer(c.stencil.front.ref);
+      return true;
+    case GL_STENCIL_FAIL:
+      out.integer(c.stencil.front.fail);
+      return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL:
+      out.integer(c.stencil.front.depth_fail);
+      return true;
+    case GL_STENCIL_PASS_DEPTH_PASS:
+      out.integer(c.stencil.front.depth_pass);
+      return true;
+    case GL_STENCIL_WRITEMASK:
+      out.integer(c.stencil.front.write_mask & 0xFF);
+      return true;
+    case GL_STENCIL_BACK_FUNC:
+      out.integer(c.stencil.back.func);
+      return true;
+    case GL_STENCIL_BACK_VALUE_MASK:
+      out.integer(c.stencil.back.value_mask & 0xFF);
+      return true;
+    case GL_STENCIL_BACK_REF:
+      out.integer(c.stencil.back.ref);
+      return true;
+    case GL_STENCIL_BACK_FAIL:
+      out.integer(c.stencil.back.fail);
+      return true;
+    case GL_STENCIL_BACK_PASS_DEPTH_FAIL:
+      out.integer(c.stencil.back.depth_fail);
+      return true;
+    case GL_STENCIL_BACK_PASS_DEPTH_PASS:
+      out.integer(c.stencil.back.depth_pass);
+      return true;
+    case GL_STENCIL_BACK_WRITEMASK:
+      out.integer(c.stencil.back.write_mask & 0xFF);
+      return true;
+    case GL_STENCIL_CLEAR_VALUE:
+      out.integer(c.stencil.clear);
+      return true;
+    case GL_DEPTH_TEST:
+      out.flag(c.depth.test);
+      return true;
+    case GL_DEPTH_FUNC:
+      out.integer(c.depth.func);
+      return true;
+    case GL_DEPTH_WRITEMASK:
+      out.flag(c.depth.write_mask);
+      return true;
+    case GL_DEPTH_CLEAR_VALUE:
+      out.normalized(c.depth.clear);
+      return true;
+    case GL_BLEND:
+      out.flag(cb.blend);
+      return true;
+    case GL_BLEND_SRC:
+    case GL_BLEND_SRC_RGB:
+      out.integer(cb.blend_src_rgb);
+      return true;
+    case GL_BLEND_DST:
+    case GL_BLEND_DST_RGB:
+      out.integer(cb.blend_dst_rgb);
+      return true;
+    case GL_BLEND_SRC_ALPHA:
+      out.integer(cb.blend_src_alpha);
+      return true;
+    case GL_BLEND_DST_ALPHA:
+      out.integer(cb.blend_dst_alpha);
+      return true;
+    case GL_BLEND_EQUATION_RGB:
+      out.integer(cb.blend_equation_rgb);
+      return true;
+    case GL_BLEND_EQUATION_ALPHA:
+      out.integer(cb.blend_equation_alpha);
+      return true;
+    case GL_BLEND_COLOR:
+      out.color(cb.blend_color);
+      return true;
+    case GL_DITHER:
+      out.flag(cb.dither);
+      return true;
+    case GL_COLOR_LOGIC_OP:
+      out.flag(cb.logic_op);
+      return true;
+    case GL_LOGIC_OP_MODE:
+      out.integer(cb.logic_op_mode);
+      return true;
+    case GL_COLOR_WRITEMASK:
+      for (bool m : cb.color_mask) out.flag(m);
+      return true;
+    case GL_COLOR_CLEAR_VALUE:
+      out.color(cb.clear_color);
+      return true;
+    case GL_DRAW_BUFFER:
+      out.integer(cb.draw_buffer);
+      return true;
+    case GL_READ_BUFFER:
+      out.integer(c.read_buffer);
+      return true;
+    // hints, lists, pixel store
+    case GL_PERSPECTIVE_CORRECTION_HINT:
+      out.integer(c.hints.perspective_correction);
+      return true;
+    case GL_POINT_SMOOTH_HINT:
+      out.integer(c.hints.point_smooth);
+      return true;
+    case GL_LINE_SMOOTH_HINT:
+      out.integer(c.hints.line_smooth);
+      return true;
+    case GL_POLYGON_SMOOTH_HINT:
+      out.integer(c.hints.polygon_smooth);
+      return true;
+    case GL_FOG_HINT:
+      out.integer(c.hints.fog);
+      return true;
+    case GL_GENERATE_MIPMAP_HINT:
+      out.integer(c.hints.generate_mipmap);
+      return true;
+    case GL_LIST_BASE:
+      out.integer(c.list.base);
+      return true;
+    case GL_LIST_INDEX:
+      out.integer(c.lists().compiling_name());
+      return true;
+    case GL_LIST_MODE:
+      out.integer(c.lists().compile_mode());
+      return true;
+    case GL_PACK_ALIGNMENT:
+      out.integer(c.pack.alignment);
+      return true;
+    case GL_PACK_ROW_LENGTH:
+      out.integer(c.pack.row_length);
+      return true;
+    case GL_PACK_SKIP_ROWS:
+      out.integer(c.pack.skip_rows);
+      return true;
+    case GL_PACK_SKIP_PIXELS:
+      out.integer(c.pack.skip_pixels);
+      return true;
+    case GL_PACK_SWAP_BYTES:
+      out.flag(c.pack.swap_bytes);
+      return true;
+    case GL_PACK_LSB_FIRST:
+      out.flag(c.pack.lsb_first);
+      return true;
+    case GL_UNPACK_ALIGNMENT:
+      out.integer(c.unpack.alignment);
+      return true;
+    case GL_UNPACK_ROW_LENGTH:
+      out.integer(c.unpack.row_length);
+      return true;
+    case GL_UNPACK_SKIP_ROWS:
+      out.integer(c.unpack.skip_rows);
+      return true;
+    case GL_UNPACK_SKIP_PIXELS:
+      out.integer(c.unpack.skip_pixels);
+      return true;
+    case GL_UNPACK_SWAP_BYTES:
+      out.flag(c.unpack.swap_bytes);
+      return true;
+    case GL_UNPACK_LSB_FIRST:
+      out.flag(c.unpack.lsb_first);
+      return true;
+    // the surface's buffers
+    case GL_RED_BITS:
+    case GL_GREEN_BITS:
+    case GL_BLUE_BITS:
+    case GL_ALPHA_BITS:
+      out.integer(fb && c.framebuffer().color_format(0) == pipeline::ColorFormat::kRgba32F ? 32
+                                                                                           : 8);
+      return true;
+    case GL_DEPTH_BITS:
+      out.integer(c.config().depth_bits);
+      return true;
+    case GL_STENCIL_BITS:
+      out.integer(c.config().stencil_bits);
+      return true;
+    case GL_ACCUM_RED_BITS:
+    case GL_ACCUM_GREEN_BITS:
+    case GL_ACCUM_BLUE_BITS:
+    case GL_ACCUM_ALPHA_BITS:
+      out.integer(c.config().accum_bits);
+      return true;
+    case GL_DOUBLEBUFFER:
+      out.flag(c.config().double_buffered);
+      return true;
+    case GL_STEREO:
+      out.flag(false);
+      return true;
+    case GL_RGBA_MODE:
+      out.flag(true);
+      return true;
+    case GL_INDEX_MODE:
+      out.flag(false);
+      return true;
+    case GL_AUX_BUFFERS:
+      out.integer(0);
+      return true;
+    case GL_SUBPIXEL_BITS:
+      out.integer(kSubpixelBits);
+      return true;
+    // limits
+    case GL_MAX_LIGHTS:
+      out.integer(kMaxLights);
+      return true;
+    case GL_MAX_CLIP_PLANES:
+      out.integer(kMaxClipPlanes);
+      return true;
+    case GL_MAX_MODELVIEW_STACK_DEPTH:
+      out.integer(kMaxModelviewStackDepth);
+      return true;
+    case GL_MAX_PROJECTION_STACK_DEPTH:
+      out.integer(kMaxProjectionStackDepth);
+      return true;
+    case GL_MAX_TEXTURE_STACK_DEPTH:
+      out.integer(kMaxTextureStackDepth);
+      return true;
+    case GL_MAX_ATTRIB_STACK_DEPTH:
+      out.integer(kMaxAttribStackDepth);
+      return true;
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH:
+      out.integer(kMaxClientAttribStackDepth);
+      return true;
+    case GL_MAX_NAME_STACK_DEPTH:
+      out.integer(kMaxNameStackDepth);
+      return true;
+    case GL_MAX_LIST_NESTING:
+      out.integer(kMaxListNesting);
+      return true;
+    case GL_MAX_EVAL_ORDER:
+      out.integer(kMaxEvalOrder);
+      return true;
+    case GL_MAX_TEXTURE_SIZE:
+      out.integer(kMaxTextureSize);
+      return true;
+    case GL_MAX_3D_TEXTURE_SIZE:
+      out.integer(kMax3dTextureSize);
+      return true;
+    case GL_MAX_CUBE_MAP_TEXTURE_SIZE:
+      out.integer(kMaxCubeMapTextureSize);
+      return true;
+    case GL_MAX_TEXTURE_UNITS:
+      out.integer(kMaxTextureUnits);
+      return true;
+    case GL_MAX_PIXEL_MAP_TABLE:
+      out.integer(kMaxPixelMapTable);
+      return true;
+    case GL_MAX_VIEWPORT_DIMS:
+      out.integer(kMaxViewportDims), out.integer(kMaxViewportDims);
+      return true;
+    case GL_POINT_SIZE_RANGE:
+      out.real(1), out.real(kMaxPointSize);
+      return true;
+    case GL_POINT_SIZE_GRANULARITY:
+      out.real(0.125);
+      return true;
+    case GL_LINE_WIDTH_RANGE:
+      out.real(1), out.real(kMaxLineWidth);
+      return true;
+    case GL_LINE_WIDTH_GRANULARITY:
+      out.real(0.125);
+      return true;
+    case GL_ALIASED_POINT_SIZE_RANGE:
+      out.real(1), out.real(kMaxPointSize);
+      return true;
+    case GL_ALIASED_LINE_WIDTH_RANGE:
+      out.real(1), out.real(kMaxLineWidth);
+      return true;
+    default:
+      return false;
+  }
+}
+
+template <typename T>
+T convert(const Value& v) {
+  if constexpr (std::is_same_v<T, GLboolean>) {
+    return v.value != 0 ? GL_TRUE : GL_FALSE;
+  } else if constexpr (std::is_same_v<T, GLint>) {
+    if (v.kind == Kind::kNormalized) {
+      // [−1, 1] onto [−(2³¹ − 1), 2³¹ − 1], truncated, as Mesa maps them (GL 1.5 §6.1.2 leaves
+      // the rounding to the implementation).
+      return static_cast<GLint>(std::clamp(v.value, -1.0, 1.0) * 2147483647.0);
+    }
+    // Masks above 2³¹ − 1 keep their bits (a write mask of ~0 reads as −1).
+    if (v.kind == Kind::kInt && v.value > 2147483647.0)
+      return static_cast<GLint>(static_cast<std::uint32_t>(v.value));
+    const double r = std::round(v.value);
+    if (r >= 2147483647.0) return std::numeric_limits<GLint>::max();
+    if (r <= -2147483648.0) return std::numeric_limits<GLint>::min();
+    return static_cast<GLint>(r);
+  } else {
+    return static_cast<T>(v.value);
+  }
+}
+
+template <typename T>
+void get(const char* name, GLenum pname, T* params) {
+  entry::immediate(name, [=](Context& c) {
+    Values values;
+    if (!state(c, pname, values)) return c.invalid_enum("pname", pname);
+    const auto& v = values.values();
+    for (std::size_t i = 0; i < v.size(); ++i) params[i] = convert<T>(v[i]);
+  });
+}
+
+}  // namespace
+
+}  // namespace facet::gl
+
+extern "C" {
+
+void glGetBooleanv(GLenum pname, GLboolean* params) {
+  facet::gl::get("glGetBooleanv", pname, params);
+}
+void glGetIntegerv(GLenum pname, GLint* params) {
+  facet::gl::get("glGetIntegerv", pname, params);
+}
+void glGetFloatv(GLenum pname, GLfloat* params) {
+  facet::gl::get("glGetFloatv", pname, params);
+}
+void glGetDoublev(GLenum pname, GLdouble* params) {
+  facet::gl::get("glGetDoublev", pname, params);
+}
+
+}  // extern "C"

@@ -1,0 +1,361 @@
+// The GL context through its C entry points, in this process (the programs of gl/programs/
+// hold it to Mesa): the error flag's rules, display lists, the OSMesa surface's formats and
+// row orders, glReadPixels' formats and pack modes, and GLU's matrices against glm's.
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/osmesa.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "facet/gl/context.hpp"
+
+namespace {
+
+// An OSMesa context current on this thread for the test's life, drawing into `pixels`.
+class Surface {
+ public:
+  Surface(int width, int height, GLenum format = OSMESA_RGBA, GLenum type = GL_UNSIGNED_BYTE,
+          GLint depth = 24, GLint stencil = 8)
+      : width_(width), height_(height) {
+    context_ = OSMesaCreateContextExt(format, depth, stencil, 0, nullptr);
+    const std::size_t bytes = type == GL_FLOAT ? 16 : 4;
+    pixels.resize(static_cast<std::size_t>(width) * height * bytes);
+    made_current = OSMesaMakeCurrent(context_, pixels.data(), type, width, height) == GL_TRUE;
+  }
+  ~Surface() { OSMesaDestroyContext(context_); }
+  Surface(const Surface&) = delete;
+  Surface& operator=(const Surface&) = delete;
+
+  OSMesaContext context() const { return context_; }
+  const std::uint8_t* pixel(int x, int y) const { return &pixels[(y * width_ + x) * 4]; }
+
+  std::vector<std::uint8_t> pixels;
+  bool made_current = false;
+
+ private:
+  OSMesaContext context_;
+  int width_, height_;
+};
+
+// Fills the whole viewport with one colour.
+void fill(float r, float g, float b) {
+  glColor3f(r, g, b);
+  glRectf(-1, -1, 1, 1);
+}
+
+TEST(GlErrors, TheFirstErrorSticksUntilRead) {
+  Surface s(4, 4);
+  ASSERT_TRUE(s.made_current);
+  glEnable(0x1234);  // GL_INVALID_ENUM
+  glLineWidth(-1);   // GL_INVALID_VALUE, dropped
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(GlErrors, ACallThatFailsChangesNothing) {
+  Surface s(4, 4);
+  glDepthFunc(GL_GREATER);
+  glDepthFunc(GL_LINE);
+  GLint func = 0;
+  glGetIntegerv(GL_DEPTH_FUNC, &func);
+  EXPECT_EQ(func, GL_GREATER);
+  glPolygonMode(GL_FRONT, GL_LINE);
+  glPolygonMode(GL_FRONT, GL_RED);
+  GLint modes[2] = {};
+  glGetIntegerv(GL_POLYGON_MODE, modes);
+  EXPECT_EQ(modes[0], GL_LINE);
+  EXPECT_EQ(modes[1], GL_FILL);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+}
+
+TEST(GlErrors, CallsBetweenBeginAndEndAreRefused) {
+  Surface s(4, 4);
+  glBegin(GL_TRIANGLES);
+  glMatrixMode(GL_PROJECTION);  // refused
+  glColor3f(1, 0, 0);           // allowed
+  glEnd();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  GLint mode = 0;
+  glGetIntegerv(GL_MATRIX_MODE, &mode);
+  EXPECT_EQ(mode, GL_MODELVIEW);
+  GLfloat color[4] = {};
+  glGetFloatv(GL_CURRENT_COLOR, color);
+  EXPECT_EQ(color[0], 1.0f);
+  EXPECT_EQ(color[1], 0.0f);
+}
+
+TEST(GlErrors, WithoutAContextNothingHappens) {
+  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 1, 1);  // refused; nothing current here
+  facet::gl::make_current(nullptr);
+  glEnable(GL_DEPTH_TEST);
+  glClear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(glGetString(GL_VENDOR), nullptr);
+}
+
+TEST(GlErrors, TheMatrixStacksOverflowAndUnderflow) {
+  Surface s(4, 4);
+  GLint max = 0;
+  glGetIntegerv(GL_MAX_MODELVIEW_STACK_DEPTH, &max);
+  for (int i = 1; i < max; ++i) glPushMatrix();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glPushMatrix();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_STACK_OVERFLOW));
+  for (int i = 1; i < max; ++i) glPopMatrix();
+  glPopMatrix();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_STACK_UNDERFLOW));
+}
+
+TEST(GlStrings, NameTheImplementation) {
+  Surface s(4, 4);
+  EXPECT_STREQ(reinterpret_cast<const char*>(glGetString(GL_VENDOR)), "Facet");
+  EXPECT_EQ(std::strncmp(reinterpret_cast<const char*>(glGetString(GL_VERSION)), "1.5 Facet ", 10),
+            0);
+  EXPECT_NE(std::strstr(reinterpret_cast<const char*>(glGetString(GL_RENDERER)), "lanes"), nullptr);
+  EXPECT_EQ(glGetString(GL_TEXTURE_2D), nullptr);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+}
+
+TEST(GlDisplayLists, CompileRecordsWithoutRunning) {
+  Surface s(2, 2);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glClearColor(1, 0, 0, 1);
+  glEndList();
+  GLfloat clear[4] = {};
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+  EXPECT_EQ(clear[0], 0.0f);
+  glCallList(list);
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+  EXPECT_EQ(clear[0], 1.0f);
+}
+
+TEST(GlDisplayLists, CompileAndExecuteRunsAsItRecords) {
+  Surface s(2, 2);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE_AND_EXECUTE);
+  glLineWidth(3);
+  glEndList();
+  GLfloat width = 0;
+  glGetFloatv(GL_LINE_WIDTH, &width);
+  EXPECT_EQ(width, 3.0f);
+}
+
+TEST(GlDisplayLists, NestingStopsAtTheLimit) {
+  Surface s(2, 2);
+  // A list that calls itself and counts: it runs GL_MAX_LIST_NESTING times, then stops.
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glTranslatef(1, 0, 0);
+  glCallList(list);
+  glEndList();
+  glCallList(list);
+  GLfloat m[16] = {};
+  glGetFloatv(GL_MODELVIEW_MATRIX, m);
+  GLint nesting = 0;
+  glGetIntegerv(GL_MAX_LIST_NESTING, &nesting);
+  EXPECT_EQ(m[12], static_cast<float>(nesting));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(GlDisplayLists, NamesAreReservedAndFreed) {
+  Surface s(2, 2);
+  const GLuint a = glGenLists(3);
+  EXPECT_GT(a, 0u);
+  EXPECT_TRUE(glIsList(a) && glIsList(a + 1) && glIsList(a + 2));
+  const GLuint b = glGenLists(2);
+  EXPECT_EQ(b, a + 3);
+  glDeleteLists(a, 3);
+  EXPECT_FALSE(glIsList(a + 1));
+  EXPECT_EQ(glGenLists(3), a);
+  glNewList(0, GL_COMPILE);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glNewList(a, GL_RED);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+}
+
+TEST(OsMesa, MakeCurrentRefusesWhatItCannotDrawInto) {
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
+  std::vector<std::uint8_t> buffer(64);
+  EXPECT_FALSE(OSMesaMakeCurrent(c, nullptr, GL_UNSIGNED_BYTE, 4, 4));
+  EXPECT_FALSE(OSMesaMakeCurrent(c, buffer.data(), GL_UNSIGNED_BYTE, 0, 4));
+  EXPECT_FALSE(OSMesaMakeCurrent(c, buffer.data(), GL_UNSIGNED_SHORT_5_6_5, 4, 4));
+  EXPECT_FALSE(OSMesaMakeCurrent(nullptr, buffer.data(), GL_UNSIGNED_BYTE, 4, 4));
+  EXPECT_TRUE(OSMesaMakeCurrent(c, buffer.data(), GL_UNSIGNED_BYTE, 4, 4));
+  EXPECT_EQ(OSMesaGetCurrentContext(), c);
+  GLint v = 0;
+  OSMesaGetIntegerv(OSMESA_WIDTH, &v);
+  EXPECT_EQ(v, 4);
+  OSMesaGetIntegerv(OSMESA_FORMAT, &v);
+  EXPECT_EQ(v, OSMESA_RGBA);
+  glGetIntegerv(GL_DEPTH_BITS, &v);
+  EXPECT_EQ(v, 24);  // Mesa's choice for a request of 16
+  glGetIntegerv(GL_STENCIL_BITS, &v);
+  EXPECT_EQ(v, 0);
+  EXPECT_EQ(OSMesaCreateContext(OSMESA_COLOR_INDEX, nullptr), nullptr);
+  OSMesaDestroyContext(c);
+  EXPECT_EQ(OSMesaGetCurrentContext(), nullptr);
+}
+
+TEST(OsMesa, WritesTheBufferInItsFormatAndRowOrder) {
+  {
+    Surface s(2, 2, OSMESA_BGRA);
+    glViewport(0, 0, 2, 1);  // the bottom row
+    fill(1, 0.5f, 0);
+    glFinish();
+    const std::uint8_t* p = s.pixel(0, 0);
+    EXPECT_EQ(p[0], 0);
+    EXPECT_EQ(p[1], 128);
+    EXPECT_EQ(p[2], 255);
+    EXPECT_EQ(p[3], 255);
+    EXPECT_EQ(s.pixel(0, 1)[2], 0);  // the top row is untouched
+  }
+  {
+    Surface s(2, 2);
+    OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top
+    glViewport(0, 0, 2, 1);
+    fill(0, 1, 0);
+    glFinish();
+    EXPECT_EQ(s.pixel(0, 1)[1], 255);
+    EXPECT_EQ(s.pixel(0, 0)[1], 0);
+  }
+  {
+    std::vector<std::uint8_t> rgb(3 * 3 * 2, 7);
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGB, 0, 0, 0, nullptr);
+    ASSERT_TRUE(OSMesaMakeCurrent(c, rgb.data(), GL_UNSIGNED_BYTE, 3, 2));
+    glScissor(0, 0, 1, 1);
+    glEnable(GL_SCISSOR_TEST);
+    fill(0, 0, 1);
+    glFinish();
+    EXPECT_EQ(rgb[0], 0);
+    EXPECT_EQ(rgb[2], 255);
+    EXPECT_EQ(rgb[3], 7);  // what the client had there stays
+    OSMesaDestroyContext(c);
+  }
+}
+
+TEST(OsMesa, RowLengthStridesTheBuffer) {
+  std::vector<std::uint8_t> buffer(8 * 2 * 4, 0);
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  ASSERT_TRUE(OSMesaMakeCurrent(c, buffer.data(), GL_UNSIGNED_BYTE, 4, 2));
+  OSMesaPixelStore(OSMESA_ROW_LENGTH, 8);
+  fill(1, 1, 1);
+  glFinish();
+  EXPECT_EQ(buffer[(8 + 3) * 4], 255);  // row 1, pixel 3
+  EXPECT_EQ(buffer[(4) * 4], 0);        // row 0, past the width
+  OSMesaDestroyContext(c);
+}
+
+TEST(OsMesa, FloatBuffersKeepFloats) {
+  std::vector<float> buffer(2 * 2 * 4, 0);
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  ASSERT_TRUE(OSMesaMakeCurrent(c, buffer.data(), GL_FLOAT, 2, 2));
+  fill(0.3f, 0.6f, 0.9f);
+  glFinish();
+  EXPECT_FLOAT_EQ(buffer[0], 0.3f);
+  EXPECT_FLOAT_EQ(buffer[1], 0.6f);
+  EXPECT_FLOAT_EQ(buffer[2], 0.9f);
+  GLint bits = 0;
+  glGetIntegerv(GL_RED_BITS, &bits);
+  EXPECT_EQ(bits, 32);
+  OSMesaDestroyContext(c);
+}
+
+TEST(OsMesa, TheDepthBufferReadsAsIntegers) {
+  Surface s(2, 2, OSMESA_RGBA, GL_UNSIGNED_BYTE, 16, 0);
+  glEnable(GL_DEPTH_TEST);
+  glClearDepth(0.5);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  GLint w = 0, h = 0, bytes = 0;
+  void* depth = nullptr;
+  ASSERT_TRUE(OSMesaGetDepthBuffer(s.context(), &w, &h, &bytes, &depth));
+  EXPECT_EQ(w, 2);
+  EXPECT_EQ(bytes, 4);
+  std::uint32_t d = 0;
+  std::memcpy(&d, depth, 4);
+  EXPECT_EQ(d, 8388608u);  // 0.5 · (2²⁴ − 1), rounded
+}
+
+TEST(ReadPixels, FormatsTypesAndPackAlignment) {
+  Surface s(3, 2);
+  glColor4f(1, 0.5f, 0, 0.25f);
+  glRectf(-1, -1, 1, 1);
+  std::array<std::uint8_t, 32> rgb{};
+  rgb.fill(9);
+  glReadPixels(0, 0, 3, 2, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  // Rows of 9 bytes padded to 12 (GL_PACK_ALIGNMENT 4).
+  EXPECT_EQ(rgb[0], 255);
+  EXPECT_EQ(rgb[1], 128);
+  EXPECT_EQ(rgb[9], 9);
+  EXPECT_EQ(rgb[12], 255);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  rgb.fill(9);
+  glReadPixels(0, 0, 3, 2, GL_BGRA, GL_UNSIGNED_BYTE, rgb.data());
+  EXPECT_EQ(rgb[0], 0);
+  EXPECT_EQ(rgb[2], 255);
+  EXPECT_EQ(rgb[3], 64);
+  float f[4] = {};
+  glReadPixels(1, 1, 1, 1, GL_RGBA, GL_FLOAT, f);
+  EXPECT_FLOAT_EQ(f[1], 128.0f / 255.0f);
+  std::uint16_t lum = 0;
+  glReadPixels(2, 1, 1, 1, GL_LUMINANCE, GL_UNSIGNED_SHORT, &lum);
+  EXPECT_EQ(lum, 65535);  // r + g + b clamped to 1
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_DOUBLE, f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+}
+
+TEST(Glu, MatricesAreGlmsWithinRoundOff) {
+  Surface s(4, 4);
+  glMatrixMode(GL_PROJECTION);
+  gluPerspective(60, 1.5, 0.5, 20);
+  GLfloat m[16];
+  glGetFloatv(GL_PROJECTION_MATRIX, m);
+  const glm::mat4 p = glm::perspective(glm::radians(60.0f), 1.5f, 0.5f, 20.0f);
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(m[i], glm::value_ptr(p)[i], 1e-6) << i;
+  glMatrixMode(GL_MODELVIEW);
+  gluLookAt(1, 2, 3, 0, 0, 0, 0, 1, 0);
+  glGetFloatv(GL_MODELVIEW_MATRIX, m);
+  const glm::mat4 v = glm::lookAt(glm::vec3(1, 2, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(m[i], glm::value_ptr(v)[i], 1e-6) << i;
+}
+
+TEST(Glu, ProjectAndUnProjectAreInverses) {
+  const glm::dmat4 model = glm::rotate(glm::dmat4(1), 0.3, glm::dvec3(0, 1, 0));
+  const glm::dmat4 proj = glm::perspective(0.8, 1.25, 1.0, 50.0);
+  const GLint view[4] = {10, 20, 400, 320};
+  GLdouble wx, wy, wz, ox, oy, oz;
+  ASSERT_TRUE(
+      gluProject(1.5, -0.5, -6, glm::value_ptr(model), glm::value_ptr(proj), view, &wx, &wy, &wz));
+  ASSERT_TRUE(
+      gluUnProject(wx, wy, wz, glm::value_ptr(model), glm::value_ptr(proj), view, &ox, &oy, &oz));
+  EXPECT_NEAR(ox, 1.5, 1e-9);
+  EXPECT_NEAR(oy, -0.5, 1e-9);
+  EXPECT_NEAR(oz, -6, 1e-9);
+  const glm::dmat4 singular(0.0);
+  EXPECT_FALSE(gluUnProject(wx, wy, wz, glm::value_ptr(singular), glm::value_ptr(proj), view, &ox,
+                            &oy, &oz));
+}
+
+TEST(Glu, StringsAndExtensions) {
+  EXPECT_STREQ(reinterpret_cast<const char*>(gluErrorString(GL_INVALID_ENUM)), "invalid enumerant");
+  EXPECT_STREQ(reinterpret_cast<const char*>(gluErrorString(GL_STACK_UNDERFLOW)),
+               "stack underflow");
+  EXPECT_EQ(gluErrorString(0x9999), nullptr);
+  EXPECT_STREQ(reinterpret_cast<const char*>(gluGetString(GLU_VERSION)), "1.3");
+  const auto* list = reinterpret_cast<const GLubyte*>("GL_A GL_AB GL_ABC");
+  EXPECT_TRUE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_AB"), list));
+  EXPECT_TRUE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_ABC"), list));
+  EXPECT_FALSE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_ABCD"), list));
+  EXPECT_FALSE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_B"), list));
+}
+
+}  // namespace

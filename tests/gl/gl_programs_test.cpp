@@ -1,0 +1,126 @@
+// The GL test programs (tests/gl/programs/), each a C program built against Debian's Mesa, run
+// twice in processes of their own: as built, on Mesa's OSMesa (llvmpipe), and with
+// LD_LIBRARY_PATH at Facet's drop-in libraries, on Facet. What they print must be the same, and
+// their pictures the same within each program's stated tolerance. On failure both pictures and
+// a diff image are written to the build's test-output/gl/.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "facet/core/image_compare.hpp"
+#include "facet/core/image_file.hpp"
+#include "facet/core/pnm.hpp"
+#include "support/paths.hpp"
+
+extern char** environ;
+
+namespace facet {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProgramCase {
+  const char* name;
+  // A pixel differs when a channel differs by more than `tolerance` (0–255); at most
+  // `max_differing` pixels may.
+  int tolerance;
+  int max_differing;
+  const char* why;  // what the tolerance allows for
+};
+
+// What each program is allowed to differ by, and why.
+const ProgramCase kPrograms[] = {
+    {"line_segment", 0, 0, "nothing: the diamond rule decides every pixel of the line"},
+    {"simple_square", 0, 0, "nothing: the fill rule decides every pixel of the square"},
+    {"primitives", 0, 24,
+     "one line of the loop, drawn right to left through pixel boundaries: where the diamond rule "
+     "leaves the pixel open, llvmpipe's choice depends on the direction (measured: 20 pixels)"},
+    {"depth_cubes", 2, 0,
+     "colours interpolated in float by other formulas than llvmpipe's, within 2/255"},
+    {"triangle_primitives", 1, 30,
+     "colours within 1/255 (interpolation round-off); the polygon's outline in line mode, whose "
+     "lines pass through pixel boundaries (measured: 25 pixels)"},
+    {"gasket_points", 0, 0, "nothing: GL's rule decides every point's pixel"},
+    {"display_lists", 0, 0, "nothing: flat and smooth colours that round alike"},
+    {"state_queries", 0, 0, "nothing: a quad on pixel edges in one colour"},
+};
+
+struct ProgramRun {
+  int status = -1;
+  std::string output;  // stdout
+  ImageRgb8 image;
+};
+
+// Runs `program` with the output picture's path as its argument, stdout to a file; on Facet
+// when `dropin` is set (LD_LIBRARY_PATH at the drop-in libraries), else on the system's GL.
+ProgramRun run_program(const std::string& program, const fs::path& dir, bool dropin) {
+  const std::string tag = dropin ? "facet" : "mesa";
+  const fs::path picture = dir / (tag + ".ppm");
+  const fs::path output = dir / (tag + ".txt");
+  fs::remove(picture);
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e)
+    if (std::strncmp(*e, "LD_LIBRARY_PATH=", 16) != 0) env.emplace_back(*e);
+  if (dropin) env.push_back("LD_LIBRARY_PATH=" + testing::build_dir() + "/dropin");
+  std::vector<char*> envp;
+  for (auto& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string path = testing::build_dir() + "/tests/gl/programs/" + program;
+  std::string arg = picture.string();
+  char* argv[] = {path.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  ProgramRun run;
+  const int spawned = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv, envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return run;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  std::ifstream in(output);
+  std::stringstream text;
+  text << in.rdbuf();
+  run.output = text.str();
+  if (run.status == 0 && fs::exists(picture)) run.image = std::get<ImageRgb8>(read_pnm(picture));
+  return run;
+}
+
+class GlProgram : public ::testing::TestWithParam<ProgramCase> {};
+
+TEST_P(GlProgram, RendersAsMesaDoes) {
+  const ProgramCase& c = GetParam();
+  const fs::path dir = fs::path(testing::test_output_dir()) / "gl" / c.name;
+  fs::create_directories(dir);
+  const ProgramRun mesa = run_program(c.name, dir, false);
+  const ProgramRun facet = run_program(c.name, dir, true);
+  ASSERT_EQ(mesa.status, 0) << c.name << " failed on Mesa";
+  ASSERT_EQ(facet.status, 0) << c.name << " failed on Facet";
+  EXPECT_EQ(facet.output, mesa.output) << c.name << " printed differently on Facet";
+  ASSERT_EQ(facet.image.width(), mesa.image.width());
+  ASSERT_EQ(facet.image.height(), mesa.image.height());
+  const ImageDiff diff = compare(mesa.image, facet.image, c.tolerance);
+  EXPECT_LE(diff.differing_pixels, c.max_differing)
+      << c.name << ": " << diff.differing_pixels << " pixels differ by more than " << c.tolerance
+      << " (largest difference " << diff.max_diff << "); allowed: " << c.why << "; see " << dir;
+  if (diff.differing_pixels > c.max_differing)
+    write_image((dir / "diff.png").string(), diff_image(mesa.image, facet.image, c.tolerance));
+}
+
+INSTANTIATE_TEST_SUITE_P(Programs, GlProgram, ::testing::ValuesIn(kPrograms),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
+
+}  // namespace
+}  // namespace facet
