@@ -2,6 +2,7 @@
 // thread, the matrix stacks and glBegin/glEnd's gathering of vertices.
 #include "facet/gl/context.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
@@ -107,11 +108,18 @@ void Context::begin(GLenum mode) {
   if (!primitive(mode)) return invalid_enum("mode", mode);
   begin_mode_ = mode;
   immediate_.clear();
+  draw_materials_.assign(1, lighting.materials);
 }
 
 void Context::end() {
   const GLenum mode = *begin_mode_;
   begin_mode_.reset();
+  // The draw lights the vertices with the materials gathered since glBegin.
+  struct Immediate {
+    bool& flag;
+    ~Immediate() { flag = false; }
+  } immediate{drawing_immediate_};
+  drawing_immediate_ = true;
   draw(*primitive(mode), immediate_);
   immediate_.clear();
 }
@@ -125,6 +133,8 @@ void Context::vertex(const glm::vec4& position) {
   v.fog_coord = current.fog_coord;
   v.tex_coords = current.tex_coords;
   v.edge_flag = current.edge_flag;
+  v.material =
+      static_cast<std::uint16_t>(std::min<std::size_t>(draw_materials_.size() - 1, 0xFFFF));
 }
 
 }  // namespace facet::gl

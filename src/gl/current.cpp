@@ -32,7 +32,12 @@ float normalized(T c) {
 
 void color(glm::vec4 rgba) {
   entry::command(
-      "glColor", [=](Context& c) { c.current.color = rgba; }, entry::kInside);
+      "glColor",
+      [=](Context& c) {
+        c.current.color = rgba;
+        c.track_color_material();
+      },
+      entry::kInside);
 }
 template <typename T>
 void color3(T r, T g, T b) {

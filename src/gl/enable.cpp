@@ -13,6 +13,8 @@ namespace {
 bool* capability(Context& c, GLenum cap) {
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes)
     return &c.transform.clip_enabled[cap - GL_CLIP_PLANE0];
+  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights)
+    return &c.lighting.lights[cap - GL_LIGHT0].enabled;
   switch (cap) {
     case GL_DEPTH_TEST:
       return &c.depth.test;
@@ -46,6 +48,10 @@ bool* capability(Context& c, GLenum cap) {
       return &c.line.stipple;
     case GL_POINT_SMOOTH:
       return &c.point.smooth;
+    case GL_LIGHTING:
+      return &c.lighting.lighting;
+    case GL_COLOR_MATERIAL:
+      return &c.lighting.color_material;
     case GL_NORMALIZE:
       return &c.transform.normalize;
     case GL_RESCALE_NORMAL:
@@ -69,6 +75,7 @@ void glEnable(GLenum cap) {
     bool* flag = facet::gl::capability(c, cap);
     if (flag == nullptr) return c.invalid_enum("capability", cap);
     *flag = true;
+    if (cap == GL_COLOR_MATERIAL) c.track_color_material();
   });
 }
 

@@ -4,10 +4,15 @@
 // that a GL draw is one Renderer draw — the same tiled, SIMD, threaded pipeline as every other
 // draw in Facet.
 #include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/matrix.hpp>
 
 #include "enums.hpp"
 #include "facet/gl/context.hpp"
 #include "facet/pipeline/color_shader.hpp"
+#include "facet/shading/lighting.hpp"
 
 namespace facet::gl {
 
@@ -24,6 +29,95 @@ struct UnlitVertexShader {
     out.position = modelview_projection * v.position;
     const glm::vec4 c = glm::clamp(v.color, 0.0f, 1.0f);
     out.varyings = {c.r, c.g, c.b, c.a};
+    return out;
+  }
+};
+
+// Lit vertex processing (GL 1.5 §2.14): the vertex and its normal to eye coordinates (the
+// normal by the inverse transpose of the modelview matrix, then normalized or rescaled as
+// GL_NORMALIZE and GL_RESCALE_NORMAL say), and the lighting equation of shading/lighting.hpp
+// evaluated there with the enabled lights and the vertex's front material — its ambient and
+// diffuse (or the parameter glColorMaterial names) taken from the vertex's colour when colour
+// material is on. A material's lighting is prepared once per draw; with colour material, once
+// per run of vertices of one colour (each worker shades with its own copy of the shader).
+struct LitVertexShader {
+  glm::mat4 modelview_projection;
+  glm::mat4 modelview;
+  glm::mat3 normal_matrix;
+  bool normalize = false;
+  float rescale = 1;  // GL_RESCALE_NORMAL's factor, 1 when off
+  const shading::LightingModel* model;
+  std::span<const shading::Light> lights;
+  std::span<const std::array<MaterialState, 2>> materials;
+  const std::vector<shading::SurfaceLighting>* prepared;  // one per material
+  bool color_material = false;
+  GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+
+  mutable int cached_material = -1;
+  mutable glm::vec4 cached_color{-1};
+  mutable shading::SurfaceLighting cached;
+
+  pipeline::ShadedVertex<4> operator()(const FixedVertex& v) const {
+    pipeline::ShadedVertex<4> out;
+    out.position = modelview_projection * v.position;
+    glm::vec4 eye = modelview * v.position;
+    if (eye.w != 0 && eye.w != 1) eye /= eye.w;
+    glm::vec3 n = normal_matrix * v.normal;
+    if (normalize) {
+      const float length = glm::length(n);
+      if (length > 0) n /= length;
+    } else if (rescale != 1) {
+      n *= rescale;
+    }
+    const MaterialState& front = materials[v.material][0];
+    const shading::SurfaceLighting* lighting = &(*prepared)[v.material];
+    float alpha = front.diffuse.a;
+    if (color_material) {
+      if (static_cast<int>(v.material) != cached_material || v.color != cached_color) {
+        cached = shading::prepare_lighting(*model, lights, material_of(front, &v.color));
+        cached_material = v.material;
+        cached_color = v.color;
+      }
+      lighting = &cached;
+      if (color_material_mode == GL_DIFFUSE || color_material_mode == GL_AMBIENT_AND_DIFFUSE)
+        alpha = v.color.a;
+    }
+    const simd::Vec3<float> c =
+        shading::lit_color<float>(*lighting, {eye.x, eye.y, eye.z}, {n.x, n.y, n.z});
+    out.varyings = {c.x, c.y, c.z, std::clamp(alpha, 0.0f, 1.0f)};
+    return out;
+  }
+
+  // The material as the shading module takes it; with colour material, `color` replaces the
+  // parameter(s) it tracks.
+  shading::Material material_of(const MaterialState& m, const glm::vec4* color) const {
+    MaterialState t = m;
+    if (color != nullptr) {
+      switch (color_material_mode) {
+        case GL_AMBIENT:
+          t.ambient = *color;
+          break;
+        case GL_DIFFUSE:
+          t.diffuse = *color;
+          break;
+        case GL_SPECULAR:
+          t.specular = *color;
+          break;
+        case GL_EMISSION:
+          t.emission = *color;
+          break;
+        default:
+          t.ambient = t.diffuse = *color;
+          break;
+      }
+    }
+    shading::Material out;
+    out.ambient = glm::vec3(t.ambient);
+    out.diffuse = glm::vec3(t.diffuse);
+    out.specular = glm::vec3(t.specular);
+    out.emission = glm::vec3(t.emission);
+    out.shininess = t.shininess;
+    out.alpha = t.diffuse.a;
     return out;
   }
 };
@@ -101,8 +195,59 @@ pipeline::RenderState Context::render_state() const {
 void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                    std::span<const std::uint32_t> indices) {
   if (framebuffer_ == nullptr || vertices.empty()) return;
+  if (!drawing_immediate_) draw_materials_.assign(1, lighting.materials);
+  if (lighting.lighting) {
+    // The enabled lights, in eye coordinates already, and each material's lighting.
+    shading::LightingModel model;
+    model.global_ambient = glm::vec3(lighting.model_ambient);
+    model.local_viewer = lighting.local_viewer;
+    std::vector<shading::Light> lights;
+    for (const LightState& l : lighting.lights) {
+      if (!l.enabled) continue;
+      shading::Light light;
+      light.position = l.position;
+      light.ambient = glm::vec3(l.ambient);
+      light.diffuse = glm::vec3(l.diffuse);
+      light.specular = glm::vec3(l.specular);
+      light.constant_attenuation = l.constant_attenuation;
+      light.linear_attenuation = l.linear_attenuation;
+      light.quadratic_attenuation = l.quadratic_attenuation;
+      light.spot_direction = l.spot_direction;
+      light.spot_cutoff = l.spot_cutoff;
+      light.spot_exponent = l.spot_exponent;
+      lights.push_back(light);
+    }
+    LitVertexShader vs{};
+    vs.modelview_projection = projection() * modelview();
+    vs.modelview = modelview();
+    const glm::mat3 inverse = glm::inverse(glm::mat3(modelview()));
+    vs.normal_matrix = glm::transpose(inverse);
+    vs.normalize = transform.normalize;
+    if (transform.rescale_normal && !transform.normalize) {
+      const float k = std::sqrt(inverse[0][2] * inverse[0][2] + inverse[1][2] * inverse[1][2] +
+                                inverse[2][2] * inverse[2][2]);
+      vs.rescale = k > 0 ? 1 / k : 1;
+    }
+    vs.model = &model;
+    vs.lights = lights;
+    vs.materials = draw_materials_;
+    std::vector<shading::SurfaceLighting> prepared;
+    prepared.reserve(draw_materials_.size());
+    for (const auto& m : draw_materials_)
+      prepared.push_back(shading::prepare_lighting(model, lights, vs.material_of(m[0], nullptr)));
+    vs.prepared = &prepared;
+    vs.color_material = lighting.color_material && lighting.color_material_face != GL_BACK;
+    vs.color_material_mode = lighting.color_material_mode;
+    draw_with(primitive, vertices, indices, vs);
+    return;
+  }
+  draw_with(primitive, vertices, indices, UnlitVertexShader{projection() * modelview()});
+}
+
+template <typename VertexShader>
+void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+                        std::span<const std::uint32_t> indices, const VertexShader& vs) {
   pipeline::RenderState state = render_state();
-  const UnlitVertexShader vs{projection() * modelview()};
   pipeline::VaryingLayout<4> layout;
   if (lighting.shade_model == GL_FLAT) layout.modes.fill(pipeline::Interpolation::kFlat);
   const pipeline::DrawCall<FixedVertex> call{vertices, indices, primitive};

@@ -51,6 +51,10 @@ bool state(Context& c, GLenum pname, Values& out) {
     out.flag(c.transform.clip_enabled[pname - GL_CLIP_PLANE0]);
     return true;
   }
+  if (pname >= GL_LIGHT0 && pname < GL_LIGHT0 + kMaxLights) {
+    out.flag(c.lighting.lights[pname - GL_LIGHT0].enabled);
+    return true;
+  }
   const auto& cb = c.color_buffer;
   const bool fb = c.has_surface();
   switch (pname) {
@@ -177,6 +181,31 @@ bool state(Context& c, GLenum pname, Values& out) {
       return true;
     case GL_SHADE_MODEL:
       out.integer(c.lighting.shade_model);
+      return true;
+    // lighting
+    case GL_LIGHTING:
+      out.flag(c.lighting.lighting);
+      return true;
+    case GL_LIGHT_MODEL_AMBIENT:
+      out.color(c.lighting.model_ambient);
+      return true;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER:
+      out.flag(c.lighting.local_viewer);
+      return true;
+    case GL_LIGHT_MODEL_TWO_SIDE:
+      out.flag(c.lighting.two_side);
+      return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL:
+      out.integer(c.lighting.color_control);
+      return true;
+    case GL_COLOR_MATERIAL:
+      out.flag(c.lighting.color_material);
+      return true;
+    case GL_COLOR_MATERIAL_FACE:
+      out.integer(c.lighting.color_material_face);
+      return true;
+    case GL_COLOR_MATERIAL_PARAMETER:
+      out.integer(c.lighting.color_material_mode);
       return true;
     // fragment operations
     case GL_SCISSOR_TEST:

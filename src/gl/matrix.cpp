@@ -2,6 +2,7 @@
 // loads and products, push and pop, rotation, translation, scale, glFrustum and glOrtho. Each
 // builds its matrix in single precision from the arguments rounded to float, as Mesa does, so
 // that both give the same vertices.
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -90,6 +91,13 @@ void scale(double x, double y, double z) {
   entry::command("glScale", [=](Context& c) { c.multiply_matrix(m); });
 }
 
+// glFrustum's and glOrtho's planes, rounded to float as Mesa rounds them before building the
+// matrix.
+std::array<float, 6> planes(double l, double r, double b, double t, double n, double f) {
+  return {static_cast<float>(l), static_cast<float>(r), static_cast<float>(b),
+          static_cast<float>(t), static_cast<float>(n), static_cast<float>(f)};
+}
+
 }  // namespace
 
 extern "C" {
@@ -164,9 +172,7 @@ void glScaled(GLdouble x, GLdouble y, GLdouble z) {
 
 void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble near_val,
                GLdouble far_val) {
-  const auto l = static_cast<float>(left), r = static_cast<float>(right);
-  const auto b = static_cast<float>(bottom), t = static_cast<float>(top);
-  const auto n = static_cast<float>(near_val), f = static_cast<float>(far_val);
+  const auto [l, r, b, t, n, f] = planes(left, right, bottom, top, near_val, far_val);
   entry::command("glFrustum", [=](Context& c) {
     if (n <= 0 || f <= 0 || l == r || b == t || n == f)
       return c.error(GL_INVALID_VALUE,
@@ -185,9 +191,7 @@ void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLd
 
 void glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble near_val,
              GLdouble far_val) {
-  const auto l = static_cast<float>(left), r = static_cast<float>(right);
-  const auto b = static_cast<float>(bottom), t = static_cast<float>(top);
-  const auto n = static_cast<float>(near_val), f = static_cast<float>(far_val);
+  const auto [l, r, b, t, n, f] = planes(left, right, bottom, top, near_val, far_val);
   entry::command("glOrtho", [=](Context& c) {
     if (l == r || b == t || n == f)
       return c.error(GL_INVALID_VALUE, "needs left ≠ right, bottom ≠ top, near ≠ far");

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -50,6 +51,9 @@ const ProgramCase kPrograms[] = {
     {"triangle_primitives", 1, 30,
      "colours within 1/255 (interpolation round-off); the polygon's outline in line mode, whose "
      "lines pass through pixel boundaries (measured: 25 pixels)"},
+    {"lighting", 1, 0,
+     "the lighting equation in float by other formulas than llvmpipe's, within 1/255 "
+     "(measured: 4,272 of 153,600 pixels differ by 1)"},
     {"gasket_points", 0, 0, "nothing: GL's rule decides every point's pixel"},
     {"display_lists", 0, 0, "nothing: flat and smooth colours that round alike"},
     {"state_queries", 0, 0, "nothing: a quad on pixel edges in one colour"},
@@ -61,6 +65,26 @@ struct ProgramRun {
   ImageRgb8 image;
 };
 
+// A sanitizer's options ("NAME=a=1:suppressions=FILE:b=2") without the suppressions.
+std::string without_suppressions(std::string_view entry) {
+  const std::size_t eq = entry.find('=');
+  std::string out(entry.substr(0, eq + 1));
+  std::string_view rest = entry.substr(eq + 1);
+  bool first = true;
+  while (!rest.empty()) {
+    const std::size_t colon = rest.find(':');
+    const std::string_view option = rest.substr(0, colon);
+    if (!option.starts_with("suppressions=")) {
+      if (!first) out += ':';
+      out += option;
+      first = false;
+    }
+    if (colon == std::string_view::npos) break;
+    rest.remove_prefix(colon + 1);
+  }
+  return out;
+}
+
 // Runs `program` with the output picture's path as its argument, stdout to a file; on Facet
 // when `dropin` is set (LD_LIBRARY_PATH at the drop-in libraries), else on the system's GL.
 ProgramRun run_program(const std::string& program, const fs::path& dir, bool dropin) {
@@ -69,8 +93,16 @@ ProgramRun run_program(const std::string& program, const fs::path& dir, bool dro
   const fs::path output = dir / (tag + ".txt");
   fs::remove(picture);
   std::vector<std::string> env;
-  for (char** e = environ; *e != nullptr; ++e)
-    if (std::strncmp(*e, "LD_LIBRARY_PATH=", 16) != 0) env.emplace_back(*e);
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string_view entry(*e);
+    if (entry.starts_with("LD_LIBRARY_PATH=")) continue;
+    // The sanitizers' suppressions name Mesa's libOSMesa.so, whose leaks and futexes they
+    // must overlook; on Facet the library of that name is Facet's, which they must not.
+    if (dropin && (entry.starts_with("LSAN_OPTIONS=") || entry.starts_with("TSAN_OPTIONS=")))
+      env.push_back(without_suppressions(entry));
+    else
+      env.emplace_back(entry);
+  }
   if (dropin) env.push_back("LD_LIBRARY_PATH=" + testing::build_dir() + "/dropin");
   std::vector<char*> envp;
   for (auto& e : env) envp.push_back(e.data());

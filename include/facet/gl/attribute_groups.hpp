@@ -59,9 +59,47 @@ struct PolygonGroup {
   bool stipple = false;
 };
 
-// GL_LIGHTING_BIT (the shade model; lights and materials come with lighting).
+// A material's parameters (GL 1.5 table 2.11); its alpha is the diffuse colour's.
+struct MaterialState {
+  glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+  glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1};
+  glm::vec4 specular{0, 0, 0, 1};
+  glm::vec4 emission{0, 0, 0, 1};
+  float shininess = 0;
+};
+
+// A light (GL 1.5 table 2.10), its position and spot direction in eye coordinates as glLight
+// fixed them.
+struct LightState {
+  bool enabled = false;
+  glm::vec4 ambient{0, 0, 0, 1};
+  glm::vec4 diffuse{0, 0, 0, 1};   // light 0's is white
+  glm::vec4 specular{0, 0, 0, 1};  // light 0's is white
+  glm::vec4 position{0, 0, 1, 0};
+  glm::vec3 spot_direction{0, 0, -1};
+  float spot_exponent = 0, spot_cutoff = 180;
+  float constant_attenuation = 1, linear_attenuation = 0, quadratic_attenuation = 0;
+};
+
+// GL_LIGHTING_BIT: the shade model, lights, the light model, materials, colour material.
 struct LightingGroup {
   GLenum shade_model = GL_SMOOTH;
+  bool lighting = false;
+  std::array<LightState, kMaxLights> lights = first_light_white();
+  glm::vec4 model_ambient{0.2f, 0.2f, 0.2f, 1};
+  bool local_viewer = false;
+  bool two_side = false;
+  GLenum color_control = GL_SINGLE_COLOR;
+  std::array<MaterialState, 2> materials{};  // front, back
+  bool color_material = false;
+  GLenum color_material_face = GL_FRONT_AND_BACK;
+  GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+
+  static std::array<LightState, kMaxLights> first_light_white() {
+    std::array<LightState, kMaxLights> l{};
+    l[0].diffuse = l[0].specular = {1, 1, 1, 1};
+    return l;
+  }
 };
 
 // GL_DEPTH_BUFFER_BIT.

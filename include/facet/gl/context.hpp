@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -85,6 +86,36 @@ class Context {
   // glVertex: the position with a copy of the current attributes.
   void vertex(const glm::vec4& position);
 
+  // --- materials ---
+  // Applies `change` to the material of `face` (GL_FRONT, GL_BACK or GL_FRONT_AND_BACK); between
+  // glBegin and glEnd the vertices after it take the new material.
+  template <typename Change>
+  void change_material(GLenum face, Change change) {
+    if (face != GL_BACK) change(lighting.materials[0]);
+    if (face != GL_FRONT) change(lighting.materials[1]);
+    if (inside_begin_end()) draw_materials_.push_back(lighting.materials);
+  }
+  // With GL_COLOR_MATERIAL on, the current colour becomes the material parameter(s)
+  // glColorMaterial names (GL 1.5 §2.14.3): at glColor, at glColorMaterial and when enabled.
+  void track_color_material() {
+    if (!lighting.color_material) return;
+    const glm::vec4 c = current.color;
+    const GLenum mode = lighting.color_material_mode;
+    auto set = [&](MaterialState& m) {
+      if (mode == GL_AMBIENT || mode == GL_AMBIENT_AND_DIFFUSE) m.ambient = c;
+      if (mode == GL_DIFFUSE || mode == GL_AMBIENT_AND_DIFFUSE) m.diffuse = c;
+      if (mode == GL_SPECULAR) m.specular = c;
+      if (mode == GL_EMISSION) m.emission = c;
+    };
+    if (lighting.color_material_face != GL_BACK) set(lighting.materials[0]);
+    if (lighting.color_material_face != GL_FRONT) set(lighting.materials[1]);
+  }
+  // The materials of the draw being made: the current ones, and those glMaterial set between
+  // glBegin and glEnd (FixedVertex::material indexes them).
+  std::span<const std::array<MaterialState, 2>> draw_materials() const noexcept {
+    return draw_materials_;
+  }
+
   // --- matrices ---
   // The stack of the current matrix mode (glMatrixMode), and its top.
   MatrixStack& matrix_stack();
@@ -128,6 +159,10 @@ class Context {
   GLenum active_texture = GL_TEXTURE0;
 
  private:
+  template <typename VertexShader>
+  void draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+                 std::span<const std::uint32_t> indices, const VertexShader& vs);
+
   SurfaceConfig config_;
   std::unique_ptr<pipeline::Framebuffer> framebuffer_;
   std::function<void(Context&)> present_;
@@ -136,6 +171,8 @@ class Context {
   const char* function_ = "";
   std::optional<GLenum> begin_mode_;
   std::vector<FixedVertex> immediate_;
+  std::vector<std::array<MaterialState, 2>> draw_materials_;
+  bool drawing_immediate_ = false;
   MatrixStack modelview_{kMaxModelviewStackDepth};
   MatrixStack projection_{kMaxProjectionStackDepth};
   std::vector<MatrixStack> texture_matrices_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -21,6 +22,9 @@ struct FixedVertex {
   float fog_coord = 0;
   std::array<glm::vec4, kMaxTextureUnits> tex_coords{};
   bool edge_flag = true;
+  // Which of the draw's materials lights it (Context::draw_materials): glMaterial between
+  // glBegin and glEnd changes the material of the vertices after it.
+  std::uint16_t material = 0;
 };
 
 }  // namespace facet::gl

@@ -8,6 +8,7 @@ set(programs
   depth_cubes
   display_lists
   gasket_points
+  lighting
   line_segment
   primitives
   simple_square
