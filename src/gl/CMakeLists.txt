@@ -4,6 +4,7 @@ facet_add_module(gl
   SOURCES
     begin_end.cpp
     blend.cpp
+    buffer_objects.cpp
     buffers.cpp
     context.cpp
     current.cpp
@@ -22,6 +23,7 @@ facet_add_module(gl
     polygon.cpp
     read_pixels.cpp
     stencil.cpp
+    vertex_arrays.cpp
     viewport.cpp
   DEPS facet::pipeline facet::shading facet::geom
   PRIVATE_LIBS ${CMAKE_DL_LIBS})

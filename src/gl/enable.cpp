@@ -61,6 +61,28 @@ bool* capability(Context& c, GLenum cap) {
   }
 }
 
+// The client-state arrays glIsEnabled also reports (glEnableClientState sets them).
+bool* client_capability(Context& c, GLenum cap) {
+  switch (cap) {
+    case GL_VERTEX_ARRAY:
+      return &c.arrays.vertex.enabled;
+    case GL_NORMAL_ARRAY:
+      return &c.arrays.normal.enabled;
+    case GL_COLOR_ARRAY:
+      return &c.arrays.color.enabled;
+    case GL_SECONDARY_COLOR_ARRAY:
+      return &c.arrays.secondary_color.enabled;
+    case GL_FOG_COORD_ARRAY:
+      return &c.arrays.fog_coord.enabled;
+    case GL_EDGE_FLAG_ARRAY:
+      return &c.arrays.edge_flag.enabled;
+    case GL_TEXTURE_COORD_ARRAY:
+      return &c.arrays.tex_coords[c.arrays.client_active_texture - GL_TEXTURE0].enabled;
+    default:
+      return nullptr;
+  }
+}
+
 }  // namespace
 
 }  // namespace facet::gl
@@ -90,6 +112,7 @@ void glDisable(GLenum cap) {
 GLboolean glIsEnabled(GLenum cap) {
   return entry::query<GLboolean>("glIsEnabled", GL_FALSE, [=](Context& c) -> GLboolean {
     bool* flag = facet::gl::capability(c, cap);
+    if (flag == nullptr) flag = facet::gl::client_capability(c, cap);
     if (flag == nullptr) {
       c.invalid_enum("capability", cap);
       return GL_FALSE;

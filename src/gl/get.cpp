@@ -182,6 +182,64 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_SHADE_MODEL:
       out.integer(c.lighting.shade_model);
       return true;
+    // vertex arrays and buffers
+    case GL_VERTEX_ARRAY:
+      out.flag(c.arrays.vertex.enabled);
+      return true;
+    case GL_VERTEX_ARRAY_SIZE:
+      out.integer(c.arrays.vertex.size);
+      return true;
+    case GL_VERTEX_ARRAY_TYPE:
+      out.integer(c.arrays.vertex.type);
+      return true;
+    case GL_VERTEX_ARRAY_STRIDE:
+      out.integer(c.arrays.vertex.stride);
+      return true;
+    case GL_NORMAL_ARRAY:
+      out.flag(c.arrays.normal.enabled);
+      return true;
+    case GL_NORMAL_ARRAY_TYPE:
+      out.integer(c.arrays.normal.type);
+      return true;
+    case GL_NORMAL_ARRAY_STRIDE:
+      out.integer(c.arrays.normal.stride);
+      return true;
+    case GL_COLOR_ARRAY:
+      out.flag(c.arrays.color.enabled);
+      return true;
+    case GL_COLOR_ARRAY_SIZE:
+      out.integer(c.arrays.color.size);
+      return true;
+    case GL_COLOR_ARRAY_TYPE:
+      out.integer(c.arrays.color.type);
+      return true;
+    case GL_COLOR_ARRAY_STRIDE:
+      out.integer(c.arrays.color.stride);
+      return true;
+    case GL_TEXTURE_COORD_ARRAY:
+      out.flag(c.arrays.tex_coords[c.arrays.client_active_texture - GL_TEXTURE0].enabled);
+      return true;
+    case GL_EDGE_FLAG_ARRAY:
+      out.flag(c.arrays.edge_flag.enabled);
+      return true;
+    case GL_CLIENT_ACTIVE_TEXTURE:
+      out.integer(c.arrays.client_active_texture);
+      return true;
+    case GL_ARRAY_BUFFER_BINDING:
+      out.integer(c.arrays.array_buffer);
+      return true;
+    case GL_ELEMENT_ARRAY_BUFFER_BINDING:
+      out.integer(c.arrays.element_array_buffer);
+      return true;
+    case GL_VERTEX_ARRAY_BUFFER_BINDING:
+      out.integer(c.arrays.vertex.buffer_name);
+      return true;
+    case GL_NORMAL_ARRAY_BUFFER_BINDING:
+      out.integer(c.arrays.normal.buffer_name);
+      return true;
+    case GL_COLOR_ARRAY_BUFFER_BINDING:
+      out.integer(c.arrays.color.buffer_name);
+      return true;
     // lighting
     case GL_LIGHTING:
       out.flag(c.lighting.lighting);

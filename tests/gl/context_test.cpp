@@ -1,6 +1,7 @@
 // The GL context through its C entry points, in this process (the programs of gl/programs/
 // hold it to Mesa): the error flag's rules, display lists, the OSMesa surface's formats and
 // row orders, glReadPixels' formats and pack modes, and GLU's matrices against glm's.
+#define GL_GLEXT_PROTOTYPES  // gl.h then declares GL 1.5's buffer objects
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
@@ -356,6 +357,70 @@ TEST(Glu, StringsAndExtensions) {
   EXPECT_TRUE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_ABC"), list));
   EXPECT_FALSE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_ABCD"), list));
   EXPECT_FALSE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_B"), list));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(GlVertexArrays, ADrawPastABuffersEndIsAnErrorAndDrawsNothing) {
+  Surface s(4, 4);
+  const GLfloat corners[] = {-1, -1, 1, -1, 1, 1};  // one triangle: three vertices
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glVertexPointer(2, GL_FLOAT, 0, nullptr);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glDrawArrays(GL_TRIANGLES, 0, 6);  // vertices 3 to 5 lie past the end
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  const GLuint past[] = {0, 1, 7};
+  glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, past);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  GLuint elements = 0;
+  glGenBuffers(1, &elements);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elements);
+  const GLushort two[] = {0, 1};
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof two, two, GL_STATIC_DRAW);
+  glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, nullptr);  // three indices of two
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glFinish();
+  for (std::size_t i = 0; i < s.pixels.size(); i += 4) ASSERT_EQ(s.pixels[i], 0) << i;
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  glDrawArrays(GL_TRIANGLES, 0, 3);  // within the buffer: drawn
+  glFinish();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(s.pixel(3, 0)[0], 255);
+}
+
+TEST(GlVertexArrays, BuffersMapAndUpdateAsTheSpecSays) {
+  Surface s(2, 2);
+  GLuint b = 0;
+  glGenBuffers(1, &b);
+  EXPECT_FALSE(glIsBuffer(b));  // a name, not yet a buffer
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  EXPECT_TRUE(glIsBuffer(b));
+  const std::uint8_t bytes[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  glBufferData(GL_ARRAY_BUFFER, 8, bytes, GL_DYNAMIC_DRAW);
+  glBufferSubData(GL_ARRAY_BUFFER, 6, 4, bytes);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  auto* p = static_cast<std::uint8_t*>(glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY));
+  ASSERT_NE(p, nullptr);
+  p[0] = 42;
+  EXPECT_EQ(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY), nullptr);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  EXPECT_TRUE(glUnmapBuffer(GL_ARRAY_BUFFER));
+  EXPECT_FALSE(glUnmapBuffer(GL_ARRAY_BUFFER));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  std::uint8_t back[2] = {};
+  glGetBufferSubData(GL_ARRAY_BUFFER, 0, 2, back);
+  EXPECT_EQ(back[0], 42);
+  EXPECT_EQ(back[1], 2);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBufferData(GL_ARRAY_BUFFER, 4, bytes, GL_STATIC_DRAW);  // nothing bound
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glBindBuffer(GL_TEXTURE_2D, b);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
 }
 
 }  // namespace

@@ -56,6 +56,7 @@ const ProgramCase kPrograms[] = {
      "(measured: 4,272 of 153,600 pixels differ by 1)"},
     {"gasket_points", 0, 0, "nothing: GL's rule decides every point's pixel"},
     {"display_lists", 0, 0, "nothing: flat and smooth colours that round alike"},
+    {"vertex_arrays", 1, 0, "colours within 1/255 (interpolation round-off)"},
     {"state_queries", 0, 0, "nothing: a quad on pixel edges in one colour"},
 };
 

@@ -32,6 +32,7 @@
 #include "facet/gl/error_flag.hpp"
 #include "facet/gl/fixed_vertex.hpp"
 #include "facet/gl/matrix_stack.hpp"
+#include "facet/gl/vertex_arrays.hpp"
 #include "facet/pipeline/framebuffer.hpp"
 #include "facet/pipeline/primitive_assembly.hpp"
 #include "facet/pipeline/render_state.hpp"
@@ -155,6 +156,8 @@ class Context {
   HintGroup hints;
   ListGroup list;
   PixelStoreModes pack, unpack;
+  ClientArrays arrays;
+  BufferObjects buffers;
   GLenum read_buffer = GL_BACK;
   GLenum active_texture = GL_TEXTURE0;
 

@@ -13,7 +13,8 @@ set(programs
   primitives
   simple_square
   state_queries
-  triangle_primitives)
+  triangle_primitives
+  vertex_arrays)
 
 add_custom_target(facet_gl_programs)
 foreach(program ${programs})

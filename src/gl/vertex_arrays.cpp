@@ -1,0 +1,570 @@
+// Vertex arrays (GL 1.5 §2.8): the gl*Pointer calls, client state, glInterleavedArrays, and
+// the draws that read them — glArrayElement, glDrawArrays, glDrawElements, glDrawRangeElements,
+// glMultiDrawArrays and glMultiDrawElements. A draw reads the arrays when it is called, also
+// when a display list is being compiled (the list keeps the vertices, as the spec says), and
+// is then drawn as immediate mode's vertices are (Context::draw).
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include "entry.hpp"
+#include "enums.hpp"
+#include "facet/gl/vertex_arrays.hpp"
+
+namespace facet::gl {
+
+int type_bytes(GLenum type) noexcept {
+  switch (type) {
+    case GL_BYTE:
+    case GL_UNSIGNED_BYTE:
+      return 1;
+    case GL_SHORT:
+    case GL_UNSIGNED_SHORT:
+      return 2;
+    case GL_INT:
+    case GL_UNSIGNED_INT:
+    case GL_FLOAT:
+      return 4;
+    case GL_DOUBLE:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+std::size_t ArrayPointer::step() const noexcept {
+  if (stride != 0) return static_cast<std::size_t>(stride);
+  return static_cast<std::size_t>(size) * static_cast<std::size_t>(type_bytes(type));
+}
+
+namespace {
+
+// Component k of element i's bytes as float; normalized integers by table 2.9.
+float component(const unsigned char* p, GLenum type, int k, bool normalize) {
+  auto get = [&](auto v) {
+    std::memcpy(&v, p + k * static_cast<int>(sizeof v), sizeof v);
+    return v;
+  };
+  switch (type) {
+    case GL_BYTE: {
+      const auto v = get(GLbyte{});
+      return normalize ? (2.0f * v + 1.0f) / 255.0f : v;
+    }
+    case GL_UNSIGNED_BYTE: {
+      const auto v = get(GLubyte{});
+      return normalize ? v / 255.0f : v;
+    }
+    case GL_SHORT: {
+      const auto v = get(GLshort{});
+      return normalize ? (2.0f * v + 1.0f) / 65535.0f : v;
+    }
+    case GL_UNSIGNED_SHORT: {
+      const auto v = get(GLushort{});
+      return normalize ? v / 65535.0f : v;
+    }
+    case GL_INT: {
+      const auto v = get(GLint{});
+      return normalize ? static_cast<float>((2.0 * v + 1.0) / 4294967295.0) : static_cast<float>(v);
+    }
+    case GL_UNSIGNED_INT: {
+      const auto v = get(GLuint{});
+      return normalize ? static_cast<float>(v / 4294967295.0) : static_cast<float>(v);
+    }
+    case GL_DOUBLE:
+      return static_cast<float>(get(GLdouble{}));
+    default:
+      return get(GLfloat{});
+  }
+}
+
+// The address of element i of an array, or null when it lies (in part) outside its buffer.
+const unsigned char* element(const ArrayPointer& a, std::size_t i) {
+  const std::size_t offset = i * a.step();
+  const std::size_t bytes =
+      static_cast<std::size_t>(a.size) * static_cast<std::size_t>(type_bytes(a.type));
+  if (a.buffer != nullptr) {
+    const auto start = reinterpret_cast<std::uintptr_t>(a.pointer);
+    if (start > a.buffer->data.size() || offset > a.buffer->data.size() - start ||
+        bytes > a.buffer->data.size() - start - offset)
+      return nullptr;
+    return reinterpret_cast<const unsigned char*>(a.buffer->data.data()) + start + offset;
+  }
+  return static_cast<const unsigned char*>(a.pointer) + offset;
+}
+
+bool read(const ArrayPointer& a, std::size_t i, bool normalize, float* out) {
+  const unsigned char* p = element(a, i);
+  if (p == nullptr) return false;
+  for (int k = 0; k < a.size; ++k) out[k] = component(p, a.type, k, normalize);
+  return true;
+}
+
+}  // namespace
+
+bool fetch_vertex(const ClientArrays& arrays, std::size_t i, const FixedVertex& defaults,
+                  FixedVertex& out) {
+  out = defaults;
+  float v[4] = {0, 0, 0, 1};
+  if (arrays.vertex.enabled) {
+    if (!read(arrays.vertex, i, false, v)) return false;
+    out.position = {v[0], v[1], arrays.vertex.size > 2 ? v[2] : 0.0f,
+                    arrays.vertex.size > 3 ? v[3] : 1.0f};
+  }
+  if (arrays.normal.enabled) {
+    if (!read(arrays.normal, i, true, v)) return false;
+    out.normal = {v[0], v[1], v[2]};
+  }
+  if (arrays.color.enabled) {
+    float c[4] = {0, 0, 0, 1};
+    if (!read(arrays.color, i, true, c)) return false;
+    out.color = {c[0], c[1], c[2], c[3]};
+  }
+  if (arrays.secondary_color.enabled) {
+    float c[4] = {0, 0, 0, 1};
+    if (!read(arrays.secondary_color, i, true, c)) return false;
+    out.secondary_color = {c[0], c[1], c[2], 1};
+  }
+  if (arrays.fog_coord.enabled) {
+    if (!read(arrays.fog_coord, i, false, v)) return false;
+    out.fog_coord = v[0];
+  }
+  if (arrays.edge_flag.enabled) {
+    const unsigned char* p = element(arrays.edge_flag, i);
+    if (p == nullptr) return false;
+    out.edge_flag = *p != 0;
+  }
+  for (std::size_t u = 0; u < arrays.tex_coords.size(); ++u) {
+    const ArrayPointer& t = arrays.tex_coords[u];
+    if (!t.enabled) continue;
+    float st[4] = {0, 0, 0, 1};
+    if (!read(t, i, false, st)) return false;
+    out.tex_coords[u] = {st[0], st[1], st[2], st[3]};
+  }
+  return true;
+}
+
+namespace {
+
+// The current attributes as a vertex: what a disabled array leaves to each vertex.
+FixedVertex current_vertex(const Context& c) {
+  FixedVertex v;
+  v.color = c.current.color;
+  v.secondary_color = c.current.secondary_color;
+  v.normal = c.current.normal;
+  v.fog_coord = c.current.fog_coord;
+  v.tex_coords = c.current.tex_coords;
+  v.edge_flag = c.current.edge_flag;
+  return v;
+}
+
+// A draw's vertices, read from the arrays when the draw is called, and the error it raises when
+// it runs (or nothing).
+struct ArrayDraw {
+  pipeline::Primitive primitive = pipeline::Primitive::kPoints;
+  std::vector<FixedVertex> vertices;
+  std::vector<std::uint32_t> indices;  // empty: the vertices in order
+  GLenum error = GL_NO_ERROR;
+  std::string why;
+
+  void fail(GLenum code, std::string reason) {
+    error = code;
+    why = std::move(reason);
+  }
+};
+
+// Reads elements [first, first + count) into d.vertices.
+void read_range(const Context& c, std::size_t first, std::size_t count, ArrayDraw& d) {
+  const FixedVertex defaults = current_vertex(c);
+  d.vertices.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!fetch_vertex(c.arrays, first + i, defaults, d.vertices[i])) {
+      d.vertices.clear();
+      return d.fail(GL_INVALID_OPERATION, "an array would be read past the end of its buffer");
+    }
+  }
+}
+
+std::shared_ptr<ArrayDraw> draw_arrays(Context& c, GLenum mode, GLint first, GLsizei count) {
+  auto d = std::make_shared<ArrayDraw>();
+  const auto p = primitive(mode);
+  if (!p) {
+    d->fail(GL_INVALID_ENUM, "mode is not a primitive");
+  } else if (first < 0 || count < 0) {
+    d->fail(GL_INVALID_VALUE, "first or count is negative");
+  } else {
+    d->primitive = *p;
+    // Without the vertex array enabled nothing is drawn (GL 1.5 §2.8).
+    if (c.arrays.vertex.enabled)
+      read_range(c, static_cast<std::size_t>(first), static_cast<std::size_t>(count), *d);
+  }
+  return d;
+}
+
+std::shared_ptr<ArrayDraw> draw_elements(Context& c, GLenum mode, GLsizei count, GLenum type,
+                                         const GLvoid* indices,
+                                         std::optional<std::pair<GLuint, GLuint>> range) {
+  auto d = std::make_shared<ArrayDraw>();
+  const auto p = primitive(mode);
+  const int size = type == GL_UNSIGNED_BYTE    ? 1
+                   : type == GL_UNSIGNED_SHORT ? 2
+                   : type == GL_UNSIGNED_INT   ? 4
+                                               : 0;
+  if (!p) {
+    d->fail(GL_INVALID_ENUM, "mode is not a primitive");
+    return d;
+  }
+  if (size == 0) {
+    d->fail(GL_INVALID_ENUM, "type is not an unsigned index type");
+    return d;
+  }
+  if (count < 0) {
+    d->fail(GL_INVALID_VALUE, "count is negative");
+    return d;
+  }
+  if (range && range->second < range->first) {
+    d->fail(GL_INVALID_VALUE, "end is below start");
+    return d;
+  }
+  const auto element_buffer =
+      c.arrays.element_array_buffer != 0 ? c.buffers.find(c.arrays.element_array_buffer) : nullptr;
+  d->primitive = *p;
+  if (!c.arrays.vertex.enabled || count == 0) return d;
+  const unsigned char* base = static_cast<const unsigned char*>(indices);
+  const auto bytes = static_cast<std::size_t>(count) * static_cast<std::size_t>(size);
+  if (element_buffer != nullptr) {
+    const auto offset = reinterpret_cast<std::uintptr_t>(indices);
+    if (offset > element_buffer->data.size() || bytes > element_buffer->data.size() - offset) {
+      d->fail(GL_INVALID_OPERATION, "the indices would be read past the end of their buffer");
+      return d;
+    }
+    base = reinterpret_cast<const unsigned char*>(element_buffer->data.data()) + offset;
+  } else if (base == nullptr) {
+    d->fail(GL_INVALID_VALUE, "indices is null");
+    return d;
+  }
+  // The elements the indices name, read once each: [lowest, highest], indices made relative.
+  std::vector<std::uint32_t> index(static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    if (size == 1) {
+      index[i] = base[i];
+    } else if (size == 2) {
+      GLushort v;
+      std::memcpy(&v, base + 2 * i, 2);
+      index[i] = v;
+    } else {
+      std::memcpy(&index[i], base + 4 * i, 4);
+    }
+  }
+  const auto [lo, hi] = std::minmax_element(index.begin(), index.end());
+  const std::uint32_t low = *lo, high = *hi;
+  read_range(c, low, static_cast<std::size_t>(high - low) + 1, *d);
+  if (d->error != GL_NO_ERROR) return d;
+  for (std::uint32_t& i : index) i -= low;
+  d->indices = std::move(index);
+  return d;
+}
+
+// Records or runs a draw whose vertices were read at the call.
+void draw_command(const char* name, std::shared_ptr<ArrayDraw> d) {
+  entry::command(name, [d](Context& c) {
+    if (d->error != GL_NO_ERROR) return c.error(d->error, d->why);
+    c.draw(d->primitive, d->vertices, d->indices);
+  });
+}
+
+// The pointer calls: each checks its size, type and stride, then sets the array, keeping the
+// buffer bound to GL_ARRAY_BUFFER (its data is then read at an offset of `pointer`).
+template <typename TypeOk>
+void pointer(const char* name, ArrayPointer& (*array)(Context&), GLint size, bool size_ok,
+             GLenum type, TypeOk type_ok, GLsizei stride, const GLvoid* p) {
+  entry::immediate(name, [=](Context& c) {
+    if (!size_ok) return c.error(GL_INVALID_VALUE, "size is not one the array takes");
+    if (!type_ok(type)) return c.invalid_enum("type", type);
+    if (stride < 0) return c.error(GL_INVALID_VALUE, "stride is negative");
+    ArrayPointer& a = array(c);
+    a.size = size;
+    a.type = type;
+    a.stride = stride;
+    a.pointer = p;
+    a.buffer_name = c.arrays.array_buffer;
+    a.buffer = a.buffer_name != 0 ? c.buffers.find(a.buffer_name) : nullptr;
+  });
+}
+
+bool signed_types(GLenum t) {
+  return t == GL_SHORT || t == GL_INT || t == GL_FLOAT || t == GL_DOUBLE;
+}
+bool normal_types(GLenum t) {
+  return t == GL_BYTE || signed_types(t);
+}
+bool color_types(GLenum t) {
+  return type_bytes(t) != 0;
+}
+bool float_types(GLenum t) {
+  return t == GL_FLOAT || t == GL_DOUBLE;
+}
+
+// The array a client-state capability names, or null.
+ArrayPointer* client_array(Context& c, GLenum array) {
+  switch (array) {
+    case GL_VERTEX_ARRAY:
+      return &c.arrays.vertex;
+    case GL_NORMAL_ARRAY:
+      return &c.arrays.normal;
+    case GL_COLOR_ARRAY:
+      return &c.arrays.color;
+    case GL_SECONDARY_COLOR_ARRAY:
+      return &c.arrays.secondary_color;
+    case GL_FOG_COORD_ARRAY:
+      return &c.arrays.fog_coord;
+    case GL_EDGE_FLAG_ARRAY:
+      return &c.arrays.edge_flag;
+    case GL_TEXTURE_COORD_ARRAY:
+      return &c.arrays.tex_coords[c.arrays.client_active_texture - GL_TEXTURE0];
+    default:
+      return nullptr;
+  }
+}
+
+ArrayPointer& tex_coord_array(Context& c) {
+  return c.arrays.tex_coords[c.arrays.client_active_texture - GL_TEXTURE0];
+}
+
+}  // namespace
+
+}  // namespace facet::gl
+
+using facet::gl::ArrayPointer;
+using facet::gl::Context;
+namespace entry = facet::gl::entry;
+namespace gl = facet::gl;
+
+extern "C" {
+
+void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+  gl::pointer(
+      "glVertexPointer", [](Context& c) -> ArrayPointer& { return c.arrays.vertex; }, size,
+      size >= 2 && size <= 4, type, gl::signed_types, stride, p);
+}
+void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* p) {
+  gl::pointer(
+      "glNormalPointer", [](Context& c) -> ArrayPointer& { return c.arrays.normal; }, 3, true, type,
+      gl::normal_types, stride, p);
+}
+void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+  gl::pointer(
+      "glColorPointer", [](Context& c) -> ArrayPointer& { return c.arrays.color; }, size,
+      size == 3 || size == 4, type, gl::color_types, stride, p);
+}
+void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+  gl::pointer(
+      "glSecondaryColorPointer",
+      [](Context& c) -> ArrayPointer& { return c.arrays.secondary_color; }, size, size == 3, type,
+      gl::color_types, stride, p);
+}
+void glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid* p) {
+  gl::pointer(
+      "glFogCoordPointer", [](Context& c) -> ArrayPointer& { return c.arrays.fog_coord; }, 1, true,
+      type, gl::float_types, stride, p);
+}
+void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+  gl::pointer("glTexCoordPointer", gl::tex_coord_array, size, size >= 1 && size <= 4, type,
+              gl::signed_types, stride, p);
+}
+void glEdgeFlagPointer(GLsizei stride, const GLvoid* p) {
+  gl::pointer(
+      "glEdgeFlagPointer", [](Context& c) -> ArrayPointer& { return c.arrays.edge_flag; }, 1, true,
+      GL_UNSIGNED_BYTE, [](GLenum) { return true; }, stride, p);
+}
+
+void glEnableClientState(GLenum array) {
+  entry::immediate("glEnableClientState", [=](Context& c) {
+    ArrayPointer* a = gl::client_array(c, array);
+    if (a == nullptr) return c.invalid_enum("array", array);
+    a->enabled = true;
+  });
+}
+
+void glDisableClientState(GLenum array) {
+  entry::immediate("glDisableClientState", [=](Context& c) {
+    ArrayPointer* a = gl::client_array(c, array);
+    if (a == nullptr) return c.invalid_enum("array", array);
+    a->enabled = false;
+  });
+}
+
+void glClientActiveTexture(GLenum texture) {
+  entry::immediate("glClientActiveTexture", [=](Context& c) {
+    if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + facet::gl::kMaxTextureUnits)
+      return c.invalid_enum("texture unit", texture);
+    c.arrays.client_active_texture = texture;
+  });
+}
+
+void glGetPointerv(GLenum pname, GLvoid** params) {
+  entry::immediate("glGetPointerv", [=](Context& c) {
+    const ArrayPointer* a = nullptr;
+    switch (pname) {
+      case GL_VERTEX_ARRAY_POINTER:
+        a = &c.arrays.vertex;
+        break;
+      case GL_NORMAL_ARRAY_POINTER:
+        a = &c.arrays.normal;
+        break;
+      case GL_COLOR_ARRAY_POINTER:
+        a = &c.arrays.color;
+        break;
+      case GL_SECONDARY_COLOR_ARRAY_POINTER:
+        a = &c.arrays.secondary_color;
+        break;
+      case GL_FOG_COORD_ARRAY_POINTER:
+        a = &c.arrays.fog_coord;
+        break;
+      case GL_EDGE_FLAG_ARRAY_POINTER:
+        a = &c.arrays.edge_flag;
+        break;
+      case GL_TEXTURE_COORD_ARRAY_POINTER:
+        a = &gl::tex_coord_array(c);
+        break;
+      default:
+        return c.invalid_enum("pname", pname);
+    }
+    *params = const_cast<GLvoid*>(a->pointer);
+  });
+}
+
+void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
+  // The layouts of GL 1.5 table 2.5: which arrays, their sizes, the colour's type, and the
+  // offsets of the colour, normal and vertex in each element.
+  struct Layout {
+    GLenum format;
+    int tex, color;
+    GLenum color_type;
+    bool normal;
+    int vertex;
+    int pc, pn, pv, s;
+  };
+  constexpr int f = sizeof(GLfloat), cub = 4 * sizeof(GLubyte);
+  static const Layout kLayouts[] = {
+      {GL_V2F, 0, 0, 0, false, 2, 0, 0, 0, 2 * f},
+      {GL_V3F, 0, 0, 0, false, 3, 0, 0, 0, 3 * f},
+      {GL_C4UB_V2F, 0, 4, GL_UNSIGNED_BYTE, false, 2, 0, 0, cub, cub + 2 * f},
+      {GL_C4UB_V3F, 0, 4, GL_UNSIGNED_BYTE, false, 3, 0, 0, cub, cub + 3 * f},
+      {GL_C3F_V3F, 0, 3, GL_FLOAT, false, 3, 0, 0, 3 * f, 6 * f},
+      {GL_N3F_V3F, 0, 0, 0, true, 3, 0, 0, 3 * f, 6 * f},
+      {GL_C4F_N3F_V3F, 0, 4, GL_FLOAT, true, 3, 0, 4 * f, 7 * f, 10 * f},
+      {GL_T2F_V3F, 2, 0, 0, false, 3, 0, 0, 2 * f, 5 * f},
+      {GL_T4F_V4F, 4, 0, 0, false, 4, 0, 0, 4 * f, 8 * f},
+      {GL_T2F_C4UB_V3F, 2, 4, GL_UNSIGNED_BYTE, false, 3, 2 * f, 0, cub + 2 * f, cub + 5 * f},
+      {GL_T2F_C3F_V3F, 2, 3, GL_FLOAT, false, 3, 2 * f, 0, 5 * f, 8 * f},
+      {GL_T2F_N3F_V3F, 2, 0, 0, true, 3, 0, 2 * f, 5 * f, 8 * f},
+      {GL_T2F_C4F_N3F_V3F, 2, 4, GL_FLOAT, true, 3, 2 * f, 6 * f, 9 * f, 12 * f},
+      {GL_T4F_C4F_N3F_V4F, 4, 4, GL_FLOAT, true, 4, 4 * f, 8 * f, 11 * f, 15 * f},
+  };
+  entry::immediate("glInterleavedArrays", [=](Context& c) {
+    const Layout* l = nullptr;
+    for (const Layout& k : kLayouts)
+      if (k.format == format) l = &k;
+    if (l == nullptr) return c.invalid_enum("format", format);
+    if (stride < 0) return c.error(GL_INVALID_VALUE, "stride is negative");
+    const GLsizei step = stride != 0 ? stride : l->s;
+    const auto* base = static_cast<const unsigned char*>(pointer);
+    const GLuint buffer = c.arrays.array_buffer;
+    auto set = [&](ArrayPointer& a, bool on, GLint size, GLenum type, int offset) {
+      a.enabled = on;
+      if (!on) return;
+      a.size = size;
+      a.type = type;
+      a.stride = step;
+      a.pointer = base + offset;
+      a.buffer_name = buffer;
+      a.buffer = buffer != 0 ? c.buffers.find(buffer) : nullptr;
+    };
+    set(gl::tex_coord_array(c), l->tex != 0, l->tex, GL_FLOAT, 0);
+    set(c.arrays.color, l->color != 0, l->color, l->color_type, l->pc);
+    set(c.arrays.normal, l->normal, 3, GL_FLOAT, l->pn);
+    set(c.arrays.vertex, true, l->vertex, GL_FLOAT, l->pv);
+    c.arrays.edge_flag.enabled = false;
+    c.arrays.secondary_color.enabled = false;
+    c.arrays.fog_coord.enabled = false;
+  });
+}
+
+void glArrayElement(GLint i) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  // Element i now (a display list keeps its values): its attributes become current, then, with
+  // the vertex array enabled, it is a vertex.
+  auto v = std::make_shared<facet::gl::FixedVertex>();
+  const bool ok = i >= 0 && gl::fetch_vertex(c->arrays, static_cast<std::size_t>(i),
+                                             gl::current_vertex(*c), *v);
+  const bool vertex = c->arrays.vertex.enabled;
+  entry::command(
+      "glArrayElement",
+      [=](Context& ctx) {
+        if (!ok) return ctx.error(GL_INVALID_OPERATION, "the element lies outside its arrays");
+        ctx.current.color = v->color;
+        ctx.current.secondary_color = v->secondary_color;
+        ctx.current.normal = v->normal;
+        ctx.current.fog_coord = v->fog_coord;
+        ctx.current.tex_coords = v->tex_coords;
+        ctx.current.edge_flag = v->edge_flag;
+        ctx.track_color_material();
+        if (vertex && ctx.inside_begin_end()) ctx.vertex(v->position);
+      },
+      entry::kInside);
+}
+
+void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  gl::draw_command("glDrawArrays", gl::draw_arrays(*c, mode, first, count));
+}
+
+void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  gl::draw_command("glDrawElements",
+                   gl::draw_elements(*c, mode, count, type, indices, std::nullopt));
+}
+
+void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                         const GLvoid* indices) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  gl::draw_command("glDrawRangeElements",
+                   gl::draw_elements(*c, mode, count, type, indices, std::pair{start, end}));
+}
+
+void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  if (primcount < 0) {
+    entry::command("glMultiDrawArrays",
+                   [](Context& ctx) { ctx.error(GL_INVALID_VALUE, "primcount is negative"); });
+    return;
+  }
+  for (GLsizei i = 0; i < primcount; ++i)
+    gl::draw_command("glMultiDrawArrays", gl::draw_arrays(*c, mode, first[i], count[i]));
+}
+
+void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type,
+                         const GLvoid* const* indices, GLsizei primcount) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  if (primcount < 0) {
+    entry::command("glMultiDrawElements",
+                   [](Context& ctx) { ctx.error(GL_INVALID_VALUE, "primcount is negative"); });
+    return;
+  }
+  for (GLsizei i = 0; i < primcount; ++i)
+    gl::draw_command("glMultiDrawElements",
+                     gl::draw_elements(*c, mode, count[i], type, indices[i], std::nullopt));
+}
+
+}  // extern "C"
