@@ -424,3 +424,54 @@ TEST(GlVertexArrays, BuffersMapAndUpdateAsTheSpecSays) {
 }
 
 }  // namespace
+
+namespace {
+
+// Where Mesa 22 departs from the spec (attrib_stack.c avoids those cases), the spec's answers.
+TEST(GlAttribStack, EnableBitRestoresTheLightsEnables) {
+  Surface s(2, 2);
+  glPushAttrib(GL_ENABLE_BIT);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_CLIP_PLANE2);
+  glPopAttrib();
+  EXPECT_FALSE(glIsEnabled(GL_LIGHT0));
+  EXPECT_FALSE(glIsEnabled(GL_LIGHTING));
+  EXPECT_FALSE(glIsEnabled(GL_CLIP_PLANE2));
+}
+
+TEST(GlAttribStack, CurrentBitRestoresTheColourAfterALightingPop) {
+  Surface s(2, 2);
+  glColor3f(1, 0, 0);
+  glPushAttrib(GL_ENABLE_BIT | GL_LIGHTING_BIT);
+  glEnable(GL_LIGHT0);
+  glPopAttrib();
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glColor3f(0, 0, 1);
+  glPopAttrib();
+  GLfloat color[4] = {};
+  glGetFloatv(GL_CURRENT_COLOR, color);
+  EXPECT_EQ(color[0], 1.0f);
+  EXPECT_EQ(color[2], 0.0f);
+}
+
+TEST(GlAttribStack, OverflowAndUnderflowChangeNothing) {
+  Surface s(2, 2);
+  GLint depth = 0;
+  glGetIntegerv(GL_MAX_ATTRIB_STACK_DEPTH, &depth);
+  for (GLint i = 0; i < depth; ++i) glPushAttrib(GL_LINE_BIT);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glLineWidth(3);
+  glPushAttrib(GL_LINE_BIT);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_STACK_OVERFLOW));
+  for (GLint i = 0; i < depth; ++i) glPopAttrib();
+  glPopAttrib();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_STACK_UNDERFLOW));
+  GLfloat width = 0;
+  glGetFloatv(GL_LINE_WIDTH, &width);
+  EXPECT_EQ(width, 1.0f);
+  glPopClientAttrib();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_STACK_UNDERFLOW));
+}
+
+}  // namespace

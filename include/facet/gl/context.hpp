@@ -27,6 +27,7 @@
 
 #include <GL/gl.h>
 
+#include "facet/gl/attrib_stack.hpp"
 #include "facet/gl/attribute_groups.hpp"
 #include "facet/gl/display_list.hpp"
 #include "facet/gl/error_flag.hpp"
@@ -158,6 +159,7 @@ class Context {
   PixelStoreModes pack, unpack;
   ClientArrays arrays;
   BufferObjects buffers;
+  AttribStacks attrib_stacks;
   GLenum read_buffer = GL_BACK;
   GLenum active_texture = GL_TEXTURE0;
 

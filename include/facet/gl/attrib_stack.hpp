@@ -1,0 +1,58 @@
+// The entries of the attribute stacks (glPushAttrib, glPushClientAttrib; attrib_stack.cpp):
+// the groups a push saved, each a copy of the context's struct for it, and the enables of every
+// group for GL_ENABLE_BIT.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <GL/gl.h>
+
+#include "facet/gl/attribute_groups.hpp"
+#include "facet/gl/vertex_arrays.hpp"
+
+namespace facet::gl {
+
+// The enables of every group (GL_ENABLE_BIT).
+struct Enables {
+  bool alpha_test, blend, color_logic_op, dither, cull_face, depth_test, stencil_test, scissor_test,
+      line_smooth, line_stipple, point_smooth, polygon_smooth, polygon_stipple, offset_fill,
+      offset_line, offset_point, lighting, color_material, normalize, rescale_normal;
+  std::array<bool, kMaxLights> lights;
+  std::array<bool, kMaxClipPlanes> clip_planes;
+};
+
+// One glPushAttrib: the mask and the groups it names (the others are left empty).
+struct SavedAttribs {
+  GLbitfield mask;
+  std::optional<CurrentGroup> current;
+  std::optional<PointGroup> point;
+  std::optional<LineGroup> line;
+  std::optional<PolygonGroup> polygon;
+  std::optional<LightingGroup> lighting;
+  std::optional<DepthGroup> depth;
+  std::optional<StencilGroup> stencil;
+  std::optional<ViewportGroup> viewport;
+  std::optional<TransformGroup> transform;
+  std::optional<ColorBufferGroup> color_buffer;
+  std::optional<ScissorGroup> scissor;
+  std::optional<HintGroup> hints;
+  std::optional<ListGroup> list;
+  std::optional<GLenum> read_buffer;  // GL_PIXEL_MODE_BIT
+  std::optional<Enables> enables;
+};
+
+struct SavedClientAttribs {
+  GLbitfield mask;
+  std::optional<PixelStoreModes> pack, unpack;
+  std::optional<ClientArrays> arrays;
+};
+
+// A context's two stacks.
+struct AttribStacks {
+  std::vector<SavedAttribs> server;
+  std::vector<SavedClientAttribs> client;
+};
+
+}  // namespace facet::gl
