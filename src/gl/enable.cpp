@@ -77,7 +77,7 @@ bool* client_capability(Context& c, GLenum cap) {
     case GL_EDGE_FLAG_ARRAY:
       return &c.arrays.edge_flag.enabled;
     case GL_TEXTURE_COORD_ARRAY:
-      return &c.arrays.tex_coords[c.arrays.client_active_texture - GL_TEXTURE0].enabled;
+      return &c.arrays.active_tex_coords().enabled;
     default:
       return nullptr;
   }

@@ -217,7 +217,7 @@ bool state(Context& c, GLenum pname, Values& out) {
       out.integer(c.arrays.color.stride);
       return true;
     case GL_TEXTURE_COORD_ARRAY:
-      out.flag(c.arrays.tex_coords[c.arrays.client_active_texture - GL_TEXTURE0].enabled);
+      out.flag(c.arrays.active_tex_coords().enabled);
       return true;
     case GL_EDGE_FLAG_ARRAY:
       out.flag(c.arrays.edge_flag.enabled);

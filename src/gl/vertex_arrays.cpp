@@ -325,14 +325,14 @@ ArrayPointer* client_array(Context& c, GLenum array) {
     case GL_EDGE_FLAG_ARRAY:
       return &c.arrays.edge_flag;
     case GL_TEXTURE_COORD_ARRAY:
-      return &c.arrays.tex_coords[c.arrays.client_active_texture - GL_TEXTURE0];
+      return &c.arrays.active_tex_coords();
     default:
       return nullptr;
   }
 }
 
 ArrayPointer& tex_coord_array(Context& c) {
-  return c.arrays.tex_coords[c.arrays.client_active_texture - GL_TEXTURE0];
+  return c.arrays.active_tex_coords();
 }
 
 }  // namespace
@@ -429,7 +429,7 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
         a = &c.arrays.edge_flag;
         break;
       case GL_TEXTURE_COORD_ARRAY_POINTER:
-        a = &gl::tex_coord_array(c);
+        a = &c.arrays.active_tex_coords();
         break;
       default:
         return c.invalid_enum("pname", pname);
@@ -485,7 +485,7 @@ void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
       a.buffer_name = buffer;
       a.buffer = buffer != 0 ? c.buffers.find(buffer) : nullptr;
     };
-    set(gl::tex_coord_array(c), l->tex != 0, l->tex, GL_FLOAT, 0);
+    set(c.arrays.active_tex_coords(), l->tex != 0, l->tex, GL_FLOAT, 0);
     set(c.arrays.color, l->color != 0, l->color, l->color_type, l->pc);
     set(c.arrays.normal, l->normal, 3, GL_FLOAT, l->pn);
     set(c.arrays.vertex, true, l->vertex, GL_FLOAT, l->pv);

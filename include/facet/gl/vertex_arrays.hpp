@@ -69,6 +69,14 @@ struct ClientArrays {
   GLenum client_active_texture = GL_TEXTURE0;
   GLuint array_buffer = 0;
   GLuint element_array_buffer = 0;
+
+  // The texture coordinates' array of the client's active unit (glClientActiveTexture).
+  ArrayPointer& active_tex_coords() noexcept {
+    return tex_coords[client_active_texture - GL_TEXTURE0];
+  }
+  const ArrayPointer& active_tex_coords() const noexcept {
+    return tex_coords[client_active_texture - GL_TEXTURE0];
+  }
 };
 
 // Element i of the enabled arrays as a vertex: the attributes whose arrays are disabled keep
