@@ -31,3 +31,12 @@ add_executable(facet_pipeline_bench pipeline_bench.cpp)
 target_link_libraries(facet_pipeline_bench PRIVATE facet::pipeline benchmark::benchmark
                                                    benchmark::benchmark_main)
 facet_set_warnings(facet_pipeline_bench)
+
+# The GL benchmark: the client is C built against Debian's Mesa, run by facet_gl_bench on Mesa
+# and on the drop-in libraries (docs/gl.md).
+add_executable(facet_gl_triangles gl/gl_triangles.c)
+target_link_libraries(facet_gl_triangles PRIVATE PkgConfig::OSMESA)
+set_target_properties(facet_gl_triangles PROPERTIES OUTPUT_NAME gl_triangles UNITY_BUILD OFF)
+add_executable(facet_gl_bench gl/gl_bench.cpp)
+facet_set_warnings(facet_gl_bench)
+add_dependencies(facet_gl_bench facet_gl_triangles facet_dropin)

@@ -156,46 +156,70 @@ struct osmesa_context {
   }
 
   // The client's buffer into the framebuffer (OSMesaMakeCurrent), and back (the presenter).
+  // 8-bit RGBA in the client's format, byte for byte: OSMESA_RGBA is the framebuffer's own
+  // layout, so its rows are copied whole.
+  bool bytes_only() const { return type == GL_UNSIGNED_BYTE && format != OSMESA_RGB_565; }
+
   void read_in() {
     facet::pipeline::Framebuffer& fb = gl.framebuffer();
-    const bool rgba8 = type == GL_UNSIGNED_BYTE && format != OSMESA_RGB_565;
+    int order[4];
+    const int n = channels(format, order);
+    if (bytes_only()) {
+      facet::ImageRgba8& image = fb.color();
+      for (int y = 0; y < height; ++y) {
+        const unsigned char* p = address(0, y);
+        facet::Rgba8* row = image.row(y).data();
+        if (format == OSMESA_RGBA) {
+          std::memcpy(row, p, static_cast<std::size_t>(width) * 4);
+          continue;
+        }
+        for (int x = 0; x < width; ++x, p += n) {
+          std::uint8_t rgba[4] = {0, 0, 0, 255};
+          for (int k = 0; k < n; ++k) rgba[order[k]] = p[k];
+          row[x] = {rgba[0], rgba[1], rgba[2], rgba[3]};
+        }
+      }
+      return;
+    }
+    const bool rgba8 = fb.color_format(0) == facet::pipeline::ColorFormat::kRgba8;
     for (int y = 0; y < height; ++y) {
       for (int x = 0; x < width; ++x) {
         const glm::vec4 c = load(address(x, y));
-        if (rgba8) {
-          const unsigned char* p = address(x, y);
-          int order[4];
-          const int n = channels(format, order);
-          facet::Rgba8 px{0, 0, 0, 255};
-          std::uint8_t* dst[4] = {&px.r, &px.g, &px.b, &px.a};
-          for (int k = 0; k < n; ++k) *dst[order[k]] = p[k];
-          fb.color()(x, y) = px;
-        } else {
-          auto& px = fb.color_f32()(x, y);
-          px = {c.r, c.g, c.b, c.a};
-        }
+        if (rgba8)
+          fb.color()(x, y) = facet::pipeline::to_rgba8(c);
+        else
+          fb.color_f32()(x, y) = c;
       }
     }
   }
+
   void write_back() {
     if (buffer == nullptr) return;
     facet::pipeline::Framebuffer& fb = gl.framebuffer();
     const bool rgba8 = fb.color_format(0) == facet::pipeline::ColorFormat::kRgba8;
     int order[4];
     const int n = channels(format, order);
+    if (rgba8 && bytes_only()) {
+      const facet::ImageRgba8& image = fb.color();
+      for (int y = 0; y < height; ++y) {
+        unsigned char* p = address(0, y);
+        const facet::Rgba8* row = image.row(y).data();
+        if (format == OSMESA_RGBA) {
+          std::memcpy(p, row, static_cast<std::size_t>(width) * 4);
+          continue;
+        }
+        for (int x = 0; x < width; ++x, p += n) {
+          const std::uint8_t rgba[4] = {row[x].r, row[x].g, row[x].b, row[x].a};
+          for (int k = 0; k < n; ++k) p[k] = rgba[order[k]];
+        }
+      }
+      return;
+    }
     for (int y = 0; y < height; ++y) {
       for (int x = 0; x < width; ++x) {
-        unsigned char* p = address(x, y);
-        if (rgba8 && type == GL_UNSIGNED_BYTE && format != OSMESA_RGB_565) {
-          const facet::Rgba8 px = fb.color()(x, y);
-          const std::uint8_t src[4] = {px.r, px.g, px.b, px.a};
-          for (int k = 0; k < n; ++k) p[k] = src[order[k]];
-        } else if (rgba8) {
-          store(facet::pipeline::to_vec4(fb.color()(x, y)), p);
-        } else {
-          const auto& px = fb.color_f32()(x, y);
-          store({px.r, px.g, px.b, px.a}, p);
-        }
+        const glm::vec4 c =
+            rgba8 ? facet::pipeline::to_vec4(fb.color()(x, y)) : fb.color_f32()(x, y);
+        store(c, address(x, y));
       }
     }
   }

@@ -180,7 +180,7 @@ struct ArrayDraw {
 // Reads elements [first, first + count) into d.vertices.
 void read_range(const Context& c, std::size_t first, std::size_t count, ArrayDraw& d) {
   const FixedVertex defaults = current_vertex(c);
-  d.vertices.resize(count);
+  d.vertices.resize(count);  // (the reused record's memory: no allocation after the first draw)
   for (std::size_t i = 0; i < count; ++i) {
     if (!fetch_vertex(c.arrays, first + i, defaults, d.vertices[i])) {
       d.vertices.clear();
@@ -189,8 +189,21 @@ void read_range(const Context& c, std::size_t first, std::size_t count, ArrayDra
   }
 }
 
+// A draw's record: a new one while a list is being compiled (the list keeps it), else this
+// thread's, reused, so that its vectors keep their memory from one draw to the next.
+std::shared_ptr<ArrayDraw> new_draw(const Context& c) {
+  if (c.lists().compiling()) return std::make_shared<ArrayDraw>();
+  thread_local std::shared_ptr<ArrayDraw> scratch;
+  if (scratch == nullptr || scratch.use_count() > 1) scratch = std::make_shared<ArrayDraw>();
+  scratch->vertices.clear();
+  scratch->indices.clear();
+  scratch->error = GL_NO_ERROR;
+  scratch->why.clear();
+  return scratch;
+}
+
 std::shared_ptr<ArrayDraw> draw_arrays(Context& c, GLenum mode, GLint first, GLsizei count) {
-  auto d = std::make_shared<ArrayDraw>();
+  auto d = new_draw(c);
   const auto p = primitive(mode);
   if (!p) {
     d->fail(GL_INVALID_ENUM, "mode is not a primitive");
@@ -208,7 +221,7 @@ std::shared_ptr<ArrayDraw> draw_arrays(Context& c, GLenum mode, GLint first, GLs
 std::shared_ptr<ArrayDraw> draw_elements(Context& c, GLenum mode, GLsizei count, GLenum type,
                                          const GLvoid* indices,
                                          std::optional<std::pair<GLuint, GLuint>> range) {
-  auto d = std::make_shared<ArrayDraw>();
+  auto d = new_draw(c);
   const auto p = primitive(mode);
   const int size = type == GL_UNSIGNED_BYTE    ? 1
                    : type == GL_UNSIGNED_SHORT ? 2

@@ -130,6 +130,7 @@ class Context {
 
   // --- display lists ---
   DisplayLists& lists() noexcept { return lists_; }
+  const DisplayLists& lists() const noexcept { return lists_; }
 
   // --- drawing ---
   // Draws `vertices` (assembled through `indices`, or in order when empty) with the fixed-

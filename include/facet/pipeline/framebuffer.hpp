@@ -54,11 +54,13 @@ struct FramebufferPlanes {
   std::array<std::uint8_t*, kMaxSamples> stencil{};
 };
 
-// A depth value as the buffer stores it: D24 rounds to 24-bit fixed point.
+// A depth value as the buffer stores it: D24 rounds to 24-bit fixed point (NaN to 0). The lanes
+// do the same operations on doubles (lane_raster.hpp, store_depth24), so both give the same
+// depths.
 inline float store_depth(bool d24, float z) noexcept {
   if (!d24) return z;
   constexpr double kMax = (1 << 24) - 1;
-  const double c = z < 0 ? 0.0 : (z > 1 ? 1.0 : static_cast<double>(z));
+  const double c = z > 0 ? (z < 1 ? static_cast<double>(z) : 1.0) : 0.0;
   return static_cast<float>(static_cast<double>(static_cast<std::int32_t>(c * kMax + 0.5)) / kMax);
 }
 

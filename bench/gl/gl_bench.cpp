@@ -1,0 +1,89 @@
+// The GL benchmark: one OSMesa client binary (gl_triangles.c, built against Debian's Mesa) run
+// on Mesa's llvmpipe and, with LD_LIBRARY_PATH at the drop-in libraries, on Facet, in turn, for
+// each submission path (a vertex buffer object, glBegin/glEnd), triangle size and thread count;
+// prints both frame times and Facet's speed over Mesa's.
+//
+//   facet_gl_bench [--count N] [--frames F] [--sizes 10,50] [--threads 1,2]
+//
+// The client and the libraries are found beside this program: bench/gl_triangles and dropin/
+// of the same build folder. Mesa's threads are set with LP_NUM_THREADS, Facet's with
+// FACET_THREADS.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::vector<int> numbers(const std::string& list) {
+  std::vector<int> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(std::atoi(item.c_str()));
+  return out;
+}
+
+// Runs the client with `env` before it and returns its line ("12.345 ms/frame  renderer").
+std::string run(const std::string& env, const std::string& client, const std::string& args) {
+  const std::string command = env + " '" + client + "' " + args;
+  FILE* p = popen(command.c_str(), "r");
+  if (p == nullptr) return "";
+  char line[256] = {};
+  const bool got = std::fgets(line, sizeof line, p) != nullptr;
+  const int status = pclose(p);
+  if (!got || status != 0) {
+    std::fprintf(stderr, "facet_gl_bench: %s failed\n", command.c_str());
+    std::exit(1);
+  }
+  std::string s(line);
+  if (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int count = 100000, frames = 9;
+  std::vector<int> sizes{10, 50}, threads{1, 2};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--count")
+      count = std::atoi(v.c_str());
+    else if (a == "--frames")
+      frames = std::atoi(v.c_str());
+    else if (a == "--sizes")
+      sizes = numbers(v);
+    else if (a == "--threads")
+      threads = numbers(v);
+    else {
+      std::fprintf(stderr, "facet_gl_bench: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+  const std::string client = (self.parent_path() / "gl_triangles").string();
+  const std::string dropin = (self.parent_path().parent_path() / "dropin").string();
+  for (const char* mode : {"vbo", "immediate"}) {
+    for (int size : sizes) {
+      for (int t : threads) {
+        const std::string args = "--count " + std::to_string(count) + " --size " +
+                                 std::to_string(size) + " --frames " + std::to_string(frames) +
+                                 " --mode " + mode;
+        const std::string mesa = run("LP_NUM_THREADS=" + std::to_string(t), client, args);
+        const std::string facet =
+            run("FACET_THREADS=" + std::to_string(t) + " LD_LIBRARY_PATH='" + dropin + "'", client,
+                args);
+        const double m = std::atof(mesa.c_str()), f = std::atof(facet.c_str());
+        std::printf(
+            "%-9s %3d px, %d thread%s: mesa %8.3f ms, facet %8.3f ms, facet speed / mesa "
+            "speed %.2f\n",
+            mode, size, t, t == 1 ? " " : "s", m, f, f > 0 ? m / f : 0.0);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,127 @@
+/* The GL benchmark's client: an OSMesa program, built against Debian's Mesa, that draws
+ * `count` random triangles with legs of `size` pixels at W×H — depth test, smooth colours — from
+ * a vertex buffer object or through glBegin/glEnd, and prints the median time of a frame (clear,
+ * draw, glFinish). gl_bench.cpp runs the same binary on Mesa and on Facet's drop-in libraries.
+ *
+ *   gl_triangles [--count N] [--size PX] [--width W] [--height H] [--frames F]
+ *                [--mode vbo|immediate]
+ */
+#define _POSIX_C_SOURCE 199309L
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+struct vertex {
+  GLfloat x, y, z;
+  GLubyte r, g, b, a;
+};
+
+static unsigned int seed = 1u;
+static float random01(void) {
+  seed = seed * 1664525u + 1013904223u;
+  return (float)(seed >> 8) / 16777216.0f;
+}
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int compare(const void* a, const void* b) {
+  const double x = *(const double*)a, y = *(const double*)b;
+  return x < y ? -1 : x > y;
+}
+
+int main(int argc, char** argv) {
+  int count = 100000, width = 1920, height = 1080, frames = 9, i, f, vbo = 1;
+  float size = 10;
+  struct vertex* v;
+  double* times;
+  GLubyte* buffer;
+  OSMesaContext context;
+  for (i = 1; i + 1 < argc; i += 2) {
+    if (!strcmp(argv[i], "--count")) count = atoi(argv[i + 1]);
+    else if (!strcmp(argv[i], "--size")) size = (float)atof(argv[i + 1]);
+    else if (!strcmp(argv[i], "--width")) width = atoi(argv[i + 1]);
+    else if (!strcmp(argv[i], "--height")) height = atoi(argv[i + 1]);
+    else if (!strcmp(argv[i], "--frames")) frames = atoi(argv[i + 1]);
+    else if (!strcmp(argv[i], "--mode")) vbo = strcmp(argv[i + 1], "immediate") != 0;
+    else {
+      fprintf(stderr, "gl_triangles: unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  if (count < 1 || width < 1 || height < 1 || frames < 1 || !(size > 0)) {
+    fprintf(stderr, "gl_triangles: counts and sizes must be positive\n");
+    return 2;
+  }
+  v = malloc(sizeof *v * 3 * (size_t)count);
+  times = malloc(sizeof *times * (size_t)frames);
+  buffer = malloc((size_t)width * (size_t)height * 4);
+  context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+  if (!v || !times || !buffer || !context ||
+      !OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, width, height)) {
+    fprintf(stderr, "gl_triangles: no context\n");
+    return 1;
+  }
+  /* Right triangles with legs `size`, anywhere in the window, at random depths and colours. */
+  for (i = 0; i < count; ++i) {
+    const float x = random01() * ((float)width - size), y = random01() * ((float)height - size);
+    const float z = random01() * 2.0f - 1.0f;
+    const float corner[3][2] = {{x, y}, {x + size, y}, {x, y + size}};
+    int k;
+    for (k = 0; k < 3; ++k) {
+      struct vertex* p = &v[3 * i + k];
+      p->x = corner[k][0];
+      p->y = corner[k][1];
+      p->z = z;
+      p->r = (GLubyte)(random01() * 255.0f);
+      p->g = (GLubyte)(random01() * 255.0f);
+      p->b = (GLubyte)(random01() * 255.0f);
+      p->a = 255;
+    }
+  }
+  glViewport(0, 0, width, height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glShadeModel(GL_SMOOTH);
+  if (vbo) {
+    GLuint b;
+    glGenBuffers(1, &b);
+    glBindBuffer(GL_ARRAY_BUFFER, b);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof *v * 3 * (size_t)count), v, GL_STATIC_DRAW);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, sizeof *v, (const GLvoid*)0);
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof *v, (const GLvoid*)(3 * sizeof(GLfloat)));
+  }
+  for (f = 0; f < frames; ++f) {
+    const double start = now();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (vbo) {
+      glDrawArrays(GL_TRIANGLES, 0, 3 * count);
+    } else {
+      glBegin(GL_TRIANGLES);
+      for (i = 0; i < 3 * count; ++i) {
+        glColor4ubv(&v[i].r);
+        glVertex3fv(&v[i].x);
+      }
+      glEnd();
+    }
+    glFinish();
+    times[f] = now() - start;
+  }
+  qsort(times, (size_t)frames, sizeof *times, compare);
+  printf("%.3f ms/frame  %s\n", 1000.0 * times[frames / 2], (const char*)glGetString(GL_RENDERER));
+  OSMesaDestroyContext(context);
+  return glGetError() == GL_NO_ERROR ? 0 : 1;
+}
