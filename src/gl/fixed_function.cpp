@@ -52,6 +52,7 @@ struct LitVertexShader {
   const std::vector<shading::SurfaceLighting>* prepared;  // one per material
   bool color_material = false;
   GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  bool back = false;  // lights back faces: the back material, the normal reversed
 
   mutable int cached_material = -1;
   mutable glm::vec4 cached_color{-1};
@@ -69,12 +70,13 @@ struct LitVertexShader {
     } else if (rescale != 1) {
       n *= rescale;
     }
-    const MaterialState& front = materials[v.material][0];
+    if (back) n = -n;
+    const MaterialState& face = materials[v.material][back ? 1 : 0];
     const shading::SurfaceLighting* lighting = &(*prepared)[v.material];
-    float alpha = front.diffuse.a;
+    float alpha = face.diffuse.a;
     if (color_material) {
       if (static_cast<int>(v.material) != cached_material || v.color != cached_color) {
-        cached = shading::prepare_lighting(*model, lights, material_of(front, &v.color));
+        cached = shading::prepare_lighting(*model, lights, material_of(face, &v.color));
         cached_material = v.material;
         cached_color = v.color;
       }
@@ -238,41 +240,58 @@ void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> v
     vs.prepared = &prepared;
     vs.color_material = lighting.color_material && lighting.color_material_face != GL_BACK;
     vs.color_material_mode = lighting.color_material_mode;
-    draw_with(primitive, vertices, indices, vs);
+    if (!lighting.two_side) {
+      draw_with(primitive, vertices, indices, vs, static_cast<const LitVertexShader*>(nullptr));
+      return;
+    }
+    // Two-sided lighting: back faces lit with the back material and the normal reversed.
+    LitVertexShader back_vs = vs;
+    back_vs.back = true;
+    std::vector<shading::SurfaceLighting> back_prepared;
+    back_prepared.reserve(draw_materials_.size());
+    for (const auto& m : draw_materials_)
+      back_prepared.push_back(
+          shading::prepare_lighting(model, lights, vs.material_of(m[1], nullptr)));
+    back_vs.prepared = &back_prepared;
+    back_vs.color_material = lighting.color_material && lighting.color_material_face != GL_FRONT;
+    draw_with(primitive, vertices, indices, vs, &back_vs);
     return;
   }
-  draw_with(primitive, vertices, indices, UnlitVertexShader{projection() * modelview()});
+  const UnlitVertexShader unlit{projection() * modelview()};
+  draw_with(primitive, vertices, indices, unlit, static_cast<const UnlitVertexShader*>(nullptr));
 }
 
 template <typename VertexShader>
 void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
-                        std::span<const std::uint32_t> indices, const VertexShader& vs) {
+                        std::span<const std::uint32_t> indices, const VertexShader& front,
+                        const VertexShader* back) {
   pipeline::RenderState state = render_state();
   pipeline::VaryingLayout<4> layout;
   if (lighting.shade_model == GL_FLAT) layout.modes.fill(pipeline::Interpolation::kFlat);
   const pipeline::DrawCall<FixedVertex> call{vertices, indices, primitive};
   const pipeline::VaryingColorShader<4> fs;
-  // The pipeline has one polygon mode for both faces; where GL's two differ, the front faces
-  // are drawn in the one and the back faces in the other (each pass culling the other faces).
-  const bool split = polygon.front_mode != polygon.back_mode && !is_point_primitive(primitive) &&
-                     !is_line_primitive(primitive);
-  if (!split) {
+  // Front and back faces differ where two-sided lighting shades them apart (`back`) or their
+  // polygon modes differ (the pipeline has one for both): then the front faces are drawn in one
+  // pass and the back faces in another, each culling the other faces.
+  const bool polygons = !is_point_primitive(primitive) && !is_line_primitive(primitive);
+  if (!polygons || (back == nullptr && polygon.front_mode == polygon.back_mode)) {
     renderer_.state() = state;
-    renderer_.draw(*framebuffer_, call, vs, fs, layout);
+    renderer_.draw(*framebuffer_, call, front, fs, layout);
     return;
   }
-  const pipeline::CullMode cull = state.cull;
-  if (cull != pipeline::CullMode::kBack && cull != pipeline::CullMode::kFrontAndBack) {
-    state.cull = pipeline::CullMode::kBack;
+  using pipeline::CullMode;
+  const CullMode cull = state.cull;
+  if (cull != CullMode::kFront && cull != CullMode::kFrontAndBack) {
+    state.cull = CullMode::kBack;
     state.polygon_mode = *polygon_mode(polygon.front_mode);
     renderer_.state() = state;
-    renderer_.draw(*framebuffer_, call, vs, fs, layout);
+    renderer_.draw(*framebuffer_, call, front, fs, layout);
   }
-  if (cull != pipeline::CullMode::kFront && cull != pipeline::CullMode::kFrontAndBack) {
-    state.cull = pipeline::CullMode::kFront;
+  if (cull != CullMode::kBack && cull != CullMode::kFrontAndBack) {
+    state.cull = CullMode::kFront;
     state.polygon_mode = *polygon_mode(polygon.back_mode);
     renderer_.state() = state;
-    renderer_.draw(*framebuffer_, call, vs, fs, layout);
+    renderer_.draw(*framebuffer_, call, back != nullptr ? *back : front, fs, layout);
   }
 }
 

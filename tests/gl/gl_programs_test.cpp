@@ -57,6 +57,7 @@ const ProgramCase kPrograms[] = {
     {"gasket_points", 0, 0, "nothing: GL's rule decides every point's pixel"},
     {"display_lists", 0, 0, "nothing: flat and smooth colours that round alike"},
     {"vertex_arrays", 1, 0, "colours within 1/255 (interpolation round-off)"},
+    {"two_sided", 1, 0, "lighting within 1/255 (measured: 85 pixels differ by 1)"},
     {"attrib_stack", 0, 0, "nothing: squares on pixel edges in flat colours"},
     {"state_queries", 0, 0, "nothing: a quad on pixel edges in one colour"},
 };

@@ -165,9 +165,12 @@ class Context {
   GLenum active_texture = GL_TEXTURE0;
 
  private:
+  // Draws with `front` shading the vertices of front faces and `back` (null: `front`) those of
+  // back faces.
   template <typename VertexShader>
   void draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
-                 std::span<const std::uint32_t> indices, const VertexShader& vs);
+                 std::span<const std::uint32_t> indices, const VertexShader& front,
+                 const VertexShader* back);
 
   SurfaceConfig config_;
   std::unique_ptr<pipeline::Framebuffer> framebuffer_;

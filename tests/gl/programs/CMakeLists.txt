@@ -15,6 +15,7 @@ set(programs
   simple_square
   state_queries
   triangle_primitives
+  two_sided
   vertex_arrays)
 
 add_custom_target(facet_gl_programs)
