@@ -65,6 +65,7 @@ const ProgramCase kPrograms[] = {
 struct ProgramRun {
   int status = -1;
   std::string output;  // stdout
+  std::string errors;  // stderr
   ImageRgb8 image;
 };
 
@@ -88,12 +89,23 @@ std::string without_suppressions(std::string_view entry) {
   return out;
 }
 
-// Runs `program` with the output picture's path as its argument, stdout to a file; on Facet
-// when `dropin` is set (LD_LIBRARY_PATH at the drop-in libraries), else on the system's GL.
-ProgramRun run_program(const std::string& program, const fs::path& dir, bool dropin) {
-  const std::string tag = dropin ? "facet" : "mesa";
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs `program` with the output picture's path as its argument, stdout and stderr to files
+// named after `tag`; on Facet when `dropin` is set (LD_LIBRARY_PATH at the drop-in libraries),
+// else on the system's GL; `extra` adds to the environment.
+ProgramRun run_program(const std::string& program, const fs::path& dir, bool dropin,
+                       const std::string& tag_name = "",
+                       const std::vector<std::string>& extra = {}) {
+  const std::string tag = !tag_name.empty() ? tag_name : dropin ? "facet" : "mesa";
   const fs::path picture = dir / (tag + ".ppm");
   const fs::path output = dir / (tag + ".txt");
+  const fs::path errors = dir / (tag + ".err");
   fs::remove(picture);
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
@@ -107,6 +119,7 @@ ProgramRun run_program(const std::string& program, const fs::path& dir, bool dro
       env.emplace_back(entry);
   }
   if (dropin) env.push_back("LD_LIBRARY_PATH=" + testing::build_dir() + "/dropin");
+  env.insert(env.end(), extra.begin(), extra.end());
   std::vector<char*> envp;
   for (auto& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);
@@ -114,6 +127,7 @@ ProgramRun run_program(const std::string& program, const fs::path& dir, bool dro
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, errors.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::string path = testing::build_dir() + "/tests/gl/programs/" + program;
   std::string arg = picture.string();
   char* argv[] = {path.data(), arg.data(), nullptr};
@@ -125,10 +139,8 @@ ProgramRun run_program(const std::string& program, const fs::path& dir, bool dro
   int status = 0;
   waitpid(pid, &status, 0);
   run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  std::ifstream in(output);
-  std::stringstream text;
-  text << in.rdbuf();
-  run.output = text.str();
+  run.output = read_text(output);
+  run.errors = read_text(errors);
   if (run.status == 0 && fs::exists(picture)) run.image = std::get<ImageRgb8>(read_pnm(picture));
   return run;
 }
@@ -152,6 +164,41 @@ TEST_P(GlProgram, RendersAsMesaDoes) {
       << " (largest difference " << diff.max_diff << "); allowed: " << c.why << "; see " << dir;
   if (diff.differing_pixels > c.max_differing)
     write_image((dir / "diff.png").string(), diff_image(mesa.image, facet.image, c.tolerance));
+}
+
+// FACET_GL_DEBUG=1: one line on stderr for each error, naming the entry point; none without it.
+TEST(GlEnvironment, DebugPrintsEachErrorWithItsFunction) {
+  const fs::path dir = fs::path(testing::test_output_dir()) / "gl" / "debug";
+  fs::create_directories(dir);
+  const ProgramRun quiet = run_program("state_queries", dir, true, "quiet");
+  const ProgramRun debug = run_program("state_queries", dir, true, "debug", {"FACET_GL_DEBUG=1"});
+  ASSERT_EQ(quiet.status, 0);
+  ASSERT_EQ(debug.status, 0);
+  EXPECT_EQ(quiet.errors.find("facet gl:"), std::string::npos) << quiet.errors;
+  for (const char* line :
+       {"facet gl: glEnable: GL_INVALID_ENUM: capability 0x1234 is not accepted",
+        "facet gl: glViewport: GL_INVALID_VALUE: a size is negative",
+        "facet gl: glPopMatrix: GL_STACK_UNDERFLOW",
+        "facet gl: glMatrixMode: GL_INVALID_OPERATION: called between glBegin and glEnd"})
+    EXPECT_NE(debug.errors.find(line), std::string::npos) << line << " not in:\n" << debug.errors;
+  EXPECT_EQ(debug.output, quiet.output);  // printing changes nothing else
+}
+
+// FACET_THREADS: any number of worker threads, none included, draws the same pixels.
+TEST(GlEnvironment, EveryThreadCountDrawsTheSamePixels) {
+  const fs::path dir = fs::path(testing::test_output_dir()) / "gl" / "threads";
+  fs::create_directories(dir);
+  for (const char* program : {"depth_cubes", "lighting", "triangle_primitives", "vertex_arrays"}) {
+    const ProgramRun none = run_program(program, dir, true, "threads0", {"FACET_THREADS=0"});
+    ASSERT_EQ(none.status, 0) << program;
+    ASSERT_GT(none.image.width(), 0) << program;
+    for (const char* threads : {"FACET_THREADS=1", "FACET_THREADS=3"}) {
+      const ProgramRun some = run_program(program, dir, true, "threads", {threads});
+      ASSERT_EQ(some.status, 0) << program;
+      EXPECT_TRUE(compare(none.image, some.image).identical()) << program << " with " << threads;
+      EXPECT_EQ(some.output, none.output) << program;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Programs, GlProgram, ::testing::ValuesIn(kPrograms),
