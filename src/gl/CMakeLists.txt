@@ -14,6 +14,7 @@ facet_add_module(gl
     enable.cpp
     error_flag.cpp
     fixed_function.cpp
+    fog.cpp
     get.cpp
     get_string.cpp
     hint.cpp

@@ -37,6 +37,7 @@ Enables enables_of(const Context& c) {
   e.color_material = c.lighting.color_material;
   e.normalize = c.transform.normalize;
   e.rescale_normal = c.transform.rescale_normal;
+  e.fog = c.fog.enabled;
   for (int i = 0; i < kMaxLights; ++i) e.lights[i] = c.lighting.lights[i].enabled;
   e.clip_planes = c.transform.clip_enabled;
   return e;
@@ -63,6 +64,7 @@ void restore_enables(Context& c, const Enables& e) {
   c.lighting.color_material = e.color_material;
   c.transform.normalize = e.normalize;
   c.transform.rescale_normal = e.rescale_normal;
+  c.fog.enabled = e.fog;
   for (int i = 0; i < kMaxLights; ++i) c.lighting.lights[i].enabled = e.lights[i];
   c.transform.clip_enabled = e.clip_planes;
 }
@@ -109,6 +111,7 @@ void glPushAttrib(GLbitfield mask) {
     gl::save_if(mask, GL_COLOR_BUFFER_BIT, s.color_buffer, c.color_buffer);
     gl::save_if(mask, GL_SCISSOR_BIT, s.scissor, c.scissor);
     gl::save_if(mask, GL_HINT_BIT, s.hints, c.hints);
+    gl::save_if(mask, GL_FOG_BIT, s.fog, c.fog);
     gl::save_if(mask, GL_LIST_BIT, s.list, c.list);
     gl::save_if(mask, GL_PIXEL_MODE_BIT, s.read_buffer, c.read_buffer);
     if (mask & GL_ENABLE_BIT) s.enables = gl::enables_of(c);
@@ -134,6 +137,7 @@ void glPopAttrib() {
     gl::restore_if(s.color_buffer, c.color_buffer);
     gl::restore_if(s.scissor, c.scissor);
     gl::restore_if(s.hints, c.hints);
+    gl::restore_if(s.fog, c.fog);
     gl::restore_if(s.list, c.list);
     gl::restore_if(s.read_buffer, c.read_buffer);
     // The enables last: a group restored above brought its own enables back with it, and

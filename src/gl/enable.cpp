@@ -48,6 +48,8 @@ bool* capability(Context& c, GLenum cap) {
       return &c.line.stipple;
     case GL_POINT_SMOOTH:
       return &c.point.smooth;
+    case GL_FOG:
+      return &c.fog.enabled;
     case GL_LIGHTING:
       return &c.lighting.lighting;
     case GL_COLOR_MATERIAL:

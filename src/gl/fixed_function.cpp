@@ -5,6 +5,9 @@
 // draw in Facet.
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/matrix.hpp>
@@ -120,6 +123,59 @@ struct LitVertexShader {
     out.emission = glm::vec3(t.emission);
     out.shininess = t.shininess;
     out.alpha = t.diffuse.a;
+    return out;
+  }
+};
+
+// Fog (GL 1.5 §3.10), per fragment as Mesa applies it: the fog coordinate c interpolated as
+// varying 4 — |z| in eye coordinates, or the vertex's glFogCoord — the factor f of the mode
+// (linear (end − c)/(end − start), exp e^(−d·c), exp² e^(−(d·c)²)) clamped to [0, 1], and the
+// colour f·C + (1 − f)·C_fog, its alpha kept.
+struct FogShader {
+  GLenum mode = GL_EXP;
+  float density = 1, start = 0, end = 1;
+  glm::vec3 color{0};
+
+  bool operator()(const pipeline::Fragment<5>& f, glm::vec4& out) const noexcept {
+    const auto& v = f.varyings;
+    const float c = v[4];
+    float factor;
+    if (mode == GL_LINEAR) {
+      factor = end == start ? 1.0f : (end - c) / (end - start);
+    } else if (mode == GL_EXP) {
+      factor = std::exp(-density * c);
+    } else {
+      const float dc = density * c;
+      factor = std::exp(-dc * dc);
+    }
+    factor = std::clamp(factor, 0.0f, 1.0f);
+    const float k = 1 - factor;
+    out = {factor * v[0] + k * color.r, factor * v[1] + k * color.g, factor * v[2] + k * color.b,
+           v[3]};
+    return true;
+  }
+};
+
+template <typename Shaded>
+struct VaryingCount;
+template <int N>
+struct VaryingCount<pipeline::ShadedVertex<N>> {
+  static constexpr int value = N;
+};
+
+// A vertex shader's output with the fog coordinate after it (varying 4).
+template <typename VertexShader>
+struct FogCoordinate {
+  VertexShader inner;
+  glm::mat4 modelview;
+  bool from_attribute = false;  // GL_FOG_COORD_SRC is GL_FOG_COORD
+
+  pipeline::ShadedVertex<5> operator()(const FixedVertex& v) const {
+    const pipeline::ShadedVertex<4> s = inner(v);
+    pipeline::ShadedVertex<5> out;
+    out.position = s.position;
+    for (std::size_t i = 0; i < 4; ++i) out.varyings[i] = s.varyings[i];
+    out.varyings[4] = from_attribute ? v.fog_coord : std::abs((modelview * v.position).z);
     return out;
   }
 };
@@ -265,11 +321,29 @@ template <typename VertexShader>
 void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                         std::span<const std::uint32_t> indices, const VertexShader& front,
                         const VertexShader* back) {
+  if (!fog.enabled)
+    return draw_faces(primitive, vertices, indices, front, back, pipeline::VaryingColorShader<4>{});
+  const bool attribute = fog.coord_src == GL_FOG_COORD;
+  const FogCoordinate<VertexShader> fogged_front{front, modelview(), attribute};
+  std::optional<FogCoordinate<VertexShader>> fogged_back;
+  if (back != nullptr) fogged_back = FogCoordinate<VertexShader>{*back, modelview(), attribute};
+  const FogShader fs{fog.mode, fog.density, fog.start, fog.end, glm::vec3(fog.color)};
+  draw_faces(primitive, vertices, indices, fogged_front, fogged_back ? &*fogged_back : nullptr, fs);
+}
+
+template <typename VertexShader, typename FragmentShader>
+void Context::draw_faces(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+                         std::span<const std::uint32_t> indices, const VertexShader& front,
+                         const VertexShader* back, const FragmentShader& fs) {
+  constexpr int N =
+      VaryingCount<std::remove_cvref_t<decltype(front(std::declval<const FixedVertex&>()))>>::value;
   pipeline::RenderState state = render_state();
-  pipeline::VaryingLayout<4> layout;
-  if (lighting.shade_model == GL_FLAT) layout.modes.fill(pipeline::Interpolation::kFlat);
+  pipeline::VaryingLayout<N> layout;
+  // Flat shading takes the colour from the provoking vertex; the fog coordinate is interpolated.
+  if (lighting.shade_model == GL_FLAT)
+    for (int i = 0; i < 4; ++i)
+      layout.modes[static_cast<std::size_t>(i)] = pipeline::Interpolation::kFlat;
   const pipeline::DrawCall<FixedVertex> call{vertices, indices, primitive};
-  const pipeline::VaryingColorShader<4> fs;
   // Front and back faces differ where two-sided lighting shades them apart (`back`) or their
   // polygon modes differ (the pipeline has one for both): then the front faces are drawn in one
   // pass and the back faces in another, each culling the other faces.

@@ -240,6 +240,28 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_COLOR_ARRAY_BUFFER_BINDING:
       out.integer(c.arrays.color.buffer_name);
       return true;
+    // fog
+    case GL_FOG:
+      out.flag(c.fog.enabled);
+      return true;
+    case GL_FOG_MODE:
+      out.integer(c.fog.mode);
+      return true;
+    case GL_FOG_DENSITY:
+      out.real(c.fog.density);
+      return true;
+    case GL_FOG_START:
+      out.real(c.fog.start);
+      return true;
+    case GL_FOG_END:
+      out.real(c.fog.end);
+      return true;
+    case GL_FOG_COLOR:
+      out.color(c.fog.color);
+      return true;
+    case GL_FOG_COORD_SRC:
+      out.integer(c.fog.coord_src);
+      return true;
     // lighting
     case GL_LIGHTING:
       out.flag(c.lighting.lighting);

@@ -18,7 +18,7 @@ namespace facet::gl {
 struct Enables {
   bool alpha_test, blend, color_logic_op, dither, cull_face, depth_test, stencil_test, scissor_test,
       line_smooth, line_stipple, point_smooth, polygon_smooth, polygon_stipple, offset_fill,
-      offset_line, offset_point, lighting, color_material, normalize, rescale_normal;
+      offset_line, offset_point, lighting, color_material, normalize, rescale_normal, fog;
   std::array<bool, kMaxLights> lights;
   std::array<bool, kMaxClipPlanes> clip_planes;
 };
@@ -38,6 +38,7 @@ struct SavedAttribs {
   std::optional<ColorBufferGroup> color_buffer;
   std::optional<ScissorGroup> scissor;
   std::optional<HintGroup> hints;
+  std::optional<FogGroup> fog;
   std::optional<ListGroup> list;
   std::optional<GLenum> read_buffer;  // GL_PIXEL_MODE_BIT
   std::optional<Enables> enables;

@@ -165,6 +165,15 @@ struct ScissorGroup {
   GLsizei width = 0, height = 0;
 };
 
+// GL_FOG_BIT.
+struct FogGroup {
+  bool enabled = false;
+  GLenum mode = GL_EXP;
+  float density = 1, start = 0, end = 1;
+  glm::vec4 color{0, 0, 0, 0};
+  GLenum coord_src = GL_FRAGMENT_DEPTH;
+};
+
 // GL_HINT_BIT.
 struct HintGroup {
   GLenum perspective_correction = GL_DONT_CARE;

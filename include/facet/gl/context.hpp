@@ -156,6 +156,7 @@ class Context {
   ColorBufferGroup color_buffer;
   ScissorGroup scissor;
   HintGroup hints;
+  FogGroup fog;
   ListGroup list;
   PixelStoreModes pack, unpack;
   ClientArrays arrays;
@@ -171,6 +172,11 @@ class Context {
   void draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                  std::span<const std::uint32_t> indices, const VertexShader& front,
                  const VertexShader* back);
+  // The same with the fragment shader of the fragment state (colour, fog).
+  template <typename VertexShader, typename FragmentShader>
+  void draw_faces(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+                  std::span<const std::uint32_t> indices, const VertexShader& front,
+                  const VertexShader* back, const FragmentShader& fs);
 
   SurfaceConfig config_;
   std::unique_ptr<pipeline::Framebuffer> framebuffer_;

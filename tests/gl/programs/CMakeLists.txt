@@ -8,6 +8,7 @@ set(programs
   attrib_stack
   depth_cubes
   display_lists
+  fog
   gasket_points
   lighting
   line_segment
