@@ -127,32 +127,73 @@ struct LitVertexShader {
   }
 };
 
-// Fog (GL 1.5 §3.10), per fragment as Mesa applies it: the fog coordinate c interpolated as
-// varying 4 — |z| in eye coordinates, or the vertex's glFogCoord — the factor f of the mode
-// (linear (end − c)/(end − start), exp e^(−d·c), exp² e^(−(d·c)²)) clamped to [0, 1], and the
-// colour f·C + (1 − f)·C_fog, its alpha kept.
-struct FogShader {
-  GLenum mode = GL_EXP;
+// The fragment state past the colour (GL 1.5 §3.10, §4.1.4), for draws that have some: fog,
+// per fragment as Mesa applies it — the fog coordinate c interpolated as varying 4 (|z| in eye
+// coordinates, or the vertex's glFogCoord), the factor f of the mode (linear
+// (end − c)/(end − start), exp e^(−d·c), exp² e^(−(d·c)²)) clamped to [0, 1], the colour
+// f·C + (1 − f)·C_fog with its alpha kept — then the alpha test, which discards the fragment
+// when its alpha fails the comparison with the reference. (Without fog or the alpha test,
+// draws use VaryingColorShader, which runs in SIMD lanes.)
+template <int N>
+struct FixedFragmentShader {
+  static_assert(N == 4 || N == 5, "colour, and with fog the fog coordinate");
+  GLenum fog_mode = GL_EXP;
   float density = 1, start = 0, end = 1;
-  glm::vec3 color{0};
+  glm::vec3 fog_color{0};
+  std::optional<pipeline::CompareFunc> alpha_func;  // the alpha test, when on
+  float alpha_ref = 0;
+  // The alpha test compares alphas as the colour buffer keeps them, as Mesa does: rounded to
+  // 8 bits for an 8-bit buffer.
+  bool eight_bits = true;
 
-  bool operator()(const pipeline::Fragment<5>& f, glm::vec4& out) const noexcept {
+  bool operator()(const pipeline::Fragment<N>& f, glm::vec4& out) const noexcept {
     const auto& v = f.varyings;
-    const float c = v[4];
-    float factor;
-    if (mode == GL_LINEAR) {
-      factor = end == start ? 1.0f : (end - c) / (end - start);
-    } else if (mode == GL_EXP) {
-      factor = std::exp(-density * c);
-    } else {
-      const float dc = density * c;
-      factor = std::exp(-dc * dc);
+    out = {v[0], v[1], v[2], v[3]};
+    if constexpr (N == 5) {
+      const float c = v[4];
+      float factor;
+      if (fog_mode == GL_LINEAR) {
+        factor = end == start ? 1.0f : (end - c) / (end - start);
+      } else if (fog_mode == GL_EXP) {
+        factor = std::exp(-density * c);
+      } else {
+        const float dc = density * c;
+        factor = std::exp(-dc * dc);
+      }
+      factor = std::clamp(factor, 0.0f, 1.0f);
+      const float k = 1 - factor;
+      out = {factor * v[0] + k * fog_color.r, factor * v[1] + k * fog_color.g,
+             factor * v[2] + k * fog_color.b, v[3]};
     }
-    factor = std::clamp(factor, 0.0f, 1.0f);
-    const float k = 1 - factor;
-    out = {factor * v[0] + k * color.r, factor * v[1] + k * color.g, factor * v[2] + k * color.b,
-           v[3]};
-    return true;
+    if (!alpha_func) return true;
+    float a = std::clamp(out.a, 0.0f, 1.0f), ref = alpha_ref;
+    if (eight_bits) {
+      a = pipeline::round_to_even(a * 255.0f);
+      ref = pipeline::round_to_even(ref * 255.0f);
+    }
+    return passes(*alpha_func, a, ref);
+  }
+
+  static bool passes(pipeline::CompareFunc func, float a, float ref) noexcept {
+    using enum pipeline::CompareFunc;
+    switch (func) {
+      case kNever:
+        return false;
+      case kLess:
+        return a < ref;
+      case kEqual:
+        return a == ref;
+      case kLessEqual:
+        return a <= ref;
+      case kGreater:
+        return a > ref;
+      case kNotEqual:
+        return a != ref;
+      case kGreaterEqual:
+        return a >= ref;
+      default:
+        return true;
+    }
   }
 };
 
@@ -321,13 +362,31 @@ template <typename VertexShader>
 void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                         std::span<const std::uint32_t> indices, const VertexShader& front,
                         const VertexShader* back) {
-  if (!fog.enabled)
-    return draw_faces(primitive, vertices, indices, front, back, pipeline::VaryingColorShader<4>{});
+  std::optional<pipeline::CompareFunc> alpha;
+  if (color_buffer.alpha_test) alpha = compare_func(color_buffer.alpha_func);
+  if (!fog.enabled) {
+    if (!alpha)
+      return draw_faces(primitive, vertices, indices, front, back,
+                        pipeline::VaryingColorShader<4>{});
+    FixedFragmentShader<4> fs;
+    fs.alpha_func = alpha;
+    fs.alpha_ref = color_buffer.alpha_ref;
+    fs.eight_bits = framebuffer_->color_format(0) == pipeline::ColorFormat::kRgba8;
+    return draw_faces(primitive, vertices, indices, front, back, fs);
+  }
   const bool attribute = fog.coord_src == GL_FOG_COORD;
   const FogCoordinate<VertexShader> fogged_front{front, modelview(), attribute};
   std::optional<FogCoordinate<VertexShader>> fogged_back;
   if (back != nullptr) fogged_back = FogCoordinate<VertexShader>{*back, modelview(), attribute};
-  const FogShader fs{fog.mode, fog.density, fog.start, fog.end, glm::vec3(fog.color)};
+  FixedFragmentShader<5> fs;
+  fs.fog_mode = fog.mode;
+  fs.density = fog.density;
+  fs.start = fog.start;
+  fs.end = fog.end;
+  fs.fog_color = glm::vec3(fog.color);
+  fs.alpha_func = alpha;
+  fs.alpha_ref = color_buffer.alpha_ref;
+  fs.eight_bits = framebuffer_->color_format(0) == pipeline::ColorFormat::kRgba8;
   draw_faces(primitive, vertices, indices, fogged_front, fogged_back ? &*fogged_back : nullptr, fs);
 }
 

@@ -51,6 +51,7 @@ const ProgramCase kPrograms[] = {
     {"triangle_primitives", 1, 30,
      "colours within 1/255 (interpolation round-off); the polygon's outline in line mode, whose "
      "lines pass through pixel boundaries (measured: 25 pixels)"},
+    {"alpha_test", 0, 0, "nothing: alphas compared in 8 bits, as Mesa compares them"},
     {"fog", 1, 0, "fog and colours within 1/255"},
     {"lighting", 1, 0,
      "the lighting equation in float by other formulas than llvmpipe's, within 1/255 "

@@ -5,6 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FACET_MESA REQUIRED IMPORTED_TARGET osmesa glu)
 
 set(programs
+  alpha_test
   attrib_stack
   depth_cubes
   display_lists
