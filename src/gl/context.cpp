@@ -124,15 +124,20 @@ void Context::end() {
   immediate_.clear();
 }
 
-void Context::vertex(const glm::vec4& position) {
-  FixedVertex& v = immediate_.emplace_back();
-  v.position = position;
+FixedVertex Context::current_vertex() const {
+  FixedVertex v;
   v.color = current.color;
   v.secondary_color = current.secondary_color;
   v.normal = current.normal;
   v.fog_coord = current.fog_coord;
   v.tex_coords = current.tex_coords;
   v.edge_flag = current.edge_flag;
+  return v;
+}
+
+void Context::vertex(const glm::vec4& position) {
+  FixedVertex& v = immediate_.emplace_back(current_vertex());
+  v.position = position;
   v.material =
       static_cast<std::uint16_t>(std::min<std::size_t>(draw_materials_.size() - 1, 0xFFFF));
 }

@@ -150,18 +150,6 @@ bool fetch_vertex(const ClientArrays& arrays, std::size_t i, const FixedVertex& 
 
 namespace {
 
-// The current attributes as a vertex: what a disabled array leaves to each vertex.
-FixedVertex current_vertex(const Context& c) {
-  FixedVertex v;
-  v.color = c.current.color;
-  v.secondary_color = c.current.secondary_color;
-  v.normal = c.current.normal;
-  v.fog_coord = c.current.fog_coord;
-  v.tex_coords = c.current.tex_coords;
-  v.edge_flag = c.current.edge_flag;
-  return v;
-}
-
 // A draw's vertices, read from the arrays when the draw is called, and the error it raises when
 // it runs (or nothing).
 struct ArrayDraw {
@@ -179,7 +167,7 @@ struct ArrayDraw {
 
 // Reads elements [first, first + count) into d.vertices.
 void read_range(const Context& c, std::size_t first, std::size_t count, ArrayDraw& d) {
-  const FixedVertex defaults = current_vertex(c);
+  const FixedVertex defaults = c.current_vertex();
   d.vertices.resize(count);  // (the reused record's memory: no allocation after the first draw)
   for (std::size_t i = 0; i < count; ++i) {
     if (!fetch_vertex(c.arrays, first + i, defaults, d.vertices[i])) {
@@ -514,8 +502,8 @@ void glArrayElement(GLint i) {
   // Element i now (a display list keeps its values): its attributes become current, then, with
   // the vertex array enabled, it is a vertex.
   auto v = std::make_shared<facet::gl::FixedVertex>();
-  const bool ok = i >= 0 && gl::fetch_vertex(c->arrays, static_cast<std::size_t>(i),
-                                             gl::current_vertex(*c), *v);
+  const bool ok =
+      i >= 0 && gl::fetch_vertex(c->arrays, static_cast<std::size_t>(i), c->current_vertex(), *v);
   const bool vertex = c->arrays.vertex.enabled;
   entry::command(
       "glArrayElement",

@@ -87,6 +87,9 @@ class Context {
   void end();
   // glVertex: the position with a copy of the current attributes.
   void vertex(const glm::vec4& position);
+  // The current attributes as a vertex (at the origin): what glVertex copies, and what a
+  // disabled vertex array leaves to each vertex.
+  FixedVertex current_vertex() const;
 
   // --- materials ---
   // Applies `change` to the material of `face` (GL_FRONT, GL_BACK or GL_FRONT_AND_BACK); between
