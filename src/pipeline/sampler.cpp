@@ -32,6 +32,10 @@ glm::vec4 border_of(TextureFormat format, glm::vec4 c) noexcept {
       return {c.r, c.r, c.r, 1};
     case TextureFormat::kLa8:
       return {c.r, c.r, c.r, c.a};
+    case TextureFormat::kA8:
+      return {0, 0, 0, c.a};
+    case TextureFormat::kI8:
+      return {c.r, c.r, c.r, c.r};
     case TextureFormat::kRgba8:
     case TextureFormat::kRgba32f:
       break;

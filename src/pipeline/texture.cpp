@@ -15,6 +15,8 @@ int channels_of(TextureFormat format) noexcept {
     case TextureFormat::kRgb8:
       return 3;
     case TextureFormat::kL8:
+    case TextureFormat::kA8:
+    case TextureFormat::kI8:
       return 1;
     case TextureFormat::kLa8:
       return 2;
@@ -64,6 +66,10 @@ glm::vec4 unpack(TextureFormat format, const T* v) noexcept {
       return {c(0), c(0), c(0), 1};
     case TextureFormat::kLa8:
       return {c(0), c(0), c(0), c(1)};
+    case TextureFormat::kA8:
+      return {0, 0, 0, c(0)};
+    case TextureFormat::kI8:
+      return {c(0), c(0), c(0), c(0)};
     case TextureFormat::kRgba8:
     case TextureFormat::kRgba32f:
       break;
@@ -248,7 +254,11 @@ void Texture::set_image(int level, const ImageRgba8& image, CubeFace face) {
       const std::uint8_t rgba[4] = {p.r, p.g, p.b, p.a};
       switch (format_) {
         case TextureFormat::kL8:
+        case TextureFormat::kI8:
           data.push_back(rgba[0]);
+          break;
+        case TextureFormat::kA8:
+          data.push_back(rgba[3]);
           break;
         case TextureFormat::kLa8:
           data.push_back(rgba[0]);

@@ -1,6 +1,8 @@
 // The fixed-function texture functions.
 #include "facet/pipeline/texture_environment.hpp"
 
+#include <algorithm>
+
 #include <glm/common.hpp>
 
 #include "facet/pipeline/cube_map.hpp"
@@ -18,23 +20,26 @@ std::optional<TextureFunction> parse_texture_function(std::string_view name) {
 
 glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format, glm::vec4 cf,
                                  glm::vec4 ct, glm::vec4 cc) noexcept {
-  const bool luminance = format == TextureFormat::kL8 || format == TextureFormat::kLa8;
-  const bool has_alpha = format != TextureFormat::kL8 && format != TextureFormat::kRgb8;
+  const bool color = has_color(format), alpha = has_alpha(format);
+  const bool intensity = format == TextureFormat::kI8;
   const glm::vec3 f(cf), t(ct);
   // Every function but REPLACE and DECAL multiplies the alphas where the texel has one.
-  const float product_alpha = has_alpha ? cf.a * ct.a : cf.a;
+  const float product_alpha = alpha ? cf.a * ct.a : cf.a;
   switch (function) {
     case TextureFunction::kReplace:
-      return {t, has_alpha ? ct.a : cf.a};
+      return {color ? t : f, alpha ? ct.a : cf.a};
     case TextureFunction::kModulate:
-      return {f * t, product_alpha};
+      return {color ? f * t : f, product_alpha};
     case TextureFunction::kDecal:
-      if (luminance) return cf;
-      return {has_alpha ? glm::mix(f, t, ct.a) : t, cf.a};
+      if (format == TextureFormat::kRgb8) return {t, cf.a};
+      if (format != TextureFormat::kRgba8 && format != TextureFormat::kRgba32f) return cf;
+      return {glm::mix(f, t, ct.a), cf.a};
     case TextureFunction::kBlend:
-      return {f * (1.0f - t) + glm::vec3(cc) * t, product_alpha};
+      return {color ? f * (1.0f - t) + glm::vec3(cc) * t : f,
+              intensity ? cf.a * (1.0f - ct.a) + cc.a * ct.a : product_alpha};
     case TextureFunction::kAdd:
-      return {glm::min(f + t, glm::vec3(1)), product_alpha};
+      return {color ? glm::min(f + t, glm::vec3(1)) : f,
+              intensity ? std::min(cf.a + ct.a, 1.0f) : product_alpha};
   }
   return cf;
 }

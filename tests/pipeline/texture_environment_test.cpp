@@ -52,6 +52,29 @@ TEST(TextureEnvironment, LuminanceTexels) {
   EXPECT_EQ(apply(F::kBlend, TextureFormat::kL8, lt), glm::vec4(0.75f, 0.125f, 0.75f, 0.5f));
 }
 
+TEST(TextureEnvironment, AlphaTexelsKeepTheFragmentsColour) {
+  const glm::vec4 at{0, 0, 0, 0.5f};
+  using F = TextureFunction;
+  const auto a = TextureFormat::kA8;
+  EXPECT_EQ(apply(F::kReplace, a, at), glm::vec4(0.5f, 0.25f, 1.0f, 0.5f));
+  EXPECT_EQ(apply(F::kModulate, a, at), glm::vec4(0.5f, 0.25f, 1.0f, 0.25f));
+  EXPECT_EQ(apply(F::kDecal, a, at), kCf);  // undefined in GL: Cf
+  EXPECT_EQ(apply(F::kBlend, a, at), glm::vec4(0.5f, 0.25f, 1.0f, 0.25f));
+  EXPECT_EQ(apply(F::kAdd, a, at), glm::vec4(0.5f, 0.25f, 1.0f, 0.25f));
+}
+
+TEST(TextureEnvironment, IntensityTexelsAreAllFourComponents) {
+  const glm::vec4 it{0.5f, 0.5f, 0.5f, 0.5f};
+  using F = TextureFunction;
+  const auto i = TextureFormat::kI8;
+  EXPECT_EQ(apply(F::kReplace, i, it), it);
+  EXPECT_EQ(apply(F::kModulate, i, it), glm::vec4(0.25f, 0.125f, 0.5f, 0.25f));
+  EXPECT_EQ(apply(F::kDecal, i, it), kCf);  // undefined in GL: Cf
+  // Cf(1 − It) + Cc·It in all four, Ac = 1.
+  EXPECT_EQ(apply(F::kBlend, i, it), glm::vec4(0.75f, 0.125f, 0.75f, 0.75f));
+  EXPECT_EQ(apply(F::kAdd, i, it), glm::vec4(1.0f, 0.75f, 1.0f, 1.0f));
+}
+
 bool same_bits(float a, float b) {
   std::uint32_t x, y;
   std::memcpy(&x, &a, 4);
@@ -82,11 +105,17 @@ void expect_lanes_match_the_unit() {
   constexpr int kW = simd::kWidth<V>;
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> coord(-2.5f, 2.5f), unit_interval(0, 1), scale(-12, 3);
-  Texture texture(TextureTarget::k2d, TextureFormat::kRgba8);
-  std::vector<std::uint8_t> data(32 * 16 * 4);
-  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i * 73 % 256);
-  texture.set_image(0, 32, 16, 1, data);
-  texture.generate_mipmaps();
+  // A texture of each 8-bit format, the functions' cases by base format.
+  const TextureFormat formats[] = {TextureFormat::kRgba8, TextureFormat::kRgb8, TextureFormat::kL8,
+                                   TextureFormat::kLa8,   TextureFormat::kA8,   TextureFormat::kI8};
+  std::vector<Texture> textures;
+  for (TextureFormat format : formats) {
+    Texture& texture = textures.emplace_back(TextureTarget::k2d, format);
+    std::vector<std::uint8_t> data(32 * 16 * static_cast<std::size_t>(channels_of(format)));
+    for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i * 73 % 256);
+    texture.set_image(0, 32, 16, 1, data);
+    texture.generate_mipmaps();
+  }
   const TextureFilter filters[] = {TextureFilter::kNearest,
                                    TextureFilter::kLinear,
                                    TextureFilter::kNearestMipmapNearest,
@@ -98,7 +127,7 @@ void expect_lanes_match_the_unit() {
   int checked = 0;
   for (int round = 0; round < 400; ++round) {
     TextureUnit unit;
-    unit.texture = &texture;
+    unit.texture = &textures[static_cast<std::size_t>(round / 3 % 6)];
     unit.sampler.min_filter = filters[round % 6];
     unit.sampler.mag_filter = round % 4 < 2 ? TextureFilter::kLinear : TextureFilter::kNearest;
     unit.sampler.wrap_s = wraps[round % 4];

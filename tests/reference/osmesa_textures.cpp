@@ -72,6 +72,10 @@ GLenum internal_format_of(TextureFormat f) {
       return GL_LUMINANCE8;
     case TextureFormat::kLa8:
       return GL_LUMINANCE8_ALPHA8;
+    case TextureFormat::kA8:
+      return GL_ALPHA8;
+    case TextureFormat::kI8:
+      return GL_INTENSITY8;
     case TextureFormat::kRgba32f:
       return GL_RGBA32F;
     case TextureFormat::kRgba8:

@@ -4,9 +4,10 @@
 // mipmap chain.
 //
 // Texels are kept as RGBA floats whatever the format, holding exactly what GL would store: an
-// 8-bit format's values are k/255, luminance is replicated into R, G and B, and a missing alpha
-// is 1. Texel (0, 0, 0) is the one at s = t = r = 0, the first in the data (GL's order: rows of
-// increasing t, so an Image's bottom row, row 0, lands at t = 0).
+// 8-bit format's values are k/255, luminance is replicated into R, G and B, intensity into all
+// four, a missing alpha is 1 and an alpha texture's colour 0. Texel (0, 0, 0) is the one at s = t =
+// r = 0, the first in the data (GL's order: rows of increasing t, so an Image's bottom row, row 0,
+// lands at t = 0).
 #pragma once
 
 #include <array>
@@ -24,10 +25,20 @@ namespace facet::pipeline {
 enum class TextureTarget : std::uint8_t { k1d, k2d, k3d, kCubeMap };
 
 // GL's internal formats Facet keeps. The 8-bit ones take their data as bytes, channels_of(format)
-// per texel (L8: luminance; LA8: luminance then alpha); RGBA32F takes four floats per texel.
-enum class TextureFormat : std::uint8_t { kRgba8, kRgb8, kL8, kLa8, kRgba32f };
+// per texel (L8: luminance; LA8: luminance then alpha; A8: alpha; I8: intensity, one value for
+// all four components); RGBA32F takes four floats per texel.
+enum class TextureFormat : std::uint8_t { kRgba8, kRgb8, kL8, kLa8, kA8, kI8, kRgba32f };
 
 int channels_of(TextureFormat format) noexcept;
+
+// What a texel of the format has of its own (GL's base formats, which the texture environment
+// distinguishes): an alpha texture has no colour, luminance and RGB ones no alpha.
+constexpr bool has_color(TextureFormat format) noexcept {
+  return format != TextureFormat::kA8;
+}
+constexpr bool has_alpha(TextureFormat format) noexcept {
+  return format != TextureFormat::kL8 && format != TextureFormat::kRgb8;
+}
 
 // A cube map's faces in GL's order (GL_TEXTURE_CUBE_MAP_POSITIVE_X + i).
 enum class CubeFace : std::uint8_t {
@@ -79,7 +90,7 @@ class Texture {
   void set_image(int level, int width, int height, int depth, std::span<const float> data,
                  CubeFace face = CubeFace::kPositiveX);
   // A 2D texture's or a cube face's level from an RGBA image (converted to the texture's format:
-  // luminance takes the red channel, as GL's RGBA-to-luminance upload does).
+  // luminance and intensity take the red channel, as GL's RGBA-to-luminance upload does).
   void set_image(int level, const ImageRgba8& image, CubeFace face = CubeFace::kPositiveX);
 
   // glTexSubImage: part of an existing level. Throws kInvalidArgument for a level that does not

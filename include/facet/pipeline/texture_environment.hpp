@@ -1,17 +1,19 @@
 // The fixed-function texture environment (GL 1.x glTexEnv): how a texture unit combines the
 // fragment's colour Cf with its texel Ct. Units apply in order, each taking the previous one's
 // result (multitexturing). The result depends on the texture's base format (GL 1.5 tables 3.22
-// and 3.23): a luminance texel Lt has no colour of its own and an RGB one no alpha, so those
-// pass the fragment's through.
+// and 3.23): a luminance texel Lt has no colour of its own beyond Lt, an RGB one no alpha, an
+// alpha one no colour, so those pass the fragment's through; an intensity It is all four.
 //
-//   function  RGB                          RGBA                               alpha (L, LA, RGB,
-//   RGBA) REPLACE   Ct                           Ct                                 Af, At, Af, At
-//   MODULATE  Cf·Ct                        Cf·Ct                              Af, Af·At, Af, Af·At
-//   DECAL     Ct                           Cf(1 − At) + Ct·At                 (RGB, RGBA only) Af
-//   BLEND     Cf(1 − Ct) + Cc·Ct           the same                           Af, Af·At, Af, Af·At
-//   ADD       Cf + Ct (clamped)            the same                           Af, Af·At, Af, Af·At
+//   function  colour (texels with one)     alpha (texels with one)    intensity's alpha
+//   REPLACE   Ct                           At                         It
+//   MODULATE  Cf·Ct                        Af·At                      Af·It
+//   DECAL     Cf(1 − At) + Ct·At (RGBA),   Af                         (undefined)
+//             Ct (RGB)
+//   BLEND     Cf(1 − Ct) + Cc·Ct           Af·At                      Af(1 − It) + Ac·It
+//   ADD       Cf + Ct (clamped)            Af·At                      Af + It (clamped)
 //
-// Cc is the unit's environment colour. DECAL is undefined for L and LA; Facet passes Cf through.
+// Cc is the unit's environment colour. DECAL is undefined for A, L, LA and I; Facet passes Cf
+// through.
 #pragma once
 
 #include <array>
@@ -67,28 +69,35 @@ FACET_LANE_INLINE ColorLanes<V> apply_texture_function(TextureFunction function,
                                                        const ColorLanes<V>& cf,
                                                        const ColorLanes<V>& ct,
                                                        glm::vec4 cc = {0, 0, 0, 0}) noexcept {
-  const bool luminance = format == TextureFormat::kL8 || format == TextureFormat::kLa8;
-  const bool has_alpha = format != TextureFormat::kL8 && format != TextureFormat::kRgb8;
-  const V product_alpha = has_alpha ? cf.a * ct.a : cf.a;
+  const bool color = has_color(format), alpha = has_alpha(format);
+  const bool intensity = format == TextureFormat::kI8;
+  const V one = V{} + 1.0f;
+  const auto min1 = [&](const V& x) { return simd::select(one < x, one, x); };  // glm::min(x, 1)
+  const V product_alpha = alpha ? cf.a * ct.a : cf.a;
   switch (function) {
     case TextureFunction::kReplace:
-      return {ct.r, ct.g, ct.b, has_alpha ? ct.a : cf.a};
+      return color ? ColorLanes<V>{ct.r, ct.g, ct.b, alpha ? ct.a : cf.a}
+                   : ColorLanes<V>{cf.r, cf.g, cf.b, ct.a};
     case TextureFunction::kModulate:
+      if (!color) return {cf.r, cf.g, cf.b, product_alpha};
       return {cf.r * ct.r, cf.g * ct.g, cf.b * ct.b, product_alpha};
     case TextureFunction::kDecal: {
-      if (luminance) return cf;
-      if (!has_alpha) return {ct.r, ct.g, ct.b, cf.a};
+      if (format == TextureFormat::kRgb8) return {ct.r, ct.g, ct.b, cf.a};
+      if (format != TextureFormat::kRgba8 && format != TextureFormat::kRgba32f) return cf;
       const V keep = 1.0f - ct.a;  // glm::mix(f, t, a) = f·(1 − a) + t·a
       return {cf.r * keep + ct.r * ct.a, cf.g * keep + ct.g * ct.a, cf.b * keep + ct.b * ct.a,
               cf.a};
     }
-    case TextureFunction::kBlend:
+    case TextureFunction::kBlend: {
+      const V a = intensity ? cf.a * (1.0f - ct.a) + cc.a * ct.a : product_alpha;
+      if (!color) return {cf.r, cf.g, cf.b, a};
       return {cf.r * (1.0f - ct.r) + cc.r * ct.r, cf.g * (1.0f - ct.g) + cc.g * ct.g,
-              cf.b * (1.0f - ct.b) + cc.b * ct.b, product_alpha};
+              cf.b * (1.0f - ct.b) + cc.b * ct.b, a};
+    }
     case TextureFunction::kAdd: {
-      const V one = V{} + 1.0f, r = cf.r + ct.r, g = cf.g + ct.g, b = cf.b + ct.b;
-      return {simd::select(one < r, one, r), simd::select(one < g, one, g),
-              simd::select(one < b, one, b), product_alpha};  // glm::min(f + t, 1)
+      const V a = intensity ? min1(cf.a + ct.a) : product_alpha;
+      if (!color) return {cf.r, cf.g, cf.b, a};
+      return {min1(cf.r + ct.r), min1(cf.g + ct.g), min1(cf.b + ct.b), a};
     }
   }
   return cf;
