@@ -89,7 +89,7 @@ MatrixStack& Context::stack(GLenum mode) {
     case GL_PROJECTION:
       return projection_;
     case GL_TEXTURE:
-      return texture_matrices_[static_cast<std::size_t>(active_texture - GL_TEXTURE0)];
+      return texture_matrices_[static_cast<std::size_t>(texture.active - GL_TEXTURE0)];
     default:
       return modelview_;
   }

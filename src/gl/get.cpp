@@ -69,7 +69,7 @@ bool state(Context& c, GLenum pname, Values& out) {
       for (int i = 0; i < 3; ++i) out.normalized(c.current.normal[i]);
       return true;
     case GL_CURRENT_TEXTURE_COORDS:
-      for (int i = 0; i < 4; ++i) out.real(c.current.tex_coords[c.active_texture - GL_TEXTURE0][i]);
+      for (int i = 0; i < 4; ++i) out.real(c.current.tex_coords[c.texture.active - GL_TEXTURE0][i]);
       return true;
     case GL_CURRENT_FOG_COORD:
       out.real(c.current.fog_coord);
@@ -122,7 +122,7 @@ bool state(Context& c, GLenum pname, Values& out) {
       out.normalized(c.viewport.near), out.normalized(c.viewport.far);
       return true;
     case GL_ACTIVE_TEXTURE:
-      out.integer(c.active_texture);
+      out.integer(c.texture.active);
       return true;
     // rasterization
     case GL_POINT_SIZE:

@@ -210,7 +210,7 @@ void glActiveTexture(GLenum texture) {
   entry::command("glActiveTexture", [=](Context& c) {
     if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + facet::gl::kMaxTextureUnits)
       return c.invalid_enum("texture unit", texture);
-    c.active_texture = texture;
+    c.texture.active = texture;
   });
 }
 

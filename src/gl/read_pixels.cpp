@@ -10,122 +10,25 @@
 #include <GL/glext.h>
 
 #include "entry.hpp"
+#include "pixel_formats.hpp"
 
 namespace facet::gl {
 
 namespace {
 
-// The components a format has, by index into (r, g, b, a); −1 for luminance (r + g + b).
-struct FormatLayout {
-  int count = 0;
-  int component[4] = {};
-};
-
-std::optional<FormatLayout> color_format(GLenum format) {
-  switch (format) {
-    case GL_RGBA:
-      return FormatLayout{4, {0, 1, 2, 3}};
-    case GL_BGRA:
-      return FormatLayout{4, {2, 1, 0, 3}};
-    case GL_RGB:
-      return FormatLayout{3, {0, 1, 2}};
-    case GL_BGR:
-      return FormatLayout{3, {2, 1, 0}};
-    case GL_RED:
-      return FormatLayout{1, {0}};
-    case GL_GREEN:
-      return FormatLayout{1, {1}};
-    case GL_BLUE:
-      return FormatLayout{1, {2}};
-    case GL_ALPHA:
-      return FormatLayout{1, {3}};
-    case GL_LUMINANCE:
-      return FormatLayout{1, {-1}};
-    case GL_LUMINANCE_ALPHA:
-      return FormatLayout{2, {-1, 3}};
-    default:
-      return std::nullopt;
-  }
-}
-
-int type_size(GLenum type) {
-  switch (type) {
-    case GL_UNSIGNED_BYTE:
-    case GL_BYTE:
-      return 1;
-    case GL_UNSIGNED_SHORT:
-    case GL_SHORT:
-      return 2;
-    case GL_UNSIGNED_INT:
-    case GL_INT:
-    case GL_FLOAT:
-      return 4;
-    default:
-      return 0;
-  }
-}
-
-// Component value v (normalized: [0, 1], or [−1, 1] for signed types) written as `type`, by the
-// inverse of table 2.9; `integer` values (stencil indices) are written as they are.
-void store(GLenum type, double v, bool integer, unsigned char* out) {
-  auto put = [out](auto x) { std::memcpy(out, &x, sizeof x); };
-  auto unorm = [&](double max) { return std::round(std::clamp(v, 0.0, 1.0) * max); };
-  auto snorm = [&](double max) { return std::round((std::clamp(v, -1.0, 1.0) * max - 1) / 2); };
-  switch (type) {
-    case GL_UNSIGNED_BYTE:
-      put(static_cast<GLubyte>(integer ? v : unorm(255)));
-      break;
-    case GL_BYTE:
-      put(static_cast<GLbyte>(integer ? v : snorm(255)));
-      break;
-    case GL_UNSIGNED_SHORT:
-      put(static_cast<GLushort>(integer ? v : unorm(65535)));
-      break;
-    case GL_SHORT:
-      put(static_cast<GLshort>(integer ? v : snorm(65535)));
-      break;
-    case GL_UNSIGNED_INT:
-      put(static_cast<GLuint>(integer ? v : unorm(4294967295.0)));
-      break;
-    case GL_INT:
-      put(static_cast<GLint>(integer ? v : snorm(4294967295.0)));
-      break;
-    case GL_FLOAT:
-      put(static_cast<GLfloat>(v));
-      break;
-    default:
-      break;
-  }
-}
-
-// Where pixel (i, j) of a w-wide image goes under the pack modes, in bytes from the start.
-struct PackLayout {
-  std::size_t pixel_bytes;
-  std::size_t row_bytes;
-  std::size_t first;
-
-  PackLayout(const PixelStoreModes& p, GLsizei width, int components, int size) {
-    pixel_bytes = static_cast<std::size_t>(components * size);
-    const auto row_pixels = static_cast<std::size_t>(p.row_length > 0 ? p.row_length : width);
-    const auto align = static_cast<std::size_t>(std::max(p.alignment, size));
-    row_bytes = (row_pixels * pixel_bytes + align - 1) / align * align;
-    first = static_cast<std::size_t>(p.skip_rows) * row_bytes +
-            static_cast<std::size_t>(p.skip_pixels) * pixel_bytes;
-  }
-  std::size_t at(int i, int j) const {
-    return first + static_cast<std::size_t>(j) * row_bytes +
-           static_cast<std::size_t>(i) * pixel_bytes;
-  }
-};
-
 void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                  GLenum type, unsigned char* pixels) {
   if (width < 0 || height < 0) return c.error(GL_INVALID_VALUE, "a size is negative");
-  const auto layout = color_format(format);
   const bool depth = format == GL_DEPTH_COMPONENT, stencil = format == GL_STENCIL_INDEX;
-  if (!layout && !depth && !stencil) return c.invalid_enum("format", format);
-  const int size = type_size(type);
-  if (size == 0) return c.invalid_enum("type", type);
+  const auto t = pixel_type(type);
+  if (!depth && !stencil) {
+    if (const auto e = check_color_pixels(format, type)) return c.error(e->code, e->why);
+  } else if (!t) {
+    return c.invalid_enum("type", type);
+  } else if (t->packed) {
+    return c.error(GL_INVALID_OPERATION, "depth and stencil take no packed type");
+  }
+  const auto layout = color_format(format);
   if (depth && c.config().depth_bits == 0)
     return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
   if (stencil && c.config().stencil_bits == 0)
@@ -141,18 +44,22 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   if (x0 >= x1 || y0 >= y1) return;
   const int w = x1 - x0, h = y1 - y0;
   const int components = layout ? layout->count : 1;
-  const PackLayout pack(c.pack, width, components, size);
+  const PixelLayout pack(c.pack, width, height, pixel_bytes(*t, components));
   const int di = x0 - x, dj = y0 - y;
+  const auto put = [&](double v, bool integer, unsigned char* out) {
+    store_component(type, v, integer, out);
+    if (c.pack.swap_bytes) std::reverse(out, out + t->bytes);
+  };
   if (depth) {
     const DepthImage d = fb.read_depth(x0, y0, w, h);
     for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) store(type, d(i, j), false, pixels + pack.at(i + di, j + dj));
+      for (int i = 0; i < w; ++i) put(d(i, j), false, pixels + pack.at(i + di, j + dj));
     return;
   }
   if (stencil) {
     const StencilImage s = fb.read_stencil(x0, y0, w, h);
     for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) store(type, s(i, j), true, pixels + pack.at(i + di, j + dj));
+      for (int i = 0; i < w; ++i) put(s(i, j), true, pixels + pack.at(i + di, j + dj));
     return;
   }
   const bool float_buffer = fb.color_format(0) == pipeline::ColorFormat::kRgba32F;
@@ -168,13 +75,8 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
       const auto& p = image(i, j);
-      const float rgba[4] = {p.r, p.g, p.b, p.a};
-      unsigned char* out = pixels + pack.at(i + di, j + dj);
-      for (int k = 0; k < components; ++k) {
-        const int from = layout->component[k];
-        const double v = from < 0 ? std::min(1.0, double{rgba[0]} + rgba[1] + rgba[2]) : rgba[from];
-        store(type, v, false, out + k * size);
-      }
+      pack_color(*t, *layout, {p.r, p.g, p.b, p.a}, c.pack.swap_bytes,
+                 pixels + pack.at(i + di, j + dj));
     }
   }
 }

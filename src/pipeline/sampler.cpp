@@ -74,7 +74,7 @@ glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, glm::v
   float frac[3] = {0, 0, 0};
   bool outside = false;  // some index is the border's
   for (int k = 0; k < D; ++k) {
-    const float u = str[k] * static_cast<float>(size[k]);
+    const float u = detail::wrap_coordinate(str[k], modes[k]) * static_cast<float>(size[k]);
     if (linear) {
       const float v = u - 0.5f;
       const int i = floor_index(v);
@@ -83,7 +83,7 @@ glm::vec4 sample_level(const TextureLevel& level, const Sampler& sampler, glm::v
       i1[k] = wrap(i + 1, size[k], modes[k]);
       outside = outside || i0[k] < 0 || i1[k] < 0;
     } else {
-      i0[k] = wrap(floor_index(u), size[k], modes[k]);
+      i0[k] = detail::wrap_nearest(floor_index(u), size[k], modes[k]);
       outside = outside || i0[k] < 0;
     }
   }
@@ -151,6 +151,7 @@ std::optional<TextureWrap> parse_texture_wrap(std::string_view name) {
   if (name == "mirrored-repeat") return TextureWrap::kMirroredRepeat;
   if (name == "clamp-to-edge") return TextureWrap::kClampToEdge;
   if (name == "clamp-to-border") return TextureWrap::kClampToBorder;
+  if (name == "clamp") return TextureWrap::kClamp;
   return std::nullopt;
 }
 

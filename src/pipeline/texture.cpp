@@ -194,12 +194,24 @@ void Texture::upload(int level, int w, int h, int d, std::span<const T> data, Cu
   image.depth = d;
   image.texels.resize(count);
   for (std::size_t i = 0; i < count; ++i) image.texels[i] = unpack(format_, &data[i * channels]);
+  store_level(level, std::move(image), face);
+}
 
+void Texture::set_level(int level, TextureLevel image, CubeFace face) {
+  if (target_ != TextureTarget::kCubeMap) face = CubeFace::kPositiveX;
+  check_size(level, image.width, image.height, image.depth, face);
+  if (image.texels.size() != static_cast<std::size_t>(image.width) * image.height * image.depth)
+    fail(std::to_string(image.texels.size()) + " texels for a level of " +
+         size_text(image.width, image.height, image.depth));
+  store_level(level, std::move(image), face);
+}
+
+void Texture::store_level(int level, TextureLevel image, CubeFace face) {
   if (level == 0) {
-    bool resized = w != width_ || h != height_ || d != depth_;
-    width_ = w;
-    height_ = h;
-    depth_ = d;
+    bool resized = image.width != width_ || image.height != height_ || image.depth != depth_;
+    width_ = image.width;
+    height_ = image.height;
+    depth_ = image.depth;
     if (resized)
       for (auto& c : faces_) c.clear();
   }

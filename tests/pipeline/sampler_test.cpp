@@ -60,6 +60,28 @@ TEST(Sampler, EveryWrapModeOutsideTheTexture) {
   }
 }
 
+// GL_CLAMP clamps the coordinate to [0, 1]: NEAREST stays on the edge texels, LINEAR blends
+// them half and half with the border at s ≤ 0 and s ≥ 1 (GL 1.5 §3.8.8).
+TEST(Sampler, ClampBlendsTheEdgeWithTheBorder) {
+  const Texture t = ramp(4);
+  const Sampler nearest = with(TextureFilter::kNearest, TextureWrap::kClamp);
+  EXPECT_EQ(at(t, nearest, -3.0f), 0);
+  EXPECT_EQ(at(t, nearest, 1.0f), 3);
+  EXPECT_EQ(at(t, nearest, 7.0f), 3);
+  const Sampler linear = with(TextureFilter::kLinear, TextureWrap::kClamp);
+  EXPECT_FLOAT_EQ(at(t, linear, -3.0f), 0.5f * -1 + 0.5f * 0);  // texel 0 and the border
+  EXPECT_FLOAT_EQ(at(t, linear, 0.0f), -0.5f);
+  EXPECT_FLOAT_EQ(at(t, linear, 2.0f), 0.5f * 3 + 0.5f * -1);
+  EXPECT_FLOAT_EQ(at(t, linear, 0.5f), 1.5f);  // inside, as CLAMP_TO_EDGE
+  // 2D, through the 2D path.
+  std::vector<float> data(4 * 4 * 4, 1.0f);
+  Texture square(TextureTarget::k2d, TextureFormat::kRgba32f);
+  square.set_image(0, 4, 4, 1, std::span<const float>(data));
+  EXPECT_FLOAT_EQ(texture_lod(square, linear, {-1, 0.5f, 0}, 0).r, 0.0f);   // ½ · 1 + ½ · −1
+  EXPECT_FLOAT_EQ(texture_lod(square, linear, {-1, 2.0f, 0}, 0).r, -0.5f);  // ¼ · 1 + ¾ · −1
+  EXPECT_FLOAT_EQ(texture_lod(square, nearest, {-1, 2.0f, 0}, 0).r, 1.0f);
+}
+
 TEST(Sampler, LinearBlendsTheTwoNearestTexelCentres) {
   const Texture t = ramp(4);
   const Sampler s = with(TextureFilter::kLinear, TextureWrap::kClampToEdge);

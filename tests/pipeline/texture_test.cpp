@@ -23,6 +23,12 @@ TEST(Texture, EachFormatStoresWhatGlWould) {
   Texture t_la(TextureTarget::k2d, TextureFormat::kLa8);
   t_la.set_image(0, 1, 1, 1, std::span<const std::uint8_t>(la));
   EXPECT_EQ(t_la.level(0).at(0, 0), glm::vec4(0.4f, 0.4f, 0.4f, 0.8f));
+  Texture t_a(TextureTarget::k2d, TextureFormat::kA8);
+  t_a.set_image(0, 1, 1, 1, std::span<const std::uint8_t>(l));
+  EXPECT_EQ(t_a.level(0).at(0, 0), glm::vec4(0, 0, 0, 0.4f));
+  Texture t_i(TextureTarget::k2d, TextureFormat::kI8);
+  t_i.set_image(0, 1, 1, 1, std::span<const std::uint8_t>(l));
+  EXPECT_EQ(t_i.level(0).at(0, 0), glm::vec4(0.4f));
   Texture t_rgba(TextureTarget::k2d, TextureFormat::kRgba8);
   t_rgba.set_image(0, 1, 1, 1, std::span<const std::uint8_t>(rgba));
   EXPECT_EQ(t_rgba.level(0).at(0, 0), glm::vec4(1, 2, 3, 4) / 255.0f);
@@ -77,6 +83,17 @@ TEST(Texture, RefusesSizesTheTargetCannotHave) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), "texture: 3 values for 4 texels of 4 channels");
   }
+}
+
+TEST(Texture, SetLevelTakesTexelsAsStoredUnderTheSameSizeRules) {
+  Texture t(TextureTarget::k2d, TextureFormat::kRgba8);
+  TextureLevel base{2, 2, 1, std::vector<glm::vec4>(4, glm::vec4(0.5f))};
+  t.set_level(0, base);
+  t.set_level(1, TextureLevel{1, 1, 1, {glm::vec4(0.25f)}});
+  EXPECT_EQ(t.level_count(), 2);
+  EXPECT_EQ(t.level(1).at(0, 0), glm::vec4(0.25f));
+  EXPECT_THROW(t.set_level(1, TextureLevel{2, 1, 1, std::vector<glm::vec4>(2)}), Error);
+  EXPECT_THROW(t.set_level(0, TextureLevel{2, 2, 1, std::vector<glm::vec4>(3)}), Error);
 }
 
 TEST(Texture, SubImageReplacesOnlyItsRegion) {

@@ -60,6 +60,8 @@ GLenum wrap_of(TextureWrap w) {
       return GL_CLAMP_TO_EDGE;
     case TextureWrap::kClampToBorder:
       return GL_CLAMP_TO_BORDER;
+    case TextureWrap::kClamp:
+      return GL_CLAMP;
   }
   return GL_REPEAT;
 }

@@ -174,6 +174,51 @@ struct FogGroup {
   GLenum coord_src = GL_FRAGMENT_DEPTH;
 };
 
+// One texture coordinate's generation (glTexGen, GL 1.5 §2.11.4): the eye plane as glTexGen
+// fixed it, multiplied by the inverse modelview matrix of the call.
+struct TexGenState {
+  bool enabled = false;
+  GLenum mode = GL_EYE_LINEAR;
+  glm::vec4 object_plane{0, 0, 0, 0};
+  glm::vec4 eye_plane{0, 0, 0, 0};
+};
+
+// One texture unit's state: its enables and bindings per target (1D, 2D, 3D, cube map: the
+// order of TextureTargetIndex), its environment (glTexEnv, with GL_COMBINE's state of
+// GL 1.5 §3.8.13) and its coordinates' generation (s, t, r, q).
+struct TextureUnitState {
+  std::array<bool, 4> enabled{};
+  std::array<GLuint, 4> bound{};
+  GLenum env_mode = GL_MODULATE;
+  glm::vec4 env_color{0, 0, 0, 0};
+  float lod_bias = 0;  // GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS
+  GLenum combine_rgb = GL_MODULATE, combine_alpha = GL_MODULATE;
+  std::array<GLenum, 3> source_rgb{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  std::array<GLenum, 3> source_alpha{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  std::array<GLenum, 3> operand_rgb{GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
+  std::array<GLenum, 3> operand_alpha{GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
+  float rgb_scale = 1, alpha_scale = 1;
+  std::array<TexGenState, 4> gen = default_gen();
+
+  static std::array<TexGenState, 4> default_gen() {
+    std::array<TexGenState, 4> g{};
+    g[0].object_plane = g[0].eye_plane = {1, 0, 0, 0};
+    g[1].object_plane = g[1].eye_plane = {0, 1, 0, 0};
+    return g;
+  }
+};
+
+// GL_TEXTURE_BIT (less the bound objects' parameters, which glPushAttrib saves beside it).
+struct TextureGroup {
+  std::array<TextureUnitState, kMaxTextureUnits> units{};
+  GLenum active = GL_TEXTURE0;
+
+  TextureUnitState& active_unit() { return units[static_cast<std::size_t>(active - GL_TEXTURE0)]; }
+  const TextureUnitState& active_unit() const {
+    return units[static_cast<std::size_t>(active - GL_TEXTURE0)];
+  }
+};
+
 // GL_HINT_BIT.
 struct HintGroup {
   GLenum perspective_correction = GL_DONT_CARE;

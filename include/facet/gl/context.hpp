@@ -33,6 +33,7 @@
 #include "facet/gl/error_flag.hpp"
 #include "facet/gl/fixed_vertex.hpp"
 #include "facet/gl/matrix_stack.hpp"
+#include "facet/gl/texture_objects.hpp"
 #include "facet/gl/vertex_arrays.hpp"
 #include "facet/pipeline/framebuffer.hpp"
 #include "facet/pipeline/primitive_assembly.hpp"
@@ -165,8 +166,9 @@ class Context {
   ClientArrays arrays;
   BufferObjects buffers;
   AttribStacks attrib_stacks;
+  TextureGroup texture;
+  TextureObjects textures;
   GLenum read_buffer = GL_BACK;
-  GLenum active_texture = GL_TEXTURE0;
 
  private:
   // Draws with `front` shading the vertices of front faces and `back` (null: `front`) those of

@@ -35,7 +35,15 @@ enum class TextureFilter : std::uint8_t {
   kLinearMipmapLinear
 };
 
-enum class TextureWrap : std::uint8_t { kRepeat, kMirroredRepeat, kClampToEdge, kClampToBorder };
+// kClamp is GL 1.x's GL_CLAMP: the coordinate clamped to [0, 1], so that LINEAR blends the edge
+// texels with the border colour there (NEAREST stays on the edge texels).
+enum class TextureWrap : std::uint8_t {
+  kRepeat,
+  kMirroredRepeat,
+  kClampToEdge,
+  kClampToBorder,
+  kClamp
+};
 
 // How λ's logarithm is taken: exactly, λ = log2 ρ as GL specifies, or as llvmpipe takes it,
 // ½·log2(ρ²) with log2 read off the float's bits, e + (m − 1) for ρ² = m·2^e (1 ≤ m < 2): exact at
@@ -123,9 +131,20 @@ inline int wrap(int i, int n, TextureWrap mode) noexcept {
     case TextureWrap::kClampToEdge:
       return std::clamp(i, 0, n - 1);
     case TextureWrap::kClampToBorder:
+    case TextureWrap::kClamp:
       break;
   }
   return i >= 0 && i < n ? i : -1;
+}
+
+// The same for NEAREST's one texel: GL_CLAMP's coordinate s = 1 lands on the last texel.
+inline int wrap_nearest(int i, int n, TextureWrap mode) noexcept {
+  return mode == TextureWrap::kClamp ? std::clamp(i, 0, n - 1) : wrap(i, n, mode);
+}
+
+// The coordinate a wrap mode samples at: GL_CLAMP's clamped to [0, 1], the others as they are.
+inline float wrap_coordinate(float s, TextureWrap mode) noexcept {
+  return mode == TextureWrap::kClamp ? std::clamp(s, 0.0f, 1.0f) : s;
 }
 
 // floor(u) as an int, with u kept where the conversion is defined (any texel index past ±2³⁰
@@ -162,7 +181,8 @@ inline simd::F4 lerp(simd::F4 a, simd::F4 b, float f) noexcept {
 inline simd::F4 sample_2d(const TextureLevel& level, TextureWrap wrap_s, TextureWrap wrap_t,
                           float s, float t, bool linear, simd::F4 border) noexcept {
   const int w = level.width, h = level.height;
-  const float u = s * static_cast<float>(w), v = t * static_cast<float>(h);
+  const float u = wrap_coordinate(s, wrap_s) * static_cast<float>(w);
+  const float v = wrap_coordinate(t, wrap_t) * static_cast<float>(h);
   const glm::vec4* texels = level.texels.data();
   const auto at = [&](int i, int j) {
     return i < 0 || j < 0
@@ -170,7 +190,8 @@ inline simd::F4 sample_2d(const TextureLevel& level, TextureWrap wrap_s, Texture
                : lanes_of(texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
                                  static_cast<std::size_t>(i)]);
   };
-  if (!linear) return at(wrap(floor_index(u), w, wrap_s), wrap(floor_index(v), h, wrap_t));
+  if (!linear)
+    return at(wrap_nearest(floor_index(u), w, wrap_s), wrap_nearest(floor_index(v), h, wrap_t));
   const float uu = u - 0.5f, vv = v - 0.5f;
   const int i = floor_index(uu), j = floor_index(vv);
   const float fx = uu - std::floor(uu), fy = vv - std::floor(vv);

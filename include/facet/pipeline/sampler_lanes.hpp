@@ -56,9 +56,11 @@ FACET_LANE_INLINE ColorLanes<V> transpose_texels(const std::array<simd::F4, simd
 class LaneSampler {
  public:
   // Whether lanes can sample this texture: a 2D one with its base level, sampled without depth
-  // comparison. Others (1D, 3D, cube maps, shadow maps) go fragment by fragment.
+  // comparison, nor GL_CLAMP. Others (1D, 3D, cube maps, shadow maps) go fragment by fragment.
   static bool accepts(const Texture& texture, const Sampler& sampler) noexcept {
-    return texture.target() == TextureTarget::k2d && texture.level_count() > 0 && !sampler.compare;
+    return texture.target() == TextureTarget::k2d && texture.level_count() > 0 &&
+           !sampler.compare && sampler.wrap_s != TextureWrap::kClamp &&
+           sampler.wrap_t != TextureWrap::kClamp;
   }
 
   // The texture must be accepted and outlive the sampler.
@@ -382,6 +384,8 @@ class LaneSampler {
       }
       case TextureWrap::kClampToBorder:
         return (i >= 0) & (i < n) ? i : I{} - 1;
+      case TextureWrap::kClamp:  // not sampled in lanes (accepts)
+        break;
     }
     for (int k = 0; k < static_cast<int>(sizeof(I) / sizeof(i[0])); ++k)
       i[k] = detail::wrap(i[k], n[k], mode);

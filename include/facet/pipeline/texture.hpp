@@ -93,6 +93,10 @@ class Texture {
   // luminance and intensity take the red channel, as GL's RGBA-to-luminance upload does).
   void set_image(int level, const ImageRgba8& image, CubeFace face = CubeFace::kPositiveX);
 
+  // A level whose texels are already at the format's precision (a level of another texture of
+  // this format, say), with set_image's rules for its size.
+  void set_level(int level, TextureLevel image, CubeFace face = CubeFace::kPositiveX);
+
   // glTexSubImage: part of an existing level. Throws kInvalidArgument for a level that does not
   // exist, a region outside it, or data of the wrong length.
   void set_sub_image(int level, const TextureRegion& region, std::span<const std::uint8_t> data,
@@ -123,6 +127,7 @@ class Texture {
     return faces_[static_cast<std::size_t>(face)];
   }
   void check_size(int level, int width, int height, int depth, CubeFace face) const;
+  void store_level(int level, TextureLevel image, CubeFace face);
   template <typename T>
   void upload(int level, int width, int height, int depth, std::span<const T> data, CubeFace face);
   template <typename T>
