@@ -21,10 +21,16 @@ facet_add_module(gl
     lighting.cpp
     matrix.cpp
     osmesa.cpp
+    pixel_formats.cpp
     point_line.cpp
     polygon.cpp
     read_pixels.cpp
     stencil.cpp
+    texture_environment.cpp
+    texture_generation.cpp
+    texture_image.cpp
+    texture_objects.cpp
+    texture_parameters.cpp
     vertex_arrays.cpp
     viewport.cpp
   DEPS facet::pipeline facet::shading facet::geom

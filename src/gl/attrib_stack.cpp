@@ -38,6 +38,11 @@ Enables enables_of(const Context& c) {
   e.normalize = c.transform.normalize;
   e.rescale_normal = c.transform.rescale_normal;
   e.fog = c.fog.enabled;
+  e.color_sum = c.fog.color_sum;
+  for (std::size_t u = 0; u < kMaxTextureUnits; ++u) {
+    e.textures[u] = c.texture.units[u].enabled;
+    for (std::size_t k = 0; k < 4; ++k) e.texture_gen[u][k] = c.texture.units[u].gen[k].enabled;
+  }
   for (int i = 0; i < kMaxLights; ++i) e.lights[i] = c.lighting.lights[i].enabled;
   e.clip_planes = c.transform.clip_enabled;
   return e;
@@ -65,8 +70,40 @@ void restore_enables(Context& c, const Enables& e) {
   c.transform.normalize = e.normalize;
   c.transform.rescale_normal = e.rescale_normal;
   c.fog.enabled = e.fog;
+  c.fog.color_sum = e.color_sum;
+  for (std::size_t u = 0; u < kMaxTextureUnits; ++u) {
+    c.texture.units[u].enabled = e.textures[u];
+    for (std::size_t k = 0; k < 4; ++k) c.texture.units[u].gen[k].enabled = e.texture_gen[u][k];
+  }
   for (int i = 0; i < kMaxLights; ++i) c.lighting.lights[i].enabled = e.lights[i];
   c.transform.clip_enabled = e.clip_planes;
+}
+
+// GL_TEXTURE_BIT's save: the units, and the parameters of each object bound to one.
+SavedTextures save_textures(const Context& c) {
+  SavedTextures s{c.texture, {}};
+  for (const TextureUnitState& unit : c.texture.units)
+    for (int t = 0; t < kTextureTargets; ++t) {
+      const GLuint name = unit.bound[static_cast<std::size_t>(t)];
+      std::shared_ptr<TextureObject> object = name == 0 ? nullptr : c.textures.object(name);
+      if (object) s.bound.push_back({object, object->parameters});
+    }
+  return s;
+}
+
+// Its restore: bindings to names deleted since revert to the default texture.
+void restore_textures(Context& c, const SavedTextures& s) {
+  c.texture = s.group;
+  for (TextureUnitState& unit : c.texture.units)
+    for (int t = 0; t < kTextureTargets; ++t) {
+      GLuint& name = unit.bound[static_cast<std::size_t>(t)];
+      if (name != 0 && c.textures.find(static_cast<TextureTargetIndex>(t), name) == nullptr)
+        name = 0;
+    }
+  for (const SavedTextures::Bound& b : s.bound) {
+    b.object->parameters = b.parameters;
+    b.object->changed();
+  }
 }
 
 AttribStacks& stacks(Context& c) {
@@ -115,6 +152,7 @@ void glPushAttrib(GLbitfield mask) {
     gl::save_if(mask, GL_LIST_BIT, s.list, c.list);
     gl::save_if(mask, GL_PIXEL_MODE_BIT, s.read_buffer, c.read_buffer);
     if (mask & GL_ENABLE_BIT) s.enables = gl::enables_of(c);
+    if (mask & GL_TEXTURE_BIT) s.textures = gl::save_textures(c);
     stack.push_back(std::move(s));
   });
 }
@@ -140,6 +178,7 @@ void glPopAttrib() {
     gl::restore_if(s.fog, c.fog);
     gl::restore_if(s.list, c.list);
     gl::restore_if(s.read_buffer, c.read_buffer);
+    if (s.textures) gl::restore_textures(c, *s.textures);
     // The enables last: a group restored above brought its own enables back with it, and
     // GL_ENABLE_BIT's, where it was pushed too, are the same values.
     if (s.enables) gl::restore_enables(c, *s.enables);

@@ -58,6 +58,21 @@ bool* capability(Context& c, GLenum cap) {
       return &c.transform.normalize;
     case GL_RESCALE_NORMAL:
       return &c.transform.rescale_normal;
+    case GL_COLOR_SUM:
+      return &c.fog.color_sum;
+    case GL_TEXTURE_1D:
+      return &c.texture.active_unit().enabled[0];
+    case GL_TEXTURE_2D:
+      return &c.texture.active_unit().enabled[1];
+    case GL_TEXTURE_3D:
+      return &c.texture.active_unit().enabled[2];
+    case GL_TEXTURE_CUBE_MAP:
+      return &c.texture.active_unit().enabled[3];
+    case GL_TEXTURE_GEN_S:
+    case GL_TEXTURE_GEN_T:
+    case GL_TEXTURE_GEN_R:
+    case GL_TEXTURE_GEN_Q:
+      return &c.texture.active_unit().gen[cap - GL_TEXTURE_GEN_S].enabled;
     default:
       return nullptr;
   }

@@ -15,6 +15,7 @@
 #include "enums.hpp"
 #include "facet/gl/context.hpp"
 #include "facet/pipeline/color_shader.hpp"
+#include "facet/pipeline/texture_environment.hpp"
 #include "facet/shading/lighting.hpp"
 
 namespace facet::gl {
@@ -24,15 +25,20 @@ namespace {
 // Unlit vertex processing: the position to clip space by the composite of the projection and
 // modelview matrices (one product, as Mesa's fixed-function program does), the current colour
 // clamped to [0, 1] (GL_CLAMP_VERTEX_COLOR's default) as varyings 0–3.
+// With `secondary`, the vertex's secondary colour (clamped) is written there too.
 struct UnlitVertexShader {
   glm::mat4 modelview_projection;
 
-  pipeline::ShadedVertex<4> operator()(const FixedVertex& v) const noexcept {
+  pipeline::ShadedVertex<4> shade(const FixedVertex& v, glm::vec3* secondary) const noexcept {
     pipeline::ShadedVertex<4> out;
     out.position = modelview_projection * v.position;
     const glm::vec4 c = glm::clamp(v.color, 0.0f, 1.0f);
     out.varyings = {c.r, c.g, c.b, c.a};
+    if (secondary != nullptr) *secondary = glm::clamp(glm::vec3(v.secondary_color), 0.0f, 1.0f);
     return out;
+  }
+  pipeline::ShadedVertex<4> operator()(const FixedVertex& v) const noexcept {
+    return shade(v, nullptr);
   }
 };
 
@@ -56,12 +62,18 @@ struct LitVertexShader {
   bool color_material = false;
   GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
   bool back = false;  // lights back faces: the back material, the normal reversed
+  // GL_SEPARATE_SPECULAR_COLOR: the specular terms go to the secondary colour.
+  bool separate_specular = false;
 
   mutable int cached_material = -1;
   mutable glm::vec4 cached_color{-1};
   mutable shading::SurfaceLighting cached;
 
-  pipeline::ShadedVertex<4> operator()(const FixedVertex& v) const {
+  pipeline::ShadedVertex<4> operator()(const FixedVertex& v) const { return shade(v, nullptr); }
+
+  // With `secondary`, the secondary colour is written there: the specular terms with a
+  // separate specular colour, else 0 (GL 1.5 §2.14.1).
+  pipeline::ShadedVertex<4> shade(const FixedVertex& v, glm::vec3* secondary) const {
     pipeline::ShadedVertex<4> out;
     out.position = modelview_projection * v.position;
     glm::vec4 eye = modelview * v.position;
@@ -87,9 +99,14 @@ struct LitVertexShader {
       if (color_material_mode == GL_DIFFUSE || color_material_mode == GL_AMBIENT_AND_DIFFUSE)
         alpha = v.color.a;
     }
-    const simd::Vec3<float> c =
-        shading::lit_color<float>(*lighting, {eye.x, eye.y, eye.z}, {n.x, n.y, n.z});
-    out.varyings = {c.x, c.y, c.z, std::clamp(alpha, 0.0f, 1.0f)};
+    simd::Vec3<float> specular{0, 0, 0};
+    const simd::Vec3<float> sum =
+        shading::light_sum<float>(*lighting, {eye.x, eye.y, eye.z}, {n.x, n.y, n.z},
+                                  separate_specular && secondary != nullptr ? &specular : nullptr);
+    out.varyings = {std::clamp(sum.x, 0.0f, 1.0f), std::clamp(sum.y, 0.0f, 1.0f),
+                    std::clamp(sum.z, 0.0f, 1.0f), std::clamp(alpha, 0.0f, 1.0f)};
+    if (secondary != nullptr)
+      *secondary = glm::clamp(glm::vec3(specular.x, specular.y, specular.z), 0.0f, 1.0f);
     return out;
   }
 
@@ -127,73 +144,244 @@ struct LitVertexShader {
   }
 };
 
-// The fragment state past the colour (GL 1.5 §3.10, §4.1.4), for draws that have some: fog,
-// per fragment as Mesa applies it — the fog coordinate c interpolated as varying 4 (|z| in eye
-// coordinates, or the vertex's glFogCoord), the factor f of the mode (linear
+// Fog (GL 1.5 §3.10) as Mesa applies it, per fragment on the interpolated fog coordinate c
+// (|z| in eye coordinates, or the vertex's glFogCoord): the factor f of the mode (linear
 // (end − c)/(end − start), exp e^(−d·c), exp² e^(−(d·c)²)) clamped to [0, 1], the colour
-// f·C + (1 − f)·C_fog with its alpha kept — then the alpha test, which discards the fragment
-// when its alpha fails the comparison with the reference. (Without fog or the alpha test,
-// draws use VaryingColorShader, which runs in SIMD lanes.)
+// f·C + (1 − f)·C_fog with its alpha kept.
+struct FogParameters {
+  GLenum mode = GL_EXP;
+  float density = 1, start = 0, end = 1;
+  glm::vec3 color{0};
+
+  glm::vec4 apply(const glm::vec4& c, float coord) const noexcept {
+    float factor;
+    if (mode == GL_LINEAR) {
+      factor = end == start ? 1.0f : (end - coord) / (end - start);
+    } else if (mode == GL_EXP) {
+      factor = std::exp(-density * coord);
+    } else {
+      const float dc = density * coord;
+      factor = std::exp(-dc * dc);
+    }
+    factor = std::clamp(factor, 0.0f, 1.0f);
+    const float k = 1 - factor;
+    return {factor * c.r + k * color.r, factor * c.g + k * color.g, factor * c.b + k * color.b,
+            c.a};
+  }
+};
+
+// The alpha test (GL 1.5 §4.1.4): the fragment is discarded when its alpha fails the
+// comparison with the reference, both compared as the colour buffer keeps them, as Mesa does
+// (rounded to 8 bits for an 8-bit buffer).
+struct AlphaTest {
+  std::optional<pipeline::CompareFunc> func;  // when on
+  float ref = 0;
+  bool eight_bits = true;
+
+  bool passes(float alpha) const noexcept {
+    if (!func) return true;
+    float a = std::clamp(alpha, 0.0f, 1.0f), r = ref;
+    if (eight_bits) {
+      a = pipeline::round_to_even(a * 255.0f);
+      r = pipeline::round_to_even(r * 255.0f);
+    }
+    using enum pipeline::CompareFunc;
+    switch (*func) {
+      case kNever:
+        return false;
+      case kLess:
+        return a < r;
+      case kEqual:
+        return a == r;
+      case kLessEqual:
+        return a <= r;
+      case kGreater:
+        return a > r;
+      case kNotEqual:
+        return a != r;
+      case kGreaterEqual:
+        return a >= r;
+      default:
+        return true;
+    }
+  }
+};
+
+// The fragment state past the colour, for untextured draws that have some: fog on varying 4,
+// then the alpha test. (Without fog or the alpha test, draws use VaryingColorShader, which runs
+// in SIMD lanes.)
 template <int N>
 struct FixedFragmentShader {
   static_assert(N == 4 || N == 5, "colour, and with fog the fog coordinate");
-  GLenum fog_mode = GL_EXP;
-  float density = 1, start = 0, end = 1;
-  glm::vec3 fog_color{0};
-  std::optional<pipeline::CompareFunc> alpha_func;  // the alpha test, when on
-  float alpha_ref = 0;
-  // The alpha test compares alphas as the colour buffer keeps them, as Mesa does: rounded to
-  // 8 bits for an 8-bit buffer.
-  bool eight_bits = true;
+  FogParameters fog;
+  AlphaTest alpha;
 
   bool operator()(const pipeline::Fragment<N>& f, glm::vec4& out) const noexcept {
     const auto& v = f.varyings;
     out = {v[0], v[1], v[2], v[3]};
-    if constexpr (N == 5) {
-      const float c = v[4];
-      float factor;
-      if (fog_mode == GL_LINEAR) {
-        factor = end == start ? 1.0f : (end - c) / (end - start);
-      } else if (fog_mode == GL_EXP) {
-        factor = std::exp(-density * c);
+    if constexpr (N == 5) out = fog.apply(out, v[4]);
+    return alpha.passes(out.a);
+  }
+};
+
+// A texture unit a draw samples: an enabled unit whose texture is complete, as the pipeline
+// samples it, with its environment (GL_COMBINE's, or one of the other functions).
+struct ActiveUnit {
+  int unit = 0;  // GL's unit number
+  pipeline::TextureUnit sampling;
+  bool combine = false;
+  pipeline::TextureCombine combine_state;
+};
+
+// The fragment shader of textured draws, and of any with a secondary colour: the primary
+// colour (varyings 0–3) through each active unit in turn — its texel from its interpolated
+// (s, t, r, q) at varyings 4 + 4k and their derivatives — then the colour sum (the secondary
+// colour at `secondary` added, GL 1.5 §3.9), fog (its coordinate at `fog`) and the alpha test.
+// The most varyings a fixed-function draw has: the colour, four units' coordinates, the
+// secondary colour and the fog coordinate.
+constexpr int kMaxTexturedVaryings = 4 + 4 * kMaxTextureUnits + 4 + 1;
+
+template <int N>
+struct TexturedFragmentShader {
+  std::array<ActiveUnit, kMaxTextureUnits> units{};
+  int unit_count = 0;
+  int secondary = -1, fog_at = -1;
+  FogParameters fog;
+  AlphaTest alpha;
+
+  bool operator()(const pipeline::Fragment<N>& f, glm::vec4& out) const noexcept {
+    const auto& v = f.varyings;
+    const glm::vec4 primary{v[0], v[1], v[2], v[3]};
+    const auto four = [](const std::array<float, N>& a, int at) {
+      const auto i = static_cast<std::size_t>(at);
+      return glm::vec4(a[i], a[i + 1], a[i + 2], a[i + 3]);
+    };
+    // Every unit's texel first: GL_COMBINE may read any unit's (the crossbar).
+    std::array<glm::vec4, kMaxTextureUnits> texels;
+    texels.fill({0, 0, 0, 1});
+    for (int k = 0; k < unit_count; ++k) {
+      const ActiveUnit& u = units[static_cast<std::size_t>(k)];
+      const int at = 4 + 4 * k;
+      texels[static_cast<std::size_t>(u.unit)] =
+          pipeline::unit_texel(u.sampling, four(v, at), four(f.ddx, at), four(f.ddy, at));
+    }
+    glm::vec4 c = primary;
+    for (int k = 0; k < unit_count; ++k) {
+      const ActiveUnit& u = units[static_cast<std::size_t>(k)];
+      const glm::vec4& texel = texels[static_cast<std::size_t>(u.unit)];
+      if (u.combine) {
+        c = pipeline::combine(u.combine_state, {texels, u.unit, u.sampling.env_color, primary, c});
       } else {
-        const float dc = density * c;
-        factor = std::exp(-dc * dc);
+        c = pipeline::apply_texture_function(u.sampling.function, u.sampling.texture->format(), c,
+                                             texel, u.sampling.env_color);
       }
-      factor = std::clamp(factor, 0.0f, 1.0f);
-      const float k = 1 - factor;
-      out = {factor * v[0] + k * fog_color.r, factor * v[1] + k * fog_color.g,
-             factor * v[2] + k * fog_color.b, v[3]};
     }
-    if (!alpha_func) return true;
-    float a = std::clamp(out.a, 0.0f, 1.0f), ref = alpha_ref;
-    if (eight_bits) {
-      a = pipeline::round_to_even(a * 255.0f);
-      ref = pipeline::round_to_even(ref * 255.0f);
+    if (secondary >= 0) {
+      const auto i = static_cast<std::size_t>(secondary);
+      c = {std::min(c.r + v[i], 1.0f), std::min(c.g + v[i + 1], 1.0f),
+           std::min(c.b + v[i + 2], 1.0f), c.a};
     }
-    return passes(*alpha_func, a, ref);
+    if (fog_at >= 0) c = fog.apply(c, v[static_cast<std::size_t>(fog_at)]);
+    out = c;
+    return alpha.passes(c.a);
+  }
+};
+
+// One active unit's texture coordinates at a vertex (GL 1.5 §2.11.4): the current ones, or
+// those glTexGen generates, times the unit's texture matrix.
+struct TexCoordUnit {
+  int unit = 0;
+  glm::mat4 matrix{1};
+  std::array<TexGenState, 4> gen{};
+};
+
+// A vertex shader's output with texture coordinates, the secondary colour and the fog
+// coordinate after the colour, at the varyings TexturedFragmentShader reads.
+template <int N, typename Inner>
+struct TexturedVertexShader {
+  Inner inner;
+  glm::mat4 modelview{1};
+  glm::mat3 normal_matrix{1};
+  bool normalize = false;
+  float rescale = 1;
+  std::array<TexCoordUnit, kMaxTextureUnits> units{};
+  int unit_count = 0;
+  bool needs_eye = false, needs_normal = false;  // some coordinate is generated from them
+  int secondary = -1, fog_at = -1;
+  bool fog_from_attribute = false;
+
+  pipeline::ShadedVertex<N> operator()(const FixedVertex& v) const {
+    glm::vec3 second{0};
+    const pipeline::ShadedVertex<4> base = inner.shade(v, secondary >= 0 ? &second : nullptr);
+    pipeline::ShadedVertex<N> out;
+    out.position = base.position;
+    out.varyings.fill(0);
+    for (std::size_t i = 0; i < 4; ++i) out.varyings[i] = base.varyings[i];
+    glm::vec4 eye{0};
+    if (needs_eye || (fog_at >= 0 && !fog_from_attribute)) eye = modelview * v.position;
+    glm::vec3 n{0, 0, 1};
+    if (needs_normal) {
+      n = normal_matrix * v.normal;
+      if (normalize) {
+        const float length = glm::length(n);
+        if (length > 0) n /= length;
+      } else if (rescale != 1) {
+        n *= rescale;
+      }
+    }
+    for (int k = 0; k < unit_count; ++k) {
+      const TexCoordUnit& u = units[static_cast<std::size_t>(k)];
+      const glm::vec4 tc = u.matrix * generate(u, v, eye, n);
+      for (int i = 0; i < 4; ++i) out.varyings[static_cast<std::size_t>(4 + 4 * k + i)] = tc[i];
+    }
+    if (secondary >= 0)
+      for (int i = 0; i < 3; ++i) out.varyings[static_cast<std::size_t>(secondary + i)] = second[i];
+    if (fog_at >= 0)
+      out.varyings[static_cast<std::size_t>(fog_at)] =
+          fog_from_attribute ? v.fog_coord : std::abs(eye.z);
+    return out;
   }
 
-  static bool passes(pipeline::CompareFunc func, float a, float ref) noexcept {
-    using enum pipeline::CompareFunc;
-    switch (func) {
-      case kNever:
-        return false;
-      case kLess:
-        return a < ref;
-      case kEqual:
-        return a == ref;
-      case kLessEqual:
-        return a <= ref;
-      case kGreater:
-        return a > ref;
-      case kNotEqual:
-        return a != ref;
-      case kGreaterEqual:
-        return a >= ref;
-      default:
-        return true;
+  // The coordinates s, t, r, q of unit `u`: each the current one, or generated by its mode.
+  static glm::vec4 generate(const TexCoordUnit& u, const FixedVertex& v, const glm::vec4& eye,
+                            const glm::vec3& n) {
+    glm::vec4 tc = v.tex_coords[static_cast<std::size_t>(u.unit)];
+    // The sphere map's and the reflection map's vectors, from the unit vector to the vertex.
+    glm::vec3 r{0};
+    float m = 0;
+    bool reflected = false;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const TexGenState& g = u.gen[i];
+      if (!g.enabled) continue;
+      if ((g.mode == GL_SPHERE_MAP || g.mode == GL_REFLECTION_MAP) && !reflected) {
+        glm::vec3 e(eye);
+        const float length = glm::length(e);
+        if (length > 0) e /= length;
+        r = e - 2.0f * glm::dot(n, e) * n;
+        m = 2.0f * std::sqrt(r.x * r.x + r.y * r.y + (r.z + 1) * (r.z + 1));
+        reflected = true;
+      }
+      switch (g.mode) {
+        case GL_OBJECT_LINEAR:
+          tc[static_cast<int>(i)] = glm::dot(g.object_plane, v.position);
+          break;
+        case GL_EYE_LINEAR:
+          tc[static_cast<int>(i)] = glm::dot(g.eye_plane, eye);
+          break;
+        case GL_SPHERE_MAP:
+          tc[static_cast<int>(i)] = (m > 0 ? r[static_cast<int>(i)] / m : 0) + 0.5f;
+          break;
+        case GL_REFLECTION_MAP:
+          tc[static_cast<int>(i)] = r[static_cast<int>(i)];
+          break;
+        case GL_NORMAL_MAP:
+          tc[static_cast<int>(i)] = n[static_cast<int>(i)];
+          break;
+        default:
+          break;
+      }
     }
+    return tc;
   }
 };
 
@@ -291,6 +479,13 @@ pipeline::RenderState Context::render_state() const {
   return s;
 }
 
+float Context::rescale_factor(const glm::mat3& inverse) const {
+  if (!transform.rescale_normal || transform.normalize) return 1;
+  const float k = std::sqrt(inverse[0][2] * inverse[0][2] + inverse[1][2] * inverse[1][2] +
+                            inverse[2][2] * inverse[2][2]);
+  return k > 0 ? 1 / k : 1;
+}
+
 void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                    std::span<const std::uint32_t> indices) {
   if (framebuffer_ == nullptr || vertices.empty()) return;
@@ -322,12 +517,9 @@ void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> v
     const glm::mat3 inverse = glm::inverse(glm::mat3(modelview()));
     vs.normal_matrix = glm::transpose(inverse);
     vs.normalize = transform.normalize;
-    if (transform.rescale_normal && !transform.normalize) {
-      const float k = std::sqrt(inverse[0][2] * inverse[0][2] + inverse[1][2] * inverse[1][2] +
-                                inverse[2][2] * inverse[2][2]);
-      vs.rescale = k > 0 ? 1 / k : 1;
-    }
+    vs.rescale = rescale_factor(inverse);
     vs.model = &model;
+    vs.separate_specular = lighting.color_control == GL_SEPARATE_SPECULAR_COLOR;
     vs.lights = lights;
     vs.materials = draw_materials_;
     std::vector<shading::SurfaceLighting> prepared;
@@ -358,50 +550,225 @@ void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> v
   draw_with(primitive, vertices, indices, unlit, static_cast<const UnlitVertexShader*>(nullptr));
 }
 
+namespace {
+
+pipeline::TextureFunction texture_function(GLenum mode) {
+  switch (mode) {
+    case GL_DECAL:
+      return pipeline::TextureFunction::kDecal;
+    case GL_BLEND:
+      return pipeline::TextureFunction::kBlend;
+    case GL_REPLACE:
+      return pipeline::TextureFunction::kReplace;
+    case GL_ADD:
+      return pipeline::TextureFunction::kAdd;
+    default:
+      return pipeline::TextureFunction::kModulate;
+  }
+}
+
+pipeline::CombineFunction combine_function(GLenum f) {
+  using pipeline::CombineFunction;
+  switch (f) {
+    case GL_REPLACE:
+      return CombineFunction::kReplace;
+    case GL_ADD:
+      return CombineFunction::kAdd;
+    case GL_ADD_SIGNED:
+      return CombineFunction::kAddSigned;
+    case GL_INTERPOLATE:
+      return CombineFunction::kInterpolate;
+    case GL_SUBTRACT:
+      return CombineFunction::kSubtract;
+    case GL_DOT3_RGB:
+      return CombineFunction::kDot3Rgb;
+    case GL_DOT3_RGBA:
+      return CombineFunction::kDot3Rgba;
+    default:
+      return CombineFunction::kModulate;
+  }
+}
+
+pipeline::CombineArgument combine_argument(GLenum source, GLenum operand) {
+  using pipeline::CombineOperand;
+  using pipeline::CombineSourceKind;
+  pipeline::CombineArgument a;
+  switch (source) {
+    case GL_TEXTURE:
+      a.source = CombineSourceKind::kTexture;
+      break;
+    case GL_CONSTANT:
+      a.source = CombineSourceKind::kConstant;
+      break;
+    case GL_PRIMARY_COLOR:
+      a.source = CombineSourceKind::kPrimary;
+      break;
+    case GL_PREVIOUS:
+      a.source = CombineSourceKind::kPrevious;
+      break;
+    default:
+      a.source = CombineSourceKind::kTextureUnit;
+      a.unit = static_cast<int>(source - GL_TEXTURE0);
+      break;
+  }
+  switch (operand) {
+    case GL_ONE_MINUS_SRC_COLOR:
+      a.operand = CombineOperand::kOneMinusColor;
+      break;
+    case GL_SRC_ALPHA:
+      a.operand = CombineOperand::kAlpha;
+      break;
+    case GL_ONE_MINUS_SRC_ALPHA:
+      a.operand = CombineOperand::kOneMinusAlpha;
+      break;
+    default:
+      a.operand = CombineOperand::kColor;
+      break;
+  }
+  return a;
+}
+
+pipeline::TextureCombine combine_of(const TextureUnitState& u) {
+  pipeline::TextureCombine c;
+  c.rgb = combine_function(u.combine_rgb);
+  c.alpha = combine_function(u.combine_alpha);
+  for (std::size_t i = 0; i < 3; ++i) {
+    c.rgb_args[i] = combine_argument(u.source_rgb[i], u.operand_rgb[i]);
+    c.alpha_args[i] = combine_argument(u.source_alpha[i], u.operand_alpha[i]);
+  }
+  c.rgb_scale = u.rgb_scale;
+  c.alpha_scale = u.alpha_scale;
+  return c;
+}
+
+// The units a draw samples (GL 1.5 §3.8.15): each unit's highest enabled target (cube map, 3D,
+// 2D, 1D), when the texture bound to it is complete; an incomplete one leaves the unit off.
+struct DrawUnits {
+  std::array<ActiveUnit, kMaxTextureUnits> fragment{};
+  std::array<TexCoordUnit, kMaxTextureUnits> vertex{};
+  int count = 0;
+  bool needs_eye = false, needs_normal = false;
+};
+
+DrawUnits draw_units(const Context& c) {
+  DrawUnits d;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    const TextureUnitState& unit = c.texture.units[static_cast<std::size_t>(u)];
+    int target = kTextureTargets - 1;
+    while (target >= 0 && !unit.enabled[static_cast<std::size_t>(target)]) --target;
+    if (target < 0) continue;
+    const TextureObject* object = c.textures.find(static_cast<TextureTargetIndex>(target),
+                                                  unit.bound[static_cast<std::size_t>(target)]);
+    if (object == nullptr || !object->complete()) continue;
+    ActiveUnit& a = d.fragment[static_cast<std::size_t>(d.count)];
+    a.unit = u;
+    a.sampling.texture = &object->pipeline_texture();
+    a.sampling.sampler = object->sampler();
+    a.sampling.sampler.lod_bias = unit.lod_bias;
+    a.sampling.function = texture_function(unit.env_mode);
+    a.sampling.env_color = unit.env_color;
+    a.combine = unit.env_mode == GL_COMBINE;
+    if (a.combine) a.combine_state = combine_of(unit);
+    TexCoordUnit& t = d.vertex[static_cast<std::size_t>(d.count)];
+    t.unit = u;
+    t.matrix = c.texture_matrix(u);
+    t.gen = unit.gen;
+    for (const TexGenState& g : unit.gen) {
+      if (!g.enabled) continue;
+      d.needs_eye = d.needs_eye || g.mode != GL_OBJECT_LINEAR;
+      d.needs_normal = d.needs_normal || g.mode == GL_SPHERE_MAP || g.mode == GL_REFLECTION_MAP ||
+                       g.mode == GL_NORMAL_MAP;
+    }
+    ++d.count;
+  }
+  return d;
+}
+
+}  // namespace
+
 template <typename VertexShader>
 void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                         std::span<const std::uint32_t> indices, const VertexShader& front,
                         const VertexShader* back) {
-  std::optional<pipeline::CompareFunc> alpha;
-  if (color_buffer.alpha_test) alpha = compare_func(color_buffer.alpha_func);
+  AlphaTest alpha;
+  if (color_buffer.alpha_test) alpha.func = compare_func(color_buffer.alpha_func);
+  alpha.ref = color_buffer.alpha_ref;
+  alpha.eight_bits = framebuffer_->color_format(0) == pipeline::ColorFormat::kRgba8;
+  FogParameters fog_parameters{fog.mode, fog.density, fog.start, fog.end, glm::vec3(fog.color)};
+  const bool attribute = fog.coord_src == GL_FOG_COORD;
+  const DrawUnits units = draw_units(*this);
+  // The colour sum (GL 1.5 §3.9): with GL_COLOR_SUM, or lighting with a separate specular colour.
+  const bool secondary =
+      fog.color_sum || (lighting.lighting && lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
+  if (units.count > 0 || secondary) {
+    const int needed = 4 + 4 * units.count + (secondary ? 4 : 0) + (fog.enabled ? 1 : 0);
+    const auto textured = [&]<int N>() {
+      TexturedFragmentShader<N> fs;
+      fs.units = units.fragment;
+      fs.unit_count = units.count;
+      fs.secondary = secondary ? 4 + 4 * units.count : -1;
+      fs.fog_at = fog.enabled ? 4 + 4 * units.count + (secondary ? 4 : 0) : -1;
+      fs.fog = fog_parameters;
+      fs.alpha = alpha;
+      const auto wrap = [&](const VertexShader& inner) {
+        TexturedVertexShader<N, VertexShader> vs{inner};
+        vs.modelview = modelview();
+        const glm::mat3 inverse = glm::inverse(glm::mat3(modelview()));
+        vs.normal_matrix = glm::transpose(inverse);
+        vs.normalize = transform.normalize;
+        vs.rescale = rescale_factor(inverse);
+        vs.units = units.vertex;
+        vs.unit_count = units.count;
+        vs.needs_eye = units.needs_eye;
+        vs.needs_normal = units.needs_normal;
+        vs.secondary = fs.secondary;
+        vs.fog_at = fs.fog_at;
+        vs.fog_from_attribute = attribute;
+        return vs;
+      };
+      const TexturedVertexShader<N, VertexShader> textured_front = wrap(front);
+      std::optional<TexturedVertexShader<N, VertexShader>> textured_back;
+      if (back != nullptr) textured_back = wrap(*back);
+      draw_faces(primitive, vertices, indices, textured_front,
+                 textured_back ? &*textured_back : nullptr, fs, units.count > 0, fs.secondary);
+    };
+    if (needed <= 9) return textured.template operator()<9>();
+    if (needed <= 13) return textured.template operator()<13>();
+    return textured.template operator()<kMaxTexturedVaryings>();
+  }
   if (!fog.enabled) {
-    if (!alpha)
+    if (!alpha.func)
       return draw_faces(primitive, vertices, indices, front, back,
                         pipeline::VaryingColorShader<4>{});
-    FixedFragmentShader<4> fs;
-    fs.alpha_func = alpha;
-    fs.alpha_ref = color_buffer.alpha_ref;
-    fs.eight_bits = framebuffer_->color_format(0) == pipeline::ColorFormat::kRgba8;
-    return draw_faces(primitive, vertices, indices, front, back, fs);
+    return draw_faces(primitive, vertices, indices, front, back, FixedFragmentShader<4>{{}, alpha});
   }
-  const bool attribute = fog.coord_src == GL_FOG_COORD;
   const FogCoordinate<VertexShader> fogged_front{front, modelview(), attribute};
   std::optional<FogCoordinate<VertexShader>> fogged_back;
   if (back != nullptr) fogged_back = FogCoordinate<VertexShader>{*back, modelview(), attribute};
-  FixedFragmentShader<5> fs;
-  fs.fog_mode = fog.mode;
-  fs.density = fog.density;
-  fs.start = fog.start;
-  fs.end = fog.end;
-  fs.fog_color = glm::vec3(fog.color);
-  fs.alpha_func = alpha;
-  fs.alpha_ref = color_buffer.alpha_ref;
-  fs.eight_bits = framebuffer_->color_format(0) == pipeline::ColorFormat::kRgba8;
-  draw_faces(primitive, vertices, indices, fogged_front, fogged_back ? &*fogged_back : nullptr, fs);
+  draw_faces(primitive, vertices, indices, fogged_front, fogged_back ? &*fogged_back : nullptr,
+             FixedFragmentShader<5>{fog_parameters, alpha});
 }
 
 template <typename VertexShader, typename FragmentShader>
 void Context::draw_faces(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                          std::span<const std::uint32_t> indices, const VertexShader& front,
-                         const VertexShader* back, const FragmentShader& fs) {
+                         const VertexShader* back, const FragmentShader& fs, bool derivatives,
+                         int secondary_at) {
   constexpr int N =
       VaryingCount<std::remove_cvref_t<decltype(front(std::declval<const FixedVertex&>()))>>::value;
   pipeline::RenderState state = render_state();
   pipeline::VaryingLayout<N> layout;
   // Flat shading takes the colour from the provoking vertex; the fog coordinate is interpolated.
-  if (lighting.shade_model == GL_FLAT)
+  // So does the secondary colour; texture coordinates are interpolated, with their derivatives
+  // for the level of detail.
+  if (lighting.shade_model == GL_FLAT) {
     for (int i = 0; i < 4; ++i)
       layout.modes[static_cast<std::size_t>(i)] = pipeline::Interpolation::kFlat;
+    if (secondary_at >= 0)
+      for (int i = secondary_at; i < secondary_at + 4 && i < N; ++i)
+        layout.modes[static_cast<std::size_t>(i)] = pipeline::Interpolation::kFlat;
+  }
+  layout.derivatives = derivatives;
   const pipeline::DrawCall<FixedVertex> call{vertices, indices, primitive};
   // Front and back faces differ where two-sided lighting shades them apart (`back`) or their
   // polygon modes differ (the pipeline has one for both): then the front faces are drawn in one

@@ -124,6 +124,37 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_ACTIVE_TEXTURE:
       out.integer(c.texture.active);
       return true;
+    // texturing, of the active unit
+    case GL_TEXTURE_1D:
+    case GL_TEXTURE_2D:
+    case GL_TEXTURE_3D:
+    case GL_TEXTURE_CUBE_MAP:
+      out.flag(c.texture.active_unit().enabled[static_cast<std::size_t>(*target_index(pname))]);
+      return true;
+    case GL_TEXTURE_BINDING_1D:
+      out.integer(c.texture.active_unit().bound[0]);
+      return true;
+    case GL_TEXTURE_BINDING_2D:
+      out.integer(c.texture.active_unit().bound[1]);
+      return true;
+    case GL_TEXTURE_BINDING_3D:
+      out.integer(c.texture.active_unit().bound[2]);
+      return true;
+    case GL_TEXTURE_BINDING_CUBE_MAP:
+      out.integer(c.texture.active_unit().bound[3]);
+      return true;
+    case GL_TEXTURE_GEN_S:
+    case GL_TEXTURE_GEN_T:
+    case GL_TEXTURE_GEN_R:
+    case GL_TEXTURE_GEN_Q:
+      out.flag(c.texture.active_unit().gen[pname - GL_TEXTURE_GEN_S].enabled);
+      return true;
+    case GL_COLOR_SUM:
+      out.flag(c.fog.color_sum);
+      return true;
+    case GL_MAX_TEXTURE_LOD_BIAS:
+      out.real(pipeline::kMaxLodBias);
+      return true;
     // rasterization
     case GL_POINT_SIZE:
       out.real(c.point.size);

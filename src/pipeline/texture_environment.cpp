@@ -44,6 +44,88 @@ glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format,
   return cf;
 }
 
+namespace {
+
+glm::vec4 source_of(const CombineArgument& a, const CombineInputs& in) noexcept {
+  switch (a.source) {
+    case CombineSourceKind::kTexture:
+      return in.texels[static_cast<std::size_t>(in.unit)];
+    case CombineSourceKind::kTextureUnit:
+      return in.texels[static_cast<std::size_t>(a.unit)];
+    case CombineSourceKind::kConstant:
+      return in.constant;
+    case CombineSourceKind::kPrimary:
+      return in.primary;
+    case CombineSourceKind::kPrevious:
+      break;
+  }
+  return in.previous;
+}
+
+// An argument's colour (its operand applied) for the RGB function.
+glm::vec3 rgb_argument(const CombineArgument& a, const CombineInputs& in) noexcept {
+  const glm::vec4 s = source_of(a, in);
+  switch (a.operand) {
+    case CombineOperand::kColor:
+      return glm::vec3(s);
+    case CombineOperand::kOneMinusColor:
+      return glm::vec3(1) - glm::vec3(s);
+    case CombineOperand::kAlpha:
+      return glm::vec3(s.a);
+    case CombineOperand::kOneMinusAlpha:
+      break;
+  }
+  return glm::vec3(1 - s.a);
+}
+
+// An argument's alpha for the alpha function (its operand's alpha forms).
+float alpha_argument(const CombineArgument& a, const CombineInputs& in) noexcept {
+  const float s = source_of(a, in).a;
+  return a.operand == CombineOperand::kOneMinusAlpha || a.operand == CombineOperand::kOneMinusColor
+             ? 1 - s
+             : s;
+}
+
+template <typename T>
+T apply_combine(CombineFunction f, const T& a0, const T& a1, const T& a2) noexcept {
+  switch (f) {
+    case CombineFunction::kReplace:
+      return a0;
+    case CombineFunction::kModulate:
+      return a0 * a1;
+    case CombineFunction::kAdd:
+      return a0 + a1;
+    case CombineFunction::kAddSigned:
+      return a0 + a1 - T(0.5f);
+    case CombineFunction::kInterpolate:
+      return a0 * a2 + a1 * (T(1) - a2);
+    case CombineFunction::kSubtract:
+      return a0 - a1;
+    default:
+      return a0;
+  }
+}
+
+}  // namespace
+
+glm::vec4 combine(const TextureCombine& c, const CombineInputs& in) noexcept {
+  const glm::vec3 r0 = rgb_argument(c.rgb_args[0], in), r1 = rgb_argument(c.rgb_args[1], in);
+  glm::vec3 rgb;
+  float alpha;
+  if (c.rgb == CombineFunction::kDot3Rgb || c.rgb == CombineFunction::kDot3Rgba) {
+    const glm::vec3 d = (r0 - 0.5f) * (r1 - 0.5f);
+    const float dot = 4 * (d.x + d.y + d.z);
+    rgb = glm::vec3(dot);
+    if (c.rgb == CombineFunction::kDot3Rgba)
+      return glm::clamp(glm::vec4(dot * c.rgb_scale), 0.0f, 1.0f);
+  } else {
+    rgb = apply_combine(c.rgb, r0, r1, rgb_argument(c.rgb_args[2], in));
+  }
+  alpha = apply_combine(c.alpha, alpha_argument(c.alpha_args[0], in),
+                        alpha_argument(c.alpha_args[1], in), alpha_argument(c.alpha_args[2], in));
+  return glm::clamp(glm::vec4(rgb * c.rgb_scale, alpha * c.alpha_scale), 0.0f, 1.0f);
+}
+
 glm::vec4 unit_texel(const TextureUnit& unit, glm::vec4 strq, glm::vec4 ddx,
                      glm::vec4 ddy) noexcept {
   // The divided coordinates at the fragment and at its neighbours across the quad; their

@@ -591,7 +591,7 @@ ObjectTexture Reader::texture_unit(const json& j, const std::string& path) {
   }
   if (j.contains("wrap")) {
     const json& w = j["wrap"];
-    const char* wraps = "repeat, mirrored-repeat, clamp-to-edge or clamp-to-border";
+    const char* wraps = "repeat, mirrored-repeat, clamp-to-edge, clamp-to-border or clamp";
     auto wrap = [&](const json& v, const std::string& p) {
       const std::optional<pipeline::TextureWrap> m =
           pipeline::parse_texture_wrap(name(v, p, wraps));

@@ -62,6 +62,13 @@ const ProgramCase kPrograms[] = {
     {"two_sided", 1, 0, "lighting within 1/255 (measured: 85 pixels differ by 1)"},
     {"attrib_stack", 0, 0, "nothing: squares on pixel edges in flat colours"},
     {"state_queries", 0, 0, "nothing: a quad on pixel edges in one colour"},
+    {"texture_units", 1, 80,
+     "texels within 1/255; where a pixel centre lies within llvmpipe's fixed-point precision of "
+     "a texel boundary, NEAREST picks the texel across it (measured: 69 pixels, in the copied, "
+     "minified texture, the 3D texture and the cube map)"},
+    {"textures", 1, 0,
+     "texels filtered and combined in float, within 1/255 of llvmpipe's (measured: 8,649 of "
+     "65,536 pixels differ by 1)"},
 };
 
 struct ProgramRun {

@@ -75,6 +75,48 @@ TEST(TextureEnvironment, IntensityTexelsAreAllFourComponents) {
   EXPECT_EQ(apply(F::kAdd, i, it), glm::vec4(1.0f, 0.75f, 1.0f, 1.0f));
 }
 
+// GL_COMBINE, function by function (GL 1.5 table 3.24), with sources and operands.
+TEST(TextureCombine, FunctionsSourcesOperandsAndScales) {
+  const glm::vec4 texels[] = {{0.5f, 0.25f, 1.0f, 0.5f}, {1.0f, 0.5f, 0.0f, 0.25f}};
+  CombineInputs in;
+  in.texels = texels;
+  in.unit = 0;
+  in.constant = {0.2f, 0.4f, 0.6f, 0.8f};
+  in.primary = {1, 1, 1, 1};
+  in.previous = {0.5f, 0.5f, 0.5f, 1.0f};
+  using F = CombineFunction;
+  using S = CombineSourceKind;
+  using O = CombineOperand;
+  TextureCombine c;  // MODULATE of texture and previous
+  c.rgb_args = {{{S::kTexture}, {S::kPrevious}, {S::kConstant}}};
+  c.alpha_args = {{{S::kTexture, 0, O::kAlpha}, {S::kPrevious, 0, O::kAlpha}, {}}};
+  EXPECT_EQ(combine(c, in), glm::vec4(0.25f, 0.125f, 0.5f, 0.5f));
+  c.rgb = F::kAdd;
+  c.rgb_scale = 2;
+  EXPECT_EQ(combine(c, in), glm::vec4(1.0f, 1.0f, 1.0f, 0.5f));  // 2·(t + p), clamped
+  c.rgb = F::kAddSigned;
+  c.rgb_scale = 1;
+  EXPECT_EQ(combine(c, in), glm::vec4(0.5f, 0.25f, 1.0f, 0.5f));
+  c.rgb = F::kSubtract;
+  EXPECT_EQ(combine(c, in), glm::vec4(0.0f, 0.0f, 0.5f, 0.5f));  // clamped at 0
+  c.rgb = F::kInterpolate;                                       // t·Cc + p·(1 − Cc)
+  EXPECT_FLOAT_EQ(combine(c, in).r, 0.5f * 0.2f + 0.5f * 0.8f);
+  // The crossbar and the operands: 1 − unit 1's colour, unit 1's alpha.
+  c.rgb = F::kReplace;
+  c.rgb_args[0] = {S::kTextureUnit, 1, O::kOneMinusColor};
+  c.alpha = F::kReplace;
+  c.alpha_args[0] = {S::kTextureUnit, 1, O::kOneMinusAlpha};
+  EXPECT_EQ(combine(c, in), glm::vec4(0.0f, 0.5f, 1.0f, 0.75f));
+  c.rgb_args[0] = {S::kConstant, 0, O::kAlpha};
+  EXPECT_EQ(combine(c, in), glm::vec4(0.8f, 0.8f, 0.8f, 0.75f));
+  // DOT3 of texture and primary: 4·(0·½ + (−¼)·½ + ½·½) = ½.
+  c.rgb = F::kDot3Rgb;
+  c.rgb_args = {{{S::kTexture}, {S::kPrimary}, {}}};
+  EXPECT_EQ(combine(c, in), glm::vec4(0.5f, 0.5f, 0.5f, 0.75f));
+  c.rgb = F::kDot3Rgba;
+  EXPECT_EQ(combine(c, in), glm::vec4(0.5f));
+}
+
 bool same_bits(float a, float b) {
   std::uint32_t x, y;
   std::memcpy(&x, &a, 4);

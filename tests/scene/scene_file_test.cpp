@@ -313,9 +313,9 @@ TEST(SceneFile, TextureErrorsNameTheMember) {
   EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "filter": "anisotropic"})")),
             "s.json: objects[0].texture.filter: expected \"nearest\", \"bilinear\" or "
             "\"trilinear\"");
-  EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "wrap": "clamp"})")),
-            "s.json: objects[0].texture.wrap: expected repeat, mirrored-repeat, clamp-to-edge or "
-            "clamp-to-border");
+  EXPECT_EQ(error_of(object(R"("texture": {"checkerboard": true, "wrap": "clamped"})")),
+            "s.json: objects[0].texture.wrap: expected repeat, mirrored-repeat, clamp-to-edge, "
+            "clamp-to-border or clamp");
   EXPECT_EQ(error_of(object(
                 R"("texture": {"checkerboard": true, "mag_filter": "linear-mipmap-linear"})")),
             "s.json: objects[0].texture: sampler: the magnification filter is NEAREST or LINEAR");

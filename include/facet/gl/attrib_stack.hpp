@@ -4,12 +4,14 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include <GL/gl.h>
 
 #include "facet/gl/attribute_groups.hpp"
+#include "facet/gl/texture_objects.hpp"
 #include "facet/gl/vertex_arrays.hpp"
 
 namespace facet::gl {
@@ -18,9 +20,23 @@ namespace facet::gl {
 struct Enables {
   bool alpha_test, blend, color_logic_op, dither, cull_face, depth_test, stencil_test, scissor_test,
       line_smooth, line_stipple, point_smooth, polygon_smooth, polygon_stipple, offset_fill,
-      offset_line, offset_point, lighting, color_material, normalize, rescale_normal, fog;
+      offset_line, offset_point, lighting, color_material, normalize, rescale_normal, fog,
+      color_sum;
   std::array<bool, kMaxLights> lights;
   std::array<bool, kMaxClipPlanes> clip_planes;
+  // Per texture unit: the targets' enables and s, t, r, q's generation.
+  std::array<std::array<bool, 4>, kMaxTextureUnits> textures;
+  std::array<std::array<bool, 4>, kMaxTextureUnits> texture_gen;
+};
+
+// GL_TEXTURE_BIT: the units' state and the parameters of every object bound to them.
+struct SavedTextures {
+  TextureGroup group;
+  struct Bound {
+    std::shared_ptr<TextureObject> object;
+    TextureParameters parameters;
+  };
+  std::vector<Bound> bound;
 };
 
 // One glPushAttrib: the mask and the groups it names (the others are left empty).
@@ -42,6 +58,7 @@ struct SavedAttribs {
   std::optional<ListGroup> list;
   std::optional<GLenum> read_buffer;  // GL_PIXEL_MODE_BIT
   std::optional<Enables> enables;
+  std::optional<SavedTextures> textures;
 };
 
 struct SavedClientAttribs {

@@ -172,6 +172,7 @@ struct FogGroup {
   float density = 1, start = 0, end = 1;
   glm::vec4 color{0, 0, 0, 0};
   GLenum coord_src = GL_FRAGMENT_DEPTH;
+  bool color_sum = false;  // GL_COLOR_SUM: the secondary colour added before fog (§3.9)
 };
 
 // One texture coordinate's generation (glTexGen, GL 1.5 §2.11.4): the eye plane as glTexGen

@@ -132,6 +132,16 @@ class Context {
   const glm::mat4& projection() const noexcept { return projection_.top(); }
   MatrixStack& stack(GLenum mode);
 
+  // --- textures ---
+  // The object bound to `target` on the active unit (glTexImage, glTexParameter change it).
+  TextureObject* bound_texture(TextureTargetIndex target) const {
+    return textures.find(target, texture.active_unit().bound[static_cast<std::size_t>(target)]);
+  }
+  // The texture matrix of unit `unit`.
+  const glm::mat4& texture_matrix(int unit) const {
+    return texture_matrices_[static_cast<std::size_t>(unit)].top();
+  }
+
   // --- display lists ---
   DisplayLists& lists() noexcept { return lists_; }
   const DisplayLists& lists() const noexcept { return lists_; }
@@ -177,11 +187,15 @@ class Context {
   void draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                  std::span<const std::uint32_t> indices, const VertexShader& front,
                  const VertexShader* back);
-  // The same with the fragment shader of the fragment state (colour, fog).
+  // The same with the fragment shader of the fragment state (textures, colour sum, fog, alpha
+  // test); `derivatives` for texture coordinates, the secondary colour at `secondary_at`.
   template <typename VertexShader, typename FragmentShader>
   void draw_faces(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                   std::span<const std::uint32_t> indices, const VertexShader& front,
-                  const VertexShader* back, const FragmentShader& fs);
+                  const VertexShader* back, const FragmentShader& fs, bool derivatives = false,
+                  int secondary_at = -1);
+  // GL_RESCALE_NORMAL's factor for the modelview matrix's inverse (1 when off or normalizing).
+  float rescale_factor(const glm::mat3& inverse) const;
 
   SurfaceConfig config_;
   std::unique_ptr<pipeline::Framebuffer> framebuffer_;

@@ -99,10 +99,14 @@ class TextureObjects {
   bool exists(GLuint name) const;  // glIsTexture: a name bound at least once
   void remove(GLuint name) { objects_.erase(name); }
   std::shared_ptr<TextureObject> object(GLuint name) const;
+  // The proxy of a target (GL_PROXY_TEXTURE_2D ...): images without texels, for queries.
+  TextureObject& proxy(TextureTargetIndex target) {
+    return *proxies_[static_cast<std::size_t>(target)];
+  }
 
  private:
   std::map<GLuint, std::shared_ptr<TextureObject>> objects_;  // null: reserved, not yet bound
-  std::array<std::shared_ptr<TextureObject>, kTextureTargets> defaults_;
+  std::array<std::shared_ptr<TextureObject>, kTextureTargets> defaults_, proxies_;
   GLuint next_ = 1;
 };
 

@@ -40,6 +40,51 @@ std::optional<TextureFunction> parse_texture_function(std::string_view name);
 glm::vec4 apply_texture_function(TextureFunction function, TextureFormat format, glm::vec4 cf,
                                  glm::vec4 ct, glm::vec4 env_color = {0, 0, 0, 0}) noexcept;
 
+// GL_COMBINE (GL 1.5 §3.8.13, table 3.24): a unit's colour and alpha each a function of up to
+// three arguments, each argument a source (this unit's texel, another unit's, the constant
+// environment colour, the primary colour or the previous unit's result) through an operand
+// (its colour, its alpha, or one minus either), the result scaled by 1, 2 or 4 and clamped.
+enum class CombineFunction : std::uint8_t {
+  kReplace,      // a0
+  kModulate,     // a0·a1
+  kAdd,          // a0 + a1
+  kAddSigned,    // a0 + a1 − ½
+  kInterpolate,  // a0·a2 + a1·(1 − a2)
+  kSubtract,     // a0 − a1
+  kDot3Rgb,  // 4·((r0 − ½)(r1 − ½) + (g0 − ½)(g1 − ½) + (b0 − ½)(b1 − ½)) in r, g and b
+  kDot3Rgba  // the same in all four (the alpha function unused)
+};
+enum class CombineSourceKind : std::uint8_t {
+  kTexture,
+  kTextureUnit,
+  kConstant,
+  kPrimary,
+  kPrevious
+};
+enum class CombineOperand : std::uint8_t { kColor, kOneMinusColor, kAlpha, kOneMinusAlpha };
+
+struct CombineArgument {
+  CombineSourceKind source = CombineSourceKind::kTexture;
+  int unit = 0;  // for kTextureUnit
+  CombineOperand operand = CombineOperand::kColor;
+};
+
+struct TextureCombine {
+  CombineFunction rgb = CombineFunction::kModulate, alpha = CombineFunction::kModulate;
+  std::array<CombineArgument, 3> rgb_args{}, alpha_args{};
+  float rgb_scale = 1, alpha_scale = 1;
+};
+
+// What the arguments read: `texels` holds every unit's texel (the crossbar's sources), `unit` is
+// this unit's index in it.
+struct CombineInputs {
+  std::span<const glm::vec4> texels;
+  int unit = 0;
+  glm::vec4 constant{0}, primary{0}, previous{0};
+};
+
+glm::vec4 combine(const TextureCombine& c, const CombineInputs& in) noexcept;
+
 // One fixed-function texture unit: a texture, how it is sampled and how it combines.
 struct TextureUnit {
   const Texture* texture = nullptr;

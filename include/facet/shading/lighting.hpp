@@ -67,10 +67,12 @@ struct SurfaceLighting {
 SurfaceLighting prepare_lighting(const LightingModel& model, std::span<const Light> lights,
                                  const Material& material);
 
-// The sum of the lighting equation, unclamped, at eye position p with unit normal n.
+// The sum of the lighting equation, unclamped, at eye position p with unit normal n. With
+// `specular`, the specular terms are summed there instead (GL's separate specular colour:
+// GL_LIGHT_MODEL_COLOR_CONTROL = GL_SEPARATE_SPECULAR_COLOR).
 template <typename T>
-simd::Vec3<T> light_sum(const SurfaceLighting& s, const simd::Vec3<T>& p,
-                        const simd::Vec3<T>& n) noexcept {
+simd::Vec3<T> light_sum(const SurfaceLighting& s, const simd::Vec3<T>& p, const simd::Vec3<T>& n,
+                        simd::Vec3<T>* specular = nullptr) noexcept {
   using simd::Vec3;
   Vec3<T> color = simd::broadcast<T>(s.base);
   Vec3<T> v = simd::broadcast<T>({0, 0, 1});
@@ -109,7 +111,11 @@ simd::Vec3<T> light_sum(const SurfaceLighting& s, const simd::Vec3<T>& p,
     // max(cos, 0)^α, with 0⁰ = 1 as in GL: a shininess of 0 makes the whole lit side specular.
     const T spec =
         simd::select(l_dot_n > 0.0f, simd::pow(simd::max(cosine, T{}), s.shininess), T{});
-    c = simd::add_scaled(c, light.specular, spec);
+    if (specular != nullptr) {
+      *specular = *specular + simd::broadcast<T>(light.specular) * (spec * attenuation);
+    } else {
+      c = simd::add_scaled(c, light.specular, spec);
+    }
     color = color + c * attenuation;
   }
   return color;

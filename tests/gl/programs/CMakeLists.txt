@@ -16,6 +16,8 @@ set(programs
   primitives
   simple_square
   state_queries
+  texture_units
+  textures
   triangle_primitives
   two_sided
   vertex_arrays)

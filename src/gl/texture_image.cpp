@@ -1,0 +1,578 @@
+// Texture images (GL 1.5 §3.8.1–3.8.3, §6.1.4): glTexImage, glTexSubImage and glCopyTex(Sub)Image
+// for 1D, 2D, 3D and cube-map textures and their proxies, glGetTexImage and
+// glGetTexLevelParameter.
+//
+// An image is unpacked from client memory when the call is made — a display list keeps the
+// image as it was when the list was compiled — and converted to its internal format: its base
+// format's components (luminance and intensity from red), each rounded to the bits Mesa keeps
+// for the format (GL_RGB5 keeps five), as the texture stores it. A border is stripped, as Mesa
+// strips it: the image inside it is the texture.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include "entry.hpp"
+#include "pixel_formats.hpp"
+
+namespace facet::gl {
+
+namespace {
+
+using pipeline::TextureFormat;
+
+// How Facet keeps an internal format: the base format and the bits of r, g, b and a (a
+// luminance or intensity in r), as Mesa's llvmpipe keeps them.
+struct InternalFormat {
+  TextureFormat format;
+  int bits[4];
+};
+
+std::optional<InternalFormat> internal_format(GLint f) {
+  const auto a = [](int n) { return InternalFormat{TextureFormat::kA8, {0, 0, 0, n}}; };
+  const auto l = [](int n) { return InternalFormat{TextureFormat::kL8, {n, 0, 0, 0}}; };
+  const auto la = [](int n, int m) { return InternalFormat{TextureFormat::kLa8, {n, 0, 0, m}}; };
+  const auto i = [](int n) { return InternalFormat{TextureFormat::kI8, {n, 0, 0, 0}}; };
+  const auto rgb = [](int r, int g, int b) {
+    return InternalFormat{TextureFormat::kRgb8, {r, g, b, 0}};
+  };
+  const auto rgba = [](int r, int g, int b, int al) {
+    return InternalFormat{TextureFormat::kRgba8, {r, g, b, al}};
+  };
+  switch (f) {
+    case GL_ALPHA:
+    case GL_ALPHA4:
+    case GL_ALPHA8:
+    case GL_COMPRESSED_ALPHA:
+      return a(8);
+    case GL_ALPHA12:
+    case GL_ALPHA16:
+      return a(16);
+    case 1:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE4:
+    case GL_LUMINANCE8:
+    case GL_COMPRESSED_LUMINANCE:
+      return l(8);
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
+      return l(16);
+    case 2:
+    case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE6_ALPHA2:
+    case GL_LUMINANCE8_ALPHA8:
+    case GL_COMPRESSED_LUMINANCE_ALPHA:
+      return la(8, 8);
+    case GL_LUMINANCE4_ALPHA4:
+      return la(4, 4);
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16:
+      return la(16, 16);
+    case GL_INTENSITY:
+    case GL_INTENSITY4:
+    case GL_INTENSITY8:
+    case GL_COMPRESSED_INTENSITY:
+      return i(8);
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
+      return i(16);
+    case 3:
+    case GL_RGB:
+    case GL_RGB8:
+    case GL_COMPRESSED_RGB:
+      return rgb(8, 8, 8);
+    case GL_R3_G3_B2:
+      return rgb(3, 3, 2);
+    case GL_RGB4:
+      return rgb(4, 4, 4);
+    case GL_RGB5:
+      return rgb(5, 5, 5);
+    case GL_RGB10:
+      return rgb(10, 10, 10);
+    case GL_RGB12:
+    case GL_RGB16:
+      return rgb(16, 16, 16);
+    case 4:
+    case GL_RGBA:
+    case GL_RGBA8:
+    case GL_COMPRESSED_RGBA:
+      return rgba(8, 8, 8, 8);
+    case GL_RGBA2:
+    case GL_RGBA4:
+      return rgba(4, 4, 4, 4);
+    case GL_RGB5_A1:
+      return rgba(5, 5, 5, 1);
+    case GL_RGB10_A2:
+      return rgba(10, 10, 10, 2);
+    case GL_RGBA12:
+    case GL_RGBA16:
+      return rgba(16, 16, 16, 16);
+    default:
+      return std::nullopt;
+  }
+}
+
+// v rounded to the nearest of n bits' 2^n values in [0, 1].
+float quantize(float v, int n) {
+  const float max = static_cast<float>((1u << n) - 1);
+  return std::nearbyint(std::clamp(v, 0.0f, 1.0f) * max) / max;
+}
+
+// An RGBA colour as a texel of the format, at its precision (texture.hpp's representation).
+glm::vec4 texel_of(const TextureImage& image, const glm::vec4& c) {
+  const int* b = image.bits;
+  switch (image.format) {
+    case TextureFormat::kA8:
+      return {0, 0, 0, quantize(c.a, b[3])};
+    case TextureFormat::kL8: {
+      const float l = quantize(c.r, b[0]);
+      return {l, l, l, 1};
+    }
+    case TextureFormat::kLa8: {
+      const float l = quantize(c.r, b[0]);
+      return {l, l, l, quantize(c.a, b[3])};
+    }
+    case TextureFormat::kI8:
+      return glm::vec4(quantize(c.r, b[0]));
+    case TextureFormat::kRgb8:
+      return {quantize(c.r, b[0]), quantize(c.g, b[1]), quantize(c.b, b[2]), 1};
+    default:
+      return {quantize(c.r, b[0]), quantize(c.g, b[1]), quantize(c.b, b[2]), quantize(c.a, b[3])};
+  }
+}
+
+// A texel as the RGBA colour glGetTexImage returns (GL 1.5 table 6.1's reverse: luminance and
+// intensity in red, missing colour 0, missing alpha 1).
+glm::vec4 color_of(TextureFormat format, const glm::vec4& t) {
+  switch (format) {
+    case TextureFormat::kL8:
+    case TextureFormat::kI8:
+      return {t.r, 0, 0, 1};
+    case TextureFormat::kLa8:
+      return {t.r, 0, 0, t.a};
+    case TextureFormat::kA8:
+      return {0, 0, 0, t.a};
+    case TextureFormat::kRgb8:
+      return {t.r, t.g, t.b, 1};
+    default:
+      return t;
+  }
+}
+
+// Which images a glTexImage/glTexSubImage target names: the target's index, the cube face,
+// and whether it is a proxy.
+struct ImageTarget {
+  TextureTargetIndex target;
+  int face = 0;
+  bool proxy = false;
+};
+
+std::optional<ImageTarget> image_target(GLenum target, int dims) {
+  using T = TextureTargetIndex;
+  switch (dims) {
+    case 1:
+      if (target == GL_TEXTURE_1D) return ImageTarget{T::k1d};
+      if (target == GL_PROXY_TEXTURE_1D) return ImageTarget{T::k1d, 0, true};
+      break;
+    case 2:
+      if (target == GL_TEXTURE_2D) return ImageTarget{T::k2d};
+      if (target == GL_PROXY_TEXTURE_2D) return ImageTarget{T::k2d, 0, true};
+      if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
+        return ImageTarget{T::kCubeMap, static_cast<int>(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X)};
+      if (target == GL_PROXY_TEXTURE_CUBE_MAP) return ImageTarget{T::kCubeMap, 0, true};
+      break;
+    default:
+      if (target == GL_TEXTURE_3D) return ImageTarget{T::k3d};
+      if (target == GL_PROXY_TEXTURE_3D) return ImageTarget{T::k3d, 0, true};
+      break;
+  }
+  return std::nullopt;
+}
+
+int max_size(TextureTargetIndex t) {
+  if (t == TextureTargetIndex::k3d) return kMax3dTextureSize;
+  if (t == TextureTargetIndex::kCubeMap) return kMaxCubeMapTextureSize;
+  return kMaxTextureSize;
+}
+
+int max_levels(TextureTargetIndex t) {
+  return std::bit_width(static_cast<unsigned>(max_size(t)));
+}
+
+// The object an image call changes: the unit's bound object for the target, or the proxy.
+TextureObject* object_for(Context& c, const ImageTarget& t) {
+  if (t.proxy) return &c.textures.proxy(t.target);
+  return c.bound_texture(t.target);
+}
+
+// The size and level checks glTexImage and glCopyTexImage share; false after the error.
+bool check_image(Context& c, const ImageTarget& t, GLint level, GLint internal, int dims, GLsizei w,
+                 GLsizei h, GLsizei d, GLint border) {
+  if (level < 0 || level >= max_levels(t.target))
+    return c.error(GL_INVALID_VALUE, "the level is outside the mipmap chain"), false;
+  if (!internal_format(internal))
+    return c.error(GL_INVALID_VALUE, "the internal format is not one GL 1.5 has"), false;
+  if (border != 0 && border != 1)
+    return c.error(GL_INVALID_VALUE, "the border is not 0 or 1"), false;
+  const int limit = (max_size(t.target) >> level) + 2 * border;
+  const bool bad = w < 2 * border || w > limit || (dims >= 2 && (h < 2 * border || h > limit)) ||
+                   (dims == 3 && (d < 2 * border || d > limit));
+  if (bad) return c.error(GL_INVALID_VALUE, "a size is negative or past the largest"), false;
+  if (t.target == TextureTargetIndex::kCubeMap && w != h)
+    return c.error(GL_INVALID_VALUE, "a cube map face is square"), false;
+  return true;
+}
+
+// An empty image of `internal` format, w × h × d texels.
+TextureImage empty_image(GLint internal, int w, int h, int d) {
+  const InternalFormat f = *internal_format(internal);
+  TextureImage image;
+  image.internal_format = internal;
+  image.format = f.format;
+  std::copy(f.bits, f.bits + 4, image.bits);
+  image.texels.width = w;
+  image.texels.height = h;
+  image.texels.depth = d;
+  return image;
+}
+
+// An image of `internal` format from RGBA colours (null: zeros) of a w × h × d block whose
+// outermost `border` texels are dropped.
+TextureImage make_image(GLint internal, int dims, int w, int h, int d, int border,
+                        const std::vector<glm::vec4>* colors) {
+  const int bx = border, by = dims >= 2 ? border : 0, bz = dims == 3 ? border : 0;
+  TextureImage image = empty_image(internal, w - 2 * bx, h - 2 * by, d - 2 * bz);
+  pipeline::TextureLevel& level = image.texels;
+  level.texels.assign(static_cast<std::size_t>(level.width) * level.height * level.depth,
+                      texel_of(image, {0, 0, 0, 0}));
+  if (colors == nullptr) return image;
+  std::size_t n = 0;
+  for (int z = 0; z < level.depth; ++z)
+    for (int y = 0; y < level.height; ++y)
+      for (int x = 0; x < level.width; ++x) {
+        const std::size_t from =
+            (static_cast<std::size_t>(z + bz) * h + static_cast<std::size_t>(y + by)) * w +
+            static_cast<std::size_t>(x + bx);
+        level.texels[n++] = texel_of(image, (*colors)[from]);
+      }
+  return image;
+}
+
+// After the base level changed under GL_GENERATE_MIPMAP.
+void regenerate(TextureObject& object, int level) {
+  if (object.parameters.generate_mipmap && level == object.parameters.base_level)
+    object.generate_mipmaps();
+}
+
+using Pixels = std::shared_ptr<const std::vector<glm::vec4>>;
+
+// The client's pixels unpacked now (null without pixels, or when the call is going to fail
+// its checks anyway).
+Pixels unpack_now(GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type, const void* pixels) {
+  Context* c = current_context();
+  if (c == nullptr || pixels == nullptr || w <= 0 || h <= 0 || d <= 0) return nullptr;
+  if (check_color_pixels(format, type)) return nullptr;
+  if (static_cast<long long>(w) * h * d > 1LL << 28) return nullptr;
+  try {
+    return std::make_shared<const std::vector<glm::vec4>>(
+        unpack_color(c->unpack, w, h, d, format, type, pixels));
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+
+void tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal, GLsizei w,
+               GLsizei h, GLsizei d, GLint border, GLenum format, GLenum type, const void* pixels,
+               const Pixels& colors) {
+  const auto t = image_target(target, dims);
+  if (!t) return c.invalid_enum("target", target);
+  if (!check_image(c, *t, level, internal, dims, w, h, d, border)) return;
+  if (const auto e = check_color_pixels(format, type)) return c.error(e->code, e->why);
+  if (pixels != nullptr && colors == nullptr && w > 0 && h > 0 && d > 0)
+    return c.error(GL_OUT_OF_MEMORY, "the image is too large");
+  TextureObject* object = object_for(c, *t);
+  if (object == nullptr) return;
+  if (t->proxy) {
+    // A proxy keeps the image's size and format, no texels.
+    const int b = 2 * border;
+    object->set_image(level, 0,
+                      empty_image(internal, w - b, dims >= 2 ? h - b : 1, dims == 3 ? d - b : 1));
+    return;
+  }
+  object->set_image(level, t->face, make_image(internal, dims, w, h, d, border, colors.get()));
+  regenerate(*object, level);
+}
+
+void tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint x, GLint y, GLint z,
+                   GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
+                   const Pixels& colors, bool had_pixels) {
+  const auto t = image_target(target, dims);
+  if (!t || t->proxy) return c.invalid_enum("target", target);
+  if (level < 0 || level >= max_levels(t->target))
+    return c.error(GL_INVALID_VALUE, "the level is outside the mipmap chain");
+  if (const auto e = check_color_pixels(format, type)) return c.error(e->code, e->why);
+  TextureObject* object = object_for(c, *t);
+  if (object == nullptr) return;
+  TextureImage* image = object->image_for_update(level, t->face);
+  if (image == nullptr) return c.error(GL_INVALID_OPERATION, "the level has no image");
+  const pipeline::TextureLevel& l = image->texels;
+  const auto outside = [](long long o, long long n, long long size) {
+    return n < 0 || o < 0 || o + n > size;
+  };
+  if (outside(x, w, l.width) || outside(y, h, l.height) || outside(z, d, l.depth))
+    return c.error(GL_INVALID_VALUE, "the region is outside the image");
+  if (w == 0 || h == 0 || d == 0 || !had_pixels) return;
+  if (colors == nullptr) return c.error(GL_OUT_OF_MEMORY, "the image is too large");
+  std::size_t n = 0;
+  for (int k = 0; k < d; ++k)
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+        image->texels.at(x + i, y + j, z + k) = texel_of(*image, (*colors)[n++]);
+  regenerate(*object, level);
+}
+
+// The colour buffer's pixels of a w × h rectangle at (x, y) as RGBA colours, 0 outside it.
+std::vector<glm::vec4> read_framebuffer(Context& c, GLint x, GLint y, GLsizei w, GLsizei h) {
+  std::vector<glm::vec4> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h),
+                             glm::vec4(0));
+  if (!c.has_surface()) return out;
+  const pipeline::Framebuffer& fb = c.framebuffer();
+  const int x0 = std::max(x, 0), y0 = std::max(y, 0);
+  const int x1 = static_cast<int>(std::min<long long>(static_cast<long long>(x) + w, fb.width()));
+  const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, fb.height()));
+  if (x0 >= x1 || y0 >= y1) return out;
+  const ImageRgbaF32 image = fb.read_pixels_f32(x0, y0, x1 - x0, y1 - y0);
+  for (int j = y0; j < y1; ++j)
+    for (int i = x0; i < x1; ++i) {
+      const auto& p = image(i - x0, j - y0);
+      out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
+          static_cast<std::size_t>(i - x)] = {p.r, p.g, p.b, p.a};
+    }
+  return out;
+}
+
+void copy_tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal, GLint x,
+                    GLint y, GLsizei w, GLsizei h, GLint border) {
+  const auto t = image_target(target, dims);
+  if (!t || t->proxy) return c.invalid_enum("target", target);
+  if (!check_image(c, *t, level, internal, dims, w, h, 1, border)) return;
+  TextureObject* object = object_for(c, *t);
+  if (object == nullptr) return;
+  const std::vector<glm::vec4> colors = read_framebuffer(c, x, y, w, h);
+  object->set_image(level, t->face, make_image(internal, dims, w, h, 1, border, &colors));
+  regenerate(*object, level);
+}
+
+void copy_tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint xo, GLint yo,
+                        GLint zo, GLint x, GLint y, GLsizei w, GLsizei h) {
+  const auto t = image_target(target, dims);
+  if (!t || t->proxy) return c.invalid_enum("target", target);
+  if (level < 0 || level >= max_levels(t->target))
+    return c.error(GL_INVALID_VALUE, "the level is outside the mipmap chain");
+  if (w < 0 || h < 0) return c.error(GL_INVALID_VALUE, "a size is negative");
+  TextureObject* object = object_for(c, *t);
+  if (object == nullptr) return;
+  if (object->image(level, t->face) == nullptr)
+    return c.error(GL_INVALID_OPERATION, "the level has no image");
+  const auto colors =
+      std::make_shared<const std::vector<glm::vec4>>(read_framebuffer(c, x, y, w, h));
+  tex_sub_image(c, dims, target, level, xo, yo, zo, w, h, 1, GL_RGBA, GL_FLOAT, colors, true);
+}
+
+void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum type,
+                   unsigned char* pixels) {
+  const int dims = target == GL_TEXTURE_1D ? 1 : target == GL_TEXTURE_3D ? 3 : 2;
+  const auto t = image_target(target, dims);
+  if (!t || t->proxy) return c.invalid_enum("target", target);
+  if (level < 0 || level >= max_levels(t->target))
+    return c.error(GL_INVALID_VALUE, "the level is outside the mipmap chain");
+  if (const auto e = check_color_pixels(format, type)) return c.error(e->code, e->why);
+  const TextureObject* object = object_for(c, *t);
+  const TextureImage* image = object ? object->image(level, t->face) : nullptr;
+  if (image == nullptr || pixels == nullptr) return;
+  const pipeline::TextureLevel& l = image->texels;
+  const FormatLayout layout = *color_format(format);
+  const PixelType pt = *pixel_type(type);
+  const PixelLayout pack(c.pack, l.width, l.height, pixel_bytes(pt, layout.count));
+  for (int k = 0; k < l.depth; ++k)
+    for (int j = 0; j < l.height; ++j)
+      for (int i = 0; i < l.width; ++i)
+        pack_color(pt, layout, color_of(image->format, l.at(i, j, k)), c.pack.swap_bytes,
+                   pixels + pack.at(i, j, k));
+}
+
+// glGetTexLevelParameter's value, or nullopt after the error.
+std::optional<GLint> level_parameter(Context& c, GLenum target, GLint level, GLenum pname) {
+  const int dims = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D   ? 1
+                   : target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D ? 3
+                                                                              : 2;
+  const auto t = image_target(target, dims);
+  if (!t) return c.invalid_enum("target", target), std::nullopt;
+  if (level < 0 || level >= max_levels(t->target))
+    return c.error(GL_INVALID_VALUE, "the level is outside the mipmap chain"), std::nullopt;
+  const TextureObject* object = object_for(c, *t);
+  const TextureImage* image = object ? object->image(level, t->face) : nullptr;
+  const auto bits = [&](int k) { return image ? image->bits[k] : 0; };
+  const TextureFormat f = image ? image->format : TextureFormat::kRgba8;
+  const bool luminance = f == TextureFormat::kL8 || f == TextureFormat::kLa8;
+  const bool has_rgb = f == TextureFormat::kRgb8 || f == TextureFormat::kRgba8;
+  switch (pname) {
+    case GL_TEXTURE_WIDTH:
+      return image ? image->texels.width : 0;
+    case GL_TEXTURE_HEIGHT:
+      return image ? image->texels.height : 0;
+    case GL_TEXTURE_DEPTH:
+      return image ? image->texels.depth : 0;
+    case GL_TEXTURE_BORDER:
+      return 0;
+    case GL_TEXTURE_INTERNAL_FORMAT:
+      return image ? image->internal_format : 1;
+    case GL_TEXTURE_RED_SIZE:
+      return has_rgb ? bits(0) : 0;
+    case GL_TEXTURE_GREEN_SIZE:
+      return has_rgb ? bits(1) : 0;
+    case GL_TEXTURE_BLUE_SIZE:
+      return has_rgb ? bits(2) : 0;
+    case GL_TEXTURE_ALPHA_SIZE:
+      return pipeline::has_alpha(f) && f != TextureFormat::kI8 ? bits(3) : 0;
+    case GL_TEXTURE_LUMINANCE_SIZE:
+      return luminance ? bits(0) : 0;
+    case GL_TEXTURE_INTENSITY_SIZE:
+      return f == TextureFormat::kI8 ? bits(0) : 0;
+    case GL_TEXTURE_DEPTH_SIZE:
+      return 0;
+    case GL_TEXTURE_COMPRESSED:
+      return GL_FALSE;
+    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+      return c.error(GL_INVALID_OPERATION, "the image is not compressed"), std::nullopt;
+    default:
+      return c.invalid_enum("pname", pname), std::nullopt;
+  }
+}
+
+}  // namespace
+
+}  // namespace facet::gl
+
+using facet::gl::Context;
+namespace entry = facet::gl::entry;
+namespace gl = facet::gl;
+
+extern "C" {
+
+void glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei width, GLint border,
+                  GLenum format, GLenum type, const GLvoid* pixels) {
+  const auto colors = gl::unpack_now(width, 1, 1, format, type, pixels);
+  entry::command("glTexImage1D", [=](Context& c) {
+    gl::tex_image(c, 1, target, level, internal, width, 1, 1, border, format, type, pixels, colors);
+  });
+}
+
+void glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height,
+                  GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
+  const auto colors = gl::unpack_now(width, height, 1, format, type, pixels);
+  entry::command("glTexImage2D", [=](Context& c) {
+    gl::tex_image(c, 2, target, level, internal, width, height, 1, border, format, type, pixels,
+                  colors);
+  });
+}
+
+void glTexImage3D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height,
+                  GLsizei depth, GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
+  const auto colors = gl::unpack_now(width, height, depth, format, type, pixels);
+  entry::command("glTexImage3D", [=](Context& c) {
+    gl::tex_image(c, 3, target, level, internal, width, height, depth, border, format, type, pixels,
+                  colors);
+  });
+}
+
+void glTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei width, GLenum format, GLenum type,
+                     const GLvoid* pixels) {
+  const auto colors = gl::unpack_now(width, 1, 1, format, type, pixels);
+  const bool had = pixels != nullptr;
+  entry::command("glTexSubImage1D", [=](Context& c) {
+    gl::tex_sub_image(c, 1, target, level, x, 0, 0, width, 1, 1, format, type, colors, had);
+  });
+}
+
+void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
+                     GLenum format, GLenum type, const GLvoid* pixels) {
+  const auto colors = gl::unpack_now(width, height, 1, format, type, pixels);
+  const bool had = pixels != nullptr;
+  entry::command("glTexSubImage2D", [=](Context& c) {
+    gl::tex_sub_image(c, 2, target, level, x, y, 0, width, height, 1, format, type, colors, had);
+  });
+}
+
+void glTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei width,
+                     GLsizei height, GLsizei depth, GLenum format, GLenum type,
+                     const GLvoid* pixels) {
+  const auto colors = gl::unpack_now(width, height, depth, format, type, pixels);
+  const bool had = pixels != nullptr;
+  entry::command("glTexSubImage3D", [=](Context& c) {
+    gl::tex_sub_image(c, 3, target, level, x, y, z, width, height, depth, format, type, colors,
+                      had);
+  });
+}
+
+void glCopyTexImage1D(GLenum target, GLint level, GLenum internal, GLint x, GLint y, GLsizei width,
+                      GLint border) {
+  entry::command("glCopyTexImage1D", [=](Context& c) {
+    gl::copy_tex_image(c, 1, target, level, static_cast<GLint>(internal), x, y, width, 1, border);
+  });
+}
+
+void glCopyTexImage2D(GLenum target, GLint level, GLenum internal, GLint x, GLint y, GLsizei width,
+                      GLsizei height, GLint border) {
+  entry::command("glCopyTexImage2D", [=](Context& c) {
+    gl::copy_tex_image(c, 2, target, level, static_cast<GLint>(internal), x, y, width, height,
+                       border);
+  });
+}
+
+void glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y,
+                         GLsizei width) {
+  entry::command("glCopyTexSubImage1D", [=](Context& c) {
+    gl::copy_tex_sub_image(c, 1, target, level, xoffset, 0, 0, x, y, width, 1);
+  });
+}
+
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                         GLsizei width, GLsizei height) {
+  entry::command("glCopyTexSubImage2D", [=](Context& c) {
+    gl::copy_tex_sub_image(c, 2, target, level, xoffset, yoffset, 0, x, y, width, height);
+  });
+}
+
+void glCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                         GLint x, GLint y, GLsizei width, GLsizei height) {
+  entry::command("glCopyTexSubImage3D", [=](Context& c) {
+    gl::copy_tex_sub_image(c, 3, target, level, xoffset, yoffset, zoffset, x, y, width, height);
+  });
+}
+
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
+  entry::immediate("glGetTexImage", [=](Context& c) {
+    gl::get_tex_image(c, target, level, format, type, static_cast<unsigned char*>(pixels));
+  });
+}
+
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
+  entry::immediate("glGetTexLevelParameteriv", [=](Context& c) {
+    if (const auto v = gl::level_parameter(c, target, level, pname)) *params = *v;
+  });
+}
+
+void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* params) {
+  entry::immediate("glGetTexLevelParameterfv", [=](Context& c) {
+    if (const auto v = gl::level_parameter(c, target, level, pname))
+      *params = static_cast<GLfloat>(*v);
+  });
+}
+
+}  // extern "C"

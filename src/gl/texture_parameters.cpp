@@ -1,0 +1,210 @@
+// Texture parameters (GL 1.5 §3.8.4, §6.1.3): glTexParameter and glGetTexParameter on the object
+// bound to a target of the active unit. A value the parameter cannot take is GL_INVALID_ENUM
+// (an enum) or GL_INVALID_VALUE (a number), and changes nothing.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include "entry.hpp"
+
+namespace facet::gl {
+
+namespace {
+
+bool min_filter_ok(GLenum f) {
+  switch (f) {
+    case GL_NEAREST:
+    case GL_LINEAR:
+    case GL_NEAREST_MIPMAP_NEAREST:
+    case GL_LINEAR_MIPMAP_NEAREST:
+    case GL_NEAREST_MIPMAP_LINEAR:
+    case GL_LINEAR_MIPMAP_LINEAR:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool wrap_ok(GLenum w) {
+  return w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_CLAMP_TO_BORDER || w == GL_REPEAT ||
+         w == GL_MIRRORED_REPEAT;
+}
+
+// The bound object of `target` on the active unit, or null after the error.
+TextureObject* parameter_object(Context& c, GLenum target) {
+  const auto t = target_index(target);
+  if (!t) {
+    c.invalid_enum("target", target);
+    return nullptr;
+  }
+  return c.bound_texture(*t);
+}
+
+// glTexParameter with the values as floats (the integer forms convert exactly; enums are
+// their values).
+void tex_parameter(Context& c, GLenum target, GLenum pname, const std::array<float, 4>& v) {
+  TextureObject* object = parameter_object(c, target);
+  if (object == nullptr) return;
+  TextureParameters& p = object->parameters;
+  const auto e = static_cast<GLenum>(v[0]);
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+      if (!min_filter_ok(e)) return c.invalid_enum("minification filter", e);
+      p.min_filter = e;
+      break;
+    case GL_TEXTURE_MAG_FILTER:
+      if (e != GL_NEAREST && e != GL_LINEAR) return c.invalid_enum("magnification filter", e);
+      p.mag_filter = e;
+      break;
+    case GL_TEXTURE_WRAP_S:
+    case GL_TEXTURE_WRAP_T:
+    case GL_TEXTURE_WRAP_R:
+      if (!wrap_ok(e)) return c.invalid_enum("wrap mode", e);
+      (pname == GL_TEXTURE_WRAP_S   ? p.wrap_s
+       : pname == GL_TEXTURE_WRAP_T ? p.wrap_t
+                                    : p.wrap_r) = e;
+      break;
+    case GL_TEXTURE_BORDER_COLOR:
+      p.border_color = {v[0], v[1], v[2], v[3]};
+      break;
+    case GL_TEXTURE_PRIORITY:
+      p.priority = std::clamp(v[0], 0.0f, 1.0f);
+      break;
+    case GL_TEXTURE_MIN_LOD:
+      p.min_lod = v[0];
+      break;
+    case GL_TEXTURE_MAX_LOD:
+      p.max_lod = v[0];
+      break;
+    case GL_TEXTURE_BASE_LEVEL:
+    case GL_TEXTURE_MAX_LEVEL:
+      if (v[0] < 0) return c.error(GL_INVALID_VALUE, "a level is negative");
+      (pname == GL_TEXTURE_BASE_LEVEL ? p.base_level : p.max_level) = static_cast<GLint>(v[0]);
+      break;
+    case GL_GENERATE_MIPMAP:
+      p.generate_mipmap = v[0] != 0;
+      break;
+    default:
+      return c.invalid_enum("pname", pname);
+  }
+  object->changed();
+}
+
+// glGetTexParameter's values (as many as the parameter has), or empty after the error.
+std::vector<float> get_tex_parameter(Context& c, GLenum target, GLenum pname) {
+  TextureObject* object = parameter_object(c, target);
+  if (object == nullptr) return {};
+  const TextureParameters& p = object->parameters;
+  const auto f = [](auto x) { return static_cast<float>(x); };
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+      return {f(p.min_filter)};
+    case GL_TEXTURE_MAG_FILTER:
+      return {f(p.mag_filter)};
+    case GL_TEXTURE_WRAP_S:
+      return {f(p.wrap_s)};
+    case GL_TEXTURE_WRAP_T:
+      return {f(p.wrap_t)};
+    case GL_TEXTURE_WRAP_R:
+      return {f(p.wrap_r)};
+    case GL_TEXTURE_BORDER_COLOR:
+      return {p.border_color.r, p.border_color.g, p.border_color.b, p.border_color.a};
+    case GL_TEXTURE_PRIORITY:
+      return {p.priority};
+    case GL_TEXTURE_RESIDENT:
+      return {1};
+    case GL_TEXTURE_MIN_LOD:
+      return {p.min_lod};
+    case GL_TEXTURE_MAX_LOD:
+      return {p.max_lod};
+    case GL_TEXTURE_BASE_LEVEL:
+      return {f(p.base_level)};
+    case GL_TEXTURE_MAX_LEVEL:
+      return {f(p.max_level)};
+    case GL_GENERATE_MIPMAP:
+      return {p.generate_mipmap ? 1.0f : 0.0f};
+    default:
+      c.invalid_enum("pname", pname);
+      return {};
+  }
+}
+
+// Whether a parameter takes one value (the scalar entry points refuse the border colour).
+bool scalar(GLenum pname) {
+  return pname != GL_TEXTURE_BORDER_COLOR;
+}
+
+}  // namespace
+
+}  // namespace facet::gl
+
+using facet::gl::Context;
+namespace entry = facet::gl::entry;
+namespace gl = facet::gl;
+
+namespace {
+
+void parameter(const char* name, GLenum target, GLenum pname, std::array<float, 4> v,
+               bool is_scalar) {
+  entry::command(name, [=](Context& c) {
+    if (is_scalar && !gl::scalar(pname)) return c.invalid_enum("pname", pname);
+    gl::tex_parameter(c, target, pname, v);
+  });
+}
+
+// An integer border colour maps the integer range to [−1, 1] (GL 1.5 table 2.9); other integer
+// values are as they are.
+std::array<float, 4> from_ints(GLenum pname, const GLint* params) {
+  std::array<float, 4> v{};
+  const int n = gl::scalar(pname) ? 1 : 4;
+  for (int i = 0; i < n; ++i)
+    v[static_cast<std::size_t>(i)] = pname == GL_TEXTURE_BORDER_COLOR
+                                         ? static_cast<float>((2.0 * params[i] + 1) / 4294967295.0)
+                                         : static_cast<float>(params[i]);
+  return v;
+}
+
+}  // namespace
+
+extern "C" {
+
+void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
+  parameter("glTexParameterf", target, pname, {param, 0, 0, 0}, true);
+}
+
+void glTexParameteri(GLenum target, GLenum pname, GLint param) {
+  parameter("glTexParameteri", target, pname, {static_cast<float>(param), 0, 0, 0}, true);
+}
+
+void glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
+  std::array<float, 4> v{};
+  std::copy(params, params + (gl::scalar(pname) ? 1 : 4), v.begin());
+  parameter("glTexParameterfv", target, pname, v, false);
+}
+
+void glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
+  parameter("glTexParameteriv", target, pname, from_ints(pname, params), false);
+}
+
+void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
+  entry::immediate("glGetTexParameterfv", [=](Context& c) {
+    const std::vector<float> v = gl::get_tex_parameter(c, target, pname);
+    std::copy(v.begin(), v.end(), params);
+  });
+}
+
+void glGetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
+  entry::immediate("glGetTexParameteriv", [=](Context& c) {
+    const std::vector<float> v = gl::get_tex_parameter(c, target, pname);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      params[i] = pname == GL_TEXTURE_BORDER_COLOR
+                      ? static_cast<GLint>(std::round((v[i] * 4294967295.0 - 1) / 2))
+                      : static_cast<GLint>(std::lround(v[i]));
+  });
+}
+
+}  // extern "C"
