@@ -11,6 +11,7 @@ facet_add_module(gl
     current.cpp
     depth.cpp
     display_list.cpp
+    draw_pixels.cpp
     enable.cpp
     error_flag.cpp
     fixed_function.cpp
@@ -22,8 +23,10 @@ facet_add_module(gl
     matrix.cpp
     osmesa.cpp
     pixel_formats.cpp
+    pixel_transfer.cpp
     point_line.cpp
     polygon.cpp
+    raster_pos.cpp
     read_pixels.cpp
     stencil.cpp
     texture_environment.cpp

@@ -151,6 +151,7 @@ void glPushAttrib(GLbitfield mask) {
     gl::save_if(mask, GL_FOG_BIT, s.fog, c.fog);
     gl::save_if(mask, GL_LIST_BIT, s.list, c.list);
     gl::save_if(mask, GL_PIXEL_MODE_BIT, s.read_buffer, c.read_buffer);
+    gl::save_if(mask, GL_PIXEL_MODE_BIT, s.pixel_transfer, c.pixel_transfer);
     if (mask & GL_ENABLE_BIT) s.enables = gl::enables_of(c);
     if (mask & GL_TEXTURE_BIT) s.textures = gl::save_textures(c);
     stack.push_back(std::move(s));
@@ -178,6 +179,7 @@ void glPopAttrib() {
     gl::restore_if(s.fog, c.fog);
     gl::restore_if(s.list, c.list);
     gl::restore_if(s.read_buffer, c.read_buffer);
+    gl::restore_if(s.pixel_transfer, c.pixel_transfer);
     if (s.textures) gl::restore_textures(c, *s.textures);
     // The enables last: a group restored above brought its own enables back with it, and
     // GL_ENABLE_BIT's, where it was pushed too, are the same values.

@@ -445,6 +445,10 @@ pipeline::RenderState Context::render_state() const {
   // A zero-sized viewport draws nothing in GL; the pipeline reads zero as "the whole
   // framebuffer", so it gets a rectangle outside every framebuffer instead.
   if (viewport.width == 0 || viewport.height == 0) s.viewport = {-2, -2, 1, 1, 0, 1};
+  // Window-space points (glBitmap, glDrawPixels: draw_window_points) are single pixels anywhere
+  // on the surface.
+  if (window_space_ && framebuffer_ != nullptr)
+    s.viewport = {0, 0, framebuffer_->width(), framebuffer_->height(), 0, 1};
   if (scissor.test)
     s.scissor = pipeline::ScissorRect{scissor.x, scissor.y, scissor.width, scissor.height};
   s.cull = polygon.cull ? cull_mode(polygon.cull_face) : pipeline::CullMode::kNone;
@@ -455,9 +459,9 @@ pipeline::RenderState Context::render_state() const {
   s.polygon_offset = {polygon.offset_factor, polygon.offset_units, polygon.offset_fill,
                       polygon.offset_line, polygon.offset_point};
   s.line_width = line.width;
-  s.point_size = point.size;
+  s.point_size = window_space_ ? 1 : point.size;
   s.line_smooth = line.smooth;
-  s.point_smooth = point.smooth;
+  s.point_smooth = point.smooth && !window_space_;
   // Without a depth buffer the depth test always passes and nothing is written (GL 1.5 §4.1.5);
   // the same for the stencil test (§4.1.5).
   s.depth_test = depth.test && config_.depth_bits > 0;
@@ -486,68 +490,158 @@ float Context::rescale_factor(const glm::mat3& inverse) const {
   return k > 0 ? 1 / k : 1;
 }
 
+namespace {
+
+// The lighting of a draw: the enabled lights (in eye coordinates already), the light model,
+// each material's prepared lighting, and the vertex shaders of front and back faces (the back
+// one for two-sided lighting: the back material, the normal reversed). It points into itself:
+// it stays where it was made.
+struct DrawLighting {
+  shading::LightingModel model;
+  std::vector<shading::Light> lights;
+  std::vector<shading::SurfaceLighting> front_prepared, back_prepared;
+  LitVertexShader front{}, back{};
+
+  DrawLighting(const Context& c, std::span<const std::array<MaterialState, 2>> materials,
+               bool two_sided) {
+    const LightingGroup& l = c.lighting;
+    model.global_ambient = glm::vec3(l.model_ambient);
+    model.local_viewer = l.local_viewer;
+    for (const LightState& s : l.lights) {
+      if (!s.enabled) continue;
+      shading::Light light;
+      light.position = s.position;
+      light.ambient = glm::vec3(s.ambient);
+      light.diffuse = glm::vec3(s.diffuse);
+      light.specular = glm::vec3(s.specular);
+      light.constant_attenuation = s.constant_attenuation;
+      light.linear_attenuation = s.linear_attenuation;
+      light.quadratic_attenuation = s.quadratic_attenuation;
+      light.spot_direction = s.spot_direction;
+      light.spot_cutoff = s.spot_cutoff;
+      light.spot_exponent = s.spot_exponent;
+      lights.push_back(light);
+    }
+    LitVertexShader& vs = front;
+    vs.modelview_projection = c.projection() * c.modelview();
+    vs.modelview = c.modelview();
+    const glm::mat3 inverse = glm::inverse(glm::mat3(c.modelview()));
+    vs.normal_matrix = glm::transpose(inverse);
+    vs.normalize = c.transform.normalize;
+    vs.rescale = c.rescale_factor(inverse);
+    vs.model = &model;
+    vs.separate_specular = l.color_control == GL_SEPARATE_SPECULAR_COLOR;
+    vs.lights = lights;
+    vs.materials = materials;
+    vs.color_material_mode = l.color_material_mode;
+    back = front;
+    front_prepared.reserve(materials.size());
+    for (const auto& m : materials)
+      front_prepared.push_back(
+          shading::prepare_lighting(model, lights, vs.material_of(m[0], nullptr)));
+    front.prepared = &front_prepared;
+    front.color_material = l.color_material && l.color_material_face != GL_BACK;
+    if (!two_sided) return;
+    back.back = true;
+    back_prepared.reserve(materials.size());
+    for (const auto& m : materials)
+      back_prepared.push_back(
+          shading::prepare_lighting(model, lights, vs.material_of(m[1], nullptr)));
+    back.prepared = &back_prepared;
+    back.color_material = l.color_material && l.color_material_face != GL_FRONT;
+  }
+  DrawLighting(const DrawLighting&) = delete;
+  DrawLighting& operator=(const DrawLighting&) = delete;
+};
+
+// Window coordinates (x, y, z in [0, 1]) to clip coordinates for a viewport over the whole
+// w × h surface and the depth range [0, 1].
+glm::mat4 window_to_clip(int w, int h) {
+  glm::mat4 m(1);
+  m[0][0] = 2.0f / static_cast<float>(w);
+  m[1][1] = 2.0f / static_cast<float>(h);
+  m[2][2] = 2;
+  m[3] = {-1, -1, -1, 1};
+  return m;
+}
+
+}  // namespace
+
 void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                    std::span<const std::uint32_t> indices) {
   if (framebuffer_ == nullptr || vertices.empty()) return;
+  if (window_space_) {
+    const UnlitVertexShader unlit{window_to_clip(framebuffer_->width(), framebuffer_->height())};
+    draw_with(primitive, vertices, indices, unlit, static_cast<const UnlitVertexShader*>(nullptr));
+    return;
+  }
   if (!drawing_immediate_) draw_materials_.assign(1, lighting.materials);
   if (lighting.lighting) {
-    // The enabled lights, in eye coordinates already, and each material's lighting.
-    shading::LightingModel model;
-    model.global_ambient = glm::vec3(lighting.model_ambient);
-    model.local_viewer = lighting.local_viewer;
-    std::vector<shading::Light> lights;
-    for (const LightState& l : lighting.lights) {
-      if (!l.enabled) continue;
-      shading::Light light;
-      light.position = l.position;
-      light.ambient = glm::vec3(l.ambient);
-      light.diffuse = glm::vec3(l.diffuse);
-      light.specular = glm::vec3(l.specular);
-      light.constant_attenuation = l.constant_attenuation;
-      light.linear_attenuation = l.linear_attenuation;
-      light.quadratic_attenuation = l.quadratic_attenuation;
-      light.spot_direction = l.spot_direction;
-      light.spot_cutoff = l.spot_cutoff;
-      light.spot_exponent = l.spot_exponent;
-      lights.push_back(light);
-    }
-    LitVertexShader vs{};
-    vs.modelview_projection = projection() * modelview();
-    vs.modelview = modelview();
-    const glm::mat3 inverse = glm::inverse(glm::mat3(modelview()));
-    vs.normal_matrix = glm::transpose(inverse);
-    vs.normalize = transform.normalize;
-    vs.rescale = rescale_factor(inverse);
-    vs.model = &model;
-    vs.separate_specular = lighting.color_control == GL_SEPARATE_SPECULAR_COLOR;
-    vs.lights = lights;
-    vs.materials = draw_materials_;
-    std::vector<shading::SurfaceLighting> prepared;
-    prepared.reserve(draw_materials_.size());
-    for (const auto& m : draw_materials_)
-      prepared.push_back(shading::prepare_lighting(model, lights, vs.material_of(m[0], nullptr)));
-    vs.prepared = &prepared;
-    vs.color_material = lighting.color_material && lighting.color_material_face != GL_BACK;
-    vs.color_material_mode = lighting.color_material_mode;
-    if (!lighting.two_side) {
-      draw_with(primitive, vertices, indices, vs, static_cast<const LitVertexShader*>(nullptr));
-      return;
-    }
-    // Two-sided lighting: back faces lit with the back material and the normal reversed.
-    LitVertexShader back_vs = vs;
-    back_vs.back = true;
-    std::vector<shading::SurfaceLighting> back_prepared;
-    back_prepared.reserve(draw_materials_.size());
-    for (const auto& m : draw_materials_)
-      back_prepared.push_back(
-          shading::prepare_lighting(model, lights, vs.material_of(m[1], nullptr)));
-    back_vs.prepared = &back_prepared;
-    back_vs.color_material = lighting.color_material && lighting.color_material_face != GL_FRONT;
-    draw_with(primitive, vertices, indices, vs, &back_vs);
+    const DrawLighting lit(*this, draw_materials_, lighting.two_side);
+    draw_with(primitive, vertices, indices, lit.front, lighting.two_side ? &lit.back : nullptr);
     return;
   }
   const UnlitVertexShader unlit{projection() * modelview()};
   draw_with(primitive, vertices, indices, unlit, static_cast<const UnlitVertexShader*>(nullptr));
+}
+
+void Context::set_raster_position(const glm::vec4& object) {
+  RasterPosition& r = current.raster;
+  FixedVertex v = current_vertex();
+  v.position = object;
+  const glm::vec4 eye = modelview() * object;
+  const glm::vec4 clip = projection() * eye;
+  // Valid inside the view volume and every enabled clip plane (GL 1.5 §2.13).
+  bool inside = std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w &&
+                std::abs(clip.z) <= clip.w && clip.w > 0;
+  for (int i = 0; i < kMaxClipPlanes; ++i)
+    if (transform.clip_enabled[static_cast<std::size_t>(i)] &&
+        glm::dot(glm::dvec4(eye), transform.clip_planes[static_cast<std::size_t>(i)]) < 0)
+      inside = false;
+  r.valid = inside;
+  if (!inside) return;
+  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  const auto n = static_cast<float>(viewport.near), f = static_cast<float>(viewport.far);
+  r.window = {
+      static_cast<float>(viewport.x) + (ndc.x + 1) * 0.5f * static_cast<float>(viewport.width),
+      static_cast<float>(viewport.y) + (ndc.y + 1) * 0.5f * static_cast<float>(viewport.height),
+      (f - n) * 0.5f * ndc.z + (n + f) * 0.5f, clip.w};
+  glm::vec3 secondary{0};
+  if (lighting.lighting) {
+    const std::array<std::array<MaterialState, 2>, 1> materials{lighting.materials};
+    const DrawLighting lit(*this, materials, false);
+    const pipeline::ShadedVertex<4> s = lit.front.shade(v, &secondary);
+    r.color = {s.varyings[0], s.varyings[1], s.varyings[2], s.varyings[3]};
+  } else {
+    r.color = glm::clamp(current.color, 0.0f, 1.0f);
+    secondary = glm::clamp(glm::vec3(current.secondary_color), 0.0f, 1.0f);
+  }
+  r.secondary_color = glm::vec4(secondary, 1);
+  // Every unit's coordinates, generated and transformed as a vertex's are.
+  const glm::mat3 inverse = glm::inverse(glm::mat3(modelview()));
+  glm::vec3 normal = glm::transpose(inverse) * current.normal;
+  if (transform.normalize && glm::length(normal) > 0) normal = glm::normalize(normal);
+  normal *= rescale_factor(inverse);
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    TexCoordUnit t;
+    t.unit = u;
+    t.gen = texture.units[static_cast<std::size_t>(u)].gen;
+    r.tex_coords[static_cast<std::size_t>(u)] =
+        texture_matrix(u) *
+        TexturedVertexShader<kMaxTexturedVaryings, UnlitVertexShader>::generate(t, v, eye, normal);
+  }
+  r.distance = fog.coord_src == GL_FOG_COORD ? current.fog_coord : glm::length(glm::vec3(eye));
+}
+
+void Context::draw_window_points(std::span<const FixedVertex> points) {
+  window_space_ = true;
+  try {
+    draw(pipeline::Primitive::kPoints, points);
+  } catch (...) {
+    window_space_ = false;
+    throw;
+  }
+  window_space_ = false;
 }
 
 namespace {
@@ -650,7 +744,9 @@ struct DrawUnits {
   bool needs_eye = false, needs_normal = false;
 };
 
-DrawUnits draw_units(const Context& c) {
+// In window space (glBitmap, glDrawPixels) the vertices carry the raster position's
+// coordinates: no generation, no texture matrix.
+DrawUnits draw_units(const Context& c, bool window_space) {
   DrawUnits d;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     const TextureUnitState& unit = c.texture.units[static_cast<std::size_t>(u)];
@@ -671,6 +767,10 @@ DrawUnits draw_units(const Context& c) {
     if (a.combine) a.combine_state = combine_of(unit);
     TexCoordUnit& t = d.vertex[static_cast<std::size_t>(d.count)];
     t.unit = u;
+    if (window_space) {
+      ++d.count;
+      continue;
+    }
     t.matrix = c.texture_matrix(u);
     t.gen = unit.gen;
     for (const TexGenState& g : unit.gen) {
@@ -695,8 +795,9 @@ void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVert
   alpha.ref = color_buffer.alpha_ref;
   alpha.eight_bits = framebuffer_->color_format(0) == pipeline::ColorFormat::kRgba8;
   FogParameters fog_parameters{fog.mode, fog.density, fog.start, fog.end, glm::vec3(fog.color)};
-  const bool attribute = fog.coord_src == GL_FOG_COORD;
-  const DrawUnits units = draw_units(*this);
+  // In window space the fog coordinate is the raster position's distance, in the attribute.
+  const bool attribute = fog.coord_src == GL_FOG_COORD || window_space_;
+  const DrawUnits units = draw_units(*this, window_space_);
   // The colour sum (GL 1.5 §3.9): with GL_COLOR_SUM, or lighting with a separate specular colour.
   const bool secondary =
       fog.color_sum || (lighting.lighting && lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);

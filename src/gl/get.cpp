@@ -152,6 +152,84 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_COLOR_SUM:
       out.flag(c.fog.color_sum);
       return true;
+    // the raster position
+    case GL_CURRENT_RASTER_POSITION:
+      for (int i = 0; i < 4; ++i) out.real(c.current.raster.window[i]);
+      return true;
+    case GL_CURRENT_RASTER_POSITION_VALID:
+      out.flag(c.current.raster.valid);
+      return true;
+    case GL_CURRENT_RASTER_COLOR:
+      out.color(c.current.raster.color);
+      return true;
+    case GL_CURRENT_RASTER_SECONDARY_COLOR:
+      out.color(c.current.raster.secondary_color);
+      return true;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS:
+      for (int i = 0; i < 4; ++i)
+        out.real(c.current.raster
+                     .tex_coords[static_cast<std::size_t>(c.texture.active - GL_TEXTURE0)][i]);
+      return true;
+    case GL_CURRENT_RASTER_DISTANCE:
+      out.real(c.current.raster.distance);
+      return true;
+    // pixel transfer
+    case GL_ZOOM_X:
+      out.real(c.pixel_transfer.zoom_x);
+      return true;
+    case GL_ZOOM_Y:
+      out.real(c.pixel_transfer.zoom_y);
+      return true;
+    case GL_MAP_COLOR:
+      out.flag(c.pixel_transfer.map_color);
+      return true;
+    case GL_MAP_STENCIL:
+      out.flag(c.pixel_transfer.map_stencil);
+      return true;
+    case GL_INDEX_SHIFT:
+      out.integer(c.pixel_transfer.index_shift);
+      return true;
+    case GL_INDEX_OFFSET:
+      out.integer(c.pixel_transfer.index_offset);
+      return true;
+    case GL_RED_SCALE:
+    case GL_GREEN_SCALE:
+    case GL_BLUE_SCALE:
+    case GL_ALPHA_SCALE:
+      out.real(c.pixel_transfer.scale[pname == GL_RED_SCALE     ? 0
+                                      : pname == GL_GREEN_SCALE ? 1
+                                      : pname == GL_BLUE_SCALE  ? 2
+                                                                : 3]);
+      return true;
+    case GL_RED_BIAS:
+    case GL_GREEN_BIAS:
+    case GL_BLUE_BIAS:
+    case GL_ALPHA_BIAS:
+      out.real(c.pixel_transfer.bias[pname == GL_RED_BIAS     ? 0
+                                     : pname == GL_GREEN_BIAS ? 1
+                                     : pname == GL_BLUE_BIAS  ? 2
+                                                              : 3]);
+      return true;
+    case GL_DEPTH_SCALE:
+      out.real(c.pixel_transfer.depth_scale);
+      return true;
+    case GL_DEPTH_BIAS:
+      out.real(c.pixel_transfer.depth_bias);
+      return true;
+    case GL_PIXEL_MAP_I_TO_I_SIZE:
+    case GL_PIXEL_MAP_S_TO_S_SIZE:
+    case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE:
+    case GL_PIXEL_MAP_I_TO_B_SIZE:
+    case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE:
+    case GL_PIXEL_MAP_G_TO_G_SIZE:
+    case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+      out.integer(static_cast<double>(
+          c.pixel_transfer.maps[static_cast<std::size_t>(pname - GL_PIXEL_MAP_I_TO_I_SIZE)]
+              .size()));
+      return true;
     case GL_MAX_TEXTURE_LOD_BIAS:
       out.real(pipeline::kMaxLodBias);
       return true;

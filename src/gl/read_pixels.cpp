@@ -64,7 +64,8 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   }
   const bool float_buffer = fb.color_format(0) == pipeline::ColorFormat::kRgba32F;
   // The common case, RGBA bytes from an 8-bit buffer, row by row.
-  if (!float_buffer && format == GL_RGBA && type == GL_UNSIGNED_BYTE) {
+  if (!float_buffer && format == GL_RGBA && type == GL_UNSIGNED_BYTE &&
+      c.pixel_transfer.identity()) {
     const ImageRgba8 image = fb.read_pixels(x0, y0, w, h);
     for (int j = 0; j < h; ++j)
       std::memcpy(pixels + pack.at(di, j + dj), image.row(j).data(),
@@ -75,7 +76,7 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
       const auto& p = image(i, j);
-      pack_color(*t, *layout, {p.r, p.g, p.b, p.a}, c.pack.swap_bytes,
+      pack_color(*t, *layout, c.pixel_transfer.transfer({p.r, p.g, p.b, p.a}), c.pack.swap_bytes,
                  pixels + pack.at(i + di, j + dj));
     }
   }

@@ -279,8 +279,10 @@ Pixels unpack_now(GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type, c
   if (check_color_pixels(format, type)) return nullptr;
   if (static_cast<long long>(w) * h * d > 1LL << 28) return nullptr;
   try {
-    return std::make_shared<const std::vector<glm::vec4>>(
-        unpack_color(c->unpack, w, h, d, format, type, pixels));
+    std::vector<glm::vec4> colors = unpack_color(c->unpack, w, h, d, format, type, pixels);
+    if (!c->pixel_transfer.identity())
+      for (glm::vec4& p : colors) p = c->pixel_transfer.transfer(p);
+    return std::make_shared<const std::vector<glm::vec4>>(std::move(colors));
   } catch (const std::bad_alloc&) {
     return nullptr;
   }

@@ -56,6 +56,9 @@ const ProgramCase kPrograms[] = {
     {"lighting", 1, 0,
      "the lighting equation in float by other formulas than llvmpipe's, within 1/255 "
      "(measured: 4,272 of 153,600 pixels differ by 1)"},
+    {"pixels", 1, 0,
+     "colours within 1/255: blending and the expansion of 5-6-5 pixels (measured: 227 pixels "
+     "differ by 1)"},
     {"gasket_points", 0, 0, "nothing: GL's rule decides every point's pixel"},
     {"display_lists", 0, 0, "nothing: flat and smooth colours that round alike"},
     {"vertex_arrays", 1, 0, "colours within 1/255 (interpolation round-off)"},

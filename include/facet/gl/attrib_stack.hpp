@@ -56,7 +56,8 @@ struct SavedAttribs {
   std::optional<HintGroup> hints;
   std::optional<FogGroup> fog;
   std::optional<ListGroup> list;
-  std::optional<GLenum> read_buffer;  // GL_PIXEL_MODE_BIT
+  std::optional<GLenum> read_buffer;  // GL_PIXEL_MODE_BIT, with the pixel transfer state
+  std::optional<PixelTransferGroup> pixel_transfer;
   std::optional<Enables> enables;
   std::optional<SavedTextures> textures;
 };

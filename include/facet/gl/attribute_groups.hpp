@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include <GL/gl.h>
 #include <glm/mat4x4.hpp>
@@ -15,8 +16,27 @@
 
 namespace facet::gl {
 
-// GL_CURRENT_BIT: the attributes the next vertex takes.
+// The current raster position (GL 1.5 §2.13): window coordinates (x, y, z and the clip w),
+// whether it is valid, and the colours, texture coordinates and distance the vertex
+// processing gave it, which glBitmap's and glDrawPixels' fragments take.
+struct RasterPosition {
+  glm::vec4 window{0, 0, 0, 1};
+  bool valid = true;
+  glm::vec4 color{1, 1, 1, 1};
+  glm::vec4 secondary_color{0, 0, 0, 1};
+  std::array<glm::vec4, kMaxTextureUnits> tex_coords = unit_coords();
+  float distance = 0;
+
+  static std::array<glm::vec4, kMaxTextureUnits> unit_coords() {
+    std::array<glm::vec4, kMaxTextureUnits> a{};
+    a.fill(glm::vec4{0, 0, 0, 1});
+    return a;
+  }
+};
+
+// GL_CURRENT_BIT: the attributes the next vertex takes, and the raster position.
 struct CurrentGroup {
+  RasterPosition raster;
   glm::vec4 color{1, 1, 1, 1};
   glm::vec4 secondary_color{0, 0, 0, 1};
   glm::vec3 normal{0, 0, 1};
@@ -228,6 +248,29 @@ struct HintGroup {
   GLenum polygon_smooth = GL_DONT_CARE;
   GLenum fog = GL_DONT_CARE;
   GLenum generate_mipmap = GL_DONT_CARE;
+};
+
+// Pixel transfer (glPixelTransfer, glPixelMap, glPixelZoom: GL 1.5 §3.6.3, §3.6.5), which with
+// the read buffer is GL_PIXEL_MODE_BIT's state. The colour maps are R_TO_R, G_TO_G, B_TO_B and
+// A_TO_A, GL_PIXEL_MAP_R_TO_R's order; the index maps are kept for glGetPixelMap.
+struct PixelTransferGroup {
+  glm::vec4 scale{1, 1, 1, 1}, bias{0, 0, 0, 0};
+  float depth_scale = 1, depth_bias = 0;
+  bool map_color = false, map_stencil = false;
+  GLint index_shift = 0, index_offset = 0;
+  float zoom_x = 1, zoom_y = 1;
+  // GL_PIXEL_MAP_I_TO_I … GL_PIXEL_MAP_A_TO_A, in the enums' order; each starts as one entry 0.
+  std::array<std::vector<float>, 10> maps = one_zero();
+
+  static std::array<std::vector<float>, 10> one_zero() {
+    std::array<std::vector<float>, 10> m;
+    for (auto& v : m) v.assign(1, 0.0f);
+    return m;
+  }
+  // Scale and bias, clamped, then the colour maps when on (GL 1.5 §3.6.5).
+  glm::vec4 transfer(glm::vec4 c) const;
+  // Whether transfer() changes any colour.
+  bool identity() const { return scale == glm::vec4(1) && bias == glm::vec4(0) && !map_color; }
 };
 
 // GL_LIST_BIT.

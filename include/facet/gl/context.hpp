@@ -151,11 +151,21 @@ class Context {
   // function pipeline under the current state.
   void draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
             std::span<const std::uint32_t> indices = {});
+  // Draws one-pixel fragments at window positions (x, y, and z in [0, 1]; pixel centres), each
+  // with its vertex's colour, texture coordinates and fog coordinate, through the fragment
+  // state: what glBitmap and glDrawPixels make.
+  void draw_window_points(std::span<const FixedVertex> points);
+  // glRasterPos: the raster position of object coordinates `object`, through the vertex
+  // processing of a vertex there with the current attributes.
+  void set_raster_position(const glm::vec4& object);
   // glClear's `mask`, under the scissor and the write masks.
   void clear(GLbitfield mask);
   // The pipeline state the current GL state gives (the surface's buffers taken into account).
   pipeline::RenderState render_state() const;
   pipeline::Renderer& renderer() noexcept { return renderer_; }
+
+  // GL_RESCALE_NORMAL's factor for the modelview matrix's inverse (1 when off or normalizing).
+  float rescale_factor(const glm::mat3& inverse) const;
 
   // --- state: one struct per attribute group, read and written by the entry points ---
   CurrentGroup current;
@@ -173,6 +183,7 @@ class Context {
   FogGroup fog;
   ListGroup list;
   PixelStoreModes pack, unpack;
+  PixelTransferGroup pixel_transfer;
   ClientArrays arrays;
   BufferObjects buffers;
   AttribStacks attrib_stacks;
@@ -194,8 +205,6 @@ class Context {
                   std::span<const std::uint32_t> indices, const VertexShader& front,
                   const VertexShader* back, const FragmentShader& fs, bool derivatives = false,
                   int secondary_at = -1);
-  // GL_RESCALE_NORMAL's factor for the modelview matrix's inverse (1 when off or normalizing).
-  float rescale_factor(const glm::mat3& inverse) const;
 
   SurfaceConfig config_;
   std::unique_ptr<pipeline::Framebuffer> framebuffer_;
@@ -207,6 +216,7 @@ class Context {
   std::vector<FixedVertex> immediate_;
   std::vector<std::array<MaterialState, 2>> draw_materials_;
   bool drawing_immediate_ = false;
+  bool window_space_ = false;  // draw_window_points is drawing
   MatrixStack modelview_{kMaxModelviewStackDepth};
   MatrixStack projection_{kMaxProjectionStackDepth};
   std::vector<MatrixStack> texture_matrices_;

@@ -12,6 +12,7 @@ set(programs
   fog
   gasket_points
   lighting
+  pixels
   line_segment
   primitives
   simple_square
