@@ -7,6 +7,7 @@ facet_add_module(gl
     blend.cpp
     buffer_objects.cpp
     buffers.cpp
+    clip_planes.cpp
     context.cpp
     current.cpp
     depth.cpp

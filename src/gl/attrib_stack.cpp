@@ -140,6 +140,7 @@ void glPushAttrib(GLbitfield mask) {
     gl::save_if(mask, GL_POINT_BIT, s.point, c.point);
     gl::save_if(mask, GL_LINE_BIT, s.line, c.line);
     gl::save_if(mask, GL_POLYGON_BIT, s.polygon, c.polygon);
+    gl::save_if(mask, GL_POLYGON_STIPPLE_BIT, s.polygon_stipple, c.polygon_stipple);
     gl::save_if(mask, GL_LIGHTING_BIT, s.lighting, c.lighting);
     gl::save_if(mask, GL_DEPTH_BUFFER_BIT, s.depth, c.depth);
     gl::save_if(mask, GL_STENCIL_BUFFER_BIT, s.stencil, c.stencil);
@@ -168,6 +169,7 @@ void glPopAttrib() {
     gl::restore_if(s.point, c.point);
     gl::restore_if(s.line, c.line);
     gl::restore_if(s.polygon, c.polygon);
+    gl::restore_if(s.polygon_stipple, c.polygon_stipple);
     gl::restore_if(s.lighting, c.lighting);
     gl::restore_if(s.depth, c.depth);
     gl::restore_if(s.stencil, c.stencil);

@@ -32,25 +32,6 @@ FixedVertex fragment_at(const RasterPosition& r, int x, int y, float z, const gl
   return v;
 }
 
-// The bits of a w × h bitmap under the unpack modes (GL 1.5 §3.6.4: rows of bytes padded to
-// the alignment, bit 7 first unless GL_UNPACK_LSB_FIRST), a row at a time from the bottom.
-std::vector<bool> unpack_bitmap(const PixelStoreModes& m, int w, int h, const GLubyte* data) {
-  std::vector<bool> bits(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  if (data == nullptr) return bits;
-  const auto row_pixels = static_cast<std::size_t>(m.row_length > 0 ? m.row_length : w);
-  const auto align = static_cast<std::size_t>(m.alignment);
-  const std::size_t row = ((row_pixels + 7) / 8 + align - 1) / align * align;
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) {
-      const std::size_t k = static_cast<std::size_t>(m.skip_pixels + i);
-      const GLubyte byte = data[static_cast<std::size_t>(m.skip_rows + j) * row + k / 8];
-      const int bit = m.lsb_first ? static_cast<int>(k % 8) : 7 - static_cast<int>(k % 8);
-      bits[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-           static_cast<std::size_t>(i)] = ((byte >> bit) & 1) != 0;
-    }
-  return bits;
-}
-
 void bitmap(Context& c, GLsizei w, GLsizei h, float xorig, float yorig, float xmove, float ymove,
             const std::vector<bool>& bits) {
   if (w < 0 || h < 0) return c.error(GL_INVALID_VALUE, "a size is negative");

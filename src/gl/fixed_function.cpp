@@ -248,8 +248,12 @@ struct TexturedFragmentShader {
   int secondary = -1, fog_at = -1;
   FogParameters fog;
   AlphaTest alpha;
+  const PolygonStippleGroup* stipple = nullptr;  // the polygon stipple, when it applies
 
   bool operator()(const pipeline::Fragment<N>& f, glm::vec4& out) const noexcept {
+    if (stipple != nullptr &&
+        !stipple->passes(static_cast<int>(f.frag_coord.x), static_cast<int>(f.frag_coord.y)))
+      return false;
     const auto& v = f.varyings;
     const glm::vec4 primary{v[0], v[1], v[2], v[3]};
     const auto four = [](const std::array<float, N>& a, int at) {
@@ -458,6 +462,21 @@ pipeline::RenderState Context::render_state() const {
   s.polygon_mode = *polygon_mode(polygon.front_mode);
   s.polygon_offset = {polygon.offset_factor, polygon.offset_units, polygon.offset_fill,
                       polygon.offset_line, polygon.offset_point};
+  s.line_stipple = {line.stipple && !window_space_, line.stipple_factor, line.stipple_pattern};
+  // The enabled clip planes, from eye to clip coordinates: (plane · P⁻¹) · clip = plane · eye.
+  if (!window_space_) {
+    glm::dmat4 inverse_projection{1};
+    bool inverted = false;
+    for (int i = 0; i < kMaxClipPlanes; ++i) {
+      if (!transform.clip_enabled[static_cast<std::size_t>(i)]) continue;
+      if (!inverted) {
+        inverse_projection = glm::inverse(glm::dmat4(projection()));
+        inverted = true;
+      }
+      const glm::dvec4 p = transform.clip_planes[static_cast<std::size_t>(i)] * inverse_projection;
+      s.clip_planes.planes[static_cast<std::size_t>(s.clip_planes.count++)] = {p.x, p.y, p.z, p.w};
+    }
+  }
   s.line_width = line.width;
   s.point_size = window_space_ ? 1 : point.size;
   s.line_smooth = line.smooth;
@@ -801,7 +820,11 @@ void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVert
   // The colour sum (GL 1.5 §3.9): with GL_COLOR_SUM, or lighting with a separate specular colour.
   const bool secondary =
       fog.color_sum || (lighting.lighting && lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
-  if (units.count > 0 || secondary) {
+  // The polygon stipple masks filled polygons (GL 1.5 §3.5.2).
+  const bool stippled = polygon.stipple && !window_space_ && !is_point_primitive(primitive) &&
+                        !is_line_primitive(primitive) && polygon.front_mode == GL_FILL &&
+                        polygon.back_mode == GL_FILL;
+  if (units.count > 0 || secondary || stippled) {
     const int needed = 4 + 4 * units.count + (secondary ? 4 : 0) + (fog.enabled ? 1 : 0);
     const auto textured = [&]<int N>() {
       TexturedFragmentShader<N> fs;
@@ -811,6 +834,7 @@ void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVert
       fs.fog_at = fog.enabled ? 4 + 4 * units.count + (secondary ? 4 : 0) : -1;
       fs.fog = fog_parameters;
       fs.alpha = alpha;
+      if (stippled) fs.stipple = &polygon_stipple;
       const auto wrap = [&](const VertexShader& inner) {
         TexturedVertexShader<N, VertexShader> vs{inner};
         vs.modelview = modelview();

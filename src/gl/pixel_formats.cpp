@@ -268,6 +268,32 @@ void pack_color(const PixelType& t, const FormatLayout& layout, const glm::vec4&
   }
 }
 
+std::vector<bool> unpack_bitmap(const PixelStoreModes& m, int w, int h, const GLubyte* data) {
+  std::vector<bool> bits(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  if (data == nullptr) return bits;
+  const BitmapLayout layout(m, w);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+      bits[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+           static_cast<std::size_t>(i)] = ((data[layout.byte(i, j)] >> layout.bit(i)) & 1) != 0;
+  return bits;
+}
+
+void pack_bitmap(const PixelStoreModes& m, int w, int h, const std::vector<bool>& bits,
+                 GLubyte* data) {
+  const BitmapLayout layout(m, w);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      GLubyte& byte = data[layout.byte(i, j)];
+      const auto mask = static_cast<GLubyte>(1u << layout.bit(i));
+      if (bits[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+               static_cast<std::size_t>(i)])
+        byte = static_cast<GLubyte>(byte | mask);
+      else
+        byte = static_cast<GLubyte>(byte & ~mask);
+    }
+}
+
 void store_component(GLenum type, double v, bool integer, unsigned char* out) {
   auto put = [out](auto x) { std::memcpy(out, &x, sizeof x); };
   auto unorm = [&](double max) { return std::round(std::clamp(v, 0.0, 1.0) * max); };

@@ -80,6 +80,34 @@ std::vector<glm::vec4> unpack_color(const PixelStoreModes& modes, int width, int
 void pack_color(const PixelType& t, const FormatLayout& layout, const glm::vec4& rgba, bool swap,
                 unsigned char* out);
 
+// Where bit (i, j) of a bitmap w bits wide lies under pack or unpack modes (GL 1.5 §3.6.4,
+// §3.7: rows of bytes padded to the alignment, each byte's bit 7 first unless LSB_FIRST).
+struct BitmapLayout {
+  std::size_t row = 0;
+  int skip_pixels = 0, skip_rows = 0;
+  bool lsb_first = false;
+
+  BitmapLayout(const PixelStoreModes& m, int width)
+      : skip_pixels(m.skip_pixels), skip_rows(m.skip_rows), lsb_first(m.lsb_first) {
+    const auto pixels = static_cast<std::size_t>(m.row_length > 0 ? m.row_length : width);
+    const auto align = static_cast<std::size_t>(m.alignment);
+    row = ((pixels + 7) / 8 + align - 1) / align * align;
+  }
+  std::size_t byte(int i, int j) const {
+    return static_cast<std::size_t>(skip_rows + j) * row +
+           static_cast<std::size_t>(skip_pixels + i) / 8;
+  }
+  int bit(int i) const {
+    const int k = (skip_pixels + i) % 8;
+    return lsb_first ? k : 7 - k;
+  }
+};
+
+// A w × h bitmap's bits (row 0 first, x fastest), and the reverse.
+std::vector<bool> unpack_bitmap(const PixelStoreModes& modes, int w, int h, const GLubyte* data);
+void pack_bitmap(const PixelStoreModes& modes, int w, int h, const std::vector<bool>& bits,
+                 GLubyte* data);
+
 // One component v (normalized: [0, 1], or [−1, 1] for signed types) written as a non-packed
 // `type`, by the inverse of table 2.9; `integer` values (stencil indices) as they are.
 void store_component(GLenum type, double v, bool integer, unsigned char* out);

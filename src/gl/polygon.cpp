@@ -1,9 +1,12 @@
 // How polygons are rasterized (GL 1.5 §3.5): culling and the front face, the polygon mode of
-// each face, polygon offset.
+// each face, polygon offset, the polygon stipple.
+#include <vector>
+
 #include <GL/gl.h>
 
 #include "entry.hpp"
 #include "enums.hpp"
+#include "pixel_formats.hpp"
 
 using facet::gl::Context;
 namespace entry = facet::gl::entry;
@@ -39,6 +42,32 @@ void glPolygonOffset(GLfloat factor, GLfloat units) {
   entry::command("glPolygonOffset", [=](Context& c) {
     c.polygon.offset_factor = factor;
     c.polygon.offset_units = units;
+  });
+}
+
+// The pattern is a 32 × 32 bitmap under the unpack modes, unpacked when the call is made.
+void glPolygonStipple(const GLubyte* mask) {
+  const Context* now = facet::gl::current_context();
+  if (now == nullptr || mask == nullptr) return;
+  const std::vector<bool> bits = facet::gl::unpack_bitmap(now->unpack, 32, 32, mask);
+  facet::gl::PolygonStippleGroup pattern;
+  for (int y = 0; y < 32; ++y) {
+    std::uint32_t row = 0;
+    for (int x = 0; x < 32; ++x)
+      if (bits[static_cast<std::size_t>(y * 32 + x)]) row |= 1u << x;
+    pattern.rows[static_cast<std::size_t>(y)] = row;
+  }
+  entry::command("glPolygonStipple", [=](Context& c) { c.polygon_stipple = pattern; });
+}
+
+void glGetPolygonStipple(GLubyte* mask) {
+  entry::immediate("glGetPolygonStipple", [=](Context& c) {
+    if (mask == nullptr) return;
+    std::vector<bool> bits(32 * 32);
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x)
+        bits[static_cast<std::size_t>(y * 32 + x)] = c.polygon_stipple.passes(x, y);
+    facet::gl::pack_bitmap(c.pack, 32, 32, bits, mask);
   });
 }
 

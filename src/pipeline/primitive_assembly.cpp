@@ -80,8 +80,8 @@ void assemble_lines(Primitive primitive, std::span<const std::uint32_t> indices,
       for (std::size_t i = 0; i + 1 < n; i += 2) out.push_back({{v[i], v[i + 1]}, pv});
       return;
     }
-    for (std::size_t i = 0; i + 1 < n; ++i) out.push_back({{v[i], v[i + 1]}, pv});
-    if (primitive == Primitive::kLineLoop && n > 2) out.push_back({{v[n - 1], v[0]}, pv});
+    for (std::size_t i = 0; i + 1 < n; ++i) out.push_back({{v[i], v[i + 1]}, pv, i == 0});
+    if (primitive == Primitive::kLineLoop && n > 2) out.push_back({{v[n - 1], v[0]}, pv, false});
   };
   std::size_t start = 0;
   for (std::size_t i = 0; i <= indices.size(); ++i) {

@@ -51,6 +51,8 @@ const ProgramCase kPrograms[] = {
     {"triangle_primitives", 1, 30,
      "colours within 1/255 (interpolation round-off); the polygon's outline in line mode, whose "
      "lines pass through pixel boundaries (measured: 25 pixels)"},
+    {"clip_stipple", 1, 0,
+     "lighting within 1/255 (measured: 11 pixels differ by 1); stipples and clip planes exactly"},
     {"alpha_test", 0, 0, "nothing: alphas compared in 8 bits, as Mesa compares them"},
     {"fog", 1, 0, "fog and colours within 1/255"},
     {"lighting", 1, 0,

@@ -365,6 +365,36 @@ TEST(Renderer, TrianglesCrossingTheNearPlane) {
   }
 }
 
+// User clip planes: a square, a line and points cut by x + y ≥ 0 (in clip coordinates) and by
+// x ≤ 0.5: exactly the pixel centres inside both planes are drawn.
+TEST(Renderer, UserClipPlanesCutEveryPrimitive) {
+  const glm::vec4 white{1, 1, 1, 1};
+  for (int threads : {0, 2}) {
+    Framebuffer fb(64, 64);
+    fb.clear_color({0, 0, 0, 1});
+    Renderer r(threads);
+    r.state().clip_planes.count = 2;
+    r.state().clip_planes.planes[0] = {1, 1, 0, 0};
+    r.state().clip_planes.planes[1] = {-1, 0, 0, 0.5};
+    const std::vector<ColoredVertex> square = {{{-1, -1, 0, 1}, white}, {{1, -1, 0, 1}, white},
+                                               {{1, 1, 0, 1}, white},   {{-1, -1, 0, 1}, white},
+                                               {{1, 1, 0, 1}, white},   {{-1, 1, 0, 1}, white}};
+    draw(r, fb, square);
+    int wrong = 0;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const double cx = (x + 0.5) / 32 - 1, cy = (y + 0.5) / 32 - 1;
+        const bool inside = cx + cy > 1e-9 && cx < 0.5 - 1e-9;
+        const bool edge = std::abs(cx + cy) < 1e-9 || std::abs(cx - 0.5) < 1e-9;
+        if (!edge) wrong += inside != (fb.color()(x, y).r == 255);
+      }
+    EXPECT_EQ(wrong, 0) << threads << " threads";
+    EXPECT_EQ(fb.color()(60, 60).r, 0);  // x > 0.5
+    EXPECT_EQ(fb.color()(2, 2).r, 0);    // x + y < 0
+    EXPECT_EQ(fb.color()(40, 40).r, 255);
+  }
+}
+
 // Perspective-correct interpolation: along a plane receding in depth, a varying equal to the
 // eye-space depth reads back as the depth of the point seen through each pixel.
 TEST(Renderer, SmoothVaryingsArePerspectiveCorrect) {

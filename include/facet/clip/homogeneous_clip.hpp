@@ -1,7 +1,7 @@
 // Clipping in homogeneous clip space, before the perspective division: points, lines and convex
-// polygons against the view volume −w ≤ x, y, z ≤ w and w ≥ ε, with every vertex attribute
-// interpolated. This is the clipper of the 3D pipeline, so it is header-only, allocation-free
-// (a fixed-capacity polygon) and noexcept.
+// polygons against the view volume −w ≤ x, y, z ≤ w and w ≥ ε, and up to eight more planes
+// (GL's user clip planes), with every vertex attribute interpolated. This is the clipper of the 3D
+// pipeline, so it is header-only, allocation-free (a fixed-capacity polygon) and noexcept.
 //
 // Interpolating in clip space is exact for attributes that vary linearly in eye space: the
 // projective division has not happened yet, so the clipped vertices' attributes need no
@@ -63,6 +63,36 @@ constexpr std::uint8_t clip_outcode(const Vec4& p) noexcept {
   return code;
 }
 
+// Planes beyond the view volume's, as clip-space coefficients: p is inside plane (a, b, c, d)
+// when a·x + b·y + c·z + d·w ≥ 0 (GL's user clip planes, carried from eye space by the inverse
+// projection). They are planes 7 on in the functions below.
+struct UserPlanes {
+  static constexpr int kMax = 8;
+  std::array<std::array<double, 4>, kMax> planes{};
+  int count = 0;
+
+  template <typename Vec4>
+  double distance(const Vec4& p, int i) const noexcept {
+    const auto& c = planes[static_cast<std::size_t>(i)];
+    return c[0] * static_cast<double>(p.x) + c[1] * static_cast<double>(p.y) +
+           c[2] * static_cast<double>(p.z) + c[3] * static_cast<double>(p.w);
+  }
+  // Bit i set when p is outside user plane i.
+  template <typename Vec4>
+  std::uint16_t outcode(const Vec4& p) const noexcept {
+    std::uint16_t code = 0;
+    for (int i = 0; i < count; ++i)
+      if (distance(p, i) < 0) code = static_cast<std::uint16_t>(code | (1u << i));
+    return code;
+  }
+};
+
+// Plane i of the view volume (0–6) or, from 7 on, of `user`.
+template <typename Vec4>
+double plane_distance(const Vec4& p, int i, const UserPlanes& user) noexcept {
+  return i < 7 ? static_cast<double>(plane_distance(p, i)) : user.distance(p, i - 7);
+}
+
 // A point is drawn if it is inside every enabled plane and has w ≥ ε.
 template <typename Vec4>
 constexpr bool clip_point_visible(const Vec4& p, std::uint8_t planes = kClipAllPlanes) noexcept {
@@ -70,7 +100,7 @@ constexpr bool clip_point_visible(const Vec4& p, std::uint8_t planes = kClipAllP
 }
 
 // A convex polygon of at most Capacity vertices. A triangle clipped by 7 planes gains at most
-// one vertex per plane, so Capacity = 10 suffices for triangles.
+// one vertex per plane, so Capacity = 10 suffices for triangles (18 with eight user planes).
 //
 // edge[k] is the edge flag of the edge from vertex k to vertex k + 1 (GL's glEdgeFlag: whether
 // it lies on the boundary of the primitive the polygon came from, so that polygon line and point
@@ -92,13 +122,13 @@ struct ClipPolygon {
 // attribute interpolated; `position(v)` returns its clip-space position. Returns false when
 // nothing is visible. Both ends are computed from the original ones (Liang–Barsky in 4D).
 template <typename Vertex, typename Position, typename Lerp>
-bool clip_line(Vertex& a, Vertex& b, std::uint8_t planes, Position&& position,
-               Lerp&& lerp) noexcept {
+bool clip_line(Vertex& a, Vertex& b, std::uint8_t planes, Position&& position, Lerp&& lerp,
+               const UserPlanes& user = {}) noexcept {
   double t0 = 0, t1 = 1;
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < 7 + user.count; ++i) {
     if (i < 6 && !(planes & (1u << i))) continue;
-    const double da = static_cast<double>(plane_distance(position(a), i));
-    const double db = static_cast<double>(plane_distance(position(b), i));
+    const double da = plane_distance(position(a), i, user);
+    const double db = plane_distance(position(b), i, user);
     if (da < 0 && db < 0) return false;
     if (da < 0) t0 = std::max(t0, da / (da - db));
     if (db < 0) t1 = std::min(t1, da / (da - db));
@@ -110,19 +140,20 @@ bool clip_line(Vertex& a, Vertex& b, std::uint8_t planes, Position&& position,
   return true;
 }
 
-// Clips a convex polygon in place against the enabled planes and the w plane (Sutherland–Hodgman
-// in four dimensions), with `scratch` as the second buffer. Returns the number of vertices left
-// (0, or at least 3). Planes that no vertex is outside of are skipped.
+// Clips a convex polygon in place against the enabled planes, the w plane and the user planes
+// (Sutherland–Hodgman in four dimensions), with `scratch` as the second buffer. Returns the
+// number of vertices left (0, or at least 3). Planes that no vertex is outside of are skipped.
 template <typename Vertex, std::size_t Capacity, typename Position, typename Lerp>
 int clip_polygon(ClipPolygon<Vertex, Capacity>& poly, ClipPolygon<Vertex, Capacity>& scratch,
-                 std::uint8_t planes, Position&& position, Lerp&& lerp) noexcept {
+                 std::uint8_t planes, Position&& position, Lerp&& lerp,
+                 const UserPlanes& user = {}) noexcept {
   ClipPolygon<Vertex, Capacity>* in = &poly;
   ClipPolygon<Vertex, Capacity>* out = &scratch;
-  for (int i = 0; i < 7 && in->count > 0; ++i) {
+  for (int i = 0; i < 7 + user.count && in->count > 0; ++i) {
     if (i < 6 && !(planes & (1u << i))) continue;
     bool any_outside = false;
     for (int k = 0; k < in->count && !any_outside; ++k) {
-      any_outside = plane_distance(position(in->vertices[k]), i) < 0;
+      any_outside = plane_distance(position(in->vertices[k]), i, user) < 0;
     }
     if (!any_outside) continue;
     out->count = 0;
@@ -130,8 +161,8 @@ int clip_polygon(ClipPolygon<Vertex, Capacity>& poly, ClipPolygon<Vertex, Capaci
       const int ks = (k + in->count - 1) % in->count;
       const Vertex& s = in->vertices[static_cast<std::size_t>(ks)];
       const Vertex& p = in->vertices[static_cast<std::size_t>(k)];
-      const double ds = static_cast<double>(plane_distance(position(s), i));
-      const double dp = static_cast<double>(plane_distance(position(p), i));
+      const double ds = plane_distance(position(s), i, user);
+      const double dp = plane_distance(position(p), i, user);
       // Always interpolate from the inside vertex towards the outside one, so that the shared
       // edge of two neighbouring triangles yields bit-identical new vertices.
       if (dp >= 0) {

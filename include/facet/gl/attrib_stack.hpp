@@ -46,6 +46,7 @@ struct SavedAttribs {
   std::optional<PointGroup> point;
   std::optional<LineGroup> line;
   std::optional<PolygonGroup> polygon;
+  std::optional<PolygonStippleGroup> polygon_stipple;
   std::optional<LightingGroup> lighting;
   std::optional<DepthGroup> depth;
   std::optional<StencilGroup> stencil;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <GL/gl.h>
@@ -77,6 +78,21 @@ struct PolygonGroup {
   bool offset_fill = false, offset_line = false, offset_point = false;
   bool smooth = false;
   bool stipple = false;
+};
+
+// GL_POLYGON_STIPPLE_BIT: the 32 × 32 pattern, row y's bit x (1 << x) for window pixel
+// (x mod 32, y mod 32).
+struct PolygonStippleGroup {
+  std::array<std::uint32_t, 32> rows = all_ones();
+
+  static std::array<std::uint32_t, 32> all_ones() {
+    std::array<std::uint32_t, 32> r{};
+    r.fill(0xFFFFFFFFu);
+    return r;
+  }
+  bool passes(int x, int y) const noexcept {
+    return ((rows[static_cast<std::size_t>(y & 31)] >> (x & 31)) & 1u) != 0;
+  }
 };
 
 // A material's parameters (GL 1.5 table 2.11); its alpha is the diffuse colour's.

@@ -172,6 +172,7 @@ class Context {
   PointGroup point;
   LineGroup line;
   PolygonGroup polygon;
+  PolygonStippleGroup polygon_stipple;
   LightingGroup lighting;
   DepthGroup depth;
   StencilGroup stencil;

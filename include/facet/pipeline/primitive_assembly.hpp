@@ -40,6 +40,9 @@ struct AssembledTriangle {
 struct AssembledLine {
   std::uint32_t v[2];
   std::uint8_t provoking = 1;
+  // Whether the line starts a primitive (each of GL_LINES, the first of a strip or loop), where
+  // GL's line stipple restarts its pattern.
+  bool starts = true;
 };
 
 constexpr bool is_point_primitive(Primitive p) noexcept {

@@ -9,6 +9,8 @@
 
 #include <glm/vec4.hpp>
 
+#include "facet/clip/homogeneous_clip.hpp"
+
 namespace facet::pipeline {
 
 enum class CompareFunc {
@@ -117,6 +119,14 @@ struct PolygonOffset {
   bool fill = false, line = false, point = false;
 };
 
+// GL's line stipple (glLineStipple): fragment k of a line (counted from the start of the
+// primitive) is drawn when bit ⌊k / factor⌋ mod 16 of the pattern is set.
+struct LineStipple {
+  bool enabled = false;
+  int factor = 1;  // 1–256
+  std::uint16_t pattern = 0xFFFF;
+};
+
 struct RenderState {
   Viewport viewport;  // a zero size means the whole framebuffer
   std::optional<ScissorRect> scissor;
@@ -126,7 +136,11 @@ struct RenderState {
   PolygonMode polygon_mode = PolygonMode::kFill;  // for front and back faces alike
   PolygonOffset polygon_offset;
   float line_width = 1;  // pixels; wide lines extend in their minor direction
+  LineStipple line_stipple;
   float point_size = 1;  // pixels; points are squares centred on the vertex
+  // Planes beyond the view volume's, in clip coordinates (GL's user clip planes): primitives
+  // are clipped to them as to the view volume, points outside one are not drawn.
+  clip::UserPlanes clip_planes;
   // Antialiased lines and points (GL_LINE_SMOOTH, GL_POINT_SMOOTH): without multisampling, a
   // line is a width × length rectangle and a point a disc of diameter point_size, and each
   // fragment's alpha is multiplied by the fraction of its pixel they cover (blend to see it).

@@ -112,6 +112,9 @@ struct BufferSource {
 
 // How far beyond the viewport, in pixels, triangles are left unclipped at the sides.
 inline constexpr double kGuardBand = 8192;
+// The most vertices clipping leaves of a triangle: one more per plane of the view volume, the
+// w plane and eight user planes.
+inline constexpr std::size_t kClipCapacity = 3 + 7 + clip::UserPlanes::kMax;
 // The largest viewport size and origin, in pixels: larger ones are clamped, as GL clamps to its
 // implementation's GL_MAX_VIEWPORT_DIMS and GL_VIEWPORT_BOUNDS_RANGE. With the guard band, every
 // vertex then lies inside the coordinates triangle setup represents.
@@ -422,13 +425,55 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
   };
   const bool region_lines = fb.samples() > 1 || s.line_smooth;
   const bool region_points = fb.samples() > 1 || s.point_smooth;
-  auto add_line = [&](const WindowVertex<N>& a, const WindowVertex<N>& b, int provoking, bool front,
-                      float offset) {
+  auto add_segment = [&](const WindowVertex<N>& a, const WindowVertex<N>& b, int provoking,
+                         bool front, float offset) {
     LineSetup<N> l;
     if (!setup_line(a, b, provoking, layout, s.line_width, region_lines, target, l)) return;
     l.front_facing = front;
     l.depth_offset = offset;
     push(lines, l);
+  };
+  // With the line stipple on, a line is drawn as its stipple's runs of set bits, as Mesa's draw
+  // module splits stippled lines: of a line of length L = max(|dx|, |dy|) in window space, step
+  // i (0 ≤ i < L) tests bit ⌊(c + i) / factor⌋ mod 16, c the counter, and each run of set bits
+  // is the segment between fractions start / L and end / L of the line, everything
+  // interpolated linearly in window space; then c grows by the ⌈L⌉ steps. The counter
+  // restarts with each primitive (`starts`) and runs on along a strip or loop.
+  int stipple_counter = 0;
+  auto add_line = [&](const WindowVertex<N>& a, const WindowVertex<N>& b, int provoking, bool front,
+                      float offset, bool starts = true) {
+    const LineStipple& st = s.line_stipple;
+    if (!st.enabled) return add_segment(a, b, provoking, front, offset);
+    if (starts) stipple_counter = 0;
+    const double length = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+    const auto at = [&](double t) {
+      WindowVertex<N> v;
+      const auto f = static_cast<float>(t);
+      v.x = a.x + (b.x - a.x) * t;
+      v.y = a.y + (b.y - a.y) * t;
+      v.z = a.z + (b.z - a.z) * f;
+      v.inv_w = a.inv_w + (b.inv_w - a.inv_w) * f;
+      for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k)
+        v.varyings[k] = a.varyings[k] + (b.varyings[k] - a.varyings[k]) * f;
+      return v;
+    };
+    const int base = stipple_counter;
+    const auto on = [&](int i) {
+      return ((st.pattern >> (((base + i) / std::max(st.factor, 1)) & 15)) & 1) != 0;
+    };
+    bool state = false;
+    double start = 0;
+    int i = 0;
+    for (; i < length; ++i) {
+      const bool bit = on(i);
+      if (bit == state) continue;
+      if (state && start != i)
+        add_segment(at(start / length), at(i / length), provoking, front, offset);
+      if (!state) start = i;
+      state = bit;
+    }
+    if (state && start < length) add_segment(at(start / length), b, provoking, front, offset);
+    stipple_counter += i;
   };
   auto add_point = [&](const WindowVertex<N>& p, bool front, float offset) {
     PointSetup<N> setup;
@@ -489,6 +534,15 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
     if (!(clip::plane_distance(p, 6) >= 0)) code |= 64;  // w below ε
     return code;
   };
+  // The user clip planes for guard_position's scaled coordinates.
+  clip::UserPlanes user = s.clip_planes;
+  for (int i = 0; i < user.count; ++i) {
+    user.planes[static_cast<std::size_t>(i)][0] /= static_cast<double>(gx);
+    user.planes[static_cast<std::size_t>(i)][1] /= static_cast<double>(gy);
+  }
+  auto user_code = [&](const Shaded& v) -> std::uint16_t {
+    return user.count == 0 ? 0 : user.outcode(guard_position(v));
+  };
   // Flat varyings travel with every vertex of a primitive that clipping may replace.
   auto with_flat = [&](Shaded v, const Shaded& provoking) {
     for (int i = 0; i < N; ++i) {
@@ -507,7 +561,13 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
     const std::uint8_t codes[3] = {outcode(*v[0]), outcode(*v[1]), outcode(*v[2])};
     if (codes[0] == 0xFF || codes[1] == 0xFF || codes[2] == 0xFF) return;  // not finite
     if (codes[0] & codes[1] & codes[2]) return;                            // all outside one plane
-    if ((codes[0] | codes[1] | codes[2]) == 0) {
+    std::uint16_t users = 0;
+    if (user.count > 0) {
+      const std::uint16_t u[3] = {user_code(*v[0]), user_code(*v[1]), user_code(*v[2])};
+      if (u[0] & u[1] & u[2]) return;
+      users = static_cast<std::uint16_t>(u[0] | u[1] | u[2]);
+    }
+    if ((codes[0] | codes[1] | codes[2]) == 0 && users == 0) {
       // (Initialized from to_window directly: default-constructing them first costs as much.)
       const WindowVertex<N> w[3] = {to_window(*v[0]), to_window(*v[1]), to_window(*v[2])};
       const bool edges[3] = {(tri.edges & 1) != 0, (tri.edges & 2) != 0, (tri.edges & 4) != 0};
@@ -515,11 +575,12 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
       return;
     }
     // Crossing a plane: clip in homogeneous space.
-    clip::ClipPolygon<Shaded, 10> poly, scratch;
+    clip::ClipPolygon<Shaded, kClipCapacity> poly, scratch;
     for (int k = 0; k < 3; ++k)
       poly.push(with_flat(*v[k], *v[tri.provoking]), (tri.edges >> k) & 1);
-    const int n = clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp);
-    WindowVertex<N> w[10];
+    const int n =
+        clip::clip_polygon(poly, scratch, clip::kClipAllPlanes, guard_position, lerp, user);
+    WindowVertex<N> w[kClipCapacity];
     for (int k = 0; k < n; ++k) w[k] = to_window(poly.vertices[static_cast<std::size_t>(k)]);
     emit(w, poly.edge.data(), n, 0);
   };
@@ -539,7 +600,7 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
         if (restart_index && i == *restart_index) continue;
         // A point is drawn when its centre is inside the view volume.
         const glm::vec4 p = shaded[i].position;
-        if (!finite(p) || !clip::clip_point_visible(p)) continue;
+        if (!finite(p) || !clip::clip_point_visible(p) || user_code(shaded[i]) != 0) continue;
         add_point(to_window(shaded[i]), true, 0);
       }
       continue;
@@ -551,9 +612,12 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
                b = with_flat(shaded[line.v[1]], provoking);
         const std::uint8_t ca = outcode(a), cb = outcode(b);
         if (ca == 0xFF || cb == 0xFF || (ca & cb)) continue;
-        if ((ca | cb) != 0 && !clip::clip_line(a, b, clip::kClipAllPlanes, guard_position, lerp))
+        const std::uint16_t ua = user_code(a), ub = user_code(b);
+        if (ua & ub) continue;
+        if (((ca | cb) != 0 || (ua | ub) != 0) &&
+            !clip::clip_line(a, b, clip::kClipAllPlanes, guard_position, lerp, user))
           continue;
-        add_line(to_window(a), to_window(b), 1, true, 0);
+        add_line(to_window(a), to_window(b), 1, true, 0, line.starts);
       }
       continue;
     }

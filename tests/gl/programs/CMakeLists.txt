@@ -6,6 +6,7 @@ pkg_check_modules(FACET_MESA REQUIRED IMPORTED_TARGET osmesa glu)
 
 set(programs
   alpha_test
+  clip_stipple
   attrib_stack
   depth_cubes
   display_lists
