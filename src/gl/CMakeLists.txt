@@ -29,6 +29,7 @@ facet_add_module(gl
     polygon.cpp
     raster_pos.cpp
     read_pixels.cpp
+    selection.cpp
     stencil.cpp
     texture_environment.cpp
     texture_generation.cpp

@@ -40,6 +40,13 @@ void bitmap(Context& c, GLsizei w, GLsizei h, float xorig, float yorig, float xm
   // The fragment of bit (i, j) is at (⌊x_r − x_o⌋ + i, ⌊y_r − y_o⌋ + j) (GL 1.5 §3.7).
   const int x0 = static_cast<int>(std::floor(r.window.x - xorig));
   const int y0 = static_cast<int>(std::floor(r.window.y - yorig));
+  // In selection mode bitmaps and images make no hits (GL 1.5 appendix B, corollary 6: the
+  // raster position made one already); the raster position still moves.
+  if (c.render_mode == GL_SELECT) {
+    r.window.x += xmove;
+    r.window.y += ymove;
+    return;
+  }
   std::vector<FixedVertex> fragments;
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i)
@@ -168,7 +175,8 @@ void draw_pixels(Context& c, GLsizei w, GLsizei h, GLenum format, GLenum type,
     return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
   if (stencil && c.config().stencil_bits == 0)
     return c.error(GL_INVALID_OPERATION, "the surface has no stencil buffer");
-  if (!c.current.raster.valid || !c.has_surface() || w == 0 || h == 0 || !had_pixels) return;
+  if (!c.current.raster.valid || w == 0 || h == 0) return;
+  if (c.render_mode == GL_SELECT || !c.has_surface() || !had_pixels) return;
   if (image == nullptr) return c.error(GL_OUT_OF_MEMORY, "the image is too large");
   const PixelTransferGroup& t = c.pixel_transfer;
   if (depth) {
@@ -191,7 +199,8 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei w, GLsizei h, GLenum type
     return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
   if (type == GL_STENCIL && c.config().stencil_bits == 0)
     return c.error(GL_INVALID_OPERATION, "the surface has no stencil buffer");
-  if (!c.current.raster.valid || !c.has_surface() || w == 0 || h == 0) return;
+  if (!c.current.raster.valid || w == 0 || h == 0) return;
+  if (c.render_mode == GL_SELECT || !c.has_surface()) return;
   const pipeline::Framebuffer& fb = c.framebuffer();
   // The source rectangle's pixels, those outside the framebuffer left 0.
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);

@@ -588,7 +588,9 @@ glm::mat4 window_to_clip(int w, int h) {
 
 void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                    std::span<const std::uint32_t> indices) {
-  if (framebuffer_ == nullptr || vertices.empty()) return;
+  if (vertices.empty()) return;
+  if (render_mode == GL_SELECT && !window_space_) return select(primitive, vertices, indices);
+  if (framebuffer_ == nullptr) return;
   if (window_space_) {
     const UnlitVertexShader unlit{window_to_clip(framebuffer_->width(), framebuffer_->height())};
     draw_with(primitive, vertices, indices, unlit, static_cast<const UnlitVertexShader*>(nullptr));
@@ -620,6 +622,9 @@ void Context::set_raster_position(const glm::vec4& object) {
   r.valid = inside;
   if (!inside) return;
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  if (render_mode == GL_SELECT)
+    selection.hit((static_cast<float>(viewport.far - viewport.near) * 0.5f * ndc.z +
+                   static_cast<float>(viewport.far + viewport.near) * 0.5f));
   const auto n = static_cast<float>(viewport.near), f = static_cast<float>(viewport.far);
   r.window = {
       static_cast<float>(viewport.x) + (ndc.x + 1) * 0.5f * static_cast<float>(viewport.width),
@@ -921,7 +926,8 @@ void Context::draw_faces(pipeline::Primitive primitive, std::span<const FixedVer
 }
 
 void Context::clear(GLbitfield mask) {
-  if (framebuffer_ == nullptr) return;
+  // Outside GL_RENDER mode nothing is drawn, clears included (as Mesa has it).
+  if (framebuffer_ == nullptr || render_mode != GL_RENDER) return;
   renderer_.state() = render_state();
   pipeline::ClearValues values;
   if (mask & GL_COLOR_BUFFER_BIT) values.color = glm::clamp(color_buffer.clear_color, 0.0f, 1.0f);

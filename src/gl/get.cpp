@@ -152,6 +152,16 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_COLOR_SUM:
       out.flag(c.fog.color_sum);
       return true;
+    // selection
+    case GL_RENDER_MODE:
+      out.integer(c.render_mode);
+      return true;
+    case GL_NAME_STACK_DEPTH:
+      out.integer(static_cast<double>(c.selection.depth()));
+      return true;
+    case GL_SELECTION_BUFFER_SIZE:
+      out.integer(static_cast<double>(c.selection.buffer_size()));
+      return true;
     // the raster position
     case GL_CURRENT_RASTER_POSITION:
       for (int i = 0; i < 4; ++i) out.real(c.current.raster.window[i]);

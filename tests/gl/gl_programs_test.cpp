@@ -58,6 +58,9 @@ const ProgramCase kPrograms[] = {
     {"lighting", 1, 0,
      "the lighting equation in float by other formulas than llvmpipe's, within 1/255 "
      "(measured: 4,272 of 153,600 pixels differ by 1)"},
+    {"picking", 1, 0,
+     "hit records identical; the scene's colours within 1/255 (measured: 207 pixels differ by "
+     "1)"},
     {"pixels", 1, 0,
      "colours within 1/255: blending and the expansion of 5-6-5 pixels (measured: 227 pixels "
      "differ by 1)"},

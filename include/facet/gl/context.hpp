@@ -33,6 +33,7 @@
 #include "facet/gl/error_flag.hpp"
 #include "facet/gl/fixed_vertex.hpp"
 #include "facet/gl/matrix_stack.hpp"
+#include "facet/gl/selection.hpp"
 #include "facet/gl/texture_objects.hpp"
 #include "facet/gl/vertex_arrays.hpp"
 #include "facet/pipeline/framebuffer.hpp"
@@ -158,6 +159,9 @@ class Context {
   // glRasterPos: the raster position of object coordinates `object`, through the vertex
   // processing of a vertex there with the current attributes.
   void set_raster_position(const glm::vec4& object);
+  // In GL_SELECT mode: the hits of what draw() would have drawn (selection.cpp).
+  void select(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+              std::span<const std::uint32_t> indices);
   // glClear's `mask`, under the scissor and the write masks.
   void clear(GLbitfield mask);
   // The pipeline state the current GL state gives (the surface's buffers taken into account).
@@ -189,6 +193,8 @@ class Context {
   BufferObjects buffers;
   AttribStacks attrib_stacks;
   TextureGroup texture;
+  GLenum render_mode = GL_RENDER;
+  Selection selection;
   TextureObjects textures;
   GLenum read_buffer = GL_BACK;
 

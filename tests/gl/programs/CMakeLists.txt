@@ -13,6 +13,7 @@ set(programs
   fog
   gasket_points
   lighting
+  picking
   pixels
   line_segment
   primitives
