@@ -3,7 +3,9 @@
 facet_add_module(glu
   SOURCES
     matrix.cpp
+    quadrics.cpp
     strings.cpp
+  DEPS facet::geom
   PUBLIC_LIBS glm::glm)
-# (Not linked to facet::gl: the drop-in libGLU.so.1 must call the GL of libOSMesa.so.8, not a
+# Its quadrics draw Facet's quadric meshes (facet::geom). (Not linked to facet::gl: the drop-in libGLU.so.1 must call the GL of libOSMesa.so.8, not a
 # copy of its own; a program or test links both.)

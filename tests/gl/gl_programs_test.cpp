@@ -64,6 +64,10 @@ const ProgramCase kPrograms[] = {
     {"pixels", 1, 0,
      "colours within 1/255: blending and the expansion of 5-6-5 pixels (measured: 227 pixels "
      "differ by 1)"},
+    {"quadrics", 1, 24,
+     "colours within 1/255; line pixels where the vertices — Facet's quadric meshes computed in "
+     "double, GLU's sample implementation in float — fall on either side of a pixel boundary "
+     "(measured: 13 pixels)"},
     {"gasket_points", 0, 0, "nothing: GL's rule decides every point's pixel"},
     {"display_lists", 0, 0, "nothing: flat and smooth colours that round alike"},
     {"vertex_arrays", 1, 0, "colours within 1/255 (interpolation round-off)"},

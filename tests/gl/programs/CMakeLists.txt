@@ -17,6 +17,7 @@ set(programs
   pixels
   line_segment
   primitives
+  quadrics
   simple_square
   state_queries
   texture_units
