@@ -583,6 +583,18 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_UNPACK_ROW_LENGTH:
       out.integer(c.unpack.row_length);
       return true;
+    case GL_UNPACK_IMAGE_HEIGHT:
+      out.integer(c.unpack.image_height);
+      return true;
+    case GL_UNPACK_SKIP_IMAGES:
+      out.integer(c.unpack.skip_images);
+      return true;
+    case GL_PACK_IMAGE_HEIGHT:
+      out.integer(c.pack.image_height);
+      return true;
+    case GL_PACK_SKIP_IMAGES:
+      out.integer(c.pack.skip_images);
+      return true;
     case GL_UNPACK_SKIP_ROWS:
       out.integer(c.unpack.skip_rows);
       return true;

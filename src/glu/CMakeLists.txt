@@ -3,6 +3,7 @@
 facet_add_module(glu
   SOURCES
     matrix.cpp
+    mipmaps.cpp
     quadrics.cpp
     strings.cpp
   DEPS facet::geom

@@ -58,6 +58,10 @@ const ProgramCase kPrograms[] = {
     {"lighting", 1, 0,
      "the lighting equation in float by other formulas than llvmpipe's, within 1/255 "
      "(measured: 4,272 of 153,600 pixels differ by 1)"},
+    {"mipmaps", 4, 0,
+     "the levels GLU builds from power-of-two images identical; trilinear filtering through "
+     "llvmpipe's level of detail and 8-bit weights, and an image GLU enlarged with other weights "
+     "than Facet's, within 4/255 (measured: 91 pixels differ by 3 or 4)"},
     {"picking", 1, 0,
      "hit records identical; the scene's colours within 1/255 (measured: 207 pixels differ by "
      "1)"},

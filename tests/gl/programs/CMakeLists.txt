@@ -13,6 +13,7 @@ set(programs
   fog
   gasket_points
   lighting
+  mipmaps
   picking
   pixels
   line_segment
