@@ -2,6 +2,7 @@
 # and the OSMesa context API (docs/gl.md). The drop-in libraries (src/dropin/) export it.
 facet_add_module(gl
   SOURCES
+    accum.cpp
     attrib_stack.cpp
     begin_end.cpp
     blend.cpp

@@ -60,6 +60,9 @@ void Context::bind_surface(int width, int height, pipeline::ColorFormat format) 
     // A 24-bit depth buffer rounds each depth to 24 bits; 32 bits are kept as floats.
     f.depth = config_.depth_bits > 24 ? pipeline::DepthFormat::kD32F : pipeline::DepthFormat::kD24;
     framebuffer_ = std::make_unique<pipeline::Framebuffer>(width, height, f);
+    // The accumulation buffer's 16 bits per component, kept as Mesa keeps them.
+    if (config_.accum_bits > 0)
+      accum_buffer_ = std::make_unique<pipeline::AccumulationBuffer>(width, height, 16);
   }
   if (first) {
     viewport.width = width;

@@ -936,6 +936,12 @@ void Context::clear(GLbitfield mask) {
   if ((mask & GL_STENCIL_BUFFER_BIT) && config_.stencil_bits > 0)
     values.stencil = static_cast<std::uint8_t>(stencil.clear & 0xFF);
   renderer_.clear(*framebuffer_, values);
+  if ((mask & GL_ACCUM_BUFFER_BIT) && accum_buffer_ != nullptr) {
+    std::optional<pipeline::ScissorRect> rect;
+    if (scissor.test)
+      rect = pipeline::ScissorRect{scissor.x, scissor.y, scissor.width, scissor.height};
+    accum_buffer_->clear(glm::dvec4(glm::clamp(accum.clear, -1.0f, 1.0f)), rect);
+  }
 }
 
 }  // namespace facet::gl

@@ -152,6 +152,9 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_COLOR_SUM:
       out.flag(c.fog.color_sum);
       return true;
+    case GL_ACCUM_CLEAR_VALUE:
+      out.color(c.accum.clear);
+      return true;
     // selection
     case GL_RENDER_MODE:
       out.integer(c.render_mode);

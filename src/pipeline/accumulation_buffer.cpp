@@ -2,6 +2,9 @@
 #include "facet/pipeline/accumulation_buffer.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
 
 #include "facet/core/error.hpp"
 #include "facet/core/image_limits.hpp"
@@ -23,12 +26,31 @@ Rect region(int width, int height, const std::optional<ScissorRect>& scissor) {
 
 }  // namespace
 
-AccumulationBuffer::AccumulationBuffer(int width, int height) : width_(width), height_(height) {
+AccumulationBuffer::AccumulationBuffer(int width, int height, int bits)
+    : width_(width), height_(height) {
   check_image_size(width, height, {}, "accumulation buffer");
+  if (bits != 0 && (bits < 2 || bits > 32))
+    throw Error(ErrorKind::kInvalidArgument,
+                str_cat("accumulation buffer: ", bits, " bits (expected 0 or 2 to 32)"));
+  if (bits != 0) scale_ = std::ldexp(1.0, bits - 1) - 1;
   values_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), glm::dvec4(0));
 }
 
+glm::dvec4 AccumulationBuffer::kept(const glm::dvec4& v) const noexcept {
+  if (scale_ == 0) return v;
+  glm::dvec4 out;
+  for (int k = 0; k < 4; ++k) {
+    // Towards zero; a value a rounding error from a multiple is that multiple (so that what
+    // the buffer keeps, it keeps).
+    const double n = v[k] * scale_;
+    const double whole = std::round(n);
+    out[k] = (std::abs(n - whole) < 1e-6 ? whole : std::trunc(n)) / scale_;
+  }
+  return out;
+}
+
 void AccumulationBuffer::clear(glm::dvec4 color, const std::optional<ScissorRect>& scissor) {
+  color = kept(color);
   const Rect r = region(width_, height_, scissor);
   for (int y = r.y0; y < r.y1; ++y)
     std::fill_n(values_.begin() + static_cast<std::ptrdiff_t>(y) * width_ + r.x0, r.x1 - r.x0,
@@ -47,7 +69,7 @@ void AccumulationBuffer::apply(AccumOp op, float value, Framebuffer& fb, const R
     for (int y = r.y0; y < r.y1; ++y)
       for (int x = r.x0; x < r.x1; ++x) {
         glm::dvec4& a = values_[static_cast<std::size_t>(y) * width_ + x];
-        a = op == AccumOp::kAdd ? a + v : a * v;
+        a = op == AccumOp::kAdd ? a + kept(glm::dvec4(v)) : kept(a * v);
       }
     return;
   }
@@ -56,7 +78,7 @@ void AccumulationBuffer::apply(AccumOp op, float value, Framebuffer& fb, const R
     for (int y = r.y0; y < r.y1; ++y)
       for (int x = r.x0; x < r.x1; ++x) {
         glm::dvec4& a = values_[static_cast<std::size_t>(y) * width_ + x];
-        const glm::dvec4 term = v * glm::dvec4(c.at(x - r.x0, y - r.y0));
+        const glm::dvec4 term = kept(v * glm::dvec4(c.at(x - r.x0, y - r.y0)));
         a = op == AccumOp::kAccum ? a + term : term;
       }
     return;

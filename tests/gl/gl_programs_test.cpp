@@ -53,6 +53,10 @@ const ProgramCase kPrograms[] = {
      "lines pass through pixel boundaries (measured: 25 pixels)"},
     {"clip_stipple", 1, 0,
      "lighting within 1/255 (measured: 11 pixels differ by 1); stipples and clip planes exactly"},
+    {"accum", 1, 6,
+     "colours within 1/255; a line's end pixels in one or two of the eight jittered passes, "
+     "where llvmpipe's diamond-exit test at an end point decides otherwise (measured: 4 pixels, "
+     "each off by one pass's eighth)"},
     {"alpha_test", 0, 0, "nothing: alphas compared in 8 bits, as Mesa compares them"},
     {"fog", 1, 0, "fog and colours within 1/255"},
     {"lighting", 1, 0,

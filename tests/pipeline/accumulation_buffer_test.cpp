@@ -2,6 +2,8 @@
 // and convolution by shifted passes.
 #include "facet/pipeline/accumulation_buffer.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "facet/core/error.hpp"
@@ -34,6 +36,24 @@ TEST(AccumulationBuffer, EachOperation) {
   expect_near(acc.at(2, 2), {0.375, 0.125, 0.875, 0.875});
   acc.apply(AccumOp::kReturn, 2, fb);  // 2A, clamped to [0, 1]
   EXPECT_EQ(fb.color_f32().at(3, 0), glm::vec4(0.75f, 0.25f, 1, 1));
+}
+
+// A 16-bit buffer keeps each term truncated to a multiple of 1/32767 (as Mesa's does).
+TEST(AccumulationBuffer, FixedPointTruncatesEachTerm) {
+  AccumulationBuffer acc(1, 1, 16);
+  Framebuffer fb = filled(1, 1, {0.5f, 1, 0.1f, 0});
+  acc.clear({0, 0, 0, 0});
+  acc.apply(AccumOp::kAccum, 1.0f / 3, fb);
+  const double q = 32767;
+  expect_near(
+      acc.at(0, 0),
+      {std::trunc(0.5 / 3 * q) / q, std::trunc(1.0 / 3 * q) / q, std::trunc(0.1f / 3.0 * q) / q, 0},
+      1e-9);
+  acc.apply(AccumOp::kAccum, 1.0f / 3, fb);
+  EXPECT_NEAR(acc.at(0, 0).y, 2 * std::trunc(1.0 / 3 * q) / q, 1e-9);
+  acc.apply(AccumOp::kMult, 0.5f, fb);
+  EXPECT_NEAR(acc.at(0, 0).y, std::trunc(1.0 / 3 * q) / q, 1e-9);  // kept values stay kept
+  EXPECT_THROW(AccumulationBuffer(1, 1, 1), Error);
 }
 
 TEST(AccumulationBuffer, ReturnHonoursTheMaskAndEveryOpTheScissor) {

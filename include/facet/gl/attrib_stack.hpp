@@ -54,6 +54,7 @@ struct SavedAttribs {
   std::optional<TransformGroup> transform;
   std::optional<ColorBufferGroup> color_buffer;
   std::optional<ScissorGroup> scissor;
+  std::optional<AccumGroup> accum;
   std::optional<HintGroup> hints;
   std::optional<FogGroup> fog;
   std::optional<ListGroup> list;

@@ -194,6 +194,11 @@ struct ColorBufferGroup {
   GLenum draw_buffer = GL_BACK;
 };
 
+// GL_ACCUM_BUFFER_BIT.
+struct AccumGroup {
+  glm::vec4 clear{0, 0, 0, 0};
+};
+
 // GL_SCISSOR_BIT.
 struct ScissorGroup {
   bool test = false;

@@ -36,6 +36,7 @@
 #include "facet/gl/selection.hpp"
 #include "facet/gl/texture_objects.hpp"
 #include "facet/gl/vertex_arrays.hpp"
+#include "facet/pipeline/accumulation_buffer.hpp"
 #include "facet/pipeline/framebuffer.hpp"
 #include "facet/pipeline/primitive_assembly.hpp"
 #include "facet/pipeline/render_state.hpp"
@@ -67,6 +68,8 @@ class Context {
   void bind_surface(int width, int height, pipeline::ColorFormat format);
   bool has_surface() const noexcept { return framebuffer_ != nullptr; }
   pipeline::Framebuffer& framebuffer() { return *framebuffer_; }
+  // The accumulation buffer, with the surface when it was asked for (null otherwise).
+  pipeline::AccumulationBuffer* accumulation_buffer() noexcept { return accum_buffer_.get(); }
   const SurfaceConfig& config() const noexcept { return config_; }
   // Called by glFlush, glFinish and a single-buffered surface's swap: where the surface shows
   // what was drawn (OSMesa copies it into the client's buffer).
@@ -184,6 +187,7 @@ class Context {
   TransformGroup transform;
   ColorBufferGroup color_buffer;
   ScissorGroup scissor;
+  AccumGroup accum;
   HintGroup hints;
   FogGroup fog;
   ListGroup list;
@@ -215,6 +219,7 @@ class Context {
 
   SurfaceConfig config_;
   std::unique_ptr<pipeline::Framebuffer> framebuffer_;
+  std::unique_ptr<pipeline::AccumulationBuffer> accum_buffer_;
   std::function<void(Context&)> present_;
   pipeline::Renderer renderer_;
   ErrorFlag errors_;

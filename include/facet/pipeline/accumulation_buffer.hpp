@@ -9,7 +9,9 @@
 //
 // C is attachment 0 of the framebuffer as floats in [0, 1] (its samples' average when
 // multisampled). Every operation is confined to the scissor rectangle when there is one, as
-// GL's are. Values are kept in double precision, so a thousand passes lose nothing visible.
+// GL's are. Values are kept in double precision, so a thousand passes lose nothing visible —
+// or, given a number of bits, as a GL implementation with that many keeps them: signed
+// normalized, each term truncated to a multiple of 1/(2^(bits−1) − 1) (Mesa's 16 bits).
 #pragma once
 
 #include <cstdint>
@@ -27,8 +29,9 @@ enum class AccumOp : std::uint8_t { kAccum, kLoad, kAdd, kMult, kReturn };
 
 class AccumulationBuffer {
  public:
-  // Throws kInvalidArgument for a size outside the image limits.
-  AccumulationBuffer(int width, int height);
+  // Throws kInvalidArgument for a size outside the image limits. `bits`: 0 for doubles, else
+  // the precision of a fixed-point buffer (2–32).
+  AccumulationBuffer(int width, int height, int bits = 0);
 
   int width() const noexcept { return width_; }
   int height() const noexcept { return height_; }
@@ -52,7 +55,11 @@ class AccumulationBuffer {
   }
 
  private:
+  // A value as the buffer keeps it (truncated to its fixed point when it has one).
+  glm::dvec4 kept(const glm::dvec4& v) const noexcept;
+
   int width_, height_;
+  double scale_ = 0;  // 2^(bits − 1) − 1, or 0 for doubles
   std::vector<glm::dvec4> values_;
 };
 

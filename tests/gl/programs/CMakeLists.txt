@@ -5,6 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FACET_MESA REQUIRED IMPORTED_TARGET osmesa glu)
 
 set(programs
+  accum
   alpha_test
   clip_stipple
   attrib_stack
