@@ -16,6 +16,7 @@ facet_add_module(gl
     draw_pixels.cpp
     enable.cpp
     error_flag.cpp
+    evaluators.cpp
     fixed_function.cpp
     fog.cpp
     get.cpp

@@ -38,6 +38,7 @@ Enables enables_of(const Context& c) {
   e.normalize = c.transform.normalize;
   e.rescale_normal = c.transform.rescale_normal;
   e.fog = c.fog.enabled;
+  e.eval = c.evaluators.settings();
   e.color_sum = c.fog.color_sum;
   for (std::size_t u = 0; u < kMaxTextureUnits; ++u) {
     e.textures[u] = c.texture.units[u].enabled;
@@ -70,6 +71,14 @@ void restore_enables(Context& c, const Enables& e) {
   c.transform.normalize = e.normalize;
   c.transform.rescale_normal = e.rescale_normal;
   c.fog.enabled = e.fog;
+  {
+    // Only the enables: the grids belong to GL_EVAL_BIT.
+    geom::Evaluators::Settings now = c.evaluators.settings();
+    now.enabled1 = e.eval.enabled1;
+    now.enabled2 = e.eval.enabled2;
+    now.auto_normal = e.eval.auto_normal;
+    c.evaluators.set_settings(now);
+  }
   c.fog.color_sum = e.color_sum;
   for (std::size_t u = 0; u < kMaxTextureUnits; ++u) {
     c.texture.units[u].enabled = e.textures[u];
@@ -156,6 +165,7 @@ void glPushAttrib(GLbitfield mask) {
     gl::save_if(mask, GL_PIXEL_MODE_BIT, s.pixel_transfer, c.pixel_transfer);
     if (mask & GL_ENABLE_BIT) s.enables = gl::enables_of(c);
     if (mask & GL_TEXTURE_BIT) s.textures = gl::save_textures(c);
+    if (mask & GL_EVAL_BIT) s.eval = c.evaluators.settings();
     stack.push_back(std::move(s));
   });
 }
@@ -185,6 +195,7 @@ void glPopAttrib() {
     gl::restore_if(s.read_buffer, c.read_buffer);
     gl::restore_if(s.pixel_transfer, c.pixel_transfer);
     if (s.textures) gl::restore_textures(c, *s.textures);
+    if (s.eval) c.evaluators.set_settings(*s.eval);
     // The enables last: a group restored above brought its own enables back with it, and
     // GL_ENABLE_BIT's, where it was pushed too, are the same values.
     if (s.enables) gl::restore_enables(c, *s.enables);

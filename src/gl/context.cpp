@@ -139,7 +139,11 @@ FixedVertex Context::current_vertex() const {
 }
 
 void Context::vertex(const glm::vec4& position) {
-  FixedVertex& v = immediate_.emplace_back(current_vertex());
+  vertex_with(current_vertex(), position);
+}
+
+void Context::vertex_with(FixedVertex attributes, const glm::vec4& position) {
+  FixedVertex& v = immediate_.emplace_back(attributes);
   v.position = position;
   v.material =
       static_cast<std::uint16_t>(std::min<std::size_t>(draw_materials_.size() - 1, 0xFFFF));

@@ -78,6 +78,29 @@ bool* capability(Context& c, GLenum cap) {
   }
 }
 
+// The evaluators' enables (GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL), which live in the
+// evaluators: sets it when `value` is given; nullopt for another capability.
+std::optional<bool> eval_capability(Context& c, GLenum cap, std::optional<bool> value) {
+  if (cap == GL_AUTO_NORMAL) {
+    if (value) c.evaluators.set_auto_normal(*value);
+    return c.evaluators.auto_normal();
+  }
+  const bool two_d = cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4;
+  if (!two_d && !(cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4)) return std::nullopt;
+  static constexpr geom::MapTarget order[9] = {
+      geom::MapTarget::kColor4,    geom::MapTarget::kIndex,     geom::MapTarget::kNormal,
+      geom::MapTarget::kTexCoord1, geom::MapTarget::kTexCoord2, geom::MapTarget::kTexCoord3,
+      geom::MapTarget::kTexCoord4, geom::MapTarget::kVertex3,   geom::MapTarget::kVertex4};
+  const geom::MapTarget t = order[cap - (two_d ? GL_MAP2_COLOR_4 : GL_MAP1_COLOR_4)];
+  if (value) {
+    if (two_d)
+      c.evaluators.enable2(t, *value);
+    else
+      c.evaluators.enable1(t, *value);
+  }
+  return two_d ? c.evaluators.enabled2(t) : c.evaluators.enabled1(t);
+}
+
 // The client-state arrays glIsEnabled also reports (glEnableClientState sets them).
 bool* client_capability(Context& c, GLenum cap) {
   switch (cap) {
@@ -111,6 +134,7 @@ extern "C" {
 
 void glEnable(GLenum cap) {
   entry::command("glEnable", [=](Context& c) {
+    if (facet::gl::eval_capability(c, cap, true)) return;
     bool* flag = facet::gl::capability(c, cap);
     if (flag == nullptr) return c.invalid_enum("capability", cap);
     *flag = true;
@@ -120,6 +144,7 @@ void glEnable(GLenum cap) {
 
 void glDisable(GLenum cap) {
   entry::command("glDisable", [=](Context& c) {
+    if (facet::gl::eval_capability(c, cap, false)) return;
     bool* flag = facet::gl::capability(c, cap);
     if (flag == nullptr) return c.invalid_enum("capability", cap);
     *flag = false;
@@ -128,6 +153,8 @@ void glDisable(GLenum cap) {
 
 GLboolean glIsEnabled(GLenum cap) {
   return entry::query<GLboolean>("glIsEnabled", GL_FALSE, [=](Context& c) -> GLboolean {
+    if (const auto on = facet::gl::eval_capability(c, cap, std::nullopt))
+      return *on ? GL_TRUE : GL_FALSE;
     bool* flag = facet::gl::capability(c, cap);
     if (flag == nullptr) flag = facet::gl::client_capability(c, cap);
     if (flag == nullptr) {

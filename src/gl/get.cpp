@@ -152,6 +152,27 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_COLOR_SUM:
       out.flag(c.fog.color_sum);
       return true;
+    // evaluators
+    case GL_AUTO_NORMAL:
+      out.flag(c.evaluators.auto_normal());
+      return true;
+    case GL_MAP1_GRID_DOMAIN:
+      out.real(c.evaluators.grid().u1);
+      out.real(c.evaluators.grid().u2);
+      return true;
+    case GL_MAP1_GRID_SEGMENTS:
+      out.integer(c.evaluators.grid().n1);
+      return true;
+    case GL_MAP2_GRID_DOMAIN:
+      out.real(c.evaluators.grid().grid2_u1);
+      out.real(c.evaluators.grid().grid2_u2);
+      out.real(c.evaluators.grid().v1);
+      out.real(c.evaluators.grid().v2);
+      return true;
+    case GL_MAP2_GRID_SEGMENTS:
+      out.integer(c.evaluators.grid().nu);
+      out.integer(c.evaluators.grid().nv);
+      return true;
     case GL_ACCUM_CLEAR_VALUE:
       out.color(c.accum.clear);
       return true;

@@ -97,6 +97,42 @@ class Evaluators {
   void map_grid1(int n, double u1, double u2);
   void map_grid2(int nu, double u1, double u2, int nv, double v1, double v2);
 
+  // What glGetMap and glGet read.
+  const std::optional<Map1>& map1_of(MapTarget t) const { return maps1_[index(t)]; }
+  const std::optional<Map2>& map2_of(MapTarget t) const { return maps2_[index(t)]; }
+  bool enabled1(MapTarget t) const { return enabled1_[index(t)]; }
+  bool enabled2(MapTarget t) const { return enabled2_[index(t)]; }
+  bool auto_normal() const noexcept { return auto_normal_; }
+  struct Grid {
+    int n1 = 1, nu = 1, nv = 1;
+    double u1 = 0, u2 = 1, grid2_u1 = 0, grid2_u2 = 1, v1 = 0, v2 = 1;
+  };
+  Grid grid() const noexcept {
+    return {grid1_n_,  grid2_nu_, grid2_nv_, grid1_u1_, grid1_u2_,
+            grid2_u1_, grid2_u2_, grid2_v1_, grid2_v2_};
+  }
+  // GL_EVAL_BIT's state: the enables, auto-normal and the grids (not the maps).
+  struct Settings {
+    std::array<bool, kMapTargets> enabled1{}, enabled2{};
+    bool auto_normal = false;
+    Grid grid;
+  };
+  Settings settings() const { return {enabled1_, enabled2_, auto_normal_, grid()}; }
+  void set_settings(const Settings& s) {
+    enabled1_ = s.enabled1;
+    enabled2_ = s.enabled2;
+    auto_normal_ = s.auto_normal;
+    grid1_n_ = s.grid.n1;
+    grid2_nu_ = s.grid.nu;
+    grid2_nv_ = s.grid.nv;
+    grid1_u1_ = s.grid.u1;
+    grid1_u2_ = s.grid.u2;
+    grid2_u1_ = s.grid.grid2_u1;
+    grid2_u2_ = s.grid.grid2_u2;
+    grid2_v1_ = s.grid.v1;
+    grid2_v2_ = s.grid.v2;
+  }
+
   EvalVertex eval_coord1(double u) const;
   EvalVertex eval_coord2(double u, double v) const;
   EvalVertex eval_point1(int i) const { return eval_coord1(grid_u(i)); }

@@ -10,6 +10,7 @@
 
 #include <GL/gl.h>
 
+#include "facet/geom/evaluators.hpp"
 #include "facet/gl/attribute_groups.hpp"
 #include "facet/gl/texture_objects.hpp"
 #include "facet/gl/vertex_arrays.hpp"
@@ -24,6 +25,8 @@ struct Enables {
       color_sum;
   std::array<bool, kMaxLights> lights;
   std::array<bool, kMaxClipPlanes> clip_planes;
+  // The evaluators' enables and auto-normal (with GL_EVAL_BIT's grids, unused here).
+  geom::Evaluators::Settings eval;
   // Per texture unit: the targets' enables and s, t, r, q's generation.
   std::array<std::array<bool, 4>, kMaxTextureUnits> textures;
   std::array<std::array<bool, 4>, kMaxTextureUnits> texture_gen;
@@ -62,6 +65,7 @@ struct SavedAttribs {
   std::optional<PixelTransferGroup> pixel_transfer;
   std::optional<Enables> enables;
   std::optional<SavedTextures> textures;
+  std::optional<geom::Evaluators::Settings> eval;  // GL_EVAL_BIT
 };
 
 struct SavedClientAttribs {

@@ -27,6 +27,7 @@
 
 #include <GL/gl.h>
 
+#include "facet/geom/evaluators.hpp"
 #include "facet/gl/attrib_stack.hpp"
 #include "facet/gl/attribute_groups.hpp"
 #include "facet/gl/display_list.hpp"
@@ -92,6 +93,8 @@ class Context {
   void end();
   // glVertex: the position with a copy of the current attributes.
   void vertex(const glm::vec4& position);
+  // A vertex with attributes of its own at `position` (an evaluator's, glEvalCoord).
+  void vertex_with(FixedVertex attributes, const glm::vec4& position);
   // The current attributes as a vertex (at the origin): what glVertex copies, and what a
   // disabled vertex array leaves to each vertex.
   FixedVertex current_vertex() const;
@@ -197,6 +200,7 @@ class Context {
   BufferObjects buffers;
   AttribStacks attrib_stacks;
   TextureGroup texture;
+  geom::Evaluators evaluators;
   GLenum render_mode = GL_RENDER;
   Selection selection;
   TextureObjects textures;

@@ -11,6 +11,7 @@ set(programs
   attrib_stack
   depth_cubes
   display_lists
+  evaluators
   fog
   gasket_points
   lighting
