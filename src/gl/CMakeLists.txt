@@ -3,12 +3,14 @@
 facet_add_module(gl
   SOURCES
     accum.cpp
+    aliases.cpp
     attrib_stack.cpp
     begin_end.cpp
     blend.cpp
     buffer_objects.cpp
     buffers.cpp
     clip_planes.cpp
+    color_index.cpp
     context.cpp
     current.cpp
     depth.cpp
@@ -24,6 +26,7 @@ facet_add_module(gl
     hint.cpp
     lighting.cpp
     matrix.cpp
+    multisample.cpp
     osmesa.cpp
     pixel_formats.cpp
     pixel_transfer.cpp

@@ -158,6 +158,7 @@ void glPushAttrib(GLbitfield mask) {
     gl::save_if(mask, GL_COLOR_BUFFER_BIT, s.color_buffer, c.color_buffer);
     gl::save_if(mask, GL_SCISSOR_BIT, s.scissor, c.scissor);
     gl::save_if(mask, GL_ACCUM_BUFFER_BIT, s.accum, c.accum);
+    gl::save_if(mask, GL_MULTISAMPLE_BIT, s.multisample, c.multisample);
     gl::save_if(mask, GL_HINT_BIT, s.hints, c.hints);
     gl::save_if(mask, GL_FOG_BIT, s.fog, c.fog);
     gl::save_if(mask, GL_LIST_BIT, s.list, c.list);
@@ -189,6 +190,7 @@ void glPopAttrib() {
     gl::restore_if(s.color_buffer, c.color_buffer);
     gl::restore_if(s.scissor, c.scissor);
     gl::restore_if(s.accum, c.accum);
+    gl::restore_if(s.multisample, c.multisample);
     gl::restore_if(s.hints, c.hints);
     gl::restore_if(s.fog, c.fog);
     gl::restore_if(s.list, c.list);

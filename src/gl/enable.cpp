@@ -60,6 +60,14 @@ bool* capability(Context& c, GLenum cap) {
       return &c.transform.rescale_normal;
     case GL_COLOR_SUM:
       return &c.fog.color_sum;
+    case GL_MULTISAMPLE:
+      return &c.multisample.multisample;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE:
+      return &c.multisample.sample_alpha_to_coverage;
+    case GL_SAMPLE_ALPHA_TO_ONE:
+      return &c.multisample.sample_alpha_to_one;
+    case GL_SAMPLE_COVERAGE:
+      return &c.multisample.sample_coverage;
     case GL_TEXTURE_1D:
       return &c.texture.active_unit().enabled[0];
     case GL_TEXTURE_2D:
@@ -114,6 +122,8 @@ bool* client_capability(Context& c, GLenum cap) {
       return &c.arrays.secondary_color.enabled;
     case GL_FOG_COORD_ARRAY:
       return &c.arrays.fog_coord.enabled;
+    case GL_INDEX_ARRAY:
+      return &c.arrays.index.enabled;
     case GL_EDGE_FLAG_ARRAY:
       return &c.arrays.edge_flag.enabled;
     case GL_TEXTURE_COORD_ARRAY:

@@ -152,6 +152,62 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_COLOR_SUM:
       out.flag(c.fog.color_sum);
       return true;
+    // colour-index state (kept in an RGBA context)
+    case GL_CURRENT_INDEX:
+      out.real(c.current.index);
+      return true;
+    case GL_INDEX_CLEAR_VALUE:
+      out.real(c.color_buffer.clear_index);
+      return true;
+    case GL_INDEX_WRITEMASK:
+      out.integer(c.color_buffer.index_mask);
+      return true;
+    case GL_INDEX_ARRAY:
+      out.flag(c.arrays.index.enabled);
+      return true;
+    // point parameters and multisampling
+    case GL_POINT_SIZE_MIN:
+      out.real(c.point.size_min);
+      return true;
+    case GL_POINT_SIZE_MAX:
+      out.real(c.point.size_max);
+      return true;
+    case GL_POINT_FADE_THRESHOLD_SIZE:
+      out.real(c.point.fade_threshold);
+      return true;
+    case GL_POINT_DISTANCE_ATTENUATION:
+      for (int i = 0; i < 3; ++i) out.real(c.point.distance_attenuation[i]);
+      return true;
+    case GL_MULTISAMPLE:
+      out.flag(c.multisample.multisample);
+      return true;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE:
+      out.flag(c.multisample.sample_alpha_to_coverage);
+      return true;
+    case GL_SAMPLE_ALPHA_TO_ONE:
+      out.flag(c.multisample.sample_alpha_to_one);
+      return true;
+    case GL_SAMPLE_COVERAGE:
+      out.flag(c.multisample.sample_coverage);
+      return true;
+    case GL_SAMPLE_COVERAGE_VALUE:
+      out.real(c.multisample.coverage_value);
+      return true;
+    case GL_SAMPLE_COVERAGE_INVERT:
+      out.flag(c.multisample.coverage_invert);
+      return true;
+    case GL_SAMPLE_BUFFERS:
+    case GL_SAMPLES:
+      out.integer(0);  // one sample per pixel
+      return true;
+    case GL_NUM_COMPRESSED_TEXTURE_FORMATS:
+      out.integer(0);  // no specific compressed formats; GL_COMPRESSED_TEXTURE_FORMATS is empty
+      return true;
+    case GL_COMPRESSED_TEXTURE_FORMATS:
+      return true;
+    case GL_TEXTURE_COMPRESSION_HINT:
+      out.integer(GL_DONT_CARE);
+      return true;
     // evaluators
     case GL_AUTO_NORMAL:
       out.flag(c.evaluators.auto_normal());

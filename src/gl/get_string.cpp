@@ -33,7 +33,19 @@ extern "C" const GLubyte* glGetString(GLenum name) {
         break;
       // Only those whose every enum and entry point is implemented.
       case GL_EXTENSIONS:
-        s = "GL_EXT_stencil_wrap";
+        s = "GL_ARB_multitexture GL_ARB_texture_border_clamp GL_ARB_texture_compression "
+            "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
+            "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat "
+            "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix "
+            "GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_bgra GL_EXT_blend_color "
+            "GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax "
+            "GL_EXT_blend_subtract GL_EXT_copy_texture GL_EXT_draw_range_elements "
+            "GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_packed_pixels "
+            "GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color "
+            "GL_EXT_stencil_wrap GL_EXT_subtexture GL_EXT_texture3D GL_EXT_texture_edge_clamp "
+            "GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_lod_bias "
+            "GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
+            "GL_SGIS_texture_lod";
         break;
       default:
         c.invalid_enum("name", name);

@@ -558,6 +558,50 @@ void glCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffse
   });
 }
 
+// Compressed images (GL 1.3): Facet's GL has no specific compressed formats
+// (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0) — the generic ones, which glTexImage takes, are
+// stored uncompressed — so every compressed upload names a format it does not have
+// (GL_INVALID_ENUM), and no image is compressed to be read back (GL_INVALID_OPERATION).
+namespace {
+
+void no_compressed_format(const char* name, GLenum format) {
+  entry::command(name, [=](Context& c) {
+    c.invalid_enum("compressed internal format (Facet's GL has none)", format);
+  });
+}
+
+}  // namespace
+
+void glCompressedTexImage1D(GLenum, GLint, GLenum internal, GLsizei, GLint, GLsizei,
+                            const GLvoid*) {
+  no_compressed_format("glCompressedTexImage1D", internal);
+}
+void glCompressedTexImage2D(GLenum, GLint, GLenum internal, GLsizei, GLsizei, GLint, GLsizei,
+                            const GLvoid*) {
+  no_compressed_format("glCompressedTexImage2D", internal);
+}
+void glCompressedTexImage3D(GLenum, GLint, GLenum internal, GLsizei, GLsizei, GLsizei, GLint,
+                            GLsizei, const GLvoid*) {
+  no_compressed_format("glCompressedTexImage3D", internal);
+}
+void glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum format, GLsizei,
+                               const GLvoid*) {
+  no_compressed_format("glCompressedTexSubImage1D", format);
+}
+void glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum format,
+                               GLsizei, const GLvoid*) {
+  no_compressed_format("glCompressedTexSubImage2D", format);
+}
+void glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei,
+                               GLenum format, GLsizei, const GLvoid*) {
+  no_compressed_format("glCompressedTexSubImage3D", format);
+}
+void glGetCompressedTexImage(GLenum, GLint, GLvoid*) {
+  entry::immediate("glGetCompressedTexImage", [](Context& c) {
+    c.error(GL_INVALID_OPERATION, "the image is not compressed");
+  });
+}
+
 void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
   entry::immediate("glGetTexImage", [=](Context& c) {
     gl::get_tex_image(c, target, level, format, type, static_cast<unsigned char*>(pixels));

@@ -325,6 +325,8 @@ ArrayPointer* client_array(Context& c, GLenum array) {
       return &c.arrays.fog_coord;
     case GL_EDGE_FLAG_ARRAY:
       return &c.arrays.edge_flag;
+    case GL_INDEX_ARRAY:
+      return &c.arrays.index;
     case GL_TEXTURE_COORD_ARRAY:
       return &c.arrays.active_tex_coords();
     default:
@@ -377,6 +379,16 @@ void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p)
   gl::pointer("glTexCoordPointer", gl::tex_coord_array, size, size >= 1 && size <= 4, type,
               gl::signed_types, stride, p);
 }
+// Colour indices (GL_UNSIGNED_BYTE, SHORT, INT, FLOAT, DOUBLE): kept, unused in RGBA mode.
+void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* p) {
+  gl::pointer(
+      "glIndexPointer", [](Context& c) -> ArrayPointer& { return c.arrays.index; }, 1, true, type,
+      [](GLenum t) {
+        return t == GL_UNSIGNED_BYTE || t == GL_SHORT || t == GL_INT || t == GL_FLOAT ||
+               t == GL_DOUBLE;
+      },
+      stride, p);
+}
 void glEdgeFlagPointer(GLsizei stride, const GLvoid* p) {
   gl::pointer(
       "glEdgeFlagPointer", [](Context& c) -> ArrayPointer& { return c.arrays.edge_flag; }, 1, true,
@@ -428,6 +440,9 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
         break;
       case GL_EDGE_FLAG_ARRAY_POINTER:
         a = &c.arrays.edge_flag;
+        break;
+      case GL_INDEX_ARRAY_POINTER:
+        a = &c.arrays.index;
         break;
       case GL_TEXTURE_COORD_ARRAY_POINTER:
         a = &c.arrays.active_tex_coords();

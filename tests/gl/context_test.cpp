@@ -5,17 +5,21 @@
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "facet/gl/context.hpp"
+#include "support/paths.hpp"
 
 namespace {
 
@@ -122,6 +126,72 @@ TEST(GlStrings, NameTheImplementation) {
   EXPECT_NE(std::strstr(reinterpret_cast<const char*>(glGetString(GL_RENDERER)), "lanes"), nullptr);
   EXPECT_EQ(glGetString(GL_TEXTURE_2D), nullptr);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+}
+
+// An extension in GL_EXTENSIONS has its entry points (exported by the drop-in libOSMesa.so.8, where
+// a program finds them), and an extension's name of a core function is that function.
+TEST(GlStrings, ListedExtensionsHaveTheirEntryPoints) {
+  Surface s(4, 4);
+  void* library = dlopen((facet::testing::build_dir() + "/dropin/libOSMesa.so.8").c_str(),
+                         RTLD_LAZY | RTLD_LOCAL);
+  ASSERT_NE(library, nullptr) << dlerror();
+  const std::string extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  const std::pair<const char*, std::vector<const char*>> entry_points[] = {
+      {"GL_ARB_multitexture",
+       {"glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord1dARB",
+        "glMultiTexCoord2fARB", "glMultiTexCoord3svARB", "glMultiTexCoord4ivARB"}},
+      {"GL_ARB_transpose_matrix",
+       {"glLoadTransposeMatrixfARB", "glLoadTransposeMatrixdARB", "glMultTransposeMatrixfARB",
+        "glMultTransposeMatrixdARB"}},
+      {"GL_ARB_vertex_buffer_object",
+       {"glBindBufferARB", "glBufferDataARB", "glBufferSubDataARB", "glDeleteBuffersARB",
+        "glGenBuffersARB", "glGetBufferParameterivARB", "glGetBufferPointervARB",
+        "glGetBufferSubDataARB", "glIsBufferARB", "glMapBufferARB", "glUnmapBufferARB"}},
+      {"GL_ARB_window_pos", {"glWindowPos2iARB", "glWindowPos3fvARB"}},
+      {"GL_ARB_texture_compression",
+       {"glCompressedTexImage2DARB", "glCompressedTexSubImage3DARB", "glGetCompressedTexImageARB"}},
+      {"GL_EXT_texture_object",
+       {"glBindTextureEXT", "glGenTexturesEXT", "glDeleteTexturesEXT", "glIsTextureEXT",
+        "glAreTexturesResidentEXT", "glPrioritizeTexturesEXT"}},
+      {"GL_EXT_texture3D", {"glTexImage3DEXT", "glTexSubImage3DEXT"}},
+      {"GL_EXT_subtexture", {"glTexSubImage1DEXT", "glTexSubImage2DEXT"}},
+      {"GL_EXT_copy_texture", {"glCopyTexImage2DEXT", "glCopyTexSubImage3DEXT"}},
+      {"GL_EXT_blend_color", {"glBlendColorEXT"}},
+      {"GL_EXT_blend_minmax", {"glBlendEquationEXT"}},
+      {"GL_EXT_blend_func_separate", {"glBlendFuncSeparateEXT"}},
+      {"GL_EXT_blend_equation_separate", {"glBlendEquationSeparateEXT"}},
+      {"GL_EXT_secondary_color", {"glSecondaryColor3fEXT", "glSecondaryColorPointerEXT"}},
+      {"GL_EXT_fog_coord", {"glFogCoordfEXT", "glFogCoordPointerEXT"}},
+      {"GL_EXT_draw_range_elements", {"glDrawRangeElementsEXT"}},
+      {"GL_EXT_multi_draw_arrays", {"glMultiDrawArraysEXT", "glMultiDrawElementsEXT"}},
+  };
+  for (const auto& [name, functions] : entry_points) {
+    ASSERT_NE(extensions.find(name), std::string::npos) << name;
+    for (const char* f : functions) EXPECT_NE(dlsym(library, f), nullptr) << f;
+  }
+  dlclose(library);
+  // Each name is the core function.
+  glActiveTextureARB(GL_TEXTURE2);
+  GLint v = 0;
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &v);
+  EXPECT_EQ(v, GL_TEXTURE2);
+  glActiveTextureARB(GL_TEXTURE0);
+  GLuint t = 0;
+  glGenTexturesEXT(1, &t);
+  glBindTextureEXT(GL_TEXTURE_3D, t);
+  const GLubyte texel[4] = {10, 20, 30, 40};
+  glTexImage3DEXT(GL_TEXTURE_3D, 0, GL_RGBA, 1, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  glGetIntegerv(GL_TEXTURE_BINDING_3D, &v);
+  EXPECT_EQ(static_cast<GLuint>(v), t);
+  glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_DEPTH, &v);
+  EXPECT_EQ(v, 1);
+  EXPECT_EQ(glIsTextureEXT(t), GL_TRUE);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  // No compressed formats: every compressed upload names one Facet does not have.
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB, 4, 4, 0, 8, texel);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &v);
+  EXPECT_EQ(v, 0);
 }
 
 TEST(GlDisplayLists, CompileRecordsWithoutRunning) {

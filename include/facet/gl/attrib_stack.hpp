@@ -58,6 +58,7 @@ struct SavedAttribs {
   std::optional<ColorBufferGroup> color_buffer;
   std::optional<ScissorGroup> scissor;
   std::optional<AccumGroup> accum;
+  std::optional<MultisampleGroup> multisample;
   std::optional<HintGroup> hints;
   std::optional<FogGroup> fog;
   std::optional<ListGroup> list;

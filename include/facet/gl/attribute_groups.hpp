@@ -44,6 +44,7 @@ struct CurrentGroup {
   std::array<glm::vec4, kMaxTextureUnits> tex_coords = filled(glm::vec4{0, 0, 0, 1});
   float fog_coord = 0;
   bool edge_flag = true;
+  float index = 1;  // colour-index mode's current index: kept, unused in RGBA mode
 
   template <typename T>
   static constexpr std::array<T, kMaxTextureUnits> filled(T value) {
@@ -53,10 +54,13 @@ struct CurrentGroup {
   }
 };
 
-// GL_POINT_BIT.
+// GL_POINT_BIT, with GL 1.4's point parameters (glPointParameter).
 struct PointGroup {
   float size = 1;
   bool smooth = false;
+  float size_min = 0, size_max = kMaxPointSize;
+  float fade_threshold = 1;
+  glm::vec3 distance_attenuation{1, 0, 0};
 };
 
 // GL_LINE_BIT.
@@ -192,11 +196,22 @@ struct ColorBufferGroup {
   std::array<bool, 4> color_mask{true, true, true, true};
   glm::vec4 clear_color{0, 0, 0, 0};
   GLenum draw_buffer = GL_BACK;
+  float clear_index = 0;    // colour-index mode's: kept, unused in RGBA mode
+  GLuint index_mask = ~0u;  // likewise
 };
 
 // GL_ACCUM_BUFFER_BIT.
 struct AccumGroup {
   glm::vec4 clear{0, 0, 0, 0};
+};
+
+// GL_MULTISAMPLE_BIT: the multisample enables and glSampleCoverage (Facet's GL surfaces have
+// one sample, so they change no pixel, as GL says for single-sampled buffers).
+struct MultisampleGroup {
+  bool multisample = true;
+  bool sample_alpha_to_coverage = false, sample_alpha_to_one = false, sample_coverage = false;
+  float coverage_value = 1;
+  bool coverage_invert = false;
 };
 
 // GL_SCISSOR_BIT.

@@ -191,6 +191,7 @@ class Context {
   ColorBufferGroup color_buffer;
   ScissorGroup scissor;
   AccumGroup accum;
+  MultisampleGroup multisample;
   HintGroup hints;
   FogGroup fog;
   ListGroup list;

@@ -65,6 +65,7 @@ struct ClientArrays {
   ArrayPointer secondary_color{false, 3, GL_FLOAT};
   ArrayPointer fog_coord{false, 1, GL_FLOAT};
   ArrayPointer edge_flag{false, 1, GL_BOOL};
+  ArrayPointer index{false, 1, GL_FLOAT};  // colour indices: kept, unused in RGBA mode
   std::array<ArrayPointer, kMaxTextureUnits> tex_coords{};
   GLenum client_active_texture = GL_TEXTURE0;
   GLuint array_buffer = 0;
