@@ -1,6 +1,7 @@
 // The GL benchmark: one OSMesa client binary (gl_triangles.c, built against Debian's Mesa) run
 // on Mesa's llvmpipe and, with LD_LIBRARY_PATH at the drop-in libraries, on Facet, in turn, for
-// each submission path (a vertex buffer object, glBegin/glEnd), triangle size and thread count;
+// each submission path (a vertex buffer object, glBegin/glEnd, the vertex buffer with a texture),
+// triangle size and thread count;
 // prints both frame times and Facet's speed over Mesa's.
 //
 //   facet_gl_bench [--count N] [--frames F] [--sizes 10,50] [--threads 1,2]
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
   const std::string client = (self.parent_path() / "gl_triangles").string();
   const std::string dropin = (self.parent_path().parent_path() / "dropin").string();
-  for (const char* mode : {"vbo", "immediate"}) {
+  for (const char* mode : {"vbo", "immediate", "textured"}) {
     for (int size : sizes) {
       for (int t : threads) {
         const std::string args = "--count " + std::to_string(count) + " --size " +

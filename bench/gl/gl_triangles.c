@@ -2,9 +2,11 @@
  * `count` random triangles with legs of `size` pixels at W×H — depth test, smooth colours — from
  * a vertex buffer object or through glBegin/glEnd, and prints the median time of a frame (clear,
  * draw, glFinish). gl_bench.cpp runs the same binary on Mesa and on Facet's drop-in libraries.
+ * Mode `textured` draws from the vertex buffer with a 64 × 64 texture too, bilinear, modulating
+ * the colours.
  *
  *   gl_triangles [--count N] [--size PX] [--width W] [--height H] [--frames F]
- *                [--mode vbo|immediate]
+ *                [--mode vbo|immediate|textured]
  */
 #define _POSIX_C_SOURCE 199309L
 #define GL_GLEXT_PROTOTYPES
@@ -18,6 +20,7 @@
 struct vertex {
   GLfloat x, y, z;
   GLubyte r, g, b, a;
+  GLfloat s, t;
 };
 
 static unsigned int seed = 1u;
@@ -38,7 +41,7 @@ static int compare(const void* a, const void* b) {
 }
 
 int main(int argc, char** argv) {
-  int count = 100000, width = 1920, height = 1080, frames = 9, i, f, vbo = 1;
+  int count = 100000, width = 1920, height = 1080, frames = 9, i, f, vbo = 1, textured = 0;
   float size = 10;
   struct vertex* v;
   double* times;
@@ -50,7 +53,10 @@ int main(int argc, char** argv) {
     else if (!strcmp(argv[i], "--width")) width = atoi(argv[i + 1]);
     else if (!strcmp(argv[i], "--height")) height = atoi(argv[i + 1]);
     else if (!strcmp(argv[i], "--frames")) frames = atoi(argv[i + 1]);
-    else if (!strcmp(argv[i], "--mode")) vbo = strcmp(argv[i + 1], "immediate") != 0;
+    else if (!strcmp(argv[i], "--mode")) {
+      vbo = strcmp(argv[i + 1], "immediate") != 0;
+      textured = strcmp(argv[i + 1], "textured") == 0;
+    }
     else {
       fprintf(stderr, "gl_triangles: unknown option %s\n", argv[i]);
       return 2;
@@ -74,6 +80,7 @@ int main(int argc, char** argv) {
     const float x = random01() * ((float)width - size), y = random01() * ((float)height - size);
     const float z = random01() * 2.0f - 1.0f;
     const float corner[3][2] = {{x, y}, {x + size, y}, {x, y + size}};
+    const float st[3][2] = {{0, 0}, {1, 0}, {0, 1}};
     int k;
     for (k = 0; k < 3; ++k) {
       struct vertex* p = &v[3 * i + k];
@@ -84,6 +91,8 @@ int main(int argc, char** argv) {
       p->g = (GLubyte)(random01() * 255.0f);
       p->b = (GLubyte)(random01() * 255.0f);
       p->a = 255;
+      p->s = st[k][0];
+      p->t = st[k][1];
     }
   }
   glViewport(0, 0, width, height);
@@ -103,6 +112,25 @@ int main(int argc, char** argv) {
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, sizeof *v, (const GLvoid*)0);
     glColorPointer(4, GL_UNSIGNED_BYTE, sizeof *v, (const GLvoid*)(3 * sizeof(GLfloat)));
+  }
+  if (textured) {
+    static GLubyte checker[64 * 64 * 3];
+    GLuint t;
+    for (i = 0; i < 64 * 64; ++i) {
+      const GLubyte c = (GLubyte)((((i % 64) / 8 + (i / 64) / 8) % 2) ? 255 : 80);
+      checker[3 * i] = c;
+      checker[3 * i + 1] = (GLubyte)(255 - c / 2);
+      checker[3 * i + 2] = c;
+    }
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 64, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, checker);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, sizeof *v, (const GLvoid*)(3 * sizeof(GLfloat) + 4));
   }
   for (f = 0; f < frames; ++f) {
     const double start = now();

@@ -291,6 +291,33 @@ struct TexturedFragmentShader {
   }
 };
 
+// The common textured draw — one unit, a 2D texture the lanes sample, GL_MODULATE, GL_DECAL,
+// GL_BLEND, GL_REPLACE or GL_ADD, nothing after it (no colour sum, fog, alpha test or stipple) —
+// in SIMD lanes: the unit applied to the primary colour, each lane's result the one
+// TexturedFragmentShader gives that fragment (LaneTextureUnit's guarantee). Same varyings.
+struct OneTextureShader {
+  static constexpr unsigned kLaneDerivatives = 0xF0u;  // s, t, r, q (varyings 4–7)
+  pipeline::LaneTextureUnit unit;
+
+  bool operator()(const pipeline::Fragment<9>& f, glm::vec4& out) const noexcept {
+    const auto& v = f.varyings;
+    const auto four = [](const std::array<float, 9>& a, std::size_t i) {
+      return glm::vec4(a[i], a[i + 1], a[i + 2], a[i + 3]);
+    };
+    out = pipeline::apply_texture_unit(unit.unit(), four(v, 0), four(v, 4), four(f.ddx, 4),
+                                       four(f.ddy, 4));
+    return true;
+  }
+  template <typename V>
+  FACET_LANE_INLINE void shade_lanes(const pipeline::FragmentLanes<9, V>& f,
+                                     pipeline::ColorLanes<V>& color) const noexcept {
+    const auto& v = f.varyings;
+    color = unit.apply<V>({v[0], v[1], v[2], v[3]}, {v[4], v[5], v[6], v[7]},
+                          {f.ddx[4], f.ddx[5], f.ddx[6], f.ddx[7]},
+                          {f.ddy[4], f.ddy[5], f.ddy[6], f.ddy[7]}, f.live);
+  }
+};
+
 // One active unit's texture coordinates at a vertex (GL 1.5 §2.11.4): the current ones, or
 // those glTexGen generates, times the unit's texture matrix.
 struct TexCoordUnit {
@@ -859,6 +886,17 @@ void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVert
       const TexturedVertexShader<N, VertexShader> textured_front = wrap(front);
       std::optional<TexturedVertexShader<N, VertexShader>> textured_back;
       if (back != nullptr) textured_back = wrap(*back);
+      if constexpr (N == 9) {
+        const ActiveUnit& only = units.fragment[0];
+        const bool lanes =
+            units.count == 1 && !only.combine && !secondary && !fog.enabled && !alpha.func &&
+            !stippled &&
+            pipeline::LaneSampler::accepts(*only.sampling.texture, only.sampling.sampler);
+        if (lanes)
+          return draw_faces(primitive, vertices, indices, textured_front,
+                            textured_back ? &*textured_back : nullptr,
+                            OneTextureShader{pipeline::LaneTextureUnit(only.sampling)}, true, -1);
+      }
       draw_faces(primitive, vertices, indices, textured_front,
                  textured_back ? &*textured_back : nullptr, fs, units.count > 0, fs.secondary);
     };
