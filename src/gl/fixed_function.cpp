@@ -486,6 +486,7 @@ pipeline::RenderState Context::render_state() const {
   s.front_face = polygon.front_face == GL_CW ? pipeline::FrontFace::kClockwise
                                              : pipeline::FrontFace::kCounterClockwise;
   s.provoking_vertex = pipeline::ProvokingVertex::kLast;
+  s.ties = pipeline::TieRule::kBottomLeft;  // as llvmpipe decides them
   s.polygon_mode = *polygon_mode(polygon.front_mode);
   s.polygon_offset = {polygon.offset_factor, polygon.offset_units, polygon.offset_fill,
                       polygon.offset_line, polygon.offset_point};

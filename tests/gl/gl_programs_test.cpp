@@ -82,6 +82,10 @@ const ProgramCase kPrograms[] = {
      "double, GLU's sample implementation in float — fall on either side of a pixel boundary "
      "(measured: 13 pixels)"},
     {"gasket_points", 0, 0, "nothing: GL's rule decides every point's pixel"},
+    {"gasket_triangles", 0, 0,
+     "nothing: the fill rule (left and bottom edges own the centres on them, as in llvmpipe) "
+     "decides every pixel, the subdivided edges' many through pixel centres included"},
+    {"gasket_3d", 0, 0, "nothing: flat colours, the z-buffer deciding as llvmpipe's does"},
     {"display_lists", 0, 0, "nothing: flat and smooth colours that round alike"},
     {"vertex_arrays", 1, 0, "colours within 1/255 (interpolation round-off)"},
     {"two_sided", 1, 0, "lighting within 1/255 (measured: 85 pixels differ by 1)"},

@@ -28,6 +28,35 @@ WindowVertex<0> at(double x, double y, float z = 0) {
 
 constexpr PixelRect kAnywhere{-(1 << 30), -(1 << 30), 1 << 30, 1 << 30};
 
+// Which edges own the pixel centres on them: with the top-left rule (y up) a horizontal edge
+// through pixel centres belongs to the triangle below it, with the bottom-left rule to the one
+// above; left edges belong to the triangle right of them either way.
+TEST(SetupTriangle, TieRulesGiveEachSharedCentreToOneTriangle) {
+  // A square of two triangles split along y = 2.5 (pixel centres' row 2) horizontally: below
+  // (0,0)-(4,0)-(4,2.5)-(0,2.5), above (0,2.5)-(4,2.5)-(4,5)-(0,5), as two triangle pairs.
+  const auto covers = [](const TriangleSetup<0>& t, int x, int y) {
+    const std::int64_t px = x * kSubpixel + kSubpixel / 2, py = y * kSubpixel + kSubpixel / 2;
+    for (int k = 0; k < 3; ++k)
+      if (t.a[k] * px + t.b[k] * py + t.c[k] + t.bias[k] < 0) return false;
+    return true;
+  };
+  for (const TieRule rule : {TieRule::kTopLeft, TieRule::kBottomLeft}) {
+    TriangleSetup<0> below, above;
+    ASSERT_TRUE(
+        setup_triangle(at(0, 0), at(4, 2.5), at(0, 2.5), 0, {}, true, kAnywhere, below, rule));
+    ASSERT_TRUE(
+        setup_triangle(at(0, 2.5), at(4, 2.5), at(0, 5), 0, {}, true, kAnywhere, above, rule));
+    const bool to_below = rule == TieRule::kTopLeft;
+    EXPECT_EQ(covers(below, 1, 2), to_below);
+    EXPECT_EQ(covers(above, 1, 2), !to_below);
+    // The left edge x = 0 holds no centre; one at x = 0.5 through both: the left edge owns it.
+    TriangleSetup<0> left;
+    ASSERT_TRUE(
+        setup_triangle(at(0.5, 0), at(3, 0), at(0.5, 4), 0, {}, true, kAnywhere, left, rule));
+    EXPECT_TRUE(covers(left, 0, 1));
+  }
+}
+
 TEST(SetupTriangle, RepresentsCoordinatesUpToTheLimitExactly) {
   // A triangle spanning nearly the whole range: its edge coefficients need 31 bits.
   const double far = kMaxWindowCoordinate - 1;

@@ -127,11 +127,18 @@ struct LineStipple {
   std::uint16_t pattern = 0xFFFF;
 };
 
+// Which edges of a triangle own the pixel centres that lie exactly on them, so that triangles
+// sharing an edge draw each such pixel once: left and top edges in Facet's y-up window
+// coordinates, or left and bottom ones — the top-left rule of a window system whose y runs
+// down, which is how Mesa's llvmpipe decides them for GL (the GL layer asks for it).
+enum class TieRule : std::uint8_t { kTopLeft, kBottomLeft };
+
 struct RenderState {
   Viewport viewport;  // a zero size means the whole framebuffer
   std::optional<ScissorRect> scissor;
   CullMode cull = CullMode::kNone;
   FrontFace front_face = FrontFace::kCounterClockwise;
+  TieRule ties = TieRule::kTopLeft;
   ProvokingVertex provoking_vertex = ProvokingVertex::kLast;
   PolygonMode polygon_mode = PolygonMode::kFill;  // for front and back faces alike
   PolygonOffset polygon_offset;

@@ -488,7 +488,7 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
     for (int k = 1; k + 1 < n; ++k) {
       TriangleSetup<N> t;
       if (!setup_triangle(w[0], w[k], w[k + 1], n == 3 ? provoking : 0, layout, front_ccw, target,
-                          t)) {
+                          t, s.ties)) {
         continue;
       }
       if (culled(t.front_facing)) return;
@@ -508,7 +508,8 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
     const PixelRect anywhere{INT_MIN / 2, INT_MIN / 2, INT_MAX / 2, INT_MAX / 2};
     bool have_first = false;
     for (int k = 1; k + 1 < n && !have_first; ++k) {
-      have_first = setup_triangle(w[0], w[k], w[k + 1], 0, layout, front_ccw, anywhere, first);
+      have_first =
+          setup_triangle(w[0], w[k], w[k + 1], 0, layout, front_ccw, anywhere, first, s.ties);
     }
     if (!have_first || culled(first.front_facing)) return;
     const bool front = first.front_facing;

@@ -17,6 +17,7 @@
 #include <type_traits>
 
 #include "facet/core/rounding.hpp"
+#include "facet/pipeline/render_state.hpp"
 #include "facet/pipeline/shader.hpp"
 
 namespace facet::pipeline {
@@ -141,11 +142,13 @@ constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) noexcept {
 // Sets up the triangle; returns false for one with zero area, no pixel inside `clip` or a
 // vertex beyond kMaxWindowCoordinate.
 // `provoking` (0..2) is the vertex whose values flat varyings take. `front_ccw` says which
-// winding is front-facing; the caller culls from front_facing.
+// winding is front-facing; the caller culls from front_facing. `ties` says which edges own the
+// pixel centres that lie on them (render_state.hpp's TieRule).
 template <int N>
 bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const WindowVertex<N>& w2,
                     int provoking, const VaryingLayout<N>& layout, bool front_ccw,
-                    const PixelRect& clip, TriangleSetup<N>& t) noexcept {
+                    const PixelRect& clip, TriangleSetup<N>& t,
+                    TieRule ties = TieRule::kTopLeft) noexcept {
   const WindowVertex<N>* v[3] = {&w0, &w1, &w2};
   std::int64_t X[3], Y[3];
   for (int k = 0; k < 3; ++k) {
@@ -170,8 +173,10 @@ bool setup_triangle(const WindowVertex<N>& w0, const WindowVertex<N>& w1, const 
     t.a[k] = static_cast<std::int32_t>(-dy);
     t.b[k] = static_cast<std::int32_t>(dx);
     t.c[k] = dy * X[i] - dx * Y[i];
-    const bool top_left = dy < 0 || (dy == 0 && dx < 0);
-    t.bias[k] = top_left ? 0 : -1;
+    // Counter-clockwise with y up: left edges run down, top edges leftwards, bottom edges
+    // rightwards.
+    const bool owns = dy < 0 || (dy == 0 && (ties == TieRule::kTopLeft ? dx < 0 : dx > 0));
+    t.bias[k] = owns ? 0 : -1;
   }
   // The pixels the vertices' extent overlaps (a superset of those whose centre, or any
   // multisample position, it contains).

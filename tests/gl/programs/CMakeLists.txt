@@ -13,7 +13,9 @@ set(programs
   display_lists
   evaluators
   fog
+  gasket_3d
   gasket_points
+  gasket_triangles
   lighting
   mipmaps
   picking
