@@ -132,8 +132,10 @@ TEST(GlStrings, NameTheImplementation) {
 // a program finds them), and an extension's name of a core function is that function.
 TEST(GlStrings, ListedExtensionsHaveTheirEntryPoints) {
   Surface s(4, 4);
+  // Never unloaded (RTLD_NODELETE, no dlclose): ThreadSanitizer stops a process that unloads a
+  // library its suppressions name.
   void* library = dlopen((facet::testing::build_dir() + "/dropin/libOSMesa.so.8").c_str(),
-                         RTLD_LAZY | RTLD_LOCAL);
+                         RTLD_LAZY | RTLD_LOCAL | RTLD_NODELETE);
   ASSERT_NE(library, nullptr) << dlerror();
   const std::string extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
   const std::pair<const char*, std::vector<const char*>> entry_points[] = {
@@ -169,7 +171,6 @@ TEST(GlStrings, ListedExtensionsHaveTheirEntryPoints) {
     ASSERT_NE(extensions.find(name), std::string::npos) << name;
     for (const char* f : functions) EXPECT_NE(dlsym(library, f), nullptr) << f;
   }
-  dlclose(library);
   // Each name is the core function.
   glActiveTextureARB(GL_TEXTURE2);
   GLint v = 0;
