@@ -19,6 +19,7 @@ facet_add_module(gl
     enable.cpp
     error_flag.cpp
     evaluators.cpp
+    feedback.cpp
     fixed_function.cpp
     fog.cpp
     get.cpp

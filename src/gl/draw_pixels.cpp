@@ -20,6 +20,13 @@ namespace facet::gl {
 
 namespace {
 
+// In feedback mode a bitmap or image writes its token and the raster position.
+void feedback_raster(Context& c, GLenum token) {
+  const RasterPosition& r = c.current.raster;
+  c.feedback_buffer.token(token);
+  c.feedback_buffer.vertex({r.window, r.color, r.tex_coords[0]});
+}
+
 // A fragment at pixel (x, y) as draw_window_points takes it, with the raster position's
 // attributes.
 FixedVertex fragment_at(const RasterPosition& r, int x, int y, float z, const glm::vec4& color) {
@@ -42,7 +49,8 @@ void bitmap(Context& c, GLsizei w, GLsizei h, float xorig, float yorig, float xm
   const int y0 = static_cast<int>(std::floor(r.window.y - yorig));
   // In selection mode bitmaps and images make no hits (GL 1.5 appendix B, corollary 6: the
   // raster position made one already); the raster position still moves.
-  if (c.render_mode == GL_SELECT) {
+  if (c.render_mode != GL_RENDER) {
+    if (c.render_mode == GL_FEEDBACK) feedback_raster(c, GL_BITMAP_TOKEN);
     r.window.x += xmove;
     r.window.y += ymove;
     return;
@@ -176,6 +184,7 @@ void draw_pixels(Context& c, GLsizei w, GLsizei h, GLenum format, GLenum type,
   if (stencil && c.config().stencil_bits == 0)
     return c.error(GL_INVALID_OPERATION, "the surface has no stencil buffer");
   if (!c.current.raster.valid || w == 0 || h == 0) return;
+  if (c.render_mode == GL_FEEDBACK) return feedback_raster(c, GL_DRAW_PIXEL_TOKEN);
   if (c.render_mode == GL_SELECT || !c.has_surface() || !had_pixels) return;
   if (image == nullptr) return c.error(GL_OUT_OF_MEMORY, "the image is too large");
   const PixelTransferGroup& t = c.pixel_transfer;
@@ -200,6 +209,7 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei w, GLsizei h, GLenum type
   if (type == GL_STENCIL && c.config().stencil_bits == 0)
     return c.error(GL_INVALID_OPERATION, "the surface has no stencil buffer");
   if (!c.current.raster.valid || w == 0 || h == 0) return;
+  if (c.render_mode == GL_FEEDBACK) return feedback_raster(c, GL_COPY_PIXEL_TOKEN);
   if (c.render_mode == GL_SELECT || !c.has_surface()) return;
   const pipeline::Framebuffer& fb = c.framebuffer();
   // The source rectangle's pixels, those outside the framebuffer left 0.

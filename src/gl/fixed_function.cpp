@@ -617,7 +617,11 @@ glm::mat4 window_to_clip(int w, int h) {
 void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
                    std::span<const std::uint32_t> indices) {
   if (vertices.empty()) return;
-  if (render_mode == GL_SELECT && !window_space_) return select(primitive, vertices, indices);
+  if (render_mode != GL_RENDER && !window_space_) {
+    if (!drawing_immediate_) draw_materials_.assign(1, lighting.materials);
+    if (render_mode == GL_SELECT) return select(primitive, vertices, indices);
+    return feedback(primitive, vertices, indices);
+  }
   if (framebuffer_ == nullptr) return;
   if (window_space_) {
     const UnlitVertexShader unlit{window_to_clip(framebuffer_->width(), framebuffer_->height())};
@@ -683,6 +687,40 @@ void Context::set_raster_position(const glm::vec4& object) {
         TexturedVertexShader<kMaxTexturedVaryings, UnlitVertexShader>::generate(t, v, eye, normal);
   }
   r.distance = fog.coord_src == GL_FOG_COORD ? current.fog_coord : glm::length(glm::vec3(eye));
+}
+
+std::vector<Context::FeedbackShaded> Context::feedback_vertices(
+    std::span<const FixedVertex> vertices) {
+  std::vector<FeedbackShaded> out(vertices.size());
+  TexCoordUnit unit0;
+  unit0.matrix = texture_matrix(0);
+  unit0.gen = texture.units[0].gen;
+  const glm::mat3 inverse = glm::inverse(glm::mat3(modelview()));
+  const glm::mat3 normal_matrix = glm::transpose(inverse);
+  const float rescale = rescale_factor(inverse);
+  std::optional<DrawLighting> lit;
+  if (lighting.lighting) lit.emplace(*this, draw_materials_, false);
+  const glm::mat4 mvp = projection() * modelview();
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const FixedVertex& v = vertices[i];
+    FeedbackShaded& o = out[i];
+    if (lit) {
+      const pipeline::ShadedVertex<4> s = lit->front.shade(v, nullptr);
+      o.position = s.position;
+      o.color = {s.varyings[0], s.varyings[1], s.varyings[2], s.varyings[3]};
+    } else {
+      o.position = mvp * v.position;
+      o.color = glm::clamp(v.color, 0.0f, 1.0f);
+    }
+    const glm::vec4 eye = modelview() * v.position;
+    glm::vec3 n = normal_matrix * v.normal;
+    if (transform.normalize && glm::length(n) > 0) n = glm::normalize(n);
+    n *= rescale;
+    o.tex_coord =
+        unit0.matrix *
+        TexturedVertexShader<kMaxTexturedVaryings, UnlitVertexShader>::generate(unit0, v, eye, n);
+  }
+  return out;
 }
 
 void Context::draw_window_points(std::span<const FixedVertex> points) {

@@ -239,6 +239,12 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_NAME_STACK_DEPTH:
       out.integer(static_cast<double>(c.selection.depth()));
       return true;
+    case GL_FEEDBACK_BUFFER_SIZE:
+      out.integer(static_cast<double>(c.feedback_buffer.buffer_size()));
+      return true;
+    case GL_FEEDBACK_BUFFER_TYPE:
+      out.integer(c.feedback_buffer.type());
+      return true;
     case GL_SELECTION_BUFFER_SIZE:
       out.integer(static_cast<double>(c.selection.buffer_size()));
       return true;

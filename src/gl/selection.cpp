@@ -152,12 +152,14 @@ GLint glRenderMode(GLenum mode) {
       return c.invalid_enum("mode", mode), 0;
     if (mode == GL_SELECT && !c.selection.has_buffer())
       return c.error(GL_INVALID_OPERATION, "no selection buffer (glSelectBuffer)"), 0;
-    if (mode == GL_FEEDBACK)
-      return c.error(GL_INVALID_OPERATION, "feedback mode is not implemented yet"), 0;
+    if (mode == GL_FEEDBACK && !c.feedback_buffer.has_buffer())
+      return c.error(GL_INVALID_OPERATION, "no feedback buffer (glFeedbackBuffer)"), 0;
     GLint result = 0;
     if (c.render_mode == GL_SELECT) result = c.selection.end();
+    if (c.render_mode == GL_FEEDBACK) result = c.feedback_buffer.end();
     c.render_mode = mode;
     if (mode == GL_SELECT) c.selection.begin();
+    if (mode == GL_FEEDBACK) c.feedback_buffer.begin();
     return result;
   });
 }

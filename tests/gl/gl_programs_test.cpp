@@ -63,6 +63,9 @@ const ProgramCase kPrograms[] = {
      "where Mesa evaluates them in float: shading within 10/255 where the surface turns away "
      "fast (measured: 111 pixels differ by 2 to 10); line end pixels and, where the patch is "
      "seen edge-on, nearest texels across a boundary (measured: 16 pixels)"},
+    {"feedback", 0, 0,
+     "nothing: the feedback buffers are identical (clipped polygons split as Mesa's draw module "
+     "splits them), the picture too"},
     {"fog", 1, 0, "fog and colours within 1/255"},
     {"lighting", 1, 0,
      "the lighting equation in float by other formulas than llvmpipe's, within 1/255 "

@@ -32,6 +32,7 @@
 #include "facet/gl/attribute_groups.hpp"
 #include "facet/gl/display_list.hpp"
 #include "facet/gl/error_flag.hpp"
+#include "facet/gl/feedback.hpp"
 #include "facet/gl/fixed_vertex.hpp"
 #include "facet/gl/matrix_stack.hpp"
 #include "facet/gl/selection.hpp"
@@ -165,6 +166,14 @@ class Context {
   // glRasterPos: the raster position of object coordinates `object`, through the vertex
   // processing of a vertex there with the current attributes.
   void set_raster_position(const glm::vec4& object);
+  // In GL_FEEDBACK mode: what draw() would have drawn, written to the feedback buffer
+  // (feedback.cpp), from the vertices as the vertex processing leaves them (feedback_vertices).
+  void feedback(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+                std::span<const std::uint32_t> indices);
+  struct FeedbackShaded {
+    glm::vec4 position{0}, color{1}, tex_coord{0, 0, 0, 1};  // clip coordinates, unit 0's
+  };
+  std::vector<FeedbackShaded> feedback_vertices(std::span<const FixedVertex> vertices);
   // In GL_SELECT mode: the hits of what draw() would have drawn (selection.cpp).
   void select(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
               std::span<const std::uint32_t> indices);
@@ -204,6 +213,7 @@ class Context {
   geom::Evaluators evaluators;
   GLenum render_mode = GL_RENDER;
   Selection selection;
+  Feedback feedback_buffer;
   TextureObjects textures;
   GLenum read_buffer = GL_BACK;
 

@@ -12,6 +12,7 @@ set(programs
   depth_cubes
   display_lists
   evaluators
+  feedback
   fog
   gasket_3d
   gasket_points
