@@ -147,6 +147,16 @@ void display(void) {
   glGetFloatv(GL_MAP1_GRID_DOMAIN, v);
   printf("grid 2 segments %d %d, grid 1 domain %.2f %.2f, auto normal %d\n", order[0], order[1],
          v[0], v[1], glIsEnabled(GL_AUTO_NORMAL));
+  glEnable(GL_MAP2_VERTEX_4);
+  {
+    GLboolean b[3];
+    glGetBooleanv(GL_MAP2_VERTEX_4, &b[0]);
+    glGetBooleanv(GL_MAP2_VERTEX_3, &b[1]);
+    glGetBooleanv(GL_MAP1_COLOR_4, &b[2]);
+    printf("map enables: %d %d %d, through glIsEnabled %d\n", b[0], b[1], b[2],
+           glIsEnabled(GL_MAP2_VERTEX_4));
+  }
+  glDisable(GL_MAP2_VERTEX_4);
   print_errors("state");
   glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 0, &curve[0][0]);
   print_errors("order 0");
