@@ -4,6 +4,7 @@
 #include <GL/glext.h>
 
 #include "entry.hpp"
+#include "enums.hpp"
 
 namespace facet::gl {
 
@@ -93,13 +94,10 @@ std::optional<bool> eval_capability(Context& c, GLenum cap, std::optional<bool> 
     if (value) c.evaluators.set_auto_normal(*value);
     return c.evaluators.auto_normal();
   }
-  const bool two_d = cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4;
-  if (!two_d && !(cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4)) return std::nullopt;
-  static constexpr geom::MapTarget order[9] = {
-      geom::MapTarget::kColor4,    geom::MapTarget::kIndex,     geom::MapTarget::kNormal,
-      geom::MapTarget::kTexCoord1, geom::MapTarget::kTexCoord2, geom::MapTarget::kTexCoord3,
-      geom::MapTarget::kTexCoord4, geom::MapTarget::kVertex3,   geom::MapTarget::kVertex4};
-  const geom::MapTarget t = order[cap - (two_d ? GL_MAP2_COLOR_4 : GL_MAP1_COLOR_4)];
+  const auto map = map_target_enum(cap);
+  if (!map) return std::nullopt;
+  const bool two_d = map->two_d;
+  const geom::MapTarget t = map->target;
   if (value) {
     if (two_d)
       c.evaluators.enable2(t, *value);

@@ -6,10 +6,29 @@
 
 #include <GL/gl.h>
 
+#include "facet/geom/evaluators.hpp"
 #include "facet/pipeline/primitive_assembly.hpp"
 #include "facet/pipeline/render_state.hpp"
 
 namespace facet::gl {
+
+// An evaluator map's target, GL_MAP1_* or GL_MAP2_* (GL_MAP1_COLOR_4 … GL_MAP1_VERTEX_4 in
+// the enums' order), and whether it is a 2D map's.
+struct MapTargetEnum {
+  geom::MapTarget target;
+  bool two_d;
+};
+inline std::optional<MapTargetEnum> map_target_enum(GLenum e) {
+  static constexpr geom::MapTarget order[9] = {
+      geom::MapTarget::kColor4,    geom::MapTarget::kIndex,     geom::MapTarget::kNormal,
+      geom::MapTarget::kTexCoord1, geom::MapTarget::kTexCoord2, geom::MapTarget::kTexCoord3,
+      geom::MapTarget::kTexCoord4, geom::MapTarget::kVertex3,   geom::MapTarget::kVertex4};
+  if (e >= GL_MAP1_COLOR_4 && e <= GL_MAP1_VERTEX_4)
+    return MapTargetEnum{order[e - GL_MAP1_COLOR_4], false};
+  if (e >= GL_MAP2_COLOR_4 && e <= GL_MAP2_VERTEX_4)
+    return MapTargetEnum{order[e - GL_MAP2_COLOR_4], true};
+  return std::nullopt;
+}
 
 inline std::optional<pipeline::CompareFunc> compare_func(GLenum e) {
   using enum pipeline::CompareFunc;

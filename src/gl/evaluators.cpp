@@ -8,6 +8,7 @@
 #include <GL/gl.h>
 
 #include "entry.hpp"
+#include "enums.hpp"
 #include "facet/geom/evaluators.hpp"
 
 namespace facet::gl {
@@ -18,13 +19,9 @@ using geom::MapTarget;
 
 // The map target a GL enum names, for 1D (GL_MAP1_*) or 2D (GL_MAP2_*) maps.
 std::optional<MapTarget> map_target(GLenum target, bool two_d) {
-  const GLenum base = two_d ? GL_MAP2_COLOR_4 : GL_MAP1_COLOR_4;
-  if (target < base || target > base + 8) return std::nullopt;
-  static constexpr MapTarget order[9] = {
-      MapTarget::kColor4,    MapTarget::kIndex,     MapTarget::kNormal,
-      MapTarget::kTexCoord1, MapTarget::kTexCoord2, MapTarget::kTexCoord3,
-      MapTarget::kTexCoord4, MapTarget::kVertex3,   MapTarget::kVertex4};
-  return order[target - base];
+  const auto t = map_target_enum(target);
+  if (!t || t->two_d != two_d) return std::nullopt;
+  return t->target;
 }
 
 // The vertex an evaluation makes, through glVertex's path (inside glBegin/glEnd).

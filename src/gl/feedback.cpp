@@ -79,11 +79,7 @@ void Context::feedback(pipeline::Primitive primitive, std::span<const FixedVerte
   for (std::size_t i = 0; i < shaded.size(); ++i)
     clip[i] = {shaded[i].position, shaded[i].color, shaded[i].tex_coord};
   std::vector<std::uint32_t> order;
-  if (indices.empty()) {
-    order.resize(vertices.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
-    indices = order;
-  }
+  indices = listed_indices(indices, vertices.size(), order);
   const pipeline::RenderState state = render_state();
   const clip::UserPlanes& user = state.clip_planes;
   const auto n = static_cast<float>(viewport.near), f = static_cast<float>(viewport.far);

@@ -15,6 +15,7 @@
 #include <glm/matrix.hpp>
 
 #include "entry.hpp"
+#include "enums.hpp"
 
 namespace facet::gl {
 
@@ -56,15 +57,8 @@ bool state(Context& c, GLenum pname, Values& out) {
     return true;
   }
   // The evaluators' map enables, GL_MAP1_COLOR_4 … GL_MAP1_VERTEX_4 and the GL_MAP2_ ones.
-  if ((pname >= GL_MAP1_COLOR_4 && pname <= GL_MAP1_VERTEX_4) ||
-      (pname >= GL_MAP2_COLOR_4 && pname <= GL_MAP2_VERTEX_4)) {
-    static constexpr geom::MapTarget order[9] = {
-        geom::MapTarget::kColor4,    geom::MapTarget::kIndex,     geom::MapTarget::kNormal,
-        geom::MapTarget::kTexCoord1, geom::MapTarget::kTexCoord2, geom::MapTarget::kTexCoord3,
-        geom::MapTarget::kTexCoord4, geom::MapTarget::kVertex3,   geom::MapTarget::kVertex4};
-    const bool two_d = pname >= GL_MAP2_COLOR_4;
-    const geom::MapTarget t = order[pname - (two_d ? GL_MAP2_COLOR_4 : GL_MAP1_COLOR_4)];
-    out.flag(two_d ? c.evaluators.enabled2(t) : c.evaluators.enabled1(t));
+  if (const auto map = map_target_enum(pname)) {
+    out.flag(map->two_d ? c.evaluators.enabled2(map->target) : c.evaluators.enabled1(map->target));
     return true;
   }
   const auto& cb = c.color_buffer;

@@ -93,11 +93,7 @@ void Context::select(pipeline::Primitive primitive, std::span<const FixedVertex>
   std::vector<glm::vec4> clip(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) clip[i] = mvp * vertices[i].position;
   std::vector<std::uint32_t> order;
-  if (indices.empty()) {
-    order.resize(vertices.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
-    indices = order;
-  }
+  indices = listed_indices(indices, vertices.size(), order);
   const pipeline::RenderState state = render_state();
   const clip::UserPlanes& user = state.clip_planes;
   const auto n = static_cast<float>(viewport.near), f = static_cast<float>(viewport.far);

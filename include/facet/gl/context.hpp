@@ -166,6 +166,15 @@ class Context {
   // glRasterPos: the raster position of object coordinates `object`, through the vertex
   // processing of a vertex there with the current attributes.
   void set_raster_position(const glm::vec4& object);
+  // A draw's indices: `indices`, or without them 0 … count − 1 (in `storage`).
+  static std::span<const std::uint32_t> listed_indices(std::span<const std::uint32_t> indices,
+                                                       std::size_t count,
+                                                       std::vector<std::uint32_t>& storage) {
+    if (!indices.empty()) return indices;
+    storage.resize(count);
+    for (std::size_t i = 0; i < count; ++i) storage[i] = static_cast<std::uint32_t>(i);
+    return storage;
+  }
   // In GL_FEEDBACK mode: what draw() would have drawn, written to the feedback buffer
   // (feedback.cpp), from the vertices as the vertex processing leaves them (feedback_vertices).
   void feedback(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
