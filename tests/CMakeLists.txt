@@ -158,7 +158,7 @@ set_target_properties(facet_pipeline_tests PROPERTIES UNITY_BUILD OFF)
 facet_add_test(facet_geom_tests SOURCES geom/adaptive_tessellation_test.cpp geom/bezier_patch_test.cpp geom/bspline_test.cpp
   geom/bspline_surface_test.cpp
   geom/curves_test.cpp geom/splines_test.cpp geom/evaluators_test.cpp
-  geom/normals_test.cpp
+  geom/normals_test.cpp geom/polygon_tessellation_test.cpp
   geom/obj_reader_test.cpp geom/quadrics_test.cpp
   geom/subdivision_surfaces_test.cpp geom/mesh_files_test.cpp
   LIBS facet::geom facet::xform)

@@ -18,6 +18,7 @@ facet_add_module(geom
     evaluators.cpp
     half_edge_mesh.cpp
     parametric_surface.cpp
+    polygon_tessellation.cpp
     polygon_mesh.cpp
     polynomial_eval.cpp
     quadric.cpp
