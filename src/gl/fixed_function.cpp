@@ -976,7 +976,16 @@ void Context::draw_faces(pipeline::Primitive primitive, std::span<const FixedVer
         layout.modes[static_cast<std::size_t>(i)] = pipeline::Interpolation::kFlat;
   }
   layout.derivatives = derivatives;
-  const pipeline::DrawCall<FixedVertex> call{vertices, indices, primitive};
+  pipeline::DrawCall<FixedVertex> call{vertices, indices, primitive};
+  // The vertices' edge flags, where a face is drawn as lines or points and some edge is off.
+  thread_local std::vector<std::uint8_t> edge_flags;
+  if ((polygon.front_mode != GL_FILL || polygon.back_mode != GL_FILL) &&
+      std::ranges::any_of(vertices, [](const FixedVertex& v) { return !v.edge_flag; })) {
+    edge_flags.resize(vertices.size());
+    std::ranges::transform(vertices, edge_flags.begin(),
+                           [](const FixedVertex& v) { return std::uint8_t{v.edge_flag}; });
+    call.edge_flags = edge_flags;
+  }
   // Front and back faces differ where two-sided lighting shades them apart (`back`) or their
   // polygon modes differ (the pipeline has one for both): then the front faces are drawn in one
   // pass and the back faces in another, each culling the other faces.

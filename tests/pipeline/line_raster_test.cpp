@@ -32,10 +32,12 @@ struct Scene {
     r.state().blend = {true, BlendFactor::kOne, BlendFactor::kOne, BlendFactor::kOne,
                        BlendFactor::kOne};
   }
-  void draw(const std::vector<V>& v, Primitive primitive) {
+  void draw(const std::vector<V>& v, Primitive primitive,
+            std::span<const std::uint8_t> edge_flags = {}) {
     DrawCall<V> call;
     call.vertices = v;
     call.primitive = primitive;
+    call.edge_flags = edge_flags;
     r.draw(
         fb, call,
         [this](const V& in) {
@@ -188,6 +190,21 @@ TEST(PolygonMode, QuadsAndPolygonsShowTheirOutlineNotTheirDiagonals) {
   point.r.state().polygon_mode = PolygonMode::kPoint;
   point.draw(quad, Primitive::kQuads);
   EXPECT_EQ(point.total(), 4);
+  // GL's edge flags: an edge is drawn when the vertex starting it is flagged; filling ignores
+  // them.
+  const std::uint8_t flags[4] = {1, 0, 1, 0};  // the bottom and top edges
+  Scene flagged(32, 32), filled(32, 32), plain(32, 32);
+  flagged.r.state().polygon_mode = PolygonMode::kLine;
+  flagged.draw(quad, Primitive::kQuads, flags);
+  for (int i = 5; i < 26; ++i) {
+    EXPECT_EQ(flagged.hits(i, 2), 1) << i;
+    EXPECT_EQ(flagged.hits(i, 28), 1) << i;
+    EXPECT_EQ(flagged.hits(2, i), 0) << i;
+    EXPECT_EQ(flagged.hits(28, i), 0) << i;
+  }
+  filled.draw(quad, Primitive::kQuads, flags);
+  plain.draw(quad, Primitive::kQuads);
+  EXPECT_EQ(filled.total(), plain.total());
   Scene pentagon(32, 32);
   pentagon.r.state().polygon_mode = PolygonMode::kPoint;
   pentagon.draw({{{4.5f, 4.5f, 0}},

@@ -59,6 +59,10 @@ struct DrawCall {
   Primitive primitive = Primitive::kTriangles;
   std::optional<std::uint32_t> restart_index;
   int instances = 1;
+  // GL's edge flags, one per vertex (empty: all set): in line and point polygon modes an edge of
+  // independent triangles, quads or polygons is drawn only when the vertex starting it is
+  // flagged.
+  std::span<const std::uint8_t> edge_flags;
 };
 
 // A draw from vertex buffers through attribute descriptions (vertex_input.hpp): the vertex
@@ -72,6 +76,7 @@ struct BufferDrawCall {
   Primitive primitive = Primitive::kTriangles;
   std::optional<std::uint32_t> restart_index;
   int instances = 1;
+  std::span<const std::uint8_t> edge_flags;  // as DrawCall's
 };
 
 namespace detail {
@@ -195,7 +200,7 @@ class Renderer {
     const detail::ArraySource<Vertex> source{call.vertices};
     draw_with<std::decay_t<VS>, std::decay_t<FS>>(
         fb, source, call.vertices.size(), call.indices, call.primitive, call.restart_index,
-        call.instances, vertex_shader, fragment_shader, layout);
+        call.instances, vertex_shader, fragment_shader, layout, call.edge_flags);
   }
   // The same from buffers, with K attribute locations. Also throws kInvalidArgument for
   // attributes that are malformed or read past their buffers, before drawing anything.
@@ -211,18 +216,19 @@ class Renderer {
     const detail::BufferSource<K> source{call.attributes, call.buffers};
     draw_with<std::decay_t<VS>, std::decay_t<FS>>(
         fb, source, call.vertex_count, indices, call.primitive, call.restart_index, call.instances,
-        vertex_shader, fragment_shader, layout);
+        vertex_shader, fragment_shader, layout, call.edge_flags);
   }
 
   // A draw with its shaders bound to stages (vertex_stage.hpp, fragment_stage.hpp): what every
   // draw comes to, compiled once per varying count N, and the way to draw with shaders chosen
   // at run time. `vertices` shades vertices [0, vertex_count); `indices` (empty: the vertices
-  // in order) assemble the primitives. Throws as draw does.
+  // in order) assemble the primitives, with `edge_flags` as DrawCall's. Throws as draw does.
   template <int N>
   void draw_stages(Framebuffer& fb, const VertexStage<N>& vertices, std::size_t vertex_count,
                    std::span<const std::uint32_t> indices, Primitive primitive,
                    std::optional<std::uint32_t> restart_index, int instances,
-                   const FragmentStage<N>& fragments, const VaryingLayout<N>& layout);
+                   const FragmentStage<N>& fragments, const VaryingLayout<N>& layout,
+                   std::span<const std::uint8_t> edge_flags = {});
 
  private:
   // Binds copies of the shaders, made once per draw, to their stages.
@@ -231,12 +237,13 @@ class Renderer {
                  std::span<const std::uint32_t> indices, Primitive primitive,
                  std::optional<std::uint32_t> restart_index, int instances, const VS& vertex_shader,
                  const FS& fragment_shader,
-                 const detail::LayoutOf<VS, typename Source::Value>& layout) {
+                 const detail::LayoutOf<VS, typename Source::Value>& layout,
+                 std::span<const std::uint8_t> edge_flags) {
     constexpr int N = detail::ShadedVertexSize<detail::ShadedOf<VS, typename Source::Value>>::value;
     const VS vs(vertex_shader);
     const FS fs(fragment_shader);
     draw_stages<N>(fb, VertexStage<N>::of(source, vs), vertex_count, indices, primitive,
-                   restart_index, instances, FragmentStage<N>::of(fs), layout);
+                   restart_index, instances, FragmentStage<N>::of(fs), layout, edge_flags);
   }
   PixelRect target_rect(const Framebuffer& fb) const noexcept;
 
@@ -257,7 +264,8 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
                            std::size_t vertex_count, std::span<const std::uint32_t> indices,
                            Primitive primitive, std::optional<std::uint32_t> restart_index,
                            int instances, const FragmentStage<N>& fragments,
-                           const VaryingLayout<N>& layout) {
+                           const VaryingLayout<N>& layout,
+                           std::span<const std::uint8_t> edge_flags) {
   using Shaded = ShadedVertex<N>;
   if (instances < 0) throw_invalid_argument("instances", instances, "must be ≥ 0");
   // Filled triangles are set up and binned on the workers, in parallel where there are several.
@@ -300,6 +308,13 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
     assemble_triangles(primitive, indices, restart_index, state_.provoking_vertex, diagonal,
                        triangles_);
     if (triangles_.empty()) return;
+    // Assembly keeps these primitives' vertex order, so edge k of a triangle starts at v[k].
+    const bool flagged = primitive == Primitive::kTriangles || primitive == Primitive::kQuads ||
+                         primitive == Primitive::kPolygon;
+    if (flagged && edge_flags.size() >= vertex_count && state_.polygon_mode != PolygonMode::kFill)
+      for (AssembledTriangle& t : triangles_)
+        for (int k = 0; k < 3; ++k)
+          if (edge_flags[t.v[k]] == 0) t.edges &= static_cast<std::uint8_t>(~(1u << k));
   }
   if (instances == 0 || (indices.empty() && !listed)) return;
 
