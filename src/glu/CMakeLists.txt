@@ -6,6 +6,7 @@ facet_add_module(glu
     mipmaps.cpp
     quadrics.cpp
     strings.cpp
+    tessellator.cpp
   DEPS facet::geom
   PUBLIC_LIBS glm::glm)
 # Its quadrics draw Facet's quadric meshes (facet::geom). (Not linked to facet::gl: the drop-in libGLU.so.1 must call the GL of libOSMesa.so.8, not a

@@ -42,6 +42,24 @@ const GLubyte* gluErrorString(GLenum error) {
     case GLU_INCOMPATIBLE_GL_VERSION:
       s = "incompatible gl version";
       break;
+    case GLU_TESS_MISSING_BEGIN_POLYGON:
+      s = "gluTessBeginPolygon() must precede a gluTessEndPolygon()";
+      break;
+    case GLU_TESS_MISSING_BEGIN_CONTOUR:
+      s = "gluTessBeginContour() must precede a gluTessEndContour()";
+      break;
+    case GLU_TESS_MISSING_END_POLYGON:
+      s = "gluTessEndPolygon() must follow a gluTessBeginPolygon()";
+      break;
+    case GLU_TESS_MISSING_END_CONTOUR:
+      s = "gluTessEndContour() must follow a gluTessBeginContour()";
+      break;
+    case GLU_TESS_COORD_TOO_LARGE:
+      s = "a coordinate is too large";
+      break;
+    case GLU_TESS_NEED_COMBINE_CALLBACK:
+      s = "need combine callback";
+      break;
     default:
       break;
   }

@@ -93,6 +93,9 @@ const ProgramCase kPrograms[] = {
     {"vertex_arrays", 1, 0, "colours within 1/255 (interpolation round-off)"},
     {"two_sided", 1, 0, "lighting within 1/255 (measured: 85 pixels differ by 1)"},
     {"attrib_stack", 0, 0, "nothing: squares on pixel edges in flat colours"},
+    {"tessellation", 0, 0,
+     "nothing: the regions, their outlines and the edges flagged on their boundaries cover the "
+     "pixels GLU's sample implementation's do, the callbacks the same areas and loops"},
     {"state_queries", 0, 0, "nothing: a quad on pixel edges in one colour"},
     {"texture_units", 1, 80,
      "texels within 1/255; where a pixel centre lies within llvmpipe's fixed-point precision of "

@@ -26,6 +26,7 @@ set(programs
   quadrics
   simple_square
   state_queries
+  tessellation
   texture_units
   textures
   triangle_primitives
