@@ -28,6 +28,7 @@ facet_add_module(gl
     lighting.cpp
     matrix.cpp
     multisample.cpp
+    occlusion_queries.cpp
     osmesa.cpp
     pixel_formats.cpp
     pixel_transfer.cpp

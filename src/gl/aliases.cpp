@@ -411,4 +411,29 @@ void glWindowPos3svARB(const GLshort* v) {
   glWindowPos3sv(v);
 }
 
+void glBeginQueryARB(GLenum target, GLuint id) {
+  glBeginQuery(target, id);
+}
+void glDeleteQueriesARB(GLsizei n, const GLuint* ids) {
+  glDeleteQueries(n, ids);
+}
+void glEndQueryARB(GLenum target) {
+  glEndQuery(target);
+}
+void glGenQueriesARB(GLsizei n, GLuint* ids) {
+  glGenQueries(n, ids);
+}
+void glGetQueryivARB(GLenum target, GLenum pname, GLint* params) {
+  glGetQueryiv(target, pname, params);
+}
+void glGetQueryObjectivARB(GLuint id, GLenum pname, GLint* params) {
+  glGetQueryObjectiv(id, pname, params);
+}
+void glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint* params) {
+  glGetQueryObjectuiv(id, pname, params);
+}
+GLboolean glIsQueryARB(GLuint id) {
+  return glIsQuery(id);
+}
+
 }  // extern "C"

@@ -467,6 +467,7 @@ pipeline::CullMode cull_mode(GLenum face) {
 
 pipeline::RenderState Context::render_state() const {
   pipeline::RenderState s;
+  s.samples_passed = queries.counter();
   s.viewport = {viewport.x,
                 viewport.y,
                 viewport.width,

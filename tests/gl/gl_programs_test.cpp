@@ -74,6 +74,8 @@ const ProgramCase kPrograms[] = {
      "the levels GLU builds from power-of-two images identical; trilinear filtering through "
      "llvmpipe's level of detail and 8-bit weights, and an image GLU enlarged with other weights "
      "than Facet's, within 4/255 (measured: 91 pixels differ by 3 or 4)"},
+    {"occlusion_queries", 0, 0,
+     "nothing: the counts identical, the squares on pixel edges in flat colours"},
     {"picking", 1, 0,
      "hit records identical; the scene's colours within 1/255 (measured: 207 pixels differ by "
      "1)"},

@@ -83,6 +83,45 @@ TEST(FragmentOperations, StencilCountsOverlapsAndSkipsDiscardedFragments) {
   EXPECT_EQ(fb.stencil()(12, 2), 1);
 }
 
+// An occlusion query's count: the samples that pass the stencil and depth tests and that the
+// shader keeps, the same on any thread count, and with multisampling per sample.
+TEST(FragmentOperations, SamplesPassedCountsWhatPassesTheTests) {
+  for (const int threads : {0, 1, 2}) {
+    SCOPED_TRACE(threads);
+    Framebuffer fb(64, 64);
+    fb.clear_depth(1);
+    Renderer r(threads);
+    SampleCounter passed{0};
+    r.state().samples_passed = &passed;
+    draw(r, fb, kLeftHalf, {1, 1, 1, 1});
+    EXPECT_EQ(passed.load(), 32u * 64u);
+    passed = 0;
+    draw(r, fb, kFull, {1, 1, 1, 1}, [](const Fragment<0>& f) { return f.frag_coord.y < 16; });
+    EXPECT_EQ(passed.load(), 64u * 16u);
+    // Behind what is drawn: nothing passes; the stencil test counts too.
+    r.state().depth_test = true;
+    passed = 0;
+    draw(r, fb, kFull, {1, 1, 1, 1});  // at depth ½: LESS passes where 1 is stored
+    EXPECT_EQ(passed.load(), 64u * 64u);
+    passed = 0;
+    draw(r, fb, kFull, {1, 1, 1, 1});
+    EXPECT_EQ(passed.load(), 0u);
+    r.state().depth_test = false;
+    fb.clear_stencil(0);
+    r.state().stencil.enabled = true;
+    r.state().stencil.front.func = CompareFunc::kNever;
+    passed = 0;
+    draw(r, fb, kFull, {1, 1, 1, 1});
+    EXPECT_EQ(passed.load(), 0u);
+  }
+  Framebuffer fb(16, 16, 4);
+  Renderer r(1);
+  SampleCounter passed{0};
+  r.state().samples_passed = &passed;
+  draw(r, fb, kFull, {1, 1, 1, 1});
+  EXPECT_EQ(passed.load(), 16u * 16u * 4u);
+}
+
 TEST(FragmentOperations, FrontAndBackStencilStates) {
   Framebuffer fb(8, 8);
   fb.clear_stencil(0);

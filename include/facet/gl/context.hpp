@@ -35,6 +35,7 @@
 #include "facet/gl/feedback.hpp"
 #include "facet/gl/fixed_vertex.hpp"
 #include "facet/gl/matrix_stack.hpp"
+#include "facet/gl/occlusion_queries.hpp"
 #include "facet/gl/selection.hpp"
 #include "facet/gl/texture_objects.hpp"
 #include "facet/gl/vertex_arrays.hpp"
@@ -224,6 +225,7 @@ class Context {
   Selection selection;
   Feedback feedback_buffer;
   TextureObjects textures;
+  OcclusionQueries queries;
   GLenum read_buffer = GL_BACK;
 
  private:

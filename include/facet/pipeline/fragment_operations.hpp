@@ -110,6 +110,19 @@ struct PixelTarget {
   }
 };
 
+namespace detail {
+// The samples this thread counted for an occlusion query since it last added them.
+inline thread_local std::uint64_t counted_samples = 0;
+}  // namespace detail
+
+// Adds what this thread counted to the state's occlusion query, at the end of a tile's
+// primitives.
+inline void add_counted_samples(const RenderState& state) noexcept {
+  if (state.samples_passed == nullptr) return;
+  state.samples_passed->fetch_add(detail::counted_samples, std::memory_order_relaxed);
+  detail::counted_samples = 0;
+}
+
 // Calls f(std::true_type) for a framebuffer with one RGBA8 attachment, else f(std::false_type),
 // so that a rasterizer's loop is compiled for both kinds of PixelTarget.
 template <typename F>
@@ -141,6 +154,7 @@ inline void process_fragment(float z, const RenderState& state, const StencilFac
   if (!shader(frag, out)) return;
   if (stencil_on) stencil = stencil_apply(op, face, stencil);
   if (!depth_pass) return;
+  if (state.samples_passed != nullptr) ++detail::counted_samples;
   if (state.depth_test && state.depth_write) depth = z;
   target.write(0, state, out);
 }
@@ -175,6 +189,7 @@ inline void process_samples(std::uint32_t covered, const float* z, const RenderS
     if (!(covered & (1u << i))) continue;
     if (stencil_on) target.stencil(i) = stencil_apply(op[i], face, target.stencil(i));
     if (!depth_pass[i]) continue;
+    if (state.samples_passed != nullptr) ++detail::counted_samples;
     if (state.depth_test && state.depth_write) target.depth(i) = zs[i];
     target.write(i, state, out);
   }

@@ -62,6 +62,7 @@ void FragmentKernels<N, FS>::triangles(const void* shader, std::span<const Trian
     rasterize_triangle(setups[order[j]], rect, state, fb, fs, reference,
                        reference ? nullptr : &bounds);
   }
+  add_counted_samples(state);
 }
 
 // Lines and points do not use the depth bounds.
@@ -71,6 +72,7 @@ void FragmentKernels<N, FS>::lines(const void* shader, std::span<const LineSetup
                                    const RenderState& state, Framebuffer& fb, bool) {
   FS fs = *static_cast<const FS*>(shader);
   for (std::uint32_t i : order) rasterize_line(setups[i], rect, state, fb, fs);
+  add_counted_samples(state);
 }
 
 template <int N, typename FS>
@@ -79,6 +81,7 @@ void FragmentKernels<N, FS>::points(const void* shader, std::span<const PointSet
                                     const RenderState& state, Framebuffer& fb, bool) {
   FS fs = *static_cast<const FS*>(shader);
   for (std::uint32_t i : order) rasterize_point(setups[i], rect, state, fb, fs);
+  add_counted_samples(state);
 }
 
 template <int N>

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <optional>
 
@@ -133,6 +134,9 @@ struct LineStipple {
 // down, which is how Mesa's llvmpipe decides them for GL (the GL layer asks for it).
 enum class TieRule : std::uint8_t { kTopLeft, kBottomLeft };
 
+// An occlusion query's count (GL_SAMPLES_PASSED).
+using SampleCounter = std::atomic<std::uint64_t>;
+
 struct RenderState {
   Viewport viewport;  // a zero size means the whole framebuffer
   std::optional<ScissorRect> scissor;
@@ -162,6 +166,10 @@ struct RenderState {
   BlendState blend;
   std::optional<LogicOp> logic_op;  // replaces blending when set
   std::array<bool, 4> color_mask{true, true, true, true};
+  // While set, every sample that passes the stencil and depth tests and that the shader keeps
+  // adds one here. The scalar rasterizers draw everything then (they count; the lanes do not),
+  // each thread into a tally of its own that it adds when its tile is done.
+  SampleCounter* samples_passed = nullptr;
 };
 
 }  // namespace facet::pipeline

@@ -116,7 +116,8 @@ void rasterize_triangle_scalar(const TriangleSetup<N>& t, const PixelRect& r,
 }
 
 // Draws the triangle's pixels inside `rect`: multisampled, in SIMD lanes (lane_raster.hpp), or
-// with the stencil test or as the reference (`scalar`) fragment by fragment. `bounds`, where
+// with the stencil test, for an occlusion query, or as the reference (`scalar`) fragment by
+// fragment. `bounds`, where
 // given, are the depth bounds of the tile `rect` lies in, which the lanes use and keep.
 template <int N, typename FragmentShader>
 void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const RenderState& state,
@@ -125,7 +126,8 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
   const PixelRect r = t.bounds.intersect(rect);
   if (r.empty()) return;
   const FramebufferPlanes& planes = fb.planes();
-  const bool lanes = planes.samples == 1 && !scalar && !state.stencil.enabled;
+  const bool lanes =
+      planes.samples == 1 && !scalar && !state.stencil.enabled && state.samples_passed == nullptr;
   if (lanes) {
     if (simd::avx512())
       LanesAvx512<N, FragmentShader>::draw(t, r, rect, state, planes, shader, bounds);

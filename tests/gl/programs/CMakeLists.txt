@@ -19,6 +19,7 @@ set(programs
   gasket_triangles
   lighting
   mipmaps
+  occlusion_queries
   picking
   pixels
   line_segment
