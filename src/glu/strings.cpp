@@ -1,14 +1,62 @@
 // gluErrorString, gluGetString and gluCheckExtension (GLU 1.3 §2, §3): the messages for GL's and
-// GLU's errors (Mesa's wording, which programs print), GLU's version and extensions, and the
-// word-by-word search of an extension string.
+// GLU's errors, the tessellator's and NURBS' included (Mesa's wording, which programs print),
+// GLU's version and extensions, and the word-by-word search of an extension string.
 #include <GL/glu.h>
 
 #include <cstring>
 #include <string_view>
 
+namespace {
+
+// The NURBS errors' messages, GLU_NURBS_ERROR1 to GLU_NURBS_ERROR37, word for word (the sample
+// implementation's, typing errors included: programs print them).
+constexpr const char* kNurbsErrors[37] = {
+    "spline order un-supported",
+    "too few knots",
+    "valid knot range is empty",
+    "decreasing knot sequence knot",
+    "knot multiplicity greater than order of spline",
+    "gluEndCurve() must follow gluBeginCurve()",
+    "gluBeginCurve() must precede gluEndCurve()",
+    "missing or extra geometric data",
+    "can't draw piecewise linear trimming curves",
+    "missing or extra domain data",
+    "missing or extra domain data",
+    "gluEndTrim() must precede gluEndSurface()",
+    "gluBeginSurface() must precede gluEndSurface()",
+    "curve of improper type passed as trim curve",
+    "gluBeginSurface() must precede gluBeginTrim()",
+    "gluEndTrim() must follow gluBeginTrim()",
+    "gluBeginTrim() must precede gluEndTrim()",
+    "invalid or missing trim curve",
+    "gluBeginTrim() must precede gluPwlCurve()",
+    "piecewise linear trimming curve referenced twice",
+    "piecewise linear trimming curve and nurbs curve mixed",
+    "improper usage of trim data type",
+    "nurbs curve referenced twice",
+    "nurbs curve and piecewise linear trimming curve mixed",
+    "nurbs surface referenced twice",
+    "invalid property",
+    "gluEndSurface() must follow gluBeginSurface()",
+    "intersecting or misoriented trim curves",
+    "intersecting trim curves",
+    "UNUSED",
+    "unconnected trim curves",
+    "unknown knot error",
+    "negative vertex count encountered",
+    "negative byte-stride encounteed",
+    "unknown type descriptor",
+    "null control point reference",
+    "duplicate point on piecewise linear trimming curve",
+};
+
+}  // namespace
+
 extern "C" {
 
 const GLubyte* gluErrorString(GLenum error) {
+  if (error >= GLU_NURBS_ERROR1 && error <= GLU_NURBS_ERROR37)
+    return reinterpret_cast<const GLubyte*>(kNurbsErrors[error - GLU_NURBS_ERROR1]);
   const char* s = nullptr;
   switch (error) {
     case GL_NO_ERROR:

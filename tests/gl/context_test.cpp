@@ -9,12 +9,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -431,6 +433,124 @@ TEST(Glu, StringsAndExtensions) {
   EXPECT_TRUE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_ABC"), list));
   EXPECT_FALSE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_ABCD"), list));
   EXPECT_FALSE(gluCheckExtension(reinterpret_cast<const GLubyte*>("GL_B"), list));
+}
+
+// What GLU's NURBS tessellator mode hands its callbacks, as triangles (quad strips, strips,
+// fans, triangles) and line strips.
+struct NurbsOutput {
+  GLenum mode = 0;
+  std::vector<glm::vec3> primitive;
+  std::vector<std::array<glm::vec3, 3>> triangles;
+  std::vector<glm::vec3> line_points;
+};
+NurbsOutput nurbs_output;
+
+void GLAPIENTRY nurbs_begin(GLenum mode) {
+  nurbs_output.mode = mode;
+  nurbs_output.primitive.clear();
+}
+void GLAPIENTRY nurbs_vertex(GLfloat* v) {
+  nurbs_output.primitive.emplace_back(v[0], v[1], v[2]);
+}
+void GLAPIENTRY nurbs_end() {
+  NurbsOutput& o = nurbs_output;
+  const std::vector<glm::vec3>& p = o.primitive;
+  if (o.mode == GL_LINE_STRIP || o.mode == GL_LINE_LOOP)
+    o.line_points.insert(o.line_points.end(), p.begin(), p.end());
+  if (o.mode == GL_TRIANGLES)
+    for (std::size_t k = 0; k + 2 < p.size(); k += 3)
+      o.triangles.push_back({p[k], p[k + 1], p[k + 2]});
+  if (o.mode == GL_QUAD_STRIP)
+    for (std::size_t k = 0; k + 3 < p.size(); k += 2) {
+      o.triangles.push_back({p[k], p[k + 1], p[k + 3]});
+      o.triangles.push_back({p[k], p[k + 3], p[k + 2]});
+    }
+}
+
+double xy_area(const std::array<glm::vec3, 3>& t) {
+  return ((t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[1].y - t[0].y) * (t[2].x - t[0].x)) / 2.0;
+}
+
+GLUnurbs* nurbs_tessellator() {
+  GLUnurbs* n = gluNewNurbsRenderer();
+  gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+  gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+  gluNurbsProperty(n, GLU_U_STEP, 16);
+  gluNurbsProperty(n, GLU_V_STEP, 16);
+  gluNurbsCallback(n, GLU_NURBS_BEGIN, reinterpret_cast<_GLUfuncptr>(nurbs_begin));
+  gluNurbsCallback(n, GLU_NURBS_VERTEX, reinterpret_cast<_GLUfuncptr>(nurbs_vertex));
+  gluNurbsCallback(n, GLU_NURBS_END, reinterpret_cast<_GLUfuncptr>(nurbs_end));
+  nurbs_output = {};
+  return n;
+}
+
+// A bicubic surface whose control points lie in the plane z = x + 2y lies in it; a patch that
+// is the unit square (x = u, y = v) covers it, less what the trim loops cut out; the rational
+// circle's points lie on it.
+TEST(Glu, NurbsTessellationLiesOnTheSurfaceAndHonoursTheTrims) {
+  Surface s(8, 8);
+  GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+  GLfloat net[4][4][3];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const float x = static_cast<float>(i * i) / 9.0f, y = static_cast<float>(j) / 3.0f;
+      net[i][j][0] = x;
+      net[i][j][1] = y;
+      net[i][j][2] = x + 2 * y;
+    }
+  GLUnurbs* n = nurbs_tessellator();
+  gluBeginSurface(n);
+  gluNurbsSurface(n, 8, knots, 8, knots, 12, 3, &net[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  gluEndSurface(n);
+  ASSERT_GT(nurbs_output.triangles.size(), 100u);
+  for (const auto& t : nurbs_output.triangles)
+    for (const glm::vec3& p : t) EXPECT_NEAR(p.z, p.x + 2 * p.y, 1e-5);
+
+  GLfloat linear[4] = {0, 0, 1, 1};
+  GLfloat square[2][2][3] = {{{0, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}}};
+  GLfloat hole[4][2] = {{0.2f, 0.2f}, {0.3f, 0.8f}, {0.7f, 0.3f}, {0.2f, 0.2f}};  // clockwise
+  nurbs_output = {};
+  gluBeginSurface(n);
+  gluNurbsSurface(n, 4, linear, 4, linear, 6, 3, &square[0][0][0], 2, 2, GL_MAP2_VERTEX_3);
+  gluBeginTrim(n);
+  gluPwlCurve(n, 4, &hole[0][0], 2, GLU_MAP1_TRIM_2);
+  gluEndTrim(n);
+  gluEndSurface(n);
+  double area = 0;
+  for (const auto& t : nurbs_output.triangles) {
+    // (Counter-clockwise, or a sliver whose corners the callbacks' floats make one point.)
+    EXPECT_GT(xy_area(t), -1e-9);
+    area += xy_area(t);
+    if (xy_area(t) < 1e-9) continue;
+    // No triangle lies inside the hole.
+    const glm::vec3 c = (t[0] + t[1] + t[2]) / 3.0f;
+    const auto left = [&](int a, int b) {
+      return (hole[b][0] - hole[a][0]) * (c.y - hole[a][1]) -
+             (hole[b][1] - hole[a][1]) * (c.x - hole[a][0]);
+    };
+    EXPECT_FALSE(left(0, 1) < 0 && left(1, 2) < 0 && left(2, 0) < 0) << c.x << ", " << c.y;
+  }
+  const double hole_area = 0.5 * std::abs((0.3 - 0.2) * (0.3 - 0.2) - (0.8 - 0.2) * (0.7 - 0.2));
+  EXPECT_NEAR(area, 1 - hole_area, 1e-5);
+
+  // Three quarters of the circle of radius 2 in rational quadratic arcs.
+  GLfloat arc[7][4];
+  const float x[7] = {1, 1, 0, -1, -1, -1, 0}, y[7] = {0, 1, 1, 1, 0, -1, -1};
+  for (int k = 0; k < 7; ++k) {
+    const float w = k % 2 == 1 ? 0.70710678f : 1.0f;
+    arc[k][0] = 2 * x[k] * w;
+    arc[k][1] = 2 * y[k] * w;
+    arc[k][2] = 0;
+    arc[k][3] = w;
+  }
+  GLfloat arc_knots[10] = {0, 0, 0, 1, 1, 2, 2, 3, 3, 3};
+  nurbs_output = {};
+  gluBeginCurve(n);
+  gluNurbsCurve(n, 10, arc_knots, 4, &arc[0][0], 3, GL_MAP1_VERTEX_4);
+  gluEndCurve(n);
+  ASSERT_GT(nurbs_output.line_points.size(), 20u);
+  for (const glm::vec3& p : nurbs_output.line_points) EXPECT_NEAR(glm::length(p), 2.0f, 1e-5);
+  gluDeleteNurbsRenderer(n);
 }
 
 }  // namespace

@@ -74,6 +74,12 @@ const ProgramCase kPrograms[] = {
      "the levels GLU builds from power-of-two images identical; trilinear filtering through "
      "llvmpipe's level of detail and 8-bit weights, and an image GLU enlarged with other weights "
      "than Facet's, within 4/255 (measured: 91 pixels differ by 3 or 4)"},
+    {"nurbs", 16, 250,
+     "the surfaces sampled at the sample implementation's rate but on a grid of their own (it "
+     "rings its patches with strips at half the rate), so per-vertex lighting and colours differ "
+     "a little across the surface and silhouettes and outlines by a pixel or so: within 16/255 "
+     "but where the silhouettes, the outlines and the specular highlight fall apart (measured: "
+     "161 pixels)"},
     {"occlusion_queries", 0, 0,
      "nothing: the counts identical, the squares on pixel edges in flat colours"},
     {"picking", 1, 0,

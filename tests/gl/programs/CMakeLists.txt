@@ -19,6 +19,7 @@ set(programs
   gasket_triangles
   lighting
   mipmaps
+  nurbs
   occlusion_queries
   picking
   pixels
