@@ -276,8 +276,8 @@ struct TexturedFragmentShader {
       if (u.combine) {
         c = pipeline::combine(u.combine_state, {texels, u.unit, u.sampling.env_color, primary, c});
       } else {
-        c = pipeline::apply_texture_function(u.sampling.function, u.sampling.texture->format(), c,
-                                             texel, u.sampling.env_color);
+        c = pipeline::apply_texture_function(u.sampling.function, pipeline::unit_format(u.sampling),
+                                             c, texel, u.sampling.env_color);
       }
     }
     if (secondary >= 0) {
@@ -854,6 +854,7 @@ DrawUnits draw_units(const Context& c, bool window_space) {
     a.sampling.sampler.lod_bias = unit.lod_bias;
     a.sampling.function = texture_function(unit.env_mode);
     a.sampling.env_color = unit.env_color;
+    a.sampling.depth_as = object->depth_as();
     a.combine = unit.env_mode == GL_COMBINE;
     if (a.combine) a.combine_state = combine_of(unit);
     TexCoordUnit& t = d.vertex[static_cast<std::size_t>(d.count)];
@@ -930,7 +931,7 @@ void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVert
         const ActiveUnit& only = units.fragment[0];
         const bool lanes =
             units.count == 1 && !only.combine && !secondary && !fog.enabled && !alpha.func &&
-            !stippled &&
+            !stippled && !only.sampling.depth_as &&
             pipeline::LaneSampler::accepts(*only.sampling.texture, only.sampling.sampler);
         if (lanes)
           return draw_faces(primitive, vertices, indices, textured_front,

@@ -26,10 +26,12 @@ namespace {
 using pipeline::TextureFormat;
 
 // How Facet keeps an internal format: the base format and the bits of r, g, b and a (a
-// luminance or intensity in r), as Mesa's llvmpipe keeps them.
+// luminance or intensity in r), as Mesa's llvmpipe keeps them; a depth format's bits in `depth`
+// (its texels floats, the depth in r, g and b).
 struct InternalFormat {
   TextureFormat format;
   int bits[4];
+  int depth = 0;
 };
 
 std::optional<InternalFormat> internal_format(GLint f) {
@@ -43,7 +45,15 @@ std::optional<InternalFormat> internal_format(GLint f) {
   const auto rgba = [](int r, int g, int b, int al) {
     return InternalFormat{TextureFormat::kRgba8, {r, g, b, al}};
   };
+  const auto depth = [](int n) { return InternalFormat{TextureFormat::kRgba32f, {0, 0, 0, 0}, n}; };
   switch (f) {
+    case GL_DEPTH_COMPONENT:
+    case GL_DEPTH_COMPONENT24:
+      return depth(24);
+    case GL_DEPTH_COMPONENT16:
+      return depth(16);
+    case GL_DEPTH_COMPONENT32:
+      return depth(32);
     case GL_ALPHA:
     case GL_ALPHA4:
     case GL_ALPHA8:
@@ -123,8 +133,22 @@ float quantize(float v, int n) {
   return std::nearbyint(std::clamp(v, 0.0f, 1.0f) * max) / max;
 }
 
+// A depth as an n-bit depth texture keeps it: truncated, as Mesa packs depths (0.1 in 16 bits
+// is 6553/65535), but for values on the grid already (depths copied from a depth buffer).
+float truncate_depth(float v, int n) {
+  const double max = static_cast<double>((1u << n) - 1);
+  const double x = static_cast<double>(std::clamp(v, 0.0f, 1.0f)) * max;
+  const double nearest = std::nearbyint(x);
+  return static_cast<float>((std::abs(x - nearest) < 1e-3 ? nearest : std::floor(x)) / max);
+}
+
 // An RGBA colour as a texel of the format, at its precision (texture.hpp's representation).
 glm::vec4 texel_of(const TextureImage& image, const glm::vec4& c) {
+  if (image.depth_bits != 0) {
+    const float d =
+        image.depth_bits < 32 ? truncate_depth(c.r, image.depth_bits) : std::clamp(c.r, 0.0f, 1.0f);
+    return {d, d, d, 1};
+  }
   const int* b = image.bits;
   switch (image.format) {
     case TextureFormat::kA8:
@@ -210,6 +234,33 @@ TextureObject* object_for(Context& c, const ImageTarget& t) {
   return c.bound_texture(t.target);
 }
 
+// Whether an image of `format` and `type` can be a texture of `internal` format on `target`:
+// depth images make depth textures, 1D and 2D only, and colour images the rest; false after
+// the error.
+bool check_texture_pixels(Context& c, const ImageTarget& t, bool depth_internal, GLenum format,
+                          GLenum type) {
+  const bool depth = format == GL_DEPTH_COMPONENT;
+  if (depth) {
+    const auto pt = pixel_type(type);
+    if (!pt) return c.invalid_enum("type", type), false;
+    if (pt->packed) return c.error(GL_INVALID_OPERATION, "depth takes no packed type"), false;
+  } else if (const auto e = check_color_pixels(format, type)) {
+    return c.error(e->code, e->why), false;
+  }
+  if (depth != depth_internal)
+    return c.error(GL_INVALID_OPERATION,
+                   "a depth texture takes depth images, and only a depth texture does"),
+           false;
+  if (depth && t.target != TextureTargetIndex::k1d && t.target != TextureTargetIndex::k2d)
+    return c.error(GL_INVALID_OPERATION, "depth textures are 1D or 2D"), false;
+  return true;
+}
+
+bool is_depth_format(GLint internal) {
+  const auto f = internal_format(internal);
+  return f && f->depth != 0;
+}
+
 // The size and level checks glTexImage and glCopyTexImage share; false after the error.
 bool check_image(Context& c, const ImageTarget& t, GLint level, GLint internal, int dims, GLsizei w,
                  GLsizei h, GLsizei d, GLint border) {
@@ -235,6 +286,7 @@ TextureImage empty_image(GLint internal, int w, int h, int d) {
   image.internal_format = internal;
   image.format = f.format;
   std::copy(f.bits, f.bits + 4, image.bits);
+  image.depth_bits = f.depth;
   image.texels.width = w;
   image.texels.height = h;
   image.texels.depth = d;
@@ -276,8 +328,22 @@ using Pixels = std::shared_ptr<const std::vector<glm::vec4>>;
 Pixels unpack_now(GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type, const void* pixels) {
   Context* c = current_context();
   if (c == nullptr || pixels == nullptr || w <= 0 || h <= 0 || d <= 0) return nullptr;
-  if (check_color_pixels(format, type)) return nullptr;
   if (static_cast<long long>(w) * h * d > 1LL << 28) return nullptr;
+  if (format == GL_DEPTH_COMPONENT) {
+    // One component, unpacked as the red of a GL_RED image, through the depth scale and bias.
+    const auto t = pixel_type(type);
+    if (!t || t->packed) return nullptr;
+    try {
+      std::vector<glm::vec4> v = unpack_color(c->unpack, w, h, d, GL_RED, type, pixels);
+      const PixelTransferGroup& pt = c->pixel_transfer;
+      for (glm::vec4& p : v)
+        p = glm::vec4(std::clamp(p.r * pt.depth_scale + pt.depth_bias, 0.0f, 1.0f));
+      return std::make_shared<const std::vector<glm::vec4>>(std::move(v));
+    } catch (const std::bad_alloc&) {
+      return nullptr;
+    }
+  }
+  if (check_color_pixels(format, type)) return nullptr;
   try {
     std::vector<glm::vec4> colors = unpack_color(c->unpack, w, h, d, format, type, pixels);
     if (!c->pixel_transfer.identity())
@@ -294,7 +360,7 @@ void tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal,
   const auto t = image_target(target, dims);
   if (!t) return c.invalid_enum("target", target);
   if (!check_image(c, *t, level, internal, dims, w, h, d, border)) return;
-  if (const auto e = check_color_pixels(format, type)) return c.error(e->code, e->why);
+  if (!check_texture_pixels(c, *t, is_depth_format(internal), format, type)) return;
   if (pixels != nullptr && colors == nullptr && w > 0 && h > 0 && d > 0)
     return c.error(GL_OUT_OF_MEMORY, "the image is too large");
   TextureObject* object = object_for(c, *t);
@@ -317,11 +383,11 @@ void tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint x, GL
   if (!t || t->proxy) return c.invalid_enum("target", target);
   if (level < 0 || level >= max_levels(t->target))
     return c.error(GL_INVALID_VALUE, "the level is outside the mipmap chain");
-  if (const auto e = check_color_pixels(format, type)) return c.error(e->code, e->why);
   TextureObject* object = object_for(c, *t);
   if (object == nullptr) return;
   TextureImage* image = object->image_for_update(level, t->face);
   if (image == nullptr) return c.error(GL_INVALID_OPERATION, "the level has no image");
+  if (!check_texture_pixels(c, *t, image->depth_bits != 0, format, type)) return;
   const pipeline::TextureLevel& l = image->texels;
   const auto outside = [](long long o, long long n, long long size) {
     return n < 0 || o < 0 || o + n > size;
@@ -338,8 +404,11 @@ void tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint x, GL
   regenerate(*object, level);
 }
 
-// The colour buffer's pixels of a w × h rectangle at (x, y) as RGBA colours, 0 outside it.
-std::vector<glm::vec4> read_framebuffer(Context& c, GLint x, GLint y, GLsizei w, GLsizei h) {
+// The colour buffer's pixels of a w × h rectangle at (x, y) as RGBA colours, or with `depth`
+// the depth buffer's values (through the depth scale and bias) in each component; 0 outside
+// the buffer.
+std::vector<glm::vec4> read_framebuffer(Context& c, GLint x, GLint y, GLsizei w, GLsizei h,
+                                        bool depth = false) {
   std::vector<glm::vec4> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h),
                              glm::vec4(0));
   if (!c.has_surface()) return out;
@@ -348,6 +417,16 @@ std::vector<glm::vec4> read_framebuffer(Context& c, GLint x, GLint y, GLsizei w,
   const int x1 = static_cast<int>(std::min<long long>(static_cast<long long>(x) + w, fb.width()));
   const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, fb.height()));
   if (x0 >= x1 || y0 >= y1) return out;
+  if (depth) {
+    const DepthImage d = fb.read_depth(x0, y0, x1 - x0, y1 - y0);
+    const PixelTransferGroup& pt = c.pixel_transfer;
+    for (int j = y0; j < y1; ++j)
+      for (int i = x0; i < x1; ++i)
+        out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
+            static_cast<std::size_t>(i - x)] =
+            glm::vec4(std::clamp(d(i - x0, j - y0) * pt.depth_scale + pt.depth_bias, 0.0f, 1.0f));
+    return out;
+  }
   const ImageRgbaF32 image = fb.read_pixels_f32(x0, y0, x1 - x0, y1 - y0);
   for (int j = y0; j < y1; ++j)
     for (int i = x0; i < x1; ++i) {
@@ -363,9 +442,13 @@ void copy_tex_image(Context& c, int dims, GLenum target, GLint level, GLint inte
   const auto t = image_target(target, dims);
   if (!t || t->proxy) return c.invalid_enum("target", target);
   if (!check_image(c, *t, level, internal, dims, w, h, 1, border)) return;
+  const bool depth = is_depth_format(internal);
+  if (depth && !check_texture_pixels(c, *t, true, GL_DEPTH_COMPONENT, GL_FLOAT)) return;
+  if (depth && c.config().depth_bits == 0)
+    return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
   TextureObject* object = object_for(c, *t);
   if (object == nullptr) return;
-  const std::vector<glm::vec4> colors = read_framebuffer(c, x, y, w, h);
+  const std::vector<glm::vec4> colors = read_framebuffer(c, x, y, w, h, depth);
   object->set_image(level, t->face, make_image(internal, dims, w, h, 1, border, &colors));
   regenerate(*object, level);
 }
@@ -379,11 +462,15 @@ void copy_tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint 
   if (w < 0 || h < 0) return c.error(GL_INVALID_VALUE, "a size is negative");
   TextureObject* object = object_for(c, *t);
   if (object == nullptr) return;
-  if (object->image(level, t->face) == nullptr)
-    return c.error(GL_INVALID_OPERATION, "the level has no image");
+  const TextureImage* image = object->image(level, t->face);
+  if (image == nullptr) return c.error(GL_INVALID_OPERATION, "the level has no image");
+  const bool depth = image->depth_bits != 0;
+  if (depth && c.config().depth_bits == 0)
+    return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
   const auto colors =
-      std::make_shared<const std::vector<glm::vec4>>(read_framebuffer(c, x, y, w, h));
-  tex_sub_image(c, dims, target, level, xo, yo, zo, w, h, 1, GL_RGBA, GL_FLOAT, colors, true);
+      std::make_shared<const std::vector<glm::vec4>>(read_framebuffer(c, x, y, w, h, depth));
+  tex_sub_image(c, dims, target, level, xo, yo, zo, w, h, 1, depth ? GL_DEPTH_COMPONENT : GL_RGBA,
+                GL_FLOAT, colors, true);
 }
 
 void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum type,
@@ -393,11 +480,25 @@ void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum
   if (!t || t->proxy) return c.invalid_enum("target", target);
   if (level < 0 || level >= max_levels(t->target))
     return c.error(GL_INVALID_VALUE, "the level is outside the mipmap chain");
-  if (const auto e = check_color_pixels(format, type)) return c.error(e->code, e->why);
   const TextureObject* object = object_for(c, *t);
   const TextureImage* image = object ? object->image(level, t->face) : nullptr;
+  if (!check_texture_pixels(
+          c, *t, image != nullptr ? image->depth_bits != 0 : format == GL_DEPTH_COMPONENT, format,
+          type))
+    return;
   if (image == nullptr || pixels == nullptr) return;
   const pipeline::TextureLevel& l = image->texels;
+  if (format == GL_DEPTH_COMPONENT) {
+    const PixelType pt = *pixel_type(type);
+    const PixelLayout pack(c.pack, l.width, l.height, pixel_bytes(pt, 1));
+    for (int j = 0; j < l.height; ++j)
+      for (int i = 0; i < l.width; ++i) {
+        unsigned char* out = pixels + pack.at(i, j, 0);
+        store_component(type, l.at(i, j, 0).r, false, out);
+        if (c.pack.swap_bytes) std::reverse(out, out + pt.bytes);
+      }
+    return;
+  }
   const FormatLayout layout = *color_format(format);
   const PixelType pt = *pixel_type(type);
   const PixelLayout pack(c.pack, l.width, l.height, pixel_bytes(pt, layout.count));
@@ -447,7 +548,7 @@ std::optional<GLint> level_parameter(Context& c, GLenum target, GLint level, GLe
     case GL_TEXTURE_INTENSITY_SIZE:
       return f == TextureFormat::kI8 ? bits(0) : 0;
     case GL_TEXTURE_DEPTH_SIZE:
-      return 0;
+      return image ? image->depth_bits : 0;
     case GL_TEXTURE_COMPRESSED:
       return GL_FALSE;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:

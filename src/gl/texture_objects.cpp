@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "entry.hpp"
+#include "enums.hpp"
 
 namespace facet::gl {
 
@@ -193,7 +194,22 @@ pipeline::Sampler TextureObject::sampler() const {
   s.max_level = std::max(0, p.max_level - p.base_level);
   // Mesa's llvmpipe takes λ's logarithm from the float's bits.
   s.lod_log2 = pipeline::LodLog2::kPiecewiseLinear;
+  if (depth_as() && p.compare_mode == GL_COMPARE_R_TO_TEXTURE)
+    s.compare = compare_func(p.compare_func);
   return s;
+}
+
+std::optional<pipeline::TextureFormat> TextureObject::depth_as() const {
+  const TextureImage* base = image(parameters.base_level);
+  if (base == nullptr || base->depth_bits == 0) return std::nullopt;
+  switch (parameters.depth_mode) {
+    case GL_INTENSITY:
+      return pipeline::TextureFormat::kI8;
+    case GL_ALPHA:
+      return pipeline::TextureFormat::kA8;
+    default:
+      return pipeline::TextureFormat::kL8;
+  }
 }
 
 void TextureObject::generate_mipmaps() {

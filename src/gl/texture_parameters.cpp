@@ -10,6 +10,7 @@
 #include <GL/glext.h>
 
 #include "entry.hpp"
+#include "enums.hpp"
 
 namespace facet::gl {
 
@@ -88,6 +89,19 @@ void tex_parameter(Context& c, GLenum target, GLenum pname, const std::array<flo
     case GL_GENERATE_MIPMAP:
       p.generate_mipmap = v[0] != 0;
       break;
+    case GL_TEXTURE_COMPARE_MODE:
+      if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE) return c.invalid_enum("compare mode", e);
+      p.compare_mode = e;
+      break;
+    case GL_TEXTURE_COMPARE_FUNC:
+      if (!compare_func(e)) return c.invalid_enum("compare function", e);
+      p.compare_func = e;
+      break;
+    case GL_DEPTH_TEXTURE_MODE:
+      if (e != GL_LUMINANCE && e != GL_INTENSITY && e != GL_ALPHA)
+        return c.invalid_enum("depth texture mode", e);
+      p.depth_mode = e;
+      break;
     default:
       return c.invalid_enum("pname", pname);
   }
@@ -127,6 +141,12 @@ std::vector<float> get_tex_parameter(Context& c, GLenum target, GLenum pname) {
       return {f(p.max_level)};
     case GL_GENERATE_MIPMAP:
       return {p.generate_mipmap ? 1.0f : 0.0f};
+    case GL_TEXTURE_COMPARE_MODE:
+      return {f(p.compare_mode)};
+    case GL_TEXTURE_COMPARE_FUNC:
+      return {f(p.compare_func)};
+    case GL_DEPTH_TEXTURE_MODE:
+      return {f(p.depth_mode)};
     default:
       c.invalid_enum("pname", pname);
       return {};

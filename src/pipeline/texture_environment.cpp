@@ -137,10 +137,19 @@ glm::vec4 unit_texel(const TextureUnit& unit, glm::vec4 strq, glm::vec4 ddx,
     dx = glm::vec3(px) / px.q - p;
     dy = glm::vec3(py) / py.q - p;
   }
-  if (unit.texture->target() == TextureTarget::kCubeMap)
-    return texture_cube(*unit.texture, unit.sampler, glm::vec3(strq), glm::vec3(ddx),
-                        glm::vec3(ddy));
-  return texture_grad(*unit.texture, unit.sampler, p, dx, dy);
+  const glm::vec4 t = unit.texture->target() == TextureTarget::kCubeMap
+                          ? texture_cube(*unit.texture, unit.sampler, glm::vec3(strq),
+                                         glm::vec3(ddx), glm::vec3(ddy))
+                          : texture_grad(*unit.texture, unit.sampler, p, dx, dy);
+  if (!unit.depth_as) return t;
+  switch (*unit.depth_as) {
+    case TextureFormat::kA8:
+      return {0, 0, 0, t.r};
+    case TextureFormat::kI8:
+      return glm::vec4(t.r);
+    default:
+      return {t.r, t.r, t.r, 1};
+  }
 }
 
 }  // namespace facet::pipeline

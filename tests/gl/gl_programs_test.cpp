@@ -42,6 +42,10 @@ struct ProgramCase {
 // What each program is allowed to differ by, and why.
 const ProgramCase kPrograms[] = {
     {"line_segment", 0, 0, "nothing: the diamond rule decides every pixel of the line"},
+    {"shadow_map", 1, 0,
+     "the light's depths copied and compared as llvmpipe compares them, nearest and linear, the "
+     "depth images kept at Mesa's precision: every pixel in or out of the shadow alike; the "
+     "lighting within 1/255 (measured: 27 pixels differ by 1)"},
     {"simple_square", 0, 0, "nothing: the fill rule decides every pixel of the square"},
     {"primitives", 0, 24,
      "one line of the loop, drawn right to left through pixel boundaries: where the diamond rule "

@@ -37,13 +37,17 @@ struct TextureParameters {
   GLint base_level = 0, max_level = 1000;
   float priority = 1;
   bool generate_mipmap = false;
+  // A depth texture's (GL 1.4 §3.8.4): the comparison, and how the result reads.
+  GLenum compare_mode = GL_NONE, compare_func = GL_LEQUAL, depth_mode = GL_LUMINANCE;
 };
 
 // One image of an object: a level of a face, as glTexImage gave it.
 struct TextureImage {
   GLint internal_format = 0;  // as the program named it (glGetTexLevelParameter)
   pipeline::TextureFormat format = pipeline::TextureFormat::kRgba8;  // how Facet keeps it
-  int bits[4] = {8, 8, 8, 8};     // the precision of r, g, b, a the format keeps
+  int bits[4] = {8, 8, 8, 8};  // the precision of r, g, b, a the format keeps
+  // A depth texture's bits (GL_DEPTH_COMPONENT*: the depth in r, g and b), else 0.
+  int depth_bits = 0;
   pipeline::TextureLevel texels;  // already at the format's precision
 };
 
@@ -71,8 +75,11 @@ class TextureObject {
   // The texture as the pipeline samples it: the chain from level 0 as far as it runs unbroken
   // (built after a change). Only for a complete texture.
   const pipeline::Texture& pipeline_texture() const;
-  // The sampler the parameters give (filters, wraps, border colour, LOD range and levels).
+  // The sampler the parameters give (filters, wraps, border colour, LOD range and levels, a
+  // depth texture's comparison).
   pipeline::Sampler sampler() const;
+  // For a depth texture, the format GL_DEPTH_TEXTURE_MODE reads it as; else nullopt.
+  std::optional<pipeline::TextureFormat> depth_as() const;
 
   // GL_GENERATE_MIPMAP: levels base + 1 on regenerated from the base level.
   void generate_mipmaps();

@@ -91,18 +91,28 @@ struct TextureUnit {
   Sampler sampler;
   TextureFunction function = TextureFunction::kModulate;
   glm::vec4 env_color{0, 0, 0, 0};
+  // A depth texture (its depth in red, or the sampler's comparison's result) read as
+  // GL_DEPTH_TEXTURE_MODE says: as a luminance (kL8), an intensity (kI8) or an alpha (kA8),
+  // which is the format the texture function then takes it for.
+  std::optional<TextureFormat> depth_as;
 };
+
+// The format the unit's texture function takes its texels for.
+inline TextureFormat unit_format(const TextureUnit& unit) noexcept {
+  return unit.depth_as.value_or(unit.texture->format());
+}
 
 // The unit's texel for interpolated coordinates (s, t, r, q) changing by ddx and ddy per pixel:
 // the projective division (s/q, t/q, r/q), whose derivatives are taken across the fragment's
-// 2×2 quad as a GPU takes them, then a lookup in the texture (cube maps by direction).
+// 2×2 quad as a GPU takes them, then a lookup in the texture (cube maps by direction), a depth
+// texture's value spread as depth_as says.
 glm::vec4 unit_texel(const TextureUnit& unit, glm::vec4 strq, glm::vec4 ddx,
                      glm::vec4 ddy) noexcept;
 
 // The fragment colour after the unit: its function applied to cf and its texel.
 inline glm::vec4 apply_texture_unit(const TextureUnit& unit, glm::vec4 cf, glm::vec4 strq,
                                     glm::vec4 ddx, glm::vec4 ddy) noexcept {
-  return apply_texture_function(unit.function, unit.texture->format(), cf,
+  return apply_texture_function(unit.function, unit_format(unit), cf,
                                 unit_texel(unit, strq, ddx, ddy), unit.env_color);
 }
 

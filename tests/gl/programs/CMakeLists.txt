@@ -26,6 +26,7 @@ set(programs
   line_segment
   primitives
   quadrics
+  shadow_map
   simple_square
   state_queries
   tessellation
