@@ -340,6 +340,11 @@ struct TexturedVertexShader {
   bool needs_eye = false, needs_normal = false;  // some coordinate is generated from them
   int secondary = -1, fog_at = -1;
   bool fog_from_attribute = false;
+  // GL 1.4's derived point size (§3.3) at `size_at`: the size scaled by 1/√(a + b·d + c·d²) for
+  // the vertex's eye depth d, clamped to the size range.
+  int size_at = -1;
+  float point_size = 1, size_min = 0, size_max = kMaxPointSize;
+  glm::vec3 attenuation{1, 0, 0};
 
   pipeline::ShadedVertex<N> operator()(const FixedVertex& v) const {
     glm::vec3 second{0};
@@ -349,7 +354,8 @@ struct TexturedVertexShader {
     out.varyings.fill(0);
     for (std::size_t i = 0; i < 4; ++i) out.varyings[i] = base.varyings[i];
     glm::vec4 eye{0};
-    if (needs_eye || (fog_at >= 0 && !fog_from_attribute)) eye = modelview * v.position;
+    if (needs_eye || (fog_at >= 0 && !fog_from_attribute) || size_at >= 0)
+      eye = modelview * v.position;
     glm::vec3 n{0, 0, 1};
     if (needs_normal) {
       n = normal_matrix * v.normal;
@@ -370,6 +376,15 @@ struct TexturedVertexShader {
     if (fog_at >= 0)
       out.varyings[static_cast<std::size_t>(fog_at)] =
           fog_from_attribute ? v.fog_coord : std::abs(eye.z);
+    if (size_at >= 0) {
+      // d as Mesa takes it, the eye-space depth |z|, for the spec's "distance from the eye" (the
+      // length of the eye position would size points off the axis smaller than Mesa does).
+      const float d = std::abs(eye.z / (eye.w != 0 ? eye.w : 1.0f));
+      const float scale = attenuation.x + attenuation.y * d + attenuation.z * d * d;
+      const float derived = scale > 0 ? point_size / std::sqrt(scale) : size_max;
+      out.varyings[static_cast<std::size_t>(size_at)] =
+          std::clamp(std::min(std::max(derived, size_min), size_max), 1.0f, kMaxPointSize);
+    }
     return out;
   }
 
@@ -507,7 +522,12 @@ pipeline::RenderState Context::render_state() const {
     }
   }
   s.line_width = line.width;
-  s.point_size = window_space_ ? 1 : point.size;
+  // (Without attenuation the derived size is the size clamped to the range.)
+  s.point_size = window_space_
+                     ? 1
+                     : std::clamp(std::min(std::max(point.size, point.size_min), point.size_max),
+                                  1.0f, kMaxPointSize);
+  s.point_size_varying = point_size_varying_;
   s.line_smooth = line.smooth;
   s.point_smooth = point.smooth && !window_space_;
   // Without a depth buffer the depth test always passes and nothing is written (GL 1.5 §4.1.5);
@@ -897,8 +917,16 @@ void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVert
   const bool stippled = polygon.stipple && !window_space_ && !is_point_primitive(primitive) &&
                         !is_line_primitive(primitive) && polygon.front_mode == GL_FILL &&
                         polygon.back_mode == GL_FILL;
-  if (units.count > 0 || secondary || stippled) {
-    const int needed = 4 + 4 * units.count + (secondary ? 4 : 0) + (fog.enabled ? 1 : 0);
+  // Points whose size the distance attenuation derives per vertex (GL 1.5 §3.3): the size a
+  // varying after the others.
+  const bool points = is_point_primitive(primitive) ||
+                      (!is_line_primitive(primitive) &&
+                       (polygon.front_mode == GL_POINT || polygon.back_mode == GL_POINT));
+  const bool attenuated =
+      points && !window_space_ && point.distance_attenuation != glm::vec3(1, 0, 0);
+  if (units.count > 0 || secondary || stippled || attenuated) {
+    const int base = 4 + 4 * units.count + (secondary ? 4 : 0) + (fog.enabled ? 1 : 0);
+    const int needed = base + (attenuated ? 1 : 0);
     const auto textured = [&]<int N>() {
       TexturedFragmentShader<N> fs;
       fs.units = units.fragment;
@@ -922,9 +950,21 @@ void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVert
         vs.secondary = fs.secondary;
         vs.fog_at = fs.fog_at;
         vs.fog_from_attribute = attribute;
+        if (attenuated) {
+          vs.size_at = base;
+          vs.point_size = point.size;
+          vs.size_min = point.size_min;
+          vs.size_max = point.size_max;
+          vs.attenuation = point.distance_attenuation;
+        }
         return vs;
       };
       const TexturedVertexShader<N, VertexShader> textured_front = wrap(front);
+      point_size_varying_ = attenuated ? base : -1;
+      struct Reset {
+        int& v;
+        ~Reset() { v = -1; }
+      } reset{point_size_varying_};
       std::optional<TexturedVertexShader<N, VertexShader>> textured_back;
       if (back != nullptr) textured_back = wrap(*back);
       if constexpr (N == 9) {

@@ -42,6 +42,8 @@ struct ProgramCase {
 // What each program is allowed to differ by, and why.
 const ProgramCase kPrograms[] = {
     {"line_segment", 0, 0, "nothing: the diamond rule decides every pixel of the line"},
+    {"point_parameters", 0, 0,
+     "nothing: each point's derived size, rounded to whole pixels, is Mesa's"},
     {"shadow_map", 1, 0,
      "the light's depths copied and compared as llvmpipe compares them, nearest and linear, the "
      "depth images kept at Mesa's precision: every pixel in or out of the shadow alike; the "

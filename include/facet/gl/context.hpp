@@ -250,6 +250,7 @@ class Context {
   pipeline::Renderer renderer_;
   ErrorFlag errors_;
   const char* function_ = "";
+  int point_size_varying_ = -1;  // during a draw of attenuated points: where each size is
   std::optional<GLenum> begin_mode_;
   std::vector<FixedVertex> immediate_;
   std::vector<std::array<MaterialState, 2>> draw_materials_;

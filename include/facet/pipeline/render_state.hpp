@@ -149,6 +149,9 @@ struct RenderState {
   float line_width = 1;  // pixels; wide lines extend in their minor direction
   LineStipple line_stipple;
   float point_size = 1;  // pixels; points are squares centred on the vertex
+  // ≥ 0: each point's size is this varying of its vertex instead (GL's distance attenuation,
+  // GLSL's gl_PointSize).
+  int point_size_varying = -1;
   // Planes beyond the view volume's, in clip coordinates (GL's user clip planes): primitives
   // are clipped to them as to the view volume, points outside one are not drawn.
   clip::UserPlanes clip_planes;

@@ -492,7 +492,10 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
   };
   auto add_point = [&](const WindowVertex<N>& p, bool front, float offset) {
     PointSetup<N> setup;
-    if (!setup_point(p, s.point_size, region_points, s.point_smooth, target, setup)) return;
+    const float size = s.point_size_varying >= 0 && s.point_size_varying < N
+                           ? p.varyings[static_cast<std::size_t>(s.point_size_varying)]
+                           : s.point_size;
+    if (!setup_point(p, size, region_points, s.point_smooth, target, setup)) return;
     setup.front_facing = front;
     setup.depth_offset = offset;
     push(points, setup);

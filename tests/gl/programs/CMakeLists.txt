@@ -23,6 +23,7 @@ set(programs
   occlusion_queries
   picking
   pixels
+  point_parameters
   line_segment
   primitives
   quadrics
