@@ -212,13 +212,9 @@ std::vector<double> gather(const GLfloat* data, int count, int stride, int compo
 
 using Loop = std::vector<glm::dvec2>;
 
+// A loop's signed area: positive counter-clockwise.
 double loop_area(const Loop& l) {
-  double a = 0;
-  for (std::size_t k = 0; k < l.size(); ++k) {
-    const glm::dvec2 p = l[k], q = l[(k + 1) % l.size()];
-    a += p.x * q.y - p.y * q.x;
-  }
-  return a / 2;
+  return facet::clip::signed_area(l) / 2;
 }
 
 }  // namespace facet::glu
