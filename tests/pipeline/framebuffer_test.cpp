@@ -3,7 +3,10 @@
 // into an image that a later draw samples, and reading pixels back.
 #include "facet/pipeline/framebuffer.hpp"
 
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include <gtest/gtest.h>
 
@@ -85,6 +88,64 @@ TEST(Framebuffer, D24StoresTwentyFourBitDepths) {
   Framebuffer fb(2, 2, FramebufferFormat{.depth = DepthFormat::kD24});
   fb.clear_depth(0.3f);
   EXPECT_EQ(fb.depth()(0, 0), store_depth(true, 0.3f));
+}
+
+// D24's rounding as its definition states it, in doubles: k = ⌊c · (2²⁴ − 1) + ½⌋ (the product
+// exact in a double), then the float nearest k / (2²⁴ − 1).
+float d24_in_doubles(float z) {
+  constexpr double kMax = (1 << 24) - 1;
+  const double c = z > 0 ? (z < 1 ? static_cast<double>(z) : 1.0) : 0.0;
+  return static_cast<float>(std::floor(c * kMax + 0.5) / kMax);
+}
+
+TEST(Framebuffer, D24RoundingInFloatsIsTheExactOne) {
+  // A spread of bit patterns (every sign, NaNs, infinities, denormals), and the floats either
+  // side of the halfway points between steps, where rounding decides.
+  for (std::uint64_t b = 0; b <= 0xFFFFFFFFu; b += 509) {
+    const float z = std::bit_cast<float>(static_cast<std::uint32_t>(b));
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(store_depth(true, z)),
+              std::bit_cast<std::uint32_t>(d24_in_doubles(z)))
+        << std::hexfloat << z;
+  }
+  for (int k = 0; k < (1 << 24) - 1; k += 1021) {
+    const auto half = static_cast<float>((k + 0.5) / 16777215.0);
+    for (float z : {std::nextafter(half, 0.0f), half, std::nextafter(half, 2.0f)})
+      ASSERT_EQ(store_depth(true, z), d24_in_doubles(z)) << std::hexfloat << z;
+  }
+}
+
+// (Eight lanes only inside AVX2 code, where their helpers are compiled: lanes.hpp.)
+FACET_TARGET_AVX2 std::array<float, 8> d24_lanes(const std::array<float, 8>& z) {
+  simd::F8 v;
+  for (int l = 0; l < 8; ++l) v[l] = z[static_cast<std::size_t>(l)];
+  const simd::F8 s = store_depth24(v);
+  std::array<float, 8> out{};
+  for (int l = 0; l < 8; ++l) out[static_cast<std::size_t>(l)] = s[l];
+  return out;
+}
+
+TEST(Framebuffer, D24RoundingOfLanesIsTheScalarOne) {
+  std::array<float, 8> z8{};
+  simd::F4 z4{};
+  for (int i = 0; i < 100000; ++i) {
+    const float z = i % 997 == 0 ? std::nanf("") : static_cast<float>(i) * 1.3e-5f - 0.1f;
+    z8[static_cast<std::size_t>(i % 8)] = z;
+    z4[i % 4] = z;
+    if (i % 8 == 7 && simd::avx2()) {
+      const std::array<float, 8> s = d24_lanes(z8);
+      for (std::size_t l = 0; l < 8; ++l)
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(s[l]),
+                  std::bit_cast<std::uint32_t>(store_depth(true, z8[l])))
+            << z8[l];
+    }
+    if (i % 4 == 3) {
+      const simd::F4 s = store_depth24(z4);
+      for (int l = 0; l < 4; ++l)
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(s[l]),
+                  std::bit_cast<std::uint32_t>(store_depth(true, z4[l])))
+            << z4[l];
+    }
+  }
 }
 
 TEST(Framebuffer, SeveralColourAttachments) {

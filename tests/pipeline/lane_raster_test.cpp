@@ -5,7 +5,9 @@
 // far past the screen, with perspective.
 #include "facet/pipeline/lane_raster.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <set>
 
@@ -352,13 +354,22 @@ TEST(LaneRaster, CompactTrianglesEdgesFit32Bits) {
   EXPECT_GT(compact, 5000);
 }
 
-TEST(LaneRaster, PacksColoursAsTheScalarConversion) {
-  const simd::F8 v = {-1.0f, 0.0f, 0.001f, 0.5f, 0.998f, 1.0f, 7.0f, std::nanf("")};
+// (Eight lanes only inside AVX2 code, where their helpers are compiled: lanes.hpp.)
+FACET_TARGET_AVX2 std::array<std::int32_t, 8> packed_lanes(const simd::F8& v) {
   const ColorLanes<simd::F8> c{v, v, v, v};
-  const auto packed = detail::pack_rgba8(c);
+  const auto p = detail::pack_rgba8(c);
+  std::array<std::int32_t, 8> out{};
+  for (int i = 0; i < 8; ++i) out[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(p[i]);
+  return out;
+}
+
+TEST(LaneRaster, PacksColoursAsTheScalarConversion) {
+  if (!simd::avx2()) GTEST_SKIP() << "eight lanes run only with AVX2";
+  const simd::F8 v = {-1.0f, 0.0f, 0.001f, 0.5f, 0.998f, 1.0f, 7.0f, std::nanf("")};
+  const auto packed = packed_lanes(v);
   for (int i = 0; i < 8; ++i) {
     const Rgba8 expected = to_rgba8(glm::vec4(v[i]));
-    const auto u = static_cast<std::uint32_t>(packed[i]);
+    const auto u = static_cast<std::uint32_t>(packed[static_cast<std::size_t>(i)]);
     EXPECT_EQ(u & 0xFF, expected.r) << i;
     EXPECT_EQ(u >> 24, expected.a) << i;
   }

@@ -106,20 +106,40 @@ FACET_LANE_INLINE V select(Mask<V> m, V a, V b) noexcept {
   return reinterpret_cast<V>((reinterpret_cast<I>(a) & m) | (reinterpret_cast<I>(b) & ~m));
 }
 
+// max(a, b) = a > b ? a : b and min(a, b) = a < b ? a : b, lane by lane: b where either is NaN,
+// exactly as maxps and minps compute them, so the lanes take one instruction where a select
+// takes a comparison and a blend.
 inline float max(float a, float b) noexcept {
   return a > b ? a : b;
 }
+inline float min(float a, float b) noexcept {
+  return a < b ? a : b;
+}
+#if FACET_SIMD_X86
+inline F4 max(F4 a, F4 b) noexcept {
+  return reinterpret_cast<F4>(_mm_max_ps(reinterpret_cast<__m128>(a), reinterpret_cast<__m128>(b)));
+}
+inline F4 min(F4 a, F4 b) noexcept {
+  return reinterpret_cast<F4>(_mm_min_ps(reinterpret_cast<__m128>(a), reinterpret_cast<__m128>(b)));
+}
+FACET_TARGET_AVX2 inline F8 max(F8 a, F8 b) noexcept {
+  return reinterpret_cast<F8>(
+      _mm256_max_ps(reinterpret_cast<__m256>(a), reinterpret_cast<__m256>(b)));
+}
+FACET_TARGET_AVX2 inline F8 min(F8 a, F8 b) noexcept {
+  return reinterpret_cast<F8>(
+      _mm256_min_ps(reinterpret_cast<__m256>(a), reinterpret_cast<__m256>(b)));
+}
+#else
 template <FloatLanes V>
 FACET_LANE_INLINE V max(V a, V b) noexcept {
   return select(a > b, a, b);
-}
-inline float min(float a, float b) noexcept {
-  return a < b ? a : b;
 }
 template <FloatLanes V>
 FACET_LANE_INLINE V min(V a, V b) noexcept {
   return select(a < b, a, b);
 }
+#endif
 template <typename T>
 FACET_LANE_INLINE T clamp01(T v) noexcept {
   return min(max(v, T{}), T{} + 1.0f);

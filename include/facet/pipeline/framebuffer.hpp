@@ -24,6 +24,7 @@
 #include <glm/vec4.hpp>
 
 #include "facet/core/image.hpp"
+#include "facet/core/lanes.hpp"
 
 namespace facet::pipeline {
 
@@ -54,14 +55,29 @@ struct FramebufferPlanes {
   std::array<std::uint8_t*, kMaxSamples> stencil{};
 };
 
-// A depth value as the buffer stores it: D24 rounds to 24-bit fixed point (NaN to 0). The lanes
-// do the same operations on doubles (lane_raster.hpp, store_depth24), so both give the same
-// depths.
+// D24's rounding of a depth, for a float or for lanes of them (the same operations in each, so
+// the scalar and lane rasterizers store the same depths): z clamped to [0, 1] (NaN to 0),
+// k = ⌊c · (2²⁴ − 1) + ½⌋, stored as the float nearest k / (2²⁴ − 1). Exactly so in floats
+// alone: with A = c · 2²⁴ (exact), n = ⌊A⌋ and f = A − n, c · (2²⁴ − 1) + ½ = n + (f − c + ½),
+// so k is n + 1 where f − ½ ≥ c (f − ½ is exact there), n − 1 where f + ½ < c (only for c > ½,
+// where f = 0), else n. And k / (2²⁴ − 1) = k · 2⁻²⁴ · (1 + 2⁻²⁴ + 2⁻⁴⁸ + …) lies between half an
+// ulp and an ulp above k · 2⁻²⁴ (exact), so the float nearest it is the next one up: the bits
+// plus one. (The same values as rounding and dividing in doubles, for every one of the 2³² bit
+// patterns, at a fifth of the cost in the lanes: no conversions to doubles, no divisions.)
+template <typename T>
+[[gnu::always_inline]] inline T store_depth24(T z) noexcept {
+  using namespace simd::detail;
+  const T c = simd::clamp01(z);  // NaN to 0
+  const T a = c * 16777216.0f;   // 2²⁴
+  const auto n = truncate(a);
+  const T f = a - to_float(n);
+  const auto k = n + one_where(f - 0.5f >= c) - one_where(f + 0.5f < c);
+  return from_bits(bits(to_float(k) * 0x1p-24f) + one_where(k > 0));
+}
+
+// A depth value as the buffer stores it: D24 rounds to 24-bit fixed point (store_depth24).
 inline float store_depth(bool d24, float z) noexcept {
-  if (!d24) return z;
-  constexpr double kMax = (1 << 24) - 1;
-  const double c = z > 0 ? (z < 1 ? static_cast<double>(z) : 1.0) : 0.0;
-  return static_cast<float>(static_cast<double>(static_cast<std::int32_t>(c * kMax + 0.5)) / kMax);
+  return d24 ? store_depth24(z) : z;
 }
 
 class Framebuffer {

@@ -113,50 +113,9 @@ FACET_LANE_INLINE simd::Mask<V> compare_lanes(V incoming, V stored,
 // even (round_to_even, framebuffer.hpp).
 template <typename V>
 FACET_LANE_INLINE simd::Mask<V> to_unorm8(V v) noexcept {
-  const V one = V{} + 1.0f;
-  v = simd::select(v > 0.0f, simd::select(v < 1.0f, v, one), V{});
+  v = simd::clamp01(v);                     // NaN to 0
   constexpr float kUnitsOnly = 8388608.0f;  // 2²³
   return __builtin_convertvector((v * 255.0f + kUnitsOnly) - kUnitsOnly, simd::Mask<V>);
-}
-
-// store_depth(true, ·) of each lane of D, a vector of doubles, with I its int32 lanes.
-template <typename D, typename I>
-FACET_LANE_INLINE D store_depth24_doubles(D d) noexcept {
-  constexpr double kMax = (1 << 24) - 1;
-  const D zero{}, one = zero + 1.0;
-  const D c = d > zero ? (d < one ? d : one) : zero;  // NaN to 0
-  const I k = __builtin_convertvector(c * kMax + 0.5, I);
-  return __builtin_convertvector(k, D) / kMax;
-}
-
-// store_depth(true, z) of every lane: the same double operations on each half of the lanes,
-// so that a 24-bit depth buffer costs a few vector instructions instead of a scalar loop (at
-// 1080p, 100,000 triangles of 10 pixels took 15 ms a frame longer into D24 than into D32F with
-// the loop).
-template <typename V>
-FACET_LANE_INLINE V store_depth24(V z) noexcept {
-  if constexpr (std::is_same_v<V, simd::F8>) {
-    using D4 = double __attribute__((vector_size(32)));
-    using I4 = std::int32_t __attribute__((vector_size(16)));
-    const simd::F4 lo = __builtin_shufflevector(z, z, 0, 1, 2, 3);
-    const simd::F4 hi = __builtin_shufflevector(z, z, 4, 5, 6, 7);
-    const simd::F4 a = __builtin_convertvector(
-        store_depth24_doubles<D4, I4>(__builtin_convertvector(lo, D4)), simd::F4);
-    const simd::F4 b = __builtin_convertvector(
-        store_depth24_doubles<D4, I4>(__builtin_convertvector(hi, D4)), simd::F4);
-    return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
-  } else {
-    using F2 = float __attribute__((vector_size(8)));
-    using D2 = double __attribute__((vector_size(16)));
-    using I2 = std::int32_t __attribute__((vector_size(8)));
-    const F2 lo = __builtin_shufflevector(z, z, 0, 1);
-    const F2 hi = __builtin_shufflevector(z, z, 2, 3);
-    const F2 a =
-        __builtin_convertvector(store_depth24_doubles<D2, I2>(__builtin_convertvector(lo, D2)), F2);
-    const F2 b =
-        __builtin_convertvector(store_depth24_doubles<D2, I2>(__builtin_convertvector(hi, D2)), F2);
-    return __builtin_shufflevector(a, b, 0, 1, 2, 3);
-  }
 }
 
 // The colours of every lane as 8-bit RGBA, packed as the bytes r, g, b, a of a little-endian
@@ -645,7 +604,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         const V l1 = e1 * t.inv_area;
         const V l2 = e2 * t.inv_area;
         const V z = t.z.f0 + l1 * t.z.d1 + l2 * t.z.d2 + t.depth_offset;
-        const V stored = planes.d24 ? detail::store_depth24(z) : z;
+        const V stored = planes.d24 ? store_depth24(z) : z;
         const std::size_t pixel = row + static_cast<std::size_t>(cx);
         const bool full = cx >= owned.x0 && cx + kW <= owned.x1;
         V held{};
