@@ -44,6 +44,7 @@ facet_add_module(gl
     texture_objects.cpp
     texture_parameters.cpp
     vertex_arrays.cpp
+    vertex_source.cpp
     viewport.cpp
   DEPS facet::pipeline facet::shading facet::geom
   PRIVATE_LIBS ${CMAKE_DL_LIBS})

@@ -635,13 +635,15 @@ glm::mat4 window_to_clip(int w, int h) {
 
 }  // namespace
 
-void Context::draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+void Context::draw(pipeline::Primitive primitive, const VertexSource& vertices,
                    std::span<const std::uint32_t> indices) {
-  if (vertices.empty()) return;
+  if (vertices.size() == 0) return;
   if (render_mode != GL_RENDER && !window_space_) {
     if (!drawing_immediate_) draw_materials_.assign(1, lighting.materials);
-    if (render_mode == GL_SELECT) return select(primitive, vertices, indices);
-    return feedback(primitive, vertices, indices);
+    std::vector<FixedVertex> read(vertices.size());
+    for (std::size_t i = 0; i < read.size(); ++i) read[i] = vertices(i);
+    if (render_mode == GL_SELECT) return select(primitive, read, indices);
+    return feedback(primitive, read, indices);
   }
   if (framebuffer_ == nullptr) return;
   if (window_space_) {
@@ -899,7 +901,7 @@ DrawUnits draw_units(const Context& c, bool window_space) {
 }  // namespace
 
 template <typename VertexShader>
-void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+void Context::draw_with(pipeline::Primitive primitive, const VertexSource& vertices,
                         std::span<const std::uint32_t> indices, const VertexShader& front,
                         const VertexShader* back) {
   AlphaTest alpha;
@@ -999,7 +1001,7 @@ void Context::draw_with(pipeline::Primitive primitive, std::span<const FixedVert
 }
 
 template <typename VertexShader, typename FragmentShader>
-void Context::draw_faces(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+void Context::draw_faces(pipeline::Primitive primitive, const VertexSource& vertices,
                          std::span<const std::uint32_t> indices, const VertexShader& front,
                          const VertexShader* back, const FragmentShader& fs, bool derivatives,
                          int secondary_at) {
@@ -1018,38 +1020,34 @@ void Context::draw_faces(pipeline::Primitive primitive, std::span<const FixedVer
         layout.modes[static_cast<std::size_t>(i)] = pipeline::Interpolation::kFlat;
   }
   layout.derivatives = derivatives;
-  pipeline::DrawCall<FixedVertex> call{vertices, indices, primitive};
   // The vertices' edge flags, where a face is drawn as lines or points and some edge is off.
   thread_local std::vector<std::uint8_t> edge_flags;
+  std::span<const std::uint8_t> flags;
   if ((polygon.front_mode != GL_FILL || polygon.back_mode != GL_FILL) &&
-      std::ranges::any_of(vertices, [](const FixedVertex& v) { return !v.edge_flag; })) {
-    edge_flags.resize(vertices.size());
-    std::ranges::transform(vertices, edge_flags.begin(),
-                           [](const FixedVertex& v) { return std::uint8_t{v.edge_flag}; });
-    call.edge_flags = edge_flags;
-  }
+      vertices.edge_flags(edge_flags))
+    flags = edge_flags;
+  const auto draw = [&](const VertexShader& vs) {
+    renderer_.state() = state;
+    renderer_.draw_stages<N>(*framebuffer_, pipeline::VertexStage<N>::of(vertices, vs),
+                             vertices.size(), indices, primitive, std::nullopt, 1,
+                             pipeline::FragmentStage<N>::of(fs), layout, flags);
+  };
   // Front and back faces differ where two-sided lighting shades them apart (`back`) or their
   // polygon modes differ (the pipeline has one for both): then the front faces are drawn in one
   // pass and the back faces in another, each culling the other faces.
   const bool polygons = !is_point_primitive(primitive) && !is_line_primitive(primitive);
-  if (!polygons || (back == nullptr && polygon.front_mode == polygon.back_mode)) {
-    renderer_.state() = state;
-    renderer_.draw(*framebuffer_, call, front, fs, layout);
-    return;
-  }
+  if (!polygons || (back == nullptr && polygon.front_mode == polygon.back_mode)) return draw(front);
   using pipeline::CullMode;
   const CullMode cull = state.cull;
   if (cull != CullMode::kFront && cull != CullMode::kFrontAndBack) {
     state.cull = CullMode::kBack;
     state.polygon_mode = *polygon_mode(polygon.front_mode);
-    renderer_.state() = state;
-    renderer_.draw(*framebuffer_, call, front, fs, layout);
+    draw(front);
   }
   if (cull != CullMode::kBack && cull != CullMode::kFrontAndBack) {
     state.cull = CullMode::kFront;
     state.polygon_mode = *polygon_mode(polygon.back_mode);
-    renderer_.state() = state;
-    renderer_.draw(*framebuffer_, call, back != nullptr ? *back : front, fs, layout);
+    draw(back != nullptr ? *back : front);
   }
 }
 

@@ -1,12 +1,14 @@
 // Vertex arrays (GL 1.5 §2.8): the gl*Pointer calls, client state, glInterleavedArrays, and
 // the draws that read them — glArrayElement, glDrawArrays, glDrawElements, glDrawRangeElements,
-// glMultiDrawArrays and glMultiDrawElements. A draw reads the arrays when it is called, also
-// when a display list is being compiled (the list keeps the vertices, as the spec says), and
-// is then drawn as immediate mode's vertices are (Context::draw).
+// glMultiDrawArrays and glMultiDrawElements. A draw checks the arrays against their buffers when
+// it is called; one compiled into a display list reads them then (the list keeps the vertices,
+// as the spec says), one drawn at once reads them in place as the vertex shaders run
+// (vertex_source.hpp). Either is drawn as immediate mode's vertices are (Context::draw).
 #include <algorithm>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <GL/gl.h>
@@ -15,6 +17,7 @@
 #include "entry.hpp"
 #include "enums.hpp"
 #include "facet/gl/vertex_arrays.hpp"
+#include "facet/gl/vertex_source.hpp"
 
 namespace facet::gl {
 
@@ -42,119 +45,22 @@ std::size_t ArrayPointer::step() const noexcept {
   return static_cast<std::size_t>(size) * static_cast<std::size_t>(type_bytes(type));
 }
 
-namespace {
-
-// Component k of element i's bytes as float; normalized integers by table 2.9.
-float component(const unsigned char* p, GLenum type, int k, bool normalize) {
-  auto get = [&](auto v) {
-    std::memcpy(&v, p + k * static_cast<int>(sizeof v), sizeof v);
-    return v;
-  };
-  switch (type) {
-    case GL_BYTE: {
-      const auto v = get(GLbyte{});
-      return normalize ? (2.0f * v + 1.0f) / 255.0f : v;
-    }
-    case GL_UNSIGNED_BYTE: {
-      const auto v = get(GLubyte{});
-      return normalize ? v / 255.0f : v;
-    }
-    case GL_SHORT: {
-      const auto v = get(GLshort{});
-      return normalize ? (2.0f * v + 1.0f) / 65535.0f : v;
-    }
-    case GL_UNSIGNED_SHORT: {
-      const auto v = get(GLushort{});
-      return normalize ? v / 65535.0f : v;
-    }
-    case GL_INT: {
-      const auto v = get(GLint{});
-      return normalize ? static_cast<float>((2.0 * v + 1.0) / 4294967295.0) : static_cast<float>(v);
-    }
-    case GL_UNSIGNED_INT: {
-      const auto v = get(GLuint{});
-      return normalize ? static_cast<float>(v / 4294967295.0) : static_cast<float>(v);
-    }
-    case GL_DOUBLE:
-      return static_cast<float>(get(GLdouble{}));
-    default:
-      return get(GLfloat{});
-  }
-}
-
-// The address of element i of an array, or null when it lies (in part) outside its buffer.
-const unsigned char* element(const ArrayPointer& a, std::size_t i) {
-  const std::size_t offset = i * a.step();
-  const std::size_t bytes =
-      static_cast<std::size_t>(a.size) * static_cast<std::size_t>(type_bytes(a.type));
-  if (a.buffer != nullptr) {
-    const auto start = reinterpret_cast<std::uintptr_t>(a.pointer);
-    if (start > a.buffer->data.size() || offset > a.buffer->data.size() - start ||
-        bytes > a.buffer->data.size() - start - offset)
-      return nullptr;
-    return reinterpret_cast<const unsigned char*>(a.buffer->data.data()) + start + offset;
-  }
-  return static_cast<const unsigned char*>(a.pointer) + offset;
-}
-
-bool read(const ArrayPointer& a, std::size_t i, bool normalize, float* out) {
-  const unsigned char* p = element(a, i);
-  if (p == nullptr) return false;
-  for (int k = 0; k < a.size; ++k) out[k] = component(p, a.type, k, normalize);
-  return true;
-}
-
-}  // namespace
-
 bool fetch_vertex(const ClientArrays& arrays, std::size_t i, const FixedVertex& defaults,
                   FixedVertex& out) {
-  out = defaults;
-  float v[4] = {0, 0, 0, 1};
-  if (arrays.vertex.enabled) {
-    if (!read(arrays.vertex, i, false, v)) return false;
-    out.position = {v[0], v[1], arrays.vertex.size > 2 ? v[2] : 0.0f,
-                    arrays.vertex.size > 3 ? v[3] : 1.0f};
-  }
-  if (arrays.normal.enabled) {
-    if (!read(arrays.normal, i, true, v)) return false;
-    out.normal = {v[0], v[1], v[2]};
-  }
-  if (arrays.color.enabled) {
-    float c[4] = {0, 0, 0, 1};
-    if (!read(arrays.color, i, true, c)) return false;
-    out.color = {c[0], c[1], c[2], c[3]};
-  }
-  if (arrays.secondary_color.enabled) {
-    float c[4] = {0, 0, 0, 1};
-    if (!read(arrays.secondary_color, i, true, c)) return false;
-    out.secondary_color = {c[0], c[1], c[2], 1};
-  }
-  if (arrays.fog_coord.enabled) {
-    if (!read(arrays.fog_coord, i, false, v)) return false;
-    out.fog_coord = v[0];
-  }
-  if (arrays.edge_flag.enabled) {
-    const unsigned char* p = element(arrays.edge_flag, i);
-    if (p == nullptr) return false;
-    out.edge_flag = *p != 0;
-  }
-  for (std::size_t u = 0; u < arrays.tex_coords.size(); ++u) {
-    const ArrayPointer& t = arrays.tex_coords[u];
-    if (!t.enabled) continue;
-    float st[4] = {0, 0, 0, 1};
-    if (!read(t, i, false, st)) return false;
-    out.tex_coords[u] = {st[0], st[1], st[2], st[3]};
-  }
+  if (!arrays_hold(arrays, i, 1)) return false;
+  out = VertexSource(arrays, i, 1, defaults)(0);
   return true;
 }
 
 namespace {
 
-// A draw's vertices, read from the arrays when the draw is called, and the error it raises when
-// it runs (or nothing).
+// A draw's vertices, and the error it raises when it runs (or nothing). A draw compiled into a
+// display list reads the arrays when it is called (the list keeps the vertices); one drawn at
+// once reads them in place as it is drawn.
 struct ArrayDraw {
   pipeline::Primitive primitive = pipeline::Primitive::kPoints;
   std::vector<FixedVertex> vertices;
+  std::optional<VertexSource> in_place;
   std::vector<std::uint32_t> indices;  // empty: the vertices in order
   GLenum error = GL_NO_ERROR;
   std::string why;
@@ -165,16 +71,17 @@ struct ArrayDraw {
   }
 };
 
-// Reads elements [first, first + count) into d.vertices.
+// The draw's vertices: elements [first, first + count) of the arrays.
 void read_range(const Context& c, std::size_t first, std::size_t count, ArrayDraw& d) {
-  const FixedVertex defaults = c.current_vertex();
-  d.vertices.resize(count);  // (the reused record's memory: no allocation after the first draw)
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!fetch_vertex(c.arrays, first + i, defaults, d.vertices[i])) {
-      d.vertices.clear();
-      return d.fail(GL_INVALID_OPERATION, "an array would be read past the end of its buffer");
-    }
+  if (!arrays_hold(c.arrays, first, count))
+    return d.fail(GL_INVALID_OPERATION, "an array would be read past the end of its buffer");
+  const VertexSource source(c.arrays, first, count, c.current_vertex());
+  if (!c.lists().compiling()) {
+    d.in_place = source;
+    return;
   }
+  d.vertices.resize(count);
+  for (std::size_t i = 0; i < count; ++i) d.vertices[i] = source(i);
 }
 
 // A draw's record: a new one while a list is being compiled (the list keeps it), else this
@@ -184,6 +91,7 @@ std::shared_ptr<ArrayDraw> new_draw(const Context& c) {
   thread_local std::shared_ptr<ArrayDraw> scratch;
   if (scratch == nullptr || scratch.use_count() > 1) scratch = std::make_shared<ArrayDraw>();
   scratch->vertices.clear();
+  scratch->in_place.reset();
   scratch->indices.clear();
   scratch->error = GL_NO_ERROR;
   scratch->why.clear();
@@ -274,6 +182,7 @@ std::shared_ptr<ArrayDraw> draw_elements(Context& c, GLenum mode, GLsizei count,
 void draw_command(const char* name, std::shared_ptr<ArrayDraw> d) {
   entry::command(name, [d](Context& c) {
     if (d->error != GL_NO_ERROR) return c.error(d->error, d->why);
+    if (d->in_place) return c.draw(d->primitive, *d->in_place, d->indices);
     c.draw(d->primitive, d->vertices, d->indices);
   });
 }

@@ -39,6 +39,7 @@
 #include "facet/gl/selection.hpp"
 #include "facet/gl/texture_objects.hpp"
 #include "facet/gl/vertex_arrays.hpp"
+#include "facet/gl/vertex_source.hpp"
 #include "facet/pipeline/accumulation_buffer.hpp"
 #include "facet/pipeline/framebuffer.hpp"
 #include "facet/pipeline/primitive_assembly.hpp"
@@ -158,8 +159,12 @@ class Context {
   // --- drawing ---
   // Draws `vertices` (assembled through `indices`, or in order when empty) with the fixed-
   // function pipeline under the current state.
-  void draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+  void draw(pipeline::Primitive primitive, const VertexSource& vertices,
             std::span<const std::uint32_t> indices = {});
+  void draw(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+            std::span<const std::uint32_t> indices = {}) {
+    draw(primitive, VertexSource(vertices), indices);
+  }
   // Draws one-pixel fragments at window positions (x, y, and z in [0, 1]; pixel centres), each
   // with its vertex's colour, texture coordinates and fog coordinate, through the fragment
   // state: what glBitmap and glDrawPixels make.
@@ -232,13 +237,13 @@ class Context {
   // Draws with `front` shading the vertices of front faces and `back` (null: `front`) those of
   // back faces.
   template <typename VertexShader>
-  void draw_with(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+  void draw_with(pipeline::Primitive primitive, const VertexSource& vertices,
                  std::span<const std::uint32_t> indices, const VertexShader& front,
                  const VertexShader* back);
   // The same with the fragment shader of the fragment state (textures, colour sum, fog, alpha
   // test); `derivatives` for texture coordinates, the secondary colour at `secondary_at`.
   template <typename VertexShader, typename FragmentShader>
-  void draw_faces(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
+  void draw_faces(pipeline::Primitive primitive, const VertexSource& vertices,
                   std::span<const std::uint32_t> indices, const VertexShader& front,
                   const VertexShader* back, const FragmentShader& fs, bool derivatives = false,
                   int secondary_at = -1);

@@ -1,8 +1,9 @@
 // Vertex arrays and buffer objects (GL 1.5 §2.8, §2.9): where each attribute's array lies — in
 // client memory, or at an offset into a buffer object bound when the pointer was given — with its
-// size, type and stride, and the buffer objects themselves. A draw reads the arrays into
-// FixedVertex (fetch_vertex), checking every read from a buffer object against the buffer's
-// size, so that a draw past a buffer's end is an error, never a read beyond it.
+// size, type and stride, and the buffer objects themselves. A draw reads the arrays through a
+// VertexSource (vertex_source.hpp) after checking the elements it reads from buffer objects
+// against the buffers' sizes, so that a draw past a buffer's end is an error, never a read
+// beyond it.
 #pragma once
 
 #include <array>
