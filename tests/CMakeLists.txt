@@ -176,7 +176,7 @@ facet_add_test(facet_scene_tests THREADS SOURCES scene/scene_file_test.cpp scene
 # libraries by gl_programs_test.cpp; the context's own tests run in this process.
 add_subdirectory(gl/programs)
 facet_add_test(facet_gl_tests THREADS
-  SOURCES gl/context_test.cpp gl/gl_programs_test.cpp
+  SOURCES gl/context_test.cpp gl/gl_programs_test.cpp gl/imaging_test.cpp
   LIBS facet::gl facet::glu)
 if(TARGET facet_gl_tests)
   add_dependencies(facet_gl_tests facet_dropin facet_gl_programs)

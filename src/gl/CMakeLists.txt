@@ -11,7 +11,9 @@ facet_add_module(gl
     buffers.cpp
     clip_planes.cpp
     color_index.cpp
+    color_tables.cpp
     context.cpp
+    convolution.cpp
     current.cpp
     depth.cpp
     display_list.cpp
@@ -25,6 +27,8 @@ facet_add_module(gl
     get.cpp
     get_string.cpp
     hint.cpp
+    histogram.cpp
+    imaging.cpp
     lighting.cpp
     matrix.cpp
     multisample.cpp

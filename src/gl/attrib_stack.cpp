@@ -40,6 +40,10 @@ Enables enables_of(const Context& c) {
   e.fog = c.fog.enabled;
   e.eval = c.evaluators.settings();
   e.color_sum = c.fog.color_sum;
+  e.color_tables = c.pixel_transfer.imaging.table_enabled;
+  e.filters = c.pixel_transfer.imaging.filter_enabled;
+  e.histogram = c.pixel_transfer.imaging.histogram;
+  e.minmax = c.pixel_transfer.imaging.minmax;
   for (std::size_t u = 0; u < kMaxTextureUnits; ++u) {
     e.textures[u] = c.texture.units[u].enabled;
     for (std::size_t k = 0; k < 4; ++k) e.texture_gen[u][k] = c.texture.units[u].gen[k].enabled;
@@ -71,6 +75,10 @@ void restore_enables(Context& c, const Enables& e) {
   c.transform.normalize = e.normalize;
   c.transform.rescale_normal = e.rescale_normal;
   c.fog.enabled = e.fog;
+  c.pixel_transfer.imaging.table_enabled = e.color_tables;
+  c.pixel_transfer.imaging.filter_enabled = e.filters;
+  c.pixel_transfer.imaging.histogram = e.histogram;
+  c.pixel_transfer.imaging.minmax = e.minmax;
   {
     // Only the enables: the grids belong to GL_EVAL_BIT.
     geom::Evaluators::Settings now = c.evaluators.settings();

@@ -93,6 +93,8 @@ MatrixStack& Context::stack(GLenum mode) {
       return projection_;
     case GL_TEXTURE:
       return texture_matrices_[static_cast<std::size_t>(texture.active - GL_TEXTURE0)];
+    case GL_COLOR:
+      return color_matrix_;
     default:
       return modelview_;
   }

@@ -194,10 +194,11 @@ void draw_pixels(Context& c, GLsizei w, GLsizei h, GLenum format, GLenum type,
     return draw_image(c, w, h, nullptr, &z);
   }
   if (stencil) return draw_stencil(c, w, h, image->indices);
-  if (t.identity()) return draw_image(c, w, h, &image->colors, nullptr);
+  if (c.colors_transfer_unchanged()) return draw_image(c, w, h, &image->colors, nullptr);
   std::vector<glm::vec4> colors = image->colors;
-  for (glm::vec4& p : colors) p = t.transfer(p);
-  draw_image(c, w, h, &colors, nullptr);
+  int out_w = w, out_h = h;
+  if (!c.transfer_colors(ImageShape::k2D, colors, out_w, out_h) || out_w == 0 || out_h == 0) return;
+  draw_image(c, out_w, out_h, &colors, nullptr);
 }
 
 void copy_pixels(Context& c, GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
@@ -223,16 +224,11 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei w, GLsizei h, GLenum type
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   const PixelTransferGroup& t = c.pixel_transfer;
   if (type == GL_COLOR) {
-    std::vector<glm::vec4> colors(n, glm::vec4(0));
-    if (x0 < x1 && y0 < y1) {
-      const ImageRgbaF32 image = fb.read_pixels_f32(x0, y0, x1 - x0, y1 - y0);
-      for (int j = y0; j < y1; ++j)
-        for (int i = x0; i < x1; ++i) {
-          const auto& p = image(i - x0, j - y0);
-          colors[at(i, j)] = t.transfer({p.r, p.g, p.b, p.a});
-        }
-    }
-    return draw_image(c, w, h, &colors, nullptr);
+    std::vector<glm::vec4> colors = c.read_colors(x, y, w, h);
+    int out_w = w, out_h = h;
+    if (!c.transfer_colors(ImageShape::k2D, colors, out_w, out_h) || out_w == 0 || out_h == 0)
+      return;
+    return draw_image(c, out_w, out_h, &colors, nullptr);
   }
   if (type == GL_DEPTH) {
     std::vector<float> depths(n, 0.0f);

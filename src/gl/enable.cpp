@@ -82,6 +82,22 @@ bool* capability(Context& c, GLenum cap) {
     case GL_TEXTURE_GEN_R:
     case GL_TEXTURE_GEN_Q:
       return &c.texture.active_unit().gen[cap - GL_TEXTURE_GEN_S].enabled;
+    case GL_COLOR_TABLE:
+      return &c.pixel_transfer.imaging.table_enabled[0];
+    case GL_POST_CONVOLUTION_COLOR_TABLE:
+      return &c.pixel_transfer.imaging.table_enabled[1];
+    case GL_POST_COLOR_MATRIX_COLOR_TABLE:
+      return &c.pixel_transfer.imaging.table_enabled[2];
+    case GL_CONVOLUTION_1D:
+      return &c.pixel_transfer.imaging.filter_enabled[0];
+    case GL_CONVOLUTION_2D:
+      return &c.pixel_transfer.imaging.filter_enabled[1];
+    case GL_SEPARABLE_2D:
+      return &c.pixel_transfer.imaging.filter_enabled[2];
+    case GL_HISTOGRAM:
+      return &c.pixel_transfer.imaging.histogram;
+    case GL_MINMAX:
+      return &c.pixel_transfer.imaging.minmax;
     default:
       return nullptr;
   }

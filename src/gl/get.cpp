@@ -56,6 +56,22 @@ bool state(Context& c, GLenum pname, Values& out) {
     out.flag(c.lighting.lights[pname - GL_LIGHT0].enabled);
     return true;
   }
+  // The imaging subset's scales and biases after the convolution and the colour matrix.
+  {
+    const ImagingModes& m = c.pixel_transfer.imaging;
+    if (pname >= GL_POST_CONVOLUTION_RED_SCALE && pname <= GL_POST_CONVOLUTION_ALPHA_BIAS) {
+      const GLenum k = pname - GL_POST_CONVOLUTION_RED_SCALE;
+      out.real(
+          (k < 4 ? m.post_convolution_scale : m.post_convolution_bias)[static_cast<int>(k % 4)]);
+      return true;
+    }
+    if (pname >= GL_POST_COLOR_MATRIX_RED_SCALE && pname <= GL_POST_COLOR_MATRIX_ALPHA_BIAS) {
+      const GLenum k = pname - GL_POST_COLOR_MATRIX_RED_SCALE;
+      out.real(
+          (k < 4 ? m.post_color_matrix_scale : m.post_color_matrix_bias)[static_cast<int>(k % 4)]);
+      return true;
+    }
+  }
   // The evaluators' map enables, GL_MAP1_COLOR_4 … GL_MAP1_VERTEX_4 and the GL_MAP2_ ones.
   if (const auto map = map_target_enum(pname)) {
     out.flag(map->two_d ? c.evaluators.enabled2(map->target) : c.evaluators.enabled1(map->target));
@@ -314,6 +330,35 @@ bool state(Context& c, GLenum pname, Values& out) {
       return true;
     case GL_DEPTH_SCALE:
       out.real(c.pixel_transfer.depth_scale);
+      return true;
+    // the imaging subset
+    case GL_COLOR_MATRIX:
+      out.matrix(c.stack(GL_COLOR).top());
+      return true;
+    case GL_TRANSPOSE_COLOR_MATRIX:
+      out.matrix(glm::transpose(c.stack(GL_COLOR).top()));
+      return true;
+    case GL_COLOR_MATRIX_STACK_DEPTH:
+      out.integer(c.stack(GL_COLOR).depth());
+      return true;
+    case GL_MAX_COLOR_MATRIX_STACK_DEPTH:
+      out.integer(kMaxColorMatrixStackDepth);
+      return true;
+    case GL_COLOR_TABLE:
+    case GL_POST_CONVOLUTION_COLOR_TABLE:
+    case GL_POST_COLOR_MATRIX_COLOR_TABLE:
+      out.flag(c.pixel_transfer.imaging.table_enabled[pname - GL_COLOR_TABLE]);
+      return true;
+    case GL_CONVOLUTION_1D:
+    case GL_CONVOLUTION_2D:
+    case GL_SEPARABLE_2D:
+      out.flag(c.pixel_transfer.imaging.filter_enabled[pname - GL_CONVOLUTION_1D]);
+      return true;
+    case GL_HISTOGRAM:
+      out.flag(c.pixel_transfer.imaging.histogram);
+      return true;
+    case GL_MINMAX:
+      out.flag(c.pixel_transfer.imaging.minmax);
       return true;
     case GL_DEPTH_BIAS:
       out.real(c.pixel_transfer.depth_bias);

@@ -33,7 +33,7 @@ extern "C" const GLubyte* glGetString(GLenum name) {
         break;
       // Only those whose every enum and entry point is implemented.
       case GL_EXTENSIONS:
-        s = "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query "
+        s = "GL_ARB_depth_texture GL_ARB_imaging GL_ARB_multitexture GL_ARB_occlusion_query "
             "GL_ARB_point_parameters GL_ARB_shadow GL_ARB_texture_border_clamp "
             "GL_ARB_texture_compression GL_ARB_texture_cube_map GL_ARB_texture_env_add "
             "GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "

@@ -104,7 +104,7 @@ extern "C" {
 
 void glMatrixMode(GLenum mode) {
   entry::command("glMatrixMode", [=](Context& c) {
-    if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE)
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE && mode != GL_COLOR)
       return c.invalid_enum("mode", mode);
     c.transform.matrix_mode = mode;
   });

@@ -4,8 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <string>
 
 #include <GL/glext.h>
+
+#include "facet/gl/context.hpp"
 
 namespace facet::gl {
 
@@ -323,6 +327,37 @@ void store_component(GLenum type, double v, bool integer, unsigned char* out) {
     default:
       break;
   }
+}
+
+void pack_colors(const PixelStoreModes& modes, int w, int h, GLenum format, GLenum type,
+                 const std::vector<glm::vec4>& colors, unsigned char* out) {
+  const FormatLayout layout = *color_format(format);
+  const PixelType t = *pixel_type(type);
+  const PixelLayout pack(modes, w, h, pixel_bytes(t, layout.count));
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+      pack_color(t, layout,
+                 colors[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                        static_cast<std::size_t>(i)],
+                 modes.swap_bytes, out + pack.at(i, j));
+}
+
+bool color_pixels_ok(Context& c, GLenum format, GLenum type) {
+  if (const auto e = check_color_pixels(format, type)) {
+    c.error(e->code, std::string(e->why));
+    return false;
+  }
+  return true;
+}
+
+std::shared_ptr<const std::vector<glm::vec4>> unpack_colors_now(GLsizei w, GLsizei h, GLenum format,
+                                                                GLenum type, const void* data) {
+  const Context* c = current_context();
+  if (c == nullptr || data == nullptr || w <= 0 || h <= 0 || check_color_pixels(format, type) ||
+      static_cast<long long>(w) * h > 1LL << 24)
+    return nullptr;
+  return std::make_shared<const std::vector<glm::vec4>>(
+      unpack_color(c->unpack, w, h, 1, format, type, data));
 }
 
 }  // namespace facet::gl

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -51,6 +52,16 @@ struct PixelError {
 };
 std::optional<PixelError> check_color_pixels(GLenum format, GLenum type);
 
+class Context;
+// check_color_pixels with its error raised on `c`; false after one.
+bool color_pixels_ok(Context& c, GLenum format, GLenum type);
+
+// A w × h image of the current context's client pixels, unpacked now by its unpack modes (so
+// that a display list keeps them) without the pixel transfer: null without pixels, with a
+// format or type the command will refuse, or beyond 2²⁴ pixels.
+std::shared_ptr<const std::vector<glm::vec4>> unpack_colors_now(GLsizei w, GLsizei h, GLenum format,
+                                                                GLenum type, const void* data);
+
 // Where pixel (i, j) of image k of a width × height × depth block lies, in bytes from the
 // start, under pack or unpack modes (row length, image height, skipped pixels, rows and
 // images, alignment; GL 1.5 §3.6.4).
@@ -79,6 +90,11 @@ std::vector<glm::vec4> unpack_color(const PixelStoreModes& modes, int width, int
 // table 2.9 (luminance the clamped sum r + g + b), its elements' bytes swapped with `swap`.
 void pack_color(const PixelType& t, const FormatLayout& layout, const glm::vec4& rgba, bool swap,
                 unsigned char* out);
+
+// A w × h image of RGBA colours (x fastest) written in `format` and `type` (checked already)
+// under the pack modes, each pixel by pack_color.
+void pack_colors(const PixelStoreModes& modes, int w, int h, GLenum format, GLenum type,
+                 const std::vector<glm::vec4>& colors, unsigned char* out);
 
 // Where bit (i, j) of a bitmap w bits wide lies under pack or unpack modes (GL 1.5 §3.6.4,
 // §3.7: rows of bytes padded to the alignment, each byte's bit 7 first unless LSB_FIRST).

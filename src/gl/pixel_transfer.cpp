@@ -13,14 +13,33 @@
 namespace facet::gl {
 
 glm::vec4 PixelTransferGroup::transfer(glm::vec4 c) const {
-  c = glm::clamp(c * scale + bias, 0.0f, 1.0f);
+  c = c * scale + bias;
   if (!map_color) return c;
   for (int k = 0; k < 4; ++k) {
     const std::vector<float>& m = maps[static_cast<std::size_t>(6 + k)];
-    const auto i = static_cast<std::size_t>(std::lround(c[k] * static_cast<float>(m.size() - 1)));
+    const float v = c[k] > 0 ? (c[k] < 1 ? c[k] : 1.0f) : 0.0f;  // clamped, NaN to 0
+    const auto i = static_cast<std::size_t>(std::lround(v * static_cast<float>(m.size() - 1)));
     c[k] = std::clamp(m[std::min(i, m.size() - 1)], 0.0f, 1.0f);
   }
   return c;
+}
+
+bool Context::colors_transfer_unchanged() const {
+  return pixel_transfer.identity() && !pixel_transfer.imaging.any() &&
+         color_matrix_.top() == glm::mat4(1.0f);
+}
+
+bool Context::transfer_colors(ImageShape shape, std::vector<glm::vec4>& pixels, int& width,
+                              int& height) {
+  for (glm::vec4& p : pixels) p = pixel_transfer.transfer(p);
+  bool kept = true;
+  if (pixel_transfer.imaging.any() || color_matrix_.top() != glm::mat4(1.0f))
+    kept = run_imaging(pixel_transfer.imaging, imaging, color_matrix_.top(), shape, pixels, width,
+                       height);
+  // The final conversion (GL 1.5 §3.6.5, §4.3.2): each component clamped to [0, 1].
+  for (glm::vec4& p : pixels)
+    for (int k = 0; k < 4; ++k) p[k] = p[k] > 0 ? (p[k] < 1 ? p[k] : 1.0f) : 0.0f;
+  return kept;
 }
 
 namespace {
@@ -63,8 +82,22 @@ void pixel_transfer(Context& c, GLenum pname, float v) {
       p.depth_bias = v;
       return;
     default:
-      return c.invalid_enum("pname", pname);
+      break;
   }
+  // The imaging subset's: GL_POST_CONVOLUTION_RED_SCALE … _ALPHA_BIAS, then the same after the
+  // colour matrix, each four scales then four biases.
+  ImagingModes& m = p.imaging;
+  if (pname >= GL_POST_CONVOLUTION_RED_SCALE && pname <= GL_POST_CONVOLUTION_ALPHA_BIAS) {
+    const GLenum k = pname - GL_POST_CONVOLUTION_RED_SCALE;
+    (k < 4 ? m.post_convolution_scale : m.post_convolution_bias)[static_cast<int>(k % 4)] = v;
+    return;
+  }
+  if (pname >= GL_POST_COLOR_MATRIX_RED_SCALE && pname <= GL_POST_COLOR_MATRIX_ALPHA_BIAS) {
+    const GLenum k = pname - GL_POST_COLOR_MATRIX_RED_SCALE;
+    (k < 4 ? m.post_color_matrix_scale : m.post_color_matrix_bias)[static_cast<int>(k % 4)] = v;
+    return;
+  }
+  c.invalid_enum("pname", pname);
 }
 
 // The map's index in PixelTransferGroup::maps, or −1.

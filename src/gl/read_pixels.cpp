@@ -65,22 +65,59 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   const bool float_buffer = fb.color_format(0) == pipeline::ColorFormat::kRgba32F;
   // The common case, RGBA bytes from an 8-bit buffer, row by row.
   if (!float_buffer && format == GL_RGBA && type == GL_UNSIGNED_BYTE &&
-      c.pixel_transfer.identity()) {
+      c.colors_transfer_unchanged()) {
     const ImageRgba8 image = fb.read_pixels(x0, y0, w, h);
     for (int j = 0; j < h; ++j)
       std::memcpy(pixels + pack.at(di, j + dj), image.row(j).data(),
                   static_cast<std::size_t>(w) * 4);
     return;
   }
-  const ImageRgbaF32 image = fb.read_pixels_f32(x0, y0, w, h);
-  for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) {
-      const auto& p = image(i, j);
-      pack_color(*t, *layout, c.pixel_transfer.transfer({p.r, p.g, p.b, p.a}), c.pack.swap_bytes,
-                 pixels + pack.at(i + di, j + dj));
-    }
-  }
+  // Through the pixel transfer: the part inside the framebuffer, which a convolution may make
+  // smaller (and a sinking histogram or minmax consume).
+  std::vector<glm::vec4> colors = c.read_colors(x0, y0, w, h);
+  int out_w = w, out_h = h;
+  if (!c.transfer_colors(ImageShape::k2D, colors, out_w, out_h)) return;
+  for (int j = 0; j < out_h; ++j)
+    for (int i = 0; i < out_w; ++i)
+      pack_color(*t, *layout,
+                 colors[static_cast<std::size_t>(j) * static_cast<std::size_t>(out_w) +
+                        static_cast<std::size_t>(i)],
+                 c.pack.swap_bytes, pixels + pack.at(i + di, j + dj));
 }
+
+}  // namespace
+
+std::vector<glm::vec4> Context::read_colors(GLint x, GLint y, GLsizei w, GLsizei h,
+                                            bool depths) const {
+  std::vector<glm::vec4> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h),
+                             glm::vec4(0));
+  if (!has_surface()) return out;
+  const pipeline::Framebuffer& fb = *framebuffer_;
+  const int x0 = std::max(x, 0), y0 = std::max(y, 0);
+  const int x1 = static_cast<int>(std::min<long long>(static_cast<long long>(x) + w, fb.width()));
+  const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, fb.height()));
+  if (x0 >= x1 || y0 >= y1) return out;
+  if (depths) {
+    const DepthImage d = fb.read_depth(x0, y0, x1 - x0, y1 - y0);
+    const PixelTransferGroup& pt = pixel_transfer;
+    for (int j = y0; j < y1; ++j)
+      for (int i = x0; i < x1; ++i)
+        out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
+            static_cast<std::size_t>(i - x)] =
+            glm::vec4(std::clamp(d(i - x0, j - y0) * pt.depth_scale + pt.depth_bias, 0.0f, 1.0f));
+    return out;
+  }
+  const ImageRgbaF32 image = fb.read_pixels_f32(x0, y0, x1 - x0, y1 - y0);
+  for (int j = y0; j < y1; ++j)
+    for (int i = x0; i < x1; ++i) {
+      const auto& p = image(i - x0, j - y0);
+      out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
+          static_cast<std::size_t>(i - x)] = {p.r, p.g, p.b, p.a};
+    }
+  return out;
+}
+
+namespace {
 
 void pixel_store(Context& c, GLenum pname, GLint value) {
   PixelStoreModes* modes = nullptr;

@@ -323,35 +323,61 @@ void regenerate(TextureObject& object, int level) {
 
 using Pixels = std::shared_ptr<const std::vector<glm::vec4>>;
 
-// The client's pixels unpacked now (null without pixels, or when the call is going to fail
-// its checks anyway).
-Pixels unpack_now(GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type, const void* pixels) {
+// Which convolution a texture image of `dims` dimensions takes.
+ImageShape shape_of(int dims) {
+  return dims == 1 ? ImageShape::k1D : dims == 2 ? ImageShape::k2D : ImageShape::k3D;
+}
+
+// A texture image's client pixels, unpacked and through the pixel transfer when the call is
+// made (a display list keeps them), with the size the transfer leaves (a convolution may
+// reduce it, also for a call without pixels): colors null without pixels, or when the call is
+// going to fail its checks anyway.
+struct TexPixels {
+  Pixels colors;
+  GLsizei width = 0, height = 0;
+};
+
+TexPixels unpack_now(int dims, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
+                     const void* pixels) {
+  TexPixels out{nullptr, w, h};
   Context* c = current_context();
-  if (c == nullptr || pixels == nullptr || w <= 0 || h <= 0 || d <= 0) return nullptr;
-  if (static_cast<long long>(w) * h * d > 1LL << 28) return nullptr;
+  if (c == nullptr) return out;
+  const ImageShape shape = shape_of(dims);
+  if (format != GL_DEPTH_COMPONENT && w > 0 && h > 0) {
+    int cw = w, ch = h;
+    convolved_size(c->pixel_transfer.imaging, c->imaging, shape, cw, ch);
+    out.width = cw;
+    out.height = ch;
+  }
+  if (pixels == nullptr || w <= 0 || h <= 0 || d <= 0) return out;
+  if (static_cast<long long>(w) * h * d > 1LL << 28) return out;
   if (format == GL_DEPTH_COMPONENT) {
     // One component, unpacked as the red of a GL_RED image, through the depth scale and bias.
     const auto t = pixel_type(type);
-    if (!t || t->packed) return nullptr;
+    if (!t || t->packed) return out;
     try {
       std::vector<glm::vec4> v = unpack_color(c->unpack, w, h, d, GL_RED, type, pixels);
       const PixelTransferGroup& pt = c->pixel_transfer;
       for (glm::vec4& p : v)
         p = glm::vec4(std::clamp(p.r * pt.depth_scale + pt.depth_bias, 0.0f, 1.0f));
-      return std::make_shared<const std::vector<glm::vec4>>(std::move(v));
+      out.colors = std::make_shared<const std::vector<glm::vec4>>(std::move(v));
     } catch (const std::bad_alloc&) {
-      return nullptr;
     }
+    return out;
   }
-  if (check_color_pixels(format, type)) return nullptr;
+  if (check_color_pixels(format, type)) return out;
   try {
     std::vector<glm::vec4> colors = unpack_color(c->unpack, w, h, d, format, type, pixels);
-    if (!c->pixel_transfer.identity())
-      for (glm::vec4& p : colors) p = c->pixel_transfer.transfer(p);
-    return std::make_shared<const std::vector<glm::vec4>>(std::move(colors));
+    if (!c->colors_transfer_unchanged()) {
+      // (A sinking histogram or minmax leaves the texture its pixels: the spec has nothing
+      // else for it to hold.)
+      int tw = w, th = h;
+      c->transfer_colors(shape, colors, tw, th);
+    }
+    out.colors = std::make_shared<const std::vector<glm::vec4>>(std::move(colors));
   } catch (const std::bad_alloc&) {
-    return nullptr;
   }
+  return out;
 }
 
 void tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal, GLsizei w,
@@ -404,51 +430,23 @@ void tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint x, GL
   regenerate(*object, level);
 }
 
-// The colour buffer's pixels of a w × h rectangle at (x, y) as RGBA colours, or with `depth`
-// the depth buffer's values (through the depth scale and bias) in each component; 0 outside
-// the buffer.
-std::vector<glm::vec4> read_framebuffer(Context& c, GLint x, GLint y, GLsizei w, GLsizei h,
-                                        bool depth = false) {
-  std::vector<glm::vec4> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h),
-                             glm::vec4(0));
-  if (!c.has_surface()) return out;
-  const pipeline::Framebuffer& fb = c.framebuffer();
-  const int x0 = std::max(x, 0), y0 = std::max(y, 0);
-  const int x1 = static_cast<int>(std::min<long long>(static_cast<long long>(x) + w, fb.width()));
-  const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, fb.height()));
-  if (x0 >= x1 || y0 >= y1) return out;
-  if (depth) {
-    const DepthImage d = fb.read_depth(x0, y0, x1 - x0, y1 - y0);
-    const PixelTransferGroup& pt = c.pixel_transfer;
-    for (int j = y0; j < y1; ++j)
-      for (int i = x0; i < x1; ++i)
-        out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
-            static_cast<std::size_t>(i - x)] =
-            glm::vec4(std::clamp(d(i - x0, j - y0) * pt.depth_scale + pt.depth_bias, 0.0f, 1.0f));
-    return out;
-  }
-  const ImageRgbaF32 image = fb.read_pixels_f32(x0, y0, x1 - x0, y1 - y0);
-  for (int j = y0; j < y1; ++j)
-    for (int i = x0; i < x1; ++i) {
-      const auto& p = image(i - x0, j - y0);
-      out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
-          static_cast<std::size_t>(i - x)] = {p.r, p.g, p.b, p.a};
-    }
-  return out;
-}
-
 void copy_tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal, GLint x,
                     GLint y, GLsizei w, GLsizei h, GLint border) {
   const auto t = image_target(target, dims);
   if (!t || t->proxy) return c.invalid_enum("target", target);
-  if (!check_image(c, *t, level, internal, dims, w, h, 1, border)) return;
   const bool depth = is_depth_format(internal);
+  // The size checked is the one the pixel transfer's convolution leaves.
+  int cw = w, ch = h;
+  if (!depth && w > 0 && h > 0)
+    convolved_size(c.pixel_transfer.imaging, c.imaging, shape_of(dims), cw, ch);
+  if (!check_image(c, *t, level, internal, dims, cw, ch, 1, border)) return;
   if (depth && !check_texture_pixels(c, *t, true, GL_DEPTH_COMPONENT, GL_FLOAT)) return;
   if (depth && c.config().depth_bits == 0)
     return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
   TextureObject* object = object_for(c, *t);
   if (object == nullptr) return;
-  const std::vector<glm::vec4> colors = read_framebuffer(c, x, y, w, h, depth);
+  std::vector<glm::vec4> colors = c.read_colors(x, y, w, h, depth);
+  if (!depth) c.transfer_colors(shape_of(dims), colors, w, h);
   object->set_image(level, t->face, make_image(internal, dims, w, h, 1, border, &colors));
   regenerate(*object, level);
 }
@@ -467,8 +465,10 @@ void copy_tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint 
   const bool depth = image->depth_bits != 0;
   if (depth && c.config().depth_bits == 0)
     return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
-  const auto colors =
-      std::make_shared<const std::vector<glm::vec4>>(read_framebuffer(c, x, y, w, h, depth));
+  std::vector<glm::vec4> read = c.read_colors(x, y, w, h, depth);
+  // A 3D texture's slice takes the two-dimensional convolution, as CopyPixels would.
+  if (!depth) c.transfer_colors(shape_of(std::min(dims, 2)), read, w, h);
+  const auto colors = std::make_shared<const std::vector<glm::vec4>>(std::move(read));
   tex_sub_image(c, dims, target, level, xo, yo, zo, w, h, 1, depth ? GL_DEPTH_COMPONENT : GL_RGBA,
                 GL_FLOAT, colors, true);
 }
@@ -570,55 +570,57 @@ extern "C" {
 
 void glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei width, GLint border,
                   GLenum format, GLenum type, const GLvoid* pixels) {
-  const auto colors = gl::unpack_now(width, 1, 1, format, type, pixels);
+  const auto u = gl::unpack_now(1, width, 1, 1, format, type, pixels);
   entry::command("glTexImage1D", [=](Context& c) {
-    gl::tex_image(c, 1, target, level, internal, width, 1, 1, border, format, type, pixels, colors);
+    gl::tex_image(c, 1, target, level, internal, u.width, 1, 1, border, format, type, pixels,
+                  u.colors);
   });
 }
 
 void glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height,
                   GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
-  const auto colors = gl::unpack_now(width, height, 1, format, type, pixels);
+  const auto u = gl::unpack_now(2, width, height, 1, format, type, pixels);
   entry::command("glTexImage2D", [=](Context& c) {
-    gl::tex_image(c, 2, target, level, internal, width, height, 1, border, format, type, pixels,
-                  colors);
+    gl::tex_image(c, 2, target, level, internal, u.width, u.height, 1, border, format, type, pixels,
+                  u.colors);
   });
 }
 
 void glTexImage3D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height,
                   GLsizei depth, GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
-  const auto colors = gl::unpack_now(width, height, depth, format, type, pixels);
+  const auto u = gl::unpack_now(3, width, height, depth, format, type, pixels);
   entry::command("glTexImage3D", [=](Context& c) {
     gl::tex_image(c, 3, target, level, internal, width, height, depth, border, format, type, pixels,
-                  colors);
+                  u.colors);
   });
 }
 
 void glTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei width, GLenum format, GLenum type,
                      const GLvoid* pixels) {
-  const auto colors = gl::unpack_now(width, 1, 1, format, type, pixels);
+  const auto u = gl::unpack_now(1, width, 1, 1, format, type, pixels);
   const bool had = pixels != nullptr;
   entry::command("glTexSubImage1D", [=](Context& c) {
-    gl::tex_sub_image(c, 1, target, level, x, 0, 0, width, 1, 1, format, type, colors, had);
+    gl::tex_sub_image(c, 1, target, level, x, 0, 0, u.width, 1, 1, format, type, u.colors, had);
   });
 }
 
 void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
                      GLenum format, GLenum type, const GLvoid* pixels) {
-  const auto colors = gl::unpack_now(width, height, 1, format, type, pixels);
+  const auto u = gl::unpack_now(2, width, height, 1, format, type, pixels);
   const bool had = pixels != nullptr;
   entry::command("glTexSubImage2D", [=](Context& c) {
-    gl::tex_sub_image(c, 2, target, level, x, y, 0, width, height, 1, format, type, colors, had);
+    gl::tex_sub_image(c, 2, target, level, x, y, 0, u.width, u.height, 1, format, type, u.colors,
+                      had);
   });
 }
 
 void glTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei width,
                      GLsizei height, GLsizei depth, GLenum format, GLenum type,
                      const GLvoid* pixels) {
-  const auto colors = gl::unpack_now(width, height, depth, format, type, pixels);
+  const auto u = gl::unpack_now(3, width, height, depth, format, type, pixels);
   const bool had = pixels != nullptr;
   entry::command("glTexSubImage3D", [=](Context& c) {
-    gl::tex_sub_image(c, 3, target, level, x, y, z, width, height, depth, format, type, colors,
+    gl::tex_sub_image(c, 3, target, level, x, y, z, width, height, depth, format, type, u.colors,
                       had);
   });
 }

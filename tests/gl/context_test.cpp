@@ -21,35 +21,12 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "facet/gl/context.hpp"
+#include "support/gl_surface.hpp"
 #include "support/paths.hpp"
 
 namespace {
 
-// An OSMesa context current on this thread for the test's life, drawing into `pixels`.
-class Surface {
- public:
-  Surface(int width, int height, GLenum format = OSMESA_RGBA, GLenum type = GL_UNSIGNED_BYTE,
-          GLint depth = 24, GLint stencil = 8)
-      : width_(width), height_(height) {
-    context_ = OSMesaCreateContextExt(format, depth, stencil, 0, nullptr);
-    const std::size_t bytes = type == GL_FLOAT ? 16 : 4;
-    pixels.resize(static_cast<std::size_t>(width) * height * bytes);
-    made_current = OSMesaMakeCurrent(context_, pixels.data(), type, width, height) == GL_TRUE;
-  }
-  ~Surface() { OSMesaDestroyContext(context_); }
-  Surface(const Surface&) = delete;
-  Surface& operator=(const Surface&) = delete;
-
-  OSMesaContext context() const { return context_; }
-  const std::uint8_t* pixel(int x, int y) const { return &pixels[(y * width_ + x) * 4]; }
-
-  std::vector<std::uint8_t> pixels;
-  bool made_current = false;
-
- private:
-  OSMesaContext context_;
-  int width_, height_;
-};
+using facet::testing::Surface;
 
 // Fills the whole viewport with one colour.
 void fill(float r, float g, float b) {
@@ -155,6 +132,34 @@ TEST(GlStrings, ListedExtensionsHaveTheirEntryPoints) {
       {"GL_ARB_point_parameters", {"glPointParameterfARB", "glPointParameterfvARB"}},
       {"GL_EXT_point_parameters", {"glPointParameterfEXT", "glPointParameterfvEXT"}},
       {"GL_ARB_depth_texture", {}},
+      {"GL_ARB_imaging",
+       {"glColorTable",
+        "glColorSubTable",
+        "glCopyColorTable",
+        "glCopyColorSubTable",
+        "glColorTableParameterfv",
+        "glGetColorTable",
+        "glGetColorTableParameteriv",
+        "glConvolutionFilter1D",
+        "glConvolutionFilter2D",
+        "glSeparableFilter2D",
+        "glCopyConvolutionFilter1D",
+        "glCopyConvolutionFilter2D",
+        "glConvolutionParameteri",
+        "glConvolutionParameterfv",
+        "glGetConvolutionFilter",
+        "glGetSeparableFilter",
+        "glGetConvolutionParameteriv",
+        "glHistogram",
+        "glResetHistogram",
+        "glGetHistogram",
+        "glGetHistogramParameteriv",
+        "glMinmax",
+        "glResetMinmax",
+        "glGetMinmax",
+        "glGetMinmaxParameteriv",
+        "glBlendColor",
+        "glBlendEquation"}},
       {"GL_ARB_shadow", {}},
       {"GL_EXT_shadow_funcs", {}},
       {"GL_ARB_occlusion_query",

@@ -30,6 +30,10 @@ struct Enables {
   // Per texture unit: the targets' enables and s, t, r, q's generation.
   std::array<std::array<bool, 4>, kMaxTextureUnits> textures;
   std::array<std::array<bool, 4>, kMaxTextureUnits> texture_gen;
+  // The imaging subset's: colour tables, filters, histogram, minmax.
+  std::array<bool, kTableStages> color_tables;
+  std::array<bool, kFilterKinds> filters;
+  bool histogram, minmax;
 };
 
 // GL_TEXTURE_BIT: the units' state and the parameters of every object bound to them.

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "facet/gl/imaging.hpp"
 #include "facet/gl/limits.hpp"
 
 namespace facet::gl {
@@ -303,9 +304,13 @@ struct PixelTransferGroup {
     for (auto& v : m) v.assign(1, 0.0f);
     return m;
   }
-  // Scale and bias, clamped, then the colour maps when on (GL 1.5 §3.6.5).
+  // The imaging subset's modes (imaging.hpp).
+  ImagingModes imaging;
+
+  // Scale and bias, then the colour maps when on (GL 1.5 §3.6.5), not clamped (the maps clamp
+  // what they look up).
   glm::vec4 transfer(glm::vec4 c) const;
-  // Whether transfer() changes any colour.
+  // Whether transfer() changes no colour in [0, 1] (the imaging stages aside).
   bool identity() const { return scale == glm::vec4(1) && bias == glm::vec4(0) && !map_color; }
 };
 

@@ -34,6 +34,7 @@
 #include "facet/gl/error_flag.hpp"
 #include "facet/gl/feedback.hpp"
 #include "facet/gl/fixed_vertex.hpp"
+#include "facet/gl/imaging.hpp"
 #include "facet/gl/matrix_stack.hpp"
 #include "facet/gl/occlusion_queries.hpp"
 #include "facet/gl/selection.hpp"
@@ -192,6 +193,19 @@ class Context {
   // In GL_SELECT mode: the hits of what draw() would have drawn (selection.cpp).
   void select(pipeline::Primitive primitive, std::span<const FixedVertex> vertices,
               std::span<const std::uint32_t> indices);
+  // The colour pixel transfer (GL 1.5 §3.6.5) of an image drawn, copied, read or made into a
+  // texture: glPixelTransfer's scale, bias and maps, the imaging stages (imaging.hpp), then
+  // each component clamped to [0, 1]. `pixels` holds width × height colours (× depth images
+  // for 3D), replaced by the result; a REDUCE convolution changes `width` and `height`. False
+  // where a histogram or minmax with its sink set consumed the pixels.
+  bool transfer_colors(ImageShape shape, std::vector<glm::vec4>& pixels, int& width, int& height);
+  // Whether transfer_colors leaves colours in [0, 1] as they are.
+  bool colors_transfer_unchanged() const;
+  // The colour buffer's pixels of a w × h rectangle at (x, y) as RGBA floats, or with `depths`
+  // the depth buffer's values (through the depth scale and bias) in each component; 0 outside
+  // the buffer.
+  std::vector<glm::vec4> read_colors(GLint x, GLint y, GLsizei w, GLsizei h,
+                                     bool depths = false) const;
   // glClear's `mask`, under the scissor and the write masks.
   void clear(GLbitfield mask);
   // The pipeline state the current GL state gives (the surface's buffers taken into account).
@@ -231,6 +245,7 @@ class Context {
   Feedback feedback_buffer;
   TextureObjects textures;
   OcclusionQueries queries;
+  Imaging imaging;
   GLenum read_buffer = GL_BACK;
 
  private:
@@ -264,6 +279,7 @@ class Context {
   MatrixStack modelview_{kMaxModelviewStackDepth};
   MatrixStack projection_{kMaxProjectionStackDepth};
   std::vector<MatrixStack> texture_matrices_;
+  MatrixStack color_matrix_{kMaxColorMatrixStackDepth};
   DisplayLists lists_;
 };
 

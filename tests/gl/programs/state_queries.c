@@ -129,8 +129,9 @@ void display(void) {
   glBlendFunc(GL_SRC_ALPHA, GL_SRC_ALPHA_SATURATE);
   print_errors("glBlendFunc(dst saturate)");
   print_ints("blend dst", GL_BLEND_DST, 1);
-  glMatrixMode(GL_COLOR);
-  print_errors("glMatrixMode(GL_COLOR)");
+  /* (Not GL_COLOR: the imaging subset's colour matrix, which Facet has and Mesa no longer.) */
+  glMatrixMode(GL_TEXTURE_2D);
+  print_errors("glMatrixMode(GL_TEXTURE_2D)");
   glViewport(0, 0, -1, 5);
   print_errors("glViewport(negative)");
   print_ints("viewport", GL_VIEWPORT, 4);
