@@ -1,16 +1,18 @@
 // The GL benchmark: one OSMesa client binary (gl_triangles.c, built against Debian's Mesa) run
 // on Mesa's llvmpipe and, with LD_LIBRARY_PATH at the drop-in libraries, on Facet, in turn, for
 // each submission path (a vertex buffer object, glBegin/glEnd, the vertex buffer with a texture),
-// triangle size and thread count;
-// prints both frame times and Facet's speed over Mesa's.
+// triangle size and thread count, `rounds` times each (Mesa and Facet alternating, so that a
+// machine whose speed drifts slows both alike); prints the median of each one's frame times
+// and Facet's speed over Mesa's.
 //
-//   facet_gl_bench [--count N] [--frames F] [--sizes 10,50] [--threads 1,2]
+//   facet_gl_bench [--count N] [--frames F] [--rounds R] [--sizes 10,50] [--threads 1,2]
 //
 // The client and the libraries are found beside this program: bench/gl_triangles and dropin/
 // of the same build folder. Mesa's threads are set with LP_NUM_THREADS, Facet's with
 // FACET_THREADS.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -47,7 +49,7 @@ std::string run(const std::string& env, const std::string& client, const std::st
 }  // namespace
 
 int main(int argc, char** argv) {
-  int count = 100000, frames = 9;
+  int count = 100000, frames = 9, rounds = 3;
   std::vector<int> sizes{10, 50}, threads{1, 2};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -55,6 +57,8 @@ int main(int argc, char** argv) {
       count = std::atoi(v.c_str());
     else if (a == "--frames")
       frames = std::atoi(v.c_str());
+    else if (a == "--rounds")
+      rounds = std::max(1, std::atoi(v.c_str()));
     else if (a == "--sizes")
       sizes = numbers(v);
     else if (a == "--threads")
@@ -73,11 +77,20 @@ int main(int argc, char** argv) {
         const std::string args = "--count " + std::to_string(count) + " --size " +
                                  std::to_string(size) + " --frames " + std::to_string(frames) +
                                  " --mode " + mode;
-        const std::string mesa = run("LP_NUM_THREADS=" + std::to_string(t), client, args);
-        const std::string facet =
-            run("FACET_THREADS=" + std::to_string(t) + " LD_LIBRARY_PATH='" + dropin + "'", client,
-                args);
-        const double m = std::atof(mesa.c_str()), f = std::atof(facet.c_str());
+        std::vector<double> mesa, facet;
+        for (int r = 0; r < rounds; ++r) {
+          mesa.push_back(
+              std::atof(run("LP_NUM_THREADS=" + std::to_string(t), client, args).c_str()));
+          facet.push_back(std::atof(
+              run("FACET_THREADS=" + std::to_string(t) + " LD_LIBRARY_PATH='" + dropin + "'",
+                  client, args)
+                  .c_str()));
+        }
+        const auto median = [](std::vector<double> v) {
+          std::sort(v.begin(), v.end());
+          return v[v.size() / 2];
+        };
+        const double m = median(mesa), f = median(facet);
         std::printf(
             "%-9s %3d px, %d thread%s: mesa %8.3f ms, facet %8.3f ms, facet speed / mesa "
             "speed %.2f\n",

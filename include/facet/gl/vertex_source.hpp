@@ -14,6 +14,8 @@
 #include <vector>
 
 #include <GL/gl.h>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "facet/gl/fixed_vertex.hpp"
 #include "facet/gl/vertex_arrays.hpp"
@@ -41,34 +43,31 @@ class VertexSource {
 
   std::size_t size() const noexcept { return count_; }
 
-  // Vertex i (the instance is unused: GL 1.5 has no instanced arrays).
+  // Vertex i (the instance is unused: GL 1.5 has no instanced arrays). (Built member by
+  // member, each attribute a vector put together in registers: a copy of the current vertex
+  // overwritten in place was a call to memcpy and a stalled reload of every attribute written
+  // a component at a time.)
   FixedVertex operator()(std::size_t i, int = 0) const noexcept {
     if (vertices_ != nullptr) return vertices_[i];
-    FixedVertex v = current_;
-    if (position_.data != nullptr) {
-      float p[4] = {0, 0, 0, 1};
-      read(position_, i, false, p);
-      v.position = {p[0], p[1], p[2], p[3]};
-    }
-    if (color_.data != nullptr) {
-      float c[4] = {0, 0, 0, 1};
-      read(color_, i, true, c);
-      v.color = {c[0], c[1], c[2], c[3]};
-    }
-    if (normal_.data != nullptr) read(normal_, i, true, &v.normal[0]);
-    if (secondary_color_.data != nullptr) {
-      read(secondary_color_, i, true, &v.secondary_color[0]);
-      v.secondary_color.a = 1;
-    }
-    if (fog_coord_.data != nullptr) read(fog_coord_, i, false, &v.fog_coord);
-    if (edge_flag_.data != nullptr) v.edge_flag = *element(edge_flag_, i) != 0;
+    FixedVertex v;
+    v.position =
+        position_.data != nullptr ? read(position_, i, false, {0, 0, 0, 1}) : current_.position;
+    v.color = color_.data != nullptr ? read(color_, i, true, {0, 0, 0, 1}) : current_.color;
+    v.secondary_color = secondary_color_.data != nullptr
+                            ? read(secondary_color_, i, true, {0, 0, 0, 1})
+                            : current_.secondary_color;
+    v.normal =
+        normal_.data != nullptr ? glm::vec3(read(normal_, i, true, {0, 0, 1, 0})) : current_.normal;
+    v.fog_coord = fog_coord_.data != nullptr ? read(fog_coord_, i, false, {0, 0, 0, 1}).x
+                                             : current_.fog_coord;
+    v.tex_coords = current_.tex_coords;
     for (int u = 0; u < tex_units_; ++u) {
       const Array& t = tex_coords_[static_cast<std::size_t>(u)];
-      if (t.data == nullptr) continue;
-      float st[4] = {0, 0, 0, 1};
-      read(t, i, false, st);
-      v.tex_coords[static_cast<std::size_t>(u)] = {st[0], st[1], st[2], st[3]};
+      if (t.data != nullptr)
+        v.tex_coords[static_cast<std::size_t>(u)] = read(t, i, false, {0, 0, 0, 1});
     }
+    v.edge_flag = edge_flag_.data != nullptr ? *element(edge_flag_, i) != 0 : current_.edge_flag;
+    v.material = current_.material;
     return v;
   }
 
@@ -90,17 +89,34 @@ class VertexSource {
   static const unsigned char* element(const Array& a, std::size_t i) noexcept {
     return a.data + i * a.stride;
   }
-  // The array's components of vertex i into out[0, size): floats and normalized unsigned bytes
-  // (the common colours) inline, other types through array_component.
-  static void read(const Array& a, std::size_t i, bool normalize, float* out) noexcept {
+  // The array's components of vertex i, the missing ones from `fill`: floats and normalized
+  // unsigned bytes (the common colours) inline, other types through array_component.
+  static glm::vec4 read(const Array& a, std::size_t i, bool normalize, glm::vec4 fill) noexcept {
     const unsigned char* p = element(a, i);
     if (a.type == GL_FLOAT) {
-      for (int k = 0; k < a.size; ++k) std::memcpy(out + k, p + 4 * k, 4);
-    } else if (a.type == GL_UNSIGNED_BYTE && normalize) {
-      for (int k = 0; k < a.size; ++k) out[k] = p[k] / 255.0f;
-    } else {
-      for (int k = 0; k < a.size; ++k) out[k] = array_component(p, a.type, k, normalize);
+      const auto f = [p](int k) {
+        float x;
+        std::memcpy(&x, p + 4 * k, 4);
+        return x;
+      };
+      switch (a.size) {
+        case 1:
+          return {f(0), fill.y, fill.z, fill.w};
+        case 2:
+          return {f(0), f(1), fill.z, fill.w};
+        case 3:
+          return {f(0), f(1), f(2), fill.w};
+        default:
+          return {f(0), f(1), f(2), f(3)};
+      }
     }
+    if (a.type == GL_UNSIGNED_BYTE && normalize) {
+      const auto f = [p](int k) { return static_cast<float>(p[k]) / 255.0f; };
+      if (a.size == 3) return {f(0), f(1), f(2), fill.w};
+      if (a.size == 4) return {f(0), f(1), f(2), f(3)};
+    }
+    for (int k = 0; k < a.size; ++k) fill[k] = array_component(p, a.type, k, normalize);
+    return fill;
   }
 
   const FixedVertex* vertices_ = nullptr;  // set: the vertices themselves
