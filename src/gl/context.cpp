@@ -141,7 +141,18 @@ FixedVertex Context::current_vertex() const {
 }
 
 void Context::vertex(const glm::vec4& position) {
-  vertex_with(current_vertex(), position);
+  // (Filled in place: glVertex is the hottest call of immediate mode, and building the vertex
+  // elsewhere first cost two more copies of it.)
+  FixedVertex& v = immediate_.emplace_back();
+  v.position = position;
+  v.color = current.color;
+  v.secondary_color = current.secondary_color;
+  v.normal = current.normal;
+  v.fog_coord = current.fog_coord;
+  v.tex_coords = current.tex_coords;
+  v.edge_flag = current.edge_flag;
+  v.material =
+      static_cast<std::uint16_t>(std::min<std::size_t>(draw_materials_.size() - 1, 0xFFFF));
 }
 
 void Context::vertex_with(FixedVertex attributes, const glm::vec4& position) {

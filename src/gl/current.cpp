@@ -2,6 +2,8 @@
 // glTexCoord, glMultiTexCoord, glFogCoord and glEdgeFlag, each allowed between glBegin and glEnd.
 // Integer colours and normals are normalized by table 2.9: an unsigned c of b bits is
 // c / (2ᵇ − 1), a signed one (2c + 1) / (2ᵇ − 1); texture coordinates are taken as they are.
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -16,9 +18,19 @@ namespace entry = facet::gl::entry;
 
 namespace {
 
+// c / 255 for every unsigned byte, as normalized() computes it (the common colour type: a
+// table instead of a division in doubles for each component of every glColor4ub).
+constexpr std::array<float, 256> kUnsignedBytes = [] {
+  std::array<float, 256> t{};
+  for (int c = 0; c < 256; ++c) t[static_cast<std::size_t>(c)] = static_cast<float>(c / 255.0);
+  return t;
+}();
+
 template <typename T>
 float normalized(T c) {
-  if constexpr (std::is_floating_point_v<T>) {
+  if constexpr (std::is_same_v<T, GLubyte>) {
+    return kUnsignedBytes[c];
+  } else if constexpr (std::is_floating_point_v<T>) {
     return static_cast<float>(c);
   } else {
     constexpr double kMax =

@@ -48,8 +48,20 @@ class VertexSource {
   // overwritten in place was a call to memcpy and a stalled reload of every attribute written
   // a component at a time.)
   FixedVertex operator()(std::size_t i, int = 0) const noexcept {
-    if (vertices_ != nullptr) return vertices_[i];
     FixedVertex v;
+    if (vertices_ != nullptr) {
+      // (Member by member, so that a shader's unused members are not copied at all.)
+      const FixedVertex& s = vertices_[i];
+      v.position = s.position;
+      v.color = s.color;
+      v.secondary_color = s.secondary_color;
+      v.normal = s.normal;
+      v.fog_coord = s.fog_coord;
+      v.tex_coords = s.tex_coords;
+      v.edge_flag = s.edge_flag;
+      v.material = s.material;
+      return v;
+    }
     v.position =
         position_.data != nullptr ? read(position_, i, false, {0, 0, 0, 1}) : current_.position;
     v.color = color_.data != nullptr ? read(color_, i, true, {0, 0, 0, 1}) : current_.color;
