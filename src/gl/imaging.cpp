@@ -233,10 +233,10 @@ bool run_imaging(const ImagingModes& modes, Imaging& imaging, const glm::mat4& c
     if (modes.table_enabled[i]) look_up(imaging.tables[i], pixels);
   };
   table(TableStage::kColor);
-  if (const auto kind = filter_for(modes, shape)) {
+  // (The post-convolution scale and bias only where a filter ran; its table in any case.)
+  if (const auto kind = filter_for(modes, shape))
     convolve_image(modes, imaging, *kind, pixels, width, height);
-    table(TableStage::kPostConvolution);
-  }
+  table(TableStage::kPostConvolution);
   const bool identity = color_matrix == glm::mat4(1.0f);
   for (glm::vec4& p : pixels) {
     if (!identity) p = color_matrix * p;

@@ -112,6 +112,19 @@ TEST(Imaging, ColorTablesTakeScaleBiasAndReadBack) {
   EXPECT_FLOAT_EQ(back[8], 0.5f);
 }
 
+// Each table applies where it is enabled, convolution or not; the post-convolution scale and
+// bias only after a convolution.
+TEST(Imaging, TablesApplyWithoutConvolution) {
+  PixelSurface s(1, 1);
+  const GLfloat quarter[2] = {0.25f, 0.25f};
+  glColorTable(GL_POST_CONVOLUTION_COLOR_TABLE, GL_ALPHA, 2, GL_ALPHA, GL_FLOAT, quarter);
+  glEnable(GL_POST_CONVOLUTION_COLOR_TABLE);
+  glPixelTransferf(GL_POST_CONVOLUTION_RED_SCALE, 0);
+  const GLubyte image[4] = {200, 100, 50, 255};
+  glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, image);
+  expect_near(rgba_at(s, 0, 0), {200, 100, 50, 64}, "post-convolution table");
+}
+
 TEST(Imaging, ProxyTablesAndErrors) {
   PixelSurface s(2, 2);
   GLint width = -1;
