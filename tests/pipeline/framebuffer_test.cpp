@@ -125,6 +125,19 @@ FACET_TARGET_AVX2 std::array<float, 8> d24_lanes(const std::array<float, 8>& z) 
 }
 
 TEST(Framebuffer, D24RoundingOfLanesIsTheScalarOne) {
+  // (Eight lanes round by another chain of operations: every 127th bit pattern from 0 to 1.)
+  if (simd::avx2()) {
+    std::array<float, 8> batch{};
+    for (std::uint32_t b = 0, n = 0; b <= 0x3F800000u; b += 127, ++n) {
+      batch[n % 8] = std::bit_cast<float>(b);
+      if (n % 8 != 7) continue;
+      const std::array<float, 8> s = d24_lanes(batch);
+      for (std::size_t l = 0; l < 8; ++l)
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(s[l]),
+                  std::bit_cast<std::uint32_t>(store_depth(true, batch[l])))
+            << std::hexfloat << batch[l];
+    }
+  }
   std::array<float, 8> z8{};
   simd::F4 z4{};
   for (int i = 0; i < 100000; ++i) {

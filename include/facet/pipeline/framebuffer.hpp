@@ -18,6 +18,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -64,15 +65,31 @@ struct FramebufferPlanes {
 // ulp and an ulp above k · 2⁻²⁴ (exact), so the float nearest it is the next one up: the bits
 // plus one. (The same values as rounding and dividing in doubles, for every one of the 2³² bit
 // patterns, at a fifth of the cost in the lanes: no conversions to doubles, no divisions.)
+//
+// Eight lanes (AVX code) take a shorter chain to the same k: k = ⌈A − s⌉ with s = ½ below
+// c = ½ (where A − ½ is exact and ⌈A − ½⌉ = ⌊A + ½⌋ unless A + ½ is an integer — a tie, which
+// c · (2²⁴ − 1) + ½ = A − c + ½ never is), 1 above it (A an integer there, and k = A − 1) and 0
+// at it; one rounding instruction, k kept as a float, and its sign bit cleared (⌈−0.5⌉ is −0).
+// Also checked for every bit pattern.
 template <typename T>
 [[gnu::always_inline]] inline T store_depth24(T z) noexcept {
   using namespace simd::detail;
   const T c = simd::clamp01(z);  // NaN to 0
   const T a = c * 16777216.0f;   // 2²⁴
-  const auto n = truncate(a);
-  const T f = a - to_float(n);
-  const auto k = n + one_where(f - 0.5f >= c) - one_where(f + 0.5f < c);
-  return from_bits(bits(to_float(k) * 0x1p-24f) + one_where(k > 0));
+#if FACET_SIMD_X86
+  if constexpr (std::is_same_v<T, simd::F8>) {
+    const T s = simd::select(c < 0.5f, T{} + 0.5f, simd::select(c > 0.5f, T{} + 1.0f, T{}));
+    const auto up = __builtin_ia32_roundps256(reinterpret_cast<__m256>(a - s), 0x0A);  // ⌈·⌉
+    const T k = reinterpret_cast<T>(up);
+    return from_bits((bits(k * 0x1p-24f) & 0x7FFFFFFF) + one_where(k > 0.0f));
+  } else
+#endif
+  {
+    const auto n = truncate(a);
+    const T f = a - to_float(n);
+    const auto k = n + one_where(f - 0.5f >= c) - one_where(f + 0.5f < c);
+    return from_bits(bits(to_float(k) * 0x1p-24f) + one_where(k > 0));
+  }
 }
 
 // A depth value as the buffer stores it: D24 rounds to 24-bit fixed point (store_depth24).
