@@ -58,3 +58,11 @@ set_source_files_properties(get_string.cpp PROPERTIES COMPILE_DEFINITIONS
 # declares those of GL 1.2 on only with this), so a signature that differs from the ABI fails
 # to compile.
 target_compile_definitions(facet_gl PRIVATE GL_GLEXT_PROTOTYPES)
+# Every GL call first reads the thread's current context, a thread_local. In a shared library
+# the default TLS model calls __tls_get_addr for each read (10-pixel triangles in immediate mode
+# make 600,000 calls a frame); TLS descriptors resolve it to an offset from the thread pointer
+# once the library is loaded, and, unlike the initial-exec model, still let a process dlopen the
+# library late.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(facet_gl PRIVATE -mtls-dialect=gnu2)
+endif()

@@ -15,6 +15,8 @@ namespace facet::gl {
 
 namespace {
 
+// The calling thread's current context, which every GL call reads first (through a TLS
+// descriptor where the compiler has them: src/gl/CMakeLists.txt).
 thread_local Context* t_current = nullptr;
 
 // FACET_THREADS=N: N worker threads (0: draw on the calling thread); unset or malformed: every
