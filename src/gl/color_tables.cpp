@@ -222,25 +222,20 @@ void glGetColorTable(GLenum target, GLenum format, GLenum type, GLvoid* table) {
     if (!gl::color_pixels_ok(c, format, type)) return;
     const gl::ColorTable& tab = c.imaging.tables[t->stage];
     if (tab.width == 0 || table == nullptr) return;
-    std::vector<glm::vec4> colors(tab.entries.size());
-    for (std::size_t i = 0; i < colors.size(); ++i)
-      colors[i] = gl::returned_color(tab.base, tab.entries[i]);
-    gl::pack_colors(c.pack, tab.width, 1, format, type, colors, static_cast<unsigned char*>(table));
+    gl::pack_colors(c.pack, tab.width, 1, format, type, gl::returned_colors(tab.base, tab.entries),
+                    static_cast<unsigned char*>(table));
   });
 }
 
 void glGetColorTableParameterfv(GLenum target, GLenum pname, GLfloat* params) {
   entry::immediate("glGetColorTableParameterfv", [=](Context& c) {
-    const std::vector<float> v = gl::table_parameters(c, target, pname);
-    std::copy(v.begin(), v.end(), params);
+    entry::write_values(gl::table_parameters(c, target, pname), params);
   });
 }
 
 void glGetColorTableParameteriv(GLenum target, GLenum pname, GLint* params) {
   entry::immediate("glGetColorTableParameteriv", [=](Context& c) {
-    const std::vector<float> v = gl::table_parameters(c, target, pname);
-    std::transform(v.begin(), v.end(), params,
-                   [](float f) { return static_cast<GLint>(std::lround(f)); });
+    entry::write_values(gl::table_parameters(c, target, pname), params);
   });
 }
 

@@ -135,13 +135,6 @@ std::vector<float> filter_parameters(Context& c, GLenum target, GLenum pname) {
   return {};
 }
 
-// A filter's values as glGetConvolutionFilter returns them (table 6.1's components).
-std::vector<glm::vec4> returned(const ConvolutionFilter& f, const std::vector<glm::vec4>& v) {
-  std::vector<glm::vec4> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out[i] = returned_color(f.base, v[i]);
-  return out;
-}
-
 // (The vector forms read four values for the colour, scale and bias, one for the others.)
 int parameter_count(GLenum pname) {
   return pname == GL_CONVOLUTION_BORDER_COLOR || pname == GL_CONVOLUTION_FILTER_SCALE ||
@@ -250,7 +243,7 @@ void glGetConvolutionFilter(GLenum target, GLenum format, GLenum type, GLvoid* i
     const gl::ConvolutionFilter& f = c.imaging.filters[static_cast<std::size_t>(*kind)];
     if (f.width == 0 || image == nullptr) return;
     gl::pack_colors(c.pack, f.width, *kind == FilterKind::k1D ? 1 : f.height, format, type,
-                    gl::returned(f, f.values), static_cast<unsigned char*>(image));
+                    gl::returned_colors(f.base, f.values), static_cast<unsigned char*>(image));
   });
 }
 
@@ -262,31 +255,24 @@ void glGetSeparableFilter(GLenum target, GLenum format, GLenum type, GLvoid* row
     const gl::ConvolutionFilter& f =
         c.imaging.filters[static_cast<std::size_t>(FilterKind::kSeparable)];
     if (f.width > 0 && row != nullptr)
-      gl::pack_colors(c.pack, f.width, 1, format, type, gl::returned(f, f.values),
+      gl::pack_colors(c.pack, f.width, 1, format, type, gl::returned_colors(f.base, f.values),
                       static_cast<unsigned char*>(row));
     if (f.height > 0 && column != nullptr)
-      gl::pack_colors(c.pack, f.height, 1, format, type, gl::returned(f, f.column),
+      gl::pack_colors(c.pack, f.height, 1, format, type, gl::returned_colors(f.base, f.column),
                       static_cast<unsigned char*>(column));
   });
 }
 
 void glGetConvolutionParameterfv(GLenum target, GLenum pname, GLfloat* params) {
   entry::immediate("glGetConvolutionParameterfv", [=](Context& c) {
-    const std::vector<float> v = gl::filter_parameters(c, target, pname);
-    std::copy(v.begin(), v.end(), params);
+    entry::write_values(gl::filter_parameters(c, target, pname), params);
   });
 }
 
 void glGetConvolutionParameteriv(GLenum target, GLenum pname, GLint* params) {
   entry::immediate("glGetConvolutionParameteriv", [=](Context& c) {
-    const std::vector<float> v = gl::filter_parameters(c, target, pname);
-    // The border colour as integers: [−1, 1] onto the integers' range.
-    const bool color = pname == GL_CONVOLUTION_BORDER_COLOR;
-    std::transform(v.begin(), v.end(), params, [&](float f) {
-      if (!color) return static_cast<GLint>(std::lround(f));
-      const double s = std::clamp(static_cast<double>(f), -1.0, 1.0);
-      return static_cast<GLint>(std::llround((s * 4294967295.0 - 1.0) / 2.0));
-    });
+    entry::write_values(gl::filter_parameters(c, target, pname), params,
+                        pname == GL_CONVOLUTION_BORDER_COLOR);
   });
 }
 

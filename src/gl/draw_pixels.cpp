@@ -212,17 +212,7 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei w, GLsizei h, GLenum type
   if (!c.current.raster.valid || w == 0 || h == 0) return;
   if (c.render_mode == GL_FEEDBACK) return feedback_raster(c, GL_COPY_PIXEL_TOKEN);
   if (c.render_mode == GL_SELECT || !c.has_surface()) return;
-  const pipeline::Framebuffer& fb = c.framebuffer();
-  // The source rectangle's pixels, those outside the framebuffer left 0.
-  const int x0 = std::max(x, 0), y0 = std::max(y, 0);
-  const int x1 = static_cast<int>(std::min<long long>(static_cast<long long>(x) + w, fb.width()));
-  const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, fb.height()));
-  const auto at = [&](int i, int j) {
-    return static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
-           static_cast<std::size_t>(i - x);
-  };
-  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  const PixelTransferGroup& t = c.pixel_transfer;
+  // The source rectangle's pixels, those outside the framebuffer 0.
   if (type == GL_COLOR) {
     std::vector<glm::vec4> colors = c.read_colors(x, y, w, h);
     int out_w = w, out_h = h;
@@ -231,16 +221,22 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei w, GLsizei h, GLenum type
     return draw_image(c, out_w, out_h, &colors, nullptr);
   }
   if (type == GL_DEPTH) {
-    std::vector<float> depths(n, 0.0f);
-    if (x0 < x1 && y0 < y1) {
-      const DepthImage d = fb.read_depth(x0, y0, x1 - x0, y1 - y0);
-      for (int j = y0; j < y1; ++j)
-        for (int i = x0; i < x1; ++i)
-          depths[at(i, j)] =
-              std::clamp(d(i - x0, j - y0) * t.depth_scale + t.depth_bias, 0.0f, 1.0f);
-    }
+    // (Through the depth scale and bias: each value in every component.)
+    const std::vector<glm::vec4> read = c.read_colors(x, y, w, h, true);
+    std::vector<float> depths(read.size());
+    std::transform(read.begin(), read.end(), depths.begin(),
+                   [](const glm::vec4& p) { return p.r; });
     return draw_image(c, w, h, nullptr, &depths);
   }
+  const pipeline::Framebuffer& fb = c.framebuffer();
+  const int x0 = std::max(x, 0), y0 = std::max(y, 0);
+  const int x1 = static_cast<int>(std::min<long long>(static_cast<long long>(x) + w, fb.width()));
+  const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, fb.height()));
+  const auto at = [&](int i, int j) {
+    return static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
+           static_cast<std::size_t>(i - x);
+  };
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   std::vector<int> indices(n, 0);
   if (x0 < x1 && y0 < y1) {
     const StencilImage s = fb.read_stencil(x0, y0, x1 - x0, y1 - y0);

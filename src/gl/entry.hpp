@@ -10,8 +10,11 @@
 // The work is a lambda that captures the arguments by value: that is what a display list keeps.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <new>
 #include <utility>
+#include <vector>
 
 #include "facet/core/error.hpp"
 #include "facet/gl/context.hpp"
@@ -82,6 +85,20 @@ R query(const char* name, R none, Work&& work) {
   R result = none;
   immediate(name, [&](Context& c) { result = work(c); });
   return result;
+}
+
+// The values of a glGet…Parameterfv/iv-style getter, computed as floats, written as the type
+// asked for: floats as they are; integers rounded to the nearest, or for a colour (`color`)
+// [−1, 1] mapped onto the integers' range by table 2.9 inverted, (2³² − 1)·c − 1 over 2.
+inline void write_values(const std::vector<float>& v, GLfloat* out) {
+  std::copy(v.begin(), v.end(), out);
+}
+inline void write_values(const std::vector<float>& v, GLint* out, bool color = false) {
+  for (const float f : v) {
+    const double c = color ? std::clamp(static_cast<double>(f), -1.0, 1.0) : f;
+    *out++ =
+        static_cast<GLint>(color ? std::llround((c * 4294967295.0 - 1.0) / 2.0) : std::llround(c));
+  }
 }
 
 }  // namespace facet::gl::entry

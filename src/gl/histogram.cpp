@@ -155,16 +155,13 @@ void glGetHistogram(GLenum target, GLboolean reset, GLenum format, GLenum type, 
 
 void glGetHistogramParameterfv(GLenum target, GLenum pname, GLfloat* params) {
   entry::immediate("glGetHistogramParameterfv", [=](Context& c) {
-    const std::vector<float> v = gl::histogram_parameters(c, target, pname);
-    std::copy(v.begin(), v.end(), params);
+    entry::write_values(gl::histogram_parameters(c, target, pname), params);
   });
 }
 
 void glGetHistogramParameteriv(GLenum target, GLenum pname, GLint* params) {
   entry::immediate("glGetHistogramParameteriv", [=](Context& c) {
-    const std::vector<float> v = gl::histogram_parameters(c, target, pname);
-    std::transform(v.begin(), v.end(), params,
-                   [](float f) { return static_cast<GLint>(std::lround(f)); });
+    entry::write_values(gl::histogram_parameters(c, target, pname), params);
   });
 }
 

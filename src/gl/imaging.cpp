@@ -217,6 +217,13 @@ glm::vec4 returned_color(GLenum base, const glm::vec4& v) {
   }
 }
 
+std::vector<glm::vec4> returned_colors(GLenum base, const std::vector<glm::vec4>& stored) {
+  std::vector<glm::vec4> out(stored.size());
+  std::transform(stored.begin(), stored.end(), out.begin(),
+                 [&](const glm::vec4& v) { return returned_color(base, v); });
+  return out;
+}
+
 void convolved_size(const ImagingModes& modes, const Imaging& imaging, ImageShape shape, int& width,
                     int& height) {
   const auto kind = filter_for(modes, shape);

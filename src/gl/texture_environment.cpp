@@ -204,18 +204,13 @@ void glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
 
 void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
   entry::immediate("glGetTexEnvfv", [=](Context& c) {
-    const std::vector<float> v = gl::get_tex_env(c, target, pname);
-    std::copy(v.begin(), v.end(), params);
+    entry::write_values(gl::get_tex_env(c, target, pname), params);
   });
 }
 
 void glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
   entry::immediate("glGetTexEnviv", [=](Context& c) {
-    const std::vector<float> v = gl::get_tex_env(c, target, pname);
-    for (std::size_t i = 0; i < v.size(); ++i)
-      params[i] = pname == GL_TEXTURE_ENV_COLOR
-                      ? static_cast<GLint>(std::round((v[i] * 4294967295.0 - 1) / 2))
-                      : static_cast<GLint>(std::lround(v[i]));
+    entry::write_values(gl::get_tex_env(c, target, pname), params, pname == GL_TEXTURE_ENV_COLOR);
   });
 }
 

@@ -212,18 +212,14 @@ void glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
 
 void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
   entry::immediate("glGetTexParameterfv", [=](Context& c) {
-    const std::vector<float> v = gl::get_tex_parameter(c, target, pname);
-    std::copy(v.begin(), v.end(), params);
+    entry::write_values(gl::get_tex_parameter(c, target, pname), params);
   });
 }
 
 void glGetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
   entry::immediate("glGetTexParameteriv", [=](Context& c) {
-    const std::vector<float> v = gl::get_tex_parameter(c, target, pname);
-    for (std::size_t i = 0; i < v.size(); ++i)
-      params[i] = pname == GL_TEXTURE_BORDER_COLOR
-                      ? static_cast<GLint>(std::round((v[i] * 4294967295.0 - 1) / 2))
-                      : static_cast<GLint>(std::lround(v[i]));
+    entry::write_values(gl::get_tex_parameter(c, target, pname), params,
+                        pname == GL_TEXTURE_BORDER_COLOR);
   });
 }
 

@@ -144,6 +144,7 @@ bool run_imaging(const ImagingModes& modes, Imaging& imaging, const glm::mat4& c
 // A table's, filter's or histogram's stored entry as its Get call returns it (GL 1.5 table 6.1):
 // luminance and intensity in red, the components the format lacks 0 (alpha 1).
 glm::vec4 returned_color(GLenum base, const glm::vec4& stored);
+std::vector<glm::vec4> returned_colors(GLenum base, const std::vector<glm::vec4>& stored);
 
 // The size a REDUCE convolution leaves of a width × height image of that shape under `modes`
 // (the dimensions TexImage checks).
