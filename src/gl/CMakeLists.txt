@@ -29,6 +29,7 @@ facet_add_module(gl
     hint.cpp
     histogram.cpp
     imaging.cpp
+    immediate_vertices.cpp
     lighting.cpp
     matrix.cpp
     multisample.cpp

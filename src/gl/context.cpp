@@ -127,7 +127,9 @@ void Context::end() {
     ~Immediate() { flag = false; }
   } immediate{drawing_immediate_};
   drawing_immediate_ = true;
-  draw(*primitive(mode), immediate_);
+  FixedVertex constant = current_vertex();
+  constant.material = draw_material();
+  draw(*primitive(mode), VertexSource(immediate_, constant));
   immediate_.clear();
 }
 
@@ -143,25 +145,11 @@ FixedVertex Context::current_vertex() const {
 }
 
 void Context::vertex(const glm::vec4& position) {
-  // (Filled in place: glVertex is the hottest call of immediate mode, and building the vertex
-  // elsewhere first cost two more copies of it.)
-  FixedVertex& v = immediate_.emplace_back();
-  v.position = position;
-  v.color = current.color;
-  v.secondary_color = current.secondary_color;
-  v.normal = current.normal;
-  v.fog_coord = current.fog_coord;
-  v.tex_coords = current.tex_coords;
-  v.edge_flag = current.edge_flag;
-  v.material =
-      static_cast<std::uint16_t>(std::min<std::size_t>(draw_materials_.size() - 1, 0xFFFF));
+  immediate_.add(position, current, draw_material());
 }
 
-void Context::vertex_with(FixedVertex attributes, const glm::vec4& position) {
-  FixedVertex& v = immediate_.emplace_back(attributes);
-  v.position = position;
-  v.material =
-      static_cast<std::uint16_t>(std::min<std::size_t>(draw_materials_.size() - 1, 0xFFFF));
+void Context::vertex_with(const FixedVertex& attributes, const glm::vec4& position) {
+  immediate_.add(attributes, position, current, draw_material());
 }
 
 }  // namespace facet::gl

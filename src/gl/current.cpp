@@ -14,6 +14,7 @@
 #include "entry.hpp"
 
 using facet::gl::Context;
+namespace gl = facet::gl;
 namespace entry = facet::gl::entry;
 
 namespace {
@@ -46,6 +47,7 @@ void color(glm::vec4 rgba) {
   entry::command(
       "glColor",
       [=](Context& c) {
+        c.attribute_changes(gl::kColor);
         c.current.color = rgba;
         c.track_color_material();
       },
@@ -64,14 +66,24 @@ template <typename T>
 void secondary_color3(T r, T g, T b) {
   const glm::vec4 rgba(normalized(r), normalized(g), normalized(b), 1);
   entry::command(
-      "glSecondaryColor", [=](Context& c) { c.current.secondary_color = rgba; }, entry::kInside);
+      "glSecondaryColor",
+      [=](Context& c) {
+        c.attribute_changes(gl::kSecondaryColor);
+        c.current.secondary_color = rgba;
+      },
+      entry::kInside);
 }
 
 template <typename T>
 void normal3(T x, T y, T z) {
   const glm::vec3 n(normalized(x), normalized(y), normalized(z));
   entry::command(
-      "glNormal", [=](Context& c) { c.current.normal = n; }, entry::kInside);
+      "glNormal",
+      [=](Context& c) {
+        c.attribute_changes(gl::kNormal);
+        c.current.normal = n;
+      },
+      entry::kInside);
 }
 
 void tex_coord(GLenum unit, double s, double t, double r, double q) {
@@ -82,6 +94,7 @@ void tex_coord(GLenum unit, double s, double t, double r, double q) {
       [=](Context& c) {
         if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + facet::gl::kMaxTextureUnits)
           return c.invalid_enum("texture unit", unit);
+        c.attribute_changes(gl::kTexCoord + static_cast<int>(unit - GL_TEXTURE0));
         c.current.tex_coords[unit - GL_TEXTURE0] = st;
       },
       entry::kInside);
@@ -90,7 +103,12 @@ void tex_coord(GLenum unit, double s, double t, double r, double q) {
 void fog_coord(double f) {
   const auto v = static_cast<float>(f);
   entry::command(
-      "glFogCoord", [=](Context& c) { c.current.fog_coord = v; }, entry::kInside);
+      "glFogCoord",
+      [=](Context& c) {
+        c.attribute_changes(gl::kFogCoord);
+        c.current.fog_coord = v;
+      },
+      entry::kInside);
 }
 
 }  // namespace
@@ -483,7 +501,12 @@ void glFogCoordfv(const GLfloat* f) {
 
 void glEdgeFlag(GLboolean flag) {
   entry::command(
-      "glEdgeFlag", [=](Context& c) { c.current.edge_flag = flag != GL_FALSE; }, entry::kInside);
+      "glEdgeFlag",
+      [=](Context& c) {
+        c.attribute_changes(gl::kEdgeFlag);
+        c.current.edge_flag = flag != GL_FALSE;
+      },
+      entry::kInside);
 }
 void glEdgeFlagv(const GLboolean* flag) {
   glEdgeFlag(*flag);

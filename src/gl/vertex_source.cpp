@@ -100,6 +100,23 @@ VertexSource::VertexSource(const ClientArrays& arrays, std::size_t first, std::s
   }
 }
 
+VertexSource::VertexSource(const ImmediateVertices& vertices, const FixedVertex& current) noexcept
+    : count_(vertices.size()),
+      current_(current),
+      position_(floats_of(vertices.positions(), 4)),
+      color_(floats_of(vertices.colors(), 4)),
+      normal_(floats_of(vertices.normals(), 3)),
+      secondary_color_(floats_of(vertices.secondary_colors(), 4)),
+      fog_coord_(floats_of(vertices.fog_coords(), 1)) {
+  if (!vertices.edge_flags().empty())
+    edge_flag_ = {vertices.edge_flags().data(), 1, GL_UNSIGNED_BYTE, 1};
+  if (!vertices.materials().empty()) materials_ = vertices.materials().data();
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    tex_coords_[static_cast<std::size_t>(u)] = floats_of(vertices.tex_coords(u), 4);
+    if (!vertices.tex_coords(u).empty()) tex_units_ = u + 1;
+  }
+}
+
 bool VertexSource::edge_flags(std::vector<std::uint8_t>& out) const {
   const auto flag = [&](std::size_t i) -> std::uint8_t {
     if (vertices_ != nullptr) return vertices_[i].edge_flag;

@@ -679,3 +679,96 @@ TEST(GlAttribStack, OverflowAndUnderflowChangeNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+// One point per pixel of a row of `width` pixels, drawn at pixel x's centre.
+void point_at(int x) {
+  glVertex2f(static_cast<float>(x) + 0.5f, 0.5f);
+}
+void row_projection(int width) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, 1, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+}
+// Pixel x's red, green and blue.
+std::array<int, 3> rgb(const Surface& s, int x) {
+  const std::uint8_t* p = s.pixel(x, 0);
+  return {p[0], p[1], p[2]};
+}
+using Rgb = std::array<int, 3>;
+
+// Immediate mode keeps of each attribute only what varies within a primitive
+// (immediate_vertices.hpp): the vertices before a change keep the value they were made with,
+// those after take the new one, and a later primitive starts from the current values again.
+TEST(GlImmediate, AnAttributeChangedMidPrimitiveReachesOnlyTheVerticesAfterIt) {
+  Surface s(8, 1);
+  row_projection(8);
+  glEnable(GL_COLOR_SUM);
+  glColor3f(1, 0, 0);
+  glBegin(GL_POINTS);
+  point_at(0);
+  point_at(1);
+  glColor3f(0, 1, 0);
+  point_at(2);
+  glSecondaryColor3f(0, 0, 1);
+  point_at(3);
+  glColor3f(1, 0, 0);
+  point_at(4);
+  glEnd();
+  glBegin(GL_POINTS);
+  point_at(5);
+  glEnd();
+  glFinish();
+  EXPECT_EQ(rgb(s, 0), (Rgb{255, 0, 0}));
+  EXPECT_EQ(rgb(s, 1), (Rgb{255, 0, 0}));
+  EXPECT_EQ(rgb(s, 2), (Rgb{0, 255, 0}));
+  EXPECT_EQ(rgb(s, 3), (Rgb{0, 255, 255}));
+  EXPECT_EQ(rgb(s, 4), (Rgb{255, 0, 255}));
+  EXPECT_EQ(rgb(s, 5), (Rgb{255, 0, 255}));
+  EXPECT_EQ(rgb(s, 6), (Rgb{0, 0, 0}));
+}
+
+TEST(GlImmediate, ArrayElementsAndMaterialsVaryFromWhereTheyAreGiven) {
+  Surface s(8, 1);
+  row_projection(8);
+  // glArrayElement: the element's colour for its vertex, and current after it.
+  const GLfloat positions[] = {1.5f, 0.5f, 2.5f, 0.5f, 4.5f, 0.5f};
+  const GLubyte colors[] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255};
+  glVertexPointer(2, GL_FLOAT, 0, positions);
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0, colors);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glColor3f(1, 1, 1);
+  glBegin(GL_POINTS);
+  point_at(0);
+  glArrayElement(0);
+  glArrayElement(1);
+  point_at(3);
+  glArrayElement(2);
+  glEnd();
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  // glMaterial between glBegin and glEnd: lit by the scene's ambient light alone.
+  glEnable(GL_LIGHTING);
+  const GLfloat white[] = {1, 1, 1, 1}, red[] = {1, 0, 0, 1}, green[] = {0, 1, 0, 1};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, white);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, red);
+  glBegin(GL_POINTS);
+  point_at(5);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, green);
+  point_at(6);
+  glEnd();
+  glFinish();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(rgb(s, 0), (Rgb{255, 255, 255}));
+  EXPECT_EQ(rgb(s, 1), (Rgb{255, 0, 0}));
+  EXPECT_EQ(rgb(s, 2), (Rgb{0, 255, 0}));
+  EXPECT_EQ(rgb(s, 3), (Rgb{0, 255, 0}));
+  EXPECT_EQ(rgb(s, 4), (Rgb{0, 0, 255}));
+  EXPECT_EQ(rgb(s, 5), (Rgb{255, 0, 0}));
+  EXPECT_EQ(rgb(s, 6), (Rgb{0, 255, 0}));
+}
+
+}  // namespace

@@ -15,6 +15,7 @@
 // context state like a texture, and a window is one more kind of surface.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -35,6 +36,7 @@
 #include "facet/gl/feedback.hpp"
 #include "facet/gl/fixed_vertex.hpp"
 #include "facet/gl/imaging.hpp"
+#include "facet/gl/immediate_vertices.hpp"
 #include "facet/gl/matrix_stack.hpp"
 #include "facet/gl/occlusion_queries.hpp"
 #include "facet/gl/selection.hpp"
@@ -98,7 +100,13 @@ class Context {
   // glVertex: the position with a copy of the current attributes.
   void vertex(const glm::vec4& position);
   // A vertex with attributes of its own at `position` (an evaluator's, glEvalCoord).
-  void vertex_with(FixedVertex attributes, const glm::vec4& position);
+  void vertex_with(const FixedVertex& attributes, const glm::vec4& position);
+  // Before current attribute `a` (an ImmediateAttribute) changes: between glBegin and glEnd,
+  // the vertices from here on carry their own values of it (ImmediateVertices::changes). Every
+  // call that sets a current attribute calls this first.
+  void attribute_changes(int a) {
+    if (begin_mode_) immediate_.changes(a, current, draw_material());
+  }
   // The current attributes as a vertex (at the origin): what glVertex copies, and what a
   // disabled vertex array leaves to each vertex.
   FixedVertex current_vertex() const;
@@ -110,7 +118,9 @@ class Context {
   void change_material(GLenum face, Change change) {
     if (face != GL_BACK) change(lighting.materials[0]);
     if (face != GL_FRONT) change(lighting.materials[1]);
-    if (inside_begin_end()) draw_materials_.push_back(lighting.materials);
+    if (!inside_begin_end()) return;
+    attribute_changes(kMaterial);
+    draw_materials_.push_back(lighting.materials);
   }
   // With GL_COLOR_MATERIAL on, the current colour becomes the material parameter(s)
   // glColorMaterial names (GL 1.5 §2.14.3): at glColor, at glColorMaterial and when enabled.
@@ -272,7 +282,11 @@ class Context {
   const char* function_ = "";
   int point_size_varying_ = -1;  // during a draw of attenuated points: where each size is
   std::optional<GLenum> begin_mode_;
-  std::vector<FixedVertex> immediate_;
+  // The index in draw_materials_ of the material a vertex made now takes.
+  std::uint16_t draw_material() const noexcept {
+    return static_cast<std::uint16_t>(std::min<std::size_t>(draw_materials_.size() - 1, 0xFFFF));
+  }
+  ImmediateVertices immediate_;
   std::vector<std::array<MaterialState, 2>> draw_materials_;
   bool drawing_immediate_ = false;
   bool window_space_ = false;  // draw_window_points is drawing

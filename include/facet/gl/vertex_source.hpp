@@ -1,10 +1,10 @@
 // Where a draw's vertices come from, as the vertex shaders take them (fixed_function.cpp): an
-// array of FixedVertex (immediate mode, display lists, evaluators), or the client's vertex arrays
-// read in place, element by element as the shaders ask for it — each enabled array's components
-// converted from its type (normalized integers by GL 1.5 table 2.9), the other attributes the
-// current values. Reading in place spares a draw from arrays the copy of every element into a
-// FixedVertex of some 140 bytes before shading (100,000 triangles: 40 MB written and read back
-// each frame).
+// array of FixedVertex (display lists' array draws), glBegin/glEnd's compact arrays
+// (ImmediateVertices), or the client's vertex arrays read in place, element by element as the
+// shaders ask for it — each enabled array's components converted from its type (normalized
+// integers by GL 1.5 table 2.9), the other attributes the current values. Reading in place spares a
+// draw from arrays the copy of every element into a FixedVertex of some 140 bytes before shading
+// (100,000 triangles: 40 MB written and read back each frame).
 #pragma once
 
 #include <array>
@@ -18,6 +18,7 @@
 #include <glm/vec4.hpp>
 
 #include "facet/gl/fixed_vertex.hpp"
+#include "facet/gl/immediate_vertices.hpp"
 #include "facet/gl/vertex_arrays.hpp"
 
 namespace facet::gl {
@@ -40,6 +41,9 @@ class VertexSource {
   // elements (arrays_hold) and stay unchanged while the source is read.
   VertexSource(const ClientArrays& arrays, std::size_t first, std::size_t count,
                const FixedVertex& current) noexcept;
+  // An immediate-mode primitive's vertices, with `current` for the attributes that do not vary.
+  // The arrays must stay unchanged while the source is read.
+  VertexSource(const ImmediateVertices& vertices, const FixedVertex& current) noexcept;
 
   std::size_t size() const noexcept { return count_; }
 
@@ -79,7 +83,7 @@ class VertexSource {
         v.tex_coords[static_cast<std::size_t>(u)] = read(t, i, false, {0, 0, 0, 1});
     }
     v.edge_flag = edge_flag_.data != nullptr ? *element(edge_flag_, i) != 0 : current_.edge_flag;
-    v.material = current_.material;
+    v.material = materials_ != nullptr ? materials_[i] : current_.material;
     return v;
   }
 
@@ -97,6 +101,12 @@ class VertexSource {
     int size = 0;
   };
   static Array array_of(const ArrayPointer& a, std::size_t first) noexcept;
+  // An immediate-mode attribute's values of `size` floats each (none where it does not vary).
+  template <typename T>
+  static Array floats_of(const std::vector<T>& values, int size) noexcept {
+    if (values.empty()) return {};
+    return {reinterpret_cast<const unsigned char*>(values.data()), sizeof(T), GL_FLOAT, size};
+  }
 
   static const unsigned char* element(const Array& a, std::size_t i) noexcept {
     return a.data + i * a.stride;
@@ -135,6 +145,7 @@ class VertexSource {
   std::size_t count_ = 0;
   FixedVertex current_;
   Array position_, color_, normal_, secondary_color_, fog_coord_, edge_flag_;
+  const std::uint16_t* materials_ = nullptr;  // each vertex's material, where they differ
   std::array<Array, kMaxTextureUnits> tex_coords_{};
   int tex_units_ = 0;  // the units up to the last with an enabled array
 };
