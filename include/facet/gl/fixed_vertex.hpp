@@ -1,7 +1,8 @@
 // A vertex as the fixed-function pipeline takes it: its object-space position and every current
-// attribute it was given (glVertex takes a copy of the current values, GL 1.5 §2.7). Immediate
-// mode gathers these between glBegin and glEnd, and vertex arrays are read into them, so both
-// reach the renderer the same way (fixed_function.hpp).
+// attribute it was given (glVertex takes a copy of the current values, GL 1.5 §2.7). Every source
+// of vertices (VertexSource: immediate mode's arrays, the client's arrays, a display list's
+// copies) gives its vertices to the shaders as these, so all reach the renderer the same way
+// (fixed_function.cpp).
 #pragma once
 
 #include <array>
