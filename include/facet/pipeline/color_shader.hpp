@@ -12,6 +12,7 @@ namespace facet::pipeline {
 template <int N>
 struct VaryingColorShader {
   static_assert(N >= 3, "the colour takes varyings 0–2");
+  static constexpr bool kCheapLanes = true;  // shader.hpp: its lanes are their varyings
 
   bool operator()(const Fragment<N>& f, glm::vec4& color) const noexcept {
     const auto& v = f.varyings;

@@ -264,10 +264,11 @@ FACET_LANE_INLINE void write_chunk(const ColorLanes<V>& shaded, simd::Mask<V> pa
 
 // The small triangles' path: a box in the tile of at most three chunks' columns and 16 rows,
 // every chunk inside the tile, edges on the 32-bit path, a lane shader without derivatives
-// writing plain colours to the single RGBA8 attachment, and no 24-bit depth (rasterize_triangle_
-// lanes below chooses it). The same values as the general path, with less to do per chunk: each
-// edge is held plus its bias, E_k + bias_k, whose sign bit is clear exactly where the pixel is
-// covered, so one OR of the three gives the coverage; every load and store is a vector one.
+// writing plain colours to the single RGBA8 attachment (rasterize_triangle_lanes below chooses
+// it). The same values as the general path, with less to do per chunk: each edge is held plus
+// its bias, E_k + bias_k, whose sign bit is clear exactly where the pixel is covered, so one OR
+// of the three gives the coverage; every load and store is a vector one; and a cheap shader's
+// chunks are shaded without a branch on the depth test (cheap_lanes, shader.hpp).
 // Returns false, having drawn nothing, where the edges at the box's chunks do not fit 32 bits
 // (edges_fit_int32, over those chunks alone; a compact triangle's always fit).
 template <typename V, CompareFunc kFunc, int N, typename FragmentShader>
@@ -334,7 +335,7 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
       if (kFunc != CompareFunc::kAlways || write_depth) held = load_lanes<V>(depth + pixel);
       const I depth_pass = compare_lanes<kFunc>(stored, held, any_compare);
       const unsigned bits = covered & simd::lane_bits(depth_pass);
-      if (bits == 0) continue;
+      if (!cheap_lanes<FragmentShader>() && bits == 0) continue;
       const I pass = ~(outside >> 31) & depth_pass;
       fragment_lanes(t, bits, cx + lane_i, y, z, l1, l2, f);
       ColorLanes<V> shaded{};

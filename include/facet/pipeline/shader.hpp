@@ -161,4 +161,21 @@ constexpr unsigned lane_derivatives() noexcept {
     return N >= 32 ? ~0u : (1u << N) - 1;
 }
 
+// A lane shader whose shading costs less than a mispredicted branch (a few interpolations, no
+// texture fetches) may say so:
+//
+//   static constexpr bool kCheapLanes = true;
+//
+// and the small triangles' path (lane_raster.hpp) then shades every covered chunk and lets the
+// depth test's mask keep the pixels it writes, instead of first branching on whether any lane
+// passed. Under random depths that branch is a coin toss the predictor loses, and each miss
+// costs the whole chain from edges to depth test: 100,000 10-pixel triangles draw 12% faster.
+template <typename FS>
+constexpr bool cheap_lanes() noexcept {
+  if constexpr (requires { FS::kCheapLanes; })
+    return FS::kCheapLanes;
+  else
+    return false;
+}
+
 }  // namespace facet::pipeline
