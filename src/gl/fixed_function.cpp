@@ -855,6 +855,7 @@ struct DrawUnits {
   std::array<TexCoordUnit, kMaxTextureUnits> vertex{};
   int count = 0;
   bool needs_eye = false, needs_normal = false;
+  bool lod_matters = false;  // some unit's samples depend on λ: the draw takes derivatives
 };
 
 // In window space (glBitmap, glDrawPixels) the vertices carry the raster position's
@@ -877,6 +878,7 @@ DrawUnits draw_units(const Context& c, bool window_space) {
     a.sampling.function = texture_function(unit.env_mode);
     a.sampling.env_color = unit.env_color;
     a.sampling.depth_as = object->depth_as();
+    d.lod_matters = d.lod_matters || pipeline::lod_matters(a.sampling.sampler);
     a.combine = unit.env_mode == GL_COMBINE;
     if (a.combine) a.combine_state = combine_of(unit);
     TexCoordUnit& t = d.vertex[static_cast<std::size_t>(d.count)];
@@ -978,10 +980,11 @@ void Context::draw_with(pipeline::Primitive primitive, const VertexSource& verti
         if (lanes)
           return draw_faces(primitive, vertices, indices, textured_front,
                             textured_back ? &*textured_back : nullptr,
-                            OneTextureShader{pipeline::LaneTextureUnit(only.sampling)}, true, -1);
+                            OneTextureShader{pipeline::LaneTextureUnit(only.sampling)},
+                            pipeline::lod_matters(only.sampling.sampler), -1);
       }
       draw_faces(primitive, vertices, indices, textured_front,
-                 textured_back ? &*textured_back : nullptr, fs, units.count > 0, fs.secondary);
+                 textured_back ? &*textured_back : nullptr, fs, units.lod_matters, fs.secondary);
     };
     if (needed <= 9) return textured.template operator()<9>();
     if (needed <= 13) return textured.template operator()<13>();

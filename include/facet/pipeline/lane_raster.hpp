@@ -442,6 +442,13 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   };
   Fragment<N> frag;
   frag.front_facing = t.front_facing;
+  // A lane shader's chunks: each member filled in per chunk, ddx and ddy only with derivatives
+  // (zero without them, as for a fragment).
+  [[maybe_unused]] FragmentLanes<N, V> f;
+  if constexpr (kLaneShader) {
+    f.ddx.fill(V{});
+    f.ddy.fill(V{});
+  }
 
   // Coarse depth culling (depth_bounds.hpp). Triangles whose box in the tile is smaller than two
   // blocks test their few chunks faster than they could ask about blocks (a block's bound is
@@ -625,8 +632,6 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
 
         if constexpr (kLaneShader) {
           {
-            // Each member the path fills in, and no more (ddx and ddy only with derivatives).
-            FragmentLanes<N, V> f;
             detail::fragment_lanes(t, bits, x, y, z, l1, l2, f);
             if (quads) {
               // interpolate's derivatives: the varyings on the quad's rows (the fragment's own

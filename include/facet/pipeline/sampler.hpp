@@ -92,9 +92,17 @@ float query_lod(const Texture& texture, const Sampler& sampler, glm::vec3 ddx, g
 glm::vec4 texture_lod(const Texture& texture, const Sampler& sampler, glm::vec3 str, float lambda,
                       CubeFace face = CubeFace::kPositiveX) noexcept;
 
+// Whether λ can change what the sampler returns: not where both filters are the same (NEAREST or
+// LINEAR both ways, which samples the base level alike magnified or minified), so a draw with
+// such samplers alone needs no derivatives.
+inline bool lod_matters(const Sampler& sampler) noexcept {
+  return sampler.min_filter != sampler.mag_filter;
+}
+
 inline glm::vec4 texture_grad(const Texture& texture, const Sampler& sampler, glm::vec3 str,
                               glm::vec3 ddx, glm::vec3 ddy, float bias = 0) noexcept {
-  return texture_lod(texture, sampler, str, query_lod(texture, sampler, ddx, ddy, bias));
+  const float lambda = lod_matters(sampler) ? query_lod(texture, sampler, ddx, ddy, bias) : 0.0f;
+  return texture_lod(texture, sampler, str, lambda);
 }
 
 // GL's names in lower case with hyphens ("linear-mipmap-linear", "clamp-to-edge"); nullopt for

@@ -95,14 +95,20 @@ class LaneSampler {
   FACET_LANE_INLINE ColorLanes<V> grad(V s, V t, const std::array<V, 3>& ddx,
                                        const std::array<V, 3>& ddy, unsigned live,
                                        float bias = 0) const noexcept {
+    constexpr int kW = simd::kWidth<V>;
+    using I = simd::Mask<V>;
+    std::array<simd::F4, kW> texels{};
+    if (!lod_matters(sampler_)) {
+      // The base level by the one filter, whatever λ (texture_grad skips it too).
+      fetch<V>(I{} + base_, s, t, sampler_.mag_filter == TextureFilter::kLinear, live, texels);
+      return detail::transpose_texels<V>(texels);
+    }
     // query_lod's ρ²: the derivatives scaled by the base level's size (a 2D texture's depth
     // scale is 0), the larger squared length (glm::dot's order, std::max's choice).
     const V sx = ddx[0] * width_, tx = ddx[1] * height_, rx = ddx[2] * 0.0f;
     const V sy = ddy[0] * width_, ty = ddy[1] * height_, ry = ddy[2] * 0.0f;
     const V lx = sx * sx + tx * tx + rx * rx, ly = sy * sy + ty * ty + ry * ry;
     const V rho2 = simd::select(lx < ly, ly, lx);
-    constexpr int kW = simd::kWidth<V>;
-    using I = simd::Mask<V>;
     // λ and texture_lod's choice of levels.
     const V lambda = lod_lanes(rho2, bias, live);
     I first{}, second{};
@@ -111,7 +117,6 @@ class LaneSampler {
     choose_lanes(lambda, first, second, weight, linear_lanes);
     const unsigned linear = simd::lane_bits(linear_lanes) & live;
     const unsigned blended = simd::lane_bits(weight != 0.0f) & live;
-    std::array<simd::F4, kW> texels{};
     // Lanes blending two levels, LINEAR in each (LINEAR_MIPMAP_LINEAR between levels), blend
     // all three ways at once; the rest by their filter, a level at a time.
     const unsigned trilinear = linear & blended;
