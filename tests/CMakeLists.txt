@@ -2,7 +2,8 @@ include(GoogleTest)
 
 # Helpers shared by every test binary: golden images, temporary files and the project's folders
 # (compiled into paths.cpp alone: support/paths.hpp).
-add_library(facet_test_support STATIC support/golden.cpp support/paths.cpp support/temp_dir.cpp)
+add_library(facet_test_support STATIC support/golden.cpp support/paths.cpp support/program_run.cpp
+                                      support/temp_dir.cpp)
 target_include_directories(facet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facet_test_support PUBLIC facet::core GTest::gtest)
 set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
@@ -177,7 +178,9 @@ facet_add_test(facet_scene_tests THREADS SOURCES scene/scene_file_test.cpp scene
 add_subdirectory(gl/programs)
 facet_add_test(facet_gl_tests THREADS
   SOURCES gl/context_test.cpp gl/gl_programs_test.cpp gl/imaging_test.cpp
+          gl/window_system_test.cpp
   LIBS facet::gl facet::glu)
 if(TARGET facet_gl_tests)
   add_dependencies(facet_gl_tests facet_dropin facet_gl_programs)
 endif()
+

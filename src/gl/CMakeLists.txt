@@ -51,6 +51,7 @@ facet_add_module(gl
     vertex_arrays.cpp
     vertex_source.cpp
     viewport.cpp
+    window_system.cpp
   DEPS facet::pipeline facet::shading facet::geom
   PRIVATE_LIBS ${CMAKE_DL_LIBS})
 set_source_files_properties(get_string.cpp PROPERTIES COMPILE_DEFINITIONS

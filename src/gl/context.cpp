@@ -61,6 +61,7 @@ void Context::bind_surface(int width, int height, pipeline::ColorFormat format) 
     f.colors = {format};
     // A 24-bit depth buffer rounds each depth to 24 bits; 32 bits are kept as floats.
     f.depth = config_.depth_bits > 24 ? pipeline::DepthFormat::kD32F : pipeline::DepthFormat::kD24;
+    f.double_buffered = config_.double_buffered;
     framebuffer_ = std::make_unique<pipeline::Framebuffer>(width, height, f);
     // The accumulation buffer's 16 bits per component, kept as Mesa keeps them.
     if (config_.accum_bits > 0)
@@ -75,7 +76,17 @@ void Context::bind_surface(int width, int height, pipeline::ColorFormat format) 
 }
 
 void Context::present() {
-  if (present_ && framebuffer_) present_(*this);
+  if (present_ && framebuffer_ && !config_.double_buffered) present_(*this);
+}
+
+void Context::swap_buffers() {
+  if (!framebuffer_) return;
+  if (config_.double_buffered) framebuffer_->swap_buffers();
+  if (present_) present_(*this);
+}
+
+const ImageRgba8& Context::shown_image() const {
+  return config_.double_buffered ? framebuffer_->front() : framebuffer_->color();
 }
 
 void Context::error(GLenum code, std::string_view why) {

@@ -229,6 +229,12 @@ namespace {
 
 thread_local osmesa_context* t_osmesa = nullptr;
 
+// The OSMesa context current on this thread: the last one made current here, while its GL
+// context still is (a window's context made current since, window_system.hpp, displaces it).
+osmesa_context* current_osmesa() {
+  return t_osmesa != nullptr && facet::gl::current_context() == &t_osmesa->gl ? t_osmesa : nullptr;
+}
+
 OSMesaContext create(GLenum format, GLint depth_bits, GLint stencil_bits, GLint accum_bits) {
   if (!valid_format(format)) return nullptr;
   facet::gl::SurfaceConfig config;
@@ -298,11 +304,8 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribs, OSMesaContext) {
 
 void OSMesaDestroyContext(OSMesaContext ctx) {
   if (ctx == nullptr) return;
-  if (t_osmesa == ctx) {
-    t_osmesa = nullptr;
-    facet::gl::make_current(nullptr);
-  }
-  delete ctx;
+  if (t_osmesa == ctx) t_osmesa = nullptr;
+  delete ctx;  // (no longer current, where it was: ~Context)
 }
 
 GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width,
@@ -315,7 +318,8 @@ GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsize
                       : type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_FLOAT;
   if (!ok) return GL_FALSE;
   // What the context being left drew goes to its buffer first.
-  if (t_osmesa != nullptr && t_osmesa->gl.has_surface()) t_osmesa->write_back();
+  if (osmesa_context* left = current_osmesa(); left != nullptr && left->gl.has_surface())
+    left->write_back();
   try {
     ctx->gl.bind_surface(width, height,
                          type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT_5_6_5
@@ -335,11 +339,11 @@ GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsize
 }
 
 OSMesaContext OSMesaGetCurrentContext() {
-  return t_osmesa;
+  return current_osmesa();
 }
 
 void OSMesaPixelStore(GLint pname, GLint value) {
-  osmesa_context* c = t_osmesa;
+  osmesa_context* c = current_osmesa();
   if (c == nullptr) return;
   c->gl.set_function("OSMesaPixelStore");
   switch (pname) {
@@ -363,7 +367,7 @@ void OSMesaPixelStore(GLint pname, GLint value) {
 }
 
 void OSMesaGetIntegerv(GLint pname, GLint* value) {
-  osmesa_context* c = t_osmesa;
+  osmesa_context* c = current_osmesa();
   switch (pname) {
     case OSMESA_WIDTH:
       *value = c ? c->width : 0;

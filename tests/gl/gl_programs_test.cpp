@@ -3,16 +3,9 @@
 // LD_LIBRARY_PATH at Facet's drop-in libraries, on Facet. What they print must be the same, and
 // their pictures the same within each program's stated tolerance. On failure both pictures and
 // a diff image are written to the build's test-output/gl/.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -22,8 +15,7 @@
 #include "facet/core/image_file.hpp"
 #include "facet/core/pnm.hpp"
 #include "support/paths.hpp"
-
-extern char** environ;
+#include "support/program_run.hpp"
 
 namespace facet {
 namespace {
@@ -120,85 +112,23 @@ const ProgramCase kPrograms[] = {
      "65,536 pixels differ by 1)"},
 };
 
-struct ProgramRun {
-  int status = -1;
-  std::string output;  // stdout
-  std::string errors;  // stderr
+// A GL program's run: its exit status, what it printed and the picture it wrote.
+struct GlRun : testing::ProgramRun {
   ImageRgb8 image;
 };
-
-// A sanitizer's options ("NAME=a=1:suppressions=FILE:b=2") without the suppressions.
-std::string without_suppressions(std::string_view entry) {
-  const std::size_t eq = entry.find('=');
-  std::string out(entry.substr(0, eq + 1));
-  std::string_view rest = entry.substr(eq + 1);
-  bool first = true;
-  while (!rest.empty()) {
-    const std::size_t colon = rest.find(':');
-    const std::string_view option = rest.substr(0, colon);
-    if (!option.starts_with("suppressions=")) {
-      if (!first) out += ':';
-      out += option;
-      first = false;
-    }
-    if (colon == std::string_view::npos) break;
-    rest.remove_prefix(colon + 1);
-  }
-  return out;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Runs `program` with the output picture's path as its argument, stdout and stderr to files
 // named after `tag`; on Facet when `dropin` is set (LD_LIBRARY_PATH at the drop-in libraries),
 // else on the system's GL; `extra` adds to the environment.
-ProgramRun run_program(const std::string& program, const fs::path& dir, bool dropin,
-                       const std::string& tag_name = "",
-                       const std::vector<std::string>& extra = {}) {
+GlRun run_program(const std::string& program, const fs::path& dir, bool dropin,
+                  const std::string& tag_name = "", const std::vector<std::string>& extra = {}) {
   const std::string tag = !tag_name.empty() ? tag_name : dropin ? "facet" : "mesa";
   const fs::path picture = dir / (tag + ".ppm");
-  const fs::path output = dir / (tag + ".txt");
-  const fs::path errors = dir / (tag + ".err");
   fs::remove(picture);
-  std::vector<std::string> env;
-  for (char** e = environ; *e != nullptr; ++e) {
-    const std::string_view entry(*e);
-    if (entry.starts_with("LD_LIBRARY_PATH=")) continue;
-    // The sanitizers' suppressions name Mesa's libOSMesa.so, whose leaks and futexes they
-    // must overlook; on Facet the library of that name is Facet's, which they must not.
-    if (dropin && (entry.starts_with("LSAN_OPTIONS=") || entry.starts_with("TSAN_OPTIONS=")))
-      env.push_back(without_suppressions(entry));
-    else
-      env.emplace_back(entry);
-  }
-  if (dropin) env.push_back("LD_LIBRARY_PATH=" + testing::build_dir() + "/dropin");
-  env.insert(env.end(), extra.begin(), extra.end());
-  std::vector<char*> envp;
-  for (auto& e : env) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, errors.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::string path = testing::build_dir() + "/tests/gl/programs/" + program;
-  std::string arg = picture.string();
-  char* argv[] = {path.data(), arg.data(), nullptr};
-  pid_t pid = 0;
-  ProgramRun run;
-  const int spawned = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv, envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return run;
-  int status = 0;
-  waitpid(pid, &status, 0);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  run.output = read_text(output);
-  run.errors = read_text(errors);
+  GlRun run;
+  static_cast<testing::ProgramRun&>(run) =
+      testing::run_program(testing::build_dir() + "/tests/gl/programs/" + program,
+                           {picture.string()}, dir, tag, dropin, extra);
   if (run.status == 0 && fs::exists(picture)) run.image = std::get<ImageRgb8>(read_pnm(picture));
   return run;
 }
@@ -209,8 +139,8 @@ TEST_P(GlProgram, RendersAsMesaDoes) {
   const ProgramCase& c = GetParam();
   const fs::path dir = fs::path(testing::test_output_dir()) / "gl" / c.name;
   fs::create_directories(dir);
-  const ProgramRun mesa = run_program(c.name, dir, false);
-  const ProgramRun facet = run_program(c.name, dir, true);
+  const GlRun mesa = run_program(c.name, dir, false);
+  const GlRun facet = run_program(c.name, dir, true);
   ASSERT_EQ(mesa.status, 0) << c.name << " failed on Mesa";
   ASSERT_EQ(facet.status, 0) << c.name << " failed on Facet";
   EXPECT_EQ(facet.output, mesa.output) << c.name << " printed differently on Facet";
@@ -228,8 +158,8 @@ TEST_P(GlProgram, RendersAsMesaDoes) {
 TEST(GlEnvironment, DebugPrintsEachErrorWithItsFunction) {
   const fs::path dir = fs::path(testing::test_output_dir()) / "gl" / "debug";
   fs::create_directories(dir);
-  const ProgramRun quiet = run_program("state_queries", dir, true, "quiet");
-  const ProgramRun debug = run_program("state_queries", dir, true, "debug", {"FACET_GL_DEBUG=1"});
+  const GlRun quiet = run_program("state_queries", dir, true, "quiet");
+  const GlRun debug = run_program("state_queries", dir, true, "debug", {"FACET_GL_DEBUG=1"});
   ASSERT_EQ(quiet.status, 0);
   ASSERT_EQ(debug.status, 0);
   EXPECT_EQ(quiet.errors.find("facet gl:"), std::string::npos) << quiet.errors;
@@ -247,11 +177,11 @@ TEST(GlEnvironment, EveryThreadCountDrawsTheSamePixels) {
   const fs::path dir = fs::path(testing::test_output_dir()) / "gl" / "threads";
   fs::create_directories(dir);
   for (const char* program : {"depth_cubes", "lighting", "triangle_primitives", "vertex_arrays"}) {
-    const ProgramRun none = run_program(program, dir, true, "threads0", {"FACET_THREADS=0"});
+    const GlRun none = run_program(program, dir, true, "threads0", {"FACET_THREADS=0"});
     ASSERT_EQ(none.status, 0) << program;
     ASSERT_GT(none.image.width(), 0) << program;
     for (const char* threads : {"FACET_THREADS=1", "FACET_THREADS=3"}) {
-      const ProgramRun some = run_program(program, dir, true, "threads", {threads});
+      const GlRun some = run_program(program, dir, true, "threads", {threads});
       ASSERT_EQ(some.status, 0) << program;
       EXPECT_TRUE(compare(none.image, some.image).identical()) << program << " with " << threads;
       EXPECT_EQ(some.output, none.output) << program;

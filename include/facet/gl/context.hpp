@@ -78,10 +78,18 @@ class Context {
   // The accumulation buffer, with the surface when it was asked for (null otherwise).
   pipeline::AccumulationBuffer* accumulation_buffer() noexcept { return accum_buffer_.get(); }
   const SurfaceConfig& config() const noexcept { return config_; }
-  // Called by glFlush, glFinish and a single-buffered surface's swap: where the surface shows
-  // what was drawn (OSMesa copies it into the client's buffer).
+  // Where the surface shows what was drawn (OSMesa copies it into the client's buffer; a window
+  // is given it, window_system.hpp): called at each swap, and for a single-buffered surface
+  // also at glFlush and glFinish.
   void set_presenter(std::function<void(Context&)> present) { present_ = std::move(present); }
+  // glFlush and glFinish: a single-buffered surface shows what was drawn.
   void present();
+  // The buffer swap: a double-buffered surface's back buffer becomes its front (GL 1.5 §4.2.1:
+  // the new back buffer's contents are undefined; here, the old front's), then it is shown; a
+  // single-buffered surface is shown as at glFlush.
+  void swap_buffers();
+  // What the surface shows: the front buffer where double-buffered, else the one buffer (RGBA8).
+  const ImageRgba8& shown_image() const;
 
   // --- errors ---
   // Records `code` (when no error is pending) for the entry point running now, and prints it
