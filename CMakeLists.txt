@@ -66,9 +66,12 @@ add_subdirectory(src/proc)
 add_subdirectory(src/scene)
 add_subdirectory(src/gl)
 add_subdirectory(src/glu)
+add_subdirectory(src/glut)
 add_subdirectory(src/dropin)
 
 add_subdirectory(apps/facet)
+# The texts' GLUT programs, built against Debian's freeglut (run on Facet through the drop-in).
+add_subdirectory(examples/glut)
 
 if(FACET_BUILD_TESTS OR FACET_BUILD_BENCH)
   add_subdirectory(tests/reference)

@@ -13,8 +13,9 @@ packages=(
   fonts-dejavu-core
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # the GL headers Facet's GL is compiled against (its ABI is theirs)
-  libgl-dev libglu1-mesa-dev
+  # the GL and GLUT headers Facet's GL and GLUT are compiled against (their ABI is theirs), and
+  # Debian's freeglut, which the texts' GLUT programs are linked with (examples/glut/)
+  libgl-dev libglu1-mesa-dev libglut-dev
   # reference implementations the tests compare against: Clipper (polygon clipping), Cairo
   # (2D fills and strokes), Mesa's OSMesa (the 3D pipeline, and the GL test programs' GL) with
   # Mesa's GLU

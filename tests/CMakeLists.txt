@@ -184,3 +184,12 @@ if(TARGET facet_gl_tests)
   add_dependencies(facet_gl_tests facet_dropin facet_gl_programs)
 endif()
 
+# GLUT: the runtime in this process, and programs built against Debian's freeglut (the texts'
+# in examples/glut/, others in glut/programs/) run through the drop-in libglut.
+add_subdirectory(glut/programs)
+facet_add_test(facet_glut_tests THREADS
+  SOURCES glut/runtime_test.cpp glut/glut_programs_test.cpp
+  LIBS facet::glut facet::gl)
+if(TARGET facet_glut_tests)
+  add_dependencies(facet_glut_tests facet_dropin facet_glut_programs facet_glut_examples)
+endif()

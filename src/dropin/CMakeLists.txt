@@ -7,6 +7,9 @@
 #   libGL.so.1      for programs linked with -lGL: its dependency on libOSMesa.so.8 puts the
 #                   same entry points (and the same contexts) in the program's symbol scope
 #   libGLU.so.1     GLU, calling GL through those entry points
+#   libglut.so.3.12 GLUT (freeglut 3.4's soname, which programs linked with Debian's -lglut
+#                   ask for; libglut.so.3 beside it for the name freeglut 3 has elsewhere),
+#                   calling GL and the window-system binding of libOSMesa.so.8
 #
 # One library holds the state: two copies of the implementation in one process would each
 # have their own current context.
@@ -39,4 +42,13 @@ target_link_libraries(facet_dropin_glu PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,fac
                                                facet_dropin_osmesa)
 facet_dropin_library(facet_dropin_glu GLU 1 glu.map)
 
-add_custom_target(facet_dropin DEPENDS facet_dropin_osmesa facet_dropin_gl facet_dropin_glu)
+add_library(facet_dropin_glut SHARED dropin.c)
+target_link_libraries(facet_dropin_glut PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,facet::glut>"
+                                                facet_dropin_osmesa)
+facet_dropin_library(facet_dropin_glut glut 3.12 glut.map)
+add_custom_command(TARGET facet_dropin_glut POST_BUILD
+                   COMMAND ${CMAKE_COMMAND} -E create_symlink libglut.so.3.12
+                           ${FACET_DROPIN_DIR}/libglut.so.3)
+
+add_custom_target(facet_dropin DEPENDS facet_dropin_osmesa facet_dropin_gl facet_dropin_glu
+                                       facet_dropin_glut)

@@ -1,0 +1,98 @@
+// The GLUT state of a process, and its main loop: what glutInit sets up, the windows and the
+// current one, the idle function and timers, and the loop that turns a back end's events into
+// callbacks (freeglut 3's order: each pass delivers the events, fires the due timers, then
+// reshapes and redisplays the windows that need it; glutMainLoop calls the idle function
+// between passes, or waits for the next event or timer).
+//
+// GLUT's API is a process-wide state machine, so there is one Runtime (runtime()), made at the
+// first call and never destroyed: a program may call exit() from any callback, and its windows'
+// contexts must outlive everything that might still draw.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "facet/glut/backend.hpp"
+#include "facet/glut/window.hpp"
+
+namespace facet::glut {
+
+class Runtime {
+ public:
+  // --- glutInit and the initial window settings ---
+  bool initialized() const noexcept { return backend_ != nullptr; }
+  // glutInit: takes GLUT's X options out of argv (-display NAME, -geometry WxH+X+Y, -iconic,
+  // -indirect, -direct, -gldebug, -sync), then chooses the back end (headless here: there is no
+  // display). A bad FACET_GLUT_* variable is one error line and exit 2.
+  void init(int* argc, char** argv);
+  // For glutInit's tests: the back end GLUT uses instead of the environment's.
+  void init_with(std::unique_ptr<Backend> backend, const std::string& program);
+  const std::string& program_name() const noexcept { return program_; }
+  Backend& backend() noexcept { return *backend_; }
+
+  unsigned display_mode = 0;  // GLUT_RGBA | GLUT_SINGLE
+  int init_x = -1, init_y = -1, init_width = 300, init_height = 300;
+  int action_on_close = 0;  // GLUT_ACTION_EXIT
+
+  // --- windows ---
+  // A window of the initial size, position and display mode (an impossible mode, or a context
+  // that cannot be made: GLUT's error and exit 1), made current.
+  int create_window(const std::string& title);
+  void destroy_window(int id);
+  Window* window(int id) noexcept;
+  Window* current() noexcept { return current_; }
+  // Makes the window current, and its context current on its surface (null: none).
+  void set_current(Window* w);
+  int window_count() const noexcept { return static_cast<int>(windows_.size()); }
+
+  // --- the loop ---
+  void post_redisplay(Window& w) noexcept { w.needs_display = true; }
+  void swap_buffers(Window& w);
+  void main_loop();
+  void main_loop_event();
+  void leave_main_loop() noexcept { leave_ = true; }
+  void (*idle)() = nullptr;
+  void add_timer(unsigned ms, void (*callback)(int), int value);
+  int elapsed_ms();
+  // glutGetModifiers: the modifiers of the input event being delivered, or −1 outside one.
+  int modifiers() const noexcept { return modifiers_; }
+
+ private:
+  struct Timer {
+    double due;
+    std::uint64_t order;  // timers due at the same time fire in the order they were set
+    void (*callback)(int);
+    int value;
+  };
+
+  void dispatch(const Event& e);
+  void fire_timers();
+  void display_windows();
+  void reshape(Window& w);
+  // Ends the program where the back end has finished (exit 0), or returns.
+  void end_if_finished();
+  bool work_pending() const noexcept;
+  double next_timer_ms() const noexcept;
+
+  std::unique_ptr<Backend> backend_;
+  std::string program_;
+  std::map<int, std::unique_ptr<Window>> windows_;
+  Window* current_ = nullptr;
+  int next_id_ = 1;
+  std::vector<Timer> timers_;
+  std::uint64_t timer_order_ = 0;
+  bool leave_ = false;
+  int modifiers_ = -1;
+};
+
+Runtime& runtime();
+
+// GLUT's fatal error, as freeglut reports it: "freeglut (PROGRAM): MESSAGE" on stderr, exit 1.
+[[noreturn]] void fatal(const std::string& message);
+// GLUT's warning, the same line without the exit.
+void warning(const std::string& message);
+
+}  // namespace facet::glut

@@ -1,0 +1,60 @@
+// glutInit and the settings of the windows to come: display mode, size, position; the
+// context version a shader program will ask for; glutSetOption.
+#include <GL/freeglut.h>
+
+#include "entry.hpp"
+
+namespace glut = facet::glut;
+
+extern "C" {
+
+void glutInit(int* argc, char** argv) {
+  glut::runtime().init(argc, argv);
+}
+
+void glutInitDisplayMode(unsigned int mode) {
+  glut::runtime().display_mode = mode;
+}
+
+void glutInitWindowSize(int width, int height) {
+  glut::Runtime& r = glut::runtime();
+  // (freeglut keeps its size where either side is not positive.)
+  if (width > 0 && height > 0) {
+    r.init_width = width;
+    r.init_height = height;
+  }
+}
+
+void glutInitWindowPosition(int x, int y) {
+  glut::Runtime& r = glut::runtime();
+  r.init_x = x;
+  r.init_y = y;
+}
+
+void glutSetOption(GLenum option, int value) {
+  glut::Runtime& r = glut::entry::initialized("glutSetOption");
+  switch (option) {
+    case GLUT_ACTION_ON_WINDOW_CLOSE:
+      r.action_on_close = value;
+      break;
+    case GLUT_INIT_WINDOW_X:
+      r.init_x = value;
+      break;
+    case GLUT_INIT_WINDOW_Y:
+      r.init_y = value;
+      break;
+    case GLUT_INIT_WINDOW_WIDTH:
+      if (value > 0) r.init_width = value;
+      break;
+    case GLUT_INIT_WINDOW_HEIGHT:
+      if (value > 0) r.init_height = value;
+      break;
+    case GLUT_INIT_DISPLAY_MODE:
+      r.display_mode = static_cast<unsigned>(value);
+      break;
+    default:
+      break;  // (freeglut warns of an unknown option and changes nothing)
+  }
+}
+
+}  // extern "C"

@@ -1,0 +1,316 @@
+// GLUT's state and main loop (runtime.hpp).
+#include "facet/glut/runtime.hpp"
+
+#include <GL/freeglut.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+
+#include "facet/glut/display_mode.hpp"
+#include "facet/glut/headless_backend.hpp"
+
+namespace facet::glut {
+
+namespace {
+
+// The window a context presents for, given to the window system as its user pointer.
+void present(void* user, const FacetWindowImage* image) {
+  runtime().backend().show(static_cast<Window*>(user)->id, *image);
+}
+
+// -geometry's WxH+X+Y (each part optional, X's and Y's signs either way), into the initial
+// window settings.
+void parse_geometry(const char* text, Runtime& r) {
+  int w = 0, h = 0, x = 0, y = 0;
+  char sx = '+', sy = '+';
+  if (std::sscanf(text, "%dx%d%c%d%c%d", &w, &h, &sx, &x, &sy, &y) >= 2 && w > 0 && h > 0) {
+    r.init_width = w;
+    r.init_height = h;
+  }
+  const char* at = std::strpbrk(text, "+-");
+  if (at != nullptr && std::sscanf(at, "%c%d%c%d", &sx, &x, &sy, &y) == 4) {
+    r.init_x = sx == '-' ? -x : x;
+    r.init_y = sy == '-' ? -y : y;
+  }
+}
+
+}  // namespace
+
+Runtime& runtime() {
+  static Runtime* r = new Runtime;  // never destroyed (runtime.hpp)
+  return *r;
+}
+
+void warning(const std::string& message) {
+  const std::string& program = runtime().program_name();
+  if (program.empty())
+    std::fprintf(stderr, "freeglut %s\n", message.c_str());
+  else
+    std::fprintf(stderr, "freeglut (%s): %s\n", program.c_str(), message.c_str());
+}
+
+void fatal(const std::string& message) {
+  warning(message);
+  std::exit(1);
+}
+
+void Runtime::init(int* argc, char** argv) {
+  if (initialized()) fatal(" ERROR:  Function <glutInit> called twice: illegal reinitialization");
+  std::string program = argc != nullptr && *argc > 0 && argv[0] != nullptr ? argv[0] : "";
+  // GLUT's X options, taken out of argv; the others keep their order.
+  if (argc != nullptr && argv != nullptr) {
+    int kept = *argc > 0 ? 1 : 0;
+    for (int i = kept; i < *argc; ++i) {
+      const char* a = argv[i];
+      const bool with_value = std::strcmp(a, "-display") == 0 || std::strcmp(a, "-geometry") == 0;
+      if (with_value && i + 1 < *argc) {
+        if (std::strcmp(a, "-geometry") == 0) parse_geometry(argv[i + 1], *this);
+        ++i;
+        continue;
+      }
+      if (std::strcmp(a, "-iconic") == 0 || std::strcmp(a, "-indirect") == 0 ||
+          std::strcmp(a, "-direct") == 0 || std::strcmp(a, "-gldebug") == 0 ||
+          std::strcmp(a, "-sync") == 0)
+        continue;
+      argv[kept++] = argv[i];
+    }
+    for (int i = kept; i < *argc; ++i) argv[i] = nullptr;
+    *argc = kept;
+  }
+  std::string error;
+  const std::optional<HeadlessOptions> options = headless_options_from_environment(error);
+  if (!options) {
+    std::fprintf(stderr, "facet glut: %s\n", error.c_str());
+    std::exit(2);
+  }
+  init_with(std::make_unique<HeadlessBackend>(*options), program);
+}
+
+void Runtime::init_with(std::unique_ptr<Backend> backend, const std::string& program) {
+  backend_ = std::move(backend);
+  program_ = program;
+}
+
+int Runtime::create_window(const std::string& title) {
+  if (!mode_possible(display_mode))
+    fatal(
+        " ERROR:  Internal error <Visual with necessary capabilities not found> in function "
+        "fgOpenWindow");
+  const FacetWindowConfig config = window_config(display_mode);
+  FacetWindowContext* context = facet_window_context_create(&config);
+  if (context == nullptr) fatal(" ERROR:  Internal error <Could not create a context>");
+  auto w = std::make_unique<Window>();
+  w->id = next_id_++;
+  w->title = title;
+  w->x = std::max(init_x, 0);
+  w->y = std::max(init_y, 0);
+  w->width = init_width;
+  w->height = init_height;
+  w->mode = display_mode;
+  w->context = context;
+  facet_window_set_present(context, &present, w.get());
+  Window& made = *w;
+  windows_[made.id] = std::move(w);
+  backend_->open_window(made.id, made.title, made.x, made.y, made.width, made.height);
+  set_current(&made);
+  return made.id;
+}
+
+void Runtime::destroy_window(int id) {
+  Window* w = window(id);
+  if (w == nullptr) return;
+  if (w->callbacks.close != nullptr) {
+    Window* was = current_;
+    set_current(w);
+    w->callbacks.close();
+    if (window(id) == nullptr) return;  // the callback destroyed it
+    set_current(was == w ? w : was);
+  }
+  if (current_ == w) set_current(nullptr);
+  backend_->close_window(id);
+  facet_window_context_destroy(w->context);
+  windows_.erase(id);
+}
+
+Window* Runtime::window(int id) noexcept {
+  const auto it = windows_.find(id);
+  return it == windows_.end() ? nullptr : it->second.get();
+}
+
+void Runtime::set_current(Window* w) {
+  current_ = w;
+  if (w == nullptr) {
+    facet_window_make_current(nullptr, 0, 0);
+    return;
+  }
+  if (facet_window_make_current(w->context, w->width, w->height) == 0)
+    fatal(" ERROR:  Window size " + std::to_string(w->width) + "x" + std::to_string(w->height) +
+          " outside 1 to 16384");
+}
+
+void Runtime::swap_buffers(Window& w) {
+  facet_window_swap_buffers(w.context);
+}
+
+void Runtime::add_timer(unsigned ms, void (*callback)(int), int value) {
+  timers_.push_back({backend_->now_ms() + ms, timer_order_++, callback, value});
+}
+
+int Runtime::elapsed_ms() {
+  return static_cast<int>(backend_->now_ms());
+}
+
+void Runtime::main_loop() {
+  for (const auto& [id, w] : windows_) {
+    if (w->callbacks.display == nullptr)
+      fatal(" ERROR:  No display callback registered for window " + std::to_string(id));
+  }
+  leave_ = false;
+  while (!leave_ && !windows_.empty()) {
+    main_loop_event();
+    if (leave_ || windows_.empty()) break;
+    if (idle != nullptr) {
+      idle();
+      end_if_finished();
+      continue;
+    }
+    if (work_pending()) continue;
+    // Nothing to do until the next event or timer.
+    std::vector<Event> events;
+    if (!backend_->poll(events, next_timer_ms())) break;  // nothing ever will be
+    for (const Event& e : events) dispatch(e);
+  }
+  if (action_on_close == GLUT_ACTION_EXIT) std::exit(0);
+}
+
+void Runtime::main_loop_event() {
+  std::vector<Event> events;
+  backend_->poll(events, 0);
+  for (const Event& e : events) dispatch(e);
+  fire_timers();
+  display_windows();
+  end_if_finished();
+}
+
+void Runtime::dispatch(const Event& e) {
+  Window* w = window(e.window);
+  if (w == nullptr) return;
+  set_current(w);
+  const Callbacks& c = w->callbacks;
+  using K = Event::Kind;
+  modifiers_ = e.modifiers;
+  switch (e.kind) {
+    case K::kKeyDown:
+    case K::kKeyUp: {
+      const auto key = static_cast<unsigned char>(e.key);
+      const auto f = e.kind == K::kKeyDown ? c.keyboard : c.keyboard_up;
+      if (f != nullptr) f(key, e.x, e.y);
+      break;
+    }
+    case K::kSpecialDown:
+    case K::kSpecialUp: {
+      const auto f = e.kind == K::kSpecialDown ? c.special : c.special_up;
+      if (f != nullptr) f(e.key, e.x, e.y);
+      break;
+    }
+    case K::kButtonDown:
+    case K::kButtonUp:
+      if (c.mouse != nullptr)
+        c.mouse(e.button, e.kind == K::kButtonDown ? GLUT_DOWN : GLUT_UP, e.x, e.y);
+      break;
+    case K::kWheel:
+      // Without a wheel callback, as freeglut: a press and release of button 3 (up) or 4.
+      if (c.mouse_wheel != nullptr) {
+        c.mouse_wheel(e.button, e.value, e.x, e.y);
+      } else if (c.mouse != nullptr) {
+        const int button = e.value > 0 ? 3 : 4;
+        c.mouse(button, GLUT_DOWN, e.x, e.y);
+        if (window(e.window) != nullptr && w->callbacks.mouse != nullptr)
+          w->callbacks.mouse(button, GLUT_UP, e.x, e.y);
+      }
+      break;
+    case K::kMotion: {
+      const auto f = e.buttons != 0 ? c.motion : c.passive_motion;
+      if (f != nullptr) f(e.x, e.y);
+      break;
+    }
+    case K::kReshape:
+      w->width = e.width;
+      w->height = e.height;
+      w->needs_reshape = true;
+      w->needs_display = true;
+      break;
+    case K::kClose:
+      modifiers_ = -1;
+      destroy_window(e.window);
+      if (action_on_close == GLUT_ACTION_EXIT) std::exit(0);
+      if (action_on_close == GLUT_ACTION_GLUTMAINLOOP_RETURNS) leave_ = true;
+      break;
+  }
+  modifiers_ = -1;
+}
+
+void Runtime::fire_timers() {
+  const double now = backend_->now_ms();
+  std::vector<Timer> due;
+  for (auto it = timers_.begin(); it != timers_.end();) {
+    if (it->due <= now) {
+      due.push_back(*it);
+      it = timers_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  std::sort(due.begin(), due.end(), [](const Timer& a, const Timer& b) {
+    return a.due != b.due ? a.due < b.due : a.order < b.order;
+  });
+  for (const Timer& t : due) t.callback(t.value);
+}
+
+void Runtime::reshape(Window& w) {
+  w.needs_reshape = false;
+  set_current(&w);
+  if (w.callbacks.reshape != nullptr)
+    w.callbacks.reshape(w.width, w.height);
+  else
+    glViewport(0, 0, w.width, w.height);
+}
+
+void Runtime::display_windows() {
+  // (By id, looked up again each time: a callback may make or destroy windows.)
+  std::vector<int> ids;
+  for (const auto& [id, w] : windows_) ids.push_back(id);
+  for (int id : ids) {
+    Window* w = window(id);
+    if (w != nullptr && w->needs_reshape) reshape(*w);
+    w = window(id);
+    if (w == nullptr || !w->needs_display || !w->visible) continue;
+    w->needs_display = false;
+    set_current(w);
+    if (w->callbacks.display != nullptr) w->callbacks.display();
+  }
+}
+
+void Runtime::end_if_finished() {
+  if (backend_->finished()) std::exit(0);
+}
+
+bool Runtime::work_pending() const noexcept {
+  return std::any_of(windows_.begin(), windows_.end(), [](const auto& entry) {
+    const Window& w = *entry.second;
+    return w.needs_reshape || (w.needs_display && w.visible);
+  });
+}
+
+double Runtime::next_timer_ms() const noexcept {
+  if (timers_.empty()) return std::numeric_limits<double>::infinity();
+  double due = timers_.front().due;
+  for (const Timer& t : timers_) due = std::min(due, t.due);
+  return std::max(0.0, due - backend_->now_ms());
+}
+
+}  // namespace facet::glut

@@ -1,0 +1,257 @@
+// GLUT's runtime in this process: the order of callbacks in a pass of the main loop, the
+// frames a window presents, timers on the back end's clock, input events and their callbacks,
+// and the headless back end's options, file names, files and clock. (The texts' programs run
+// through the drop-in library in glut_programs_test.cpp.)
+#include <GL/freeglut.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "facet/core/image_file.hpp"
+#include "facet/glut/headless_backend.hpp"
+#include "facet/glut/runtime.hpp"
+#include "support/paths.hpp"
+
+namespace facet::glut {
+namespace {
+
+// A back end whose windows record what they are shown, with input the test queues and a clock
+// it sets.
+struct RecordingBackend final : Backend {
+  struct Frame {
+    int window, width, height;
+    Rgba8 first;  // pixel (0, 0), bottom left
+  };
+  std::vector<Frame> frames;
+  std::vector<Event> queued;
+  double clock = 0;
+
+  void open_window(int, const std::string&, int, int, int, int) override {}
+  void close_window(int) override {}
+  void set_title(int, const std::string&) override {}
+  void resize_window(int id, int width, int height) override {
+    Event e;
+    e.kind = Event::Kind::kReshape;
+    e.window = id;
+    e.width = width;
+    e.height = height;
+    queued.push_back(e);
+  }
+  void show(int id, const FacetWindowImage& image) override {
+    const auto* p = image.pixels;
+    frames.push_back({id, image.width, image.height, {p[0], p[1], p[2], p[3]}});
+  }
+  bool poll(std::vector<Event>& out, double) override {
+    out.insert(out.end(), queued.begin(), queued.end());
+    queued.clear();
+    return true;
+  }
+  double now_ms() override { return clock; }
+  bool finished() const override { return false; }
+  int screen_width() const override { return 640; }
+  int screen_height() const override { return 480; }
+};
+
+// The runtime of this process, given a recording back end once for all the tests.
+RecordingBackend& backend() {
+  static RecordingBackend* b = [] {
+    auto owned = std::make_unique<RecordingBackend>();
+    RecordingBackend* raw = owned.get();
+    runtime().init_with(std::move(owned), "runtime_test");
+    return raw;
+  }();
+  return *b;
+}
+
+std::vector<std::string> calls;
+void display_red() {
+  calls.push_back("display");
+  glClearColor(1, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glutSwapBuffers();
+}
+void reshape(int w, int h) {
+  calls.push_back("reshape " + std::to_string(w) + "x" + std::to_string(h));
+  glViewport(0, 0, w, h);
+}
+void timer(int value) {
+  calls.push_back("timer " + std::to_string(value));
+}
+void keyboard(unsigned char key, int x, int y) {
+  calls.push_back(std::string("key ") + static_cast<char>(key) + " " + std::to_string(x) + "," +
+                  std::to_string(y) + " modifiers " + std::to_string(glutGetModifiers()));
+}
+void mouse(int button, int state, int x, int y) {
+  calls.push_back("mouse " + std::to_string(button) + (state == GLUT_DOWN ? " down " : " up ") +
+                  std::to_string(x) + "," + std::to_string(y));
+}
+void motion(int x, int y) {
+  calls.push_back("motion " + std::to_string(x) + "," + std::to_string(y));
+}
+void passive(int x, int y) {
+  calls.push_back("passive " + std::to_string(x) + "," + std::to_string(y));
+}
+
+// A double-buffered window of w × h with the callbacks above, current; the calls so far cleared.
+int make_window(int w, int h) {
+  backend();
+  calls.clear();
+  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE);
+  glutInitWindowSize(w, h);
+  const int id = glutCreateWindow("test");
+  glutDisplayFunc(display_red);
+  glutReshapeFunc(reshape);
+  return id;
+}
+
+TEST(GlutRuntime, AWindowIsReshapedThenDisplayedAndShowsWhatItSwapped) {
+  const int id = make_window(32, 16);
+  const std::size_t before = backend().frames.size();
+  glutMainLoopEvent();
+  ASSERT_EQ(calls, (std::vector<std::string>{"reshape 32x16", "display"}));
+  ASSERT_EQ(backend().frames.size(), before + 1);
+  const RecordingBackend::Frame& f = backend().frames.back();
+  EXPECT_EQ(f.window, id);
+  EXPECT_EQ(f.width, 32);
+  EXPECT_EQ(f.height, 16);
+  EXPECT_EQ(f.first, (Rgba8{255, 0, 0, 255}));
+  // Nothing asked: nothing drawn; a redisplay asked: drawn once in the next pass.
+  glutMainLoopEvent();
+  EXPECT_EQ(calls.size(), 2u);
+  glutPostRedisplay();
+  glutPostRedisplay();
+  glutMainLoopEvent();
+  EXPECT_EQ(calls.size(), 3u);
+  EXPECT_EQ(glutGet(GLUT_WINDOW_WIDTH), 32);
+  EXPECT_EQ(glutGet(GLUT_WINDOW_DOUBLEBUFFER), 1);
+  EXPECT_EQ(glutGet(GLUT_WINDOW_DEPTH_SIZE), 0);
+  EXPECT_EQ(glutGet(GLUT_SCREEN_WIDTH), 640);
+  glutDestroyWindow(id);
+  EXPECT_EQ(glutGetWindow(), 0);
+}
+
+TEST(GlutRuntime, AReshapedWindowReportsItsSizeAndDrawsAtIt) {
+  const int id = make_window(8, 8);
+  glutMainLoopEvent();
+  glutReshapeWindow(20, 10);
+  glutMainLoopEvent();
+  ASSERT_EQ(calls.size(), 4u);
+  EXPECT_EQ(calls[2], "reshape 20x10");
+  EXPECT_EQ(calls[3], "display");
+  EXPECT_EQ(backend().frames.back().width, 20);
+  EXPECT_EQ(backend().frames.back().height, 10);
+  GLint viewport[4] = {};
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  EXPECT_EQ(viewport[2], 20);
+  glutDestroyWindow(id);
+}
+
+TEST(GlutRuntime, TimersFireOnTheBackEndsClockInOrder) {
+  const int id = make_window(4, 4);
+  glutMainLoopEvent();
+  calls.clear();
+  backend().clock = 1000;
+  glutTimerFunc(50, timer, 2);
+  glutTimerFunc(20, timer, 1);
+  glutTimerFunc(50, timer, 3);
+  glutMainLoopEvent();
+  EXPECT_TRUE(calls.empty());
+  backend().clock = 1030;
+  glutMainLoopEvent();
+  EXPECT_EQ(calls, (std::vector<std::string>{"timer 1"}));
+  backend().clock = 1050;
+  glutMainLoopEvent();
+  EXPECT_EQ(calls, (std::vector<std::string>{"timer 1", "timer 2", "timer 3"}));
+  EXPECT_EQ(glutGet(GLUT_ELAPSED_TIME), 1050);
+  glutDestroyWindow(id);
+}
+
+TEST(GlutRuntime, InputReachesTheEventsWindowsCallbacks) {
+  const int id = make_window(4, 4);
+  glutKeyboardFunc(keyboard);
+  glutMouseFunc(mouse);
+  glutMotionFunc(motion);
+  glutPassiveMotionFunc(passive);
+  glutMainLoopEvent();
+  calls.clear();
+  Event key;
+  key.kind = Event::Kind::kKeyDown;
+  key.window = id;
+  key.key = 'q';
+  key.x = 1;
+  key.y = 2;
+  key.modifiers = GLUT_ACTIVE_SHIFT;
+  Event press = key;
+  press.kind = Event::Kind::kButtonDown;
+  press.button = GLUT_RIGHT_BUTTON;
+  Event drag = key;
+  drag.kind = Event::Kind::kMotion;
+  drag.buttons = 1 << GLUT_RIGHT_BUTTON;
+  Event hover = drag;
+  hover.buttons = 0;
+  Event wheel = key;
+  wheel.kind = Event::Kind::kWheel;
+  wheel.value = -1;
+  backend().queued = {key, press, drag, hover, wheel};
+  glutMainLoopEvent();
+  EXPECT_EQ(calls,
+            (std::vector<std::string>{"key q 1,2 modifiers 1", "mouse 2 down 1,2", "motion 1,2",
+                                      "passive 1,2", "mouse 4 down 1,2", "mouse 4 up 1,2"}));
+  glutDestroyWindow(id);
+}
+
+TEST(GlutHeadless, OptionsComeFromTheEnvironmentAndBadOnesAreNamed) {
+  setenv("FACET_GLUT_FRAMES", "3", 1);
+  setenv("FACET_GLUT_FPS", "25", 1);
+  setenv("FACET_GLUT_OUTPUT", "f%d.png", 1);
+  std::string error;
+  const auto o = headless_options_from_environment(error);
+  ASSERT_TRUE(o.has_value()) << error;
+  EXPECT_EQ(o->frames, 3);
+  EXPECT_EQ(o->fps, 25);
+  EXPECT_EQ(frame_file_name(o->output, 12), "f12.png");
+  EXPECT_EQ(frame_file_name("last.png", 12), "last.png");
+  setenv("FACET_GLUT_FRAMES", "two", 1);
+  EXPECT_FALSE(headless_options_from_environment(error).has_value());
+  EXPECT_NE(error.find("FACET_GLUT_FRAMES=two"), std::string::npos) << error;
+  setenv("FACET_GLUT_FRAMES", "2", 1);
+  setenv("FACET_GLUT_FPS", "0", 1);
+  EXPECT_FALSE(headless_options_from_environment(error).has_value());
+  EXPECT_NE(error.find("FACET_GLUT_FPS=0"), std::string::npos) << error;
+  unsetenv("FACET_GLUT_FRAMES");
+  unsetenv("FACET_GLUT_FPS");
+  unsetenv("FACET_GLUT_OUTPUT");
+}
+
+TEST(GlutHeadless, FramesAreWrittenNumberedAndAdvanceTheClock) {
+  const std::filesystem::path dir = std::filesystem::path(testing::test_output_dir()) / "glut";
+  std::filesystem::create_directories(dir);
+  HeadlessOptions o;
+  o.output = (dir / "frame%d.png").string();
+  o.frames = 2;
+  o.fps = 50;
+  HeadlessBackend b(o);
+  const std::vector<std::uint8_t> pixels = {255, 0, 0, 0, 0, 255, 0, 128};  // 1 × 2, bottom up
+  const FacetWindowImage image{pixels.data(), 1, 2, 4};
+  b.show(1, image);
+  EXPECT_EQ(b.now_ms(), 20);
+  EXPECT_FALSE(b.finished());
+  b.show(1, image);
+  EXPECT_TRUE(b.finished());
+  const AnyImage written = read_image((dir / "frame2.png").string());
+  const auto& rgb = std::get<ImageRgb8>(written);  // opaque, as a window shows it
+  EXPECT_EQ(rgb(0, 0), (Rgb8{255, 0, 0}));         // row 0 is the bottom, as it was shown
+  EXPECT_EQ(rgb(0, 1), (Rgb8{0, 255, 0}));
+  std::vector<Event> events;
+  EXPECT_TRUE(b.poll(events, 5));  // a finite wait passes on the virtual clock
+  EXPECT_EQ(b.now_ms(), 45);
+  EXPECT_FALSE(b.poll(events, std::numeric_limits<double>::infinity()));
+}
+
+}  // namespace
+}  // namespace facet::glut
