@@ -22,7 +22,7 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Builds the CLI and the drop-in GL libraries (and the libraries they link), not the tests and
+# Builds the CLI and the drop-in GL and GLUT libraries (and the libraries they link), not the tests and
 # benchmarks.
 run: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target facet facet_dropin
