@@ -6,6 +6,7 @@ facet_add_module(glut
   SOURCES
     callbacks.cpp
     display_mode.cpp
+    event_script.cpp
     headless_backend.cpp
     init.cpp
     main_loop.cpp

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <limits>
 #include <string_view>
+#include <variant>
 
 #include "facet/core/error.hpp"
 #include "facet/core/image.hpp"
@@ -46,6 +47,14 @@ std::optional<HeadlessOptions> headless_options_from_environment(std::string& er
       return std::nullopt;
     }
     o.fps = *r;
+  }
+  if (const char* events = std::getenv("FACET_GLUT_EVENTS"); events != nullptr) {
+    auto script = parse_event_script(events);
+    if (const auto* why = std::get_if<std::string>(&script)) {
+      error = "FACET_GLUT_EVENTS: " + *why;
+      return std::nullopt;
+    }
+    o.events = std::move(std::get<std::vector<ScriptStep>>(script));
   }
   return o;
 }
@@ -91,15 +100,39 @@ void HeadlessBackend::show(int, const FacetWindowImage& image) {
   }
 }
 
-bool HeadlessBackend::poll(std::vector<Event>& out, double wait_ms) {
-  if (!pending_.empty()) {
-    out.insert(out.end(), pending_.begin(), pending_.end());
-    pending_.clear();
-    return true;
+void HeadlessBackend::play(std::vector<Event>& out) {
+  const std::vector<ScriptStep>& steps = options_.events;
+  for (; next_step_ < steps.size(); ++next_step_) {
+    const ScriptStep& s = steps[next_step_];
+    if (!s.wait) {
+      out.push_back(s.event);
+      continue;
+    }
+    if (wait_until_ms_ < 0) wait_until_ms_ = now_ms_ + s.frames * 1000.0 / options_.fps;
+    if (now_ms_ < wait_until_ms_) return;
+    wait_until_ms_ = -1;
   }
-  // No input ever comes: a finite wait passes at once on the virtual clock, an endless one
-  // never ends.
-  if (std::isinf(wait_ms)) return false;
+}
+
+bool HeadlessBackend::poll(std::vector<Event>& out, double wait_ms) {
+  const std::size_t before = out.size();
+  out.insert(out.end(), pending_.begin(), pending_.end());
+  pending_.clear();
+  // The script plays from the first frame on.
+  const bool playing = frames_ > 0 && next_step_ < options_.events.size();
+  if (playing) play(out);
+  if (out.size() > before || wait_ms <= 0) return true;
+  // Nothing yet: the clock runs on to the end of the script's wait, or by the wait asked;
+  // with no script left, an endless wait never ends.
+  if (playing) {
+    if (wait_until_ms_ - now_ms_ <= wait_ms) {
+      now_ms_ = wait_until_ms_;
+      play(out);
+      return true;
+    }
+  } else if (std::isinf(wait_ms)) {
+    return false;
+  }
   now_ms_ += wait_ms;
   return true;
 }

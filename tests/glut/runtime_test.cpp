@@ -10,9 +10,12 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include "facet/core/image_file.hpp"
+#include "facet/glut/event_script.hpp"
 #include "facet/glut/headless_backend.hpp"
 #include "facet/glut/runtime.hpp"
 #include "support/paths.hpp"
@@ -251,6 +254,76 @@ TEST(GlutHeadless, FramesAreWrittenNumberedAndAdvanceTheClock) {
   EXPECT_TRUE(b.poll(events, 5));  // a finite wait passes on the virtual clock
   EXPECT_EQ(b.now_ms(), 45);
   EXPECT_FALSE(b.poll(events, std::numeric_limits<double>::infinity()));
+}
+
+TEST(GlutEventScript, WordsBecomeEventsAtThePointersPlace) {
+  const auto parsed = parse_event_script(
+      "key a, click right 10 20; wait 2\nspecial shift+f1 "
+      "press left 3 4 move 5 6 key ctrl+c window 2 reshape 40 30");
+  ASSERT_TRUE(std::holds_alternative<std::vector<ScriptStep>>(parsed))
+      << std::get<std::string>(parsed);
+  const auto& steps = std::get<std::vector<ScriptStep>>(parsed);
+  using K = Event::Kind;
+  ASSERT_EQ(steps.size(), 12u);
+  EXPECT_EQ(steps[0].event.kind, K::kKeyDown);
+  EXPECT_EQ(steps[0].event.key, 'a');
+  EXPECT_EQ(steps[1].event.kind, K::kKeyUp);
+  EXPECT_EQ(steps[2].event.kind, K::kButtonDown);
+  EXPECT_EQ(steps[2].event.button, GLUT_RIGHT_BUTTON);
+  EXPECT_EQ(steps[3].event.kind, K::kButtonUp);
+  EXPECT_EQ(steps[3].event.y, 20);
+  EXPECT_TRUE(steps[4].wait);
+  EXPECT_EQ(steps[4].frames, 2);
+  EXPECT_EQ(steps[5].event.kind, K::kSpecialDown);
+  EXPECT_EQ(steps[5].event.key, GLUT_KEY_F1);
+  EXPECT_EQ(steps[5].event.modifiers, GLUT_ACTIVE_SHIFT);
+  EXPECT_EQ(steps[5].event.x, 10);  // where the pointer was last
+  EXPECT_EQ(steps[8].event.kind, K::kMotion);
+  EXPECT_EQ(steps[8].event.buttons, 1 << GLUT_LEFT_BUTTON);  // a drag: left is held
+  EXPECT_EQ(steps[9].event.key, 3);                          // ctrl+c
+  EXPECT_EQ(steps[9].event.x, 5);
+  EXPECT_EQ(steps[11].event.kind, K::kReshape);
+  EXPECT_EQ(steps[11].event.window, 2);
+  EXPECT_EQ(steps[11].event.width, 40);
+  EXPECT_EQ(steps[0].event.window, 1);
+}
+
+TEST(GlutEventScript, AWrongWordIsNamed) {
+  const auto error = [](std::string_view text) {
+    const auto parsed = parse_event_script(text);
+    return std::holds_alternative<std::string>(parsed) ? std::get<std::string>(parsed) : "";
+  };
+  EXPECT_TRUE(error("key a jump 3").starts_with("word 3 \"jump\" is not an event ("));
+  EXPECT_EQ(error("click left 10"), "\"click\" at the end needs a y coordinate");
+  EXPECT_TRUE(error("key xx").starts_with("word 2 \"xx\" is not a key ("));
+  EXPECT_TRUE(error("wait -1").starts_with("word 2 \"-1\" is not a number of frames ("));
+  EXPECT_TRUE(error("press thumb 1 2").starts_with("word 2 \"thumb\" is not a mouse button"));
+  EXPECT_EQ(error(""), "");
+}
+
+TEST(GlutEventScript, TheHeadlessBackEndPlaysItAfterTheFirstFrame) {
+  HeadlessOptions o;
+  o.fps = 10;  // 100 ms a frame
+  o.events = std::get<std::vector<ScriptStep>>(parse_event_script("key a wait 3 key b"));
+  HeadlessBackend b(o);
+  std::vector<Event> events;
+  EXPECT_TRUE(b.poll(events, 0));
+  EXPECT_TRUE(events.empty());  // no frame yet
+  const std::vector<std::uint8_t> pixel = {0, 0, 0, 255};
+  b.show(1, FacetWindowImage{pixel.data(), 1, 1, 4});
+  b.poll(events, 0);
+  ASSERT_EQ(events.size(), 2u);  // a's press and release, then the wait
+  EXPECT_EQ(events[0].key, 'a');
+  events.clear();
+  b.show(1, FacetWindowImage{pixel.data(), 1, 1, 4});  // one frame of the three
+  b.poll(events, 0);
+  EXPECT_TRUE(events.empty());
+  EXPECT_TRUE(b.poll(events, std::numeric_limits<double>::infinity()));  // idle: time jumps
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].key, 'b');
+  EXPECT_EQ(b.now_ms(), 400);
+  events.clear();
+  EXPECT_FALSE(b.poll(events, std::numeric_limits<double>::infinity()));  // nothing more
 }
 
 }  // namespace

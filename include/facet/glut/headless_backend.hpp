@@ -5,6 +5,7 @@
 //                               them from 1, else the last one wins)
 //   FACET_GLUT_FRAMES=N         the program ends (exit 0) once N frames are presented
 //   FACET_GLUT_FPS=R            the virtual frame rate (default 60)
+//   FACET_GLUT_EVENTS="..."     input played after the first frame (event_script.hpp)
 //
 // Time advances by 1000/R milliseconds per presented frame, and jumps to a timer's due time
 // when nothing else is left to do, so an animation gives the same frames on every run. A
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "facet/glut/backend.hpp"
+#include "facet/glut/event_script.hpp"
 
 namespace facet::glut {
 
@@ -23,6 +25,7 @@ struct HeadlessOptions {
   std::string output;  // empty: no files
   int frames = 0;      // 0: no limit
   double fps = 60;
+  std::vector<ScriptStep> events;
 };
 
 // The options from the environment; std::nullopt, with `error` saying which variable is wrong
@@ -54,10 +57,15 @@ class HeadlessBackend final : public Backend {
   int frames_shown() const noexcept { return frames_; }
 
  private:
+  // The script's steps due now into `out`, up to a wait not yet over (whose end it then sets).
+  void play(std::vector<Event>& out);
+
   HeadlessOptions options_;
   double now_ms_ = 0;
   int frames_ = 0;
   std::vector<Event> pending_;  // reshapes the windows asked for
+  std::size_t next_step_ = 0;
+  double wait_until_ms_ = -1;  // the end of the wait at next_step_ (−1: not begun)
 };
 
 }  // namespace facet::glut
