@@ -76,6 +76,33 @@ TEST(GlutPrograms, AMalformedHeadlessVariableIsOneLineAndExit2) {
             "facet glut: FACET_GLUT_FRAMES=two is not a whole number of frames \u2265 1\n");
 }
 
+// A script of input reaches the program's callbacks in order, on the virtual clock: each frame
+// presented moves it 1000/60 ms on (the program prints after its swap), a wait runs from the
+// frame it begins after, and an idle program's clock jumps to its timer.
+TEST(GlutPrograms, TheInputScriptReachesTheCallbacksOnTheVirtualClock) {
+  const fs::path dir = output_dir("input_echo");
+  const testing::ProgramRun run = testing::run_program(
+      test_program("input_echo"), {}, dir, "facet", true,
+      {"FACET_GLUT_EVENTS=key shift+a special f1 click left 10 20 move 5 6 press right 7 8 "
+       "move 9 9 release right 9 9 reshape 64 32 wait 30 key q"});
+  ASSERT_EQ(run.status, 0) << run.errors;
+  EXPECT_EQ(run.output,
+            "    0 reshape 40x30\n"
+            "   16 display\n"
+            "   16 key 97 at 0,0 modifiers 1\n"
+            "   16 special 1 at 0,0\n"
+            "   16 mouse 0 down at 10,20\n"
+            "   16 mouse 0 up at 10,20\n"
+            "   16 passive 5,6\n"
+            "   16 mouse 2 down at 7,8\n"
+            "   16 motion 9,9\n"
+            "   16 mouse 2 up at 9,9\n"
+            "   16 reshape 64x32\n"
+            "   33 display\n"
+            "  250 timer 7\n"
+            "  516 key 113 at 9,9 modifiers 0\n");
+}
+
 // freeglut's own message and status, and Facet's the same.
 void expect_fatal_as_freeglut(const std::string& program, const std::string& message) {
   const fs::path dir = output_dir(program);
