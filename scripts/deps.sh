@@ -20,6 +20,8 @@ packages=(
   # (2D fills and strokes), Mesa's OSMesa (the 3D pipeline, and the GL test programs' GL) with
   # Mesa's GLU
   libpolyclipping-dev libcairo2-dev libosmesa6-dev
+  # the X server GLUT programs run in on Debian's freeglut, for the GLUT tests' reference runs
+  xvfb xauth
   # make format
   clang-format
 )

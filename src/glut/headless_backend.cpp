@@ -11,7 +11,7 @@
 
 #include "facet/core/error.hpp"
 #include "facet/core/image.hpp"
-#include "facet/core/png.hpp"
+#include "facet/core/image_file.hpp"
 
 namespace facet::glut {
 
@@ -31,7 +31,16 @@ std::optional<T> positive(std::string_view text, T max) {
 
 std::optional<HeadlessOptions> headless_options_from_environment(std::string& error) {
   HeadlessOptions o;
-  if (const char* out = std::getenv("FACET_GLUT_OUTPUT"); out != nullptr) o.output = out;
+  if (const char* out = std::getenv("FACET_GLUT_OUTPUT"); out != nullptr) {
+    o.output = out;
+    try {
+      format_for_path(o.output);
+    } catch (const Error&) {
+      error = std::string("FACET_GLUT_OUTPUT=") + out +
+              " names no image format this writes (.png, .ppm, .pgm, .pnm)";
+      return std::nullopt;
+    }
+  }
   if (const char* frames = std::getenv("FACET_GLUT_FRAMES"); frames != nullptr) {
     const auto n = positive<int>(frames, std::numeric_limits<int>::max());
     if (!n) {
@@ -93,7 +102,7 @@ void HeadlessBackend::show(int, const FacetWindowImage& image) {
   }
   const std::string path = frame_file_name(options_.output, frames_);
   try {
-    write_png(path, rgb);
+    write_image(path, rgb);
   } catch (const Error& e) {
     std::fprintf(stderr, "facet glut: FACET_GLUT_OUTPUT: %s\n", e.what());
     std::exit(1);

@@ -1,7 +1,7 @@
 // GLUT programs built against Debian's freeglut (examples/glut/, glut/programs/), run in
-// processes of their own on Facet through the drop-in libglut, headless: the pictures they
-// present, how they end, and GLUT's fatal errors — those checked against freeglut itself,
-// which reports them before it needs a display.
+// processes of their own on Facet through the drop-in libglut, headless, and on freeglut and
+// Mesa in an X server of their own (xvfb-run), their frames captured there by the capture
+// library (glut/capture/): the pictures they present, how they end, and GLUT's fatal errors.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "facet/core/image_compare.hpp"
 #include "facet/core/image_file.hpp"
 #include "support/paths.hpp"
 #include "support/program_run.hpp"
@@ -67,6 +68,49 @@ TEST(GlutPrograms, SimpleDrawsTheTextsWhiteSquareHeadless) {
   EXPECT_FALSE(fs::exists(dir / "frame2.png"));
 }
 
+// `program`'s first `frames` frames on Debian's freeglut and Mesa, in an X server of its own
+// (xvfb-run), written by the capture library (glut/capture/) to `dir`/freeglut%d.ppm.
+testing::ProgramRun run_on_freeglut(const std::string& program, const fs::path& dir, int frames,
+                                    const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> env = {"FACET_GLUT_OUTPUT=" + (dir / "freeglut%d.ppm").string(),
+                                  "FACET_GLUT_FRAMES=" + std::to_string(frames)};
+  env.insert(env.end(), extra.begin(), extra.end());
+  // The oracle is not under test: in the sanitizer builds its program runs unchecked (Mesa's
+  // and freeglut's leaks at exit, the driver's threads), the capture library before the
+  // program's sanitizer runtime.
+  env.insert(env.end(), {"ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0",
+                         "TSAN_OPTIONS=report_bugs=0"});
+  return testing::run_program(
+      "/usr/bin/xvfb-run",
+      {"-a", "-s", "-screen 0 1280x1024x24", "env",
+       "LD_PRELOAD=" + testing::build_dir() + "/tests/glut/libfacet_freeglut_capture.so", program},
+      dir, "freeglut", false, env);
+}
+
+// The same frames on Facet, headless, to `dir`/facet%d.ppm.
+testing::ProgramRun run_on_facet(const std::string& program, const fs::path& dir, int frames,
+                                 const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> env = {"FACET_GLUT_OUTPUT=" + (dir / "facet%d.ppm").string(),
+                                  "FACET_GLUT_FRAMES=" + std::to_string(frames)};
+  env.insert(env.end(), extra.begin(), extra.end());
+  return testing::run_program(program, {}, dir, "facet", true, env);
+}
+
+ImageRgb8 frame(const fs::path& dir, const std::string& tag, int n) {
+  return std::get<ImageRgb8>(read_image((dir / (tag + std::to_string(n) + ".ppm")).string()));
+}
+
+TEST(GlutPrograms, SimpleShowsWhatFreeglutAndMesaShow) {
+  const fs::path dir = output_dir("simple_freeglut");
+  const testing::ProgramRun freeglut = run_on_freeglut(example("simple"), dir, 1);
+  ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
+  const testing::ProgramRun facet = run_on_facet(example("simple"), dir, 1);
+  ASSERT_EQ(facet.status, 0) << facet.errors;
+  const ImageRgb8 reference = frame(dir, "freeglut", 1);
+  expect_white_square(reference);  // the oracle draws what the texts say, ...
+  EXPECT_TRUE(compare(frame(dir, "facet", 1), reference).identical());  // ... and Facet the same
+}
+
 TEST(GlutPrograms, AMalformedHeadlessVariableIsOneLineAndExit2) {
   const fs::path dir = output_dir("bad_variables");
   const testing::ProgramRun run =
@@ -121,13 +165,17 @@ TEST(GlutPrograms, ACallBeforeGlutInitIsFatalAsInFreeglut) {
                            "Function <glutCreateWindow> called without first calling 'glutInit'.");
 }
 
-// (freeglut's glutInit needs a display, so here the message is freeglut's format: the program's
-// name as glutInit was given it, then the message.)
+// (freeglut's glutInit needs a display: here it runs in an X server of its own.)
 TEST(GlutPrograms, ACallWithoutACurrentWindowIsFatalAsInFreeglut) {
   const fs::path dir = output_dir("no_window");
   const std::string program = test_program("no_window");
+  const testing::ProgramRun freeglut =
+      testing::run_program("/usr/bin/xvfb-run", {"-a", program}, dir, "freeglut", false,
+                           {"ASAN_OPTIONS=detect_leaks=0", "TSAN_OPTIONS=report_bugs=0"});
   const testing::ProgramRun facet = testing::run_program(program, {}, dir, "facet", true);
+  EXPECT_EQ(freeglut.status, 1);
   EXPECT_EQ(facet.status, 1);
+  EXPECT_EQ(facet.errors, freeglut.errors);
   EXPECT_EQ(facet.errors, "freeglut (" + program +
                               "):  ERROR:  Function <glutSwapBuffers> called with no current "
                               "window defined.\n");

@@ -51,10 +51,17 @@ ProgramRun run_program(const std::string& path, const std::vector<std::string>& 
                        const std::vector<std::string>& extra) {
   const std::filesystem::path output = dir / (tag + ".txt");
   const std::filesystem::path errors = dir / (tag + ".err");
+  // (An entry of `extra` replaces the inherited one of its name: getenv finds the first.)
+  const auto replaced = [&](std::string_view entry) {
+    const std::string_view name = entry.substr(0, entry.find('=') + 1);
+    for (const std::string& x : extra)
+      if (std::string_view(x).starts_with(name)) return true;
+    return false;
+  };
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string_view entry(*e);
-    if (entry.starts_with("LD_LIBRARY_PATH=")) continue;
+    if (entry.starts_with("LD_LIBRARY_PATH=") || replaced(entry)) continue;
     // The sanitizers' suppressions name Mesa's libraries, whose leaks and futexes they must
     // overlook; on Facet the libraries of those names are Facet's, which they must not.
     if (dropin && (entry.starts_with("LSAN_OPTIONS=") || entry.starts_with("TSAN_OPTIONS=")))

@@ -17,7 +17,7 @@ struct ProgramRun {
 
 // Runs `path` with `args`, stdout and stderr kept in `dir`/TAG.txt and TAG.err; on Facet when
 // `dropin` is set, else on the system's libraries; `extra` adds NAME=VALUE entries to the
-// environment (after the inherited ones, so they win).
+// environment, each in place of an inherited one of its name.
 ProgramRun run_program(const std::string& path, const std::vector<std::string>& args,
                        const std::filesystem::path& dir, const std::string& tag, bool dropin,
                        const std::vector<std::string>& extra = {});

@@ -1,8 +1,9 @@
 // GLUT without a display: the same program runs with no window, its frames written to files,
 // its time virtual (docs/glut.md).
 //
-//   FACET_GLUT_OUTPUT=FILE.png  each presented frame written there (a %d in the name numbers
-//                               them from 1, else the last one wins)
+//   FACET_GLUT_OUTPUT=FILE.png  each presented frame written there, as PNG or as a Netpbm file
+//                               by the name's extension (a %d in the name numbers them from 1,
+//                               else the last one wins)
 //   FACET_GLUT_FRAMES=N         the program ends (exit 0) once N frames are presented
 //   FACET_GLUT_FPS=R            the virtual frame rate (default 60)
 //   FACET_GLUT_EVENTS="..."     input played after the first frame (event_script.hpp)
