@@ -33,14 +33,12 @@ struct ProgramCase {
 
 // What each program is allowed to differ by, and why.
 const ProgramCase kPrograms[] = {
-    {"line_segment", 0, 0, "nothing: the diamond rule decides every pixel of the line"},
     {"point_parameters", 0, 0,
      "nothing: each point's derived size, rounded to whole pixels, is Mesa's"},
     {"shadow_map", 1, 0,
      "the light's depths copied and compared as llvmpipe compares them, nearest and linear, the "
      "depth images kept at Mesa's precision: every pixel in or out of the shadow alike; the "
      "lighting within 1/255 (measured: 27 pixels differ by 1)"},
-    {"simple_square", 0, 0, "nothing: the fill rule decides every pixel of the square"},
     {"primitives", 0, 24,
      "one line of the loop, drawn right to left through pixel boundaries: where the diamond rule "
      "leaves the pixel open, llvmpipe's choice depends on the direction (measured: 20 pixels)"},
@@ -90,11 +88,6 @@ const ProgramCase kPrograms[] = {
      "colours within 1/255; line pixels where the vertices — Facet's quadric meshes computed in "
      "double, GLU's sample implementation in float — fall on either side of a pixel boundary "
      "(measured: 13 pixels)"},
-    {"gasket_points", 0, 0, "nothing: GL's rule decides every point's pixel"},
-    {"gasket_triangles", 0, 0,
-     "nothing: the fill rule (left and bottom edges own the centres on them, as in llvmpipe) "
-     "decides every pixel, the subdivided edges' many through pixel centres included"},
-    {"gasket_3d", 0, 0, "nothing: flat colours, the z-buffer deciding as llvmpipe's does"},
     {"display_lists", 0, 0, "nothing: flat and smooth colours that round alike"},
     {"vertex_arrays", 1, 0, "colours within 1/255 (interpolation round-off)"},
     {"two_sided", 1, 0, "lighting within 1/255 (measured: 85 pixels differ by 1)"},

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -100,16 +101,48 @@ ImageRgb8 frame(const fs::path& dir, const std::string& tag, int n) {
   return std::get<ImageRgb8>(read_image((dir / (tag + std::to_string(n) + ".ppm")).string()));
 }
 
-TEST(GlutPrograms, SimpleShowsWhatFreeglutAndMesaShow) {
-  const fs::path dir = output_dir("simple_freeglut");
-  const testing::ProgramRun freeglut = run_on_freeglut(example("simple"), dir, 1);
+// The texts' programs (examples/glut/), each frame compared with freeglut's on Mesa.
+struct ExampleCase {
+  const char* name;
+  int frames;  // presented, and compared
+  // A pixel differs when a channel differs by more than `tolerance` (0–255); at most
+  // `max_differing` pixels may, in each frame.
+  int tolerance;
+  int max_differing;
+  const char* why;  // what the tolerance allows for
+};
+
+const ExampleCase kExamples[] = {
+    {"simple", 1, 0, 0, "nothing: the fill rule decides every pixel of the square"},
+    {"line_segment", 1, 0, 0, "nothing: the diamond rule decides every pixel of the line"},
+    {"gasket_points", 1, 0, 0, "nothing: GL's rule decides every point's pixel"},
+    {"gasket_triangles", 1, 0, 0,
+     "nothing: the fill rule (left and bottom edges own the centres on them, as in llvmpipe) "
+     "decides every pixel, the subdivided edges' many through pixel centres included"},
+    {"gasket_3d", 1, 0, 0, "nothing: flat colours, the z-buffer deciding as llvmpipe's does"},
+};
+
+class GlutExample : public ::testing::TestWithParam<ExampleCase> {};
+
+TEST_P(GlutExample, ShowsWhatFreeglutAndMesaShow) {
+  const ExampleCase& c = GetParam();
+  const fs::path dir = output_dir(c.name);
+  const testing::ProgramRun freeglut = run_on_freeglut(example(c.name), dir, c.frames);
   ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
-  const testing::ProgramRun facet = run_on_facet(example("simple"), dir, 1);
+  const testing::ProgramRun facet = run_on_facet(example(c.name), dir, c.frames);
   ASSERT_EQ(facet.status, 0) << facet.errors;
-  const ImageRgb8 reference = frame(dir, "freeglut", 1);
-  expect_white_square(reference);  // the oracle draws what the texts say, ...
-  EXPECT_TRUE(compare(frame(dir, "facet", 1), reference).identical());  // ... and Facet the same
+  EXPECT_EQ(facet.output, freeglut.output);
+  for (int n = 1; n <= c.frames; ++n) {
+    const ImageDiff d = compare(frame(dir, "facet", n), frame(dir, "freeglut", n), c.tolerance);
+    EXPECT_LE(d.differing_pixels, c.max_differing)
+        << c.name << " frame " << n << ": " << d.differing_pixels << " pixels differ by more than "
+        << c.tolerance << " (largest " << d.max_diff << "); allowed: " << c.why;
+  }
+  if (std::string_view(c.name) == "simple") expect_white_square(frame(dir, "freeglut", 1));
 }
+
+INSTANTIATE_TEST_SUITE_P(Examples, GlutExample, ::testing::ValuesIn(kExamples),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(GlutPrograms, AMalformedHeadlessVariableIsOneLineAndExit2) {
   const fs::path dir = output_dir("bad_variables");

@@ -14,9 +14,6 @@ set(programs
   evaluators
   feedback
   fog
-  gasket_3d
-  gasket_points
-  gasket_triangles
   lighting
   mipmaps
   nurbs
@@ -24,11 +21,9 @@ set(programs
   picking
   pixels
   point_parameters
-  line_segment
   primitives
   quadrics
   shadow_map
-  simple_square
   state_queries
   tessellation
   texture_units

@@ -1,8 +1,8 @@
 /* The Sierpinski gasket by points (000, "Gasket Program", in the texts' fixed-function form):
  * from a point inside the triangle, 5,000 times move halfway to a vertex chosen at random
  * and plot the point, in a 500×500 window. The random choices come from a fixed linear
- * congruential generator, so both GLs draw the same points. */
-#include "window.h"
+ * congruential generator, so every GL draws the same points. */
+#include <GL/glut.h>
 
 static unsigned int seed = 12345u;
 static int random_vertex(void) {
@@ -36,6 +36,12 @@ void display(void) {
 }
 
 int main(int argc, char** argv) {
-  struct window w = {500, 500, 0, 0, 0};
-  return run_window(argc, argv, w, myinit, display);
+  glutInit(&argc, argv);
+  glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB);
+  glutInitWindowSize(500, 500);
+  glutCreateWindow("Sierpinski Gasket");
+  glutDisplayFunc(display);
+  myinit();
+  glutMainLoop();
+  return 0;
 }

@@ -1,9 +1,9 @@
 /* The Sierpinski gasket by triangle subdivision (000, "Triangle Subdivision"), as the text
  * prints it — divide_triangle's recursion to n = 4, the triangles stored by triangle() and drawn
  * by one glDrawArrays(GL_TRIANGLES, 0, NumVertices) — in C (the text's point2 arithmetic
- * written out) and with client-side arrays and an OSMesa window in place of the text's vertex
- * buffer, shaders and GLUT, in a 500×500 window. */
-#include "window.h"
+ * written out) and with client-side arrays in place of the text's vertex buffer and shaders
+ * (which come with the GLSL issue), with the text's main() in a 500×500 window. */
+#include <GL/glut.h>
 
 typedef struct {
   GLfloat x, y;
@@ -63,7 +63,13 @@ void display(void) {
 }
 
 int main(int argc, char** argv) {
-  struct window w = {500, 500, 0, 0, 0};
   n = NumTimesToSubdivide;
-  return run_window(argc, argv, w, myinit, display);
+  glutInit(&argc, argv);
+  glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB);
+  glutInitWindowSize(500, 500);
+  glutCreateWindow("2D Gasket");
+  glutDisplayFunc(display);
+  myinit();
+  glutMainLoop();
+  return 0;
 }

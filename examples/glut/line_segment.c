@@ -1,6 +1,6 @@
 /* The texts' first program (001, "An Example OpenGL Program"): a blue line segment on a white
  * 400×300 window, with gluOrtho2D(0, 200, 0, 150), as printed (main returns int here). */
-#include "window.h"
+#include <GL/glut.h>
 
 void init(void) {
   glClearColor(1.0, 1.0, 1.0, 0.0); /* Set display-window color to white. */
@@ -19,6 +19,13 @@ void lineSegment(void) {
 }
 
 int main(int argc, char** argv) {
-  struct window w = {400, 300, 0, 0, 0};
-  return run_window(argc, argv, w, init, lineSegment);
+  glutInit(&argc, argv);
+  glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB);
+  glutInitWindowPosition(50, 100);
+  glutInitWindowSize(400, 300);
+  glutCreateWindow("An Example OpenGL Program");
+  init();
+  glutDisplayFunc(lineSegment);
+  glutMainLoop();
+  return 0;
 }

@@ -1,10 +1,10 @@
 /* The 3D Sierpinski gasket (000, "3D Gasket" and "Hidden-Surface Removal"), as the text prints
  * it: each face of a tetrahedron subdivided by divide_triangle, its four faces red, green, blue
- * and black, drawn with the z-buffer (GL_DEPTH_TEST, cleared with the colour). In C with an
- * OSMesa window in place of GLUT; the text's tetrahedron() sets glColor3f before each face's
+ * and black, drawn with the z-buffer (GLUT_DEPTH, GL_DEPTH_TEST, cleared with the colour), in a
+ * 500×500 window. In C; the text's tetrahedron() sets glColor3f before each face's
  * triangles, which the stored points of its triangle() would not see, so here triangle() draws
  * at once, as the text's earlier immediate-mode edition does. */
-#include "window.h"
+#include <GL/glut.h>
 
 typedef struct {
   GLfloat x, y, z;
@@ -76,6 +76,12 @@ void display(void) {
 }
 
 int main(int argc, char** argv) {
-  struct window w = {500, 500, 24, 0, 0};
-  return run_window(argc, argv, w, myinit, display);
+  glutInit(&argc, argv);
+  glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH);
+  glutInitWindowSize(500, 500);
+  glutCreateWindow("3D Gasket");
+  glutDisplayFunc(display);
+  myinit();
+  glutMainLoop();
+  return 0;
 }
