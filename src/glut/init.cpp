@@ -1,5 +1,5 @@
-// glutInit and the settings of the windows to come: display mode, size, position; the
-// context version a shader program will ask for; glutSetOption.
+// glutInit and the settings of the windows to come: display mode, size, position, the context
+// version, flags and profile; glutSetOption.
 #include <GL/freeglut.h>
 
 #include "entry.hpp"
@@ -29,6 +29,20 @@ void glutInitWindowPosition(int x, int y) {
   glut::Runtime& r = glut::runtime();
   r.init_x = x;
   r.init_y = y;
+}
+
+void glutInitContextVersion(int major, int minor) {
+  glut::Runtime& r = glut::runtime();
+  r.context_major = major;
+  r.context_minor = minor;
+}
+
+void glutInitContextFlags(int flags) {
+  glut::runtime().context_flags = flags;
+}
+
+void glutInitContextProfile(int profile) {
+  glut::runtime().context_profile = profile;
 }
 
 void glutSetOption(GLenum option, int value) {

@@ -96,6 +96,14 @@ void Runtime::init_with(std::unique_ptr<Backend> backend, const std::string& pro
 }
 
 int Runtime::create_window(const std::string& title) {
+  if (context_major > 1 || (context_major == 1 && context_minor > 5) ||
+      context_profile == GLUT_CORE_PROFILE) {
+    char flags[64];
+    std::snprintf(flags, sizeof flags, " (flags %x, profile %x)",
+                  static_cast<unsigned>(context_flags), static_cast<unsigned>(context_profile));
+    fatal("Unable to create OpenGL " + std::to_string(context_major) + "." +
+          std::to_string(context_minor) + " context" + flags);
+  }
   if (!mode_possible(display_mode))
     fatal(
         " ERROR:  Internal error <Visual with necessary capabilities not found> in function "

@@ -1,6 +1,10 @@
-// glutGet's state queries and glutGetModifiers. A window's buffer sizes are its context's, as
-// GL reports them (freeglut asks the window system the same of its visual).
+// GLUT's state queries — glutGet, glutDeviceGet, glutLayerGet, glutExtensionSupported — the key
+// repeat settings and glutGetModifiers. A window's buffer sizes are its context's, as GL reports
+// them (freeglut asks the window system the same of its visual). Headless there is no
+// auto-repeat to ignore: the settings are kept and reported.
 #include <GL/freeglut.h>
+
+#include <cstring>
 
 #include "entry.hpp"
 #include "facet/glut/display_mode.hpp"
@@ -53,6 +57,14 @@ int glutGet(GLenum what) {
       return r.action_on_close;
     case GLUT_MENU_NUM_ITEMS:
       return 0;
+    case GLUT_INIT_MAJOR_VERSION:
+      return r.context_major;
+    case GLUT_INIT_MINOR_VERSION:
+      return r.context_minor;
+    case GLUT_INIT_FLAGS:
+      return r.context_flags;
+    case GLUT_INIT_PROFILE:
+      return r.context_profile;
     default:
       break;
   }
@@ -74,8 +86,11 @@ int glutGet(GLenum what) {
     case GLUT_WINDOW_COLORMAP_SIZE:
     case GLUT_WINDOW_NUM_SAMPLES:
     case GLUT_WINDOW_STEREO:
-    case GLUT_FULL_SCREEN:
       return 0;
+    case GLUT_FULL_SCREEN:
+      return w->windowed_width != 0 ? 1 : 0;
+    case GLUT_WINDOW_CURSOR:
+      return w->cursor;
     case GLUT_WINDOW_RGBA:
       return 1;
     case GLUT_WINDOW_DOUBLEBUFFER:
@@ -107,6 +122,83 @@ int glutGet(GLenum what) {
       glut::warning("glutGet(): missing enum handle " + std::to_string(what));
       return -1;
   }
+}
+
+int glutDeviceGet(GLenum what) {
+  glut::Runtime& r = entry::initialized("glutDeviceGet");
+  switch (what) {
+    case GLUT_HAS_KEYBOARD:
+    case GLUT_HAS_MOUSE:
+      return 1;
+    case GLUT_NUM_MOUSE_BUTTONS:
+      return 3;
+    case GLUT_DEVICE_IGNORE_KEY_REPEAT:
+      return r.current() != nullptr && r.current()->ignore_key_repeat ? 1 : 0;
+    case GLUT_DEVICE_KEY_REPEAT:
+      return r.key_repeat;
+    case GLUT_HAS_SPACEBALL:
+    case GLUT_HAS_DIAL_AND_BUTTON_BOX:
+    case GLUT_HAS_TABLET:
+    case GLUT_NUM_SPACEBALL_BUTTONS:
+    case GLUT_NUM_BUTTON_BOX_BUTTONS:
+    case GLUT_NUM_DIALS:
+    case GLUT_NUM_TABLET_BUTTONS:
+    case GLUT_HAS_JOYSTICK:
+    case GLUT_OWNS_JOYSTICK:
+    case GLUT_JOYSTICK_BUTTONS:
+    case GLUT_JOYSTICK_AXES:
+    case GLUT_JOYSTICK_POLL_RATE:
+      return 0;  // no spaceball, dials, tablet or joystick
+    default:
+      glut::warning("glutDeviceGet(): missing enum handle " + std::to_string(what));
+      return -1;
+  }
+}
+
+// Overlays: none (freeglut has none either).
+int glutLayerGet(GLenum what) {
+  entry::initialized("glutLayerGet");
+  switch (what) {
+    case GLUT_OVERLAY_POSSIBLE:
+    case GLUT_HAS_OVERLAY:
+    case GLUT_NORMAL_DAMAGED:
+      return 0;
+    case GLUT_LAYER_IN_USE:
+      return GLUT_NORMAL;
+    case GLUT_TRANSPARENT_INDEX:
+    case GLUT_OVERLAY_DAMAGED:
+      return -1;
+    default:
+      glut::warning("glutLayerGet(): missing enum handle " + std::to_string(what));
+      return -1;
+  }
+}
+
+// Whether the current window's GL names `name` among its extensions, as a whole word.
+int glutExtensionSupported(const char* name) {
+  entry::initialized("glutExtensionSupported");
+  if (glut::runtime().current() == nullptr || name == nullptr || *name == '\0' ||
+      std::strchr(name, ' ') != nullptr)
+    return 0;
+  const auto* list = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  if (list == nullptr) return 0;
+  const std::size_t n = std::strlen(name);
+  for (const char* p = list; (p = std::strstr(p, name)) != nullptr; p += n) {
+    if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return 1;
+  }
+  return 0;
+}
+
+void glutIgnoreKeyRepeat(int ignore) {
+  entry::current_window("glutIgnoreKeyRepeat").ignore_key_repeat = ignore != 0;
+}
+
+void glutSetKeyRepeat(int mode) {
+  glut::Runtime& r = entry::initialized("glutSetKeyRepeat");
+  if (mode == GLUT_KEY_REPEAT_OFF || mode == GLUT_KEY_REPEAT_ON || mode == GLUT_KEY_REPEAT_DEFAULT)
+    r.key_repeat = mode;
+  else
+    glut::fatal("Invalid glutSetKeyRepeat mode: " + std::to_string(mode));
 }
 
 int glutGetModifiers() {

@@ -1,5 +1,5 @@
-// GLUT's windows: making and destroying them, the current one, title, size, position and
-// visibility, redisplay requests and the buffer swap.
+// GLUT's windows: making and destroying them, the current one, title, size, position,
+// visibility, full screen and cursor, redisplay requests and the buffer swap.
 #include <GL/freeglut.h>
 
 #include "entry.hpp"
@@ -63,6 +63,41 @@ void glutHideWindow() {
 
 void glutIconifyWindow() {
   entry::current_window("glutIconifyWindow").visible = false;
+}
+
+// Full screen: the screen's size at its origin, the windowed place and size kept to go back to.
+void glutFullScreen() {
+  glut::Window& w = entry::current_window("glutFullScreen");
+  glut::Runtime& r = glut::runtime();
+  if (w.windowed_width == 0) {
+    w.windowed_x = w.x;
+    w.windowed_y = w.y;
+    w.windowed_width = w.width;
+    w.windowed_height = w.height;
+  }
+  w.x = 0;
+  w.y = 0;
+  r.backend().resize_window(w.id, r.backend().screen_width(), r.backend().screen_height());
+}
+
+void glutLeaveFullScreen() {
+  glut::Window& w = entry::current_window("glutLeaveFullScreen");
+  if (w.windowed_width == 0) return;
+  w.x = w.windowed_x;
+  w.y = w.windowed_y;
+  glut::runtime().backend().resize_window(w.id, w.windowed_width, w.windowed_height);
+  w.windowed_width = 0;
+}
+
+void glutFullScreenToggle() {
+  if (entry::current_window("glutFullScreenToggle").windowed_width == 0)
+    glutFullScreen();
+  else
+    glutLeaveFullScreen();
+}
+
+void glutSetCursor(int cursor) {
+  entry::current_window("glutSetCursor").cursor = cursor;  // (no pointer to draw it on)
 }
 
 void glutPostRedisplay() {

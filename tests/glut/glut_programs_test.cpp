@@ -214,5 +214,16 @@ TEST(GlutPrograms, ACallWithoutACurrentWindowIsFatalAsInFreeglut) {
                               "window defined.\n");
 }
 
+// A context GLUT cannot make: freeglut's message (its format, as glutCreateWindow reports a
+// context its driver refuses) and exit 1.
+TEST(GlutPrograms, AContextVersionFacetLacksIsRefused) {
+  const fs::path dir = output_dir("core_profile");
+  const std::string program = test_program("core_profile");
+  const testing::ProgramRun facet = testing::run_program(program, {}, dir, "facet", true);
+  EXPECT_EQ(facet.status, 1);
+  EXPECT_EQ(facet.errors, "freeglut (" + program +
+                              "): Unable to create OpenGL 3.2 context (flags 0, profile 1)\n");
+}
+
 }  // namespace
 }  // namespace facet

@@ -208,6 +208,47 @@ TEST(GlutRuntime, InputReachesTheEventsWindowsCallbacks) {
   glutDestroyWindow(id);
 }
 
+TEST(GlutRuntime, FullScreenTakesTheScreenAndGivesItBack) {
+  const int id = make_window(30, 20);
+  glutMainLoopEvent();
+  glutFullScreen();
+  glutMainLoopEvent();
+  EXPECT_EQ(calls.back(), "display");
+  EXPECT_EQ(calls[calls.size() - 2], "reshape 640x480");  // the recording back end's screen
+  EXPECT_EQ(glutGet(GLUT_FULL_SCREEN), 1);
+  glutFullScreenToggle();
+  glutMainLoopEvent();
+  EXPECT_EQ(calls[calls.size() - 2], "reshape 30x20");
+  EXPECT_EQ(glutGet(GLUT_FULL_SCREEN), 0);
+  glutSetCursor(GLUT_CURSOR_CROSSHAIR);
+  EXPECT_EQ(glutGet(GLUT_WINDOW_CURSOR), GLUT_CURSOR_CROSSHAIR);
+  glutDestroyWindow(id);
+}
+
+TEST(GlutRuntime, DevicesLayersExtensionsAndKeyRepeatAreReported) {
+  const int id = make_window(4, 4);
+  EXPECT_EQ(glutDeviceGet(GLUT_HAS_KEYBOARD), 1);
+  EXPECT_EQ(glutDeviceGet(GLUT_NUM_MOUSE_BUTTONS), 3);
+  EXPECT_EQ(glutDeviceGet(GLUT_HAS_JOYSTICK), 0);
+  EXPECT_EQ(glutDeviceGet(GLUT_DEVICE_IGNORE_KEY_REPEAT), 0);
+  glutIgnoreKeyRepeat(1);
+  EXPECT_EQ(glutDeviceGet(GLUT_DEVICE_IGNORE_KEY_REPEAT), 1);
+  glutSetKeyRepeat(GLUT_KEY_REPEAT_OFF);
+  EXPECT_EQ(glutDeviceGet(GLUT_DEVICE_KEY_REPEAT), GLUT_KEY_REPEAT_OFF);
+  glutSetKeyRepeat(GLUT_KEY_REPEAT_DEFAULT);
+  EXPECT_EQ(glutLayerGet(GLUT_OVERLAY_POSSIBLE), 0);
+  EXPECT_EQ(glutLayerGet(GLUT_LAYER_IN_USE), GLUT_NORMAL);
+  // Whole names of GL_EXTENSIONS only.
+  EXPECT_EQ(glutExtensionSupported("GL_ARB_imaging"), 1);
+  EXPECT_EQ(glutExtensionSupported("GL_ARB_imag"), 0);
+  EXPECT_EQ(glutExtensionSupported("GL_ARB_imaging GL_EXT_abgr"), 0);
+  EXPECT_EQ(glutExtensionSupported(""), 0);
+  glutInitContextVersion(1, 5);
+  EXPECT_EQ(glutGet(GLUT_INIT_MINOR_VERSION), 5);
+  glutInitContextVersion(1, 0);
+  glutDestroyWindow(id);
+}
+
 TEST(GlutHeadless, OptionsComeFromTheEnvironmentAndBadOnesAreNamed) {
   setenv("FACET_GLUT_FRAMES", "3", 1);
   setenv("FACET_GLUT_FPS", "25", 1);

@@ -36,6 +36,11 @@ class Runtime {
   unsigned display_mode = 0;  // GLUT_RGBA | GLUT_SINGLE
   int init_x = -1, init_y = -1, init_width = 300, init_height = 300;
   int action_on_close = 0;  // GLUT_ACTION_EXIT
+  // glutInitContextVersion, Flags and Profile: the context the windows to come ask for (Facet's
+  // GL is 1.5 with the compatibility profile's state; a later version or the core profile is
+  // refused at glutCreateWindow as freeglut refuses what its driver cannot make).
+  int context_major = 1, context_minor = 0, context_flags = 0, context_profile = 0;
+  int key_repeat = 2;  // glutSetKeyRepeat: GLUT_KEY_REPEAT_DEFAULT
 
   // --- windows ---
   // A window of the initial size, position and display mode (an impossible mode, or a context

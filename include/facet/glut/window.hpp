@@ -32,8 +32,12 @@ struct Window {
   int x = 0, y = 0, width = 0, height = 0;
   unsigned mode = 0;  // the display mode it was made with
   bool visible = true;
-  bool needs_reshape = true;  // its size not yet reported to the reshape callback
-  bool needs_display = true;  // glutPostRedisplay, or shown for the first time
+  bool needs_reshape = true;       // its size not yet reported to the reshape callback
+  bool needs_display = true;       // glutPostRedisplay, or shown for the first time
+  bool ignore_key_repeat = false;  // glutIgnoreKeyRepeat
+  int cursor = 0x0064;             // glutSetCursor: GLUT_CURSOR_INHERIT
+  // Full screen (glutFullScreen): the place and size to go back to (width 0: not full screen).
+  int windowed_x = 0, windowed_y = 0, windowed_width = 0, windowed_height = 0;
   Callbacks callbacks;
   FacetWindowContext* context = nullptr;  // owned
 };

@@ -5,6 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FACET_FREEGLUT REQUIRED IMPORTED_TARGET glut gl)
 
 set(programs
+  core_profile
   input_echo
   no_init
   no_window)
