@@ -10,6 +10,7 @@ facet_add_module(glut
     headless_backend.cpp
     init.cpp
     main_loop.cpp
+    menus.cpp
     runtime.cpp
     state.cpp
     windows.cpp

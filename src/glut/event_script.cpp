@@ -205,6 +205,10 @@ class Parser {
       e.width = number(word, "a width", 1, 16384);
       e.height = number(word, "a height", 1, 16384);
       emit(e);
+    } else if (word == "menu") {
+      e.kind = Kind::kMenuChoice;
+      e.value = number(word, "a menu entry's value", -(1 << 30), 1 << 30);
+      emit(e);
     } else if (word == "close") {
       e.kind = Kind::kClose;
       emit(e);
@@ -215,7 +219,7 @@ class Parser {
     } else {
       fail(word,
            "is not an event (key, keydown, keyup, special, specialdown, specialup, press, "
-           "release, click, move, wheel, reshape, close, window, wait)");
+           "release, click, move, wheel, reshape, menu, close, window, wait)");
     }
   }
   // A key word: its press, its release, or both.

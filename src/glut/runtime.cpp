@@ -144,6 +144,59 @@ void Runtime::destroy_window(int id) {
   windows_.erase(id);
 }
 
+int Runtime::create_menu(void (*callback)(int)) {
+  const int id = next_menu_id_++;
+  menus_[id] = Menu{id, callback, {}};
+  current_menu_ = id;
+  return id;
+}
+
+void Runtime::destroy_menu(int id) {
+  menus_.erase(id);
+  if (current_menu_ == id) current_menu_ = 0;
+  // (Attached to no button any more, and a sub-menu of no menu.)
+  for (auto& [wid, w] : windows_)
+    for (int& m : w->menus)
+      if (m == id) m = 0;
+  for (auto& [mid, m] : menus_)
+    std::erase_if(m.items, [id](const MenuItem& item) { return item.submenu == id; });
+}
+
+Menu* Runtime::menu(int id) noexcept {
+  const auto it = menus_.find(id);
+  return it == menus_.end() ? nullptr : &it->second;
+}
+
+bool Runtime::choose(Window& w, int value, int x, int y) {
+  // The menu holding the entry, depth first (a sub-menu reached twice is searched once).
+  std::vector<int> seen;
+  const auto holder = [&](auto&& self, int id) -> Menu* {
+    Menu* m = menu(id);
+    if (m == nullptr || std::find(seen.begin(), seen.end(), id) != seen.end()) return nullptr;
+    seen.push_back(id);
+    for (const MenuItem& item : m->items) {
+      if (item.submenu == 0 && item.value == value) return m;
+      if (item.submenu != 0)
+        if (Menu* found = self(self, item.submenu)) return found;
+    }
+    return nullptr;
+  };
+  Menu* chosen = nullptr;
+  for (int id : w.menus)
+    if (chosen == nullptr && id != 0) chosen = holder(holder, id);
+  if (chosen == nullptr) return false;
+  // As freeglut: the status callbacks around it, the window and the chosen entry's menu current.
+  if (menu_status != nullptr) menu_status(GLUT_MENU_IN_USE, x, y);
+  if (menu_state != nullptr) menu_state(GLUT_MENU_IN_USE);
+  const int id = w.id;
+  set_current_menu(chosen->id);
+  if (chosen->callback != nullptr) chosen->callback(value);
+  if (Window* still = window(id); still != nullptr) set_current(still);
+  if (menu_status != nullptr) menu_status(GLUT_MENU_NOT_IN_USE, x, y);
+  if (menu_state != nullptr) menu_state(GLUT_MENU_NOT_IN_USE);
+  return true;
+}
+
 Window* Runtime::window(int id) noexcept {
   const auto it = windows_.find(id);
   return it == windows_.end() ? nullptr : it->second.get();
@@ -227,6 +280,8 @@ void Runtime::dispatch(const Event& e) {
     }
     case K::kButtonDown:
     case K::kButtonUp:
+      // A button with a menu opens it (a choice from it comes as kMenuChoice).
+      if (e.button >= 0 && e.button < 3 && w->menus[static_cast<std::size_t>(e.button)] != 0) break;
       if (c.mouse != nullptr)
         c.mouse(e.button, e.kind == K::kButtonDown ? GLUT_DOWN : GLUT_UP, e.x, e.y);
       break;
@@ -251,6 +306,15 @@ void Runtime::dispatch(const Event& e) {
       w->height = e.height;
       w->needs_reshape = true;
       w->needs_display = true;
+      break;
+    case K::kMenuChoice:
+      if (!choose(*w, e.value, e.x, e.y)) {
+        std::fprintf(stderr,
+                     "facet glut: FACET_GLUT_EVENTS: no menu of window %d has an entry of "
+                     "value %d\n",
+                     e.window, e.value);
+        std::exit(2);
+      }
       break;
     case K::kClose:
       modifiers_ = -1;

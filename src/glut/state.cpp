@@ -56,7 +56,7 @@ int glutGet(GLenum what) {
     case GLUT_ACTION_ON_WINDOW_CLOSE:
       return r.action_on_close;
     case GLUT_MENU_NUM_ITEMS:
-      return 0;
+      return r.current_menu() != nullptr ? static_cast<int>(r.current_menu()->items.size()) : 0;
     case GLUT_INIT_MAJOR_VERSION:
       return r.context_major;
     case GLUT_INIT_MINOR_VERSION:

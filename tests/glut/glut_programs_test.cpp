@@ -161,7 +161,7 @@ TEST(GlutPrograms, TheInputScriptReachesTheCallbacksOnTheVirtualClock) {
   const testing::ProgramRun run = testing::run_program(
       test_program("input_echo"), {}, dir, "facet", true,
       {"FACET_GLUT_EVENTS=key shift+a special f1 click left 10 20 move 5 6 press right 7 8 "
-       "move 9 9 release right 9 9 reshape 64 32 wait 30 key q"});
+       "move 9 9 release right 9 9 click middle 1 1 menu 5 reshape 64 32 wait 30 key q"});
   ASSERT_EQ(run.status, 0) << run.errors;
   EXPECT_EQ(run.output,
             "    0 reshape 40x30\n"
@@ -174,10 +174,21 @@ TEST(GlutPrograms, TheInputScriptReachesTheCallbacksOnTheVirtualClock) {
             "   16 mouse 2 down at 7,8\n"
             "   16 motion 9,9\n"
             "   16 mouse 2 up at 9,9\n"
+            "   16 menu 5\n"
             "   16 reshape 64x32\n"
             "   33 display\n"
             "  250 timer 7\n"
-            "  516 key 113 at 9,9 modifiers 0\n");
+            "  516 key 113 at 1,1 modifiers 0\n");
+}
+
+// A script choosing a value no menu of the window has: one line naming it, exit 2.
+TEST(GlutPrograms, AMenuChoiceNoMenuHasIsOneLineAndExit2) {
+  const fs::path dir = output_dir("input_echo_bad_menu");
+  const testing::ProgramRun run = testing::run_program(test_program("input_echo"), {}, dir, "facet",
+                                                       true, {"FACET_GLUT_EVENTS=menu 6"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.errors,
+            "facet glut: FACET_GLUT_EVENTS: no menu of window 1 has an entry of value 6\n");
 }
 
 // freeglut's own message and status, and Facet's the same.

@@ -249,6 +249,66 @@ TEST(GlutRuntime, DevicesLayersExtensionsAndKeyRepeatAreReported) {
   glutDestroyWindow(id);
 }
 
+int chosen_value = 0, chosen_menu = 0;
+void on_menu(int value) {
+  chosen_value = value;
+  chosen_menu = glutGetMenu();
+  calls.push_back("menu " + std::to_string(value));
+}
+void on_status(int status, int x, int y) {
+  calls.push_back(std::string(status == GLUT_MENU_IN_USE ? "in use " : "not in use ") +
+                  std::to_string(x) + "," + std::to_string(y));
+}
+
+TEST(GlutRuntime, AMenuChoiceReachesTheMenuThatHoldsTheEntry) {
+  const int id = make_window(4, 4);
+  glutMouseFunc(mouse);
+  const int colours = glutCreateMenu(on_menu);
+  glutAddMenuEntry("red", 1);
+  glutAddMenuEntry("green", 2);
+  const int top = glutCreateMenu(on_menu);
+  glutAddSubMenu("colours", colours);
+  glutAddMenuEntry("quit", 9);
+  EXPECT_EQ(glutGet(GLUT_MENU_NUM_ITEMS), 2);
+  glutAttachMenu(GLUT_RIGHT_BUTTON);
+  glutMenuStatusFunc(on_status);
+  glutMainLoopEvent();
+  calls.clear();
+  Event press;
+  press.kind = Event::Kind::kButtonDown;
+  press.window = id;
+  press.button = GLUT_RIGHT_BUTTON;
+  press.x = 3;
+  press.y = 1;
+  Event choice = press;
+  choice.kind = Event::Kind::kMenuChoice;
+  choice.value = 2;
+  Event left = press;
+  left.button = GLUT_LEFT_BUTTON;
+  backend().queued = {press, choice, left};
+  glutMainLoopEvent();
+  // The attached button opens the menu, not the mouse callback; the choice is the sub-menu's.
+  EXPECT_EQ(calls, (std::vector<std::string>{"in use 3,1", "menu 2", "not in use 3,1",
+                                             "mouse 0 down 3,1"}));
+  EXPECT_EQ(chosen_value, 2);
+  EXPECT_EQ(chosen_menu, colours);
+  // Items changed and removed, by number from 1.
+  glutSetMenu(top);
+  glutChangeToMenuEntry(2, "exit", 8);
+  glutRemoveMenuItem(1);
+  EXPECT_EQ(glutGet(GLUT_MENU_NUM_ITEMS), 1);
+  calls.clear();
+  choice.value = 8;
+  backend().queued = {choice};
+  glutMainLoopEvent();
+  EXPECT_EQ(chosen_menu, top);
+  glutMenuStatusFunc(nullptr);
+  glutDestroyMenu(top);
+  glutDestroyMenu(colours);
+  EXPECT_EQ(glutGetMenu(), 0);
+  glutDestroyWindow(id);
+}
+
 TEST(GlutHeadless, OptionsComeFromTheEnvironmentAndBadOnesAreNamed) {
   setenv("FACET_GLUT_FRAMES", "3", 1);
   setenv("FACET_GLUT_FPS", "25", 1);
@@ -327,6 +387,10 @@ TEST(GlutEventScript, WordsBecomeEventsAtThePointersPlace) {
   EXPECT_EQ(steps[11].event.window, 2);
   EXPECT_EQ(steps[11].event.width, 40);
   EXPECT_EQ(steps[0].event.window, 1);
+  const auto menu = parse_event_script("menu -3");
+  ASSERT_TRUE(std::holds_alternative<std::vector<ScriptStep>>(menu));
+  EXPECT_EQ(std::get<std::vector<ScriptStep>>(menu)[0].event.kind, K::kMenuChoice);
+  EXPECT_EQ(std::get<std::vector<ScriptStep>>(menu)[0].event.value, -3);
 }
 
 TEST(GlutEventScript, AWrongWordIsNamed) {

@@ -12,10 +12,11 @@ struct Event {
     kSpecialUp,
     kButtonDown,  // button: GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON, GLUT_RIGHT_BUTTON
     kButtonUp,
-    kMotion,   // the pointer moved (with a button held, or not: `buttons`)
-    kWheel,    // button: the wheel (0); value: +1 up, −1 down
-    kReshape,  // width, height: the window's new size
-    kClose,    // the window's close box
+    kMotion,      // the pointer moved (with a button held, or not: `buttons`)
+    kWheel,       // button: the wheel (0); value: +1 up, −1 down
+    kReshape,     // width, height: the window's new size
+    kClose,       // the window's close box
+    kMenuChoice,  // value: the entry chosen from the window's menus (by its value)
   };
   Kind kind = Kind::kMotion;
   int window = 0;  // GLUT's window id

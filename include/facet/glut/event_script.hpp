@@ -12,6 +12,7 @@
 //   move X Y                         the pointer (a drag while a button is held)
 //   wheel up|down X Y
 //   reshape W H                      the window resized
+//   menu V                           the entry of value V chosen from the window's menus
 //   close                            the window's close box
 //   window N                         the window the words after it address (first: 1)
 //   wait N                           N frames' time passes (1000/FACET_GLUT_FPS ms each)

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "facet/glut/backend.hpp"
+#include "facet/glut/menu.hpp"
 #include "facet/glut/window.hpp"
 
 namespace facet::glut {
@@ -53,6 +54,15 @@ class Runtime {
   void set_current(Window* w);
   int window_count() const noexcept { return static_cast<int>(windows_.size()); }
 
+  // --- menus ---
+  int create_menu(void (*callback)(int));
+  void destroy_menu(int id);
+  Menu* menu(int id) noexcept;
+  Menu* current_menu() noexcept { return menu(current_menu_); }
+  void set_current_menu(int id) noexcept { current_menu_ = id; }
+  void (*menu_status)(int status, int x, int y) = nullptr;  // glutMenuStatusFunc
+  void (*menu_state)(int status) = nullptr;                 // glutMenuStateFunc
+
   // --- the loop ---
   void post_redisplay(Window& w) noexcept { w.needs_display = true; }
   void swap_buffers(Window& w);
@@ -74,6 +84,10 @@ class Runtime {
   };
 
   void dispatch(const Event& e);
+  // The entry of value `value` in the menus attached to w's buttons, searched button by button
+  // and depth first through sub-menus, chosen: its menu's callback called with the value.
+  // Returns false where there is none.
+  bool choose(Window& w, int value, int x, int y);
   void fire_timers();
   void display_windows();
   void reshape(Window& w);
@@ -87,6 +101,9 @@ class Runtime {
   std::map<int, std::unique_ptr<Window>> windows_;
   Window* current_ = nullptr;
   int next_id_ = 1;
+  std::map<int, Menu> menus_;
+  int current_menu_ = 0;
+  int next_menu_id_ = 1;
   std::vector<Timer> timers_;
   std::uint64_t timer_order_ = 0;
   bool leave_ = false;

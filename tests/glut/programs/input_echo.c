@@ -55,6 +55,12 @@ static void passive(int x, int y) {
   say(line);
 }
 
+static void menu(int value) {
+  char line[64];
+  snprintf(line, sizeof line, "menu %d", value);
+  say(line);
+}
+
 static void timer(int value) {
   char line[64];
   snprintf(line, sizeof line, "timer %d", value);
@@ -74,6 +80,9 @@ int main(int argc, char** argv) {
   glutMotionFunc(motion);
   glutPassiveMotionFunc(passive);
   glutTimerFunc(250, timer, 7);
+  glutCreateMenu(menu);
+  glutAddMenuEntry("five", 5);
+  glutAttachMenu(GLUT_MIDDLE_BUTTON);
   glutMainLoop();
   return 0;
 }
