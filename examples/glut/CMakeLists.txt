@@ -10,7 +10,8 @@ set(programs
   gasket_points
   gasket_triangles
   line_segment
-  simple)
+  simple
+  squares)
 
 add_custom_target(facet_glut_examples)
 foreach(program IN LISTS programs)

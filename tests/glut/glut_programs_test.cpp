@@ -70,7 +70,8 @@ TEST(GlutPrograms, SimpleDrawsTheTextsWhiteSquareHeadless) {
 }
 
 // `program`'s first `frames` frames on Debian's freeglut and Mesa, in an X server of its own
-// (xvfb-run), written by the capture library (glut/capture/) to `dir`/freeglut%d.ppm.
+// (xvfb-run), written by the capture library (glut/capture/) to `dir`/freeglut%d.ppm, which
+// plays FACET_GLUT_EVENTS there too.
 testing::ProgramRun run_on_freeglut(const std::string& program, const fs::path& dir, int frames,
                                     const std::vector<std::string>& extra = {}) {
   std::vector<std::string> env = {"FACET_GLUT_OUTPUT=" + (dir / "freeglut%d.ppm").string(),
@@ -104,7 +105,8 @@ ImageRgb8 frame(const fs::path& dir, const std::string& tag, int n) {
 // The texts' programs (examples/glut/), each frame compared with freeglut's on Mesa.
 struct ExampleCase {
   const char* name;
-  int frames;  // presented, and compared
+  int frames;          // presented, and compared
+  const char* events;  // FACET_GLUT_EVENTS, played on both (null: none)
   // A pixel differs when a channel differs by more than `tolerance` (0–255); at most
   // `max_differing` pixels may, in each frame.
   int tolerance;
@@ -113,13 +115,18 @@ struct ExampleCase {
 };
 
 const ExampleCase kExamples[] = {
-    {"simple", 1, 0, 0, "nothing: the fill rule decides every pixel of the square"},
-    {"line_segment", 1, 0, 0, "nothing: the diamond rule decides every pixel of the line"},
-    {"gasket_points", 1, 0, 0, "nothing: GL's rule decides every point's pixel"},
-    {"gasket_triangles", 1, 0, 0,
+    {"simple", 1, nullptr, 0, 0, "nothing: the fill rule decides every pixel of the square"},
+    {"line_segment", 1, nullptr, 0, 0, "nothing: the diamond rule decides every pixel of the line"},
+    {"gasket_points", 1, nullptr, 0, 0, "nothing: GL's rule decides every point's pixel"},
+    {"gasket_triangles", 1, nullptr, 0, 0,
      "nothing: the fill rule (left and bottom edges own the centres on them, as in llvmpipe) "
      "decides every pixel, the subdivided edges' many through pixel centres included"},
-    {"gasket_3d", 1, 0, 0, "nothing: flat colours, the z-buffer deciding as llvmpipe's does"},
+    {"gasket_3d", 1, nullptr, 0, 0,
+     "nothing: flat colours, the z-buffer deciding as llvmpipe's does"},
+    {"squares", 6,
+     "click left 100 100, wait 1, press left 200 300, move 210 310, move 230 290, "
+     "release left 230 290, click middle 5 5, move 40 40, click left 499 0, key q",
+     0, 0, "nothing: flat squares on pixel boundaries, each pixel decided by the fill rule"},
 };
 
 class GlutExample : public ::testing::TestWithParam<ExampleCase> {};
@@ -127,9 +134,11 @@ class GlutExample : public ::testing::TestWithParam<ExampleCase> {};
 TEST_P(GlutExample, ShowsWhatFreeglutAndMesaShow) {
   const ExampleCase& c = GetParam();
   const fs::path dir = output_dir(c.name);
-  const testing::ProgramRun freeglut = run_on_freeglut(example(c.name), dir, c.frames);
+  std::vector<std::string> events;
+  if (c.events != nullptr) events.push_back(std::string("FACET_GLUT_EVENTS=") + c.events);
+  const testing::ProgramRun freeglut = run_on_freeglut(example(c.name), dir, c.frames, events);
   ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
-  const testing::ProgramRun facet = run_on_facet(example(c.name), dir, c.frames);
+  const testing::ProgramRun facet = run_on_facet(example(c.name), dir, c.frames, events);
   ASSERT_EQ(facet.status, 0) << facet.errors;
   EXPECT_EQ(facet.output, freeglut.output);
   for (int n = 1; n <= c.frames; ++n) {

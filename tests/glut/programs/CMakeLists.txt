@@ -23,13 +23,17 @@ foreach(program IN LISTS programs)
   add_dependencies(facet_glut_programs ${target})
 endforeach()
 
-# The reference runs' frame capture, preloaded into a program on freeglut under Xvfb.
-add_library(facet_freeglut_capture SHARED ../capture/freeglut_capture.c)
+# The reference runs' frame capture and input, preloaded into a program on freeglut under Xvfb;
+# it reads the input script with Facet's own parser (compiled in: the rest of facet::glut would
+# put GLUT's names in the library, in front of freeglut's).
+add_library(facet_freeglut_capture SHARED ../capture/freeglut_capture.cpp
+                                          ${PROJECT_SOURCE_DIR}/src/glut/event_script.cpp)
+target_include_directories(facet_freeglut_capture PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(facet_freeglut_capture PRIVATE PkgConfig::FACET_FREEGLUT ${CMAKE_DL_LIBS})
 # (Not instrumented under the sanitizers: it is the oracle's, not under test.)
 target_compile_options(facet_freeglut_capture PRIVATE -fno-sanitize=all)
 target_link_options(facet_freeglut_capture PRIVATE -fno-sanitize=all)
 set_target_properties(facet_freeglut_capture PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/glut
-  C_STANDARD 99)
+  UNITY_BUILD OFF)
 add_dependencies(facet_glut_programs facet_freeglut_capture)

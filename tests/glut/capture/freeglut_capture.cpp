@@ -1,0 +1,262 @@
+// The GLUT tests' reference runs: preloaded (LD_PRELOAD) into a program running on Debian's
+// freeglut and Mesa under Xvfb, this does what Facet's headless GLUT does with the same
+// variables, so that the two runs' frames can be compared:
+//
+//   - each frame the program presents is written where FACET_GLUT_OUTPUT says (a binary PPM;
+//     a %d in the name numbers the frames from 1), read back with glReadPixels: a
+//     double-buffered window's back buffer as glutSwapBuffers is called, a single-buffered
+//     one's buffer at glFlush or glFinish (freeglut's glutSwapBuffers is a glFlush there);
+//   - the program ends (exit 0) after FACET_GLUT_FRAMES frames;
+//   - FACET_GLUT_EVENTS (parsed by Facet's own parser, event_script.hpp) is played after the
+//     first frame, from freeglut timers: each event given to the callback the program set for
+//     it (recorded here as the program sets them), a wait of N frames a timer N/60 s later, a
+//     menu choice to the menu that holds the entry, a reshape through glutReshapeWindow.
+//
+// What it cannot give as freeglut would: glutGetModifiers inside an injected callback (freeglut
+// knows only X's modifiers), and the close box.
+#include <GL/freeglut.h>
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "facet/glut/event_script.hpp"
+
+namespace {
+
+using facet::glut::Event;
+using facet::glut::ScriptStep;
+
+template <typename F>
+F next(const char* name) {
+  void* f = dlsym(RTLD_NEXT, name);
+  if (f == nullptr) {
+    std::fprintf(stderr, "freeglut_capture: no %s to wrap\n", name);
+    std::exit(3);
+  }
+  return reinterpret_cast<F>(f);
+}
+
+// What the program set, per window and menu.
+struct Callbacks {
+  void (*keyboard)(unsigned char, int, int) = nullptr;
+  void (*keyboard_up)(unsigned char, int, int) = nullptr;
+  void (*special)(int, int, int) = nullptr;
+  void (*special_up)(int, int, int) = nullptr;
+  void (*mouse)(int, int, int, int) = nullptr;
+  void (*mouse_wheel)(int, int, int, int) = nullptr;
+  void (*motion)(int, int) = nullptr;
+  void (*passive_motion)(int, int) = nullptr;
+  int menus[3] = {0, 0, 0};
+};
+struct MenuRecord {
+  void (*callback)(int) = nullptr;
+  std::vector<int> values, submenus;
+};
+std::map<int, Callbacks> windows;
+std::map<int, MenuRecord> menus;
+Callbacks& current() {
+  return windows[glutGetWindow()];
+}
+
+int frames = 0;
+std::vector<ScriptStep> script;
+std::size_t next_step = 0;
+
+void write_frame(GLenum buffer);
+
+// The menu of `id` or its sub-menus holding `value`, or 0.
+int holder(int id, int value, int depth = 0) {
+  const auto it = menus.find(id);
+  if (it == menus.end() || depth > 16) return 0;
+  if (std::find(it->second.values.begin(), it->second.values.end(), value) !=
+      it->second.values.end())
+    return id;
+  for (int sub : it->second.submenus)
+    if (int found = holder(sub, value, depth + 1)) return found;
+  return 0;
+}
+
+void deliver(const Event& e) {
+  using K = Event::Kind;
+  glutSetWindow(e.window);
+  Callbacks& c = windows[e.window];
+  const auto key = static_cast<unsigned char>(e.key);
+  switch (e.kind) {
+    case K::kKeyDown:
+      if (c.keyboard) c.keyboard(key, e.x, e.y);
+      return;
+    case K::kKeyUp:
+      if (c.keyboard_up) c.keyboard_up(key, e.x, e.y);
+      return;
+    case K::kSpecialDown:
+      if (c.special) c.special(e.key, e.x, e.y);
+      return;
+    case K::kSpecialUp:
+      if (c.special_up) c.special_up(e.key, e.x, e.y);
+      return;
+    case K::kButtonDown:
+    case K::kButtonUp:
+      if (e.button >= 0 && e.button < 3 && c.menus[e.button] != 0) return;
+      if (c.mouse) c.mouse(e.button, e.kind == K::kButtonDown ? GLUT_DOWN : GLUT_UP, e.x, e.y);
+      return;
+    case K::kWheel:
+      if (c.mouse_wheel) {
+        c.mouse_wheel(e.button, e.value, e.x, e.y);
+      } else if (c.mouse) {
+        c.mouse(e.value > 0 ? 3 : 4, GLUT_DOWN, e.x, e.y);
+        c.mouse(e.value > 0 ? 3 : 4, GLUT_UP, e.x, e.y);
+      }
+      return;
+    case K::kMotion:
+      if (e.buttons != 0 ? c.motion : c.passive_motion)
+        (e.buttons != 0 ? c.motion : c.passive_motion)(e.x, e.y);
+      return;
+    case K::kReshape:
+      glutReshapeWindow(e.width, e.height);
+      return;
+    case K::kMenuChoice:
+      for (int m : c.menus) {
+        if (int found = holder(m, e.value)) {
+          glutSetMenu(found);
+          menus[found].callback(e.value);
+          return;
+        }
+      }
+      std::fprintf(stderr, "freeglut_capture: no menu has the value %d\n", e.value);
+      std::exit(3);
+    case K::kClose:
+      std::fprintf(stderr, "freeglut_capture: the close box cannot be played here\n");
+      std::exit(3);
+  }
+}
+
+// The script's steps up to the next wait, then a timer for the rest.
+void play(int) {
+  static const auto timer = next<void (*)(unsigned, void (*)(int), int)>("glutTimerFunc");
+  for (; next_step < script.size(); ++next_step) {
+    const ScriptStep& s = script[next_step];
+    if (s.wait) {
+      ++next_step;
+      timer(static_cast<unsigned>(s.frames * 1000 / 60), play, 0);
+      return;
+    }
+    deliver(s.event);
+  }
+}
+
+void write_frame(GLenum buffer) {
+  const char* pattern = std::getenv("FACET_GLUT_OUTPUT");
+  const char* limit = std::getenv("FACET_GLUT_FRAMES");
+  ++frames;
+  if (pattern != nullptr) {
+    const int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
+    std::vector<unsigned char> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) *
+                                      3);
+    std::string path = pattern;
+    if (const auto at = path.find("%d"); at != std::string::npos)
+      path.replace(at, 2, std::to_string(frames));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(buffer);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+    FILE* f = std::fopen(path.c_str(), "wb");
+    if (f == nullptr) {
+      std::fprintf(stderr, "freeglut_capture: cannot write %s\n", path.c_str());
+      std::exit(3);
+    }
+    std::fprintf(f, "P6\n%d %d\n255\n", w, h);
+    for (int y = h - 1; y >= 0; --y)
+      std::fwrite(pixels.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 3, 3,
+                  static_cast<std::size_t>(w), f);
+    std::fclose(f);
+  }
+  if (limit != nullptr && frames >= std::atoi(limit)) std::exit(0);
+  if (frames == 1) {
+    if (const char* events = std::getenv("FACET_GLUT_EVENTS")) {
+      auto parsed = facet::glut::parse_event_script(events);
+      if (const auto* why = std::get_if<std::string>(&parsed)) {
+        std::fprintf(stderr, "freeglut_capture: FACET_GLUT_EVENTS: %s\n", why->c_str());
+        std::exit(3);
+      }
+      script = std::get<std::vector<ScriptStep>>(parsed);
+      next<void (*)(unsigned, void (*)(int), int)>("glutTimerFunc")(0, play, 0);
+    }
+  }
+}
+
+bool double_buffered() {
+  GLboolean db = GL_FALSE;
+  glGetBooleanv(GL_DOUBLEBUFFER, &db);
+  return db == GL_TRUE;
+}
+
+}  // namespace
+
+// (Each wrapper records what the program sets and passes it on to freeglut.)
+#define FACET_RECORD(name, member, type)                  \
+  extern "C" void name(type callback) {                   \
+    static const auto real = next<void (*)(type)>(#name); \
+    current().member = callback;                          \
+    real(callback);                                       \
+  }
+using KeyCallback = void (*)(unsigned char, int, int);
+using SpecialCallback = void (*)(int, int, int);
+using ButtonCallback = void (*)(int, int, int, int);
+using MotionCallback = void (*)(int, int);
+FACET_RECORD(glutKeyboardFunc, keyboard, KeyCallback)
+FACET_RECORD(glutKeyboardUpFunc, keyboard_up, KeyCallback)
+FACET_RECORD(glutSpecialFunc, special, SpecialCallback)
+FACET_RECORD(glutSpecialUpFunc, special_up, SpecialCallback)
+FACET_RECORD(glutMouseFunc, mouse, ButtonCallback)
+FACET_RECORD(glutMouseWheelFunc, mouse_wheel, ButtonCallback)
+FACET_RECORD(glutMotionFunc, motion, MotionCallback)
+FACET_RECORD(glutPassiveMotionFunc, passive_motion, MotionCallback)
+
+extern "C" int glutCreateMenu(void (*callback)(int)) {
+  static const auto real = next<int (*)(void (*)(int))>("glutCreateMenu");
+  const int id = real(callback);
+  menus[id].callback = callback;
+  return id;
+}
+
+extern "C" void glutAddMenuEntry(const char* label, int value) {
+  static const auto real = next<void (*)(const char*, int)>("glutAddMenuEntry");
+  menus[glutGetMenu()].values.push_back(value);
+  real(label, value);
+}
+
+extern "C" void glutAddSubMenu(const char* label, int submenu) {
+  static const auto real = next<void (*)(const char*, int)>("glutAddSubMenu");
+  menus[glutGetMenu()].submenus.push_back(submenu);
+  real(label, submenu);
+}
+
+extern "C" void glutAttachMenu(int button) {
+  static const auto real = next<void (*)(int)>("glutAttachMenu");
+  if (button >= 0 && button < 3) current().menus[button] = glutGetMenu();
+  real(button);
+}
+
+extern "C" void glutSwapBuffers() {
+  static const auto real = next<void (*)()>("glutSwapBuffers");
+  if (double_buffered()) write_frame(GL_BACK);
+  real();  // single-buffered: its glFlush, below, presents
+}
+
+extern "C" void glFlush() {
+  static const auto real = next<void (*)()>("glFlush");
+  real();
+  if (!double_buffered() && glutGetWindow() != 0) write_frame(GL_FRONT);
+}
+
+extern "C" void glFinish() {
+  static const auto real = next<void (*)()>("glFinish");
+  real();
+  if (!double_buffered() && glutGetWindow() != 0) write_frame(GL_FRONT);
+}
