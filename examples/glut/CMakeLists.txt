@@ -10,6 +10,7 @@ set(programs
   gasket_points
   gasket_triangles
   line_segment
+  menu_triangle
   simple
   squares)
 
@@ -22,7 +23,7 @@ foreach(program IN LISTS programs)
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples/glut
     C_STANDARD 99
     UNITY_BUILD OFF)
-  target_link_libraries(${target} PRIVATE PkgConfig::FACET_FREEGLUT)
+  target_link_libraries(${target} PRIVATE PkgConfig::FACET_FREEGLUT m)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   add_dependencies(facet_glut_examples ${target})
 endforeach()

@@ -117,8 +117,13 @@ void HeadlessBackend::play(std::vector<Event>& out) {
       out.push_back(s.event);
       continue;
     }
-    if (wait_until_ms_ < 0) wait_until_ms_ = now_ms_ + s.frames * 1000.0 / options_.fps;
-    if (now_ms_ < wait_until_ms_) return;
+    if (wait_until_ms_ < 0) {
+      wait_until_ms_ = now_ms_ + s.frames * 1000.0 / options_.fps;
+      wait_until_frame_ = frames_ + s.frames;
+    }
+    // (Over by the frames presented, which the clock's sum of frame times may fall short of
+    // by a rounding, or by the clock where it jumped.)
+    if (frames_ < wait_until_frame_ && now_ms_ < wait_until_ms_) return;
     wait_until_ms_ = -1;
   }
 }

@@ -67,6 +67,7 @@ class HeadlessBackend final : public Backend {
   std::vector<Event> pending_;  // reshapes the windows asked for
   std::size_t next_step_ = 0;
   double wait_until_ms_ = -1;  // the end of the wait at next_step_ (−1: not begun)
+  int wait_until_frame_ = 0;   // the frame that ends it
 };
 
 }  // namespace facet::glut

@@ -8,9 +8,11 @@
 //     one's buffer at glFlush or glFinish (freeglut's glutSwapBuffers is a glFlush there);
 //   - the program ends (exit 0) after FACET_GLUT_FRAMES frames;
 //   - FACET_GLUT_EVENTS (parsed by Facet's own parser, event_script.hpp) is played after the
-//     first frame, from freeglut timers: each event given to the callback the program set for
-//     it (recorded here as the program sets them), a wait of N frames a timer N/60 s later, a
-//     menu choice to the menu that holds the entry, a reshape through glutReshapeWindow.
+//     first frame: each event given to the callback the program set for it (recorded here as
+//     the program sets them), a menu choice to the menu that holds the entry, a reshape through
+//     glutReshapeWindow. A wait of N frames ends as the N-th frame after it is presented (as on
+//     Facet's virtual clock, where each frame moves time on by one), or, in a program that
+//     presents no frame meanwhile, N/60 s later.
 //
 // What it cannot give as freeglut would: glutGetModifiers inside an injected callback (freeglut
 // knows only X's modifiers), and the close box.
@@ -68,6 +70,7 @@ Callbacks& current() {
 int frames = 0;
 std::vector<ScriptStep> script;
 std::size_t next_step = 0;
+int wait_until_frame = 0;  // the frame that ends the wait begun (0: none)
 
 void write_frame(GLenum buffer);
 
@@ -137,14 +140,25 @@ void deliver(const Event& e) {
   }
 }
 
-// The script's steps up to the next wait, then a timer for the rest.
+void play(int);
+
+// A wait's end by the clock, in a program that has presented no frame since it began.
+void wait_over(int frame_at_wait) {
+  if (wait_until_frame == 0 || frames != frame_at_wait) return;
+  wait_until_frame = 0;
+  play(0);
+}
+
+// The script's steps up to the next wait.
 void play(int) {
   static const auto timer = next<void (*)(unsigned, void (*)(int), int)>("glutTimerFunc");
   for (; next_step < script.size(); ++next_step) {
     const ScriptStep& s = script[next_step];
     if (s.wait) {
       ++next_step;
-      timer(static_cast<unsigned>(s.frames * 1000 / 60), play, 0);
+      if (s.frames == 0) continue;
+      wait_until_frame = frames + s.frames;
+      timer(static_cast<unsigned>(s.frames * 1000 / 60 + 50), wait_over, frames);
       return;
     }
     deliver(s.event);
@@ -177,6 +191,10 @@ void write_frame(GLenum buffer) {
     std::fclose(f);
   }
   if (limit != nullptr && frames >= std::atoi(limit)) std::exit(0);
+  if (wait_until_frame != 0 && frames >= wait_until_frame) {
+    wait_until_frame = 0;
+    play(0);
+  }
   if (frames == 1) {
     if (const char* events = std::getenv("FACET_GLUT_EVENTS")) {
       auto parsed = facet::glut::parse_event_script(events);
