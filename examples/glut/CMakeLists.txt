@@ -11,6 +11,7 @@ set(programs
   gasket_triangles
   line_segment
   menu_triangle
+  reshape
   simple
   squares)
 

@@ -127,6 +127,8 @@ const ExampleCase kExamples[] = {
      "click left 100 100, wait 1, press left 200 300, move 210 310, move 230 290, "
      "release left 230 290, click middle 5 5, move 40 40, click left 499 0, key q",
      0, 0, "nothing: flat squares on pixel boundaries, each pixel decided by the fill rule"},
+    {"reshape", 3, "reshape 600 300, wait 1, reshape 200 400", 0, 0,
+     "nothing: flat shapes in each size's world window, the fill rule deciding every pixel"},
     {"menu_triangle", 12, "wait 3, menu 2, wait 3, menu 4, wait 2, menu 3", 0, 0,
      "nothing: a flat triangle, the fill rule deciding every pixel, the menu's choices in the "
      "same frames"},
