@@ -22,8 +22,8 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Builds the CLI and the drop-in GL and GLUT libraries (and the libraries they link), not the tests and
-# benchmarks.
+# Builds the CLI and the drop-in GL and GLUT libraries (and the libraries they link), not the
+# tests and benchmarks.
 run: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target facet facet_dropin
 	@mkdir -p out

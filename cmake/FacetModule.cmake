@@ -30,3 +30,25 @@ function(facet_add_module name)
   target_compile_features(facet_${name} PUBLIC cxx_std_20)
   facet_set_warnings(facet_${name})
 endfunction()
+
+# facet_add_c_programs(TARGET PREFIX P OUTPUT_DIR DIR LIBS ... PROGRAMS ...)
+#
+# C programs compiled against the system's headers and linked with the system's libraries (LIBS),
+# as a user builds them, one executable per PROGRAM.c in the calling folder, named PROGRAM in
+# DIR (targets P<PROGRAM>), all built by the custom target TARGET: the GL and GLUT programs the
+# tests run on Mesa or freeglut and, through the drop-in libraries, on Facet.
+function(facet_add_c_programs target)
+  cmake_parse_arguments(ARG "" "PREFIX;OUTPUT_DIR" "LIBS;PROGRAMS" ${ARGN})
+  add_custom_target(${target})
+  foreach(program IN LISTS ARG_PROGRAMS)
+    set(executable ${ARG_PREFIX}${program})
+    add_executable(${executable} ${program}.c)
+    target_link_libraries(${executable} PRIVATE ${ARG_LIBS})
+    target_compile_options(${executable} PRIVATE -Wall -Wextra)
+    set_target_properties(${executable} PROPERTIES
+      OUTPUT_NAME ${program}
+      RUNTIME_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIR}
+      UNITY_BUILD OFF)
+    add_dependencies(${target} ${executable})
+  endforeach()
+endfunction()

@@ -3,6 +3,7 @@
 // Mesa in an X server of their own (xvfb-run), their frames captured there by the capture
 // library (glut/capture/): the pictures they present, how they end, and GLUT's fatal errors.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -69,6 +70,16 @@ TEST(GlutPrograms, SimpleDrawsTheTextsWhiteSquareHeadless) {
   EXPECT_FALSE(fs::exists(dir / "frame2.png"));
 }
 
+// xvfb-run's arguments for an X server of this process's own: the first free server number from
+// one this process's id picks (a bare -a starts every search at 99, and two tests started at
+// once can then race for the same number).
+std::vector<std::string> xvfb(const std::vector<std::string>& command) {
+  std::vector<std::string> args = {"-a", "-n", std::to_string(100 + getpid() % 20000), "-s",
+                                   "-screen 0 1280x1024x24"};
+  args.insert(args.end(), command.begin(), command.end());
+  return args;
+}
+
 // `program`'s first `frames` frames on Debian's freeglut and Mesa, in an X server of its own
 // (xvfb-run), written by the capture library (glut/capture/) to `dir`/freeglut%d.ppm, which
 // plays FACET_GLUT_EVENTS there too.
@@ -84,8 +95,9 @@ testing::ProgramRun run_on_freeglut(const std::string& program, const fs::path& 
                          "TSAN_OPTIONS=report_bugs=0"});
   return testing::run_program(
       "/usr/bin/xvfb-run",
-      {"-a", "-s", "-screen 0 1280x1024x24", "env",
-       "LD_PRELOAD=" + testing::build_dir() + "/tests/glut/libfacet_freeglut_capture.so", program},
+      xvfb({"env",
+            "LD_PRELOAD=" + testing::build_dir() + "/tests/glut/libfacet_freeglut_capture.so",
+            program}),
       dir, "freeglut", false, env);
 }
 
@@ -228,7 +240,7 @@ TEST(GlutPrograms, ACallWithoutACurrentWindowIsFatalAsInFreeglut) {
   const fs::path dir = output_dir("no_window");
   const std::string program = test_program("no_window");
   const testing::ProgramRun freeglut =
-      testing::run_program("/usr/bin/xvfb-run", {"-a", program}, dir, "freeglut", false,
+      testing::run_program("/usr/bin/xvfb-run", xvfb({program}), dir, "freeglut", false,
                            {"ASAN_OPTIONS=detect_leaks=0", "TSAN_OPTIONS=report_bugs=0"});
   const testing::ProgramRun facet = testing::run_program(program, {}, dir, "facet", true);
   EXPECT_EQ(freeglut.status, 1);

@@ -12,7 +12,7 @@
 //     the program sets them), a menu choice to the menu that holds the entry, a reshape through
 //     glutReshapeWindow. A wait of N frames ends as the N-th frame after it is presented (as on
 //     Facet's virtual clock, where each frame moves time on by one), or, in a program that
-//     presents no frame meanwhile, N/60 s later.
+//     presents no frame meanwhile, N/60 s and two seconds later.
 //
 // What it cannot give as freeglut would: glutGetModifiers inside an injected callback (freeglut
 // knows only X's modifiers), and the close box.
@@ -71,6 +71,10 @@ int frames = 0;
 std::vector<ScriptStep> script;
 std::size_t next_step = 0;
 int wait_until_frame = 0;  // the frame that ends the wait begun (0: none)
+// How much longer than its frames' time a wait lasts by the clock: long enough that a frame the
+// program is still drawing (a resize going through the X server, a test machine under load)
+// ends it first, as it would on Facet.
+constexpr int kPatienceMs = 2000;
 
 void write_frame(GLenum buffer);
 
@@ -158,7 +162,7 @@ void play(int) {
       ++next_step;
       if (s.frames == 0) continue;
       wait_until_frame = frames + s.frames;
-      timer(static_cast<unsigned>(s.frames * 1000 / 60 + 50), wait_over, frames);
+      timer(static_cast<unsigned>(s.frames * 1000 / 60 + kPatienceMs), wait_over, frames);
       return;
     }
     deliver(s.event);

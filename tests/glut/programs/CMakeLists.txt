@@ -4,24 +4,15 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FACET_FREEGLUT REQUIRED IMPORTED_TARGET glut gl)
 
-set(programs
-  core_profile
-  input_echo
-  no_init
-  no_window)
-
-add_custom_target(facet_glut_programs)
-foreach(program IN LISTS programs)
-  set(target facet_glut_program_${program})
-  add_executable(${target} ${program}.c)
-  target_link_libraries(${target} PRIVATE PkgConfig::FACET_FREEGLUT)
-  target_compile_options(${target} PRIVATE -Wall -Wextra)
-  set_target_properties(${target} PROPERTIES
-    OUTPUT_NAME ${program}
-    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/glut/programs
-    UNITY_BUILD OFF)
-  add_dependencies(facet_glut_programs ${target})
-endforeach()
+facet_add_c_programs(facet_glut_programs
+  PREFIX facet_glut_program_
+  OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/glut/programs
+  LIBS PkgConfig::FACET_FREEGLUT
+  PROGRAMS
+    core_profile
+    input_echo
+    no_init
+    no_window)
 
 # The reference runs' frame capture and input, preloaded into a program on freeglut under Xvfb;
 # it reads the input script with Facet's own parser (compiled in: the rest of facet::glut would
