@@ -38,12 +38,9 @@ void ImmediateVertices::vary(int a, const CurrentGroup& current, std::uint16_t m
   }
 }
 
-void ImmediateVertices::add(const FixedVertex& v, const glm::vec4& position,
-                            const CurrentGroup& current, std::uint16_t material) {
-  // (Each attribute that differs from the current value the vertices so far were given.)
-  const auto differs = [&](int a, bool differ) {
-    if (differ && (varying_ >> a & 1) == 0) vary(a, current, material);
-  };
+unsigned differing_attributes(const FixedVertex& v, const CurrentGroup& current) noexcept {
+  unsigned bits = 0;
+  const auto differs = [&](int a, bool differ) { bits |= differ ? 1u << a : 0u; };
   differs(kColor, v.color != current.color);
   differs(kSecondaryColor, v.secondary_color != current.secondary_color);
   differs(kNormal, v.normal != current.normal);
@@ -53,6 +50,16 @@ void ImmediateVertices::add(const FixedVertex& v, const glm::vec4& position,
     const auto i = static_cast<std::size_t>(u);
     differs(kTexCoord + u, v.tex_coords[i] != current.tex_coords[i]);
   }
+  return bits;
+}
+
+void ImmediateVertices::add(const FixedVertex& v, const glm::vec4& position,
+                            const CurrentGroup& current, std::uint16_t material) {
+  // Each attribute that differs from the current value the vertices so far were given varies,
+  // this first vertex's too: the current values stay what they are.
+  const unsigned differ = differing_attributes(v, current) & ~varying_;
+  for (int a = 0; differ >> a != 0; ++a)
+    if ((differ >> a & 1) != 0) vary(a, current, material);
   positions_.push_back(position);
   if (varying_ != 0) add_varying(v, material);
 }

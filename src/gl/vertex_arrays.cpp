@@ -433,19 +433,9 @@ void glArrayElement(GLint i) {
       "glArrayElement",
       [=](Context& ctx) {
         if (!ok) return ctx.error(GL_INVALID_OPERATION, "the element lies outside its arrays");
-        const auto changes = [&](int attribute, bool differs) {
-          if (differs) ctx.attribute_changes(attribute);
-        };
-        const gl::CurrentGroup& now = ctx.current;
-        changes(gl::kColor, v->color != now.color);
-        changes(gl::kSecondaryColor, v->secondary_color != now.secondary_color);
-        changes(gl::kNormal, v->normal != now.normal);
-        changes(gl::kFogCoord, v->fog_coord != now.fog_coord);
-        changes(gl::kEdgeFlag, v->edge_flag != now.edge_flag);
-        for (int u = 0; u < gl::kMaxTextureUnits; ++u) {
-          const auto unit = static_cast<std::size_t>(u);
-          changes(gl::kTexCoord + u, v->tex_coords[unit] != now.tex_coords[unit]);
-        }
+        const unsigned changing = gl::differing_attributes(*v, ctx.current);
+        for (int a = 0; changing >> a != 0; ++a)
+          if ((changing >> a & 1) != 0) ctx.attribute_changes(a);
         ctx.current.color = v->color;
         ctx.current.secondary_color = v->secondary_color;
         ctx.current.normal = v->normal;

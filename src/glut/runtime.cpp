@@ -136,7 +136,7 @@ void Runtime::destroy_window(int id) {
     set_current(w);
     w->callbacks.close();
     if (window(id) == nullptr) return;  // the callback destroyed it
-    set_current(was == w ? w : was);
+    set_current(was);
   }
   if (current_ == w) set_current(nullptr);
   backend_->close_window(id);
@@ -380,9 +380,9 @@ bool Runtime::work_pending() const noexcept {
 
 double Runtime::next_timer_ms() const noexcept {
   if (timers_.empty()) return std::numeric_limits<double>::infinity();
-  double due = timers_.front().due;
-  for (const Timer& t : timers_) due = std::min(due, t.due);
-  return std::max(0.0, due - backend_->now_ms());
+  const auto first = std::min_element(timers_.begin(), timers_.end(),
+                                      [](const Timer& a, const Timer& b) { return a.due < b.due; });
+  return std::max(0.0, first->due - backend_->now_ms());
 }
 
 }  // namespace facet::glut

@@ -118,10 +118,9 @@ GlRun run_program(const std::string& program, const fs::path& dir, bool dropin,
   const std::string tag = !tag_name.empty() ? tag_name : dropin ? "facet" : "mesa";
   const fs::path picture = dir / (tag + ".ppm");
   fs::remove(picture);
-  GlRun run;
-  static_cast<testing::ProgramRun&>(run) =
-      testing::run_program(testing::build_dir() + "/tests/gl/programs/" + program,
-                           {picture.string()}, dir, tag, dropin, extra);
+  GlRun run{testing::run_program(testing::build_dir() + "/tests/gl/programs/" + program,
+                                 {picture.string()}, dir, tag, dropin, extra),
+            {}};
   if (run.status == 0 && fs::exists(picture)) run.image = std::get<ImageRgb8>(read_pnm(picture));
   return run;
 }

@@ -34,6 +34,10 @@ enum ImmediateAttribute : int {
   kTexCoord,
 };
 
+// The attributes whose values in `v` differ from the current ones, as ImmediateAttribute bits
+// (the material aside: a vertex's material is an index, not a value).
+unsigned differing_attributes(const FixedVertex& v, const CurrentGroup& current) noexcept;
+
 class ImmediateVertices {
  public:
   std::size_t size() const noexcept { return positions_.size(); }
