@@ -14,6 +14,10 @@
 //     Facet's virtual clock, where each frame moves time on by one), or, in a program that
 //     presents no frame meanwhile, N/60 s and two seconds later.
 //
+// A frame presented while a played reshape is on its way through the X server (drawn before the
+// program's reshape callback has the new size) is left out: freeglut draws such frames in
+// between, at its own pace, where Facet, which resizes at once, draws none.
+//
 // What it cannot give as freeglut would: glutGetModifiers inside an injected callback (freeglut
 // knows only X's modifiers), and the close box.
 #include <GL/freeglut.h>
@@ -56,6 +60,8 @@ struct Callbacks {
   void (*motion)(int, int) = nullptr;
   void (*passive_motion)(int, int) = nullptr;
   int menus[3] = {0, 0, 0};
+  void (*reshape)(int, int) = nullptr;
+  bool resizing = false;  // a reshape played, its callback not yet called
 };
 struct MenuRecord {
   void (*callback)(int) = nullptr;
@@ -126,6 +132,8 @@ void deliver(const Event& e) {
         (e.buttons != 0 ? c.motion : c.passive_motion)(e.x, e.y);
       return;
     case K::kReshape:
+      // (Until the reshape callback has the new size, frames are freeglut's transitional ones.)
+      if (c.reshape != nullptr) c.resizing = true;
       glutReshapeWindow(e.width, e.height);
       return;
     case K::kMenuChoice:
@@ -172,6 +180,9 @@ void play(int) {
 void write_frame(GLenum buffer) {
   const char* pattern = std::getenv("FACET_GLUT_OUTPUT");
   const char* limit = std::getenv("FACET_GLUT_FRAMES");
+  // A frame drawn while a played reshape goes through the X server, before the program's
+  // reshape callback has the new size: freeglut's own, in between, not one Facet draws.
+  if (current().resizing) return;
   ++frames;
   if (pattern != nullptr) {
     const int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
@@ -239,6 +250,19 @@ FACET_RECORD(glutMouseFunc, mouse, ButtonCallback)
 FACET_RECORD(glutMouseWheelFunc, mouse_wheel, ButtonCallback)
 FACET_RECORD(glutMotionFunc, motion, MotionCallback)
 FACET_RECORD(glutPassiveMotionFunc, passive_motion, MotionCallback)
+
+// The program's reshape callback, called through one that notes a played resize has arrived.
+void reshaped(int width, int height) {
+  Callbacks& c = current();
+  c.resizing = false;
+  c.reshape(width, height);
+}
+
+extern "C" void glutReshapeFunc(void (*callback)(int, int)) {
+  static const auto real = next<void (*)(void (*)(int, int))>("glutReshapeFunc");
+  current().reshape = callback;
+  real(callback != nullptr ? reshaped : nullptr);
+}
 
 extern "C" int glutCreateMenu(void (*callback)(int)) {
   static const auto real = next<int (*)(void (*)(int))>("glutCreateMenu");
