@@ -86,8 +86,12 @@ std::vector<BezierPatch> read_bpt(std::string_view text, const std::string& name
   return out;
 }
 
+std::vector<BezierPatch> newell_patches() {
+  return read_bpt(detail::kTeapotBpt, "teapot.bpt");
+}
+
 std::vector<BezierPatch> teapot_patches() {
-  std::vector<BezierPatch> patches = read_bpt(detail::kTeapotBpt, "teapot.bpt");
+  std::vector<BezierPatch> patches = newell_patches();
   // Newell's patches run so that ∂p/∂u × ∂p/∂v points into the pot; swapping u and v turns
   // every normal outwards (and the tessellation's triangles counter-clockwise from outside).
   for (BezierPatch& p : patches) {

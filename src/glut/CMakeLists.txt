@@ -7,11 +7,15 @@ facet_add_module(glut
     callbacks.cpp
     display_mode.cpp
     event_script.cpp
+    geometry.cpp
     headless_backend.cpp
     init.cpp
     main_loop.cpp
     menus.cpp
+    polyhedra.cpp
+    round_shapes.cpp
     runtime.cpp
     state.cpp
+    teapot.cpp
     windows.cpp
-  DEPS facet::core)
+  DEPS facet::geom)

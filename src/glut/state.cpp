@@ -91,6 +91,8 @@ int glutGet(GLenum what) {
       return w->windowed_width != 0 ? 1 : 0;
     case GLUT_WINDOW_CURSOR:
       return w->cursor;
+    case GLUT_GEOMETRY_VISUALIZE_NORMALS:
+      return w->visualize_normals ? 1 : 0;
     case GLUT_WINDOW_RGBA:
       return 1;
     case GLUT_WINDOW_DOUBLEBUFFER:

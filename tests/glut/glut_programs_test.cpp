@@ -83,8 +83,9 @@ std::vector<std::string> xvfb(const std::vector<std::string>& command) {
 // `program`'s first `frames` frames on Debian's freeglut and Mesa, in an X server of its own
 // (xvfb-run), written by the capture library (glut/capture/) to `dir`/freeglut%d.ppm, which
 // plays FACET_GLUT_EVENTS there too.
-testing::ProgramRun run_on_freeglut(const std::string& program, const fs::path& dir, int frames,
-                                    const std::vector<std::string>& extra = {}) {
+testing::ProgramRun run_on_freeglut(const std::string& program,
+                                    const std::vector<std::string>& args, const fs::path& dir,
+                                    int frames, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> env = {"FACET_GLUT_OUTPUT=" + (dir / "freeglut%d.ppm").string(),
                                   "FACET_GLUT_FRAMES=" + std::to_string(frames)};
   env.insert(env.end(), extra.begin(), extra.end());
@@ -93,21 +94,21 @@ testing::ProgramRun run_on_freeglut(const std::string& program, const fs::path& 
   // program's sanitizer runtime.
   env.insert(env.end(), {"ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0",
                          "TSAN_OPTIONS=report_bugs=0"});
-  return testing::run_program(
-      "/usr/bin/xvfb-run",
-      xvfb({"env",
-            "LD_PRELOAD=" + testing::build_dir() + "/tests/glut/libfacet_freeglut_capture.so",
-            program}),
-      dir, "freeglut", false, env);
+  std::vector<std::string> command = {
+      "env", "LD_PRELOAD=" + testing::build_dir() + "/tests/glut/libfacet_freeglut_capture.so",
+      program};
+  command.insert(command.end(), args.begin(), args.end());
+  return testing::run_program("/usr/bin/xvfb-run", xvfb(command), dir, "freeglut", false, env);
 }
 
 // The same frames on Facet, headless, to `dir`/facet%d.ppm.
-testing::ProgramRun run_on_facet(const std::string& program, const fs::path& dir, int frames,
+testing::ProgramRun run_on_facet(const std::string& program, const std::vector<std::string>& args,
+                                 const fs::path& dir, int frames,
                                  const std::vector<std::string>& extra = {}) {
   std::vector<std::string> env = {"FACET_GLUT_OUTPUT=" + (dir / "facet%d.ppm").string(),
                                   "FACET_GLUT_FRAMES=" + std::to_string(frames)};
   env.insert(env.end(), extra.begin(), extra.end());
-  return testing::run_program(program, {}, dir, "facet", true, env);
+  return testing::run_program(program, args, dir, "facet", true, env);
 }
 
 ImageRgb8 frame(const fs::path& dir, const std::string& tag, int n) {
@@ -123,7 +124,8 @@ struct ExampleCase {
   // `max_differing` pixels may, in each frame.
   int tolerance;
   int max_differing;
-  const char* why;  // what the tolerance allows for
+  const char* why;                 // what the tolerance allows for
+  const char* argument = nullptr;  // the program's one argument (null: none)
 };
 
 const ExampleCase kExamples[] = {
@@ -146,29 +148,79 @@ const ExampleCase kExamples[] = {
      "same frames"},
 };
 
+// `program`'s frames on Facet, each the same as on freeglut and Mesa within c's tolerance (the
+// differences written to `dir`/diffN.png where not).
+void expect_frames_as_freeglut(const ExampleCase& c, const std::string& program,
+                               const std::string& tag) {
+  const fs::path dir = output_dir(tag);
+  std::vector<std::string> events, args;
+  if (c.events != nullptr) events.push_back(std::string("FACET_GLUT_EVENTS=") + c.events);
+  if (c.argument != nullptr) args.push_back(c.argument);
+  const testing::ProgramRun freeglut = run_on_freeglut(program, args, dir, c.frames, events);
+  ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
+  const testing::ProgramRun facet = run_on_facet(program, args, dir, c.frames, events);
+  ASSERT_EQ(facet.status, 0) << facet.errors;
+  EXPECT_EQ(facet.output, freeglut.output);
+  for (int n = 1; n <= c.frames; ++n) {
+    const ImageRgb8 mine = frame(dir, "facet", n), theirs = frame(dir, "freeglut", n);
+    const ImageDiff d = compare(mine, theirs, c.tolerance);
+    EXPECT_LE(d.differing_pixels, c.max_differing)
+        << c.name << " frame " << n << ": " << d.differing_pixels << " pixels differ by more than "
+        << c.tolerance << " (largest " << d.max_diff << "); allowed: " << c.why;
+    if (d.differing_pixels > c.max_differing)
+      write_image((dir / ("diff" + std::to_string(n) + ".png")).string(),
+                  diff_image(theirs, mine, c.tolerance));
+  }
+}
+
 class GlutExample : public ::testing::TestWithParam<ExampleCase> {};
 
 TEST_P(GlutExample, ShowsWhatFreeglutAndMesaShow) {
   const ExampleCase& c = GetParam();
-  const fs::path dir = output_dir(c.name);
-  std::vector<std::string> events;
-  if (c.events != nullptr) events.push_back(std::string("FACET_GLUT_EVENTS=") + c.events);
-  const testing::ProgramRun freeglut = run_on_freeglut(example(c.name), dir, c.frames, events);
-  ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
-  const testing::ProgramRun facet = run_on_facet(example(c.name), dir, c.frames, events);
-  ASSERT_EQ(facet.status, 0) << facet.errors;
-  EXPECT_EQ(facet.output, freeglut.output);
-  for (int n = 1; n <= c.frames; ++n) {
-    const ImageDiff d = compare(frame(dir, "facet", n), frame(dir, "freeglut", n), c.tolerance);
-    EXPECT_LE(d.differing_pixels, c.max_differing)
-        << c.name << " frame " << n << ": " << d.differing_pixels << " pixels differ by more than "
-        << c.tolerance << " (largest " << d.max_diff << "); allowed: " << c.why;
-  }
-  if (std::string_view(c.name) == "simple") expect_white_square(frame(dir, "freeglut", 1));
+  expect_frames_as_freeglut(c, example(c.name), c.name);
+  if (std::string_view(c.name) == "simple")
+    expect_white_square(frame(output_dir(c.name), "freeglut", 1));
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, GlutExample, ::testing::ValuesIn(kExamples),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// Facet's own GLUT programs (glut/programs/), each frame compared with freeglut's on Mesa.
+const ExampleCase kPrograms[] = {
+    {"shapes", 1, nullptr, 1, 4,
+     "the shapes' vertices, normals and triangles identical (computed as freeglut computes "
+     "them), the lighting within 1/255 of llvmpipe's; where two of the teapot's patches meet at "
+     "the silhouette, a pixel or two (measured: 2)",
+     "solid"},
+    {"shapes", 1, nullptr, 8, 400,
+     "every edge of a wire frame is drawn once for each face it bounds, each time with that "
+     "face's normal, at the same depths: which face's colour shows along it is decided by "
+     "depth round-off, llvmpipe's and Facet's differently (z-fighting); lines' colours are "
+     "interpolated within 8/255 of llvmpipe's, and the diamond rule leaves a pixel or two of "
+     "lines through pixel corners to either (measured: 276 pixels, 40 without the depth test)",
+     "wire"},
+    {"shapes", 1, nullptr, 1, 24,
+     "the lighting within 1/255; on the textured teapot, where a pixel centre lies within "
+     "llvmpipe's fixed-point precision of a texel boundary, NEAREST picks the texel across it "
+     "(measured: 4 pixels); the normals' lines end a pixel sooner or later where llvmpipe's "
+     "diamond-exit test at an end point decides otherwise (measured: 13 pixels)",
+     "corners"},
+};
+
+// A case's name: the program's, and its argument's.
+std::string tag(const ExampleCase& c) {
+  return c.argument != nullptr ? std::string(c.name) + "_" + c.argument : c.name;
+}
+
+class GlutProgram : public ::testing::TestWithParam<ExampleCase> {};
+
+TEST_P(GlutProgram, ShowsWhatFreeglutAndMesaShow) {
+  const ExampleCase& c = GetParam();
+  expect_frames_as_freeglut(c, test_program(c.name), tag(c));
+}
+
+INSTANTIATE_TEST_SUITE_P(Programs, GlutProgram, ::testing::ValuesIn(kPrograms),
+                         [](const auto& param_info) { return tag(param_info.param); });
 
 TEST(GlutPrograms, AMalformedHeadlessVariableIsOneLineAndExit2) {
   const fs::path dir = output_dir("bad_variables");

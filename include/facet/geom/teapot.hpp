@@ -18,6 +18,8 @@ namespace facet::geom {
 // out of range, a non-finite coordinate).
 std::vector<BezierPatch> read_bpt(std::string_view text, const std::string& name);
 
+// Newell's patches as the data has them: z up, ∂p/∂u × ∂p/∂v pointing into the pot.
+std::vector<BezierPatch> newell_patches();
 // z up, as in the data; u and v swapped from Newell's order so that ∂p/∂u × ∂p/∂v points out.
 std::vector<BezierPatch> teapot_patches();
 

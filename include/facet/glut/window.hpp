@@ -37,6 +37,7 @@ struct Window {
   bool needs_display = true;       // glutPostRedisplay, or shown for the first time
   bool ignore_key_repeat = false;  // glutIgnoreKeyRepeat
   int cursor = 0x0064;             // glutSetCursor: GLUT_CURSOR_INHERIT
+  bool visualize_normals = false;  // glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS)
   std::array<int, 3> menus{};      // the menu attached to each button (0: none)
   // Full screen (glutFullScreen): the place and size to go back to (width 0: not full screen).
   int windowed_x = 0, windowed_y = 0, windowed_width = 0, windowed_height = 0;

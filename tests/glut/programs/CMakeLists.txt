@@ -12,7 +12,8 @@ facet_add_c_programs(facet_glut_programs
     core_profile
     input_echo
     no_init
-    no_window)
+    no_window
+    shapes)
 
 # The reference runs' frame capture and input, preloaded into a program on freeglut under Xvfb;
 # it reads the input script with Facet's own parser (compiled in: the rest of facet::glut would
