@@ -188,7 +188,8 @@ endif()
 # in examples/glut/, others in glut/programs/) run through the drop-in libglut.
 add_subdirectory(glut/programs)
 facet_add_test(facet_glut_tests THREADS
-  SOURCES glut/runtime_test.cpp glut/shapes_test.cpp glut/glut_programs_test.cpp
+  SOURCES glut/runtime_test.cpp glut/shapes_test.cpp glut/stroke_font_test.cpp
+          glut/glut_programs_test.cpp
   LIBS facet::glut facet::gl)
 if(TARGET facet_glut_tests)
   add_dependencies(facet_glut_tests facet_dropin facet_glut_programs facet_glut_examples)

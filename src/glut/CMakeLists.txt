@@ -4,6 +4,7 @@
 # of libOSMesa.so.8, not a copy of its own; a program or test links both.
 facet_add_module(glut
   SOURCES
+    bitmap_fonts.cpp
     callbacks.cpp
     display_mode.cpp
     event_script.cpp
@@ -16,6 +17,23 @@ facet_add_module(glut
     round_shapes.cpp
     runtime.cpp
     state.cpp
+    stroke_fonts.cpp
     teapot.cpp
     windows.cpp
   DEPS facet::geom)
+
+# The bitmap fonts' glyphs, drawn from the DejaVu outline fonts at build time
+# (bitmap_font_generator.cpp).
+set(FACET_DEJAVU_DIR /usr/share/fonts/truetype/dejavu CACHE PATH
+    "Where the DejaVu fonts are (Debian's fonts-dejavu-core)")
+add_executable(facet_glut_bitmap_font_generator bitmap_font_generator.cpp)
+facet_set_warnings(facet_glut_bitmap_font_generator)
+target_link_libraries(facet_glut_bitmap_font_generator PRIVATE facet::raster)
+set(FACET_BITMAP_GLYPHS ${CMAKE_CURRENT_BINARY_DIR}/bitmap_glyphs.cpp)
+add_custom_command(
+  OUTPUT ${FACET_BITMAP_GLYPHS}
+  COMMAND facet_glut_bitmap_font_generator ${FACET_DEJAVU_DIR} ${FACET_BITMAP_GLYPHS}
+  DEPENDS facet_glut_bitmap_font_generator
+  COMMENT "Drawing GLUT's bitmap fonts from DejaVu")
+target_sources(facet_glut PRIVATE ${FACET_BITMAP_GLYPHS})
+set_source_files_properties(${FACET_BITMAP_GLYPHS} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

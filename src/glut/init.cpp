@@ -66,6 +66,9 @@ void glutSetOption(GLenum option, int value) {
     case GLUT_INIT_DISPLAY_MODE:
       r.display_mode = static_cast<unsigned>(value);
       break;
+    case GLUT_STROKE_FONT_DRAW_JOIN_DOTS:
+      r.stroke_join_dots = value != 0;
+      break;
     case GLUT_GEOMETRY_VISUALIZE_NORMALS:
       if (r.current() != nullptr) r.current()->visualize_normals = value != 0;
       break;

@@ -65,6 +65,8 @@ int glutGet(GLenum what) {
       return r.context_flags;
     case GLUT_INIT_PROFILE:
       return r.context_profile;
+    case GLUT_STROKE_FONT_DRAW_JOIN_DOTS:
+      return r.stroke_join_dots ? 1 : 0;
     default:
       break;
   }

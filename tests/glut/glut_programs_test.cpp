@@ -259,6 +259,22 @@ TEST(GlutPrograms, TheInputScriptReachesTheCallbacksOnTheVirtualClock) {
             "  516 key 113 at 1,1 modifiers 0\n");
 }
 
+// The fonts' metrics are GLUT's: every width, length and height, and where text leaves the
+// raster position and the modelview matrix, as freeglut prints them; Facet's glyphs (its own)
+// are drawn inside the boxes those metrics give.
+TEST(GlutPrograms, TheFontsHaveGlutsMetrics) {
+  const fs::path dir = output_dir("font_metrics");
+  const std::string program = test_program("font_metrics");
+  const testing::ProgramRun freeglut = run_on_freeglut(program, {}, dir, 1);
+  ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
+  const testing::ProgramRun facet = run_on_facet(program, {}, dir, 1);
+  ASSERT_EQ(facet.status, 0) << facet.errors;
+  EXPECT_EQ(facet.output, freeglut.output);
+  EXPECT_EQ(facet.output.find("none lit"), std::string::npos) << facet.output;
+  EXPECT_EQ(facet.output.find("some outside its box"), std::string::npos) << facet.output;
+  EXPECT_NE(facet.output.find("none outside its box"), std::string::npos);
+}
+
 // A script choosing a value no menu of the window has: one line naming it, exit 2.
 TEST(GlutPrograms, AMenuChoiceNoMenuHasIsOneLineAndExit2) {
   const fs::path dir = output_dir("input_echo_bad_menu");

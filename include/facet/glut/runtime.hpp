@@ -41,7 +41,8 @@ class Runtime {
   // GL is 1.5 with the compatibility profile's state; a later version or the core profile is
   // refused at glutCreateWindow as freeglut refuses what its driver cannot make).
   int context_major = 1, context_minor = 0, context_flags = 0, context_profile = 0;
-  int key_repeat = 2;  // glutSetKeyRepeat: GLUT_KEY_REPEAT_DEFAULT
+  int key_repeat = 2;             // glutSetKeyRepeat: GLUT_KEY_REPEAT_DEFAULT
+  bool stroke_join_dots = false;  // glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS)
 
   // --- windows ---
   // A window of the initial size, position and display mode (an impossible mode, or a context

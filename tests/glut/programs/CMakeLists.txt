@@ -10,6 +10,7 @@ facet_add_c_programs(facet_glut_programs
   LIBS PkgConfig::FACET_FREEGLUT
   PROGRAMS
     core_profile
+    font_metrics
     input_echo
     no_init
     no_window
