@@ -8,11 +8,14 @@ facet_add_module(glut
     callbacks.cpp
     display_mode.cpp
     event_script.cpp
+    game_mode.cpp
     geometry.cpp
+    gl_access.cpp
     headless_backend.cpp
     init.cpp
     main_loop.cpp
     menus.cpp
+    overlays.cpp
     polyhedra.cpp
     round_shapes.cpp
     runtime.cpp

@@ -87,6 +87,16 @@ void HeadlessBackend::resize_window(int id, int width, int height) {
   pending_.push_back(e);
 }
 
+void HeadlessBackend::warp_pointer(int id, int x, int y) {
+  Event e;
+  e.kind = Event::Kind::kMotion;
+  e.window = id;
+  e.x = x;
+  e.y = y;
+  e.buttons = buttons_held_;
+  pending_.push_back(e);
+}
+
 void HeadlessBackend::show(int, const FacetWindowImage& image) {
   ++frames_;
   now_ms_ += 1000.0 / options_.fps;
@@ -115,6 +125,8 @@ void HeadlessBackend::play(std::vector<Event>& out) {
     const ScriptStep& s = steps[next_step_];
     if (!s.wait) {
       out.push_back(s.event);
+      if (s.event.kind == Event::Kind::kButtonDown) buttons_held_ |= 1 << s.event.button;
+      if (s.event.kind == Event::Kind::kButtonUp) buttons_held_ &= ~(1 << s.event.button);
       continue;
     }
     if (wait_until_ms_ < 0) {

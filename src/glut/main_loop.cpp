@@ -24,10 +24,17 @@ void glutLeaveMainLoop() {
 void glutIdleFunc(void (*callback)()) {
   entry::initialized("glutIdleFunc").idle = callback;
 }
+void glutIdleFuncUcall(void (*callback)(void*), void* data) {
+  entry::initialized("glutIdleFuncUcall").idle = {callback, data};
+}
 
 void glutTimerFunc(unsigned int ms, void (*callback)(int), int value) {
   glut::Runtime& r = entry::initialized("glutTimerFunc");
   if (callback != nullptr) r.add_timer(ms, callback, value);
+}
+void glutTimerFuncUcall(unsigned int ms, void (*callback)(int, void*), int value, void* data) {
+  glut::Runtime& r = entry::initialized("glutTimerFuncUcall");
+  if (callback != nullptr) r.add_timer(ms, {callback, data}, value);
 }
 
 }  // extern "C"

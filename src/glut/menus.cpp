@@ -28,6 +28,9 @@ extern "C" {
 int glutCreateMenu(void (*callback)(int)) {
   return entry::initialized("glutCreateMenu").create_menu(callback);
 }
+int glutCreateMenuUcall(void (*callback)(int, void*), void* data) {
+  return entry::initialized("glutCreateMenuUcall").create_menu({callback, data});
+}
 
 void glutDestroyMenu(int menu) {
   glut::Runtime& r = entry::initialized("glutDestroyMenu");
@@ -88,9 +91,37 @@ void glutDetachMenu(int button) {
 void glutMenuStatusFunc(void (*callback)(int, int, int)) {
   entry::initialized("glutMenuStatusFunc").menu_status = callback;
 }
+void glutMenuStatusFuncUcall(void (*callback)(int, int, int, void*), void* data) {
+  entry::initialized("glutMenuStatusFuncUcall").menu_status = {callback, data};
+}
 
 void glutMenuStateFunc(void (*callback)(int)) {
   entry::initialized("glutMenuStateFunc").menu_state = callback;
+}
+
+// The current menu's: called as it is destroyed, with it current.
+void glutMenuDestroyFunc(void (*callback)()) {
+  glut::Runtime& r = entry::initialized("glutMenuDestroyFunc");
+  if (r.current_menu() != nullptr) r.current_menu()->destroyed = callback;
+}
+void glutMenuDestroyFuncUcall(void (*callback)(void*), void* data) {
+  glut::Runtime& r = entry::initialized("glutMenuDestroyFuncUcall");
+  if (r.current_menu() != nullptr) r.current_menu()->destroyed = {callback, data};
+}
+
+void glutSetMenuData(void* data) {
+  glut::Runtime& r = entry::initialized("glutSetMenuData");
+  if (r.current_menu() != nullptr) r.current_menu()->data = data;
+}
+void* glutGetMenuData() {
+  glut::Runtime& r = entry::initialized("glutGetMenuData");
+  return r.current_menu() != nullptr ? r.current_menu()->data : nullptr;
+}
+
+// The font menu `menu`'s items are drawn in: kept for the menus a display shows.
+void glutSetMenuFont(int menu, void* font) {
+  glut::Runtime& r = entry::initialized("glutSetMenuFont");
+  if (glut::Menu* m = r.menu(menu)) m->font = font;
 }
 
 }  // extern "C"

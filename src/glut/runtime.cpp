@@ -45,7 +45,19 @@ Runtime& runtime() {
   return *r;
 }
 
-void warning(const std::string& message) {
+namespace {
+
+void call(const MessageHandler& handler, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  if (handler.with_data != nullptr)
+    handler.with_data(format, args, handler.data);
+  else
+    handler.plain(format, args);
+  va_end(args);
+}
+
+void print(const std::string& message) {
   const std::string& program = runtime().program_name();
   if (program.empty())
     std::fprintf(stderr, "freeglut %s\n", message.c_str());
@@ -53,8 +65,22 @@ void warning(const std::string& message) {
     std::fprintf(stderr, "freeglut (%s): %s\n", program.c_str(), message.c_str());
 }
 
+}  // namespace
+
+void warning(const std::string& message) {
+  if (const MessageHandler& h = runtime().warning_handler)
+    call(h, "%s", message.c_str());
+  else
+    print(message);
+}
+
 void fatal(const std::string& message) {
-  warning(message);
+  Runtime& r = runtime();
+  if (r.error_handler)
+    call(r.error_handler, "%s", message.c_str());
+  else
+    print(message);
+  r.deinitialize();
   std::exit(1);
 }
 
@@ -88,11 +114,52 @@ void Runtime::init(int* argc, char** argv) {
     std::exit(2);
   }
   init_with(std::make_unique<HeadlessBackend>(*options), program);
+  static const bool registered = std::atexit([] { runtime().at_exit(); }) == 0;
+  (void)registered;
+}
+
+void Runtime::at_exit() {
+  if (!initialized() || deinitializing_) return;
+  deinitializing_ = true;
+  for (const auto& [id, w] : windows_) {
+    if (!w->callbacks.close) continue;
+    set_current(w.get());
+    w->callbacks.close();
+  }
+  for (const auto& [id, m] : menus_) {
+    if (!m.destroyed) continue;
+    current_menu_ = id;
+    m.destroyed();
+  }
 }
 
 void Runtime::init_with(std::unique_ptr<Backend> backend, const std::string& program) {
   backend_ = std::move(backend);
   program_ = program;
+}
+
+void Runtime::deinitialize() {
+  if (!initialized() || deinitializing_) return;
+  deinitializing_ = true;
+  while (!windows_.empty()) destroy_window(windows_.begin()->first);
+  while (!menus_.empty()) destroy_menu(menus_.begin()->first);
+  timers_.clear();
+  idle = {};
+  menu_status = {};
+  menu_state = nullptr;
+  init_x = init_y = -1;
+  init_width = init_height = 300;
+  display_mode = GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH;
+  action_on_close = GLUT_ACTION_EXIT;
+  context_major = 1;
+  context_minor = context_flags = context_profile = 0;
+  key_repeat = GLUT_KEY_REPEAT_ON;
+  game_width = game_height = game_depth = game_refresh = -1;
+  game_window = 0;
+  program_.clear();
+  leave_ = true;
+  backend_.reset();
+  deinitializing_ = false;
 }
 
 int Runtime::create_window(const std::string& title) {
@@ -131,7 +198,7 @@ int Runtime::create_window(const std::string& title) {
 void Runtime::destroy_window(int id) {
   Window* w = window(id);
   if (w == nullptr) return;
-  if (w->callbacks.close != nullptr) {
+  if (w->callbacks.close) {
     Window* was = current_;
     set_current(w);
     w->callbacks.close();
@@ -144,14 +211,22 @@ void Runtime::destroy_window(int id) {
   windows_.erase(id);
 }
 
-int Runtime::create_menu(void (*callback)(int)) {
+int Runtime::create_menu(Callback<int> callback) {
   const int id = next_menu_id_++;
-  menus_[id] = Menu{id, callback, {}};
+  menus_[id] = Menu{id, callback, {}, {}, nullptr, nullptr};
   current_menu_ = id;
   return id;
 }
 
 void Runtime::destroy_menu(int id) {
+  if (Menu* m = menu(id); m != nullptr && m->destroyed) {
+    const Callback<> destroyed = m->destroyed;
+    m->destroyed = {};  // (once, should it destroy the menu itself)
+    const int was = current_menu_;
+    current_menu_ = id;
+    destroyed();
+    current_menu_ = was;
+  }
   menus_.erase(id);
   if (current_menu_ == id) current_menu_ = 0;
   // (Attached to no button any more, and a sub-menu of no menu.)
@@ -186,13 +261,13 @@ bool Runtime::choose(Window& w, int value, int x, int y) {
     if (chosen == nullptr && id != 0) chosen = holder(holder, id);
   if (chosen == nullptr) return false;
   // As freeglut: the status callbacks around it, the window and the chosen entry's menu current.
-  if (menu_status != nullptr) menu_status(GLUT_MENU_IN_USE, x, y);
+  if (menu_status) menu_status(GLUT_MENU_IN_USE, x, y);
   if (menu_state != nullptr) menu_state(GLUT_MENU_IN_USE);
   const int id = w.id;
   set_current_menu(chosen->id);
-  if (chosen->callback != nullptr) chosen->callback(value);
+  chosen->callback(value);
   if (Window* still = window(id); still != nullptr) set_current(still);
-  if (menu_status != nullptr) menu_status(GLUT_MENU_NOT_IN_USE, x, y);
+  if (menu_status) menu_status(GLUT_MENU_NOT_IN_USE, x, y);
   if (menu_state != nullptr) menu_state(GLUT_MENU_NOT_IN_USE);
   return true;
 }
@@ -217,7 +292,7 @@ void Runtime::swap_buffers(Window& w) {
   facet_window_swap_buffers(w.context);
 }
 
-void Runtime::add_timer(unsigned ms, void (*callback)(int), int value) {
+void Runtime::add_timer(unsigned ms, Callback<int> callback, int value) {
   timers_.push_back({backend_->now_ms() + ms, timer_order_++, callback, value});
 }
 
@@ -227,15 +302,16 @@ int Runtime::elapsed_ms() {
 
 void Runtime::main_loop() {
   for (const auto& [id, w] : windows_) {
-    if (w->callbacks.display == nullptr)
+    if (!w->callbacks.display)
       fatal(" ERROR:  No display callback registered for window " + std::to_string(id));
   }
   leave_ = false;
   while (!leave_ && !windows_.empty()) {
     main_loop_event();
     if (leave_ || windows_.empty()) break;
-    if (idle != nullptr) {
+    if (idle) {
       idle();
+      if (!initialized()) break;  // (the idle function called glutExit)
       end_if_finished();
       continue;
     }
@@ -245,15 +321,25 @@ void Runtime::main_loop() {
     if (!backend_->poll(events, next_timer_ms())) break;  // nothing ever will be
     for (const Event& e : events) dispatch(e);
   }
-  if (action_on_close == GLUT_ACTION_EXIT) std::exit(0);
+  // As freeglut: GLUT is done once its loop ends (another glutInit may begin it again).
+  const int action = action_on_close;
+  deinitialize();
+  if (action == GLUT_ACTION_EXIT) std::exit(0);
 }
 
 void Runtime::main_loop_event() {
+  // (A callback may call glutExit: each step stops where GLUT is no longer initialized.)
   std::vector<Event> events;
   backend_->poll(events, 0);
-  for (const Event& e : events) dispatch(e);
+  for (const Event& e : events) {
+    if (!initialized()) return;
+    dispatch(e);
+  }
+  if (!initialized()) return;
   fire_timers();
+  if (!initialized()) return;
   display_windows();
+  if (!initialized()) return;
   end_if_finished();
 }
 
@@ -268,37 +354,32 @@ void Runtime::dispatch(const Event& e) {
     case K::kKeyDown:
     case K::kKeyUp: {
       const auto key = static_cast<unsigned char>(e.key);
-      const auto f = e.kind == K::kKeyDown ? c.keyboard : c.keyboard_up;
-      if (f != nullptr) f(key, e.x, e.y);
+      (e.kind == K::kKeyDown ? c.keyboard : c.keyboard_up)(key, e.x, e.y);
       break;
     }
     case K::kSpecialDown:
     case K::kSpecialUp: {
-      const auto f = e.kind == K::kSpecialDown ? c.special : c.special_up;
-      if (f != nullptr) f(e.key, e.x, e.y);
+      (e.kind == K::kSpecialDown ? c.special : c.special_up)(e.key, e.x, e.y);
       break;
     }
     case K::kButtonDown:
     case K::kButtonUp:
       // A button with a menu opens it (a choice from it comes as kMenuChoice).
       if (e.button >= 0 && e.button < 3 && w->menus[static_cast<std::size_t>(e.button)] != 0) break;
-      if (c.mouse != nullptr)
-        c.mouse(e.button, e.kind == K::kButtonDown ? GLUT_DOWN : GLUT_UP, e.x, e.y);
+      c.mouse(e.button, e.kind == K::kButtonDown ? GLUT_DOWN : GLUT_UP, e.x, e.y);
       break;
     case K::kWheel:
       // Without a wheel callback, as freeglut: a press and release of button 3 (up) or 4.
-      if (c.mouse_wheel != nullptr) {
+      if (c.mouse_wheel) {
         c.mouse_wheel(e.button, e.value, e.x, e.y);
-      } else if (c.mouse != nullptr) {
+      } else if (c.mouse) {
         const int button = e.value > 0 ? 3 : 4;
         c.mouse(button, GLUT_DOWN, e.x, e.y);
-        if (window(e.window) != nullptr && w->callbacks.mouse != nullptr)
-          w->callbacks.mouse(button, GLUT_UP, e.x, e.y);
+        if (window(e.window) != nullptr) w->callbacks.mouse(button, GLUT_UP, e.x, e.y);
       }
       break;
     case K::kMotion: {
-      const auto f = e.buttons != 0 ? c.motion : c.passive_motion;
-      if (f != nullptr) f(e.x, e.y);
+      (e.buttons != 0 ? c.motion : c.passive_motion)(e.x, e.y);
       break;
     }
     case K::kReshape:
@@ -340,13 +421,16 @@ void Runtime::fire_timers() {
   std::sort(due.begin(), due.end(), [](const Timer& a, const Timer& b) {
     return a.due != b.due ? a.due < b.due : a.order < b.order;
   });
-  for (const Timer& t : due) t.callback(t.value);
+  for (const Timer& t : due) {
+    if (!initialized()) return;  // (a timer called glutExit)
+    t.callback(t.value);
+  }
 }
 
 void Runtime::reshape(Window& w) {
   w.needs_reshape = false;
   set_current(&w);
-  if (w.callbacks.reshape != nullptr)
+  if (w.callbacks.reshape)
     w.callbacks.reshape(w.width, w.height);
   else
     glViewport(0, 0, w.width, w.height);
@@ -363,7 +447,7 @@ void Runtime::display_windows() {
     if (w == nullptr || !w->needs_display || !w->visible) continue;
     w->needs_display = false;
     set_current(w);
-    if (w->callbacks.display != nullptr) w->callbacks.display();
+    w->callbacks.display();
   }
 }
 

@@ -199,8 +199,10 @@ void glutIgnoreKeyRepeat(int ignore) {
 
 void glutSetKeyRepeat(int mode) {
   glut::Runtime& r = entry::initialized("glutSetKeyRepeat");
-  if (mode == GLUT_KEY_REPEAT_OFF || mode == GLUT_KEY_REPEAT_ON || mode == GLUT_KEY_REPEAT_DEFAULT)
-    r.key_repeat = mode;
+  if (mode == GLUT_KEY_REPEAT_OFF)
+    r.key_repeat = GLUT_KEY_REPEAT_OFF;
+  else if (mode == GLUT_KEY_REPEAT_ON || mode == GLUT_KEY_REPEAT_DEFAULT)
+    r.key_repeat = GLUT_KEY_REPEAT_ON;  // (the default is on, as in freeglut)
   else
     glut::fatal("Invalid glutSetKeyRepeat mode: " + std::to_string(mode));
 }

@@ -1,5 +1,6 @@
 // GLUT's windows: making and destroying them, the current one, title, size, position,
-// visibility, full screen and cursor, redisplay requests and the buffer swap.
+// visibility, stacking, full screen, cursor and pointer, redisplay requests and the buffer swap,
+// and what a program keeps with a window (glutSetWindowData, glutSetVertexAttribCoord3 & co.).
 #include <GL/freeglut.h>
 
 #include "entry.hpp"
@@ -94,6 +95,39 @@ void glutFullScreenToggle() {
     glutFullScreen();
   else
     glutLeaveFullScreen();
+}
+
+// Raised above or lowered below the other windows: headless windows are never stacked, so
+// there is nothing to change.
+void glutPopWindow() {
+  entry::current_window("glutPopWindow");
+}
+void glutPushWindow() {
+  entry::current_window("glutPushWindow");
+}
+
+// The pointer moved to (x, y) in the current window: the window gets the motion event, as X
+// gives one for a warp.
+void glutWarpPointer(int x, int y) {
+  glut::Window& w = entry::current_window("glutWarpPointer");
+  glut::runtime().backend().warp_pointer(w.id, x, y);
+}
+
+void glutSetWindowData(void* data) {
+  entry::current_window("glutSetWindowData").data = data;
+}
+void* glutGetWindowData() {
+  return entry::current_window("glutGetWindowData").data;
+}
+
+void glutSetVertexAttribCoord3(GLint attribute) {
+  entry::current_window("glutSetVertexAttribCoord3").vertex_attribute = attribute;
+}
+void glutSetVertexAttribNormal(GLint attribute) {
+  entry::current_window("glutSetVertexAttribNormal").normal_attribute = attribute;
+}
+void glutSetVertexAttribTexCoord2(GLint attribute) {
+  entry::current_window("glutSetVertexAttribTexCoord2").texcoord_attribute = attribute;
 }
 
 void glutSetCursor(int cursor) {

@@ -275,6 +275,35 @@ TEST(GlutPrograms, TheFontsHaveGlutsMetrics) {
   EXPECT_NE(facet.output.find("none outside its box"), std::string::npos);
 }
 
+// The rest of GLUT's API says and does what freeglut's does (glut_api.c prints it), and the
+// program's own error and warning handlers get GLUT's messages as freeglut gives them.
+TEST(GlutPrograms, TheRestOfTheApiIsFreegluts) {
+  const fs::path dir = output_dir("glut_api");
+  const std::string program = test_program("glut_api");
+  for (const char* argument : {"", "error", "warning"}) {
+    SCOPED_TRACE(argument);
+    std::vector<std::string> args;
+    if (*argument != '\0') args.push_back(argument);
+    const testing::ProgramRun freeglut = run_on_freeglut(program, args, dir, 100);
+    const testing::ProgramRun facet = run_on_facet(program, args, dir, 100);
+    EXPECT_EQ(facet.output, freeglut.output);
+    if (std::string_view(argument) == "error") {
+      // (freeglut 3.4 crashes after the program's error handler returns; Facet exits 1.)
+      EXPECT_EQ(facet.status, 1);
+      continue;
+    }
+    EXPECT_EQ(facet.status, freeglut.status) << facet.errors;
+    // (freeglut also warns that it found no spaceball daemon to ask; Facet has none to look
+    // for.)
+    std::string expected = freeglut.errors;
+    const std::string spaceball = "fgInitialiseSpaceball failed\n\n";
+    if (const std::size_t at = expected.find(spaceball); at != std::string::npos)
+      expected.erase(expected.rfind("freeglut (", at),
+                     at + spaceball.size() - expected.rfind("freeglut (", at));
+    EXPECT_EQ(facet.errors, expected);
+  }
+}
+
 // A script choosing a value no menu of the window has: one line naming it, exit 2.
 TEST(GlutPrograms, AMenuChoiceNoMenuHasIsOneLineAndExit2) {
   const fs::path dir = output_dir("input_echo_bad_menu");

@@ -37,6 +37,14 @@ struct RecordingBackend final : Backend {
   void open_window(int, const std::string&, int, int, int, int) override {}
   void close_window(int) override {}
   void set_title(int, const std::string&) override {}
+  void warp_pointer(int id, int x, int y) override {
+    Event e;
+    e.kind = Event::Kind::kMotion;
+    e.window = id;
+    e.x = x;
+    e.y = y;
+    queued.push_back(e);
+  }
   void resize_window(int id, int width, int height) override {
     Event e;
     e.kind = Event::Kind::kReshape;

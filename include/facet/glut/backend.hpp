@@ -21,6 +21,9 @@ class Backend {
   virtual void set_title(int id, const std::string& title) = 0;
   // A window asks for a new size; the back end answers with a kReshape event when it has it.
   virtual void resize_window(int id, int width, int height) = 0;
+  // The pointer moved by the program to (x, y) in the window (y from the top): the window gets
+  // the kMotion event a move there gives.
+  virtual void warp_pointer(int id, int x, int y) = 0;
   // A frame the window's context presented (window_system.hpp's image, row 0 at the bottom).
   virtual void show(int id, const FacetWindowImage& image) = 0;
 

@@ -44,6 +44,8 @@ class HeadlessBackend final : public Backend {
   void close_window(int id) override;
   void set_title(int id, const std::string& title) override;
   void resize_window(int id, int width, int height) override;
+  // A kMotion event with the buttons the script holds.
+  void warp_pointer(int id, int x, int y) override;
   // Writes the frame where FACET_GLUT_OUTPUT asks; a file that cannot be written is one error
   // line and exit 1.
   void show(int id, const FacetWindowImage& image) override;
@@ -64,7 +66,8 @@ class HeadlessBackend final : public Backend {
   HeadlessOptions options_;
   double now_ms_ = 0;
   int frames_ = 0;
-  std::vector<Event> pending_;  // reshapes the windows asked for
+  std::vector<Event> pending_;  // reshapes the windows asked for, warps
+  int buttons_held_ = 0;        // by the script's events played so far
   std::size_t next_step_ = 0;
   double wait_until_ms_ = -1;  // the end of the wait at next_step_ (−1: not begun)
   int wait_until_frame_ = 0;   // the frame that ends it

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "facet/glut/callback.hpp"
+
 namespace facet::glut {
 
 struct MenuItem {
@@ -16,8 +18,11 @@ struct MenuItem {
 
 struct Menu {
   int id = 0;
-  void (*callback)(int value) = nullptr;
+  Callback<int> callback;  // the chosen entry's value
   std::vector<MenuItem> items;
+  Callback<> destroyed;  // glutMenuDestroyFunc
+  void* data = nullptr;  // glutSetMenuData
+  void* font = nullptr;  // glutSetMenuFont: the bitmap font its items are drawn in
 };
 
 }  // namespace facet::glut

@@ -9,6 +9,7 @@
 // contexts must outlive everything that might still draw.
 #pragma once
 
+#include <cstdarg>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -21,6 +22,16 @@
 
 namespace facet::glut {
 
+// A program's handler of GLUT's messages, given a printf format and its arguments (Facet's are
+// "%s" and the message).
+struct MessageHandler {
+  void (*plain)(const char* format, va_list args) = nullptr;
+  void (*with_data)(const char* format, va_list args, void* data) = nullptr;
+  void* data = nullptr;
+
+  explicit operator bool() const noexcept { return plain != nullptr || with_data != nullptr; }
+};
+
 class Runtime {
  public:
   // --- glutInit and the initial window settings ---
@@ -31,18 +42,32 @@ class Runtime {
   void init(int* argc, char** argv);
   // For glutInit's tests: the back end GLUT uses instead of the environment's.
   void init_with(std::unique_ptr<Backend> backend, const std::string& program);
+  // glutExit: every window and menu destroyed (their close and destroy callbacks called), the
+  // timers and the idle function gone, the initial settings back to freeglut's; glutInit may
+  // be called again.
+  void deinitialize();
+  // At the process's exit (exit() anywhere, the headless frame count reached), as freeglut's
+  // exit handler does: each window's close callback and each menu's destroy callback, the
+  // window or menu current. The windows' contexts are kept: something of GL's may still draw.
+  void at_exit();
+  // glutInitErrorFunc and glutInitWarningFunc: the program's own handling of GLUT's messages.
+  MessageHandler error_handler, warning_handler;
   const std::string& program_name() const noexcept { return program_; }
   Backend& backend() noexcept { return *backend_; }
 
-  unsigned display_mode = 0;  // GLUT_RGBA | GLUT_SINGLE
+  unsigned display_mode = 16;  // GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH, as freeglut's
   int init_x = -1, init_y = -1, init_width = 300, init_height = 300;
   int action_on_close = 0;  // GLUT_ACTION_EXIT
   // glutInitContextVersion, Flags and Profile: the context the windows to come ask for (Facet's
   // GL is 1.5 with the compatibility profile's state; a later version or the core profile is
   // refused at glutCreateWindow as freeglut refuses what its driver cannot make).
   int context_major = 1, context_minor = 0, context_flags = 0, context_profile = 0;
-  int key_repeat = 2;             // glutSetKeyRepeat: GLUT_KEY_REPEAT_DEFAULT
+  int key_repeat = 1;             // glutSetKeyRepeat: GLUT_KEY_REPEAT_ON (freeglut's default)
   bool stroke_join_dots = false;  // glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS)
+
+  // --- game mode (glutGameModeString; -1: the screen's) ---
+  int game_width = -1, game_height = -1, game_depth = -1, game_refresh = -1;
+  int game_window = 0;  // the game mode window (0: not in game mode)
 
   // --- windows ---
   // A window of the initial size, position and display mode (an impossible mode, or a context
@@ -56,13 +81,13 @@ class Runtime {
   int window_count() const noexcept { return static_cast<int>(windows_.size()); }
 
   // --- menus ---
-  int create_menu(void (*callback)(int));
+  int create_menu(Callback<int> callback);
   void destroy_menu(int id);
   Menu* menu(int id) noexcept;
   Menu* current_menu() noexcept { return menu(current_menu_); }
   void set_current_menu(int id) noexcept { current_menu_ = id; }
-  void (*menu_status)(int status, int x, int y) = nullptr;  // glutMenuStatusFunc
-  void (*menu_state)(int status) = nullptr;                 // glutMenuStateFunc
+  Callback<int, int, int> menu_status;       // glutMenuStatusFunc: status, x, y
+  void (*menu_state)(int status) = nullptr;  // glutMenuStateFunc
 
   // --- the loop ---
   void post_redisplay(Window& w) noexcept { w.needs_display = true; }
@@ -70,8 +95,8 @@ class Runtime {
   void main_loop();
   void main_loop_event();
   void leave_main_loop() noexcept { leave_ = true; }
-  void (*idle)() = nullptr;
-  void add_timer(unsigned ms, void (*callback)(int), int value);
+  Callback<> idle;
+  void add_timer(unsigned ms, Callback<int> callback, int value);
   int elapsed_ms();
   // glutGetModifiers: the modifiers of the input event being delivered, or −1 outside one.
   int modifiers() const noexcept { return modifiers_; }
@@ -80,7 +105,7 @@ class Runtime {
   struct Timer {
     double due;
     std::uint64_t order;  // timers due at the same time fire in the order they were set
-    void (*callback)(int);
+    Callback<int> callback;
     int value;
   };
 
@@ -108,14 +133,16 @@ class Runtime {
   std::vector<Timer> timers_;
   std::uint64_t timer_order_ = 0;
   bool leave_ = false;
+  bool deinitializing_ = false;
   int modifiers_ = -1;
 };
 
 Runtime& runtime();
 
-// GLUT's fatal error, as freeglut reports it: "freeglut (PROGRAM): MESSAGE" on stderr, exit 1.
+// GLUT's fatal error, as freeglut reports it: "freeglut (PROGRAM): MESSAGE" on stderr (or to the
+// program's error handler), GLUT deinitialized, exit 1.
 [[noreturn]] void fatal(const std::string& message);
-// GLUT's warning, the same line without the exit.
+// GLUT's warning, the same line (or to the program's warning handler) without the exit.
 void warning(const std::string& message);
 
 }  // namespace facet::glut

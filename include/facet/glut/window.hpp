@@ -6,25 +6,35 @@
 #include <string>
 
 #include "facet/gl/window_system.hpp"
+#include "facet/glut/callback.hpp"
 
 namespace facet::glut {
 
-// Every per-window callback, with GLUT's signatures (null: not set).
+// Every per-window callback, with GLUT's signatures (empty: not set). Those of devices Facet's
+// GLUT has none of (spaceball, dial and button box, tablet, joystick, multiple pointers) and of
+// events its windows never get (overlays, application status, a context made anew) are kept
+// as freeglut keeps them, and never called.
 struct Callbacks {
-  void (*display)() = nullptr;
-  void (*reshape)(int width, int height) = nullptr;
-  void (*keyboard)(unsigned char key, int x, int y) = nullptr;
-  void (*keyboard_up)(unsigned char key, int x, int y) = nullptr;
-  void (*special)(int key, int x, int y) = nullptr;
-  void (*special_up)(int key, int x, int y) = nullptr;
-  void (*mouse)(int button, int state, int x, int y) = nullptr;
-  void (*mouse_wheel)(int wheel, int direction, int x, int y) = nullptr;
-  void (*motion)(int x, int y) = nullptr;
-  void (*passive_motion)(int x, int y) = nullptr;
-  void (*entry)(int state) = nullptr;
-  void (*visibility)(int state) = nullptr;
-  void (*window_status)(int state) = nullptr;
-  void (*close)() = nullptr;
+  Callback<> display;
+  Callback<int, int> reshape;                               // width, height
+  Callback<int, int> position;                              // x, y: the window moved
+  Callback<unsigned char, int, int> keyboard, keyboard_up;  // key, x, y
+  Callback<int, int, int> special, special_up;              // key, x, y
+  Callback<int, int, int, int> mouse;                       // button, state, x, y
+  Callback<int, int, int, int> mouse_wheel;                 // wheel, direction, x, y
+  Callback<int, int> motion, passive_motion;                // x, y
+  Callback<int> entry, visibility, window_status;           // state
+  Callback<> close;
+  Callback<> overlay_display, init_context;
+  Callback<int> app_status;
+  Callback<int, int, int> spaceball_motion, spaceball_rotate;
+  Callback<int, int> spaceball_button, button_box, dials, tablet_motion;
+  Callback<int, int, int, int> tablet_button;
+  Callback<unsigned int, int, int, int> joystick;  // buttons, x, y, z
+  int joystick_poll_ms = 0;
+  Callback<int, int> multi_entry;                       // device, state
+  Callback<int, int, int, int, int> multi_button;       // device, x, y, button, state
+  Callback<int, int, int> multi_motion, multi_passive;  // device, x, y
 };
 
 struct Window {
@@ -42,6 +52,11 @@ struct Window {
   // Full screen (glutFullScreen): the place and size to go back to (width 0: not full screen).
   int windowed_x = 0, windowed_y = 0, windowed_width = 0, windowed_height = 0;
   Callbacks callbacks;
+  void* data = nullptr;  // glutSetWindowData
+  // glutSetVertexAttribCoord3 & co.: the attributes GLUT's shapes would feed a GL 2.0 context
+  // (−1: none); Facet's GL is 1.5, so the shapes go through the fixed-function arrays, as
+  // freeglut's do on a context without GL 2.0.
+  int vertex_attribute = -1, normal_attribute = -1, texcoord_attribute = -1;
   FacetWindowContext* context = nullptr;  // owned
 };
 

@@ -11,6 +11,7 @@ facet_add_c_programs(facet_glut_programs
   PROGRAMS
     core_profile
     font_metrics
+    glut_api
     input_echo
     no_init
     no_window
