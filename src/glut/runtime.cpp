@@ -19,7 +19,7 @@ namespace {
 
 // The window a context presents for, given to the window system as its user pointer.
 void present(void* user, const FacetWindowImage* image) {
-  runtime().backend().show(static_cast<Window*>(user)->id, *image);
+  runtime().show(*static_cast<Window*>(user), *image);
 }
 
 // -geometry's WxH+X+Y (each part optional, X's and Y's signs either way), into the initial
@@ -163,6 +163,24 @@ void Runtime::deinitialize() {
 }
 
 int Runtime::create_window(const std::string& title) {
+  return make_window(title, nullptr, std::max(init_x, 0), std::max(init_y, 0), init_width,
+                     init_height);
+}
+
+int Runtime::create_subwindow(int parent_id, int x, int y, int width, int height) {
+  Window* parent = window(parent_id);
+  if (parent == nullptr) return 0;
+  // As freeglut: a negative place counts from the parent's right or bottom edge (less the
+  // window's size), a negative size is what is left of the parent's less that much.
+  if (x < 0) x = parent->width + x - std::max(width, 0);
+  if (y < 0) y = parent->height + y - std::max(height, 0);
+  if (width < 0) width = parent->width - x + width;
+  if (height < 0) height = parent->height - y + height;
+  return make_window("", parent, x, y, width, height);
+}
+
+int Runtime::make_window(const std::string& title, Window* parent, int x, int y, int width,
+                         int height) {
   if (context_major > 1 || (context_major == 1 && context_minor > 5) ||
       context_profile == GLUT_CORE_PROFILE) {
     char flags[64];
@@ -181,16 +199,20 @@ int Runtime::create_window(const std::string& title) {
   auto w = std::make_unique<Window>();
   w->id = next_id_++;
   w->title = title;
-  w->x = std::max(init_x, 0);
-  w->y = std::max(init_y, 0);
-  w->width = init_width;
-  w->height = init_height;
+  w->x = x;
+  w->y = y;
+  w->width = width;
+  w->height = height;
   w->mode = display_mode;
   w->context = context;
+  w->parent = parent != nullptr ? parent->id : 0;
   facet_window_set_present(context, &present, w.get());
   Window& made = *w;
   windows_[made.id] = std::move(w);
-  backend_->open_window(made.id, made.title, made.x, made.y, made.width, made.height);
+  if (parent != nullptr)
+    parent->children.push_back(made.id);
+  else
+    backend_->open_window(made.id, made.title, made.x, made.y, made.width, made.height);
   set_current(&made);
   return made.id;
 }
@@ -198,17 +220,75 @@ int Runtime::create_window(const std::string& title) {
 void Runtime::destroy_window(int id) {
   Window* w = window(id);
   if (w == nullptr) return;
+  // Its sub-windows first, as freeglut.
+  for (const int child : std::vector<int>(w->children)) destroy_window(child);
   if (w->callbacks.close) {
     Window* was = current_;
     set_current(w);
     w->callbacks.close();
     if (window(id) == nullptr) return;  // the callback destroyed it
-    set_current(was);
+    set_current(window(was != nullptr ? was->id : 0) != nullptr ? was : nullptr);
   }
   if (current_ == w) set_current(nullptr);
-  backend_->close_window(id);
+  if (Window* parent = window(w->parent)) {
+    std::erase(parent->children, id);
+    parent->needs_display = true;  // (its picture shows the sub-window no more)
+  } else {
+    backend_->close_window(id);
+  }
   facet_window_context_destroy(w->context);
   windows_.erase(id);
+}
+
+void Runtime::show(Window& w, const FacetWindowImage& image) {
+  if (w.parent == 0 && w.children.empty()) {
+    backend_->show(w.id, image);
+    return;
+  }
+  // A window with sub-windows, or one: what it presented kept, and its top-level window's
+  // picture put together from everything kept, each sub-window over its parent at its place.
+  w.shown.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4,
+                 0);
+  for (int y = 0; y < image.height; ++y)
+    std::memcpy(&w.shown[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) * 4],
+                image.pixels + static_cast<std::size_t>(y) * image.stride,
+                static_cast<std::size_t>(image.width) * 4);
+  w.shown_width = image.width;
+  w.shown_height = image.height;
+  Window* top = &w;
+  while (Window* parent = window(top->parent)) top = parent;
+  std::vector<std::uint8_t> picture(
+      static_cast<std::size_t>(top->width) * static_cast<std::size_t>(top->height) * 4, 0);
+  compose(*top, 0, 0, picture, top->width, top->height);
+  const FacetWindowImage composed{picture.data(), top->width, top->height,
+                                  static_cast<std::size_t>(top->width) * 4};
+  backend_->show(top->id, composed);
+}
+
+void Runtime::compose(const Window& w, int left, int top, std::vector<std::uint8_t>& picture,
+                      int width, int height) {
+  // `w`'s kept picture at (left, top) of the whole (y down), clipped to it; then its children.
+  for (int r = 0; r < w.shown_height; ++r) {
+    const int y = top + w.shown_height - 1 - r;  // row r of the picture, from its bottom
+    if (y < 0 || y >= height) continue;
+    for (int c = 0; c < w.shown_width; ++c) {
+      const int x = left + c;
+      if (x < 0 || x >= width) continue;
+      std::memcpy(
+          &picture[(static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) +
+                    static_cast<std::size_t>(x)) *
+                   4],
+          &w.shown[(static_cast<std::size_t>(r) * static_cast<std::size_t>(w.shown_width) +
+                    static_cast<std::size_t>(c)) *
+                   4],
+          4);
+    }
+  }
+  for (const int id : w.children) {
+    const auto it = windows_.find(id);
+    if (it != windows_.end() && it->second->visible)
+      compose(*it->second, left + it->second->x, top + it->second->y, picture, width, height);
+  }
 }
 
 int Runtime::create_menu(Callback<int> callback) {
@@ -442,6 +522,12 @@ void Runtime::display_windows() {
   for (const auto& [id, w] : windows_) ids.push_back(id);
   for (int id : ids) {
     Window* w = window(id);
+    if (w != nullptr && w->needs_position) {
+      w->needs_position = false;
+      set_current(w);
+      w->callbacks.position(w->x, w->y);
+      w = window(id);
+    }
     if (w != nullptr && w->needs_reshape) reshape(*w);
     w = window(id);
     if (w == nullptr || !w->needs_display || !w->visible) continue;
@@ -458,7 +544,7 @@ void Runtime::end_if_finished() {
 bool Runtime::work_pending() const noexcept {
   return std::any_of(windows_.begin(), windows_.end(), [](const auto& entry) {
     const Window& w = *entry.second;
-    return w.needs_reshape || (w.needs_display && w.visible);
+    return w.needs_reshape || w.needs_position || (w.needs_display && w.visible);
   });
 }
 

@@ -83,8 +83,6 @@ int glutGet(GLenum what) {
       return w->height;
     case GLUT_WINDOW_BORDER_WIDTH:
     case GLUT_WINDOW_HEADER_HEIGHT:
-    case GLUT_WINDOW_PARENT:
-    case GLUT_WINDOW_NUM_CHILDREN:
     case GLUT_WINDOW_COLORMAP_SIZE:
     case GLUT_WINDOW_NUM_SAMPLES:
     case GLUT_WINDOW_STEREO:
@@ -93,6 +91,10 @@ int glutGet(GLenum what) {
       return w->windowed_width != 0 ? 1 : 0;
     case GLUT_WINDOW_CURSOR:
       return w->cursor;
+    case GLUT_WINDOW_PARENT:
+      return w->parent;
+    case GLUT_WINDOW_NUM_CHILDREN:
+      return static_cast<int>(w->children.size());
     case GLUT_GEOMETRY_VISUALIZE_NORMALS:
       return w->visualize_normals ? 1 : 0;
     case GLUT_WINDOW_RGBA:

@@ -14,6 +14,10 @@ int glutCreateWindow(const char* title) {
   return entry::initialized("glutCreateWindow").create_window(title != nullptr ? title : "");
 }
 
+int glutCreateSubWindow(int parent, int x, int y, int width, int height) {
+  return entry::initialized("glutCreateSubWindow").create_subwindow(parent, x, y, width, height);
+}
+
 void glutDestroyWindow(int window) {
   glut::Runtime& r = entry::initialized("glutDestroyWindow");
   if (r.window(window) == nullptr) return;  // (freeglut: a warning, nothing done)
@@ -46,10 +50,19 @@ void glutReshapeWindow(int width, int height) {
   glut::runtime().backend().resize_window(w.id, width, height);
 }
 
+// The window moves (its position callback told at the next pass); a sub-window's parent and
+// the sub-window are drawn again, as the X server exposes both.
 void glutPositionWindow(int x, int y) {
   glut::Window& w = entry::current_window("glutPositionWindow");
+  if (w.x == x && w.y == y) return;
   w.x = x;
   w.y = y;
+  w.needs_position = true;
+  glut::Runtime& r = glut::runtime();
+  if (glut::Window* parent = r.window(w.parent)) {
+    r.post_redisplay(*parent);
+    r.post_redisplay(w);
+  }
 }
 
 void glutShowWindow() {
@@ -58,8 +71,12 @@ void glutShowWindow() {
   w.needs_display = true;
 }
 
+// (A sub-window hidden uncovers its parent, which is drawn again.)
 void glutHideWindow() {
-  entry::current_window("glutHideWindow").visible = false;
+  glut::Window& w = entry::current_window("glutHideWindow");
+  w.visible = false;
+  glut::Runtime& r = glut::runtime();
+  if (glut::Window* parent = r.window(w.parent)) r.post_redisplay(*parent);
 }
 
 void glutIconifyWindow() {
@@ -70,6 +87,10 @@ void glutIconifyWindow() {
 void glutFullScreen() {
   glut::Window& w = entry::current_window("glutFullScreen");
   glut::Runtime& r = glut::runtime();
+  if (w.parent != 0) {
+    glut::warning("glutFullScreen called on a child window, ignoring");
+    return;
+  }
   if (w.windowed_width == 0) {
     w.windowed_x = w.x;
     w.windowed_y = w.y;

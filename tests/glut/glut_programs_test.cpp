@@ -187,6 +187,9 @@ INSTANTIATE_TEST_SUITE_P(Examples, GlutExample, ::testing::ValuesIn(kExamples),
 
 // Facet's own GLUT programs (glut/programs/), each frame compared with freeglut's on Mesa.
 const ExampleCase kPrograms[] = {
+    {"subwindows", 6, "window 2, click left 5 5, wait 1, window 4, click left 3 3", 0, 0,
+     "nothing: flat colours and shapes on pixel boundaries in each window, each sub-window's "
+     "picture over its parent's at its place"},
     {"shapes", 1, nullptr, 1, 4,
      "the shapes' vertices, normals and triangles identical (computed as freeglut computes "
      "them), the lighting within 1/255 of llvmpipe's; where two of the teapot's patches meet at "

@@ -73,9 +73,16 @@ class Runtime {
   // A window of the initial size, position and display mode (an impossible mode, or a context
   // that cannot be made: GLUT's error and exit 1), made current.
   int create_window(const std::string& title);
+  // glutCreateSubWindow: a window inside `parent` at (x, y) of it (freeglut's negative places
+  // and sizes), of the initial display mode, made current; 0 for no such parent. Its pictures
+  // are shown over its parent's.
+  int create_subwindow(int parent, int x, int y, int width, int height);
   void destroy_window(int id);
   Window* window(int id) noexcept;
   Window* current() noexcept { return current_; }
+  // What a window's context presented: to the back end, a top-level window's own picture with
+  // its sub-windows' last ones over it.
+  void show(Window& w, const FacetWindowImage& image);
   // Makes the window current, and its context current on its surface (null: none).
   void set_current(Window* w);
   int window_count() const noexcept { return static_cast<int>(windows_.size()); }
@@ -109,6 +116,9 @@ class Runtime {
     int value;
   };
 
+  int make_window(const std::string& title, Window* parent, int x, int y, int width, int height);
+  void compose(const Window& w, int left, int top, std::vector<std::uint8_t>& picture, int width,
+               int height);
   void dispatch(const Event& e);
   // The entry of value `value` in the menus attached to w's buttons, searched button by button
   // and depth first through sub-menus, chosen: its menu's callback called with the value.

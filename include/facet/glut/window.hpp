@@ -3,7 +3,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "facet/gl/window_system.hpp"
 #include "facet/glut/callback.hpp"
@@ -45,12 +47,19 @@ struct Window {
   bool visible = true;
   bool needs_reshape = true;       // its size not yet reported to the reshape callback
   bool needs_display = true;       // glutPostRedisplay, or shown for the first time
+  bool needs_position = false;     // moved, its position callback not yet told
   bool ignore_key_repeat = false;  // glutIgnoreKeyRepeat
   int cursor = 0x0064;             // glutSetCursor: GLUT_CURSOR_INHERIT
   bool visualize_normals = false;  // glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS)
   std::array<int, 3> menus{};      // the menu attached to each button (0: none)
   // Full screen (glutFullScreen): the place and size to go back to (width 0: not full screen).
   int windowed_x = 0, windowed_y = 0, windowed_width = 0, windowed_height = 0;
+  int parent = 0;             // a sub-window's (0: a top-level window)
+  std::vector<int> children;  // its sub-windows, in the order they were made
+  // A window in a tree of sub-windows: the last picture it presented (RGBA8, row 0 at the
+  // bottom), for its top-level window's.
+  std::vector<std::uint8_t> shown;
+  int shown_width = 0, shown_height = 0;
   Callbacks callbacks;
   void* data = nullptr;  // glutSetWindowData
   // glutSetVertexAttribCoord3 & co.: the attributes GLUT's shapes would feed a GL 2.0 context

@@ -14,6 +14,10 @@
 //     Facet's virtual clock, where each frame moves time on by one), or, in a program that
 //     presents no frame meanwhile, N/60 s and two seconds later.
 //
+// A program with sub-windows presents each window's own picture; the frame written is its
+// top-level window's with each sub-window's last picture over it at its place, as Facet puts
+// them together (and as the X server shows them).
+//
 // A frame presented while a played reshape is on its way through the X server (drawn before the
 // program's reshape callback has the new size) is left out: freeglut draws such frames in
 // between, at its own pace, where Facet, which resizes at once, draws none.
@@ -72,6 +76,16 @@ std::map<int, MenuRecord> menus;
 Callbacks& current() {
   return windows[glutGetWindow()];
 }
+
+// Windows in a tree of sub-windows: each one's parent, place and last picture (RGB rows from
+// the bottom).
+struct Pane {
+  int parent = 0, x = 0, y = 0;
+  std::vector<int> children;
+  int width = 0, height = 0;
+  std::vector<unsigned char> pixels;
+};
+std::map<int, Pane> panes;
 
 int frames = 0;
 std::vector<ScriptStep> script;
@@ -177,6 +191,27 @@ void play(int) {
   }
 }
 
+// Pane `id`'s picture over `picture` (width × height, rows from the bottom) at (left, top),
+// then its children's.
+void compose(int id, int left, int top, std::vector<unsigned char>& picture, int width,
+             int height) {
+  const Pane& p = panes[id];
+  for (int r = 0; r < p.height; ++r) {
+    const int y = height - 1 - (top + p.height - 1 - r);
+    if (y < 0 || y >= height) continue;
+    for (int c = 0; c < p.width; ++c) {
+      const int x = left + c;
+      if (x < 0 || x >= width) continue;
+      std::memcpy(&picture[(static_cast<std::size_t>(y) * width + x) * 3],
+                  &p.pixels[(static_cast<std::size_t>(r) * p.width + c) * 3], 3);
+    }
+  }
+  for (int child : p.children) {
+    const Pane& q = panes[child];
+    compose(child, left + q.x, top + q.y, picture, width, height);
+  }
+}
+
 void write_frame(GLenum buffer) {
   const char* pattern = std::getenv("FACET_GLUT_OUTPUT");
   const char* limit = std::getenv("FACET_GLUT_FRAMES");
@@ -185,7 +220,7 @@ void write_frame(GLenum buffer) {
   if (current().resizing) return;
   ++frames;
   if (pattern != nullptr) {
-    const int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
+    int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
     std::vector<unsigned char> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) *
                                       3);
     std::string path = pattern;
@@ -194,6 +229,17 @@ void write_frame(GLenum buffer) {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(buffer);
     glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+    if (const auto it = panes.find(glutGetWindow()); it != panes.end()) {
+      it->second.width = w;
+      it->second.height = h;
+      it->second.pixels = pixels;
+      int top = it->first;
+      while (panes[top].parent != 0) top = panes[top].parent;
+      w = panes[top].width;
+      h = panes[top].height;
+      pixels.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3, 0);
+      compose(top, 0, 0, pixels, w, h);
+    }
     FILE* f = std::fopen(path.c_str(), "wb");
     if (f == nullptr) {
       std::fprintf(stderr, "freeglut_capture: cannot write %s\n", path.c_str());
@@ -287,6 +333,18 @@ extern "C" void glutAttachMenu(int button) {
   static const auto real = next<void (*)(int)>("glutAttachMenu");
   if (button >= 0 && button < 3) current().menus[button] = glutGetMenu();
   real(button);
+}
+
+extern "C" int glutCreateSubWindow(int parent, int x, int y, int width, int height) {
+  static const auto real = next<int (*)(int, int, int, int, int)>("glutCreateSubWindow");
+  const int id = real(parent, x, y, width, height);
+  if (id == 0) return id;
+  Pane& p = panes[id];
+  p.parent = parent;
+  p.x = glutGet(GLUT_WINDOW_X);
+  p.y = glutGet(GLUT_WINDOW_Y);
+  panes[parent].children.push_back(id);
+  return id;
 }
 
 extern "C" void glutSwapBuffers() {

@@ -15,7 +15,8 @@ facet_add_c_programs(facet_glut_programs
     input_echo
     no_init
     no_window
-    shapes)
+    shapes
+    subwindows)
 
 # The reference runs' frame capture and input, preloaded into a program on freeglut under Xvfb;
 # it reads the input script with Facet's own parser (compiled in: the rest of facet::glut would
