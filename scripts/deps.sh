@@ -16,6 +16,9 @@ packages=(
   # the GL and GLUT headers Facet's GL and GLUT are compiled against (their ABI is theirs), and
   # Debian's freeglut, which the texts' GLUT programs are linked with (examples/glut/)
   libgl-dev libglu1-mesa-dev libglut-dev
+  # SDL2, through which Facet's GLUT opens windows on a display (and X's client library, which
+  # reads back what a window shows)
+  libsdl2-dev libx11-dev
   # reference implementations the tests compare against: Clipper (polygon clipping), Cairo
   # (2D fills and strokes), Mesa's OSMesa (the 3D pipeline, and the GL test programs' GL) with
   # Mesa's GLU

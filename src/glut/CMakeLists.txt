@@ -2,6 +2,8 @@
 # (include/facet/gl/window_system.hpp), with a headless back end. Like GLU it calls GL through
 # its C entry points and is not linked to facet::gl: the drop-in libglut.so.3 must reach the GL
 # of libOSMesa.so.8, not a copy of its own; a program or test links both.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FACET_SDL2 REQUIRED IMPORTED_TARGET sdl2 x11)
 facet_add_module(glut
   SOURCES
     bitmap_fonts.cpp
@@ -18,12 +20,16 @@ facet_add_module(glut
     overlays.cpp
     polyhedra.cpp
     round_shapes.cpp
+    run_options.cpp
     runtime.cpp
+    script_player.cpp
+    sdl_backend.cpp
     state.cpp
     stroke_fonts.cpp
     teapot.cpp
     windows.cpp
-  DEPS facet::geom)
+  DEPS facet::geom
+  PRIVATE_LIBS PkgConfig::FACET_SDL2)
 
 # The bitmap fonts' glyphs, drawn from the DejaVu outline fonts at build time
 # (bitmap_font_generator.cpp).

@@ -12,6 +12,7 @@
 
 #include "facet/glut/display_mode.hpp"
 #include "facet/glut/headless_backend.hpp"
+#include "facet/glut/sdl_backend.hpp"
 
 namespace facet::glut {
 
@@ -108,12 +109,22 @@ void Runtime::init(int* argc, char** argv) {
     *argc = kept;
   }
   std::string error;
-  const std::optional<HeadlessOptions> options = headless_options_from_environment(error);
+  const std::optional<RunOptions> options = run_options_from_environment(error);
   if (!options) {
     std::fprintf(stderr, "facet glut: %s\n", error.c_str());
     std::exit(2);
   }
-  init_with(std::make_unique<HeadlessBackend>(*options), program);
+  // Windows where there is a display to show them on, unless asked for none.
+  std::unique_ptr<Backend> backend;
+  if (!options->headless &&
+      (std::getenv("DISPLAY") != nullptr || std::getenv("WAYLAND_DISPLAY") != nullptr)) {
+    backend = SdlBackend::open(*options);
+    if (backend == nullptr)
+      std::fprintf(stderr, "facet glut: no display to open (%s): running headless\n",
+                   SdlBackend::error().c_str());
+  }
+  if (backend == nullptr) backend = std::make_unique<HeadlessBackend>(*options);
+  init_with(std::move(backend), program);
   static const bool registered = std::atexit([] { runtime().at_exit(); }) == 0;
   (void)registered;
 }
@@ -433,12 +444,14 @@ void Runtime::dispatch(const Event& e) {
   switch (e.kind) {
     case K::kKeyDown:
     case K::kKeyUp: {
+      if (e.repeat && (w->ignore_key_repeat || key_repeat == GLUT_KEY_REPEAT_OFF)) break;
       const auto key = static_cast<unsigned char>(e.key);
       (e.kind == K::kKeyDown ? c.keyboard : c.keyboard_up)(key, e.x, e.y);
       break;
     }
     case K::kSpecialDown:
     case K::kSpecialUp: {
+      if (e.repeat && (w->ignore_key_repeat || key_repeat == GLUT_KEY_REPEAT_OFF)) break;
       (e.kind == K::kSpecialDown ? c.special : c.special_up)(e.key, e.x, e.y);
       break;
     }
@@ -476,6 +489,18 @@ void Runtime::dispatch(const Event& e) {
                      e.window, e.value);
         std::exit(2);
       }
+      break;
+    case K::kEntry:
+      c.entry(e.value);
+      break;
+    case K::kExpose:
+      w->needs_display = true;
+      break;
+    case K::kVisibility:
+      w->visible = e.value == GLUT_VISIBLE;
+      if (w->visible) w->needs_display = true;
+      c.visibility(e.value);
+      c.window_status(w->visible ? GLUT_FULLY_RETAINED : GLUT_HIDDEN);
       break;
     case K::kClose:
       modifiers_ = -1;

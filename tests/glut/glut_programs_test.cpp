@@ -106,9 +106,26 @@ testing::ProgramRun run_on_facet(const std::string& program, const std::vector<s
                                  const fs::path& dir, int frames,
                                  const std::vector<std::string>& extra = {}) {
   std::vector<std::string> env = {"FACET_GLUT_OUTPUT=" + (dir / "facet%d.ppm").string(),
-                                  "FACET_GLUT_FRAMES=" + std::to_string(frames)};
+                                  "FACET_GLUT_FRAMES=" + std::to_string(frames),
+                                  "FACET_GLUT_HEADLESS=1"};
   env.insert(env.end(), extra.begin(), extra.end());
   return testing::run_program(program, args, dir, "facet", true, env);
+}
+
+// The same frames on Facet in SDL windows on an X server of their own, read back from the X
+// server, to `dir`/window%d.ppm. (The drop-in libraries are the program's alone: the X server
+// links the system's libGL. SDL's and X's libraries are not the sanitizers' to check.)
+testing::ProgramRun run_in_window(const std::string& program, const std::vector<std::string>& args,
+                                  const fs::path& dir, int frames,
+                                  const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> env = {"FACET_GLUT_OUTPUT=" + (dir / "window%d.ppm").string(),
+                                  "FACET_GLUT_FRAMES=" + std::to_string(frames),
+                                  "ASAN_OPTIONS=detect_leaks=0", "TSAN_OPTIONS=report_bugs=0"};
+  env.insert(env.end(), extra.begin(), extra.end());
+  std::vector<std::string> command = {"env", "LD_LIBRARY_PATH=" + testing::build_dir() + "/dropin",
+                                      program};
+  command.insert(command.end(), args.begin(), args.end());
+  return testing::run_program("/usr/bin/xvfb-run", xvfb(command), dir, "window", false, env);
 }
 
 ImageRgb8 frame(const fs::path& dir, const std::string& tag, int n) {
@@ -180,6 +197,24 @@ TEST_P(GlutExample, ShowsWhatFreeglutAndMesaShow) {
   expect_frames_as_freeglut(c, example(c.name), c.name);
   if (std::string_view(c.name) == "simple")
     expect_white_square(frame(output_dir(c.name), "freeglut", 1));
+}
+
+// In a window on a display (SDL2 under Xvfb), the frames the X server shows are the headless
+// ones, pixel for pixel, with the script's input given to SDL as a user's would be.
+TEST_P(GlutExample, ShowsTheSameFramesInAWindow) {
+  const ExampleCase& c = GetParam();
+  const fs::path dir = output_dir(std::string(c.name) + "_window");
+  std::vector<std::string> events;
+  if (c.events != nullptr) events.push_back(std::string("FACET_GLUT_EVENTS=") + c.events);
+  const testing::ProgramRun window = run_in_window(example(c.name), {}, dir, c.frames, events);
+  ASSERT_EQ(window.status, 0) << window.errors;
+  const testing::ProgramRun headless = run_on_facet(example(c.name), {}, dir, c.frames, events);
+  ASSERT_EQ(headless.status, 0) << headless.errors;
+  EXPECT_EQ(window.output, headless.output);
+  for (int n = 1; n <= c.frames; ++n) {
+    const ImageDiff d = compare(frame(dir, "window", n), frame(dir, "facet", n), 0);
+    EXPECT_EQ(d.differing_pixels, 0) << c.name << " frame " << n;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, GlutExample, ::testing::ValuesIn(kExamples),

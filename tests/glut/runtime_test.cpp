@@ -322,18 +322,18 @@ TEST(GlutHeadless, OptionsComeFromTheEnvironmentAndBadOnesAreNamed) {
   setenv("FACET_GLUT_FPS", "25", 1);
   setenv("FACET_GLUT_OUTPUT", "f%d.png", 1);
   std::string error;
-  const auto o = headless_options_from_environment(error);
+  const auto o = run_options_from_environment(error);
   ASSERT_TRUE(o.has_value()) << error;
   EXPECT_EQ(o->frames, 3);
   EXPECT_EQ(o->fps, 25);
   EXPECT_EQ(frame_file_name(o->output, 12), "f12.png");
   EXPECT_EQ(frame_file_name("last.png", 12), "last.png");
   setenv("FACET_GLUT_FRAMES", "two", 1);
-  EXPECT_FALSE(headless_options_from_environment(error).has_value());
+  EXPECT_FALSE(run_options_from_environment(error).has_value());
   EXPECT_NE(error.find("FACET_GLUT_FRAMES=two"), std::string::npos) << error;
   setenv("FACET_GLUT_FRAMES", "2", 1);
   setenv("FACET_GLUT_FPS", "0", 1);
-  EXPECT_FALSE(headless_options_from_environment(error).has_value());
+  EXPECT_FALSE(run_options_from_environment(error).has_value());
   EXPECT_NE(error.find("FACET_GLUT_FPS=0"), std::string::npos) << error;
   unsetenv("FACET_GLUT_FRAMES");
   unsetenv("FACET_GLUT_FPS");
@@ -343,7 +343,7 @@ TEST(GlutHeadless, OptionsComeFromTheEnvironmentAndBadOnesAreNamed) {
 TEST(GlutHeadless, FramesAreWrittenNumberedAndAdvanceTheClock) {
   const std::filesystem::path dir = std::filesystem::path(testing::test_output_dir()) / "glut";
   std::filesystem::create_directories(dir);
-  HeadlessOptions o;
+  RunOptions o;
   o.output = (dir / "frame%d.png").string();
   o.frames = 2;
   o.fps = 50;
@@ -415,7 +415,7 @@ TEST(GlutEventScript, AWrongWordIsNamed) {
 }
 
 TEST(GlutEventScript, TheHeadlessBackEndPlaysItAfterTheFirstFrame) {
-  HeadlessOptions o;
+  RunOptions o;
   o.fps = 10;  // 100 ms a frame
   o.events = std::get<std::vector<ScriptStep>>(parse_event_script("key a wait 3 key b"));
   HeadlessBackend b(o);
