@@ -19,6 +19,7 @@ facet_add_module(glut
     menus.cpp
     overlays.cpp
     polyhedra.cpp
+    popup_menus.cpp
     round_shapes.cpp
     run_options.cpp
     runtime.cpp

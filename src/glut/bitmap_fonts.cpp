@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "bitmap_font_glyphs.hpp"
 #include "bitmap_font_metrics.hpp"
 #include "entry.hpp"
 
@@ -35,6 +36,26 @@ void* glutBitmapHelvetica18 = nullptr;
 
 namespace glut = facet::glut;
 
+namespace facet::glut {
+
+int bitmap_font_index(const void* id) noexcept {
+  const void* const ids[] = {&glutBitmap8By13,        &glutBitmap9By15,
+                             &glutBitmapTimesRoman10, &glutBitmapTimesRoman24,
+                             &glutBitmapHelvetica10,  &glutBitmapHelvetica12,
+                             &glutBitmapHelvetica18};
+  for (int i = 0; i < 7; ++i) {
+    if (id == ids[i]) return i;
+  }
+  return -1;
+}
+
+const std::uint8_t* bitmap_glyph_rows(int index, unsigned char c) noexcept {
+  return detail::kBitmapGlyphBytes +
+         detail::kBitmapGlyphOffsets[static_cast<std::size_t>(index)][c];
+}
+
+}  // namespace facet::glut
+
 namespace {
 
 struct Font {
@@ -42,20 +63,13 @@ struct Font {
   const glut::BitmapFontMetrics& metrics;
 
   int width(unsigned char c) const { return metrics.widths[c]; }
-  const std::uint8_t* rows(unsigned char c) const {
-    return glut::detail::kBitmapGlyphBytes +
-           glut::detail::kBitmapGlyphOffsets[static_cast<std::size_t>(index)][c];
-  }
+  const std::uint8_t* rows(unsigned char c) const { return glut::bitmap_glyph_rows(index, c); }
 };
 
 // The font `id` names, or freeglut's warning (naming `function`) and none.
 std::optional<Font> font(void* id, const char* function) {
-  void* const ids[] = {&glutBitmap8By13,        &glutBitmap9By15,       &glutBitmapTimesRoman10,
-                       &glutBitmapTimesRoman24, &glutBitmapHelvetica10, &glutBitmapHelvetica12,
-                       &glutBitmapHelvetica18};
-  for (int i = 0; i < 7; ++i) {
-    if (id == ids[i]) return Font{i, glut::kBitmapFontMetrics[static_cast<std::size_t>(i)]};
-  }
+  if (const int i = glut::bitmap_font_index(id); i >= 0)
+    return Font{i, glut::kBitmapFontMetrics[static_cast<std::size_t>(i)]};
   char address[16];
   std::snprintf(address, sizeof address, "0x%08x",
                 static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(id)));

@@ -19,7 +19,7 @@ namespace facet::glut {
 namespace {
 
 // The window a context presents for, given to the window system as its user pointer.
-void present(void* user, const FacetWindowImage* image) {
+void presented(void* user, const FacetWindowImage* image) {
   runtime().show(*static_cast<Window*>(user), *image);
 }
 
@@ -217,7 +217,7 @@ int Runtime::make_window(const std::string& title, Window* parent, int x, int y,
   w->mode = display_mode;
   w->context = context;
   w->parent = parent != nullptr ? parent->id : 0;
-  facet_window_set_present(context, &present, w.get());
+  facet_window_set_present(context, &presented, w.get());
   Window& made = *w;
   windows_[made.id] = std::move(w);
   if (parent != nullptr)
@@ -231,6 +231,7 @@ int Runtime::make_window(const std::string& title, Window* parent, int x, int y,
 void Runtime::destroy_window(int id) {
   Window* w = window(id);
   if (w == nullptr) return;
+  if (popup_.window() == id) popup_.close(*this);
   // Its sub-windows first, as freeglut.
   for (const int child : std::vector<int>(w->children)) destroy_window(child);
   if (w->callbacks.close) {
@@ -252,28 +253,47 @@ void Runtime::destroy_window(int id) {
 }
 
 void Runtime::show(Window& w, const FacetWindowImage& image) {
-  if (w.parent == 0 && w.children.empty()) {
-    backend_->show(w.id, image);
-    return;
-  }
-  // A window with sub-windows, or one: what it presented kept, and its top-level window's
-  // picture put together from everything kept, each sub-window over its parent at its place.
-  w.shown.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4,
-                 0);
+  // What every window presented is kept: a top-level window's picture is put together from its
+  // own and its sub-windows', and shown again with a menu over it.
+  w.shown.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
+                 4);
   for (int y = 0; y < image.height; ++y)
     std::memcpy(&w.shown[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) * 4],
                 image.pixels + static_cast<std::size_t>(y) * image.stride,
                 static_cast<std::size_t>(image.width) * 4);
   w.shown_width = image.width;
   w.shown_height = image.height;
-  Window* top = &w;
+  present(w.id, true);
+}
+
+void Runtime::present_again(int id) {
+  // (Headless, only what the program presents is a frame.)
+  if (backend_->shows_menus()) present(id, false);
+}
+
+void Runtime::present(int id, bool frame) {
+  Window* top = window(id);
+  if (top == nullptr) return;
   while (Window* parent = window(top->parent)) top = parent;
+  const bool menus = backend_->shows_menus() && popup_.open() && [&] {
+    const Window* m = window(popup_.window());
+    while (m != nullptr && m->parent != 0) m = window(m->parent);
+    return m == top;
+  }();
+  if (top->children.empty() && !menus) {
+    if (top->shown.empty()) return;
+    const FacetWindowImage own{top->shown.data(), top->shown_width, top->shown_height,
+                               static_cast<std::size_t>(top->shown_width) * 4};
+    frame ? backend_->show(top->id, own) : backend_->refresh(top->id, own);
+    return;
+  }
   std::vector<std::uint8_t> picture(
       static_cast<std::size_t>(top->width) * static_cast<std::size_t>(top->height) * 4, 0);
   compose(*top, 0, 0, picture, top->width, top->height);
+  if (menus) popup_.draw(*this, picture, top->width, top->height);
   const FacetWindowImage composed{picture.data(), top->width, top->height,
                                   static_cast<std::size_t>(top->width) * 4};
-  backend_->show(top->id, composed);
+  frame ? backend_->show(top->id, composed) : backend_->refresh(top->id, composed);
 }
 
 void Runtime::compose(const Window& w, int left, int top, std::vector<std::uint8_t>& picture,
@@ -310,6 +330,7 @@ int Runtime::create_menu(Callback<int> callback) {
 }
 
 void Runtime::destroy_menu(int id) {
+  popup_.close(*this);  // (menus are not destroyed while they are in use)
   if (Menu* m = menu(id); m != nullptr && m->destroyed) {
     const Callback<> destroyed = m->destroyed;
     m->destroyed = {};  // (once, should it destroy the menu itself)
@@ -351,16 +372,27 @@ bool Runtime::choose(Window& w, int value, int x, int y) {
   for (int id : w.menus)
     if (chosen == nullptr && id != 0) chosen = holder(holder, id);
   if (chosen == nullptr) return false;
-  // As freeglut: the status callbacks around it, the window and the chosen entry's menu current.
-  if (menu_status) menu_status(GLUT_MENU_IN_USE, x, y);
-  if (menu_state != nullptr) menu_state(GLUT_MENU_IN_USE);
-  const int id = w.id;
-  set_current_menu(chosen->id);
-  chosen->callback(value);
-  if (Window* still = window(id); still != nullptr) set_current(still);
+  // As freeglut: the status callbacks around it, the window and the chosen entry's menu current
+  // (the menus a press opened are in use already, and close).
+  if (popup_.open()) {
+    popup_.dismiss(*this);
+  } else {
+    if (menu_status) menu_status(GLUT_MENU_IN_USE, x, y);
+    if (menu_state != nullptr) menu_state(GLUT_MENU_IN_USE);
+  }
+  choose_from(w.id, chosen->id, value);
   if (menu_status) menu_status(GLUT_MENU_NOT_IN_USE, x, y);
   if (menu_state != nullptr) menu_state(GLUT_MENU_NOT_IN_USE);
   return true;
+}
+
+void Runtime::choose_from(int window_id, int menu_id, int value) {
+  Menu* m = menu(menu_id);
+  if (m == nullptr) return;
+  if (Window* w = window(window_id)) set_current(w);
+  set_current_menu(menu_id);
+  m->callback(value);
+  if (Window* still = window(window_id); still != nullptr) set_current(still);
 }
 
 Window* Runtime::window(int id) noexcept {
@@ -457,8 +489,18 @@ void Runtime::dispatch(const Event& e) {
     }
     case K::kButtonDown:
     case K::kButtonUp:
-      // A button with a menu opens it (a choice from it comes as kMenuChoice).
-      if (e.button >= 0 && e.button < 3 && w->menus[static_cast<std::size_t>(e.button)] != 0) break;
+      // The pop-up menus open take the pointer; a button with a menu opens it.
+      if (popup_.open()) {
+        if (e.kind == K::kButtonUp && e.window == popup_.window())
+          popup_.release(*this, e.button, e.x, e.y);
+        break;
+      }
+      if (e.button >= 0 && e.button < 3 && w->menus[static_cast<std::size_t>(e.button)] != 0) {
+        if (e.kind == K::kButtonDown)
+          popup_.press(*this, e.window, e.button, w->menus[static_cast<std::size_t>(e.button)], e.x,
+                       e.y);
+        break;
+      }
       c.mouse(e.button, e.kind == K::kButtonDown ? GLUT_DOWN : GLUT_UP, e.x, e.y);
       break;
     case K::kWheel:
@@ -472,6 +514,10 @@ void Runtime::dispatch(const Event& e) {
       }
       break;
     case K::kMotion: {
+      if (popup_.open()) {
+        if (e.window == popup_.window()) popup_.motion(*this, e.x, e.y);
+        break;
+      }
       (e.buttons != 0 ? c.motion : c.passive_motion)(e.x, e.y);
       break;
     }

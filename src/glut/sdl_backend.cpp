@@ -263,8 +263,18 @@ void SdlBackend::warp_pointer(int id, int x, int y) {
 }
 
 void SdlBackend::show(int id, const FacetWindowImage& image) {
+  if (windows_.find(id) == windows_.end()) return;
+  update(id, image);
+  ++frames_;
+  if (!options_.output.empty()) write_screenshot(id, frames_);
+}
+
+void SdlBackend::refresh(int id, const FacetWindowImage& image) {
+  if (windows_.find(id) != windows_.end()) update(id, image);
+}
+
+void SdlBackend::update(int id, const FacetWindowImage& image) {
   const auto it = windows_.find(id);
-  if (it == windows_.end()) return;
   SDL_Surface* surface = SDL_GetWindowSurface(it->second.window);
   if (surface == nullptr) {
     std::fprintf(stderr, "facet glut: SDL has no surface for window %d: %s\n", id, SDL_GetError());
@@ -284,8 +294,6 @@ void SdlBackend::show(int id, const FacetWindowImage& image) {
   SDL_ConvertPixels(w, h, SDL_PIXELFORMAT_RGBA32, top_down.data(), w * 4, surface->format->format,
                     surface->pixels, surface->pitch);
   SDL_UpdateWindowSurface(it->second.window);
-  ++frames_;
-  if (!options_.output.empty()) write_screenshot(id, frames_);
 }
 
 void SdlBackend::write_screenshot(int id, int n) {

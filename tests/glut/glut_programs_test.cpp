@@ -220,6 +220,43 @@ TEST_P(GlutExample, ShowsTheSameFramesInAWindow) {
 INSTANTIATE_TEST_SUITE_P(Examples, GlutExample, ::testing::ValuesIn(kExamples),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
+// On a display, a press of the button a menu is attached to opens it over the window, drawn
+// by Facet; the entry the button is released over is chosen. Headless, the same presses choose
+// the same entry, with nothing drawn (the frames are the program's alone).
+TEST(GlutPrograms, AMenuOpensOverTheWindowAndTheMouseChoosesFromIt) {
+  const fs::path dir = output_dir("menu_by_mouse");
+  const std::vector<std::string> events = {
+      "FACET_GLUT_EVENTS=wait 2, press right 20 20, wait 2, move 30 55, wait 2, "
+      "release right 30 55, wait 3"};
+  constexpr int kFrames = 10;
+  const testing::ProgramRun window =
+      run_in_window(example("menu_triangle"), {}, dir, kFrames, events);
+  ASSERT_EQ(window.status, 0) << window.errors;
+  const testing::ProgramRun headless =
+      run_on_facet(example("menu_triangle"), {}, dir, kFrames, events);
+  ASSERT_EQ(headless.status, 0) << headless.errors;
+  // The menu's panel (freeglut's grey), its top left at the press, while the button is held.
+  int with_menu = 0;
+  for (int n = 1; n <= kFrames; ++n) {
+    const ImageRgb8 shown = frame(dir, "window", n), drawn = frame(dir, "facet", n);
+    const Rgb8 corner = shown(23, shown.height() - 1 - 23);
+    if (corner == Rgb8{217, 217, 217}) {
+      ++with_menu;
+      EXPECT_NE(drawn(23, drawn.height() - 1 - 23), corner) << "frame " << n;
+    } else {
+      EXPECT_EQ(compare(shown, drawn, 0).differing_pixels, 0) << "frame " << n;
+    }
+  }
+  EXPECT_GE(with_menu, 3);
+  // "Faster" was chosen: the last frames show the triangle moving at twice the speed, alike.
+  EXPECT_EQ(
+      compare(frame(dir, "window", kFrames), frame(dir, "facet", kFrames), 0).differing_pixels, 0);
+  const fs::path plain = output_dir("menu_by_mouse_plain");
+  ASSERT_EQ(run_on_facet(example("menu_triangle"), {}, plain, kFrames).status, 0);
+  EXPECT_GT(
+      compare(frame(dir, "facet", kFrames), frame(plain, "facet", kFrames), 0).differing_pixels, 0);
+}
+
 // Facet's own GLUT programs (glut/programs/), each frame compared with freeglut's on Mesa.
 const ExampleCase kPrograms[] = {
     {"subwindows", 6, "window 2, click left 5 5, wait 1, window 4, click left 3 3", 0, 0,

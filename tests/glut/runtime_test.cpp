@@ -37,6 +37,8 @@ struct RecordingBackend final : Backend {
   void open_window(int, const std::string&, int, int, int, int) override {}
   void close_window(int) override {}
   void set_title(int, const std::string&) override {}
+  bool shows_menus() const override { return false; }
+  void refresh(int, const FacetWindowImage&) override {}
   void warp_pointer(int id, int x, int y) override {
     Event e;
     e.kind = Event::Kind::kMotion;

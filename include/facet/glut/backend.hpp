@@ -26,6 +26,9 @@ class Backend {
   virtual void warp_pointer(int id, int x, int y) = 0;
   // A frame the window's context presented (window_system.hpp's image, row 0 at the bottom).
   virtual void show(int id, const FacetWindowImage& image) = 0;
+  // The window's picture again with something of GLUT's over it (a menu), not a frame of the
+  // program's: on a display only.
+  virtual void refresh(int id, const FacetWindowImage& image) = 0;
 
   // The events that have arrived, appended to `out`, after waiting up to `wait_ms` for the
   // first one where none has (0: not waiting; infinite: until one comes). Returns false where
@@ -35,6 +38,9 @@ class Backend {
   virtual double now_ms() = 0;
   // Whether the program should end now, its work done (the headless frame count reached).
   virtual bool finished() const = 0;
+  // Whether the windows are on a display, where GLUT's pop-up menus are drawn over them (not
+  // headless: the frames are the program's, as freeglut's menus are windows of their own).
+  virtual bool shows_menus() const = 0;
   // The screen's size in pixels (glutGet(GLUT_SCREEN_WIDTH), ...).
   virtual int screen_width() const = 0;
   virtual int screen_height() const = 0;

@@ -31,6 +31,8 @@ class HeadlessBackend final : public Backend {
   bool poll(std::vector<Event>& out, double wait_ms) override;
   double now_ms() override { return now_ms_; }
   bool finished() const override { return options_.frames > 0 && frames_ >= options_.frames; }
+  bool shows_menus() const override { return false; }
+  void refresh(int, const FacetWindowImage&) override {}
 
   // A screen of 1920 × 1080.
   int screen_width() const override { return 1920; }

@@ -18,6 +18,7 @@
 
 #include "facet/glut/backend.hpp"
 #include "facet/glut/menu.hpp"
+#include "facet/glut/popup_menus.hpp"
 #include "facet/glut/window.hpp"
 
 namespace facet::glut {
@@ -81,8 +82,14 @@ class Runtime {
   Window* window(int id) noexcept;
   Window* current() noexcept { return current_; }
   // What a window's context presented: to the back end, a top-level window's own picture with
-  // its sub-windows' last ones over it.
+  // its sub-windows' last ones over it, and the pop-up menus open over it.
   void show(Window& w, const FacetWindowImage& image);
+  // The top-level window of `window` shown again from the pictures kept (a menu opened, moved
+  // over or closed).
+  void present_again(int window);
+  // The entry of value `value` of menu `menu` chosen over window `window`: the menu current,
+  // its callback called, the window current again.
+  void choose_from(int window, int menu, int value);
   // Makes the window current, and its context current on its surface (null: none).
   void set_current(Window* w);
   int window_count() const noexcept { return static_cast<int>(windows_.size()); }
@@ -117,6 +124,9 @@ class Runtime {
   };
 
   int make_window(const std::string& title, Window* parent, int x, int y, int width, int height);
+  // The top-level window of `window` shown from the pictures kept: as a frame of the program's,
+  // or (not `frame`) again with a menu's change.
+  void present(int window, bool frame);
   void compose(const Window& w, int left, int top, std::vector<std::uint8_t>& picture, int width,
                int height);
   void dispatch(const Event& e);
@@ -138,6 +148,7 @@ class Runtime {
   Window* current_ = nullptr;
   int next_id_ = 1;
   std::map<int, Menu> menus_;
+  PopupMenus popup_;
   int current_menu_ = 0;
   int next_menu_id_ = 1;
   std::vector<Timer> timers_;

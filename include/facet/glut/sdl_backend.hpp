@@ -40,9 +40,11 @@ class SdlBackend final : public Backend {
   void resize_window(int id, int width, int height) override;
   void warp_pointer(int id, int x, int y) override;
   void show(int id, const FacetWindowImage& image) override;
+  void refresh(int id, const FacetWindowImage& image) override;
   bool poll(std::vector<Event>& out, double wait_ms) override;
   double now_ms() override;
   bool finished() const override { return options_.frames > 0 && frames_ >= options_.frames; }
+  bool shows_menus() const override { return true; }
   int screen_width() const override { return screen_width_; }
   int screen_height() const override { return screen_height_; }
 
@@ -59,6 +61,8 @@ class SdlBackend final : public Backend {
   // `out`).
   void play(std::vector<Event>& out);
   void push(const Event& e, std::vector<Event>& out);
+  // The picture on the window's surface.
+  void update(int id, const FacetWindowImage& image);
   // The window's picture as the X server has it, written as frame n.
   void write_screenshot(int id, int n);
   int id_of(std::uint32_t sdl_window) const;
