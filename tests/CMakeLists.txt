@@ -60,7 +60,11 @@ facet_add_test(facet_core_tests THREADS
 facet_add_test(facet_cli_tests THREADS
   SOURCES apps/cli_test.cpp apps/color_plate_test.cpp apps/draw_test.cpp apps/render_test.cpp apps/trace_xform_test.cpp
           apps/trace_clip_test.cpp apps/trace_curves_test.cpp apps/trace_raster_test.cpp apps/hsr_cli_test.cpp
+          apps/view_test.cpp
   LIBS facet_cli)
+if(TARGET facet_cli_tests)
+  add_dependencies(facet_cli_tests facet)  # (view_test.cpp runs the executable)
+endif()
 
 # The real executable: exit statuses as a shell sees them.
 add_test(NAME facet_exe.version COMMAND facet --version)

@@ -15,6 +15,7 @@ add_library(facet_cli STATIC
   commands/mesh.cpp
   commands/options.cpp
   commands/render.cpp
+  commands/scene_input.cpp
   commands/matrix_text.cpp
   commands/trace_clip.cpp
   commands/trace_color.cpp
@@ -25,6 +26,7 @@ add_library(facet_cli STATIC
   commands/trace_transform.cpp
   commands/trace_view.cpp
   commands/transform_ops.cpp
+  commands/view.cpp
   demos/chromaticity_diagram.cpp
   draw/clip_region.cpp
   draw/script.cpp
@@ -32,9 +34,10 @@ add_library(facet_cli STATIC
   demos/demo.cpp
   demos/hsv_wheel.cpp
   demos/painter.cpp
-  demos/rgb_cube.cpp)
+  demos/rgb_cube.cpp
+  view/viewer.cpp)
 target_include_directories(facet_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(facet_cli PUBLIC facet::core facet::raster facet::clip facet::xform facet::scene CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(facet_cli PUBLIC facet::core facet::raster facet::clip facet::xform facet::scene facet::glut facet::gl CLI11::CLI11 nlohmann_json::nlohmann_json)
 facet_set_warnings(facet_cli)
 
 add_executable(facet main.cpp)

@@ -26,6 +26,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_mesh_command(app, context);
   add_render_command(app, context);
   add_trace_command(app, context);
+  add_view_command(app, context);
 
   try {
     if (args.empty()) {

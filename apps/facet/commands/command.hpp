@@ -25,6 +25,7 @@ void add_info_command(CLI::App& app, Context& context);
 void add_mesh_command(CLI::App& app, Context& context);
 void add_render_command(CLI::App& app, Context& context);
 void add_trace_command(CLI::App& app, Context& context);
+void add_view_command(CLI::App& app, Context& context);
 
 // Subcommands of `trace`, each in its own file.
 void add_trace_transform(CLI::App& trace, Context& context);

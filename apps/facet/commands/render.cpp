@@ -7,17 +7,14 @@
 
 #include "commands/command.hpp"
 #include "commands/options.hpp"
+#include "commands/scene_input.hpp"
 #include "facet/core/any_image.hpp"
 #include "facet/core/dither.hpp"
 #include "facet/core/error.hpp"
 #include "facet/core/image_file.hpp"
 #include "facet/core/timing.hpp"
-#include "facet/geom/mesh_file.hpp"
-#include "facet/hsr/back_face.hpp"
 #include "facet/hsr/hsr_renderer.hpp"
-#include "facet/hsr/warnock.hpp"
 #include "facet/pipeline/convolution.hpp"
-#include "facet/scene/hsr_scene.hpp"
 #include "facet/scene/scene_file.hpp"
 #include "facet/scene/scene_renderer.hpp"
 
@@ -43,18 +40,6 @@ std::optional<Dither> parse_dither(const std::string& name, int levels) {
   throw_invalid_argument("--dither", name,
                          "must be bayer2, bayer4, bayer8, bayer16, floyd-steinberg, halftone2, "
                          "halftone3 or halftone4");
-}
-
-// The scene through one of the hidden-surface methods instead of the pipeline.
-ImageRgba8 hidden_surfaces(const scene::Scene& s, hsr::HsrMethod method, bool cull,
-                           bool show_subdivision) {
-  hsr::HsrScene h = scene::hsr_scene(s);
-  if (cull) h = hsr::cull_back_faces(h);
-  if (!show_subdivision) return hsr::render_hsr(h, method);
-  const hsr::PolygonSet set = hsr::polygons_of(h);
-  hsr::WarnockResult r = hsr::render_warnock(h, set, true);
-  hsr::draw_subdivision(r.image, r.areas);
-  return std::move(r.image);
 }
 
 }  // namespace
@@ -211,20 +196,7 @@ void add_render_command(CLI::App& app, Context& context) {
       const std::optional<Dither> dither = parse_dither(options->dither, options->levels);
       std::optional<Size> size;
       if (!options->size.empty()) size = parse_size(options->size, "--size");
-      scene::Scene s;
-      if (options->tessellation < 1 || options->tessellation > 64)
-        throw_invalid_argument("--tessellation", options->tessellation, "must be in [1, 64]");
-      if (options->input.empty() || options->input == "teapot") {
-        s = scene::default_scene(size ? size->width : 960, size ? size->height : 540,
-                                 options->tessellation);
-      } else if (geom::is_mesh_path(options->input)) {
-        auto mesh = std::make_shared<const geom::Mesh>(geom::read_mesh(options->input));
-        mesh->validate();
-        s = scene::scene_for_mesh(mesh, size ? size->width : 960, size ? size->height : 720);
-      } else {
-        s = scene::load_scene(options->input, size ? scene::SizeOverride{size->width, size->height}
-                                                   : scene::SizeOverride{});
-      }
+      scene::Scene s = scene_from_input(options->input, size, options->tessellation);
       if (shading) {
         for (scene::Object& o : s.objects) {
           if (!o.keep_shading) o.shading = *shading;
