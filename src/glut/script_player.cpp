@@ -13,7 +13,7 @@ void ScriptPlayer::play(int frames, double now_ms, std::vector<Event>& out) {
       continue;
     }
     if (wait_until_ms_ < 0) {
-      wait_until_ms_ = now_ms + s.frames * frame_ms_;
+      wait_until_ms_ = now_ms + s.frames * frame_ms_ + patience_ms_;
       wait_until_frame_ = frames + s.frames;
     }
     // (Over by the frames presented, which the clock's sum of frame times may fall short of

@@ -171,6 +171,8 @@ Uint32 sdl_buttons(int glut) {
 // Mouse events the script gives SDL carry this as their mouse, and their modifiers in order
 // here (SDL's mouse events have none of their own; a user's come from the keyboard's state).
 constexpr Uint32 kScriptMouse = 0xFACE;
+// How much longer than its frames' time a script's wait lasts by the real clock.
+constexpr double kPatienceMs = 2000;
 std::deque<int> script_mouse_modifiers;
 
 int mouse_modifiers(Uint32 which) {
@@ -209,7 +211,7 @@ std::string SdlBackend::error() {
 
 SdlBackend::SdlBackend(RunOptions options)
     : options_(std::move(options)),
-      script_(options_.events, 1000.0 / options_.fps),
+      script_(options_.events, 1000.0 / options_.fps, kPatienceMs),
       start_ticks_(SDL_GetTicks64()) {}
 
 SdlBackend::~SdlBackend() {

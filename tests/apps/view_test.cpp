@@ -24,8 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Each test's own folder (the tests run at once).
 fs::path output_dir() {
-  const fs::path dir = fs::path(facet::testing::test_output_dir()) / "view";
+  const fs::path dir = fs::path(facet::testing::test_output_dir()) / "view" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   return dir;
 }

@@ -259,6 +259,43 @@ TEST(GlutPrograms, AMenuOpensOverTheWindowAndTheMouseChoosesFromIt) {
 
 // Facet's own GLUT programs (glut/programs/), each frame compared with freeglut's on Mesa.
 const ExampleCase kPrograms[] = {
+    {"teapots", 1, nullptr, 1, 0, "", nullptr},
+    {"moving_light", 3, "click left 10 10, wait 1, click left 10 10", 1, 0, "", nullptr},
+    {"fog_teapots", 3, "key 2, wait 1, key l", 1, 0, "", nullptr},
+    {"alpha_blend", 2, "key t", 1, 0, "", nullptr},
+    {"checker", 1, nullptr, 1, 4,
+     "where a pixel centre lies within llvmpipe's fixed-point precision of a texel boundary, "
+     "NEAREST picks the texel across it (measured: 2 pixels)",
+     nullptr},
+    {"stencil_decal", 1, nullptr, 1, 0, "", nullptr},
+    {"pick_squares", 3, "click left 20 20, wait 1, click left 75 75", 1, 0, "", nullptr},
+    {"bezier_curve", 1, nullptr, 1, 0, "", nullptr},
+    {"robot_arm", 3, "key s, key s, key e, wait 1, key E", 1, 0, "", nullptr},
+    {"planet", 3, "key d, key y, key y, wait 1, key Y", 1, 0, "", nullptr},
+    {"clip_planes", 1, nullptr, 1, 0, "", nullptr},
+    {"quadric_objects", 1, nullptr, 1, 8,
+     "lighting within 1/255; line pixels where the vertices — GLU's quadrics computed in double "
+     "by Facet, in float by GLU's sample implementation — fall on either side of a pixel "
+     "boundary (measured: 3 pixels)",
+     nullptr},
+    {"vertex_arrays", 3, "key a, wait 1, key a", 1, 0, "", nullptr},
+    {"display_list_torus", 3, "key x, wait 1, key y", 1, 0, "", nullptr},
+    {"stipple", 1, nullptr, 1, 0, "", nullptr},
+    {"polygon_offset", 1, nullptr, 1, 4,
+     "lighting within 1/255; a line pixel where the diamond rule leaves the choice to "
+     "rounding (measured: 1 pixel)",
+     nullptr},
+    {"texgen_teapot", 2, "key e", 1, 0, "", nullptr},
+    {"feedback_points", 1, nullptr, 1, 0, "", nullptr},
+    {"unproject", 1, "click left 100 75, click left 10 20", 1, 4,
+     "the printed points identical; a line pixel where the diamond rule leaves the choice to "
+     "rounding (measured: 1 pixel)",
+     nullptr},
+    {"tess_star", 1, nullptr, 1, 0, "", nullptr},
+    {"color_material", 4, "click left 5 5, wait 1, click middle 5 5, wait 1, click right 5 5", 1, 0,
+     "", nullptr},
+    {"mipmap_levels", 1, nullptr, 1, 0, "", nullptr},
+    {"lit_scene", 2, "key l", 1, 0, "", nullptr},
     {"subwindows", 6, "window 2, click left 5 5, wait 1, window 4, click left 3 3", 0, 0,
      "nothing: flat colours and shapes on pixel boundaries in each window, each sub-window's "
      "picture over its parent's at its place"},

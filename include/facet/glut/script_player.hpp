@@ -12,8 +12,11 @@ namespace facet::glut {
 class ScriptPlayer {
  public:
   ScriptPlayer() = default;
-  ScriptPlayer(std::vector<ScriptStep> steps, double frame_ms)
-      : steps_(std::move(steps)), frame_ms_(frame_ms) {}
+  // A wait of N frames lasts by the clock N × frame_ms, and `patience_ms` more: on a real clock,
+  // long enough that a frame still being drawn (a slow machine, a sanitizer's build) ends it
+  // first, as it would headless.
+  ScriptPlayer(std::vector<ScriptStep> steps, double frame_ms, double patience_ms = 0)
+      : steps_(std::move(steps)), frame_ms_(frame_ms), patience_ms_(patience_ms) {}
 
   bool done() const noexcept { return next_ >= steps_.size(); }
   // The events due, appended to `out`, up to a wait not yet over (whose end it then sets):
@@ -27,6 +30,7 @@ class ScriptPlayer {
  private:
   std::vector<ScriptStep> steps_;
   double frame_ms_ = 1000.0 / 60;
+  double patience_ms_ = 0;
   std::size_t next_ = 0;
   double wait_until_ms_ = -1;  // the end of the wait at next_ (−1: not begun)
   int wait_until_frame_ = 0;   // the frame that ends it

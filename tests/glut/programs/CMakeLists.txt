@@ -1,22 +1,45 @@
 # GLUT test programs besides the texts' (examples/glut/): C, compiled against Debian's headers and
-# linked with Debian's freeglut (`cc prog.c -lglut -lGL`), run by glut_programs_test.cpp on
+# linked with Debian's freeglut (`cc prog.c -lglut -lGLU -lGL`), run by glut_programs_test.cpp on
 # freeglut and on Facet.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FACET_FREEGLUT REQUIRED IMPORTED_TARGET glut gl)
+pkg_check_modules(FACET_FREEGLUT REQUIRED IMPORTED_TARGET glut gl glu)
 
 facet_add_c_programs(facet_glut_programs
   PREFIX facet_glut_program_
   OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/glut/programs
-  LIBS PkgConfig::FACET_FREEGLUT
+  LIBS PkgConfig::FACET_FREEGLUT m
   PROGRAMS
+    alpha_blend
+    bezier_curve
+    checker
+    clip_planes
+    color_material
     core_profile
+    display_list_torus
+    feedback_points
+    fog_teapots
     font_metrics
     glut_api
     input_echo
+    lit_scene
+    mipmap_levels
+    moving_light
     no_init
     no_window
+    pick_squares
+    planet
+    polygon_offset
+    quadric_objects
+    robot_arm
     shapes
-    subwindows)
+    stencil_decal
+    stipple
+    subwindows
+    teapots
+    tess_star
+    texgen_teapot
+    unproject
+    vertex_arrays)
 
 # The reference runs' frame capture and input, preloaded into a program on freeglut under Xvfb;
 # it reads the input script with Facet's own parser (compiled in: the rest of facet::glut would
