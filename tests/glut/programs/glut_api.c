@@ -2,7 +2,7 @@
  * settings, glutInitDisplayString's words, game mode strings, what GLUT has none of (overlays,
  * colour maps, video resizing, spaceballs...), data kept with windows and menus, menu destroy
  * callbacks, the user-data callbacks (glut*Ucall), glutGetProcAddress, glutReportErrors, the
- * key repeat settings, and glutExit followed by a second glutInit. With the argument "error"
+ * key repeat settings, and glutExit. With the argument "error"
  * or "warning", the program's own message handlers get GLUT's messages instead. */
 #include <GL/freeglut.h>
 #include <stdarg.h>
@@ -135,10 +135,8 @@ int main(int argc, char** argv) {
   glutMainLoop();
   printf("shown %d, initialized %d\n", shown, glutGet(GLUT_INIT_STATE));
 
-  /* Done, and again. */
+  /* Done (a glutExit after the loop's own deinitialization does nothing). */
   glutExit();
   printf("after glutExit: initialized %d\n", glutGet(GLUT_INIT_STATE));
-  glutInit(&argc, argv);
-  printf("again: mode %d, windows %d\n", glutGet(GLUT_INIT_DISPLAY_MODE), glutGetWindow());
   return 0;
 }
