@@ -70,11 +70,7 @@ struct Font {
 std::optional<Font> font(void* id, const char* function) {
   if (const int i = glut::bitmap_font_index(id); i >= 0)
     return Font{i, glut::kBitmapFontMetrics[static_cast<std::size_t>(i)]};
-  char address[16];
-  std::snprintf(address, sizeof address, "0x%08x",
-                static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(id)));
-  glut::warning(std::string(function) + ": bitmap font " + address +
-                " not found. Make sure you're not passing a stroke font.\n");
+  glut::entry::unknown_font(function, id, "bitmap", "stroke");
   return std::nullopt;
 }
 

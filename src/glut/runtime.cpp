@@ -220,9 +220,10 @@ int Runtime::make_window(const std::string& title, Window* parent, int x, int y,
   facet_window_set_present(context, &presented, w.get());
   Window& made = *w;
   windows_[made.id] = std::move(w);
-  if (parent != nullptr)
+  if (parent != nullptr) {
     parent->children.push_back(made.id);
-  else
+    parent->needs_display = true;  // (its picture, kept from now on, is the frame's ground)
+  } else
     backend_->open_window(made.id, made.title, made.x, made.y, made.width, made.height);
   set_current(&made);
   return made.id;
@@ -253,8 +254,13 @@ void Runtime::destroy_window(int id) {
 }
 
 void Runtime::show(Window& w, const FacetWindowImage& image) {
-  // What every window presented is kept: a top-level window's picture is put together from its
-  // own and its sub-windows', and shown again with a menu over it.
+  // A window alone, headless: its frame as it came (nothing is ever drawn over it).
+  if (w.parent == 0 && w.children.empty() && !backend_->shows_menus()) {
+    backend_->show(w.id, image);
+    return;
+  }
+  // Else what it presented is kept: a top-level window's picture is put together from its own
+  // and its sub-windows', and shown again with a menu over it.
   w.shown.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
                  4);
   for (int y = 0; y < image.height; ++y)

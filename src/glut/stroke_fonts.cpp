@@ -264,11 +264,7 @@ namespace {
 const glut::StrokeFont* font(void* id, const char* function) {
   if (id == &glutStrokeRoman) return &glut::stroke_font(glut::StrokeFontName::kRoman);
   if (id == &glutStrokeMonoRoman) return &glut::stroke_font(glut::StrokeFontName::kMonoRoman);
-  char address[16];
-  std::snprintf(address, sizeof address, "0x%08x",
-                static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(id)));
-  glut::warning(std::string(function) + ": stroke font " + address +
-                " not found. Make sure you're not passing a bitmap font.\n");
+  glut::entry::unknown_font(function, id, "stroke", "bitmap");
   return nullptr;
 }
 
