@@ -14,7 +14,9 @@ facet_add_c_programs(facet_glut_examples
     gasket_points
     gasket_triangles
     line_segment
+    menu_squares
     menu_triangle
     reshape
+    rotating_square
     simple
     squares)

@@ -439,6 +439,12 @@ void Runtime::main_loop() {
     main_loop_event();
     if (leave_ || windows_.empty()) break;
     if (idle) {
+      // Input that came while the frame was shown is handled before the idle function runs
+      // again (as freeglut's loop meets it, after the display callback and before the idle
+      // one): a click that stops an animation stops it at the frame it was given on.
+      handle_events();
+      if (leave_ || windows_.empty() || !initialized()) break;
+      if (!idle) continue;
       idle();
       if (!initialized()) break;  // (the idle function called glutExit)
       end_if_finished();
@@ -456,14 +462,18 @@ void Runtime::main_loop() {
   if (action == GLUT_ACTION_EXIT) std::exit(0);
 }
 
-void Runtime::main_loop_event() {
-  // (A callback may call glutExit: each step stops where GLUT is no longer initialized.)
+// (A callback may call glutExit: each step stops where GLUT is no longer initialized.)
+void Runtime::handle_events() {
   std::vector<Event> events;
   backend_->poll(events, 0);
   for (const Event& e : events) {
     if (!initialized()) return;
     dispatch(e);
   }
+}
+
+void Runtime::main_loop_event() {
+  handle_events();
   if (!initialized()) return;
   fire_timers();
   if (!initialized()) return;

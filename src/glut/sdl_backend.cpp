@@ -197,6 +197,7 @@ std::uint8_t channel(unsigned long pixel, unsigned long mask) {
 std::unique_ptr<SdlBackend> SdlBackend::open(RunOptions options) {
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) return nullptr;
   std::unique_ptr<SdlBackend> b(new SdlBackend(std::move(options)));
+  b->menu_choice_event_ = SDL_RegisterEvents(1);
   SDL_Rect bounds{};
   if (SDL_GetDisplayBounds(0, &bounds) == 0) {
     b->screen_width_ = bounds.w;
@@ -410,8 +411,16 @@ void SdlBackend::push(const Event& e, std::vector<Event>& out) {
       s.window.windowID = window_id;
       s.window.event = SDL_WINDOWEVENT_CLOSE;
       break;
-    default:  // a menu choice, which SDL has no event for
-      out.push_back(e);
+    case K::kMenuChoice:
+      if (menu_choice_event_ == static_cast<Uint32>(-1)) {  // (SDL's event types all taken)
+        out.push_back(e);
+        return;
+      }
+      s.type = menu_choice_event_;
+      s.user.windowID = window_id;
+      s.user.code = e.value;
+      break;
+    default:
       return;
   }
   SDL_PushEvent(&s);
@@ -426,6 +435,13 @@ void SdlBackend::play(std::vector<Event>& out) {
 void SdlBackend::translate(const SDL_Event& s, std::vector<Event>& out) {
   using K = Event::Kind;
   Event e;
+  if (s.type == menu_choice_event_) {
+    e.kind = K::kMenuChoice;
+    e.window = id_of(s.user.windowID);
+    e.value = s.user.code;
+    if (e.window != 0) out.push_back(e);
+    return;
+  }
   switch (s.type) {
     case SDL_KEYDOWN:
     case SDL_KEYUP: {

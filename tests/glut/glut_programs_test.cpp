@@ -160,6 +160,16 @@ const ExampleCase kExamples[] = {
      0, 0, "nothing: flat squares on pixel boundaries, each pixel decided by the fill rule"},
     {"reshape", 3, "reshape 600 300, wait 1, reshape 200 400", 0, 0,
      "nothing: flat shapes in each size's world window, the fill rule deciding every pixel"},
+    {"rotating_square", 6,
+     "wait 3, click middle 5 5, wait 2, click left 5 5, wait 2, click right 5 5", 1, 0,
+     "colours interpolated within 1/255 of llvmpipe's; the turned edges' pixels decided by the "
+     "fill rule alike; the click that stops the idle function stops the square at the same frame"},
+    {"menu_squares", 8,
+     "click left 100 100, press left 200 300, move 230 290, release left 230 290, menu 1, "
+     "click left 50 60, press left 70 80, move 75 70, menu 2",
+     0, 0,
+     "nothing: flat squares on pixel boundaries; the menu's clear in the same frame, its exit "
+     "ending the program"},
     {"menu_triangle", 12, "wait 3, menu 2, wait 3, menu 4, wait 2, menu 3", 0, 0,
      "nothing: a flat triangle, the fill rule deciding every pixel, the menu's choices in the "
      "same frames"},

@@ -129,6 +129,8 @@ class Runtime {
   void present(int window, bool frame);
   void compose(const Window& w, int left, int top, std::vector<std::uint8_t>& picture, int width,
                int height);
+  // The events the back end has now, each dispatched.
+  void handle_events();
   void dispatch(const Event& e);
   // The entry of value `value` in the menus attached to w's buttons, searched button by button
   // and depth first through sub-menus, chosen: its menu's callback called with the value.

@@ -71,6 +71,9 @@ class SdlBackend final : public Backend {
   ScriptPlayer script_;
   std::map<int, Window> windows_;
   std::uint64_t start_ticks_ = 0;
+  // The SDL event type of the script's menu choices (SDL has none of its own), queued with
+  // its other events so that each comes in its turn.
+  std::uint32_t menu_choice_event_ = 0;
   int frames_ = 0;
   int screen_width_ = 0, screen_height_ = 0;
   int buttons_ = 0;  // held, bit b: GLUT button b
