@@ -94,6 +94,11 @@ testing::ProgramRun run_on_freeglut(const std::string& program,
   // program's sanitizer runtime.
   env.insert(env.end(), {"ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0",
                          "TSAN_OPTIONS=report_bugs=0"});
+  // Mesa gives a GLX window sRGB buffers, for EXT_framebuffer_sRGB, and its glAccum then
+  // decodes the colours it reads and encodes those it returns, though GL_FRAMEBUFFER_SRGB is
+  // off (OSMesa's linear buffers accumulate as GL says, and as Facet does). Without the
+  // extension its window buffers are linear too; no GL 1.x program can tell otherwise.
+  env.push_back("MESA_EXTENSION_OVERRIDE=-GL_EXT_framebuffer_sRGB");
   std::vector<std::string> command = {
       "env", "LD_PRELOAD=" + testing::build_dir() + "/tests/glut/libfacet_freeglut_capture.so",
       program};
@@ -280,6 +285,18 @@ const ExampleCase kPrograms[] = {
     {"stencil_decal", 1, nullptr, 1, 0, "", nullptr},
     {"pick_squares", 3, "click left 20 20, wait 1, click left 75 75", 1, 0, "", nullptr},
     {"bezier_curve", 1, nullptr, 1, 0, "", nullptr},
+    {"accum_antialias", 2, "key a", 1, 8,
+     "each pass's lighting within 1/255; an edge pixel whose centre lies within llvmpipe's "
+     "fixed-point precision of a jittered edge, covered in one pass by the other face "
+     "(measured: 3 pixels, by up to 15/255: one pass of eight)",
+     nullptr},
+    {"nurbs", 1, nullptr, 1, 48,
+     "the same samples of the parameters (GLU_DOMAIN_DISTANCE); the curve's points, evaluated "
+     "in double by Facet's GLU and in float by GLU's sample implementation (through Bezier "
+     "form), fall on either side of a pixel boundary here and there: a line pixel one row up "
+     "or down (measured: 35 pixels)",
+     nullptr},
+    {"nurbs", 1, nullptr, 1, 48, "as for the polynomial curve (measured: 42 pixels)", "rational"},
     {"robot_arm", 3, "key s, key s, key e, wait 1, key E", 1, 0, "", nullptr},
     {"planet", 3, "key d, key y, key y, wait 1, key Y", 1, 0, "", nullptr},
     {"clip_planes", 1, nullptr, 1, 0, "", nullptr},

@@ -9,6 +9,7 @@ facet_add_c_programs(facet_glut_programs
   OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/glut/programs
   LIBS PkgConfig::FACET_FREEGLUT m
   PROGRAMS
+    accum_antialias
     alpha_blend
     bezier_curve
     checker
@@ -26,6 +27,7 @@ facet_add_c_programs(facet_glut_programs
     moving_light
     no_init
     no_window
+    nurbs
     pick_squares
     planet
     polygon_offset
