@@ -323,6 +323,37 @@ const ExampleCase kPrograms[] = {
      "", nullptr},
     {"mipmap_levels", 1, nullptr, 1, 0, "", nullptr},
     {"lit_scene", 2, "key l", 1, 0, "", nullptr},
+    {"motion_blur", 4, "wait 3, key s", 1, 0, "", nullptr},
+    {"depth_of_field", 1, nullptr, 1, 4,
+     "each pass's lighting within 1/255; an edge pixel whose centre lies within llvmpipe's "
+     "fixed-point precision of a jittered edge (measured: 1 pixel, by 2/255)",
+     nullptr},
+    {"multitexture", 2, "key m", 1, 0, "", nullptr},
+    {"cube_map", 2, "key n", 1, 12,
+     "where a reflected or normal vector points within llvmpipe's precision of a texel's or a "
+     "face's edge, NEAREST picks the texel across it (measured: 6 pixels)",
+     nullptr},
+    {"texture_subimage", 3, "key s, wait 1, key c", 1, 0, "", nullptr},
+    {"spot_light", 4, "special left, wait 1, special up, wait 1, key a", 1, 0, "", nullptr},
+    {"material_grid", 1, nullptr, 1, 0, "", nullptr},
+    {"pixel_rectangles", 2, "key z", 0, 0,
+     "nothing: every zoomed pixel's rows and columns decided by GL's rule, no pixel centre on "
+     "an edge",
+     nullptr},
+    {"logic_op", 6, "press left 30 40, move 100 120, move 150 90, release left 150 90", 0, 4,
+     "a corner pixel of a rubber band where the diamond rule at a line's end point decides "
+     "otherwise in llvmpipe (measured: 2 pixels); each band erased exactly",
+     nullptr},
+    {"two_sided", 2, "key t", 1, 0, "", nullptr},
+    {"planar_shadow", 3, "special left, wait 1, special up", 2, 0,
+     "the lighting within 1/255, and the shadow's blend of it, rounded by llvmpipe's 8-bit "
+     "blending, within 2/255",
+     nullptr},
+    {"texture_3d", 2, "key r", 1, 0, "", nullptr},
+    {"viewports", 2, "reshape 400 240", 1, 4,
+     "the lighting within 1/255; a wire cube's pixel where the diamond rule leaves the choice "
+     "to rounding (measured: 2 pixels)",
+     nullptr},
     {"subwindows", 6, "window 2, click left 5 5, wait 1, window 4, click left 3 3", 0, 0,
      "nothing: flat colours and shapes on pixel boundaries in each window, each sub-window's "
      "picture over its parent's at its place"},

@@ -6,7 +6,9 @@
 //     a %d in the name numbers the frames from 1), read back with glReadPixels: a
 //     double-buffered window's back buffer as glutSwapBuffers is called, a single-buffered
 //     one's buffer at glFlush or glFinish (freeglut's glutSwapBuffers is a glFlush there);
-//   - the program ends (exit 0) after FACET_GLUT_FRAMES frames;
+//   - the program ends (exit 0) after FACET_GLUT_FRAMES frames, or, once a script has been
+//     played, when it presents no frame for two seconds (where Facet would find nothing left
+//     to do);
 //   - FACET_GLUT_EVENTS (parsed by Facet's own parser, event_script.hpp) is played after the
 //     first frame: each event given to the callback the program set for it (recorded here as
 //     the program sets them), a menu choice to the menu that holds the entry, a reshape through
@@ -168,6 +170,14 @@ void deliver(const Event& e) {
 
 void play(int);
 
+// After the script's last step: a program that presents no frame for kPatienceMs has nothing
+// left to do, and ends (exit 0), as Facet's headless GLUT ends it (freeglut would wait on).
+void end_when_quiet(int frame_before) {
+  if (frames == frame_before) std::exit(0);
+  next<void (*)(unsigned, void (*)(int), int)>("glutTimerFunc")(kPatienceMs, end_when_quiet,
+                                                                frames);
+}
+
 // A wait's end by the clock, in a program that has presented no frame since it began.
 void wait_over(int frame_at_wait) {
   if (wait_until_frame == 0 || frames != frame_at_wait) return;
@@ -189,6 +199,7 @@ void play(int) {
     }
     deliver(s.event);
   }
+  if (!script.empty()) end_when_quiet(-1);
 }
 
 // Pane `id`'s picture over `picture` (width × height, rows from the bottom) at (left, top),

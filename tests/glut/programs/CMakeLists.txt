@@ -16,6 +16,8 @@ facet_add_c_programs(facet_glut_programs
     clip_planes
     color_material
     core_profile
+    cube_map
+    depth_of_field
     display_list_torus
     feedback_points
     fog_teapots
@@ -23,25 +25,36 @@ facet_add_c_programs(facet_glut_programs
     glut_api
     input_echo
     lit_scene
+    logic_op
+    material_grid
     mipmap_levels
+    motion_blur
     moving_light
+    multitexture
     no_init
     no_window
     nurbs
     pick_squares
+    pixel_rectangles
+    planar_shadow
     planet
     polygon_offset
     quadric_objects
     robot_arm
     shapes
+    spot_light
     stencil_decal
     stipple
     subwindows
     teapots
     tess_star
     texgen_teapot
+    texture_3d
+    texture_subimage
+    two_sided
     unproject
-    vertex_arrays)
+    vertex_arrays
+    viewports)
 
 # The reference runs' frame capture and input, preloaded into a program on freeglut under Xvfb;
 # it reads the input script with Facet's own parser (compiled in: the rest of facet::glut would
