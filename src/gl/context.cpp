@@ -62,6 +62,7 @@ void Context::bind_surface(int width, int height, pipeline::ColorFormat format) 
     // A 24-bit depth buffer rounds each depth to 24 bits; 32 bits are kept as floats.
     f.depth = config_.depth_bits > 24 ? pipeline::DepthFormat::kD32F : pipeline::DepthFormat::kD24;
     f.double_buffered = config_.double_buffered;
+    f.samples = config_.samples;
     framebuffer_ = std::make_unique<pipeline::Framebuffer>(width, height, f);
     // The accumulation buffer's 16 bits per component, kept as Mesa keeps them.
     if (config_.accum_bits > 0)
@@ -76,7 +77,9 @@ void Context::bind_surface(int width, int height, pipeline::ColorFormat format) 
 }
 
 void Context::present() {
-  if (present_ && framebuffer_ && !config_.double_buffered) present_(*this);
+  if (!present_ || !framebuffer_ || config_.double_buffered) return;
+  framebuffer_->resolve();
+  present_(*this);
 }
 
 void Context::swap_buffers() {

@@ -103,7 +103,6 @@ void draw_stencil(Context& c, int w, int h, const std::vector<int>& values) {
   const RasterPosition& r = c.current.raster;
   const PixelTransferGroup& t = c.pixel_transfer;
   pipeline::Framebuffer& fb = c.framebuffer();
-  StencilImage& stencil = fb.stencil();
   const auto mask = static_cast<std::uint8_t>(c.stencil.front.write_mask);
   for (int j = 0; j < h; ++j) {
     const auto [y0, y1] = zoomed(r.window.y, t.zoom_y, j);
@@ -124,8 +123,10 @@ void draw_stencil(Context& c, int w, int h, const std::vector<int>& values) {
               (x < c.scissor.x || y < c.scissor.y || x >= c.scissor.x + c.scissor.width ||
                y >= c.scissor.y + c.scissor.height))
             continue;
-          std::uint8_t& s = stencil(x, y);
-          s = static_cast<std::uint8_t>((s & ~mask) | (value & mask));
+          for (int k = 0; k < fb.samples(); ++k) {  // (every sample of a multisampled pixel)
+            std::uint8_t& s = fb.stencil_sample(k)(x, y);
+            s = static_cast<std::uint8_t>((s & ~mask) | (value & mask));
+          }
         }
     }
   }

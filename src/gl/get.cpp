@@ -219,8 +219,10 @@ bool state(Context& c, GLenum pname, Values& out) {
       out.flag(c.multisample.coverage_invert);
       return true;
     case GL_SAMPLE_BUFFERS:
+      out.integer(c.config().samples > 1 ? 1 : 0);
+      return true;
     case GL_SAMPLES:
-      out.integer(0);  // one sample per pixel
+      out.integer(c.config().samples > 1 ? c.config().samples : 0);
       return true;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS:
       out.integer(0);  // no specific compressed formats; GL_COMPRESSED_TEXTURE_FORMATS is empty

@@ -1,6 +1,9 @@
 // Multisampling's state (GL 1.5 §3.2.1): the enables (in enable.cpp) and glSampleCoverage.
-// Facet's GL surfaces have one sample (GL_SAMPLE_BUFFERS 0), where GL says the state changes
-// no pixel; it is kept, read back and saved with GL_MULTISAMPLE_BIT.
+// A GLUT window asked for with GLUT_MULTISAMPLE has 4 or 8 samples a pixel (GL_SAMPLE_BUFFERS
+// 1), where GL_MULTISAMPLE turns multisampled rasterization on and off (the pipeline's
+// RenderState::multisample); OSMesa's surfaces have one, where GL says the state changes no
+// pixel. The alpha-to-coverage and sample-coverage state is kept, read back and saved with
+// GL_MULTISAMPLE_BIT; it changes no sample yet.
 #include <algorithm>
 
 #include <GL/gl.h>

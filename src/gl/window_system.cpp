@@ -31,6 +31,7 @@ FacetWindowContext* facet_window_context_create(const FacetWindowConfig* config)
   c.stencil_bits = config->stencil_bits > 0 ? 8 : 0;
   c.accum_bits = config->accum_bits > 0 ? 16 : 0;
   c.double_buffered = config->double_buffered != 0;
+  c.samples = config->samples <= 1 || config->samples > 8 ? 1 : config->samples <= 4 ? 4 : 8;
   try {
     return new FacetWindowContext(c);
   } catch (...) {

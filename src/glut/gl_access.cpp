@@ -6,9 +6,13 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <iterator>
 
 #include "entry.hpp"
+#include "facet/glut/display_mode.hpp"
 
 namespace glut = facet::glut;
 namespace entry = facet::glut::entry;
@@ -59,10 +63,17 @@ void glutReportErrors() {
 }
 
 // None: Facet's windows have one sample a pixel and no auxiliary buffers.
-int* glutGetModeValues(GLenum, int* size) {
+// The caller frees the array (as freeglut's). Facet's windows have no auxiliary buffers.
+int* glutGetModeValues(GLenum mode, int* size) {
   entry::initialized("glutGetModeValues");
   if (size != nullptr) *size = 0;
-  return nullptr;
+  if (mode != GLUT_MULTISAMPLE || size == nullptr) return nullptr;
+  constexpr int kCount = static_cast<int>(std::size(glut::kSampleCounts));
+  auto* values = static_cast<int*>(std::malloc(sizeof(int) * kCount));
+  if (values == nullptr) return nullptr;
+  std::copy_n(glut::kSampleCounts, kCount, values);
+  *size = kCount;
+  return values;
 }
 
 }  // extern "C"

@@ -163,6 +163,9 @@ void glutSetOption(GLenum option, int value) {
     case GLUT_INIT_DISPLAY_MODE:
       r.display_mode = static_cast<unsigned>(value);
       break;
+    case GLUT_MULTISAMPLE:
+      r.samples = value;
+      break;
     case GLUT_STROKE_FONT_DRAW_JOIN_DOTS:
       r.stroke_join_dots = value != 0;
       break;

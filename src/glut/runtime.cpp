@@ -204,7 +204,7 @@ int Runtime::make_window(const std::string& title, Window* parent, int x, int y,
     fatal(
         " ERROR:  Internal error <Visual with necessary capabilities not found> in function "
         "fgOpenWindow");
-  const FacetWindowConfig config = window_config(display_mode);
+  const FacetWindowConfig config = window_config(display_mode, samples);
   FacetWindowContext* context = facet_window_context_create(&config);
   if (context == nullptr) fatal(" ERROR:  Internal error <Could not create a context>");
   auto w = std::make_unique<Window>();

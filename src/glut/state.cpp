@@ -51,6 +51,8 @@ int glutGet(GLenum what) {
       return r.init_height;
     case GLUT_INIT_DISPLAY_MODE:
       return static_cast<int>(r.display_mode);
+    case GLUT_MULTISAMPLE:
+      return r.samples;
     case GLUT_DISPLAY_MODE_POSSIBLE:
       return glut::mode_possible(r.display_mode) ? 1 : 0;
     case GLUT_ACTION_ON_WINDOW_CLOSE:
@@ -84,9 +86,10 @@ int glutGet(GLenum what) {
     case GLUT_WINDOW_BORDER_WIDTH:
     case GLUT_WINDOW_HEADER_HEIGHT:
     case GLUT_WINDOW_COLORMAP_SIZE:
-    case GLUT_WINDOW_NUM_SAMPLES:
     case GLUT_WINDOW_STEREO:
       return 0;
+    case GLUT_WINDOW_NUM_SAMPLES:
+      return gl_integer(GL_SAMPLES);
     case GLUT_FULL_SCREEN:
       return w->windowed_width != 0 ? 1 : 0;
     case GLUT_WINDOW_CURSOR:

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -391,6 +392,50 @@ TEST_P(GlutProgram, ShowsWhatFreeglutAndMesaShow) {
 
 INSTANTIATE_TEST_SUITE_P(Programs, GlutProgram, ::testing::ValuesIn(kPrograms),
                          [](const auto& param_info) { return tag(param_info.param); });
+
+// A multisampled window (GLUT_MULTISAMPLE: four samples a pixel, each pixel the average of its
+// samples), against the same pictures made on Mesa without multisampling: each as four passes
+// with the pixel centres moved to the samples' positions, averaged in the accumulation buffer
+// (multisample.c "reference"; llvmpipe's own resolve takes one sample a pixel, so its
+// multisampled frames cannot serve). The program's report of its samples is freeglut's.
+TEST(GlutPrograms, AMultisampledWindowAveragesItsSamplesAsFourShiftedPassesWould) {
+  const fs::path dir = output_dir("multisample"), mesa = output_dir("multisample_mesa"),
+                 reference = output_dir("multisample_reference");
+  const std::vector<std::string> events = {"FACET_GLUT_EVENTS=key m"};
+  const std::string program = test_program("multisample");
+  const testing::ProgramRun freeglut = run_on_freeglut(program, {}, mesa, 2, events);
+  ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
+  const testing::ProgramRun passes = run_on_freeglut(program, {"reference"}, reference, 2, events);
+  ASSERT_EQ(passes.status, 0) << passes.errors;
+  const testing::ProgramRun facet = run_on_facet(program, {}, dir, 2, events);
+  ASSERT_EQ(facet.status, 0) << facet.errors;
+  EXPECT_EQ(facet.output, freeglut.output);
+  EXPECT_NE(facet.output.find("samples 4"), std::string::npos) << facet.output;
+  // Multisampled: the edges' pixels are a quarter, a half or three quarters of their colour,
+  // each the same as the four passes' average within a rounding, but where a sample lies
+  // within llvmpipe's fixed-point precision of an edge (measured: 7 pixels, by one sample).
+  const ImageRgb8 mine = frame(dir, "facet", 1);
+  int blended = 0;
+  for (int y = 0; y < mine.height(); ++y)
+    for (int x = 0; x < mine.width(); ++x) {
+      const Rgb8 p = mine(x, y);
+      for (const std::uint8_t c : {p.r, p.g, p.b})
+        if (c != 0 && c != 255) {
+          ++blended;
+          break;
+        }
+    }
+  EXPECT_GT(blended, 2000);
+  ImageDiff d = compare(mine, frame(reference, "freeglut", 1), 1);
+  EXPECT_LE(d.differing_pixels, 16)
+      << d.differing_pixels << " pixels differ (largest " << d.max_diff << ")";
+  // GL_MULTISAMPLE off: drawn as single-sampled, every sample of a pixel alike. The 1.5-pixel
+  // lines are then 2 pixels wide, spans of GL's rule where llvmpipe draws a wide line as a
+  // quadrilateral: their ends, and columns whose centre falls near a pixel boundary, differ
+  // (measured: 28 pixels; and 2 of the fan's where a pixel centre lies on an edge).
+  d = compare(frame(dir, "facet", 2), frame(reference, "freeglut", 2), 0);
+  EXPECT_LE(d.differing_pixels, 40) << d.differing_pixels << " pixels differ";
+}
 
 TEST(GlutPrograms, AMalformedHeadlessVariableIsOneLineAndExit2) {
   const fs::path dir = output_dir("bad_variables");

@@ -1,5 +1,6 @@
 // Antialiased lines and points: the exact pixel coverage functions, coverage written into alpha
-// (sums equal the shapes' areas), and lines and points in multisampled framebuffers.
+// (sums equal the shapes' areas), lines and points in multisampled framebuffers, and
+// multisampled framebuffers with multisampling off.
 #include <cmath>
 #include <numbers>
 
@@ -183,6 +184,58 @@ TEST(MultisampledPoints, SquaresOrDiscs) {
     for (const Rgba8& p : fb.color_sample(s).pixels()) samples += p.r == 255;
   }
   EXPECT_NEAR(samples / 8.0, std::numbers::pi * 36, 0.04 * std::numbers::pi * 36);
+}
+
+// With multisampling off, a multisampled framebuffer's every sample holds what a single-sampled
+// framebuffer's pixel holds, for triangles, lines (wide and smooth ones too) and points.
+TEST(MultisamplingOff, DrawsEverySampleAsOneSampleWouldBeDrawn) {
+  const std::vector<ColoredVertex> triangle = {{pixel(3.3, 2.7, 40, 40), {1, 0.5f, 0, 1}},
+                                               {pixel(36.1, 9.4, 40, 40), {0, 1, 0.25f, 1}},
+                                               {pixel(12.8, 37.2, 40, 40), {0.2f, 0, 1, 1}}};
+  const std::vector<ColoredVertex> line = {{pixel(2.2, 30.6, 40, 40), {1, 1, 1, 1}},
+                                           {pixel(37.9, 21.3, 40, 40), {1, 1, 1, 0.5f}}};
+  const std::vector<ColoredVertex> points = {{pixel(20.5, 20.5, 40, 40), {1, 0, 1, 1}},
+                                             {pixel(30.2, 5.7, 40, 40), {0, 1, 1, 1}}};
+  for (const bool smooth : {false, true}) {
+    Framebuffer single(40, 40), multi(40, 40, 4);
+    Renderer r(1);
+    for (Framebuffer* fb : {&single, &multi}) {
+      fb->clear_color({0, 0, 0, 1});
+      r.state() = RenderState{};
+      r.state().multisample = false;
+      r.state().line_smooth = smooth;
+      r.state().line_width = 2.5f;
+      r.state().point_size = 3;
+      if (smooth)
+        r.state().blend = {true, BlendFactor::kSrcAlpha, BlendFactor::kOneMinusSrcAlpha,
+                           BlendFactor::kOne, BlendFactor::kZero};
+      draw(r, *fb, triangle, Primitive::kTriangles);
+      draw(r, *fb, line, Primitive::kLines);
+      draw(r, *fb, points, Primitive::kPoints);
+    }
+    int differing = 0, lit = 0;
+    for (int s = 0; s < 4; ++s)
+      for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) {
+          differing += multi.color_sample(s)(x, y) != single.color()(x, y);
+          lit += single.color()(x, y) != Rgba8{0, 0, 0, 255};
+        }
+    EXPECT_EQ(differing, 0) << (smooth ? "smooth" : "aliased");
+    EXPECT_GT(lit, 4 * 300);
+  }
+  // On: the same triangle's edges are the samples' average, which single sampling never gives.
+  Framebuffer multi(40, 40, 4);
+  multi.clear_color({0, 0, 0, 1});
+  Renderer r(1);
+  draw(r, multi,
+       {{pixel(3.3, 2.7, 40, 40), {1, 1, 1, 1}},
+        {pixel(36.1, 9.4, 40, 40), {1, 1, 1, 1}},
+        {pixel(12.8, 37.2, 40, 40), {1, 1, 1, 1}}},
+       Primitive::kTriangles);
+  multi.resolve();
+  int partial = 0;
+  for (const Rgba8& p : multi.color().pixels()) partial += p.r > 0 && p.r < 255;
+  EXPECT_GT(partial, 40);
 }
 
 }  // namespace

@@ -206,8 +206,8 @@ struct AccumGroup {
   glm::vec4 clear{0, 0, 0, 0};
 };
 
-// GL_MULTISAMPLE_BIT: the multisample enables and glSampleCoverage (Facet's GL surfaces have
-// one sample, so they change no pixel, as GL says for single-sampled buffers).
+// GL_MULTISAMPLE_BIT: the multisample enables and glSampleCoverage (multisample.cpp: on a
+// multisampled surface GL_MULTISAMPLE turns multisampled rasterization on and off).
 struct MultisampleGroup {
   bool multisample = true;
   bool sample_alpha_to_coverage = false, sample_alpha_to_one = false, sample_coverage = false;

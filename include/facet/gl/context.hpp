@@ -58,6 +58,7 @@ struct SurfaceConfig {
   int stencil_bits = 8;  // 0 or 8
   int accum_bits = 0;    // per component: 0 or 16
   bool double_buffered = false;
+  int samples = 1;  // 1, or multisampled: 4 or 8 (pipeline::Framebuffer's)
 };
 
 class Context {
@@ -82,7 +83,8 @@ class Context {
   // is given it, window_system.hpp): called at each swap, and for a single-buffered surface
   // also at glFlush and glFinish.
   void set_presenter(std::function<void(Context&)> present) { present_ = std::move(present); }
-  // glFlush and glFinish: a single-buffered surface shows what was drawn.
+  // glFlush and glFinish: a single-buffered surface shows what was drawn (multisampled: its
+  // samples resolved first).
   void present();
   // The buffer swap: a double-buffered surface's back buffer becomes its front (GL 1.5 §4.2.1:
   // the new back buffer's contents are undefined; here, the old front's), then it is shown; a

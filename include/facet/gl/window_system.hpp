@@ -17,6 +17,7 @@ struct FacetWindowConfig {
   int depth_bits;       // 0, or a request: up to 24 gets 24 bits, more 32 (as OSMesa)
   int stencil_bits;     // 0, or any request: 8
   int accum_bits;       // 0, or any request: 16 per component
+  int samples;          // 0 or 1: one a pixel; else at least this many, 4 or 8 (more than 8: one)
 };
 
 // An image a window shows: RGBA8, row 0 at the bottom, `stride` bytes from a row to the next.

@@ -57,6 +57,7 @@ class Runtime {
   Backend& backend() noexcept { return *backend_; }
 
   unsigned display_mode = 16;  // GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH, as freeglut's
+  int samples = 4;  // glutSetOption(GLUT_MULTISAMPLE): what a GLUT_MULTISAMPLE window asks for
   int init_x = -1, init_y = -1, init_width = 300, init_height = 300;
   int action_on_close = 0;  // GLUT_ACTION_EXIT
   // glutInitContextVersion, Flags and Profile: the context the windows to come ask for (Facet's

@@ -175,12 +175,15 @@ template <int N, typename FragmentShader, typename Prepare, bool kSingle>
 void region_fragment(double coverage, std::uint32_t samples, float z, const RenderState& state,
                      const StencilFace& face, FragmentShader& shader, Fragment<N>& frag,
                      Prepare&& prepare, const PixelTarget<kSingle>& target) {
-  if (target.samples > 1) {
+  if (target.samples > 1 && state.multisample) {
     if (samples != 0) process_covered<N>(samples, z, state, face, shader, frag, prepare, target);
     return;
   }
   if (!(coverage > 0)) return;
   CoverageShader<N, FragmentShader> covered{shader, static_cast<float>(coverage)};
+  if (target.samples > 1)  // (multisampling off: every sample)
+    return process_covered<N>((1u << target.samples) - 1, z, state, face, covered, frag, prepare,
+                              target);
   process_fragment<N>(z, state, face, covered, frag, prepare, target);
 }
 
@@ -210,7 +213,7 @@ void rasterize_line_region(const LineSetup<N>& l, const PixelRect& r, const Rend
     for (int x = r.x0; x < r.x1; ++x) {
       double coverage = 0;
       std::uint32_t samples = 0;
-      if (planes.samples > 1) {
+      if (planes.samples > 1 && state.multisample) {
         for (std::size_t i = 0; i < pattern.size(); ++i) {
           const glm::dvec2 p =
               glm::dvec2{x + 0.5 + static_cast<double>(pattern[i].dx) / kSubpixel,
@@ -321,7 +324,7 @@ void rasterize_point(const PointSetup<N>& p, const PixelRect& rect, const Render
         }
         double coverage = 0;
         std::uint32_t samples = 0;
-        if (planes.samples > 1) {
+        if (planes.samples > 1 && state.multisample) {
           for (std::size_t i = 0; i < pattern.size(); ++i) {
             const double sx = x + 0.5 + static_cast<double>(pattern[i].dx) / kSubpixel - centre.x;
             const double sy = y + 0.5 + static_cast<double>(pattern[i].dy) / kSubpixel - centre.y;

@@ -162,6 +162,10 @@ struct RenderState {
   // covering the samples inside them.
   bool line_smooth = false;
   bool point_smooth = false;
+  // Multisampled rasterization (GL_MULTISAMPLE): off, a multisampled framebuffer's primitives
+  // are rasterized as in a single-sampled one — lines by the diamond rule, points as squares,
+  // polygons tested at pixel centres — and each fragment written to all its pixel's samples.
+  bool multisample = true;
   bool depth_test = false;
   bool depth_write = true;
   CompareFunc depth_func = CompareFunc::kLess;

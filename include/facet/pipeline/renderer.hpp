@@ -438,8 +438,9 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
     return s.polygon_offset.factor * std::max(std::abs(slopes.x), std::abs(slopes.y)) +
            s.polygon_offset.units * 0x1p-24f;
   };
-  const bool region_lines = fb.samples() > 1 || s.line_smooth;
-  const bool region_points = fb.samples() > 1 || s.point_smooth;
+  const bool multisampled = fb.samples() > 1 && s.multisample;
+  const bool region_lines = multisampled || s.line_smooth;
+  const bool region_points = multisampled || s.point_smooth;
   auto add_segment = [&](const WindowVertex<N>& a, const WindowVertex<N>& b, int provoking,
                          bool front, float offset) {
     LineSetup<N> l;

@@ -24,4 +24,14 @@ inline std::span<const SampleOffset> sample_pattern(int samples) noexcept {
   return kOne;
 }
 
+// Where a primitive's coverage is tested in a pixel of `samples` samples: the pattern, or with
+// multisampling off (GL_MULTISAMPLE disabled on a multisampled framebuffer) every sample at the
+// pixel centre, so that a primitive covers all of a pixel's samples or none, as single-sampled
+// rasterization would, and writes them all.
+inline std::span<const SampleOffset> sample_positions(int samples, bool multisample) noexcept {
+  static constexpr std::array<SampleOffset, 8> kCentre{};
+  if (multisample || samples <= 1) return sample_pattern(samples);
+  return std::span<const SampleOffset>(kCentre).first(sample_pattern(samples).size());
+}
+
 }  // namespace facet::pipeline

@@ -48,7 +48,7 @@ template <int N, typename FragmentShader, bool kSingle>
 void rasterize_triangle_samples(const TriangleSetup<N>& t, const PixelRect& r,
                                 const RenderState& state, const FramebufferPlanes& planes,
                                 FragmentShader& shader) {
-  const std::span<const SampleOffset> pattern = sample_pattern(planes.samples);
+  const std::span<const SampleOffset> pattern = sample_positions(planes.samples, state.multisample);
   const int count = static_cast<int>(pattern.size());
   const std::int64_t half = kSubpixel / 2;
   Fragment<N> frag;

@@ -30,6 +30,7 @@ facet_add_c_programs(facet_glut_programs
     mipmap_levels
     motion_blur
     moving_light
+    multisample
     multitexture
     no_init
     no_window
