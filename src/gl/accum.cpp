@@ -39,7 +39,19 @@ void glAccum(GLenum op, GLfloat value) {
     if (acc == nullptr)
       return c.error(GL_INVALID_OPERATION, "the surface has no accumulation buffer");
     if (c.render_mode != GL_RENDER || !c.has_surface()) return;
-    acc->apply(o, value, c.framebuffer(), c.render_state());
+    const auto apply = [&] { acc->apply(o, value, c.framebuffer(), c.render_state()); };
+    // RETURN writes the buffers glDrawBuffer names; ACCUM and LOAD read the one glReadBuffer
+    // names (a double-buffered surface's front, exchanged with attachment 0 around the read).
+    if (o == AccumOp::kReturn) return c.each_draw_buffer(apply);
+    if (!c.reads_front() || c.config().samples > 1) return apply();
+    c.framebuffer().exchange_front();
+    try {
+      apply();
+    } catch (...) {
+      c.framebuffer().exchange_front();
+      throw;
+    }
+    c.framebuffer().exchange_front();
   });
 }
 

@@ -77,9 +77,60 @@ void Context::bind_surface(int width, int height, pipeline::ColorFormat format) 
 }
 
 void Context::present() {
-  if (!present_ || !framebuffer_ || config_.double_buffered) return;
+  if (!present_ || !framebuffer_) return;
+  if (config_.double_buffered) {
+    if (draws_front()) present_(*this);
+    return;
+  }
   framebuffer_->resolve();
   present_(*this);
+}
+
+namespace {
+
+bool names_front(GLenum buffer) {
+  return buffer == GL_FRONT || buffer == GL_FRONT_LEFT || buffer == GL_LEFT ||
+         buffer == GL_FRONT_AND_BACK;
+}
+bool names_back(GLenum buffer) {
+  return buffer == GL_BACK || buffer == GL_BACK_LEFT || buffer == GL_LEFT ||
+         buffer == GL_FRONT_AND_BACK;
+}
+
+}  // namespace
+
+bool Context::draws_front() const noexcept {
+  return config_.double_buffered && config_.samples == 1 && names_front(color_buffer.draw_buffer);
+}
+
+bool Context::draws_back() const noexcept {
+  const GLenum b = color_buffer.draw_buffer;
+  if (!config_.double_buffered) return b != GL_NONE;
+  return names_back(b) || (config_.samples > 1 && names_front(b));
+}
+
+bool Context::reads_front() const noexcept {
+  return config_.double_buffered && names_front(read_buffer);
+}
+
+void Context::each_draw_buffer(const std::function<void()>& draw) {
+  const bool back = draws_back(), front = draws_front() && framebuffer_ != nullptr;
+  if (!front) return draw();
+  if (back) {
+    const DepthImage depths = framebuffer_->depth();
+    const StencilImage stencils = framebuffer_->stencil();
+    draw();
+    framebuffer_->depth() = depths;
+    framebuffer_->stencil() = stencils;
+  }
+  framebuffer_->exchange_front();
+  try {
+    draw();
+  } catch (...) {
+    framebuffer_->exchange_front();
+    throw;
+  }
+  framebuffer_->exchange_front();
 }
 
 void Context::swap_buffers() {

@@ -549,6 +549,7 @@ pipeline::RenderState Context::render_state() const {
   s.blend.constant = color_buffer.blend_color;
   if (color_buffer.logic_op) s.logic_op = logic_op(color_buffer.logic_op_mode);
   s.color_mask = color_buffer.color_mask;
+  if (color_buffer.draw_buffer == GL_NONE) s.color_mask = {false, false, false, false};
   return s;
 }
 
@@ -649,17 +650,24 @@ void Context::draw(pipeline::Primitive primitive, const VertexSource& vertices,
   if (framebuffer_ == nullptr) return;
   if (window_space_) {
     const UnlitVertexShader unlit{window_to_clip(framebuffer_->width(), framebuffer_->height())};
-    draw_with(primitive, vertices, indices, unlit, static_cast<const UnlitVertexShader*>(nullptr));
+    each_draw_buffer([&] {
+      draw_with(primitive, vertices, indices, unlit,
+                static_cast<const UnlitVertexShader*>(nullptr));
+    });
     return;
   }
   if (!drawing_immediate_) draw_materials_.assign(1, lighting.materials);
   if (lighting.lighting) {
     const DrawLighting lit(*this, draw_materials_, lighting.two_side);
-    draw_with(primitive, vertices, indices, lit.front, lighting.two_side ? &lit.back : nullptr);
+    each_draw_buffer([&] {
+      draw_with(primitive, vertices, indices, lit.front, lighting.two_side ? &lit.back : nullptr);
+    });
     return;
   }
   const UnlitVertexShader unlit{projection() * modelview()};
-  draw_with(primitive, vertices, indices, unlit, static_cast<const UnlitVertexShader*>(nullptr));
+  each_draw_buffer([&] {
+    draw_with(primitive, vertices, indices, unlit, static_cast<const UnlitVertexShader*>(nullptr));
+  });
 }
 
 void Context::set_raster_position(const glm::vec4& object) {
@@ -1065,7 +1073,7 @@ void Context::clear(GLbitfield mask) {
     values.depth = static_cast<float>(std::clamp(depth.clear, 0.0, 1.0));
   if ((mask & GL_STENCIL_BUFFER_BIT) && config_.stencil_bits > 0)
     values.stencil = static_cast<std::uint8_t>(stencil.clear & 0xFF);
-  renderer_.clear(*framebuffer_, values);
+  each_draw_buffer([&] { renderer_.clear(*framebuffer_, values); });
   if ((mask & GL_ACCUM_BUFFER_BIT) && accum_buffer_ != nullptr) {
     std::optional<pipeline::ScissorRect> rect;
     if (scissor.test)

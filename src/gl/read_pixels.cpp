@@ -66,6 +66,13 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   // The common case, RGBA bytes from an 8-bit buffer, row by row.
   if (!float_buffer && format == GL_RGBA && type == GL_UNSIGNED_BYTE &&
       c.colors_transfer_unchanged()) {
+    if (c.reads_front()) {
+      const ImageRgba8& front = fb.front();
+      for (int j = 0; j < h; ++j)
+        std::memcpy(pixels + pack.at(di, j + dj), &front(x0, y0 + j),
+                    static_cast<std::size_t>(w) * 4);
+      return;
+    }
     const ImageRgba8 image = fb.read_pixels(x0, y0, w, h);
     for (int j = 0; j < h; ++j)
       std::memcpy(pixels + pack.at(di, j + dj), image.row(j).data(),
@@ -107,12 +114,21 @@ std::vector<glm::vec4> Context::read_colors(GLint x, GLint y, GLsizei w, GLsizei
             glm::vec4(std::clamp(d(i - x0, j - y0) * pt.depth_scale + pt.depth_bias, 0.0f, 1.0f));
     return out;
   }
+  const auto put = [&](int i, int j, const glm::vec4& p) {
+    out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
+        static_cast<std::size_t>(i - x)] = p;
+  };
+  if (reads_front()) {  // (the front picture, RGBA8)
+    const ImageRgba8& front = fb.front();
+    for (int j = y0; j < y1; ++j)
+      for (int i = x0; i < x1; ++i) put(i, j, pipeline::to_vec4(front(i, j)));
+    return out;
+  }
   const ImageRgbaF32 image = fb.read_pixels_f32(x0, y0, x1 - x0, y1 - y0);
   for (int j = y0; j < y1; ++j)
     for (int i = x0; i < x1; ++i) {
       const auto& p = image(i - x0, j - y0);
-      out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
-          static_cast<std::size_t>(i - x)] = {p.r, p.g, p.b, p.a};
+      put(i, j, {p.r, p.g, p.b, p.a});
     }
   return out;
 }

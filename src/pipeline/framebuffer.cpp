@@ -246,6 +246,15 @@ void Framebuffer::swap_buffers() {
   update_planes();
 }
 
+void Framebuffer::exchange_front() {
+  if (!front_)
+    throw_invalid_argument("exchange_front", "called", "the framebuffer is single-buffered");
+  if (samples_ > 1)
+    throw_invalid_argument("exchange_front", "called", "the framebuffer is multisampled");
+  front_->swap(*colors_[0].rgba8);
+  update_planes();
+}
+
 const ImageRgba8& Framebuffer::front() const {
   if (!front_) throw_invalid_argument("front", "image", "the framebuffer is single-buffered");
   return *front_;

@@ -437,6 +437,34 @@ TEST(GlutPrograms, AMultisampledWindowAveragesItsSamplesAsFourShiftedPassesWould
   EXPECT_LE(d.differing_pixels, 40) << d.differing_pixels << " pixels differ";
 }
 
+// Drawing into the front buffer of a double-buffered window (glDrawBuffer(GL_FRONT), rubber
+// bands by XOR, GL_FRONT_AND_BACK): each glFlush shows the front buffer, and what it shows is
+// what the same drawing shows in a single-buffered window, on Facet and on freeglut (whose
+// double-buffered GLX windows under Xvfb keep a front buffer of their own that a swap leaves
+// stale: front_buffer.c). A marker drawn into both buffers is read back from each.
+TEST(GlutPrograms, TheFrontBufferOfADoubleBufferedWindowShowsWhatASingleBufferedOneWould) {
+  const fs::path dir = output_dir("front_buffer"), single = output_dir("front_buffer_single");
+  const std::vector<std::string> events = {
+      "FACET_GLUT_EVENTS=key f, key r, press left 30 30, move 120 90, move 200 150, "
+      "release left 200 150"};
+  const std::string program = test_program("front_buffer");
+  constexpr int kFrames = 6;
+  const testing::ProgramRun freeglut =
+      run_on_freeglut(program, {"single"}, single, kFrames, events);
+  ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
+  const testing::ProgramRun one = run_on_facet(program, {"single"}, single, kFrames, events);
+  ASSERT_EQ(one.status, 0) << one.errors;
+  EXPECT_EQ(one.output, freeglut.output);
+  const testing::ProgramRun two = run_on_facet(program, {}, dir, kFrames, events);
+  ASSERT_EQ(two.status, 0) << two.errors;
+  EXPECT_EQ(two.output, "front 255 255 0\nback 255 255 0\n");
+  for (int n = 1; n <= kFrames; ++n) {
+    const ImageRgb8 shown = frame(dir, "facet", n);
+    EXPECT_EQ(compare(shown, frame(single, "facet", n), 0).differing_pixels, 0) << "frame " << n;
+    EXPECT_EQ(compare(shown, frame(single, "freeglut", n), 0).differing_pixels, 0) << "frame " << n;
+  }
+}
+
 TEST(GlutPrograms, AMalformedHeadlessVariableIsOneLineAndExit2) {
   const fs::path dir = output_dir("bad_variables");
   const testing::ProgramRun run =

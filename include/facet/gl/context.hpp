@@ -84,7 +84,8 @@ class Context {
   // also at glFlush and glFinish.
   void set_presenter(std::function<void(Context&)> present) { present_ = std::move(present); }
   // glFlush and glFinish: a single-buffered surface shows what was drawn (multisampled: its
-  // samples resolved first).
+  // samples resolved first); a double-buffered one its front buffer, where glDrawBuffer names
+  // it.
   void present();
   // The buffer swap: a double-buffered surface's back buffer becomes its front (GL 1.5 §4.2.1:
   // the new back buffer's contents are undefined; here, the old front's), then it is shown; a
@@ -92,6 +93,21 @@ class Context {
   void swap_buffers();
   // What the surface shows: the front buffer where double-buffered, else the one buffer (RGBA8).
   const ImageRgba8& shown_image() const;
+
+  // --- the colour buffers glDrawBuffer and glReadBuffer name (GL 1.5 §4.2.1) ---
+  // Whether draws reach a double-buffered surface's front buffer (GL_FRONT, GL_FRONT_LEFT,
+  // GL_LEFT, GL_FRONT_AND_BACK; a multisampled surface's front is its resolved picture, without
+  // samples: its draws go to the back buffer), and attachment 0 (the back buffer, or a
+  // single-buffered surface's one buffer).
+  bool draws_front() const noexcept;
+  bool draws_back() const noexcept;
+  // Whether reads come from a double-buffered surface's front buffer.
+  bool reads_front() const noexcept;
+  // Runs `draw` for each colour buffer drawn into: attachment 0 as it is, the front buffer by
+  // exchanging it with attachment 0 around the draw; into both, the depth and stencil buffers
+  // as they were before the first pass for the second, so that each fragment is tested once
+  // and written to both. With none, once (depth and stencil are still written).
+  void each_draw_buffer(const std::function<void()>& draw);
 
   // --- errors ---
   // Records `code` (when no error is pending) for the entry point running now, and prints it

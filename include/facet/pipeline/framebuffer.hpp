@@ -154,6 +154,11 @@ class Framebuffer {
   // Throws kInvalidArgument for a single-buffered framebuffer.
   void swap_buffers();
   const ImageRgba8& front() const;
+  // Exchanges attachment 0's image with the front image without resolving, so that draws
+  // reach the front buffer (GL's glDrawBuffer(GL_FRONT)); a second call exchanges them back.
+  // Throws kInvalidArgument for a single-buffered or a multisampled framebuffer (whose front
+  // image is a resolved picture, without samples to draw into).
+  void exchange_front();
 
   // glReadPixels: the pixels of [x, x + w) × [y, y + h) of an attachment, as 8-bit (float
   // colour clamped and rounded) or float; a multisampled framebuffer gives its samples'

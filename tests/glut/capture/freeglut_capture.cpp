@@ -4,8 +4,9 @@
 //
 //   - each frame the program presents is written where FACET_GLUT_OUTPUT says (a binary PPM;
 //     a %d in the name numbers the frames from 1), read back with glReadPixels: a
-//     double-buffered window's back buffer as glutSwapBuffers is called, a single-buffered
-//     one's buffer at glFlush or glFinish (freeglut's glutSwapBuffers is a glFlush there);
+//     double-buffered window's back buffer as glutSwapBuffers is called, and its front buffer
+//     at glFlush or glFinish while glDrawBuffer names it, a single-buffered one's buffer at
+//     glFlush or glFinish (freeglut's glutSwapBuffers is a glFlush there);
 //   - the program ends (exit 0) after FACET_GLUT_FRAMES frames, or, once a script has been
 //     played, when it presents no frame for two seconds (where Facet would find nothing left
 //     to do);
@@ -286,6 +287,14 @@ bool double_buffered() {
   return db == GL_TRUE;
 }
 
+// Whether glDrawBuffer names the front buffer (of a double-buffered window: shown at glFlush).
+bool draws_front() {
+  GLint buffer = GL_BACK;
+  glGetIntegerv(GL_DRAW_BUFFER, &buffer);
+  return buffer == GL_FRONT || buffer == GL_FRONT_LEFT || buffer == GL_LEFT ||
+         buffer == GL_FRONT_AND_BACK;
+}
+
 }  // namespace
 
 // (Each wrapper records what the program sets and passes it on to freeglut.)
@@ -367,11 +376,11 @@ extern "C" void glutSwapBuffers() {
 extern "C" void glFlush() {
   static const auto real = next<void (*)()>("glFlush");
   real();
-  if (!double_buffered() && glutGetWindow() != 0) write_frame(GL_FRONT);
+  if (glutGetWindow() != 0 && (!double_buffered() || draws_front())) write_frame(GL_FRONT);
 }
 
 extern "C" void glFinish() {
   static const auto real = next<void (*)()>("glFinish");
   real();
-  if (!double_buffered() && glutGetWindow() != 0) write_frame(GL_FRONT);
+  if (glutGetWindow() != 0 && (!double_buffered() || draws_front())) write_frame(GL_FRONT);
 }

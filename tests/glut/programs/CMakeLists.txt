@@ -22,6 +22,7 @@ facet_add_c_programs(facet_glut_programs
     feedback_points
     fog_teapots
     font_metrics
+    front_buffer
     glut_api
     input_echo
     lit_scene
