@@ -482,7 +482,50 @@ void Runtime::main_loop_event() {
   end_if_finished();
 }
 
-void Runtime::dispatch(const Event& e) {
+Window* Runtime::window_at(Window& w, int& x, int& y) {
+  // (Later sub-windows lie over earlier ones.)
+  for (auto it = w.children.rbegin(); it != w.children.rend(); ++it) {
+    Window* child = window(*it);
+    if (child == nullptr || !child->visible) continue;
+    const int cx = x - child->x, cy = y - child->y;
+    if (cx < 0 || cy < 0 || cx >= child->width || cy >= child->height) continue;
+    x = cx;
+    y = cy;
+    return window_at(*child, x, y);
+  }
+  return &w;
+}
+
+Event Runtime::routed(const Event& e) {
+  using K = Event::Kind;
+  const bool pointer = e.kind == K::kButtonDown || e.kind == K::kButtonUp || e.kind == K::kMotion ||
+                       e.kind == K::kWheel;
+  const bool key = e.kind == K::kKeyDown || e.kind == K::kKeyUp || e.kind == K::kSpecialDown ||
+                   e.kind == K::kSpecialUp;
+  Window* top = window(e.window);
+  if (!backend_->shows_menus() || (!pointer && !key) || top == nullptr || top->parent != 0)
+    return e;
+  Event out = e;
+  // (An open menu takes the pointer, as a held button's window does.)
+  const int held = popup_.open() ? popup_.window() : grab_window_;
+  Window* to = nullptr;
+  if (pointer && held != 0 && (to = window(held)) != nullptr) {
+    // (The grabbing window's place in the top-level one, summed up its parents.)
+    for (const Window* p = to; p != nullptr && p->parent != 0; p = window(p->parent)) {
+      out.x -= p->x;
+      out.y -= p->y;
+    }
+  } else {
+    to = window_at(*top, out.x, out.y);
+  }
+  out.window = to->id;
+  if (e.kind == K::kButtonDown) grab_window_ = to->id;
+  if (e.kind == K::kButtonUp) grab_window_ = 0;
+  return out;
+}
+
+void Runtime::dispatch(const Event& given) {
+  const Event e = routed(given);
   Window* w = window(e.window);
   if (w == nullptr) return;
   set_current(w);

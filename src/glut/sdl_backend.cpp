@@ -197,7 +197,7 @@ std::uint8_t channel(unsigned long pixel, unsigned long mask) {
 std::unique_ptr<SdlBackend> SdlBackend::open(RunOptions options) {
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) return nullptr;
   std::unique_ptr<SdlBackend> b(new SdlBackend(std::move(options)));
-  b->menu_choice_event_ = SDL_RegisterEvents(1);
+  b->script_event_ = SDL_RegisterEvents(1);
   SDL_Rect bounds{};
   if (SDL_GetDisplayBounds(0, &bounds) == 0) {
     b->screen_width_ = bounds.w;
@@ -349,7 +349,18 @@ int SdlBackend::id_of(std::uint32_t sdl_window) const {
 void SdlBackend::push(const Event& e, std::vector<Event>& out) {
   using K = Event::Kind;
   const auto it = windows_.find(e.window);
-  if (it == windows_.end()) return;
+  // What SDL has no event for: a menu choice, and input to a sub-window (not SDL's window).
+  if (it == windows_.end() || e.kind == K::kMenuChoice) {
+    if (script_event_ == static_cast<Uint32>(-1)) {  // (SDL's event types all taken)
+      out.push_back(e);
+      return;
+    }
+    SDL_Event s{};
+    s.type = script_event_;
+    script_events_.push_back(e);
+    SDL_PushEvent(&s);
+    return;
+  }
   const Uint32 window_id = SDL_GetWindowID(it->second.window);
   SDL_Event s{};
   switch (e.kind) {
@@ -411,15 +422,6 @@ void SdlBackend::push(const Event& e, std::vector<Event>& out) {
       s.window.windowID = window_id;
       s.window.event = SDL_WINDOWEVENT_CLOSE;
       break;
-    case K::kMenuChoice:
-      if (menu_choice_event_ == static_cast<Uint32>(-1)) {  // (SDL's event types all taken)
-        out.push_back(e);
-        return;
-      }
-      s.type = menu_choice_event_;
-      s.user.windowID = window_id;
-      s.user.code = e.value;
-      break;
     default:
       return;
   }
@@ -435,11 +437,10 @@ void SdlBackend::play(std::vector<Event>& out) {
 void SdlBackend::translate(const SDL_Event& s, std::vector<Event>& out) {
   using K = Event::Kind;
   Event e;
-  if (s.type == menu_choice_event_) {
-    e.kind = K::kMenuChoice;
-    e.window = id_of(s.user.windowID);
-    e.value = s.user.code;
-    if (e.window != 0) out.push_back(e);
+  if (s.type == script_event_) {
+    if (script_events_.empty()) return;
+    out.push_back(script_events_.front());
+    script_events_.pop_front();
     return;
   }
   switch (s.type) {

@@ -149,6 +149,8 @@ struct ExampleCase {
   int max_differing;
   const char* why;                 // what the tolerance allows for
   const char* argument = nullptr;  // the program's one argument (null: none)
+  // Why its run in an SDL window is not compared with its headless one (null: it is).
+  const char* not_in_window = nullptr;
 };
 
 const ExampleCase kExamples[] = {
@@ -217,20 +219,26 @@ TEST_P(GlutExample, ShowsWhatFreeglutAndMesaShow) {
 
 // In a window on a display (SDL2 under Xvfb), the frames the X server shows are the headless
 // ones, pixel for pixel, with the script's input given to SDL as a user's would be.
-TEST_P(GlutExample, ShowsTheSameFramesInAWindow) {
-  const ExampleCase& c = GetParam();
-  const fs::path dir = output_dir(std::string(c.name) + "_window");
-  std::vector<std::string> events;
+void expect_window_frames_as_headless(const ExampleCase& c, const std::string& program,
+                                      const std::string& tag) {
+  const fs::path dir = output_dir(tag + "_window");
+  std::vector<std::string> events, args;
   if (c.events != nullptr) events.push_back(std::string("FACET_GLUT_EVENTS=") + c.events);
-  const testing::ProgramRun window = run_in_window(example(c.name), {}, dir, c.frames, events);
+  if (c.argument != nullptr) args.push_back(c.argument);
+  const testing::ProgramRun window = run_in_window(program, args, dir, c.frames, events);
   ASSERT_EQ(window.status, 0) << window.errors;
-  const testing::ProgramRun headless = run_on_facet(example(c.name), {}, dir, c.frames, events);
+  const testing::ProgramRun headless = run_on_facet(program, args, dir, c.frames, events);
   ASSERT_EQ(headless.status, 0) << headless.errors;
   EXPECT_EQ(window.output, headless.output);
   for (int n = 1; n <= c.frames; ++n) {
     const ImageDiff d = compare(frame(dir, "window", n), frame(dir, "facet", n), 0);
-    EXPECT_EQ(d.differing_pixels, 0) << c.name << " frame " << n;
+    EXPECT_EQ(d.differing_pixels, 0) << tag << " frame " << n;
   }
+}
+
+TEST_P(GlutExample, ShowsTheSameFramesInAWindow) {
+  const ExampleCase& c = GetParam();
+  expect_window_frames_as_headless(c, example(c.name), c.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, GlutExample, ::testing::ValuesIn(kExamples),
@@ -357,7 +365,11 @@ const ExampleCase kPrograms[] = {
      nullptr},
     {"subwindows", 6, "window 2, click left 5 5, wait 1, window 4, click left 3 3", 0, 0,
      "nothing: flat colours and shapes on pixel boundaries in each window, each sub-window's "
-     "picture over its parent's at its place"},
+     "picture over its parent's at its place",
+     nullptr,
+     "in an X server the top-level window is drawn once more soon after it is shown, at a "
+     "time of the server's (an exposure or visibility change SDL reports), which a headless "
+     "run does not have: the same pictures, counted differently"},
     {"shapes", 1, nullptr, 1, 4,
      "the shapes' vertices, normals and triangles identical (computed as freeglut computes "
      "them), the lighting within 1/255 of llvmpipe's; where two of the teapot's patches meet at "
@@ -388,6 +400,12 @@ class GlutProgram : public ::testing::TestWithParam<ExampleCase> {};
 TEST_P(GlutProgram, ShowsWhatFreeglutAndMesaShow) {
   const ExampleCase& c = GetParam();
   expect_frames_as_freeglut(c, test_program(c.name), tag(c));
+}
+
+TEST_P(GlutProgram, ShowsTheSameFramesInAWindow) {
+  const ExampleCase& c = GetParam();
+  if (c.not_in_window != nullptr) GTEST_SKIP() << c.not_in_window;
+  expect_window_frames_as_headless(c, test_program(c.name), tag(c));
 }
 
 INSTANTIATE_TEST_SUITE_P(Programs, GlutProgram, ::testing::ValuesIn(kPrograms),
@@ -435,6 +453,8 @@ TEST(GlutPrograms, AMultisampledWindowAveragesItsSamplesAsFourShiftedPassesWould
   // (measured: 28 pixels; and 2 of the fan's where a pixel centre lies on an edge).
   d = compare(frame(dir, "facet", 2), frame(reference, "freeglut", 2), 0);
   EXPECT_LE(d.differing_pixels, 40) << d.differing_pixels << " pixels differ";
+  // In an SDL window, as headless.
+  expect_window_frames_as_headless({"multisample", 2, "key m", 0, 0, ""}, program, "multisample");
 }
 
 // Drawing into the front buffer of a double-buffered window (glDrawBuffer(GL_FRONT), rubber
@@ -444,9 +464,9 @@ TEST(GlutPrograms, AMultisampledWindowAveragesItsSamplesAsFourShiftedPassesWould
 // stale: front_buffer.c). A marker drawn into both buffers is read back from each.
 TEST(GlutPrograms, TheFrontBufferOfADoubleBufferedWindowShowsWhatASingleBufferedOneWould) {
   const fs::path dir = output_dir("front_buffer"), single = output_dir("front_buffer_single");
-  const std::vector<std::string> events = {
-      "FACET_GLUT_EVENTS=key f, key r, press left 30 30, move 120 90, move 200 150, "
-      "release left 200 150"};
+  constexpr const char* kScript =
+      "key f, key r, press left 30 30, move 120 90, move 200 150, release left 200 150";
+  const std::vector<std::string> events = {std::string("FACET_GLUT_EVENTS=") + kScript};
   const std::string program = test_program("front_buffer");
   constexpr int kFrames = 6;
   const testing::ProgramRun freeglut =
@@ -463,6 +483,8 @@ TEST(GlutPrograms, TheFrontBufferOfADoubleBufferedWindowShowsWhatASingleBuffered
     EXPECT_EQ(compare(shown, frame(single, "facet", n), 0).differing_pixels, 0) << "frame " << n;
     EXPECT_EQ(compare(shown, frame(single, "freeglut", n), 0).differing_pixels, 0) << "frame " << n;
   }
+  expect_window_frames_as_headless({"front_buffer", kFrames, kScript, 0, 0, ""}, program,
+                                   "front_buffer");
 }
 
 TEST(GlutPrograms, AMalformedHeadlessVariableIsOneLineAndExit2) {

@@ -33,11 +33,12 @@ struct RecordingBackend final : Backend {
   std::vector<Frame> frames;
   std::vector<Event> queued;
   double clock = 0;
+  bool on_display = false;  // windows on a display (menus drawn, input routed to sub-windows)
 
   void open_window(int, const std::string&, int, int, int, int) override {}
   void close_window(int) override {}
   void set_title(int, const std::string&) override {}
-  bool shows_menus() const override { return false; }
+  bool shows_menus() const override { return on_display; }
   void refresh(int, const FacetWindowImage&) override {}
   void warp_pointer(int id, int x, int y) override {
     Event e;
@@ -216,6 +217,66 @@ TEST(GlutRuntime, InputReachesTheEventsWindowsCallbacks) {
             (std::vector<std::string>{"key q 1,2 modifiers 1", "mouse 2 down 1,2", "motion 1,2",
                                       "passive 1,2", "mouse 4 down 1,2", "mouse 4 up 1,2"}));
   glutDestroyWindow(id);
+}
+
+void mouse_in(int button, int state, int x, int y) {
+  calls.push_back("window " + std::to_string(glutGetWindow()) + " mouse " + std::to_string(button) +
+                  (state == GLUT_DOWN ? " down " : " up ") + std::to_string(x) + "," +
+                  std::to_string(y));
+}
+void motion_in(int x, int y) {
+  calls.push_back("window " + std::to_string(glutGetWindow()) + " motion " + std::to_string(x) +
+                  "," + std::to_string(y));
+}
+void key_in(unsigned char key, int x, int y) {
+  calls.push_back("window " + std::to_string(glutGetWindow()) + " key " + static_cast<char>(key) +
+                  " " + std::to_string(x) + "," + std::to_string(y));
+}
+
+// On a display, input comes to the top-level window: it goes to the sub-window under the
+// pointer, in the sub-window's coordinates, and while a button is held to the window it was
+// pressed in; headless, every event goes to the window it names.
+TEST(GlutRuntime, OnADisplayInputGoesToTheSubWindowUnderThePointer) {
+  const int top = make_window(100, 80);
+  glutMouseFunc(mouse_in);
+  glutMotionFunc(motion_in);
+  glutKeyboardFunc(key_in);
+  const int sub = glutCreateSubWindow(top, 20, 10, 30, 30);
+  glutDisplayFunc(display_red);
+  glutMouseFunc(mouse_in);
+  glutMotionFunc(motion_in);
+  glutKeyboardFunc(key_in);
+  glutMainLoopEvent();
+  calls.clear();
+  const auto event = [&](Event::Kind kind, int window, int x, int y) {
+    Event e;
+    e.kind = kind;
+    e.window = window;
+    e.button = GLUT_LEFT_BUTTON;
+    e.buttons = kind == Event::Kind::kMotion ? 1 << GLUT_LEFT_BUTTON : 0;
+    e.key = 'k';
+    e.x = x;
+    e.y = y;
+    return e;
+  };
+  using K = Event::Kind;
+  backend().on_display = true;
+  backend().queued = {event(K::kButtonDown, top, 25, 15), event(K::kMotion, top, 90, 70),
+                      event(K::kButtonUp, top, 90, 70),   event(K::kButtonDown, top, 90, 70),
+                      event(K::kButtonUp, top, 90, 70),   event(K::kKeyDown, top, 22, 12),
+                      event(K::kButtonDown, sub, 1, 1)};
+  glutMainLoopEvent();
+  const std::string t = "window " + std::to_string(top), s = "window " + std::to_string(sub);
+  EXPECT_EQ(calls, (std::vector<std::string>{s + " mouse 0 down 5,5", s + " motion 70,60",
+                                             s + " mouse 0 up 70,60", t + " mouse 0 down 90,70",
+                                             t + " mouse 0 up 90,70", s + " key k 2,2",
+                                             s + " mouse 0 down 1,1"}));
+  calls.clear();
+  backend().on_display = false;
+  backend().queued = {event(K::kButtonDown, top, 25, 15)};
+  glutMainLoopEvent();
+  EXPECT_EQ(calls, (std::vector<std::string>{t + " mouse 0 down 25,15"}));
+  glutDestroyWindow(top);
 }
 
 TEST(GlutRuntime, FullScreenTakesTheScreenAndGivesItBack) {

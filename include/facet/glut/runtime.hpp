@@ -133,6 +133,15 @@ class Runtime {
   // The events the back end has now, each dispatched.
   void handle_events();
   void dispatch(const Event& e);
+  // On a display, input comes to top-level windows: each pointer or key event goes to the
+  // sub-window under the pointer (the last made of those shown there, deepest first), in its
+  // coordinates, as X gives it to freeglut's child window; while a button is held, to the
+  // window it was pressed in, and while a menu is open, to the menu's window. Events for a
+  // sub-window, and headless ones, go where they say.
+  Event routed(const Event& e);
+  // The sub-window of `w` (or w) under (x, y) of w, and (x, y) in its coordinates.
+  Window* window_at(Window& w, int& x, int& y);
+  int grab_window_ = 0;  // the window a held button was pressed in (0: none)
   // The entry of value `value` in the menus attached to w's buttons, searched button by button
   // and depth first through sub-menus, chosen: its menu's callback called with the value.
   // Returns false where there is none.

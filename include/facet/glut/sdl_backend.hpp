@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -71,9 +72,11 @@ class SdlBackend final : public Backend {
   ScriptPlayer script_;
   std::map<int, Window> windows_;
   std::uint64_t start_ticks_ = 0;
-  // The SDL event type of the script's menu choices (SDL has none of its own), queued with
-  // its other events so that each comes in its turn.
-  std::uint32_t menu_choice_event_ = 0;
+  // The script's events SDL has no event for — menu choices, and input to sub-windows, which
+  // are not SDL's windows — queued here in order, each with an SDL event of this type in SDL's
+  // queue, so that each comes in its turn among the others.
+  std::uint32_t script_event_ = 0;
+  std::deque<Event> script_events_;
   int frames_ = 0;
   int screen_width_ = 0, screen_height_ = 0;
   int buttons_ = 0;  // held, bit b: GLUT button b
