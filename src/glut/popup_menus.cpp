@@ -200,8 +200,19 @@ void PopupMenus::close(Runtime& r) {
 void PopupMenus::draw(const Runtime& r, std::vector<std::uint8_t>& picture, int width,
                       int height) const {
   Canvas canvas(picture, width, height);
-  for (const Panel& p : open_) {
-    const Menu* m = const_cast<Runtime&>(r).menu(p.menu);
+  // (A sub-window's menus: at its place in the top-level window's picture.)
+  int left = 0, top_edge = 0;
+  Runtime& runtime = const_cast<Runtime&>(r);
+  for (const Window* w = runtime.window(window_); w != nullptr && w->parent != 0;
+       w = runtime.window(w->parent)) {
+    left += w->x;
+    top_edge += w->y;
+  }
+  for (const Panel& at : open_) {
+    Panel p = at;
+    p.x += left;
+    p.y += top_edge;
+    const Menu* m = runtime.menu(p.menu);
     if (m == nullptr) continue;
     const int font = font_of(*m), line = line_height(font);
     canvas.rect(p.x, p.y, p.width, p.height, kBack);

@@ -39,7 +39,14 @@ struct RecordingBackend final : Backend {
   void close_window(int) override {}
   void set_title(int, const std::string&) override {}
   bool shows_menus() const override { return on_display; }
-  void refresh(int, const FacetWindowImage&) override {}
+  // The last picture shown again with a menu over it (RGBA, rows from the bottom).
+  std::vector<std::uint8_t> refreshed;
+  int refreshed_width = 0, refreshed_height = 0;
+  void refresh(int, const FacetWindowImage& image) override {
+    refreshed.assign(image.pixels, image.pixels + image.stride * image.height);
+    refreshed_width = image.width;
+    refreshed_height = image.height;
+  }
   void warp_pointer(int id, int x, int y) override {
     Event e;
     e.kind = Event::Kind::kMotion;
@@ -271,6 +278,29 @@ TEST(GlutRuntime, OnADisplayInputGoesToTheSubWindowUnderThePointer) {
                                              s + " mouse 0 up 70,60", t + " mouse 0 down 90,70",
                                              t + " mouse 0 up 90,70", s + " key k 2,2",
                                              s + " mouse 0 down 1,1"}));
+  calls.clear();
+  // A menu opened in the sub-window is drawn at the press, in the top-level window's picture.
+  glutSetWindow(sub);
+  glutCreateMenu([](int) {});
+  glutAddMenuEntry("entry", 1);
+  glutAttachMenu(GLUT_RIGHT_BUTTON);
+  Event menu_press = event(K::kButtonDown, top, 25, 15);
+  menu_press.button = GLUT_RIGHT_BUTTON;
+  backend().queued = {menu_press};
+  glutMainLoopEvent();
+  ASSERT_EQ(backend().refreshed_width, 100);
+  const auto grey_at = [](int x, int y_from_top) {
+    const std::size_t at =
+        (static_cast<std::size_t>(80 - 1 - y_from_top) * 100 + static_cast<std::size_t>(x)) * 4;
+    return backend().refreshed[at] == 217 && backend().refreshed[at + 1] == 217;
+  };
+  EXPECT_TRUE(grey_at(27, 17));  // (the panel's inside, just below and right of the press)
+  EXPECT_FALSE(grey_at(7, 7));
+  Event menu_release = menu_press;
+  menu_release.kind = K::kButtonUp;
+  menu_release.x = menu_release.y = 0;
+  backend().queued = {menu_release};
+  glutMainLoopEvent();
   calls.clear();
   backend().on_display = false;
   backend().queued = {event(K::kButtonDown, top, 25, 15)};
