@@ -41,17 +41,9 @@ void glAccum(GLenum op, GLfloat value) {
     if (c.render_mode != GL_RENDER || !c.has_surface()) return;
     const auto apply = [&] { acc->apply(o, value, c.framebuffer(), c.render_state()); };
     // RETURN writes the buffers glDrawBuffer names; ACCUM and LOAD read the one glReadBuffer
-    // names (a double-buffered surface's front, exchanged with attachment 0 around the read).
+    // names.
     if (o == AccumOp::kReturn) return c.each_draw_buffer(apply);
-    if (!c.reads_front() || c.config().samples > 1) return apply();
-    c.framebuffer().exchange_front();
-    try {
-      apply();
-    } catch (...) {
-      c.framebuffer().exchange_front();
-      throw;
-    }
-    c.framebuffer().exchange_front();
+    c.from_read_buffer(apply);
   });
 }
 

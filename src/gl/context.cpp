@@ -123,9 +123,19 @@ void Context::each_draw_buffer(const std::function<void()>& draw) {
     framebuffer_->depth() = depths;
     framebuffer_->stencil() = stencils;
   }
+  with_front_as_attachment(draw);
+}
+
+void Context::from_read_buffer(const std::function<void()>& read) {
+  if (reads_front() && config_.samples == 1 && framebuffer_ != nullptr)
+    return with_front_as_attachment(read);
+  read();
+}
+
+void Context::with_front_as_attachment(const std::function<void()>& f) {
   framebuffer_->exchange_front();
   try {
-    draw();
+    f();
   } catch (...) {
     framebuffer_->exchange_front();
     throw;

@@ -108,6 +108,9 @@ class Context {
   // as they were before the first pass for the second, so that each fragment is tested once
   // and written to both. With none, once (depth and stencil are still written).
   void each_draw_buffer(const std::function<void()>& draw);
+  // Runs `read` with the buffer glReadBuffer names as attachment 0 (a single-sampled
+  // double-buffered surface's front exchanged in for it; a multisampled one's back buffer).
+  void from_read_buffer(const std::function<void()>& read);
 
   // --- errors ---
   // Records `code` (when no error is pending) for the entry point running now, and prints it
@@ -316,6 +319,8 @@ class Context {
   std::vector<std::array<MaterialState, 2>> draw_materials_;
   bool drawing_immediate_ = false;
   bool window_space_ = false;  // draw_window_points is drawing
+  // Runs `f` with the front buffer exchanged with attachment 0 (and back again, however f ends).
+  void with_front_as_attachment(const std::function<void()>& f);
   MatrixStack modelview_{kMaxModelviewStackDepth};
   MatrixStack projection_{kMaxProjectionStackDepth};
   std::vector<MatrixStack> texture_matrices_;
