@@ -1,0 +1,47 @@
+// The IR's reference executor: runs a shader's function over up to kMaxLanes lanes at once,
+// each instruction lane by lane with the arithmetic of scalar_ops.hpp, and divergent control
+// flow as a mask of the active lanes (a lane that leaves an if, a loop iteration, a call or the
+// shader through break, continue, return or discard waits, inactive, until the construct it
+// left ends). It is the oracle the JIT is held to, and what runs where no JIT does.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "facet/glsl/ir.hpp"
+
+namespace facet::glsl {
+
+inline constexpr int kMaxLanes = 16;
+
+// Where a run reads and writes: the inputs and outputs lane by lane (slot s of lane l at
+// [s · kMaxLanes + l]), the uniforms once for all lanes.
+struct LaneData {
+  const std::uint32_t* inputs = nullptr;
+  std::uint32_t* outputs = nullptr;
+  const std::uint32_t* uniforms = nullptr;
+};
+
+class Interpreter {
+ public:
+  // The function must outlive the interpreter.
+  explicit Interpreter(const Function& f);
+
+  // Runs the function in the lanes of `mask` (bit l for lane l, below kMaxLanes) and returns
+  // those that did not discard. Locals start at 0 in every run.
+  unsigned run(unsigned mask, const LaneData& data);
+
+  // A loop stops (its lanes go on after it) once it has repeated this often in one run: a GPU
+  // would hang, Facet keeps going.
+  static constexpr int kMaxIterations = 1 << 16;
+
+ private:
+  struct Frame;
+
+  const Function& f_;
+  std::vector<std::uint32_t> match_;  // each construct's instructions to the next of it
+  std::vector<std::uint32_t> values_;
+  std::vector<std::uint32_t> locals_;
+};
+
+}  // namespace facet::glsl

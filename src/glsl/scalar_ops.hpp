@@ -1,0 +1,200 @@
+// What each arithmetic instruction of the IR computes on one lane's 32-bit scalars: the single
+// definition that constant folding (builder.cpp) and the interpreter both use, so that a folded
+// constant is the value the shader would have computed.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "facet/glsl/ir.hpp"
+
+namespace facet::glsl {
+
+namespace detail {
+
+inline float f(std::uint32_t bits) noexcept {
+  return std::bit_cast<float>(bits);
+}
+inline std::int32_t i(std::uint32_t bits) noexcept {
+  return std::bit_cast<std::int32_t>(bits);
+}
+inline std::uint32_t bits(float x) noexcept {
+  return std::bit_cast<std::uint32_t>(x);
+}
+inline std::uint32_t bits(std::int32_t x) noexcept {
+  return std::bit_cast<std::uint32_t>(x);
+}
+inline std::uint32_t bits(bool x) noexcept {
+  return x ? 1u : 0u;
+}
+
+// A float to an integer type toward zero, saturating, NaN to 0 (C++ leaves these undefined).
+template <typename Int>
+Int saturate(float x) noexcept {
+  if (std::isnan(x)) return 0;
+  if (x <= static_cast<float>(std::numeric_limits<Int>::min()))
+    return std::numeric_limits<Int>::min();
+  if (x >= static_cast<float>(std::numeric_limits<Int>::max()))
+    return std::numeric_limits<Int>::max();
+  return static_cast<Int>(x);
+}
+
+inline float sign(float x) noexcept {
+  return x > 0 ? 1.0f : x < 0 ? -1.0f : x;
+}
+
+}  // namespace detail
+
+// One lane of instruction `op` on operands a, b, c.
+template <Op op>
+std::uint32_t evaluate(std::uint32_t a, std::uint32_t b, std::uint32_t c) noexcept {
+  using detail::bits;
+  using detail::f;
+  using detail::i;
+  constexpr auto kMin = std::numeric_limits<std::int32_t>::min();
+  // clang-format off
+  if constexpr (op == Op::kFAdd) return bits(f(a) + f(b));
+  else if constexpr (op == Op::kFSub) return bits(f(a) - f(b));
+  else if constexpr (op == Op::kFMul) return bits(f(a) * f(b));
+  else if constexpr (op == Op::kFDiv) return bits(f(a) / f(b));
+  else if constexpr (op == Op::kFNeg) return a ^ 0x80000000u;
+  else if constexpr (op == Op::kFAbs) return a & 0x7fffffffu;
+  else if constexpr (op == Op::kFSign) return bits(detail::sign(f(a)));
+  else if constexpr (op == Op::kFMin) return bits(f(b) < f(a) ? f(b) : f(a));
+  else if constexpr (op == Op::kFMax) return bits(f(a) < f(b) ? f(b) : f(a));
+  else if constexpr (op == Op::kFFloor) return bits(std::floor(f(a)));
+  else if constexpr (op == Op::kFCeil) return bits(std::ceil(f(a)));
+  else if constexpr (op == Op::kFTrunc) return bits(std::trunc(f(a)));
+  else if constexpr (op == Op::kFRound) return bits(std::round(f(a)));
+  else if constexpr (op == Op::kFRoundEven) return bits(std::nearbyint(f(a)));
+  else if constexpr (op == Op::kFFract) return bits(f(a) - std::floor(f(a)));
+  else if constexpr (op == Op::kFMod) return bits(f(a) - f(b) * std::floor(f(a) / f(b)));
+  else if constexpr (op == Op::kFFma) return bits(std::fma(f(a), f(b), f(c)));
+  else if constexpr (op == Op::kFSqrt) return bits(std::sqrt(f(a)));
+  else if constexpr (op == Op::kFInverseSqrt) return bits(1.0f / std::sqrt(f(a)));
+  else if constexpr (op == Op::kFSin) return bits(std::sin(f(a)));
+  else if constexpr (op == Op::kFCos) return bits(std::cos(f(a)));
+  else if constexpr (op == Op::kFTan) return bits(std::tan(f(a)));
+  else if constexpr (op == Op::kFAsin) return bits(std::asin(f(a)));
+  else if constexpr (op == Op::kFAcos) return bits(std::acos(f(a)));
+  else if constexpr (op == Op::kFAtan) return bits(std::atan(f(a)));
+  else if constexpr (op == Op::kFAtan2) return bits(std::atan2(f(a), f(b)));
+  else if constexpr (op == Op::kFSinh) return bits(std::sinh(f(a)));
+  else if constexpr (op == Op::kFCosh) return bits(std::cosh(f(a)));
+  else if constexpr (op == Op::kFTanh) return bits(std::tanh(f(a)));
+  else if constexpr (op == Op::kFAsinh) return bits(std::asinh(f(a)));
+  else if constexpr (op == Op::kFAcosh) return bits(std::acosh(f(a)));
+  else if constexpr (op == Op::kFAtanh) return bits(std::atanh(f(a)));
+  else if constexpr (op == Op::kFPow) return bits(std::pow(f(a), f(b)));
+  else if constexpr (op == Op::kFExp) return bits(std::exp(f(a)));
+  else if constexpr (op == Op::kFLog) return bits(std::log(f(a)));
+  else if constexpr (op == Op::kFExp2) return bits(std::exp2(f(a)));
+  else if constexpr (op == Op::kFLog2) return bits(std::log2(f(a)));
+  else if constexpr (op == Op::kFIsNan) return bits(std::isnan(f(a)));
+  else if constexpr (op == Op::kFIsInf) return bits(std::isinf(f(a)));
+  else if constexpr (op == Op::kIAdd) return a + b;
+  else if constexpr (op == Op::kISub) return a - b;
+  else if constexpr (op == Op::kIMul) return a * b;
+  else if constexpr (op == Op::kIDiv) return b == 0 ? 0 : (i(a) == kMin && i(b) == -1) ? a : bits(i(a) / i(b));
+  else if constexpr (op == Op::kIMod) return b == 0 ? 0 : (i(a) == kMin && i(b) == -1) ? 0 : bits(i(a) % i(b));
+  else if constexpr (op == Op::kUDiv) return b == 0 ? 0 : a / b;
+  else if constexpr (op == Op::kUMod) return b == 0 ? 0 : a % b;
+  else if constexpr (op == Op::kINeg) return 0u - a;
+  else if constexpr (op == Op::kIAbs) return i(a) < 0 ? 0u - a : a;
+  else if constexpr (op == Op::kISign) return bits(i(a) > 0 ? 1 : i(a) < 0 ? -1 : 0);
+  else if constexpr (op == Op::kIMin) return i(b) < i(a) ? b : a;
+  else if constexpr (op == Op::kIMax) return i(a) < i(b) ? b : a;
+  else if constexpr (op == Op::kUMin) return b < a ? b : a;
+  else if constexpr (op == Op::kUMax) return a < b ? b : a;
+  else if constexpr (op == Op::kShl) return a << (b & 31);
+  else if constexpr (op == Op::kShrS) return bits(i(a) >> (b & 31));
+  else if constexpr (op == Op::kShrU) return a >> (b & 31);
+  else if constexpr (op == Op::kAnd) return a & b;
+  else if constexpr (op == Op::kOr) return a | b;
+  else if constexpr (op == Op::kXor) return a ^ b;
+  else if constexpr (op == Op::kNot) return ~a;
+  else if constexpr (op == Op::kBNot) return 1u - a;
+  else if constexpr (op == Op::kFEq) return bits(f(a) == f(b));
+  else if constexpr (op == Op::kFNe) return bits(f(a) != f(b));
+  else if constexpr (op == Op::kFLt) return bits(f(a) < f(b));
+  else if constexpr (op == Op::kFLe) return bits(f(a) <= f(b));
+  else if constexpr (op == Op::kFGt) return bits(f(a) > f(b));
+  else if constexpr (op == Op::kFGe) return bits(f(a) >= f(b));
+  else if constexpr (op == Op::kIEq) return bits(a == b);
+  else if constexpr (op == Op::kINe) return bits(a != b);
+  else if constexpr (op == Op::kILt) return bits(i(a) < i(b));
+  else if constexpr (op == Op::kILe) return bits(i(a) <= i(b));
+  else if constexpr (op == Op::kIGt) return bits(i(a) > i(b));
+  else if constexpr (op == Op::kIGe) return bits(i(a) >= i(b));
+  else if constexpr (op == Op::kULt) return bits(a < b);
+  else if constexpr (op == Op::kULe) return bits(a <= b);
+  else if constexpr (op == Op::kUGt) return bits(a > b);
+  else if constexpr (op == Op::kUGe) return bits(a >= b);
+  else if constexpr (op == Op::kSelect) return a != 0 ? b : c;
+  else if constexpr (op == Op::kIToF) return bits(static_cast<float>(i(a)));
+  else if constexpr (op == Op::kUToF) return bits(static_cast<float>(a));
+  else if constexpr (op == Op::kFToI) return bits(detail::saturate<std::int32_t>(f(a)));
+  else if constexpr (op == Op::kFToU) return detail::saturate<std::uint32_t>(f(a));
+  else if constexpr (op == Op::kBitcast) return a;
+  else static_assert(op == Op::kConstant, "not an arithmetic instruction");
+  // clang-format on
+  return a;
+}
+
+// Calls fn(std::integral_constant<Op, op>{}) for an arithmetic instruction's op and returns
+// true, or returns false for the others (memory, control flow, constants).
+template <typename Fn>
+bool with_arithmetic(Op op, Fn&& fn) {
+#define FACET_GLSL_CASE(name)                   \
+  case Op::name:                                \
+    fn(std::integral_constant<Op, Op::name>{}); \
+    return true;
+  switch (op) {
+    FACET_GLSL_CASE(kFAdd)
+    FACET_GLSL_CASE(kFSub) FACET_GLSL_CASE(kFMul) FACET_GLSL_CASE(kFDiv) FACET_GLSL_CASE(
+        kFNeg) FACET_GLSL_CASE(kFAbs) FACET_GLSL_CASE(kFSign) FACET_GLSL_CASE(kFMin)
+        FACET_GLSL_CASE(kFMax) FACET_GLSL_CASE(kFFloor) FACET_GLSL_CASE(kFCeil) FACET_GLSL_CASE(
+            kFTrunc) FACET_GLSL_CASE(kFRound) FACET_GLSL_CASE(kFRoundEven) FACET_GLSL_CASE(kFFract)
+            FACET_GLSL_CASE(kFMod) FACET_GLSL_CASE(kFFma) FACET_GLSL_CASE(kFSqrt) FACET_GLSL_CASE(
+                kFInverseSqrt) FACET_GLSL_CASE(kFSin) FACET_GLSL_CASE(kFCos) FACET_GLSL_CASE(kFTan)
+                FACET_GLSL_CASE(kFAsin) FACET_GLSL_CASE(kFAcos) FACET_GLSL_CASE(
+                    kFAtan) FACET_GLSL_CASE(kFAtan2) FACET_GLSL_CASE(kFSinh) FACET_GLSL_CASE(kFCosh)
+                    FACET_GLSL_CASE(kFTanh) FACET_GLSL_CASE(kFAsinh) FACET_GLSL_CASE(
+                        kFAcosh) FACET_GLSL_CASE(kFAtanh) FACET_GLSL_CASE(kFPow)
+                        FACET_GLSL_CASE(kFExp) FACET_GLSL_CASE(kFLog) FACET_GLSL_CASE(
+                            kFExp2) FACET_GLSL_CASE(kFLog2) FACET_GLSL_CASE(kFIsNan)
+                            FACET_GLSL_CASE(kFIsInf) FACET_GLSL_CASE(kIAdd) FACET_GLSL_CASE(
+                                kISub) FACET_GLSL_CASE(kIMul) FACET_GLSL_CASE(kIDiv)
+                                FACET_GLSL_CASE(kIMod) FACET_GLSL_CASE(kUDiv) FACET_GLSL_CASE(
+                                    kUMod) FACET_GLSL_CASE(kINeg) FACET_GLSL_CASE(kIAbs)
+                                    FACET_GLSL_CASE(kISign) FACET_GLSL_CASE(kIMin) FACET_GLSL_CASE(
+                                        kIMax) FACET_GLSL_CASE(kUMin) FACET_GLSL_CASE(kUMax)
+                                        FACET_GLSL_CASE(kShl) FACET_GLSL_CASE(kShrS) FACET_GLSL_CASE(
+                                            kShrU) FACET_GLSL_CASE(kAnd) FACET_GLSL_CASE(kOr)
+                                            FACET_GLSL_CASE(kXor) FACET_GLSL_CASE(
+                                                kNot) FACET_GLSL_CASE(kBNot) FACET_GLSL_CASE(kFEq)
+                                                FACET_GLSL_CASE(kFNe) FACET_GLSL_CASE(
+                                                    kFLt) FACET_GLSL_CASE(kFLe) FACET_GLSL_CASE(kFGt)
+                                                    FACET_GLSL_CASE(kFGe) FACET_GLSL_CASE(
+                                                        kIEq) FACET_GLSL_CASE(kINe)
+                                                        FACET_GLSL_CASE(kILt) FACET_GLSL_CASE(
+                                                            kILe) FACET_GLSL_CASE(kIGt)
+                                                            FACET_GLSL_CASE(kIGe) FACET_GLSL_CASE(
+                                                                kULt) FACET_GLSL_CASE(kULe)
+                                                                FACET_GLSL_CASE(kUGt) FACET_GLSL_CASE(
+                                                                    kUGe) FACET_GLSL_CASE(kSelect)
+                                                                    FACET_GLSL_CASE(
+                                                                        kIToF) FACET_GLSL_CASE(kUToF)
+                                                                        FACET_GLSL_CASE(kFToI)
+                                                                            FACET_GLSL_CASE(kFToU)
+                                                                                FACET_GLSL_CASE(
+                                                                                    kBitcast) default
+        : return false;
+  }
+#undef FACET_GLSL_CASE
+}
+
+}  // namespace facet::glsl

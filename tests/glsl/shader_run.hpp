@@ -1,0 +1,92 @@
+// Compiles a shader and runs it on the interpreter over a few lanes, with inputs and uniforms
+// set by name and outputs read back by name: the GLSL tests' harness.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "facet/glsl/interpreter.hpp"
+#include "facet/glsl/shader.hpp"
+
+namespace facet::glsl::testing {
+
+class ShaderRun {
+ public:
+  ShaderRun(Stage stage, const std::string& source) {
+    CompileResult r = compile(stage, {source});
+    log_ = r.log;
+    if (!r.shader) {
+      ADD_FAILURE() << "does not compile:\n" << r.log << source;
+      return;
+    }
+    shader_ = std::move(*r.shader);
+    inputs_.assign(static_cast<std::size_t>(shader_.code.slot_count(Storage::kInput)) * kMaxLanes,
+                   0);
+    outputs_.assign(static_cast<std::size_t>(shader_.code.slot_count(Storage::kOutput)) * kMaxLanes,
+                    0);
+    uniforms_.assign(shader_.code.slot_count(Storage::kUniform), 0);
+  }
+
+  bool compiled() const { return !inputs_.empty() || !outputs_.empty() || shader_.code.values > 0; }
+  const Shader& shader() const { return shader_; }
+
+  // Input `name`, component k, in lane l.
+  void input(const std::string& name, int lane, std::vector<float> components) {
+    const Variable* v = shader_.input(name);
+    ASSERT_NE(v, nullptr) << "no input " << name;
+    for (std::size_t k = 0; k < components.size(); ++k)
+      inputs_[(v->slot + k) * kMaxLanes + static_cast<std::size_t>(lane)] =
+          std::bit_cast<std::uint32_t>(components[k]);
+  }
+  void input_int(const std::string& name, int lane, std::vector<std::int32_t> components) {
+    const Variable* v = shader_.input(name);
+    ASSERT_NE(v, nullptr) << "no input " << name;
+    for (std::size_t k = 0; k < components.size(); ++k)
+      inputs_[(v->slot + k) * kMaxLanes + static_cast<std::size_t>(lane)] =
+          std::bit_cast<std::uint32_t>(components[k]);
+  }
+  // Uniform `name` (a leaf as GL names it), from slot `offset` of it on.
+  void uniform(const std::string& name, std::vector<float> components, std::size_t offset = 0) {
+    const Variable* v = shader_.uniform(name);
+    ASSERT_NE(v, nullptr) << "no uniform " << name;
+    for (std::size_t k = 0; k < components.size(); ++k)
+      uniforms_[v->slot + offset + k] = std::bit_cast<std::uint32_t>(components[k]);
+  }
+  void uniform_int(const std::string& name, std::vector<std::int32_t> components) {
+    const Variable* v = shader_.uniform(name);
+    ASSERT_NE(v, nullptr) << "no uniform " << name;
+    for (std::size_t k = 0; k < components.size(); ++k)
+      uniforms_[v->slot + k] = std::bit_cast<std::uint32_t>(components[k]);
+  }
+
+  // Runs the lanes of `mask`; returns those that did not discard.
+  unsigned run(unsigned mask = 1) {
+    Interpreter interpreter(shader_.code);
+    return interpreter.run(mask, {inputs_.data(), outputs_.data(), uniforms_.data()});
+  }
+
+  std::uint32_t output_bits(const std::string& name, int k, int lane = 0) const {
+    const Variable* v = shader_.output(name);
+    EXPECT_NE(v, nullptr) << "no output " << name;
+    if (v == nullptr) return 0;
+    return outputs_[(v->slot + static_cast<std::size_t>(k)) * kMaxLanes +
+                    static_cast<std::size_t>(lane)];
+  }
+  float output(const std::string& name, int k = 0, int lane = 0) const {
+    return std::bit_cast<float>(output_bits(name, k, lane));
+  }
+  std::int32_t output_int(const std::string& name, int k = 0, int lane = 0) const {
+    return std::bit_cast<std::int32_t>(output_bits(name, k, lane));
+  }
+
+ private:
+  std::string log_;
+  Shader shader_;
+  std::vector<std::uint32_t> inputs_, outputs_, uniforms_;
+};
+
+}  // namespace facet::glsl::testing
