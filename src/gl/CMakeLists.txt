@@ -1,4 +1,4 @@
-# The OpenGL 1.5 API on Facet's pipeline: the context and its state, one file per state group,
+# The OpenGL API on Facet's pipeline (1.5's fixed function, and GLSL programs through facet::glsl): the context and its state, one file per state group,
 # and the OSMesa context API (docs/gl.md). The drop-in libraries (src/dropin/) export it.
 facet_add_module(gl
   SOURCES
@@ -38,21 +38,25 @@ facet_add_module(gl
     pixel_formats.cpp
     pixel_transfer.cpp
     point_line.cpp
+    program_draw.cpp
     polygon.cpp
     raster_pos.cpp
     read_pixels.cpp
     selection.cpp
+    shader_objects.cpp
     stencil.cpp
     texture_environment.cpp
     texture_generation.cpp
     texture_image.cpp
     texture_objects.cpp
     texture_parameters.cpp
+    uniforms.cpp
     vertex_arrays.cpp
+    vertex_attribs.cpp
     vertex_source.cpp
     viewport.cpp
     window_system.cpp
-  DEPS facet::pipeline facet::shading facet::geom
+  DEPS facet::pipeline facet::shading facet::geom facet::glsl
   PRIVATE_LIBS ${CMAKE_DL_LIBS})
 set_source_files_properties(get_string.cpp PROPERTIES COMPILE_DEFINITIONS
                             "FACET_VERSION=\"${PROJECT_VERSION}\"")

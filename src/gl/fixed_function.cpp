@@ -640,6 +640,8 @@ glm::mat4 window_to_clip(int w, int h) {
 void Context::draw(pipeline::Primitive primitive, const VertexSource& vertices,
                    std::span<const std::uint32_t> indices) {
   if (vertices.size() == 0) return;
+  if (current_program != 0 && render_mode == GL_RENDER && !window_space_)
+    return draw_program(primitive, vertices, indices);
   if (render_mode != GL_RENDER && !window_space_) {
     if (!drawing_immediate_) draw_materials_.assign(1, lighting.materials);
     std::vector<FixedVertex> read(vertices.size());

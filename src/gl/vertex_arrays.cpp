@@ -107,8 +107,9 @@ std::shared_ptr<ArrayDraw> draw_arrays(Context& c, GLenum mode, GLint first, GLs
     d->fail(GL_INVALID_VALUE, "first or count is negative");
   } else {
     d->primitive = *p;
-    // Without the vertex array enabled nothing is drawn (GL 1.5 §2.8).
-    if (c.arrays.vertex.enabled)
+    // Without the vertex array enabled nothing is drawn (GL 1.5 §2.8), unless a program's
+    // inputs take the vertices (from generic arrays, or from gl_VertexID alone).
+    if (c.arrays.vertex.enabled || c.current_program != 0)
       read_range(c, static_cast<std::size_t>(first), static_cast<std::size_t>(count), *d);
   }
   return d;
@@ -142,7 +143,7 @@ std::shared_ptr<ArrayDraw> draw_elements(Context& c, GLenum mode, GLsizei count,
   const auto element_buffer =
       c.arrays.element_array_buffer != 0 ? c.buffers.find(c.arrays.element_array_buffer) : nullptr;
   d->primitive = *p;
-  if (!c.arrays.vertex.enabled || count == 0) return d;
+  if ((!c.arrays.vertex.enabled && c.current_program == 0) || count == 0) return d;
   const unsigned char* base = static_cast<const unsigned char*>(indices);
   const auto bytes = static_cast<std::size_t>(count) * static_cast<std::size_t>(size);
   if (element_buffer != nullptr) {

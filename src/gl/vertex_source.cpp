@@ -3,7 +3,9 @@
 #include "facet/gl/vertex_source.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
+#include <cstring>
 
 namespace facet::gl {
 
@@ -53,6 +55,9 @@ void for_each_array(const ClientArrays& arrays, F&& f) {
                                 &arrays.secondary_color, &arrays.fog_coord, &arrays.edge_flag})
     f(*a);
   for (const ArrayPointer& t : arrays.tex_coords) f(t);
+  // (Instanced generic arrays are read by instance, not by vertex: instanced_arrays_hold.)
+  for (const ArrayPointer& g : arrays.generic)
+    if (g.divisor == 0) f(g);
 }
 
 }  // namespace
@@ -98,6 +103,56 @@ VertexSource::VertexSource(const ClientArrays& arrays, std::size_t first, std::s
     tex_coords_[u] = array_of(arrays.tex_coords[u], first);
     if (tex_coords_[u].data != nullptr) tex_units_ = static_cast<int>(u) + 1;
   }
+  for (std::size_t k = 0; k < arrays.generic.size(); ++k) {
+    const ArrayPointer& a = arrays.generic[k];
+    generic_[k] = {array_of(a, 0), first, a.normalized, a.integer, a.divisor};
+  }
+}
+
+bool VertexSource::generic(std::size_t i, int instance, int location,
+                           std::uint32_t* out) const noexcept {
+  const GenericArray& g = generic_[static_cast<std::size_t>(location)];
+  if (g.array.data == nullptr) return false;
+  const std::size_t element =
+      g.divisor != 0 ? static_cast<std::size_t>(instance) / g.divisor : g.first + i;
+  const unsigned char* p = VertexSource::element(g.array, element);
+  out[0] = out[1] = out[2] = 0;
+  out[3] = g.integer ? 1u : 0x3f800000u;
+  for (int k = 0; k < g.array.size; ++k) {
+    if (g.integer) {
+      std::int64_t v = 0;
+      switch (g.array.type) {
+        case GL_BYTE:
+          v = static_cast<GLbyte>(p[k]);
+          break;
+        case GL_UNSIGNED_BYTE:
+          v = p[k];
+          break;
+        case GL_SHORT: {
+          GLshort x;
+          std::memcpy(&x, p + 2 * k, 2);
+          v = x;
+          break;
+        }
+        case GL_UNSIGNED_SHORT: {
+          GLushort x;
+          std::memcpy(&x, p + 2 * k, 2);
+          v = x;
+          break;
+        }
+        default: {
+          std::uint32_t x;
+          std::memcpy(&x, p + 4 * k, 4);
+          out[k] = x;
+          continue;
+        }
+      }
+      out[k] = static_cast<std::uint32_t>(v);
+    } else {
+      out[k] = std::bit_cast<std::uint32_t>(array_component(p, g.array.type, k, g.normalized));
+    }
+  }
+  return true;
 }
 
 VertexSource::VertexSource(const ImmediateVertices& vertices, const FixedVertex& current) noexcept

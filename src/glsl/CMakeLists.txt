@@ -1,4 +1,5 @@
-# The GLSL compiler: glslang's front end, Facet's IR, its interpreter (docs/glsl.md).
+# The GLSL compiler: glslang's front end, Facet's IR, its interpreter, linked programs and the
+# draw that runs them on the pipeline (docs/glsl.md).
 facet_add_module(glsl
   SOURCES
     builder.cpp
@@ -7,5 +8,14 @@ facet_add_module(glsl
     ir.cpp
     lower.cpp
     passes.cpp
-  DEPS facet::core
+    program.cpp
+    program_draw.cpp
+    program_stages.cpp
+    program_stages_avx2.cpp
+    program_stages_avx512.cpp
+    program_stages_sse.cpp
+  DEPS facet::pipeline
   PRIVATE_LIBS glslang::glslang glslang::glslang-default-resource-limits)
+# The rasterizers of the programs' shaders, one file per SIMD form, compiled in parallel.
+set_source_files_properties(program_stages.cpp program_stages_avx2.cpp program_stages_avx512.cpp
+                            program_stages_sse.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

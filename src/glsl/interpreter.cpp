@@ -20,11 +20,7 @@ struct Interpreter::Frame {
   bool in_else = false;
 };
 
-Interpreter::Interpreter(const Function& f)
-    : f_(f),
-      match_(f.code.size(), 0),
-      values_(static_cast<std::size_t>(f.values) * kMaxLanes, 0),
-      locals_(static_cast<std::size_t>(f.slot_count(Storage::kLocal)) * kMaxLanes, 0) {
+Interpreter::Interpreter(const Function& f) : f_(&f), match_(f.code.size(), 0) {
   // Each construct's instructions to the next one of it: kIf to its kElse or kEndIf, kElse to
   // kEndIf, kLoop to kContinueTarget, that to kEndLoop and kEndLoop back to kLoop, kFunction to
   // kEndFunction.
@@ -59,11 +55,15 @@ Interpreter::Interpreter(const Function& f)
     if (f.code[pc].op == Op::kLoop) match_[match_[match_[pc]]] = pc;
 }
 
-unsigned Interpreter::run(unsigned mask, const LaneData& d) {
-  std::fill(locals_.begin(), locals_.end(), 0u);
-  std::uint32_t* v = values_.data();
+unsigned Interpreter::run(unsigned mask, const LaneData& d) const {
+  const Function& code = *f_;
+  thread_local std::vector<std::uint32_t> values, locals;
+  values.resize(static_cast<std::size_t>(code.values) * kMaxLanes);
+  locals.assign(static_cast<std::size_t>(code.slot_count(Storage::kLocal)) * kMaxLanes, 0u);
+  std::uint32_t* v = values.data();
   const auto lanes = [&](Value x) { return v + static_cast<std::size_t>(x) * kMaxLanes; };
-  std::vector<Frame> frames;
+  thread_local std::vector<Frame> frames;
+  frames.clear();
   unsigned active = mask & ((1u << kMaxLanes) - 1), discarded = 0;
   // The lanes that frames[0, n) and discard have set aside.
   const auto set_aside = [&](std::size_t n) {
@@ -79,7 +79,7 @@ unsigned Interpreter::run(unsigned mask, const LaneData& d) {
   const auto storage = [&](Storage s) -> std::uint32_t* {
     switch (s) {
       case Storage::kLocal:
-        return locals_.data();
+        return locals.data();
       case Storage::kInput:
         return const_cast<std::uint32_t*>(d.inputs);
       case Storage::kOutput:
@@ -89,9 +89,9 @@ unsigned Interpreter::run(unsigned mask, const LaneData& d) {
     }
   };
   std::uint32_t pc = 0;
-  const std::uint32_t end = static_cast<std::uint32_t>(f_.code.size());
+  const std::uint32_t end = static_cast<std::uint32_t>(code.code.size());
   while (pc < end) {
-    const Instruction& in = f_.code[pc];
+    const Instruction& in = code.code[pc];
     std::uint32_t* r = lanes(in.result);
     const std::uint32_t* a = lanes(in.a);
     const std::uint32_t* b = lanes(in.b);
@@ -230,9 +230,9 @@ unsigned Interpreter::run(unsigned mask, const LaneData& d) {
     const Frame& f = frames.back();
     const std::uint32_t next = match_[f.start];
     if (f.kind == Op::kIf)
-      pc = !f.in_else && f_.code[next].op == Op::kElse && pc < next
+      pc = !f.in_else && code.code[next].op == Op::kElse && pc < next
                ? next
-               : (f_.code[next].op == Op::kElse ? match_[next] : next);
+               : (code.code[next].op == Op::kElse ? match_[next] : next);
     else if (f.kind == Op::kLoop)
       pc = pc < next ? next : match_[next];
     else

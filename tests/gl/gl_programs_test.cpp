@@ -63,6 +63,9 @@ const ProgramCase kPrograms[] = {
      "nothing: the feedback buffers are identical (clipped polygons split as Mesa's draw module "
      "splits them), the picture too"},
     {"fog", 1, 0, "fog and colours within 1/255"},
+    {"glsl_shaders", 1, 0,
+     "varyings interpolated and the fixed-function state lit in float by other formulas than "
+     "llvmpipe's, within 1/255"},
     {"lighting", 1, 0,
      "the lighting equation in float by other formulas than llvmpipe's, within 1/255 "
      "(measured: 4,272 of 153,600 pixels differ by 1)"},

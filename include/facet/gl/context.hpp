@@ -16,8 +16,10 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -40,6 +42,7 @@
 #include "facet/gl/matrix_stack.hpp"
 #include "facet/gl/occlusion_queries.hpp"
 #include "facet/gl/selection.hpp"
+#include "facet/gl/shader_objects.hpp"
 #include "facet/gl/texture_objects.hpp"
 #include "facet/gl/vertex_arrays.hpp"
 #include "facet/gl/vertex_source.hpp"
@@ -209,6 +212,10 @@ class Context {
   // with its vertex's colour, texture coordinates and fog coordinate, through the fragment
   // state: what glBitmap and glDrawPixels make.
   void draw_window_points(std::span<const FixedVertex> points);
+  // A draw with the current GLSL program (program_draw.cpp), which Context::draw makes while
+  // one is in use.
+  void draw_program(pipeline::Primitive primitive, const VertexSource& vertices,
+                    std::span<const std::uint32_t> indices, int instances = 1);
   // glRasterPos: the raster position of object coordinates `object`, through the vertex
   // processing of a vertex there with the current attributes.
   void set_raster_position(const glm::vec4& object);
@@ -286,6 +293,20 @@ class Context {
   OcclusionQueries queries;
   Imaging imaging;
   GLenum read_buffer = GL_BACK;
+  ShaderObjects shader_objects;
+  GLuint current_program = 0;  // glUseProgram's
+  // The generic attributes' current values (glVertexAttrib*), as four 32-bit components:
+  // floats, or integers where glVertexAttribI* set them.
+  std::array<std::array<std::uint32_t, 4>, kMaxVertexAttribs> generic_attribs = [] {
+    std::array<std::array<std::uint32_t, 4>, kMaxVertexAttribs> a{};
+    for (auto& v : a) v = {0, 0, 0, 0x3f800000u};  // (0, 0, 0, 1)
+    return a;
+  }();
+  // Vertex array objects: the names glGenVertexArrays gave (whether bound since, which makes
+  // the object), each object's arrays (the bound one's are `arrays`), and the binding.
+  std::map<GLuint, bool> vertex_array_names;
+  std::map<GLuint, ClientArrays> vertex_array_objects;
+  GLuint vertex_array_binding = 0;
 
  private:
   // Draws with `front` shading the vertices of front faces and `back` (null: `front`) those of

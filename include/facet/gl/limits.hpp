@@ -7,7 +7,8 @@ namespace facet::gl {
 
 inline constexpr int kMaxTextureUnits = 4;
 inline constexpr int kMaxLights = 8;
-inline constexpr int kMaxClipPlanes = 8;  // the spec's minimum is 6; Mesa has 8
+inline constexpr int kMaxVertexAttribs = 16;  // GL 3.3's minimum, and Mesa's
+inline constexpr int kMaxClipPlanes = 8;      // the spec's minimum is 6; Mesa has 8
 inline constexpr int kMaxModelviewStackDepth = 32;
 inline constexpr int kMaxProjectionStackDepth = 32;  // the spec's minimum is 2; Mesa has 32
 inline constexpr int kMaxTextureStackDepth = 10;

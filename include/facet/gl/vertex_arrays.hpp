@@ -53,6 +53,12 @@ struct ArrayPointer {
   const void* pointer = nullptr;  // client memory, or an offset when `buffer` is set
   GLuint buffer_name = 0;
   std::shared_ptr<BufferObject> buffer;  // the buffer bound when the pointer was given
+  // Generic attributes' arrays (glVertexAttribPointer) alone: integers normalized to [0, 1] or
+  // [−1, 1]; integers kept integers (glVertexAttribIPointer); one element per `divisor`
+  // instances (0: one per vertex).
+  bool normalized = false;
+  bool integer = false;
+  GLuint divisor = 0;
 
   // The bytes from one element to the next.
   std::size_t step() const noexcept;
@@ -68,6 +74,7 @@ struct ClientArrays {
   ArrayPointer edge_flag{false, 1, GL_BOOL};
   ArrayPointer index{false, 1, GL_FLOAT};  // colour indices: kept, unused in RGBA mode
   std::array<ArrayPointer, kMaxTextureUnits> tex_coords{};
+  std::array<ArrayPointer, kMaxVertexAttribs> generic{};  // by attribute location
   GLenum client_active_texture = GL_TEXTURE0;
   GLuint array_buffer = 0;
   GLuint element_array_buffer = 0;

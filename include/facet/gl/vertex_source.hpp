@@ -87,6 +87,12 @@ class VertexSource {
     return v;
   }
 
+  // Generic attribute `location` of vertex i (a GLSL program's, glVertexAttribPointer's) as
+  // four 32-bit words: floats, or integers from an integer array (glVertexAttribIPointer), the
+  // missing components (0, 0, 1); false where its array is disabled. An instanced array
+  // (divisor d) gives element instance / d instead.
+  bool generic(std::size_t i, int instance, int location, std::uint32_t* out) const noexcept;
+
   // The vertices' edge flags as bytes into `out` (resized to size()), where some flag is off;
   // false (and `out` untouched) where every one is set.
   bool edge_flags(std::vector<std::uint8_t>& out) const;
@@ -148,6 +154,13 @@ class VertexSource {
   const std::uint16_t* materials_ = nullptr;  // each vertex's material, where they differ
   std::array<Array, kMaxTextureUnits> tex_coords_{};
   int tex_units_ = 0;  // the units up to the last with an enabled array
+  struct GenericArray {
+    Array array;  // from element 0 (not `first`): instanced arrays ignore it
+    std::size_t first = 0;
+    bool normalized = false, integer = false;
+    GLuint divisor = 0;
+  };
+  std::array<GenericArray, kMaxVertexAttribs> generic_{};
 };
 
 }  // namespace facet::gl

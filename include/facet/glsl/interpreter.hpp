@@ -28,8 +28,9 @@ class Interpreter {
   explicit Interpreter(const Function& f);
 
   // Runs the function in the lanes of `mask` (bit l for lane l, below kMaxLanes) and returns
-  // those that did not discard. Locals start at 0 in every run.
-  unsigned run(unsigned mask, const LaneData& data);
+  // those that did not discard. Locals start at 0 in every run. Runs on several threads at once
+  // may share an interpreter: each thread computes in its own scratch memory.
+  unsigned run(unsigned mask, const LaneData& data) const;
 
   // A loop stops (its lanes go on after it) once it has repeated this often in one run: a GPU
   // would hang, Facet keeps going.
@@ -38,10 +39,8 @@ class Interpreter {
  private:
   struct Frame;
 
-  const Function& f_;
+  const Function* f_;
   std::vector<std::uint32_t> match_;  // each construct's instructions to the next of it
-  std::vector<std::uint32_t> values_;
-  std::vector<std::uint32_t> locals_;
 };
 
 }  // namespace facet::glsl

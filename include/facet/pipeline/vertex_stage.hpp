@@ -35,6 +35,17 @@ class VertexStage {
     return VertexStage(&source, &shader, &shade_with<Source, VS>);
   }
 
+  // A stage whose shader shades whole batches itself, calling
+  //
+  //   shader.shade(first, last, instance, out)   (const, on several threads at once)
+  //
+  // for vertices [first, last) of an instance: a shader compiled at run time (a GLSL program),
+  // which runs over a batch in SIMD lanes. The shader must outlive the stage.
+  template <typename BatchShader>
+  static VertexStage of_batches(const BatchShader& shader) noexcept {
+    return VertexStage(nullptr, &shader, &shade_batches<BatchShader>);
+  }
+
   // Shades vertices [first, last) of the instance into out[0, last − first), with a copy of
   // the shader (so a shader may keep state of its own while it runs).
   void shade(std::size_t first, std::size_t last, int instance, ShadedVertex<N>* out) const {
@@ -57,6 +68,12 @@ class VertexStage {
     VS vs = *static_cast<const VS*>(shader);
     for (std::size_t i = first; i < last; ++i)
       out[i - first] = detail::shade(vs, vertices(i, instance), instance);
+  }
+
+  template <typename BatchShader>
+  static void shade_batches(const void*, const void* shader, std::size_t first, std::size_t last,
+                            int instance, ShadedVertex<N>* out) {
+    static_cast<const BatchShader*>(shader)->shade(first, last, instance, out);
   }
 
   const void* source_;

@@ -18,6 +18,7 @@ facet_add_c_programs(facet_gl_programs
     evaluators
     feedback
     fog
+    glsl_shaders
     lighting
     mipmaps
     nurbs

@@ -1,0 +1,46 @@
+// A draw with a linked GLSL program: the program's vertex shader over the draw's vertices in
+// batches of interpreter lanes, the pipeline's primitive assembly, clipping, set-up and tiled
+// rasterization as for every draw, and its fragment shader over the rasterizer's lanes. The
+// caller (GL) sets the renderer's state and gives the attributes through a fetch function.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "facet/glsl/program.hpp"
+#include "facet/pipeline/framebuffer.hpp"
+#include "facet/pipeline/primitive_assembly.hpp"
+
+namespace facet::pipeline {
+class Renderer;
+}
+
+namespace facet::glsl {
+
+// Fills lane `lane` of the vertex stage's inputs (slot s at inputs[s · kMaxLanes + lane]) with
+// the attributes of vertex `vertex` of instance `instance`; gl_VertexID and gl_InstanceID are
+// the draw's to fill.
+using FetchVertex = void (*)(const void* context, std::size_t vertex, int instance,
+                             std::uint32_t* inputs, int lane);
+
+struct ProgramDraw {
+  const Program* program = nullptr;
+  const std::uint32_t* vertex_uniforms = nullptr;    // the vertex stage's uniform slots
+  const std::uint32_t* fragment_uniforms = nullptr;  // the fragment stage's
+  FetchVertex fetch = nullptr;
+  const void* fetch_context = nullptr;
+  std::size_t vertex_count = 0;
+  std::span<const std::uint32_t> indices;  // none: vertices 0 … vertex_count − 1
+  pipeline::Primitive primitive = pipeline::Primitive::kTriangles;
+  std::optional<std::uint32_t> restart_index;
+  int instances = 1;
+  int base_instance = 0;
+};
+
+// Draws d into fb with the renderer's state. Throws what Renderer::draw throws for indices past
+// the vertices.
+void draw(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const ProgramDraw& d);
+
+}  // namespace facet::glsl

@@ -1,0 +1,107 @@
+// A draw with a GLSL program (program_draw.hpp): the program's vertex shader as a batch shader
+// of the pipeline's vertex stage, its fragment shader as one of program_stages.hpp's, and the
+// renderer's draw for the fewest varyings that hold the program's.
+#include "facet/glsl/program_draw.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <vector>
+
+#include "facet/pipeline/renderer.hpp"
+#include "program_stages.hpp"
+
+namespace facet::glsl {
+
+namespace {
+
+template <int N>
+struct ProgramVertexShader {
+  const ProgramDraw* draw;
+  int position = -1, vertex_id = -1, instance_id = -1;  // slots, −1 where unused
+
+  void shade(std::size_t first, std::size_t last, int instance,
+             pipeline::ShadedVertex<N>* out) const {
+    const Program& p = *draw->program;
+    const Function& code = p.vertex().code;
+    thread_local std::vector<std::uint32_t> inputs, outputs;
+    inputs.assign(static_cast<std::size_t>(code.slot_count(Storage::kInput)) * kMaxLanes, 0);
+    outputs.resize(static_cast<std::size_t>(code.slot_count(Storage::kOutput)) * kMaxLanes);
+    const auto at = [](std::uint32_t slot, int lane) {
+      return static_cast<std::size_t>(slot) * kMaxLanes + static_cast<std::size_t>(lane);
+    };
+    for (std::size_t base = first; base < last; base += kMaxLanes) {
+      const int n = static_cast<int>(std::min<std::size_t>(kMaxLanes, last - base));
+      for (int l = 0; l < n; ++l) {
+        draw->fetch(draw->fetch_context, base + static_cast<std::size_t>(l), instance,
+                    inputs.data(), l);
+        if (vertex_id >= 0)
+          inputs[at(static_cast<std::uint32_t>(vertex_id), l)] =
+              static_cast<std::uint32_t>(base + static_cast<std::size_t>(l));
+        if (instance_id >= 0)
+          inputs[at(static_cast<std::uint32_t>(instance_id), l)] =
+              static_cast<std::uint32_t>(instance);
+      }
+      std::fill(outputs.begin(), outputs.end(), 0u);
+      p.vertex_code().run((1u << n) - 1, {inputs.data(), outputs.data(), draw->vertex_uniforms});
+      for (int l = 0; l < n; ++l) {
+        pipeline::ShadedVertex<N>& v = out[base - first + static_cast<std::size_t>(l)];
+        v.position = {0, 0, 0, 1};
+        if (position >= 0)
+          for (int k = 0; k < 4; ++k)
+            v.position[k] =
+                std::bit_cast<float>(outputs[at(static_cast<std::uint32_t>(position + k), l)]);
+        v.varyings.fill(0);
+        for (const Varying& x : p.varyings())
+          for (int k = 0; k < x.components; ++k)
+            v.varyings[static_cast<std::size_t>(x.varying + k)] =
+                std::bit_cast<float>(outputs[at(x.vertex_slot + static_cast<std::uint32_t>(k), l)]);
+      }
+    }
+  }
+};
+
+pipeline::Interpolation interpolation(Interpolation i) {
+  switch (i) {
+    case Interpolation::kFlat:
+      return pipeline::Interpolation::kFlat;
+    case Interpolation::kNoPerspective:
+      return pipeline::Interpolation::kNoPerspective;
+    default:
+      return pipeline::Interpolation::kSmooth;
+  }
+}
+
+template <int N>
+void draw_with(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const ProgramDraw& d) {
+  const Program& p = *d.program;
+  ProgramVertexShader<N> vs{&d};
+  if (const Variable* v = p.vertex().output("gl_Position")) vs.position = static_cast<int>(v->slot);
+  if (const Variable* v = p.vertex().input("gl_VertexID")) vs.vertex_id = static_cast<int>(v->slot);
+  if (const Variable* v = p.vertex().input("gl_InstanceID"))
+    vs.instance_id = static_cast<int>(v->slot);
+  pipeline::VaryingLayout<N> layout;
+  for (const Varying& v : p.varyings())
+    for (int k = 0; k < v.components; ++k)
+      layout.modes[static_cast<std::size_t>(v.varying + k)] = interpolation(v.interpolation);
+  const ProgramFragmentShader<N> fs{&d, FragmentBuiltins::of(p.fragment())};
+  const auto vertices = pipeline::VertexStage<N>::of_batches(vs);
+  if (p.fragment().discards)
+    return renderer.draw_stages<N>(fb, vertices, d.vertex_count, d.indices, d.primitive,
+                                   d.restart_index, d.instances, pipeline::FragmentStage<N>::of(fs),
+                                   layout);
+  const ProgramLaneShader<N> lanes{fs};
+  renderer.draw_stages<N>(fb, vertices, d.vertex_count, d.indices, d.primitive, d.restart_index,
+                          d.instances, pipeline::FragmentStage<N>::of(lanes), layout);
+}
+
+}  // namespace
+
+void draw(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const ProgramDraw& d) {
+  const int floats = d.program->varying_floats();
+#define FACET_GLSL_DRAW(N) \
+  if (floats <= N) return draw_with<N>(renderer, fb, d);
+  FACET_GLSL_VARYING_COUNTS(FACET_GLSL_DRAW)
+#undef FACET_GLSL_DRAW
+}
+
+}  // namespace facet::glsl
