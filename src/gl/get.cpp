@@ -486,6 +486,12 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_ARRAY_BUFFER_BINDING:
       out.integer(c.arrays.array_buffer);
       return true;
+    case GL_CURRENT_PROGRAM:
+      out.integer(c.current_program);
+      return true;
+    case GL_VERTEX_ARRAY_BINDING:
+      out.integer(c.vertex_array_binding);
+      return true;
     case GL_ELEMENT_ARRAY_BUFFER_BINDING:
       out.integer(c.arrays.element_array_buffer);
       return true;
@@ -787,6 +793,12 @@ bool state(Context& c, GLenum pname, Values& out) {
     // limits
     case GL_MAX_LIGHTS:
       out.integer(kMaxLights);
+      return true;
+    case GL_MAX_VERTEX_ATTRIBS:
+      out.integer(kMaxVertexAttribs);
+      return true;
+    case GL_MAX_VARYING_FLOATS:  // GL_MAX_VARYING_COMPONENTS is the same enum
+      out.integer(glsl::kMaxVaryingFloats);
       return true;
     case GL_MAX_CLIP_PLANES:
       out.integer(kMaxClipPlanes);

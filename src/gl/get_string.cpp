@@ -31,6 +31,11 @@ extern "C" const GLubyte* glGetString(GLenum name) {
       case GL_VERSION:
         s = "1.5 Facet " FACET_VERSION;
         break;
+      // The GLSL versions the compiler takes (glsl::compile), though GL_VERSION names 1.5
+      // until the rest of GL 2.0 is in.
+      case GL_SHADING_LANGUAGE_VERSION:
+        s = "3.30";
+        break;
       // Only those whose every enum and entry point is implemented.
       case GL_EXTENSIONS:
         s = "GL_ARB_depth_texture GL_ARB_imaging GL_ARB_multitexture GL_ARB_occlusion_query "
