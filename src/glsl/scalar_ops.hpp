@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "facet/glsl/ir.hpp"
 
@@ -144,58 +145,27 @@ std::uint32_t evaluate(std::uint32_t a, std::uint32_t b, std::uint32_t c) noexce
   return a;
 }
 
-// Calls fn(std::integral_constant<Op, op>{}) for an arithmetic instruction's op and returns
-// true, or returns false for the others (memory, control flow, constants).
+namespace detail {
+
+template <typename Fn, std::size_t... I>
+bool with_arithmetic(Op op, Fn& fn, std::index_sequence<I...>) {
+  constexpr auto kFirst = static_cast<std::size_t>(Op::kFAdd);
+  const auto k = static_cast<std::size_t>(op) - kFirst;
+  return (
+      (k == I ? (fn(std::integral_constant<Op, static_cast<Op>(kFirst + I)>{}), true) : false) ||
+      ...);
+}
+
+}  // namespace detail
+
+// Calls fn(std::integral_constant<Op, op>{}) for an arithmetic instruction's op (those from
+// kFAdd to kBitcast, which ir.hpp keeps together) and returns true, or returns false for the
+// others (memory, control flow, constants).
 template <typename Fn>
 bool with_arithmetic(Op op, Fn&& fn) {
-#define FACET_GLSL_CASE(name)                   \
-  case Op::name:                                \
-    fn(std::integral_constant<Op, Op::name>{}); \
-    return true;
-  switch (op) {
-    FACET_GLSL_CASE(kFAdd)
-    FACET_GLSL_CASE(kFSub)
-    FACET_GLSL_CASE(kFMul)
-    FACET_GLSL_CASE(kFDiv) FACET_GLSL_CASE(kFNeg) FACET_GLSL_CASE(kFAbs) FACET_GLSL_CASE(
-        kFSign) FACET_GLSL_CASE(kFMin) FACET_GLSL_CASE(kFMax) FACET_GLSL_CASE(kFFloor)
-        FACET_GLSL_CASE(kFCeil) FACET_GLSL_CASE(kFTrunc) FACET_GLSL_CASE(kFRound) FACET_GLSL_CASE(
-            kFRoundEven) FACET_GLSL_CASE(kFFract) FACET_GLSL_CASE(kFMod) FACET_GLSL_CASE(kFFma)
-            FACET_GLSL_CASE(kFSqrt) FACET_GLSL_CASE(kFInverseSqrt) FACET_GLSL_CASE(
-                kFSin) FACET_GLSL_CASE(kFCos) FACET_GLSL_CASE(kFTan) FACET_GLSL_CASE(kFAsin)
-                FACET_GLSL_CASE(kFAcos) FACET_GLSL_CASE(kFAtan) FACET_GLSL_CASE(
-                    kFAtan2) FACET_GLSL_CASE(kFSinh) FACET_GLSL_CASE(kFCosh) FACET_GLSL_CASE(kFTanh)
-                    FACET_GLSL_CASE(kFAsinh) FACET_GLSL_CASE(kFAcosh) FACET_GLSL_CASE(
-                        kFAtanh) FACET_GLSL_CASE(kFPow) FACET_GLSL_CASE(kFExp) FACET_GLSL_CASE(kFLog)
-                        FACET_GLSL_CASE(kFExp2) FACET_GLSL_CASE(kFLog2) FACET_GLSL_CASE(
-                            kFIsNan) FACET_GLSL_CASE(kFIsInf) FACET_GLSL_CASE(kIAdd)
-                            FACET_GLSL_CASE(kISub) FACET_GLSL_CASE(kIMul) FACET_GLSL_CASE(
-                                kIDiv) FACET_GLSL_CASE(kIMod) FACET_GLSL_CASE(kUDiv)
-                                FACET_GLSL_CASE(kUMod) FACET_GLSL_CASE(kINeg) FACET_GLSL_CASE(
-                                    kIAbs) FACET_GLSL_CASE(kISign) FACET_GLSL_CASE(kIMin)
-                                    FACET_GLSL_CASE(kIMax) FACET_GLSL_CASE(kUMin) FACET_GLSL_CASE(
-                                        kUMax) FACET_GLSL_CASE(kShl) FACET_GLSL_CASE(kShrS)
-                                        FACET_GLSL_CASE(kShrU) FACET_GLSL_CASE(kAnd) FACET_GLSL_CASE(
-                                            kOr) FACET_GLSL_CASE(kXor) FACET_GLSL_CASE(kNot)
-                                            FACET_GLSL_CASE(kBNot) FACET_GLSL_CASE(
-                                                kFEq) FACET_GLSL_CASE(kFNe) FACET_GLSL_CASE(kFLt)
-                                                FACET_GLSL_CASE(kFLe) FACET_GLSL_CASE(
-                                                    kFGt) FACET_GLSL_CASE(kFGe) FACET_GLSL_CASE(kIEq)
-                                                    FACET_GLSL_CASE(kINe) FACET_GLSL_CASE(
-                                                        kILt) FACET_GLSL_CASE(kILe)
-                                                        FACET_GLSL_CASE(kIGt) FACET_GLSL_CASE(
-                                                            kIGe) FACET_GLSL_CASE(kULt)
-                                                            FACET_GLSL_CASE(kULe) FACET_GLSL_CASE(
-                                                                kUGt) FACET_GLSL_CASE(kUGe)
-                                                                FACET_GLSL_CASE(
-                                                                    kSelect) FACET_GLSL_CASE(kIToF)
-                                                                    FACET_GLSL_CASE(kUToF)
-                                                                        FACET_GLSL_CASE(kFToI)
-                                                                            FACET_GLSL_CASE(kFToU)
-                                                                                FACET_GLSL_CASE(
-                                                                                    kBitcast) default
-        : return false;
-  }
-#undef FACET_GLSL_CASE
+  constexpr auto kCount =
+      static_cast<std::size_t>(Op::kBitcast) - static_cast<std::size_t>(Op::kFAdd) + 1;
+  return detail::with_arithmetic(op, fn, std::make_index_sequence<kCount>{});
 }
 
 }  // namespace facet::glsl

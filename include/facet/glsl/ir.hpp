@@ -37,6 +37,7 @@ enum class Op : std::uint16_t {
   kStore,
   kLoadIndexed,
   kStoreIndexed,
+  // Arithmetic, kFAdd to kBitcast (kept together: scalar_ops.hpp dispatches on the range).
   // Float arithmetic, IEEE single precision, lane by lane: no contraction, no reassociation.
   kFAdd,
   kFSub,
