@@ -15,6 +15,8 @@
 
 #include "facet/gl/context.hpp"
 #include "facet/glsl/program_draw.hpp"
+#include "facet/pipeline/cube_map.hpp"
+#include "facet/pipeline/sampler.hpp"
 
 namespace facet::gl {
 
@@ -266,6 +268,88 @@ class BuiltinUniforms {
   glm::mat3 normal_;
 };
 
+// The texture units as a program's samplers see them: for each unit and target, the texture
+// bound there where it is complete, with its sampler (and the unit's level-of-detail bias, as the
+// fixed-function draws take it).
+class UnitTextures final : public glsl::Textures {
+ public:
+  explicit UnitTextures(const Context& c) {
+    for (int u = 0; u < kMaxTextureUnits; ++u) {
+      const TextureUnitState& unit = c.texture.units[static_cast<std::size_t>(u)];
+      for (int t = 0; t < kTextureTargets; ++t) {
+        const TextureObject* object = c.textures.find(static_cast<TextureTargetIndex>(t),
+                                                      unit.bound[static_cast<std::size_t>(t)]);
+        if (object == nullptr || !object->complete()) continue;
+        Bound& b = bound_[static_cast<std::size_t>(u)][static_cast<std::size_t>(t)];
+        b.texture = &object->pipeline_texture();
+        b.sampler = object->sampler();
+        b.sampler.lod_bias = unit.lod_bias;
+      }
+    }
+  }
+
+  void sample(const glsl::SampleLanes& s) const override {
+    const glsl::Lookup& l = *s.lookup;
+    const auto target = target_of(l.sampler);
+    const auto f = [](const std::uint32_t* p, int lane) {
+      return p != nullptr ? std::bit_cast<float>(p[lane]) : 0.0f;
+    };
+    for (int lane = 0; lane < glsl::kMaxLanes; ++lane) {
+      if (!(s.lanes >> lane & 1)) continue;
+      const auto unit = static_cast<std::int32_t>(s.unit[lane]);
+      glm::vec4 texel{0, 0, 0, 1};
+      if (unit >= 0 && unit < kMaxTextureUnits) {
+        const Bound& b = bound_[static_cast<std::size_t>(unit)][static_cast<std::size_t>(target)];
+        if (b.texture != nullptr) {
+          glm::vec3 str{f(s.coords[0], lane), f(s.coords[1], lane), f(s.coords[2], lane)};
+          // A shadow lookup's reference is the coordinate after the texture's own.
+          if (l.shadow) str[l.coordinates] = f(s.reference, lane);
+          const glm::vec3 dx{f(s.ddx[0], lane), f(s.ddx[1], lane), f(s.ddx[2], lane)};
+          const glm::vec3 dy{f(s.ddy[0], lane), f(s.ddy[1], lane), f(s.ddy[2], lane)};
+          const float lod = f(s.lod, lane);
+          const pipeline::Sampler& sm = b.sampler;
+          if (l.sampler == glsl::SamplerKind::kCube) {
+            texel = l.explicit_lod ? pipeline::texture_cube_lod(
+                                         *b.texture, sm, str,
+                                         std::clamp(lod + sm.lod_bias, sm.min_lod, sm.max_lod))
+                                   : pipeline::texture_cube(*b.texture, sm, str, dx, dy, lod);
+          } else {
+            texel = l.explicit_lod ? pipeline::texture_lod(
+                                         *b.texture, sm, str,
+                                         std::clamp(lod + sm.lod_bias, sm.min_lod, sm.max_lod))
+                                   : pipeline::texture_grad(*b.texture, sm, str, dx, dy, lod);
+          }
+          // A shadow lookup gives its comparison as a luminance (GL_DEPTH_TEXTURE_MODE's
+          // default).
+          if (l.shadow) texel = {texel.r, texel.r, texel.r, 1};
+        }
+      }
+      for (int k = 0; k < 4; ++k) s.out[k][lane] = std::bit_cast<std::uint32_t>(texel[k]);
+    }
+  }
+
+ private:
+  static TextureTargetIndex target_of(glsl::SamplerKind k) {
+    switch (k) {
+      case glsl::SamplerKind::k1D:
+      case glsl::SamplerKind::k1DShadow:
+        return TextureTargetIndex::k1d;
+      case glsl::SamplerKind::k3D:
+        return TextureTargetIndex::k3d;
+      case glsl::SamplerKind::kCube:
+        return TextureTargetIndex::kCubeMap;
+      default:
+        return TextureTargetIndex::k2d;
+    }
+  }
+
+  struct Bound {
+    const pipeline::Texture* texture = nullptr;
+    pipeline::Sampler sampler;
+  };
+  std::array<std::array<Bound, kTextureTargets>, kMaxTextureUnits> bound_{};
+};
+
 }  // namespace
 
 void Context::draw_program(pipeline::Primitive primitive, const VertexSource& vertices,
@@ -282,10 +366,12 @@ void Context::draw_program(pipeline::Primitive primitive, const VertexSource& ve
   for (const glsl::Variable* v : program.builtin_uniforms(glsl::Stage::kFragment))
     builtins.write(*v, fragment_uniforms);
   const Fetch fetch{&vertices, this, inputs_of(program)};
+  const UnitTextures units(*this);
   glsl::ProgramDraw d;
   d.program = &program;
   d.vertex_uniforms = vertex_uniforms.data();
   d.fragment_uniforms = fragment_uniforms.data();
+  d.textures = &units;
   d.fetch = &fetch_vertex;
   d.fetch_context = &fetch;
   d.vertex_count = vertices.size();

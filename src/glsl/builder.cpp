@@ -104,6 +104,22 @@ void Builder::store_indexed(Storage storage, std::uint32_t slot, std::uint32_t e
   f_.code.push_back(in);
 }
 
+Value Builder::sample(const Lookup& lookup, Value unit) {
+  Instruction in;
+  in.op = Op::kSample;
+  in.a = unit;
+  in.slot = static_cast<std::uint32_t>(f_.lookups.size());
+  f_.lookups.push_back(lookup);
+  in.result = f_.values;
+  for (int k = 0; k < 4; ++k) {
+    ++f_.values;
+    constants_.emplace_back();
+    types_.push_back(Scalar::kFloat);
+  }
+  f_.code.push_back(in);
+  return in.result;
+}
+
 void Builder::control(Op op, Value condition) {
   Instruction in;
   in.op = op;

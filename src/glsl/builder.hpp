@@ -31,6 +31,10 @@ class Builder {
   void store_indexed(Storage storage, std::uint32_t slot, std::uint32_t extent, Value offset,
                      Scalar type, Value v);
 
+  // A texture lookup from the unit in value `unit`: its four results are the value returned
+  // and the three after it.
+  Value sample(const Lookup& lookup, Value unit);
+
   // A control-flow instruction (kIf takes its condition).
   void control(Op op, Value condition = 0);
 

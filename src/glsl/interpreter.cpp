@@ -3,6 +3,7 @@
 #include "facet/glsl/interpreter.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 
 #include "scalar_ops.hpp"
@@ -212,6 +213,45 @@ unsigned Interpreter::run(unsigned mask, const LaneData& d) const {
         active = 0;
         control = true;
         break;
+      case Op::kDerivX:
+      case Op::kDerivY: {
+        const int w = d.quad_row;
+        for (int l = 0; l < kMaxLanes; ++l) {
+          if (w == 0) {
+            r[l] = 0;
+            continue;
+          }
+          const int even = d.even_row_first ? 0 : w, odd = w - even;
+          const int column = (l % w) & ~1;
+          const float here = std::bit_cast<float>(a[even + column]);
+          const float there =
+              std::bit_cast<float>(in.op == Op::kDerivX ? a[even + column + 1] : a[odd + column]);
+          r[l] = std::bit_cast<std::uint32_t>(there - here);
+        }
+        break;
+      }
+      case Op::kSample: {
+        const Lookup& l = code.lookups[in.slot];
+        for (int k = 0; k < 4; ++k)
+          std::fill(r + k * kMaxLanes, r + (k + 1) * kMaxLanes, k == 3 ? 0x3f800000u : 0u);
+        if (d.textures == nullptr) break;
+        SampleLanes s;
+        s.lookup = &l;
+        s.lanes = active;
+        s.unit = a;
+        for (int k = 0; k < l.coordinates; ++k) {
+          s.coords[k] = lanes(l.coords[static_cast<std::size_t>(k)]);
+          if (!l.explicit_lod) {
+            s.ddx[k] = lanes(l.ddx[static_cast<std::size_t>(k)]);
+            s.ddy[k] = lanes(l.ddy[static_cast<std::size_t>(k)]);
+          }
+        }
+        if (l.shadow) s.reference = lanes(l.reference);
+        s.lod = lanes(l.lod);
+        for (int k = 0; k < 4; ++k) s.out[k] = r + k * kMaxLanes;
+        d.textures->sample(s);
+        break;
+      }
       default: {
         [[maybe_unused]] const bool arithmetic = with_arithmetic(in.op, [&](auto op) {
           for (int l = 0; l < kMaxLanes; ++l)

@@ -8,106 +8,25 @@ namespace facet::glsl {
 namespace {
 
 // In the order of Op.
-constexpr const char* kNames[] = {"constant",
-                                  "load",
-                                  "store",
-                                  "load_indexed",
-                                  "store_indexed",
-                                  "f_add",
-                                  "f_sub",
-                                  "f_mul",
-                                  "f_div",
-                                  "f_neg",
-                                  "f_abs",
-                                  "f_sign",
-                                  "f_min",
-                                  "f_max",
-                                  "f_floor",
-                                  "f_ceil",
-                                  "f_trunc",
-                                  "f_round",
-                                  "f_round_even",
-                                  "f_fract",
-                                  "f_mod",
-                                  "f_fma",
-                                  "f_sqrt",
-                                  "f_inverse_sqrt",
-                                  "f_sin",
-                                  "f_cos",
-                                  "f_tan",
-                                  "f_asin",
-                                  "f_acos",
-                                  "f_atan",
-                                  "f_atan2",
-                                  "f_sinh",
-                                  "f_cosh",
-                                  "f_tanh",
-                                  "f_asinh",
-                                  "f_acosh",
-                                  "f_atanh",
-                                  "f_pow",
-                                  "f_exp",
-                                  "f_log",
-                                  "f_exp2",
-                                  "f_log2",
-                                  "f_is_nan",
-                                  "f_is_inf",
-                                  "i_add",
-                                  "i_sub",
-                                  "i_mul",
-                                  "i_div",
-                                  "i_mod",
-                                  "u_div",
-                                  "u_mod",
-                                  "i_neg",
-                                  "i_abs",
-                                  "i_sign",
-                                  "i_min",
-                                  "i_max",
-                                  "u_min",
-                                  "u_max",
-                                  "shl",
-                                  "shr_s",
-                                  "shr_u",
-                                  "and",
-                                  "or",
-                                  "xor",
-                                  "not",
-                                  "b_not",
-                                  "f_eq",
-                                  "f_ne",
-                                  "f_lt",
-                                  "f_le",
-                                  "f_gt",
-                                  "f_ge",
-                                  "i_eq",
-                                  "i_ne",
-                                  "i_lt",
-                                  "i_le",
-                                  "i_gt",
-                                  "i_ge",
-                                  "u_lt",
-                                  "u_le",
-                                  "u_gt",
-                                  "u_ge",
-                                  "select",
-                                  "i_to_f",
-                                  "u_to_f",
-                                  "f_to_i",
-                                  "f_to_u",
-                                  "bitcast",
-                                  "if",
-                                  "else",
-                                  "end_if",
-                                  "loop",
-                                  "continue_target",
-                                  "end_loop",
-                                  "break",
-                                  "continue",
-                                  "function",
-                                  "return",
-                                  "end_function",
-                                  "discard"};
+constexpr const char* kNames[] = {
+    "constant",     "load",     "store",    "load_indexed", "store_indexed", "f_add",
+    "f_sub",        "f_mul",    "f_div",    "f_neg",        "f_abs",         "f_sign",
+    "f_min",        "f_max",    "f_floor",  "f_ceil",       "f_trunc",       "f_round",
+    "f_round_even", "f_fract",  "f_mod",    "f_fma",        "f_sqrt",        "f_inverse_sqrt",
+    "f_sin",        "f_cos",    "f_tan",    "f_asin",       "f_acos",        "f_atan",
+    "f_atan2",      "f_sinh",   "f_cosh",   "f_tanh",       "f_asinh",       "f_acosh",
+    "f_atanh",      "f_pow",    "f_exp",    "f_log",        "f_exp2",        "f_log2",
+    "f_is_nan",     "f_is_inf", "i_add",    "i_sub",        "i_mul",         "i_div",
+    "i_mod",        "u_div",    "u_mod",    "i_neg",        "i_abs",         "i_sign",
+    "i_min",        "i_max",    "u_min",    "u_max",        "shl",           "shr_s",
+    "shr_u",        "and",      "or",       "xor",          "not",           "b_not",
+    "f_eq",         "f_ne",     "f_lt",     "f_le",         "f_gt",          "f_ge",
+    "i_eq",         "i_ne",     "i_lt",     "i_le",         "i_gt",          "i_ge",
+    "u_lt",         "u_le",     "u_gt",     "u_ge",         "select",        "i_to_f",
+    "u_to_f",       "f_to_i",   "f_to_u",   "bitcast",      "deriv_x",       "deriv_y",
+    "sample",       "if",       "else",     "end_if",       "loop",          "continue_target",
+    "end_loop",     "break",    "continue", "function",     "return",        "end_function",
+    "discard"};
 static_assert(std::size(kNames) == static_cast<std::size_t>(Op::kDiscard) + 1);
 
 constexpr const char* kScalarNames[] = {"float", "int", "uint", "bool"};
@@ -180,6 +99,9 @@ int operand_count(Op op) noexcept {
     case Op::kFToI:
     case Op::kFToU:
     case Op::kBitcast:
+    case Op::kDerivX:
+    case Op::kDerivY:
+    case Op::kSample:
       return 1;
     case Op::kFFma:
     case Op::kSelect:
@@ -223,6 +145,13 @@ std::string to_string(const Function& f) {
       case Op::kIf:
         std::snprintf(line, sizeof line, "if %%%u", in.a);
         break;
+      case Op::kSample: {
+        const Lookup& l = f.lookups[in.slot];
+        std::snprintf(line, sizeof line, "%%%u..%%%u = sample unit %%%u at %%%u %%%u %%%u%s",
+                      in.result, in.result + 3, in.a, l.coords[0], l.coords[1], l.coords[2],
+                      l.explicit_lod ? " lod" : "");
+        break;
+      }
       default: {
         const int n = operand_count(in.op);
         if (!defines_value(in.op))

@@ -919,6 +919,24 @@ class Lowering {
         }
         return out;
       }
+      case glslang::EOpDPdx:
+      case glslang::EOpDPdxCoarse:
+      case glslang::EOpDPdxFine:
+        return derivative(Op::kDerivX, a);
+      case glslang::EOpDPdy:
+      case glslang::EOpDPdyCoarse:
+      case glslang::EOpDPdyFine:
+        return derivative(Op::kDerivY, a);
+      case glslang::EOpFwidth:
+      case glslang::EOpFwidthCoarse:
+      case glslang::EOpFwidthFine: {
+        const Values dx = derivative(Op::kDerivX, a), dy = derivative(Op::kDerivY, a);
+        Values out;
+        for (std::size_t k = 0; k < a.size(); ++k)
+          out.push_back(fadd(b_.op(Op::kFAbs, Scalar::kFloat, dx[k]),
+                             b_.op(Op::kFAbs, Scalar::kFloat, dy[k])));
+        return out;
+      }
       case glslang::EOpDeterminant:
         return {determinant(a, u->getOperand()->getType().getMatrixCols())};
       case glslang::EOpMatrixInverse:
@@ -926,6 +944,72 @@ class Lowering {
       default:
         unsupported(u, "built-in function or operator " + std::to_string(static_cast<int>(op)));
     }
+  }
+
+  Values derivative(Op op, const Values& a) {
+    shader_.derivatives = true;
+    return componentwise(op, Scalar::kFloat, a);
+  }
+
+  // texture, textureProj, textureLod, textureProjLod, textureGrad (and GLSL 1.10's names for
+  // them, which glslang gives the same operators): the coordinates, divided by q for the
+  // projective forms, with their derivatives for the implicit level of detail.
+  Values texture_lookup(const TIntermAggregate* a, const std::vector<Values>& args) {
+    const TOperator op = a->getOp();
+    const TType& sampler_type = a->getSequence()[0]->getAsTyped()->getType();
+    Lookup l;
+    l.sampler = sampler_kind(sampler_type);
+    switch (l.sampler) {
+      case SamplerKind::k1D:
+      case SamplerKind::k1DShadow:
+        l.coordinates = 1;
+        break;
+      case SamplerKind::k2D:
+      case SamplerKind::k2DShadow:
+        l.coordinates = 2;
+        break;
+      case SamplerKind::k3D:
+      case SamplerKind::kCube:
+        l.coordinates = 3;
+        break;
+      default:
+        unsupported(a, "lookups in this sampler type");
+    }
+    l.shadow = l.sampler == SamplerKind::k1DShadow || l.sampler == SamplerKind::k2DShadow;
+    const bool projective = op == glslang::EOpTextureProj || op == glslang::EOpTextureProjLod;
+    l.explicit_lod = op == glslang::EOpTextureLod || op == glslang::EOpTextureProjLod;
+    const bool grad = op == glslang::EOpTextureGrad;
+    Values coords = args[1];
+    // A projective lookup divides by the last component; a shadow lookup's reference is the
+    // third (s, t or s, unused, r).
+    if (projective) {
+      const Value q = coords.back();
+      for (Value& c : coords) c = b_.op(Op::kFDiv, Scalar::kFloat, c, q);
+    }
+    for (int k = 0; k < l.coordinates; ++k)
+      l.coords[static_cast<std::size_t>(k)] = coords[static_cast<std::size_t>(k)];
+    if (l.shadow) l.reference = coords[2];
+    if (grad) {
+      for (int k = 0; k < l.coordinates; ++k) {
+        l.ddx[static_cast<std::size_t>(k)] = args[2][static_cast<std::size_t>(k)];
+        l.ddy[static_cast<std::size_t>(k)] = args[3][static_cast<std::size_t>(k)];
+      }
+      l.lod = b_.constant(0.0f);
+    } else if (l.explicit_lod) {
+      l.lod = args[2][0];
+    } else {
+      for (int k = 0; k < l.coordinates; ++k) {
+        const Value c = l.coords[static_cast<std::size_t>(k)];
+        l.ddx[static_cast<std::size_t>(k)] = derivative(Op::kDerivX, {c})[0];
+        l.ddy[static_cast<std::size_t>(k)] = derivative(Op::kDerivY, {c})[0];
+      }
+      l.lod = args.size() > 2 ? args[2][0] : b_.constant(0.0f);
+    }
+    const Value first = b_.sample(l, args[0][0]);
+    const std::uint32_t n = slots_of(a->getType(), a);
+    Values out;
+    for (std::uint32_t k = 0; k < n; ++k) out.push_back(first + k);
+    return out;
   }
 
   Value length(const Values& a) { return b_.op(Op::kFSqrt, Scalar::kFloat, sum_of_products(a, a)); }
@@ -1003,6 +1087,12 @@ class Lowering {
       return out;
     };
     switch (op) {
+      case glslang::EOpTexture:
+      case glslang::EOpTextureProj:
+      case glslang::EOpTextureLod:
+      case glslang::EOpTextureProjLod:
+      case glslang::EOpTextureGrad:
+        return texture_lookup(a, args);
       case glslang::EOpFtransform: {
         const Values m = load(named_place(Storage::kUniform, "gl_ModelViewProjectionMatrix", 4, 4));
         const Values v = load(named_place(Storage::kInput, "gl_Vertex", 4, 1));

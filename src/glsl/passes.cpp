@@ -27,10 +27,7 @@ void forward_stores(Function& f) {
   Known known;
   std::vector<Known> at_if;
   for (Instruction& in : f.code) {
-    const int n = operand_count(in.op);
-    if (n > 0) in.a = resolve(replaced, in.a);
-    if (n > 1) in.b = resolve(replaced, in.b);
-    if (n > 2) in.c = resolve(replaced, in.c);
+    for_each_operand(f, in, [&](Value& v) { v = resolve(replaced, v); });
     const std::pair key{in.storage, in.slot};
     switch (in.op) {
       case Op::kLoad:
@@ -80,7 +77,9 @@ void remove_dead_code(Function& f) {
     std::vector<Instruction> kept;
     for (std::size_t k = f.code.size(); k-- > 0;) {
       const Instruction& in = f.code[k];
-      bool keep = defines_value(in.op) ? used[in.result] : true;
+      bool keep = !defines_value(in.op);
+      for (int r = 0; r < result_count(in.op); ++r)
+        keep = keep || used[in.result + static_cast<Value>(r)];
       if ((in.op == Op::kStore || in.op == Op::kStoreIndexed) && in.storage == Storage::kLocal) {
         bool any = false;
         for (std::uint32_t s = in.slot; s < in.slot + std::max(in.extent, 1u); ++s)
@@ -91,10 +90,8 @@ void remove_dead_code(Function& f) {
         changed = true;
         continue;
       }
-      const int n = operand_count(in.op);
-      if (n > 0) used[in.a] = true;
-      if (n > 1) used[in.b] = true;
-      if (n > 2) used[in.c] = true;
+      Instruction copy = in;
+      for_each_operand(f, copy, [&](Value& v) { used[v] = true; });
       kept.push_back(in);
     }
     std::reverse(kept.begin(), kept.end());

@@ -42,7 +42,8 @@ struct ProgramVertexShader {
               static_cast<std::uint32_t>(instance);
       }
       std::fill(outputs.begin(), outputs.end(), 0u);
-      p.vertex_code().run((1u << n) - 1, {inputs.data(), outputs.data(), draw->vertex_uniforms});
+      p.vertex_code().run((1u << n) - 1,
+                          {inputs.data(), outputs.data(), draw->vertex_uniforms, draw->textures});
       for (int l = 0; l < n; ++l) {
         pipeline::ShadedVertex<N>& v = out[base - first + static_cast<std::size_t>(l)];
         v.position = {0, 0, 0, 1};
@@ -80,6 +81,7 @@ void draw_with(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const Pr
   if (const Variable* v = p.vertex().input("gl_InstanceID"))
     vs.instance_id = static_cast<int>(v->slot);
   pipeline::VaryingLayout<N> layout;
+  layout.derivatives = p.fragment().derivatives;
   for (const Varying& v : p.varyings())
     for (int k = 0; k < v.components; ++k)
       layout.modes[static_cast<std::size_t>(v.varying + k)] = interpolation(v.interpolation);

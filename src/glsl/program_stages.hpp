@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -62,30 +63,51 @@ struct ProgramFragmentShader {
     return c;
   }
 
+  // One fragment; where the shader takes derivatives, with the rest of its 2×2 quad in three
+  // more lanes (its varyings moved along the fragment's derivatives), lanes 0 and 1 the quad's
+  // even row.
   bool operator()(pipeline::Fragment<N>& f, glm::vec4& c) const {
     const Program& p = *draw->program;
     std::vector<std::uint32_t>& in = inputs(p);
     std::vector<std::uint32_t>& out = outputs(p);
-    for (const Varying& v : p.varyings())
-      for (int k = 0; k < v.components; ++k)
-        put(in, static_cast<int>(v.fragment_slot) + k, 0,
-            f.varyings[static_cast<std::size_t>(v.varying + k)]);
-    if (builtins.frag_coord >= 0)
-      for (int k = 0; k < 4; ++k) put(in, builtins.frag_coord + k, 0, f.frag_coord[k]);
-    if (builtins.front_facing >= 0)
-      in[static_cast<std::size_t>(builtins.front_facing) * kMaxLanes] = f.front_facing ? 1 : 0;
-    if (builtins.point_coord >= 0)
-      for (int k = 0; k < 2; ++k) put(in, builtins.point_coord + k, 0, f.point_coord[k]);
-    const unsigned kept =
-        p.fragment_code().run(1, {in.data(), out.data(), draw->fragment_uniforms});
-    c = color(p, out, 0);
-    return (kept & 1) != 0;
+    const bool quad = p.fragment().derivatives;
+    const int x = static_cast<int>(std::floor(f.frag_coord.x)),
+              y = static_cast<int>(std::floor(f.frag_coord.y));
+    const int own = quad ? (y & 1) * 2 + (x & 1) : 0;
+    for (int l = 0; l < (quad ? 4 : 1); ++l) {
+      const float dx = quad ? static_cast<float>((l & 1) - (x & 1)) : 0.0f;
+      const float dy = quad ? static_cast<float>((l >> 1) - (y & 1)) : 0.0f;
+      for (const Varying& v : p.varyings())
+        for (int k = 0; k < v.components; ++k) {
+          const auto i = static_cast<std::size_t>(v.varying + k);
+          put(in, static_cast<int>(v.fragment_slot) + k, l,
+              l == own ? f.varyings[i] : f.varyings[i] + dx * f.ddx[i] + dy * f.ddy[i]);
+        }
+      if (builtins.frag_coord >= 0) {
+        put(in, builtins.frag_coord, l, f.frag_coord.x + dx);
+        put(in, builtins.frag_coord + 1, l, f.frag_coord.y + dy);
+        put(in, builtins.frag_coord + 2, l, f.frag_coord.z);
+        put(in, builtins.frag_coord + 3, l, f.frag_coord.w);
+      }
+      if (builtins.front_facing >= 0)
+        in[static_cast<std::size_t>(builtins.front_facing) * kMaxLanes +
+           static_cast<std::size_t>(l)] = f.front_facing ? 1 : 0;
+      if (builtins.point_coord >= 0)
+        for (int k = 0; k < 2; ++k) put(in, builtins.point_coord + k, l, f.point_coord[k]);
+    }
+    LaneData data{in.data(), out.data(), draw->fragment_uniforms, draw->textures};
+    if (quad) data.quad_row = 2;
+    const unsigned kept = p.fragment_code().run(quad ? 0xfu : 1u, data);
+    c = color(p, out, own);
+    return (kept >> own & 1) != 0;
   }
 };
 
 // The same shader for a program that never discards, over the lanes of the rasterizer.
 template <int N>
 struct ProgramLaneShader : ProgramFragmentShader<N> {
+  // The lanes of one row; where the shader takes derivatives, with the quads' other row in as
+  // many lanes again (the varyings moved by their derivative down the quad).
   template <typename V>
   FACET_LANE_INLINE void shade_lanes(const pipeline::FragmentLanes<N, V>& f,
                                      pipeline::ColorLanes<V>& c) const {
@@ -93,24 +115,38 @@ struct ProgramLaneShader : ProgramFragmentShader<N> {
     const Program& p = *this->draw->program;
     std::vector<std::uint32_t>& in = this->inputs(p);
     std::vector<std::uint32_t>& out = this->outputs(p);
-    for (const Varying& v : p.varyings())
-      for (int k = 0; k < v.components; ++k)
-        for (int l = 0; l < kW; ++l)
-          this->put(in, static_cast<int>(v.fragment_slot) + k, l,
-                    f.varyings[static_cast<std::size_t>(v.varying + k)][l]);
-    const FragmentBuiltins& b = this->builtins;
-    for (int l = 0; l < kW; ++l) {
-      if (b.frag_coord >= 0) {
-        this->put(in, b.frag_coord, l, f.x[l]);
-        this->put(in, b.frag_coord + 1, l, f.y[l]);
-        this->put(in, b.frag_coord + 2, l, f.z[l]);
-        this->put(in, b.frag_coord + 3, l, f.inv_w[l]);
+    const bool quad = p.fragment().derivatives;
+    const bool even = (static_cast<int>(std::floor(f.y[0])) & 1) == 0;
+    const float down = even ? 1.0f : -1.0f;  // from this row to the quads' other row
+    for (int row = 0; row < (quad ? 2 : 1); ++row) {
+      const float step = row == 0 ? 0.0f : down;
+      for (const Varying& v : p.varyings())
+        for (int k = 0; k < v.components; ++k) {
+          const auto i = static_cast<std::size_t>(v.varying + k);
+          for (int l = 0; l < kW; ++l)
+            this->put(in, static_cast<int>(v.fragment_slot) + k, row * kW + l,
+                      row == 0 ? f.varyings[i][l] : f.varyings[i][l] + step * f.ddy[i][l]);
+        }
+      const FragmentBuiltins& b = this->builtins;
+      for (int l = 0; l < kW; ++l) {
+        const int lane = row * kW + l;
+        if (b.frag_coord >= 0) {
+          this->put(in, b.frag_coord, lane, f.x[l]);
+          this->put(in, b.frag_coord + 1, lane, f.y[l] + step);
+          this->put(in, b.frag_coord + 2, lane, f.z[l]);
+          this->put(in, b.frag_coord + 3, lane, f.inv_w[l]);
+        }
+        if (b.front_facing >= 0)
+          in[static_cast<std::size_t>(b.front_facing) * kMaxLanes +
+             static_cast<std::size_t>(lane)] = f.front_facing ? 1 : 0;
       }
-      if (b.front_facing >= 0)
-        in[static_cast<std::size_t>(b.front_facing) * kMaxLanes + static_cast<std::size_t>(l)] =
-            f.front_facing ? 1 : 0;
     }
-    p.fragment_code().run((1u << kW) - 1, {in.data(), out.data(), this->draw->fragment_uniforms});
+    LaneData data{in.data(), out.data(), this->draw->fragment_uniforms, this->draw->textures};
+    if (quad) {
+      data.quad_row = kW;
+      data.even_row_first = even;
+    }
+    p.fragment_code().run(quad ? (1u << (2 * kW)) - 1 : (1u << kW) - 1, data);
     for (int l = 0; l < kW; ++l) {
       const glm::vec4 col = this->color(p, out, l);
       c.r[l] = col.r;

@@ -66,6 +66,10 @@ const ProgramCase kPrograms[] = {
     {"glsl_shaders", 1, 0,
      "varyings interpolated and the fixed-function state lit in float by other formulas than "
      "llvmpipe's, within 1/255"},
+    {"glsl_textures", 2, 0,
+     "the levels of detail from the quads' derivatives as llvmpipe takes them, texels filtered "
+     "in float where llvmpipe weighs them in 8 bits: within 2/255 (measured: 15,326 pixels differ "
+     "by 1, 6 by 2)"},
     {"lighting", 1, 0,
      "the lighting equation in float by other formulas than llvmpipe's, within 1/255 "
      "(measured: 4,272 of 153,600 pixels differ by 1)"},

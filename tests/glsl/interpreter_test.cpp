@@ -1,5 +1,6 @@
 // The interpreter on shaders whose results are known: arithmetic and built-ins against their
 // definitions, matrices against glm, and control flow that diverges lane by lane.
+#include <bit>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -269,6 +270,56 @@ TEST(GlslInterpreter, FtransformIsTheFixedFunctionTransform) {
   EXPECT_EQ(s.output("gl_Position", 2), 5.0f);
   EXPECT_EQ(s.output("gl_Position", 3), 1.0f);
   EXPECT_EQ(s.output("gl_FrontColor", 0), 0.3f);
+}
+
+TEST(GlslInterpreter, DerivativesAreTheQuadsCoarseDifferences) {
+  ShaderRun s(Stage::kFragment, R"(#version 120
+varying float x;
+void main() { gl_FragColor = vec4(dFdx(x * x), dFdy(x * x), fwidth(x), 0.0); })");
+  const float x[] = {1, 2, 4, 7};  // lanes 0, 1: one row of the quad; 2, 3: the other
+  for (int l = 0; l < 4; ++l) s.input("x", l, {x[l]});
+  s.run(0xf, 2, true);
+  for (int l = 0; l < 4; ++l) {
+    EXPECT_EQ(s.output("gl_FragColor", 0, l), 4.0f - 1.0f) << l;   // along the even row
+    EXPECT_EQ(s.output("gl_FragColor", 1, l), 16.0f - 1.0f) << l;  // down the even column
+    EXPECT_EQ(s.output("gl_FragColor", 2, l), 1.0f + 3.0f) << l;
+  }
+  s.run(0xf, 2, false);  // the first row is the odd one
+  EXPECT_EQ(s.output("gl_FragColor", 0, 0), 49.0f - 16.0f);
+  EXPECT_EQ(s.output("gl_FragColor", 1, 3), 1.0f - 16.0f);
+  // Without quads (a vertex shader's lanes) derivatives are 0.
+  s.run(0xf);
+  EXPECT_EQ(s.output("gl_FragColor", 0, 1), 0.0f);
+}
+
+// Gives each lookup's coordinates, bias and unit back as its colour.
+struct EchoTextures final : Textures {
+  void sample(const SampleLanes& s) const override {
+    for (int l = 0; l < kMaxLanes; ++l) {
+      if (!(s.lanes >> l & 1)) continue;
+      s.out[0][l] = s.coords[0][l];
+      s.out[1][l] = s.coords[1][l];
+      s.out[2][l] = s.lod[l];
+      s.out[3][l] =
+          std::bit_cast<std::uint32_t>(static_cast<float>(static_cast<std::int32_t>(s.unit[l])));
+    }
+  }
+};
+
+TEST(GlslInterpreter, TextureLookupsTakeTheirUnitsCoordinatesAndBias) {
+  ShaderRun s(Stage::kFragment, R"(#version 120
+uniform sampler2D t;
+varying vec3 p;
+void main() { gl_FragColor = texture2DProj(t, p, 0.5); })");
+  s.uniform_int("t", {3});
+  s.input("p", 0, {1, 3, 2});
+  const EchoTextures echo;
+  s.run(1, 0, true, &echo);
+  EXPECT_EQ(s.output("gl_FragColor", 0), 0.5f);
+  EXPECT_EQ(s.output("gl_FragColor", 1), 1.5f);
+  EXPECT_EQ(s.output("gl_FragColor", 2), 0.5f);
+  EXPECT_EQ(s.output("gl_FragColor", 3), 3.0f);
+  EXPECT_TRUE(s.shader().derivatives);  // an implicit level of detail
 }
 
 TEST(GlslInterpreter, AnEndlessLoopEnds) {

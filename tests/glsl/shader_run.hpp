@@ -63,10 +63,15 @@ class ShaderRun {
       uniforms_[v->slot + k] = std::bit_cast<std::uint32_t>(components[k]);
   }
 
-  // Runs the lanes of `mask`; returns those that did not discard.
-  unsigned run(unsigned mask = 1) {
+  // Runs the lanes of `mask`; returns those that did not discard. With quad_row, the lanes
+  // hold 2×2 quads (LaneData).
+  unsigned run(unsigned mask = 1, int quad_row = 0, bool even_row_first = true,
+               const Textures* textures = nullptr) {
     Interpreter interpreter(shader_.code);
-    return interpreter.run(mask, {inputs_.data(), outputs_.data(), uniforms_.data()});
+    LaneData data{inputs_.data(), outputs_.data(), uniforms_.data(), textures};
+    data.quad_row = quad_row;
+    data.even_row_first = even_row_first;
+    return interpreter.run(mask, data);
   }
 
   std::uint32_t output_bits(const std::string& name, int k, int lane = 0) const {

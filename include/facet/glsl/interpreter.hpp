@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "facet/glsl/ir.hpp"
+#include "facet/glsl/textures.hpp"
 
 namespace facet::glsl {
 
@@ -20,6 +21,13 @@ struct LaneData {
   const std::uint32_t* inputs = nullptr;
   std::uint32_t* outputs = nullptr;
   const std::uint32_t* uniforms = nullptr;
+  const Textures* textures = nullptr;  // none: every lookup gives (0, 0, 0, 1)
+  // How the lanes hold 2×2 quads, for the derivatives: as two rows of quad_row lanes each, lanes
+  // [0, quad_row) one row of pixels and [quad_row, 2·quad_row) the quads' other row, lanes 2j
+  // and 2j + 1 of a row the two columns of quad j; even_row_first when the first row is the
+  // quads' even (lower) row. quad_row 0: no quads, derivatives 0.
+  int quad_row = 0;
+  bool even_row_first = true;
 };
 
 class Interpreter {

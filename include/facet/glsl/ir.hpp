@@ -11,6 +11,7 @@
 // which lanes are active, as SwiftShader and llvmpipe do.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -127,6 +128,14 @@ enum class Op : std::uint16_t {
   kFToI,
   kFToU,
   kBitcast,
+  // dFdx and dFdy of a across the lanes' 2×2 quads, as coarse derivatives: the difference along
+  // the quad's even row, and down its even column (LaneData says how the lanes hold quads); 0
+  // where they hold none (vertex shaders).
+  kDerivX,
+  kDerivY,
+  // A texture lookup, Function::lookups[slot], from the texture unit in value a: four results,
+  // result … result + 3 (red, green, blue, alpha).
+  kSample,
   // Structured control flow (no results). kIf a: the lanes where a holds go on; kElse: the
   // others; kEndIf: both again. kLoop … kEndLoop repeats while some lane is active; kBreak and
   // kContinue end the active lanes' iteration (kContinue until kContinueTarget, where a loop's
@@ -144,6 +153,38 @@ enum class Op : std::uint16_t {
   kReturn,
   kEndFunction,
   kDiscard,
+};
+
+// The sampler types, as texture units bind them.
+enum class SamplerKind : std::uint8_t {
+  kNone,
+  k1D,
+  k2D,
+  k3D,
+  kCube,
+  k1DShadow,
+  k2DShadow,
+  kCubeShadow,
+  k1DArray,
+  k2DArray,
+  k1DArrayShadow,
+  k2DArrayShadow,
+  k2DRect,
+  k2DRectShadow,
+  kBuffer,
+};
+
+// What a kSample reads: the coordinates (already divided by q for a projective lookup), the
+// shadow reference, and either the coordinates' derivatives with a bias (the implicit level of
+// detail: texture, textureProj) or the level itself (textureLod).
+struct Lookup {
+  SamplerKind sampler = SamplerKind::k2D;
+  bool explicit_lod = false;
+  bool shadow = false;
+  int coordinates = 2;  // 1 to 3
+  std::array<Value, 3> coords{}, ddx{}, ddy{};
+  Value reference = 0;  // shadow lookups
+  Value lod = 0;        // the level (explicit_lod) or the bias
 };
 
 struct Instruction {
@@ -168,12 +209,39 @@ const char* op_name(Op op) noexcept;
 // slots of each storage it uses.
 struct Function {
   std::vector<Instruction> code;
+  std::vector<Lookup> lookups;  // kSample's
   Value values = 0;             // values are 0 … values − 1
   std::uint32_t slots[4] = {};  // by Storage
 
   std::uint32_t& slot_count(Storage s) noexcept { return slots[static_cast<int>(s)]; }
   std::uint32_t slot_count(Storage s) const noexcept { return slots[static_cast<int>(s)]; }
 };
+
+// Calls fn(Value&) for each value instruction `in` of f reads (a kSample's lookup's too).
+template <typename Fn>
+void for_each_operand(Function& f, Instruction& in, Fn&& fn) {
+  const int n = operand_count(in.op);
+  if (n > 0) fn(in.a);
+  if (n > 1) fn(in.b);
+  if (n > 2) fn(in.c);
+  if (in.op == Op::kSample) {
+    Lookup& l = f.lookups[in.slot];
+    for (int k = 0; k < l.coordinates; ++k) {
+      fn(l.coords[static_cast<std::size_t>(k)]);
+      if (!l.explicit_lod) {
+        fn(l.ddx[static_cast<std::size_t>(k)]);
+        fn(l.ddy[static_cast<std::size_t>(k)]);
+      }
+    }
+    if (l.shadow) fn(l.reference);
+    fn(l.lod);
+  }
+}
+
+// How many values an instruction defines: 4 for kSample, 1 for the others that define one.
+inline int result_count(Op op) noexcept {
+  return op == Op::kSample ? 4 : defines_value(op) ? 1 : 0;
+}
 
 // The function as text, one instruction a line (FACET_GLSL_DUMP=1 prints it).
 std::string to_string(const Function& f);

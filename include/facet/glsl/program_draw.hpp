@@ -10,6 +10,7 @@
 #include <span>
 
 #include "facet/glsl/program.hpp"
+#include "facet/glsl/textures.hpp"
 #include "facet/pipeline/framebuffer.hpp"
 #include "facet/pipeline/primitive_assembly.hpp"
 
@@ -29,6 +30,7 @@ struct ProgramDraw {
   const Program* program = nullptr;
   const std::uint32_t* vertex_uniforms = nullptr;    // the vertex stage's uniform slots
   const std::uint32_t* fragment_uniforms = nullptr;  // the fragment stage's
+  const Textures* textures = nullptr;                // the texture units the samplers name
   FetchVertex fetch = nullptr;
   const void* fetch_context = nullptr;
   std::size_t vertex_count = 0;

@@ -18,25 +18,6 @@ enum class Stage : std::uint8_t { kVertex, kFragment };
 // How an output of the vertex stage is interpolated for the fragment stage.
 enum class Interpolation : std::uint8_t { kSmooth, kFlat, kNoPerspective };
 
-// The sampler types, as texture units bind them.
-enum class SamplerKind : std::uint8_t {
-  kNone,
-  k1D,
-  k2D,
-  k3D,
-  kCube,
-  k1DShadow,
-  k2DShadow,
-  kCubeShadow,
-  k1DArray,
-  k2DArray,
-  k1DArrayShadow,
-  k2DArrayShadow,
-  k2DRect,
-  k2DRectShadow,
-  kBuffer,
-};
-
 // One variable of the interface: an input, an output, or a uniform (struct uniforms appear as
 // one variable per member, named as GL names them: "light.position", "lights[2].color").
 struct Variable {
@@ -62,7 +43,8 @@ struct Shader {
   bool compatibility = true;  // the compatibility profile (and every version before 1.40)
   Function code;
   std::vector<Variable> inputs, outputs, uniforms;
-  bool discards = false;  // has a reachable discard
+  bool discards = false;     // has a reachable discard
+  bool derivatives = false;  // takes derivatives (dFdx, dFdy, fwidth, implicit texture levels)
 
   const Variable* input(std::string_view name) const noexcept;
   const Variable* output(std::string_view name) const noexcept;

@@ -19,6 +19,7 @@ facet_add_c_programs(facet_gl_programs
     feedback
     fog
     glsl_shaders
+    glsl_textures
     lighting
     mipmaps
     nurbs
