@@ -19,3 +19,6 @@ facet_add_module(glsl
 # The rasterizers of the programs' shaders, one file per SIMD form, compiled in parallel.
 set_source_files_properties(program_stages.cpp program_stages_avx2.cpp program_stages_avx512.cpp
                             program_stages_sse.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# glslang is built without RTTI: UBSan's vptr check, which needs every polymorphic type's
+# typeinfo, cannot check its tree's classes (and would leave them unresolved at link time).
+target_compile_options(facet_glsl PRIVATE -fno-sanitize=vptr)
