@@ -37,9 +37,12 @@ struct ProgramFragmentShader {
   const ProgramDraw* draw;
   FragmentBuiltins builtins;
 
+  // This thread's inputs, cleared: an input no one gives (a fixed-function varying the vertex
+  // shader does not write) reads 0, whatever ran on the thread before.
   static std::vector<std::uint32_t>& inputs(const Program& p) {
     thread_local std::vector<std::uint32_t> in;
-    in.resize(static_cast<std::size_t>(p.fragment().code.slot_count(Storage::kInput)) * kMaxLanes);
+    in.assign(static_cast<std::size_t>(p.fragment().code.slot_count(Storage::kInput)) * kMaxLanes,
+              0);
     return in;
   }
   static std::vector<std::uint32_t>& outputs(const Program& p) {

@@ -63,6 +63,9 @@ const ProgramCase kPrograms[] = {
      "nothing: the feedback buffers are identical (clipped polygons split as Mesa's draw module "
      "splits them), the picture too"},
     {"fog", 1, 0, "fog and colours within 1/255"},
+    {"glsl_lighting", 2, 0,
+     "lighting per fragment in float by other formulas than llvmpipe's (pow, normalize), within "
+     "2/255 (measured: 236 pixels differ by 1, 3 by 2)"},
     {"glsl_shaders", 1, 0,
      "varyings interpolated and the fixed-function state lit in float by other formulas than "
      "llvmpipe's, within 1/255"},

@@ -18,6 +18,7 @@ facet_add_c_programs(facet_gl_programs
     evaluators
     feedback
     fog
+    glsl_lighting
     glsl_shaders
     glsl_textures
     lighting
