@@ -1,9 +1,10 @@
 /* Lighting in GLSL, the way courses write it, on GLU spheres: Blinn–Phong per fragment from the
  * fixed-function lights and material (gl_LightSource[], gl_FrontMaterial, gl_NormalMatrix);
  * toon shading by an if/else ladder; an array of user light structs looped over with continue
- * and attenuation; and, on a quad strip of the program's own (GLU's may order a sphere's
- * vertices otherwise, which changes the provoking vertices), bands from smoothstep and sin with
- * a flat integer varying (GLSL 1.30). */
+ * and attenuation; and, on a quad strip of the program's own, bands from smoothstep and sin with
+ * a flat integer varying (GLSL 1.30). (Not on a GLU sphere: Facet's GLU computes its vertices in
+ * double, Mesa's in float, and a vertex on a band's boundary, x = 0 on a meridian, would fall
+ * on either side.) */
 #include <math.h>
 
 #define GL_GLEXT_PROTOTYPES
