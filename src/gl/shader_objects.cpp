@@ -89,7 +89,7 @@ GLint text_length(const std::string& text) {
   return text.empty() ? 0 : static_cast<GLint>(text.size() + 1);
 }
 
-void link(Context& c, GLuint name, ProgramObject& p) {
+void link(Context& c, ProgramObject& p) {
   p.linked = false;
   p.validated = false;
   p.log.clear();
@@ -116,7 +116,6 @@ void link(Context& c, GLuint name, ProgramObject& p) {
   // Uniforms start at 0 (samplers at unit 0).
   p.vertex_uniforms.assign(p.program->vertex().code.slot_count(glsl::Storage::kUniform), 0);
   p.fragment_uniforms.assign(p.program->fragment().code.slot_count(glsl::Storage::kUniform), 0);
-  (void)name;
 }
 
 }  // namespace
@@ -305,7 +304,7 @@ void glBindFragDataLocation(GLuint program, GLuint color, const GLchar* name) {
 
 void glLinkProgram(GLuint program) {
   entry::immediate("glLinkProgram", [=](Context& c) {
-    if (gl::ProgramObject* p = gl::find_program(c, program)) gl::link(c, program, *p);
+    if (gl::ProgramObject* p = gl::find_program(c, program)) gl::link(c, *p);
   });
 }
 

@@ -7,23 +7,8 @@
  * on either side.) */
 #include <math.h>
 
-#define GL_GLEXT_PROTOTYPES
+#include "shaders.h"
 #include "window.h"
-
-static GLuint program(const char* vs, const char* fs) {
-  GLuint p = glCreateProgram(), v = glCreateShader(GL_VERTEX_SHADER), f = glCreateShader(GL_FRAGMENT_SHADER);
-  GLint ok = 0;
-  glShaderSource(v, 1, &vs, NULL);
-  glShaderSource(f, 1, &fs, NULL);
-  glCompileShader(v);
-  glCompileShader(f);
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  printf("link: %d\n", ok);
-  return p;
-}
 
 static const char* eye_vs =
     "varying vec3 n;\n"

@@ -5,29 +5,8 @@
  * and a GLSL 1.10 shader reading the fixed-function state (ftransform, gl_Color, gl_NormalMatrix,
  * gl_LightSource[0]) under glBegin/glEnd. What the program prints (compile and link status,
  * locations, the errors of bad calls) is compared too. */
-#define GL_GLEXT_PROTOTYPES
+#include "shaders.h"
 #include "window.h"
-
-static GLuint shader(GLenum type, const char* source) {
-  GLuint s = glCreateShader(type);
-  GLint ok = 0;
-  glShaderSource(s, 1, &source, NULL);
-  glCompileShader(s);
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  printf("compile %s: %d\n", type == GL_VERTEX_SHADER ? "vertex" : "fragment", ok);
-  return s;
-}
-
-static GLuint program(const char* vs, const char* fs) {
-  GLuint p = glCreateProgram();
-  GLint ok = 0;
-  glAttachShader(p, shader(GL_VERTEX_SHADER, vs));
-  glAttachShader(p, shader(GL_FRAGMENT_SHADER, fs));
-  glLinkProgram(p);
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  printf("link: %d\n", ok);
-  return p;
-}
 
 static GLuint simple, colored, pattern, fixed;
 static GLuint vao[2], buffers[2];

@@ -3,25 +3,10 @@
  * a cube map looked up by a direction (textureCube); a lookup at an explicit level and a
  * projective one (GLSL 1.30's textureLod in the vertex shader, textureProj), and an antialiased grid by
  * fwidth with a shadow-map comparison (shadow2D). */
-#define GL_GLEXT_PROTOTYPES
 #include <math.h>
 
+#include "shaders.h"
 #include "window.h"
-
-static GLuint program(const char* vs, const char* fs) {
-  GLuint p = glCreateProgram(), v = glCreateShader(GL_VERTEX_SHADER), f = glCreateShader(GL_FRAGMENT_SHADER);
-  GLint ok = 0;
-  glShaderSource(v, 1, &vs, NULL);
-  glShaderSource(f, 1, &fs, NULL);
-  glCompileShader(v);
-  glCompileShader(f);
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  printf("link: %d\n", ok);
-  return p;
-}
 
 static GLuint floor_program, cube_program, lod_program, grid_program;
 static GLuint textures[3];
