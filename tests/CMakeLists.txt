@@ -185,7 +185,8 @@ facet_add_test(facet_glsl_tests SOURCES glsl/compile_test.cpp glsl/interpreter_t
 # libraries by gl_programs_test.cpp; the context's own tests run in this process.
 add_subdirectory(gl/programs)
 facet_add_test(facet_gl_tests THREADS
-  SOURCES gl/context_test.cpp gl/gl_programs_test.cpp gl/imaging_test.cpp gl/shader_objects_test.cpp
+  SOURCES gl/context_test.cpp gl/framebuffer_objects_test.cpp gl/gl_programs_test.cpp
+          gl/imaging_test.cpp gl/shader_objects_test.cpp
           gl/window_system_test.cpp
   LIBS facet::gl facet::glu)
 if(TARGET facet_gl_tests)

@@ -24,6 +24,8 @@ facet_add_module(gl
     feedback.cpp
     fixed_function.cpp
     fog.cpp
+    framebuffer_objects.cpp
+    framebuffers.cpp
     get.cpp
     get_string.cpp
     hint.cpp

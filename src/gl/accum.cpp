@@ -36,10 +36,12 @@ void glAccum(GLenum op, GLfloat value) {
         return c.invalid_enum("op", op);
     }
     facet::pipeline::AccumulationBuffer* acc = c.accumulation_buffer();
+    if (c.draws_to_object() || c.reads_from_object())
+      return c.error(GL_INVALID_OPERATION, "a framebuffer object has no accumulation buffer");
     if (acc == nullptr)
       return c.error(GL_INVALID_OPERATION, "the surface has no accumulation buffer");
     if (c.render_mode != GL_RENDER || !c.has_surface()) return;
-    const auto apply = [&] { acc->apply(o, value, c.framebuffer(), c.render_state()); };
+    const auto apply = [&] { acc->apply(o, value, c.surface(), c.render_state()); };
     // RETURN writes the buffers glDrawBuffer names; ACCUM and LOAD read the one glReadBuffer
     // names.
     if (o == AccumOp::kReturn) return c.each_draw_buffer(apply);

@@ -436,4 +436,73 @@ GLboolean glIsQueryARB(GLuint id) {
   return glIsQuery(id);
 }
 
+// GL_EXT_framebuffer_object, _blit and _multisample, and GL_ARB_draw_buffers (GL 3.0's and 2.0's).
+GLenum glCheckFramebufferStatusEXT(GLenum target) {
+  return glCheckFramebufferStatus(target);
+}
+void glBindFramebufferEXT(GLenum target, GLuint framebuffer) {
+  glBindFramebuffer(target, framebuffer);
+}
+void glBindRenderbufferEXT(GLenum target, GLuint renderbuffer) {
+  glBindRenderbuffer(target, renderbuffer);
+}
+void glBlitFramebufferEXT(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0,
+                          GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter) {
+  glBlitFramebuffer(srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1, mask, filter);
+}
+void glDeleteFramebuffersEXT(GLsizei n, const GLuint* framebuffers) {
+  glDeleteFramebuffers(n, framebuffers);
+}
+void glDeleteRenderbuffersEXT(GLsizei n, const GLuint* renderbuffers) {
+  glDeleteRenderbuffers(n, renderbuffers);
+}
+void glDrawBuffersARB(GLsizei n, const GLenum* bufs) {
+  glDrawBuffers(n, bufs);
+}
+void glFramebufferRenderbufferEXT(GLenum target, GLenum attachment, GLenum renderbuffertarget,
+                                  GLuint renderbuffer) {
+  glFramebufferRenderbuffer(target, attachment, renderbuffertarget, renderbuffer);
+}
+void glFramebufferTexture1DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture,
+                               GLint level) {
+  glFramebufferTexture1D(target, attachment, textarget, texture, level);
+}
+void glFramebufferTexture2DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture,
+                               GLint level) {
+  glFramebufferTexture2D(target, attachment, textarget, texture, level);
+}
+void glFramebufferTexture3DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture,
+                               GLint level, GLint zoffset) {
+  glFramebufferTexture3D(target, attachment, textarget, texture, level, zoffset);
+}
+void glGenFramebuffersEXT(GLsizei n, GLuint* framebuffers) {
+  glGenFramebuffers(n, framebuffers);
+}
+void glGenRenderbuffersEXT(GLsizei n, GLuint* renderbuffers) {
+  glGenRenderbuffers(n, renderbuffers);
+}
+void glGenerateMipmapEXT(GLenum target) {
+  glGenerateMipmap(target);
+}
+void glGetFramebufferAttachmentParameterivEXT(GLenum target, GLenum attachment, GLenum pname,
+                                              GLint* params) {
+  glGetFramebufferAttachmentParameteriv(target, attachment, pname, params);
+}
+void glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint* params) {
+  glGetRenderbufferParameteriv(target, pname, params);
+}
+GLboolean glIsFramebufferEXT(GLuint framebuffer) {
+  return glIsFramebuffer(framebuffer);
+}
+GLboolean glIsRenderbufferEXT(GLuint renderbuffer) {
+  return glIsRenderbuffer(renderbuffer);
+}
+void glRenderbufferStorageEXT(GLenum target, GLenum internalformat, GLsizei width, GLsizei height) {
+  glRenderbufferStorage(target, internalformat, width, height);
+}
+void glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internalformat,
+                                         GLsizei width, GLsizei height) {
+  glRenderbufferStorageMultisample(target, samples, internalformat, width, height);
+}
+
 }  // extern "C"

@@ -1,6 +1,7 @@
 // The colour buffers (GL 1.5 §4.2): clearing, the clear colour, the colour write mask, which
 // buffers are drawn and read; glFlush and glFinish, which show the surface what was drawn.
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include "entry.hpp"
 
@@ -24,6 +25,11 @@ bool has_buffer(const Context& c, GLenum buffer) {
     default:
       return false;
   }
+}
+
+bool is_attachment_enum(GLenum buffer) {
+  return buffer >= GL_COLOR_ATTACHMENT0 &&
+         buffer < GL_COLOR_ATTACHMENT0 + facet::gl::kMaxColorAttachments;
 }
 
 bool is_buffer_enum(GLenum buffer) {
@@ -53,7 +59,8 @@ void glClear(GLbitfield mask) {
     constexpr GLbitfield kBuffers =
         GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
     if (mask & ~kBuffers) return c.error(GL_INVALID_VALUE, "mask has bits other than buffers'");
-    if (c.color_buffer.draw_buffer == GL_NONE) return c.clear(mask & ~GL_COLOR_BUFFER_BIT);
+    if (!c.draws_to_object() && c.color_buffer.draw_buffer == GL_NONE)
+      return c.clear(mask & ~GL_COLOR_BUFFER_BIT);
     c.clear(mask);
   });
 }
@@ -71,6 +78,17 @@ void glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
 
 void glDrawBuffer(GLenum buffer) {
   entry::command("glDrawBuffer", [=](Context& c) {
+    if (facet::gl::FramebufferObject* fbo = c.framebuffer_objects.draw()) {
+      // A framebuffer object's draw buffer is one of its colour attachments, or none.
+      if (buffer != GL_NONE && !is_attachment_enum(buffer))
+        return c.error(is_buffer_enum(buffer) ? GL_INVALID_OPERATION : GL_INVALID_ENUM,
+                       "a framebuffer object draws into a colour attachment or none");
+      c.store_written_target();
+      fbo->draw_buffers.fill(GL_NONE);
+      fbo->draw_buffers[0] = buffer;
+      fbo->draw_buffer_count = 1;
+      return;
+    }
     if (!is_buffer_enum(buffer)) return c.invalid_enum("buffer", buffer);
     if (buffer != GL_NONE && !has_buffer(c, buffer))
       return c.error(GL_INVALID_OPERATION, "the surface has no such buffer");
@@ -80,6 +98,13 @@ void glDrawBuffer(GLenum buffer) {
 
 void glReadBuffer(GLenum buffer) {
   entry::command("glReadBuffer", [=](Context& c) {
+    if (facet::gl::FramebufferObject* fbo = c.framebuffer_objects.read()) {
+      if (buffer != GL_NONE && !is_attachment_enum(buffer))
+        return c.error(is_buffer_enum(buffer) ? GL_INVALID_OPERATION : GL_INVALID_ENUM,
+                       "a framebuffer object reads a colour attachment or none");
+      fbo->read_buffer = buffer;
+      return;
+    }
     if (!is_buffer_enum(buffer) || buffer == GL_NONE || buffer == GL_FRONT_AND_BACK)
       return c.invalid_enum("buffer", buffer);
     if (!has_buffer(c, buffer))

@@ -114,6 +114,7 @@ bool Context::reads_front() const noexcept {
 }
 
 void Context::each_draw_buffer(const std::function<void()>& draw) {
+  if (draws_to_object()) return draw();  // the draw target holds the draw buffers
   const bool back = draws_back(), front = draws_front() && framebuffer_ != nullptr;
   if (!front) return draw();
   if (back) {
@@ -127,6 +128,7 @@ void Context::each_draw_buffer(const std::function<void()>& draw) {
 }
 
 void Context::from_read_buffer(const std::function<void()>& read) {
+  if (reads_from_object()) return read();  // the read target holds the read buffer
   if (reads_front() && config_.samples == 1 && framebuffer_ != nullptr)
     return with_front_as_attachment(read);
   read();

@@ -102,7 +102,9 @@ void draw_image(Context& c, int w, int h, const std::vector<glm::vec4>* colors,
 void draw_stencil(Context& c, int w, int h, const std::vector<int>& values) {
   const RasterPosition& r = c.current.raster;
   const PixelTransferGroup& t = c.pixel_transfer;
-  pipeline::Framebuffer& fb = c.framebuffer();
+  pipeline::Framebuffer* const target = c.draw_framebuffer();
+  if (target == nullptr) return;
+  pipeline::Framebuffer& fb = *target;
   const auto mask = static_cast<std::uint8_t>(c.stencil.front.write_mask);
   for (int j = 0; j < h; ++j) {
     const auto [y0, y1] = zoomed(r.window.y, t.zoom_y, j);
@@ -180,10 +182,10 @@ void draw_pixels(Context& c, GLsizei w, GLsizei h, GLenum format, GLenum type,
   } else if (t->packed) {
     return c.error(GL_INVALID_OPERATION, "depth and stencil take no packed type");
   }
-  if (depth && c.config().depth_bits == 0)
-    return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
-  if (stencil && c.config().stencil_bits == 0)
-    return c.error(GL_INVALID_OPERATION, "the surface has no stencil buffer");
+  if (depth && c.draw_bits().depth == 0)
+    return c.error(GL_INVALID_OPERATION, "the framebuffer has no depth buffer");
+  if (stencil && c.draw_bits().stencil == 0)
+    return c.error(GL_INVALID_OPERATION, "the framebuffer has no stencil buffer");
   if (!c.current.raster.valid || w == 0 || h == 0) return;
   if (c.render_mode == GL_FEEDBACK) return feedback_raster(c, GL_DRAW_PIXEL_TOKEN);
   if (c.render_mode == GL_SELECT || !c.has_surface() || !had_pixels) return;
@@ -206,10 +208,10 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei w, GLsizei h, GLenum type
   if (w < 0 || h < 0) return c.error(GL_INVALID_VALUE, "a size is negative");
   if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL)
     return c.invalid_enum("type", type);
-  if (type == GL_DEPTH && c.config().depth_bits == 0)
-    return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
-  if (type == GL_STENCIL && c.config().stencil_bits == 0)
-    return c.error(GL_INVALID_OPERATION, "the surface has no stencil buffer");
+  if (type == GL_DEPTH && (c.read_bits().depth == 0 || c.draw_bits().depth == 0))
+    return c.error(GL_INVALID_OPERATION, "a framebuffer has no depth buffer");
+  if (type == GL_STENCIL && (c.read_bits().stencil == 0 || c.draw_bits().stencil == 0))
+    return c.error(GL_INVALID_OPERATION, "a framebuffer has no stencil buffer");
   if (!c.current.raster.valid || w == 0 || h == 0) return;
   if (c.render_mode == GL_FEEDBACK) return feedback_raster(c, GL_COPY_PIXEL_TOKEN);
   if (c.render_mode == GL_SELECT || !c.has_surface()) return;
@@ -229,7 +231,9 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei w, GLsizei h, GLenum type
                    [](const glm::vec4& p) { return p.r; });
     return draw_image(c, w, h, nullptr, &depths);
   }
-  const pipeline::Framebuffer& fb = c.framebuffer();
+  const pipeline::Framebuffer* const source = c.read_framebuffer();
+  if (source == nullptr) return;
+  const pipeline::Framebuffer& fb = *source;
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
   const int x1 = static_cast<int>(std::min<long long>(static_cast<long long>(x) + w, fb.width()));
   const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, fb.height()));

@@ -63,6 +63,12 @@ bool* capability(Context& c, GLenum cap) {
       return &c.fog.color_sum;
     case GL_MULTISAMPLE:
       return &c.multisample.multisample;
+    case GL_PRIMITIVE_RESTART:
+      return &c.primitive_restart;
+    case GL_POINT_SPRITE:
+      return &c.point.sprite;
+    case GL_VERTEX_PROGRAM_POINT_SIZE:
+      return &c.point.program_size;
     case GL_SAMPLE_ALPHA_TO_COVERAGE:
       return &c.multisample.sample_alpha_to_coverage;
     case GL_SAMPLE_ALPHA_TO_ONE:

@@ -229,6 +229,9 @@ struct FixedFragmentShader {
 struct ActiveUnit {
   int unit = 0;  // GL's unit number
   pipeline::TextureUnit sampling;
+  // A point sprite's unit with GL_COORD_REPLACE: (s, t) run across the point's square, t down
+  // from its top (GL_UPPER_LEFT) or up from its bottom.
+  bool coord_replace = false, lower_left = false;
   bool combine = false;
   pipeline::TextureCombine combine_state;
 };
@@ -266,6 +269,15 @@ struct TexturedFragmentShader {
     for (int k = 0; k < unit_count; ++k) {
       const ActiveUnit& u = units[static_cast<std::size_t>(k)];
       const int at = 4 + 4 * k;
+      if (u.coord_replace) {
+        // (Constant across the fragment's quad as far as the level of detail goes: the sprite
+        // is sampled at its base level.)
+        const glm::vec2 pc = f.point_coord;
+        const glm::vec4 st{pc.x, u.lower_left ? 1 - pc.y : pc.y, 0, 1};
+        texels[static_cast<std::size_t>(u.unit)] =
+            pipeline::unit_texel(u.sampling, st, glm::vec4(0), glm::vec4(0));
+        continue;
+      }
       texels[static_cast<std::size_t>(u.unit)] =
           pipeline::unit_texel(u.sampling, four(v, at), four(f.ddx, at), four(f.ddy, at));
     }
@@ -494,8 +506,8 @@ pipeline::RenderState Context::render_state() const {
   if (viewport.width == 0 || viewport.height == 0) s.viewport = {-2, -2, 1, 1, 0, 1};
   // Window-space points (glBitmap, glDrawPixels: draw_window_points) are single pixels anywhere
   // on the surface.
-  if (window_space_ && framebuffer_ != nullptr)
-    s.viewport = {0, 0, framebuffer_->width(), framebuffer_->height(), 0, 1};
+  if (window_space_ && target_ != nullptr)
+    s.viewport = {0, 0, target_->width(), target_->height(), 0, 1};
   if (scissor.test)
     s.scissor = pipeline::ScissorRect{scissor.x, scissor.y, scissor.width, scissor.height};
   s.cull = polygon.cull ? cull_mode(polygon.cull_face) : pipeline::CullMode::kNone;
@@ -533,10 +545,11 @@ pipeline::RenderState Context::render_state() const {
   s.point_smooth = point.smooth && !window_space_;
   // Without a depth buffer the depth test always passes and nothing is written (GL 1.5 §4.1.5);
   // the same for the stencil test (§4.1.5).
-  s.depth_test = depth.test && config_.depth_bits > 0;
+  const FramebufferObject::Bits bits = draw_bits();
+  s.depth_test = depth.test && bits.depth > 0;
   s.depth_write = depth.write_mask;
   s.depth_func = *compare_func(depth.func);
-  s.stencil.enabled = stencil.test && config_.stencil_bits > 0;
+  s.stencil.enabled = stencil.test && bits.stencil > 0;
   s.stencil.front = stencil_face(stencil.front);
   s.stencil.back = stencil_face(stencil.back);
   s.blend.enabled = color_buffer.blend;
@@ -649,9 +662,10 @@ void Context::draw(pipeline::Primitive primitive, const VertexSource& vertices,
     if (render_mode == GL_SELECT) return select(primitive, read, indices);
     return feedback(primitive, read, indices);
   }
-  if (framebuffer_ == nullptr) return;
+  target_ = draw_framebuffer();
+  if (target_ == nullptr) return;
   if (window_space_) {
-    const UnlitVertexShader unlit{window_to_clip(framebuffer_->width(), framebuffer_->height())};
+    const UnlitVertexShader unlit{window_to_clip(target_->width(), target_->height())};
     each_draw_buffer([&] {
       draw_with(primitive, vertices, indices, unlit,
                 static_cast<const UnlitVertexShader*>(nullptr));
@@ -871,7 +885,7 @@ struct DrawUnits {
 
 // In window space (glBitmap, glDrawPixels) the vertices carry the raster position's
 // coordinates: no generation, no texture matrix.
-DrawUnits draw_units(const Context& c, bool window_space) {
+DrawUnits draw_units(const Context& c, bool window_space, bool points) {
   DrawUnits d;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     const TextureUnitState& unit = c.texture.units[static_cast<std::size_t>(u)];
@@ -890,6 +904,8 @@ DrawUnits draw_units(const Context& c, bool window_space) {
     a.sampling.env_color = unit.env_color;
     a.sampling.depth_as = object->depth_as();
     d.lod_matters = d.lod_matters || pipeline::lod_matters(a.sampling.sampler);
+    a.coord_replace = points && c.point.sprite && unit.coord_replace;
+    a.lower_left = c.point.sprite_origin == GL_LOWER_LEFT;
     a.combine = unit.env_mode == GL_COMBINE;
     if (a.combine) a.combine_state = combine_of(unit);
     TexCoordUnit& t = d.vertex[static_cast<std::size_t>(d.count)];
@@ -920,11 +936,13 @@ void Context::draw_with(pipeline::Primitive primitive, const VertexSource& verti
   AlphaTest alpha;
   if (color_buffer.alpha_test) alpha.func = compare_func(color_buffer.alpha_func);
   alpha.ref = color_buffer.alpha_ref;
-  alpha.eight_bits = framebuffer_->color_format(0) == pipeline::ColorFormat::kRgba8;
+  alpha.eight_bits = target_->color_attachments() == 0 ||
+                     target_->color_format(0) == pipeline::ColorFormat::kRgba8;
   FogParameters fog_parameters{fog.mode, fog.density, fog.start, fog.end, glm::vec3(fog.color)};
   // In window space the fog coordinate is the raster position's distance, in the attribute.
   const bool attribute = fog.coord_src == GL_FOG_COORD || window_space_;
-  const DrawUnits units = draw_units(*this, window_space_);
+  const DrawUnits units =
+      draw_units(*this, window_space_, is_point_primitive(primitive) && !window_space_);
   // The colour sum (GL 1.5 §3.9): with GL_COLOR_SUM, or lighting with a separate specular colour.
   const bool secondary =
       fog.color_sum || (lighting.lighting && lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
@@ -985,8 +1003,8 @@ void Context::draw_with(pipeline::Primitive primitive, const VertexSource& verti
       if constexpr (N == 9) {
         const ActiveUnit& only = units.fragment[0];
         const bool lanes =
-            units.count == 1 && !only.combine && !secondary && !fog.enabled && !alpha.func &&
-            !stippled && !only.sampling.depth_as &&
+            units.count == 1 && !only.combine && !only.coord_replace && !secondary &&
+            !fog.enabled && !alpha.func && !stippled && !only.sampling.depth_as &&
             pipeline::LaneSampler::accepts(*only.sampling.texture, only.sampling.sampler);
         if (lanes)
           return draw_faces(primitive, vertices, indices, textured_front,
@@ -1042,8 +1060,8 @@ void Context::draw_faces(pipeline::Primitive primitive, const VertexSource& vert
     flags = edge_flags;
   const auto draw = [&](const VertexShader& vs) {
     renderer_.state() = state;
-    renderer_.draw_stages<N>(*framebuffer_, pipeline::VertexStage<N>::of(vertices, vs),
-                             vertices.size(), indices, primitive, std::nullopt, 1,
+    renderer_.draw_stages<N>(*target_, pipeline::VertexStage<N>::of(vertices, vs), vertices.size(),
+                             indices, primitive, std::nullopt, 1,
                              pipeline::FragmentStage<N>::of(fs), layout, flags);
   };
   // Front and back faces differ where two-sided lighting shades them apart (`back`) or their
@@ -1067,21 +1085,47 @@ void Context::draw_faces(pipeline::Primitive primitive, const VertexSource& vert
 
 void Context::clear(GLbitfield mask) {
   // Outside GL_RENDER mode nothing is drawn, clears included (as Mesa has it).
-  if (framebuffer_ == nullptr || render_mode != GL_RENDER) return;
-  renderer_.state() = render_state();
+  if (render_mode != GL_RENDER) return;
   pipeline::ClearValues values;
+  const FramebufferObject::Bits bits = draw_bits();
   if (mask & GL_COLOR_BUFFER_BIT) values.color = glm::clamp(color_buffer.clear_color, 0.0f, 1.0f);
-  if ((mask & GL_DEPTH_BUFFER_BIT) && config_.depth_bits > 0)
+  if ((mask & GL_DEPTH_BUFFER_BIT) && bits.depth > 0)
     values.depth = static_cast<float>(std::clamp(depth.clear, 0.0, 1.0));
-  if ((mask & GL_STENCIL_BUFFER_BIT) && config_.stencil_bits > 0)
+  if ((mask & GL_STENCIL_BUFFER_BIT) && bits.stencil > 0)
     values.stencil = static_cast<std::uint8_t>(stencil.clear & 0xFF);
-  each_draw_buffer([&] { renderer_.clear(*framebuffer_, values); });
-  if ((mask & GL_ACCUM_BUFFER_BIT) && accum_buffer_ != nullptr) {
+  if (!clear_with(values)) return;
+  if ((mask & GL_ACCUM_BUFFER_BIT) && accum_buffer_ != nullptr && !draws_to_object()) {
     std::optional<pipeline::ScissorRect> rect;
     if (scissor.test)
       rect = pipeline::ScissorRect{scissor.x, scissor.y, scissor.width, scissor.height};
     accum_buffer_->clear(glm::dvec4(glm::clamp(accum.clear, -1.0f, 1.0f)), rect);
   }
+}
+
+void Context::clear_buffer(int draw_buffer, std::optional<glm::vec4> color,
+                           std::optional<float> depth_value,
+                           std::optional<std::uint8_t> stencil_value) {
+  if (render_mode != GL_RENDER) return;
+  pipeline::ClearValues values;
+  const FramebufferObject::Bits bits = draw_bits();
+  // The default framebuffer's one draw buffer; a framebuffer object's draw buffer k is its draw
+  // target's attachment k.
+  const bool drawn = draws_to_object() || (draw_buffer == 0 && color_buffer.draw_buffer != GL_NONE);
+  if (color && drawn) {
+    values.color = color;
+    values.attachment = draws_to_object() ? draw_buffer : -1;
+  }
+  if (depth_value && bits.depth > 0) values.depth = std::clamp(*depth_value, 0.0f, 1.0f);
+  if (stencil_value && bits.stencil > 0) values.stencil = stencil_value;
+  clear_with(values);
+}
+
+bool Context::clear_with(const pipeline::ClearValues& values) {
+  pipeline::Framebuffer* const fb = draw_framebuffer();
+  if (fb == nullptr) return false;
+  renderer_.state() = render_state();
+  each_draw_buffer([&] { renderer_.clear(*fb, values); });
+  return true;
 }
 
 }  // namespace facet::gl

@@ -16,6 +16,7 @@
 
 #include "entry.hpp"
 #include "enums.hpp"
+#include "extensions.hpp"
 
 namespace facet::gl {
 
@@ -203,6 +204,21 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_MULTISAMPLE:
       out.flag(c.multisample.multisample);
       return true;
+    case GL_PRIMITIVE_RESTART:
+      out.flag(c.primitive_restart);
+      return true;
+    case GL_POINT_SPRITE:
+      out.flag(c.point.sprite);
+      return true;
+    case GL_VERTEX_PROGRAM_POINT_SIZE:
+      out.flag(c.point.program_size);
+      return true;
+    case GL_POINT_SPRITE_COORD_ORIGIN:
+      out.integer(static_cast<GLint>(c.point.sprite_origin));
+      return true;
+    case GL_PRIMITIVE_RESTART_INDEX:
+      out.integer(static_cast<GLint>(c.primitive_restart_index));
+      return true;
     case GL_SAMPLE_ALPHA_TO_COVERAGE:
       out.flag(c.multisample.sample_alpha_to_coverage);
       return true;
@@ -219,10 +235,10 @@ bool state(Context& c, GLenum pname, Values& out) {
       out.flag(c.multisample.coverage_invert);
       return true;
     case GL_SAMPLE_BUFFERS:
-      out.integer(c.config().samples > 1 ? 1 : 0);
+      out.integer(c.draw_bits().samples > 1 ? 1 : 0);
       return true;
     case GL_SAMPLES:
-      out.integer(c.config().samples > 1 ? c.config().samples : 0);
+      out.integer(c.draw_bits().samples > 1 ? c.draw_bits().samples : 0);
       return true;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS:
       out.integer(0);  // no specific compressed formats; GL_COMPRESSED_TEXTURE_FORMATS is empty
@@ -492,6 +508,15 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_VERTEX_ARRAY_BINDING:
       out.integer(c.vertex_array_binding);
       return true;
+    case GL_DRAW_FRAMEBUFFER_BINDING:  // also GL_FRAMEBUFFER_BINDING
+      out.integer(c.framebuffer_objects.draw_binding);
+      return true;
+    case GL_READ_FRAMEBUFFER_BINDING:
+      out.integer(c.framebuffer_objects.read_binding);
+      return true;
+    case GL_RENDERBUFFER_BINDING:
+      out.integer(c.framebuffer_objects.renderbuffer_binding);
+      return true;
     case GL_ELEMENT_ARRAY_BUFFER_BINDING:
       out.integer(c.arrays.element_array_buffer);
       return true;
@@ -671,11 +696,29 @@ bool state(Context& c, GLenum pname, Values& out) {
       out.color(cb.clear_color);
       return true;
     case GL_DRAW_BUFFER:
-      out.integer(cb.draw_buffer);
+    case GL_DRAW_BUFFER0:
+      if (const FramebufferObject* fbo = c.framebuffer_objects.draw())
+        out.integer(fbo->draw_buffers[0]);
+      else
+        out.integer(cb.draw_buffer);
       return true;
     case GL_READ_BUFFER:
-      out.integer(c.read_buffer);
+      if (const FramebufferObject* fbo = c.framebuffer_objects.read())
+        out.integer(fbo->read_buffer);
+      else
+        out.integer(c.read_buffer);
       return true;
+    case GL_DRAW_BUFFER1:
+    case GL_DRAW_BUFFER2:
+    case GL_DRAW_BUFFER3:
+    case GL_DRAW_BUFFER4:
+    case GL_DRAW_BUFFER5:
+    case GL_DRAW_BUFFER6:
+    case GL_DRAW_BUFFER7: {
+      const FramebufferObject* fbo = c.framebuffer_objects.draw();
+      out.integer(fbo != nullptr ? fbo->draw_buffers[pname - GL_DRAW_BUFFER0] : GL_NONE);
+      return true;
+    }
     // hints, lists, pixel store
     case GL_PERSPECTIVE_CORRECTION_HINT:
       out.integer(c.hints.perspective_correction);
@@ -757,14 +800,21 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
     case GL_ALPHA_BITS:
-      out.integer(fb && c.framebuffer().color_format(0) == pipeline::ColorFormat::kRgba32F ? 32
-                                                                                           : 8);
+      if (const FramebufferObject* fbo = c.framebuffer_objects.draw()) {
+        // A framebuffer object's: those of its first draw buffer's image.
+        const GLenum b = fbo->draw_buffers[0];
+        const auto shape =
+            b == GL_NONE ? std::nullopt : fbo->colors[b - GL_COLOR_ATTACHMENT0].shape();
+        out.integer(shape ? shape->kind.bits[pname - GL_RED_BITS] : 0);
+        return true;
+      }
+      out.integer(fb && c.surface().color_format(0) == pipeline::ColorFormat::kRgba32F ? 32 : 8);
       return true;
     case GL_DEPTH_BITS:
-      out.integer(c.config().depth_bits);
+      out.integer(c.draw_bits().depth);
       return true;
     case GL_STENCIL_BITS:
-      out.integer(c.config().stencil_bits);
+      out.integer(c.draw_bits().stencil);
       return true;
     case GL_ACCUM_RED_BITS:
     case GL_ACCUM_GREEN_BITS:
@@ -799,6 +849,19 @@ bool state(Context& c, GLenum pname, Values& out) {
       return true;
     case GL_MAX_VARYING_FLOATS:  // GL_MAX_VARYING_COMPONENTS is the same enum
       out.integer(glsl::kMaxVaryingFloats);
+      return true;
+    case GL_MAX_COLOR_ATTACHMENTS:
+    case GL_MAX_DRAW_BUFFERS:
+      out.integer(kMaxColorAttachments);
+      return true;
+    case GL_NUM_EXTENSIONS:
+      out.integer(static_cast<GLint>(extensions().size()));
+      return true;
+    case GL_MAX_RENDERBUFFER_SIZE:
+      out.integer(kMaxRenderbufferSize);
+      return true;
+    case GL_MAX_SAMPLES:
+      out.integer(kMaxFramebufferSamples);
       return true;
     case GL_MAX_CLIP_PLANES:
       out.integer(kMaxClipPlanes);

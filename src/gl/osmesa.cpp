@@ -161,7 +161,7 @@ struct osmesa_context {
   bool bytes_only() const { return type == GL_UNSIGNED_BYTE && format != OSMESA_RGB_565; }
 
   void read_in() {
-    facet::pipeline::Framebuffer& fb = gl.framebuffer();
+    facet::pipeline::Framebuffer& fb = gl.surface();
     int order[4];
     const int n = channels(format, order);
     if (bytes_only()) {
@@ -195,7 +195,7 @@ struct osmesa_context {
 
   void write_back() {
     if (buffer == nullptr) return;
-    facet::pipeline::Framebuffer& fb = gl.framebuffer();
+    facet::pipeline::Framebuffer& fb = gl.surface();
     const bool rgba8 = fb.color_format(0) == facet::pipeline::ColorFormat::kRgba8;
     int order[4];
     const int n = channels(format, order);
@@ -412,7 +412,7 @@ GLboolean OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height, GLi
     *buffer = nullptr;
     return GL_FALSE;
   }
-  const facet::DepthImage& depth = c->gl.framebuffer().depth();
+  const facet::DepthImage& depth = c->gl.surface().depth();
   const int bits = c->gl.config().depth_bits;
   const int bytes = 4;
   const double max = bits == 24 ? 16777215.0 : 4294967295.0;

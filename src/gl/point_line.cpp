@@ -54,6 +54,13 @@ void point_parameter(Context& c, GLenum pname, const GLfloat* v) {
     case GL_POINT_DISTANCE_ATTENUATION:
       c.point.distance_attenuation = {v[0], v[1], v[2]};
       return;
+    case GL_POINT_SPRITE_COORD_ORIGIN: {
+      const auto origin = static_cast<GLenum>(v[0]);
+      if (origin != GL_LOWER_LEFT && origin != GL_UPPER_LEFT)
+        return c.error(GL_INVALID_VALUE, "the origin is not GL_LOWER_LEFT or GL_UPPER_LEFT");
+      c.point.sprite_origin = origin;
+      return;
+    }
     default:
       return c.invalid_enum("pname", pname);
   }

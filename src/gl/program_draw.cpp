@@ -75,7 +75,13 @@ void fetch_vertex(const void* context, std::size_t i, int instance, std::uint32_
         for (int l = 0; l < in.locations; ++l) {
           std::uint32_t words[4];
           const int location = in.location + l;
-          if (!f.vertices->generic(i, instance, location, words)) {
+          const bool own = f.vertices->generic(i, instance, location, words);
+          if (!own && location == 0 && f.vertices->has_positions()) {
+            // Generic attribute 0 aliases the vertex (GL 2.0 §2.7): glVertex's position, or the
+            // vertex array's.
+            const glm::vec4 p = vertex().position;
+            for (int k = 0; k < 4; ++k) words[k] = std::bit_cast<std::uint32_t>(p[k]);
+          } else if (!own) {
             const auto& current = f.context->generic_attribs[static_cast<std::size_t>(location)];
             std::copy(current.begin(), current.end(), words);
           }
@@ -354,7 +360,9 @@ class UnitTextures final : public glsl::Textures {
 
 void Context::draw_program(pipeline::Primitive primitive, const VertexSource& vertices,
                            std::span<const std::uint32_t> indices, int instances) {
-  if (framebuffer_ == nullptr || render_mode != GL_RENDER) return;
+  if (render_mode != GL_RENDER) return;
+  target_ = draw_framebuffer();
+  if (target_ == nullptr) return;
   ProgramObject* object = shader_objects.program(current_program);
   if (object == nullptr || !object->linked) return;
   const glsl::Program& program = *object->program;
@@ -375,12 +383,16 @@ void Context::draw_program(pipeline::Primitive primitive, const VertexSource& ve
   d.fetch = &fetch_vertex;
   d.fetch_context = &fetch;
   d.vertex_count = vertices.size();
+  d.first_vertex = vertices.first();
   d.indices = indices;
   d.primitive = primitive;
   d.instances = instances;
+  d.program_point_size = point.program_size;
+  d.max_point_size = kMaxPointSize;
+  d.point_coord_lower_left = point.sprite_origin == GL_LOWER_LEFT;
   each_draw_buffer([&] {
     renderer_.state() = render_state();
-    glsl::draw(renderer_, *framebuffer_, d);
+    glsl::draw(renderer_, *target_, d);
   });
 }
 

@@ -29,12 +29,16 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
     return c.error(GL_INVALID_OPERATION, "depth and stencil take no packed type");
   }
   const auto layout = color_format(format);
-  if (depth && c.config().depth_bits == 0)
-    return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
-  if (stencil && c.config().stencil_bits == 0)
-    return c.error(GL_INVALID_OPERATION, "the surface has no stencil buffer");
-  if (!c.has_surface() || pixels == nullptr) return;
-  pipeline::Framebuffer& fb = c.framebuffer();
+  if (depth && c.read_bits().depth == 0)
+    return c.error(GL_INVALID_OPERATION, "the framebuffer has no depth buffer");
+  if (stencil && c.read_bits().stencil == 0)
+    return c.error(GL_INVALID_OPERATION, "the framebuffer has no stencil buffer");
+  if (pixels == nullptr) return;
+  pipeline::Framebuffer* const target = c.read_framebuffer();
+  if (target == nullptr) return;
+  pipeline::Framebuffer& fb = *target;
+  if (!depth && !stencil && fb.color_attachments() == 0)
+    return c.error(GL_INVALID_OPERATION, "the read buffer is GL_NONE");
   // Pixels outside the framebuffer are left as they are (their values are undefined in GL).
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
   const int x1 =
@@ -66,7 +70,7 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   // The common case, RGBA bytes from an 8-bit buffer, row by row.
   if (!float_buffer && format == GL_RGBA && type == GL_UNSIGNED_BYTE &&
       c.colors_transfer_unchanged()) {
-    if (c.reads_front()) {
+    if (!c.reads_from_object() && c.reads_front()) {
       const ImageRgba8& front = fb.front();
       for (int j = 0; j < h; ++j)
         std::memcpy(pixels + pack.at(di, j + dj), &front(x0, y0 + j),
@@ -83,7 +87,10 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   // smaller (and a sinking histogram or minmax consume).
   std::vector<glm::vec4> colors = c.read_colors(x0, y0, w, h);
   int out_w = w, out_h = h;
-  if (!c.transfer_colors(ImageShape::k2D, colors, out_w, out_h)) return;
+  // A floating-point buffer's colours are read unclamped (GL 3.0's CLAMP_READ_COLOR,
+  // FIXED_ONLY), where no pixel transfer changes them.
+  const bool as_stored = float_buffer && c.colors_transfer_unchanged();
+  if (!as_stored && !c.transfer_colors(ImageShape::k2D, colors, out_w, out_h)) return;
   for (int j = 0; j < out_h; ++j)
     for (int i = 0; i < out_w; ++i)
       pack_color(*t, *layout,
@@ -94,12 +101,12 @@ void read_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
 
 }  // namespace
 
-std::vector<glm::vec4> Context::read_colors(GLint x, GLint y, GLsizei w, GLsizei h,
-                                            bool depths) const {
+std::vector<glm::vec4> Context::read_colors(GLint x, GLint y, GLsizei w, GLsizei h, bool depths) {
   std::vector<glm::vec4> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h),
                              glm::vec4(0));
-  if (!has_surface()) return out;
-  const pipeline::Framebuffer& fb = *framebuffer_;
+  const pipeline::Framebuffer* const target = read_framebuffer();
+  if (target == nullptr || (!depths && target->color_attachments() == 0)) return out;
+  const pipeline::Framebuffer& fb = *target;
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
   const int x1 = static_cast<int>(std::min<long long>(static_cast<long long>(x) + w, fb.width()));
   const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, fb.height()));
@@ -118,7 +125,7 @@ std::vector<glm::vec4> Context::read_colors(GLint x, GLint y, GLsizei w, GLsizei
     out[static_cast<std::size_t>(j - y) * static_cast<std::size_t>(w) +
         static_cast<std::size_t>(i - x)] = p;
   };
-  if (reads_front()) {  // (the front picture, RGBA8)
+  if (!reads_from_object() && reads_front()) {  // (the front picture, RGBA8)
     const ImageRgba8& front = fb.front();
     for (int j = y0; j < y1; ++j)
       for (int i = x0; i < x1; ++i) put(i, j, pipeline::to_vec4(front(i, j)));

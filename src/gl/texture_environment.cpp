@@ -56,6 +56,11 @@ void tex_env(Context& c, GLenum target, GLenum pname, const std::array<float, 4>
     u.lod_bias = v[0];
     return;
   }
+  if (target == GL_POINT_SPRITE) {
+    if (pname != GL_COORD_REPLACE) return c.invalid_enum("pname", pname);
+    u.coord_replace = v[0] != 0;
+    return;
+  }
   if (target != GL_TEXTURE_ENV) return c.invalid_enum("target", target);
   switch (pname) {
     case GL_TEXTURE_ENV_MODE:
@@ -113,6 +118,11 @@ std::vector<float> get_tex_env(Context& c, GLenum target, GLenum pname) {
   const auto f = [](GLenum x) { return std::vector<float>{static_cast<float>(x)}; };
   if (target == GL_TEXTURE_FILTER_CONTROL) {
     if (pname == GL_TEXTURE_LOD_BIAS) return {u.lod_bias};
+    c.invalid_enum("pname", pname);
+    return {};
+  }
+  if (target == GL_POINT_SPRITE) {
+    if (pname == GL_COORD_REPLACE) return {u.coord_replace ? 1.0f : 0.0f};
     c.invalid_enum("pname", pname);
     return {};
   }

@@ -32,6 +32,7 @@ struct InternalFormat {
   TextureFormat format;
   int bits[4];
   int depth = 0;
+  int float_bits = 0;
 };
 
 std::optional<InternalFormat> internal_format(GLint f) {
@@ -46,7 +47,40 @@ std::optional<InternalFormat> internal_format(GLint f) {
     return InternalFormat{TextureFormat::kRgba8, {r, g, b, al}};
   };
   const auto depth = [](int n) { return InternalFormat{TextureFormat::kRgba32f, {0, 0, 0, 0}, n}; };
+  // GL 3.0's floating-point formats, of 1 to 4 components, and its red and red-green ones.
+  const auto floats = [](int n, int components) {
+    const int c[4] = {n, components > 1 ? n : 0, components > 2 ? n : 0, components > 3 ? n : 0};
+    return InternalFormat{TextureFormat::kRgba32f, {c[0], c[1], c[2], c[3]}, 0, n};
+  };
   switch (f) {
+    case GL_RGBA32F:
+      return floats(32, 4);
+    case GL_RGB32F:
+      return floats(32, 3);
+    case GL_RG32F:
+      return floats(32, 2);
+    case GL_R32F:
+      return floats(32, 1);
+    case GL_RGBA16F:
+      return floats(16, 4);
+    case GL_RGB16F:
+      return floats(16, 3);
+    case GL_RG16F:
+      return floats(16, 2);
+    case GL_R16F:
+      return floats(16, 1);
+    case GL_RED:
+    case GL_R8:
+      return rgb(8, 0, 0);
+    case GL_RG:
+    case GL_RG8:
+      return rgb(8, 8, 0);
+    case GL_R16:
+      return rgb(16, 0, 0);
+    case GL_RG16:
+      return rgb(16, 16, 0);
+    case GL_DEPTH_COMPONENT32F:
+      return depth(32);
     case GL_DEPTH_COMPONENT:
     case GL_DEPTH_COMPONENT24:
       return depth(24);
@@ -142,7 +176,19 @@ float truncate_depth(float v, int n) {
   return static_cast<float>((std::abs(x - nearest) < 1e-3 ? nearest : std::floor(x)) / max);
 }
 
-// An RGBA colour as a texel of the format, at its precision (texture.hpp's representation).
+// v as a 16-bit float keeps it (rounded to 11 significant bits, to nearest even; beyond the
+// largest half, infinity).
+float to_half_precision(float v) {
+  if (!std::isfinite(v) || v == 0) return v;
+  if (std::abs(v) >= 65520.0f) return std::copysign(INFINITY, v);
+  int e = 0;
+  std::frexp(v, &e);
+  const int step = std::max(e - 11, -24);  // subnormal halves: steps of 2^-24
+  return std::ldexp(std::nearbyint(std::ldexp(v, -step)), step);
+}
+
+}  // namespace
+
 glm::vec4 texel_of(const TextureImage& image, const glm::vec4& c) {
   if (image.depth_bits != 0) {
     const float d =
@@ -150,6 +196,13 @@ glm::vec4 texel_of(const TextureImage& image, const glm::vec4& c) {
     return {d, d, d, 1};
   }
   const int* b = image.bits;
+  // Component k of a colour format: absent colour 0, absent alpha 1.
+  const auto component = [&](int k) {
+    if (b[k] == 0) return k == 3 ? 1.0f : 0.0f;
+    if (image.float_bits == 16) return to_half_precision(c[k]);
+    if (image.float_bits == 32) return c[k];
+    return quantize(c[k], b[k]);
+  };
   switch (image.format) {
     case TextureFormat::kA8:
       return {0, 0, 0, quantize(c.a, b[3])};
@@ -163,12 +216,12 @@ glm::vec4 texel_of(const TextureImage& image, const glm::vec4& c) {
     }
     case TextureFormat::kI8:
       return glm::vec4(quantize(c.r, b[0]));
-    case TextureFormat::kRgb8:
-      return {quantize(c.r, b[0]), quantize(c.g, b[1]), quantize(c.b, b[2]), 1};
     default:
-      return {quantize(c.r, b[0]), quantize(c.g, b[1]), quantize(c.b, b[2]), quantize(c.a, b[3])};
+      return {component(0), component(1), component(2), component(3)};
   }
 }
+
+namespace {
 
 // A texel as the RGBA colour glGetTexImage returns (GL 1.5 table 6.1's reverse: luminance and
 // intensity in red, missing colour 0, missing alpha 1).
@@ -231,6 +284,8 @@ int max_levels(TextureTargetIndex t) {
 // The object an image call changes: the unit's bound object for the target, or the proxy.
 TextureObject* object_for(Context& c, const ImageTarget& t) {
   if (t.proxy) return &c.textures.proxy(t.target);
+  // What a framebuffer object drew reaches its textures before they are read or changed.
+  c.store_written_target();
   return c.bound_texture(t.target);
 }
 
@@ -267,7 +322,7 @@ bool check_image(Context& c, const ImageTarget& t, GLint level, GLint internal, 
   if (level < 0 || level >= max_levels(t.target))
     return c.error(GL_INVALID_VALUE, "the level is outside the mipmap chain"), false;
   if (!internal_format(internal))
-    return c.error(GL_INVALID_VALUE, "the internal format is not one GL 1.5 has"), false;
+    return c.error(GL_INVALID_VALUE, "the internal format is not one Facet has"), false;
   if (border != 0 && border != 1)
     return c.error(GL_INVALID_VALUE, "the border is not 0 or 1"), false;
   const int limit = (max_size(t.target) >> level) + 2 * border;
@@ -287,6 +342,7 @@ TextureImage empty_image(GLint internal, int w, int h, int d) {
   image.format = f.format;
   std::copy(f.bits, f.bits + 4, image.bits);
   image.depth_bits = f.depth;
+  image.float_bits = f.float_bits;
   image.texels.width = w;
   image.texels.height = h;
   image.texels.depth = d;
@@ -441,8 +497,8 @@ void copy_tex_image(Context& c, int dims, GLenum target, GLint level, GLint inte
     convolved_size(c.pixel_transfer.imaging, c.imaging, shape_of(dims), cw, ch);
   if (!check_image(c, *t, level, internal, dims, cw, ch, 1, border)) return;
   if (depth && !check_texture_pixels(c, *t, true, GL_DEPTH_COMPONENT, GL_FLOAT)) return;
-  if (depth && c.config().depth_bits == 0)
-    return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
+  if (depth && c.read_bits().depth == 0)
+    return c.error(GL_INVALID_OPERATION, "the framebuffer has no depth buffer");
   TextureObject* object = object_for(c, *t);
   if (object == nullptr) return;
   std::vector<glm::vec4> colors = c.read_colors(x, y, w, h, depth);
@@ -463,8 +519,8 @@ void copy_tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint 
   const TextureImage* image = object->image(level, t->face);
   if (image == nullptr) return c.error(GL_INVALID_OPERATION, "the level has no image");
   const bool depth = image->depth_bits != 0;
-  if (depth && c.config().depth_bits == 0)
-    return c.error(GL_INVALID_OPERATION, "the surface has no depth buffer");
+  if (depth && c.read_bits().depth == 0)
+    return c.error(GL_INVALID_OPERATION, "the framebuffer has no depth buffer");
   std::vector<glm::vec4> read = c.read_colors(x, y, w, h, depth);
   // A 3D texture's slice takes the two-dimensional convolution, as CopyPixels would.
   if (!depth) c.transfer_colors(shape_of(std::min(dims, 2)), read, w, h);

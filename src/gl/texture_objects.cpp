@@ -294,10 +294,21 @@ void delete_textures(Context& c, GLsizei n, const GLuint* names) {
   for (GLsizei i = 0; i < n; ++i) {
     const GLuint name = names[i];
     if (name == 0) continue;
-    // A deleted texture that is bound reverts its bindings to the default (GL 1.5 §3.8.12).
+    // A deleted texture that is bound reverts its bindings to the default (GL 1.5 §3.8.12),
+    // and is detached from the bound framebuffer objects (GL 3.0 §4.4.2).
     for (TextureUnitState& unit : c.texture.units)
       for (GLuint& b : unit.bound)
         if (b == name) b = 0;
+    c.store_written_target();
+    const std::shared_ptr<TextureObject> object = c.textures.object(name);
+    auto& fbos = c.framebuffer_objects;
+    for (FramebufferObject* fbo : {fbos.draw(), fbos.read()}) {
+      if (fbo == nullptr || object == nullptr) continue;
+      for (Attachment* a : {&fbo->depth, &fbo->stencil})
+        if (a->texture == object) *a = Attachment{};
+      for (Attachment& a : fbo->colors)
+        if (a.texture == object) a = Attachment{};
+    }
     c.textures.remove(name);
   }
 }

@@ -62,6 +62,8 @@ struct ArrayDraw {
   std::vector<FixedVertex> vertices;
   std::optional<VertexSource> in_place;
   std::vector<std::uint32_t> indices;  // empty: the vertices in order
+  int instances = 1;
+  bool restarts = false;  // indices hold kRestart where a primitive restarts
   GLenum error = GL_NO_ERROR;
   std::string why;
 
@@ -93,19 +95,39 @@ std::shared_ptr<ArrayDraw> new_draw(const Context& c) {
   scratch->vertices.clear();
   scratch->in_place.reset();
   scratch->indices.clear();
+  scratch->instances = 1;
+  scratch->restarts = false;
   scratch->error = GL_NO_ERROR;
   scratch->why.clear();
   return scratch;
 }
 
-std::shared_ptr<ArrayDraw> draw_arrays(Context& c, GLenum mode, GLint first, GLsizei count) {
+// Where an index restarts the primitive, after the indices are made relative (GL 3.1 §2.8).
+constexpr std::uint32_t kRestart = 0xFFFFFFFFu;
+
+// The instance count's checks, for a draw of instanced arrays.
+bool check_instances(const Context& c, GLsizei instances, ArrayDraw& d) {
+  if (instances < 0) {
+    d.fail(GL_INVALID_VALUE, "the instance count is negative");
+    return false;
+  }
+  if (!instanced_arrays_hold(c.arrays, static_cast<std::size_t>(instances))) {
+    d.fail(GL_INVALID_OPERATION, "an instanced array would be read past the end of its buffer");
+    return false;
+  }
+  d.instances = instances;
+  return true;
+}
+
+std::shared_ptr<ArrayDraw> draw_arrays(Context& c, GLenum mode, GLint first, GLsizei count,
+                                       GLsizei instances = 1) {
   auto d = new_draw(c);
   const auto p = primitive(mode);
   if (!p) {
     d->fail(GL_INVALID_ENUM, "mode is not a primitive");
   } else if (first < 0 || count < 0) {
     d->fail(GL_INVALID_VALUE, "first or count is negative");
-  } else {
+  } else if (check_instances(c, instances, *d)) {
     d->primitive = *p;
     // Without the vertex array enabled nothing is drawn (GL 1.5 §2.8), unless a program's
     // inputs take the vertices (from generic arrays, or from gl_VertexID alone).
@@ -117,7 +139,8 @@ std::shared_ptr<ArrayDraw> draw_arrays(Context& c, GLenum mode, GLint first, GLs
 
 std::shared_ptr<ArrayDraw> draw_elements(Context& c, GLenum mode, GLsizei count, GLenum type,
                                          const GLvoid* indices,
-                                         std::optional<std::pair<GLuint, GLuint>> range) {
+                                         std::optional<std::pair<GLuint, GLuint>> range,
+                                         GLint base_vertex = 0, GLsizei instances = 1) {
   auto d = new_draw(c);
   const auto p = primitive(mode);
   const int size = type == GL_UNSIGNED_BYTE    ? 1
@@ -140,6 +163,7 @@ std::shared_ptr<ArrayDraw> draw_elements(Context& c, GLenum mode, GLsizei count,
     d->fail(GL_INVALID_VALUE, "end is below start");
     return d;
   }
+  if (!check_instances(c, instances, *d)) return d;
   const auto element_buffer =
       c.arrays.element_array_buffer != 0 ? c.buffers.find(c.arrays.element_array_buffer) : nullptr;
   d->primitive = *p;
@@ -170,21 +194,64 @@ std::shared_ptr<ArrayDraw> draw_elements(Context& c, GLenum mode, GLsizei count,
       std::memcpy(&index[i], base + 4 * i, 4);
     }
   }
-  const auto [lo, hi] = std::minmax_element(index.begin(), index.end());
-  const std::uint32_t low = *lo, high = *hi;
+  // The restart index (GL_PRIMITIVE_RESTART) marks where a primitive ends; the others, moved
+  // by the base vertex, name elements.
+  const bool restart = c.primitive_restart;
+  std::uint32_t low = std::numeric_limits<std::uint32_t>::max(), high = 0;
+  bool any = false;
+  for (std::uint32_t& i : index) {
+    if (restart && i == c.primitive_restart_index) {
+      i = kRestart;
+      d->restarts = true;
+      continue;
+    }
+    const std::int64_t moved = static_cast<std::int64_t>(i) + base_vertex;
+    if (moved < 0 || moved >= kRestart) {
+      d->fail(GL_INVALID_OPERATION, "an index moved by the base vertex is out of range");
+      return d;
+    }
+    i = static_cast<std::uint32_t>(moved);
+    low = std::min(low, i);
+    high = std::max(high, i);
+    any = true;
+  }
+  if (!any) {
+    d->indices.clear();
+    return d;
+  }
   read_range(c, low, static_cast<std::size_t>(high - low) + 1, *d);
   if (d->error != GL_NO_ERROR) return d;
-  for (std::uint32_t& i : index) i -= low;
+  for (std::uint32_t& i : index)
+    if (i != kRestart) i -= low;
   d->indices = std::move(index);
   return d;
 }
 
-// Records or runs a draw whose vertices were read at the call.
+// Draws the vertices of `d` through `indices`: each instance, with a program (whose
+// gl_InstanceID and instanced arrays tell them apart) in one draw.
+void draw_indices(Context& c, const ArrayDraw& d, std::span<const std::uint32_t> indices) {
+  const VertexSource source = d.in_place ? *d.in_place : VertexSource(d.vertices);
+  if (c.current_program != 0 && c.render_mode == GL_RENDER) {
+    if (source.size() != 0) c.draw_program(d.primitive, source, indices, d.instances);
+    return;
+  }
+  for (int k = 0; k < d.instances; ++k) c.draw(d.primitive, source, indices);
+}
+
+// Records or runs a draw whose vertices were read at the call; where indices restart
+// primitives, one draw for each run of them between restarts.
 void draw_command(const char* name, std::shared_ptr<ArrayDraw> d) {
   entry::command(name, [d](Context& c) {
     if (d->error != GL_NO_ERROR) return c.error(d->error, d->why);
-    if (d->in_place) return c.draw(d->primitive, *d->in_place, d->indices);
-    c.draw(d->primitive, d->vertices, d->indices);
+    if (d->instances == 0 || (d->vertices.empty() && !d->in_place)) return;
+    if (!d->restarts) return draw_indices(c, *d, d->indices);
+    const std::span<const std::uint32_t> all = d->indices;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= all.size(); ++i) {
+      if (i < all.size() && all[i] != kRestart) continue;
+      if (i > start) draw_indices(c, *d, all.subspan(start, i - start));
+      start = i + 1;
+    }
   });
 }
 
@@ -468,6 +535,66 @@ void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, G
   if (c == nullptr) return;
   gl::draw_command("glDrawRangeElements",
                    gl::draw_elements(*c, mode, count, type, indices, std::pair{start, end}));
+}
+
+void glDrawArraysInstanced(GLenum mode, GLint first, GLsizei count, GLsizei instancecount) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  gl::draw_command("glDrawArraysInstanced", gl::draw_arrays(*c, mode, first, count, instancecount));
+}
+
+void glDrawElementsInstanced(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                             GLsizei instancecount) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  gl::draw_command("glDrawElementsInstanced", gl::draw_elements(*c, mode, count, type, indices,
+                                                                std::nullopt, 0, instancecount));
+}
+
+void glDrawElementsBaseVertex(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                              GLint basevertex) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  gl::draw_command("glDrawElementsBaseVertex",
+                   gl::draw_elements(*c, mode, count, type, indices, std::nullopt, basevertex));
+}
+
+void glDrawRangeElementsBaseVertex(GLenum mode, GLuint start, GLuint end, GLsizei count,
+                                   GLenum type, const void* indices, GLint basevertex) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  gl::draw_command(
+      "glDrawRangeElementsBaseVertex",
+      gl::draw_elements(*c, mode, count, type, indices, std::pair{start, end}, basevertex));
+}
+
+void glDrawElementsInstancedBaseVertex(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                                       GLsizei instancecount, GLint basevertex) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  gl::draw_command(
+      "glDrawElementsInstancedBaseVertex",
+      gl::draw_elements(*c, mode, count, type, indices, std::nullopt, basevertex, instancecount));
+}
+
+void glMultiDrawElementsBaseVertex(GLenum mode, const GLsizei* count, GLenum type,
+                                   const void* const* indices, GLsizei drawcount,
+                                   const GLint* basevertex) {
+  Context* c = facet::gl::current_context();
+  if (c == nullptr) return;
+  if (drawcount < 0) {
+    entry::command("glMultiDrawElementsBaseVertex",
+                   [](Context& ctx) { ctx.error(GL_INVALID_VALUE, "drawcount is negative"); });
+    return;
+  }
+  for (GLsizei i = 0; i < drawcount; ++i)
+    gl::draw_command(
+        "glMultiDrawElementsBaseVertex",
+        gl::draw_elements(*c, mode, count[i], type, indices[i], std::nullopt, basevertex[i]));
+}
+
+void glPrimitiveRestartIndex(GLuint index) {
+  entry::command("glPrimitiveRestartIndex", [=](Context& c) { c.primitive_restart_index = index; });
 }
 
 void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {

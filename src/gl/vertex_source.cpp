@@ -62,21 +62,36 @@ void for_each_array(const ClientArrays& arrays, F&& f) {
 
 }  // namespace
 
+namespace {
+
+// Whether an enabled array in a buffer holds elements [first, first + count) (arrays in client
+// memory are the program's to size).
+bool array_holds(const ArrayPointer& a, std::size_t first, std::size_t count) noexcept {
+  if (!a.enabled || a.buffer == nullptr || count == 0) return true;
+  // The last element's bytes, from the pointer's offset into the buffer (the product stays
+  // below 2⁶⁴: at most 2³² elements of a stride below 2³¹).
+  const std::size_t size = a.buffer->data.size();
+  const auto start = reinterpret_cast<std::uintptr_t>(a.pointer);
+  const std::size_t offset = (first + count - 1) * a.step();
+  const std::size_t bytes =
+      static_cast<std::size_t>(a.size) * static_cast<std::size_t>(type_bytes(a.type));
+  return !(start > size || offset > size - start || bytes > size - start - offset);
+}
+
+}  // namespace
+
 bool arrays_hold(const ClientArrays& arrays, std::size_t first, std::size_t count) noexcept {
-  if (count == 0) return true;
   bool inside = true;
-  for_each_array(arrays, [&](const ArrayPointer& a) {
-    if (!a.enabled || a.buffer == nullptr) return;
-    // The last element's bytes, from the pointer's offset into the buffer (the product stays
-    // below 2⁶⁴: at most 2³² elements of a stride below 2³¹).
-    const std::size_t size = a.buffer->data.size();
-    const auto start = reinterpret_cast<std::uintptr_t>(a.pointer);
-    const std::size_t offset = (first + count - 1) * a.step();
-    const std::size_t bytes =
-        static_cast<std::size_t>(a.size) * static_cast<std::size_t>(type_bytes(a.type));
-    if (start > size || offset > size - start || bytes > size - start - offset) inside = false;
-  });
+  for_each_array(arrays,
+                 [&](const ArrayPointer& a) { inside = inside && array_holds(a, first, count); });
   return inside;
+}
+
+bool instanced_arrays_hold(const ClientArrays& arrays, std::size_t instances) noexcept {
+  if (instances == 0) return true;
+  for (const ArrayPointer& g : arrays.generic)
+    if (g.divisor != 0 && !array_holds(g, 0, (instances + g.divisor - 1) / g.divisor)) return false;
+  return true;
 }
 
 VertexSource::Array VertexSource::array_of(const ArrayPointer& a, std::size_t first) noexcept {
@@ -92,6 +107,7 @@ VertexSource::Array VertexSource::array_of(const ArrayPointer& a, std::size_t fi
 VertexSource::VertexSource(const ClientArrays& arrays, std::size_t first, std::size_t count,
                            const FixedVertex& current) noexcept
     : count_(count),
+      first_(first),
       current_(current),
       position_(array_of(arrays.vertex, first)),
       color_(array_of(arrays.color, first)),

@@ -18,6 +18,7 @@ template <int N>
 struct ProgramVertexShader {
   const ProgramDraw* draw;
   int position = -1, vertex_id = -1, instance_id = -1;  // slots, −1 where unused
+  int point_size = -1, size_varying = -1;  // gl_PointSize's slot, and where the size goes
 
   void shade(std::size_t first, std::size_t last, int instance,
              pipeline::ShadedVertex<N>* out) const {
@@ -36,7 +37,7 @@ struct ProgramVertexShader {
                     inputs.data(), l);
         if (vertex_id >= 0)
           inputs[at(static_cast<std::uint32_t>(vertex_id), l)] =
-              static_cast<std::uint32_t>(base + static_cast<std::size_t>(l));
+              static_cast<std::uint32_t>(draw->first_vertex + base + static_cast<std::size_t>(l));
         if (instance_id >= 0)
           inputs[at(static_cast<std::uint32_t>(instance_id), l)] =
               static_cast<std::uint32_t>(instance);
@@ -56,6 +57,13 @@ struct ProgramVertexShader {
           for (int k = 0; k < x.components; ++k)
             v.varyings[static_cast<std::size_t>(x.varying + k)] =
                 std::bit_cast<float>(outputs[at(x.vertex_slot + static_cast<std::uint32_t>(k), l)]);
+        if (size_varying >= 0) {
+          const float size =
+              std::bit_cast<float>(outputs[at(static_cast<std::uint32_t>(point_size), l)]);
+          // (NaN to the smallest.)
+          v.varyings[static_cast<std::size_t>(size_varying)] =
+              size >= 1 ? std::min(size, draw->max_point_size) : 1.0f;
+        }
       }
     }
   }
@@ -72,6 +80,20 @@ pipeline::Interpolation interpolation(Interpolation i) {
   }
 }
 
+// Whether the vertex shader's gl_PointSize sizes the draw's points (one more varying holds it).
+bool sizes_points(const ProgramDraw& d) {
+  return d.program_point_size && d.program->vertex().output("gl_PointSize") != nullptr;
+}
+
+// Whether the program gives draw buffers colours of their own (gl_FragData, or outputs at several
+// locations), rather than one colour to all (gl_FragColor) or to draw buffer 0 alone.
+bool writes_draw_buffers_apart(const Program& p) {
+  const auto& c = p.colors();
+  for (std::size_t k = 1; k < c.size(); ++k)
+    if (c[k] && (!c[0] || c[k]->slot != c[0]->slot)) return true;
+  return false;
+}
+
 template <int N>
 void draw_with(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const ProgramDraw& d) {
   const Program& p = *d.program;
@@ -85,8 +107,20 @@ void draw_with(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const Pr
   for (const Varying& v : p.varyings())
     for (int k = 0; k < v.components; ++k)
       layout.modes[static_cast<std::size_t>(v.varying + k)] = interpolation(v.interpolation);
+  if (sizes_points(d)) {
+    vs.point_size = static_cast<int>(p.vertex().output("gl_PointSize")->slot);
+    vs.size_varying = p.varying_floats();
+    layout.modes[static_cast<std::size_t>(vs.size_varying)] = pipeline::Interpolation::kFlat;
+    renderer.state().point_size_varying = vs.size_varying;
+  }
   const ProgramFragmentShader<N> fs{&d, FragmentBuiltins::of(p.fragment())};
   const auto vertices = pipeline::VertexStage<N>::of_batches(vs);
+  if (writes_draw_buffers_apart(p) && fb.color_attachments() > 1) {
+    const ProgramColorsShader<N> colors{fs};
+    return renderer.draw_stages<N>(fb, vertices, d.vertex_count, d.indices, d.primitive,
+                                   d.restart_index, d.instances,
+                                   pipeline::FragmentStage<N>::of(colors), layout);
+  }
   if (p.fragment().discards)
     return renderer.draw_stages<N>(fb, vertices, d.vertex_count, d.indices, d.primitive,
                                    d.restart_index, d.instances, pipeline::FragmentStage<N>::of(fs),
@@ -99,7 +133,7 @@ void draw_with(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const Pr
 }  // namespace
 
 void draw(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const ProgramDraw& d) {
-  const int floats = d.program->varying_floats();
+  const int floats = d.program->varying_floats() + (sizes_points(d) ? 1 : 0);
 #define FACET_GLSL_DRAW(N) \
   if (floats <= N) return draw_with<N>(renderer, fb, d);
   FACET_GLSL_VARYING_COUNTS(FACET_GLSL_DRAW)

@@ -6,6 +6,7 @@ namespace facet::pipeline {
 
 #define FACET_GLSL_STAGES(N)                                                   \
   template struct FragmentKernels<N, ::facet::glsl::ProgramFragmentShader<N>>; \
+  template struct FragmentKernels<N, ::facet::glsl::ProgramColorsShader<N>>;   \
   template struct FragmentKernels<N, ::facet::glsl::ProgramLaneShader<N>>;
 FACET_GLSL_VARYING_COUNTS(FACET_GLSL_STAGES)
 #undef FACET_GLSL_STAGES

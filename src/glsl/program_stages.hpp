@@ -55,24 +55,24 @@ struct ProgramFragmentShader {
     in[static_cast<std::size_t>(slot) * kMaxLanes + static_cast<std::size_t>(lane)] =
         std::bit_cast<std::uint32_t>(x);
   }
-  // The colour of draw buffer 0 in lane l: (0, 0, 0, 1) where the shader writes none.
-  static glm::vec4 color(const Program& p, const std::vector<std::uint32_t>& out, int l) {
+  // The colour of draw buffer k in lane l: (0, 0, 0, 1) where the shader writes none.
+  static glm::vec4 color(const Program& p, const std::vector<std::uint32_t>& out, int l,
+                         int k = 0) {
     glm::vec4 c{0, 0, 0, 1};
-    if (const auto& o = p.colors()[0]) {
-      for (int k = 0; k < o->components; ++k)
-        c[k] = std::bit_cast<float>(
-            out[(o->slot + static_cast<std::size_t>(k)) * kMaxLanes + static_cast<std::size_t>(l)]);
+    if (const auto& o = p.colors()[static_cast<std::size_t>(k)]) {
+      for (int i = 0; i < o->components; ++i)
+        c[i] = std::bit_cast<float>(
+            out[(o->slot + static_cast<std::size_t>(i)) * kMaxLanes + static_cast<std::size_t>(l)]);
     }
     return c;
   }
 
-  // One fragment; where the shader takes derivatives, with the rest of its 2×2 quad in three
-  // more lanes (its varyings moved along the fragment's derivatives), lanes 0 and 1 the quad's
-  // even row.
-  bool operator()(pipeline::Fragment<N>& f, glm::vec4& c) const {
+  // Runs the shader for one fragment; where it takes derivatives, with the rest of its 2×2
+  // quad in three more lanes (its varyings moved along the fragment's derivatives), lanes 0
+  // and 1 the quad's even row. The fragment's lane, or −1 where it was discarded.
+  int shade(pipeline::Fragment<N>& f, std::vector<std::uint32_t>& out) const {
     const Program& p = *draw->program;
     std::vector<std::uint32_t>& in = inputs(p);
-    std::vector<std::uint32_t>& out = outputs(p);
     const bool quad = p.fragment().derivatives;
     const int x = static_cast<int>(std::floor(f.frag_coord.x)),
               y = static_cast<int>(std::floor(f.frag_coord.y));
@@ -95,14 +95,40 @@ struct ProgramFragmentShader {
       if (builtins.front_facing >= 0)
         in[static_cast<std::size_t>(builtins.front_facing) * kMaxLanes +
            static_cast<std::size_t>(l)] = f.front_facing ? 1 : 0;
-      if (builtins.point_coord >= 0)
-        for (int k = 0; k < 2; ++k) put(in, builtins.point_coord + k, l, f.point_coord[k]);
+      if (builtins.point_coord >= 0) {
+        put(in, builtins.point_coord, l, f.point_coord.x);
+        put(in, builtins.point_coord + 1, l,
+            draw->point_coord_lower_left ? 1 - f.point_coord.y : f.point_coord.y);
+      }
     }
     LaneData data{in.data(), out.data(), draw->fragment_uniforms, draw->textures};
     if (quad) data.quad_row = 2;
     const unsigned kept = p.fragment_code().run(quad ? 0xfu : 1u, data);
-    c = color(p, out, own);
-    return (kept >> own & 1) != 0;
+    return (kept >> own & 1) != 0 ? own : -1;
+  }
+
+  bool operator()(pipeline::Fragment<N>& f, glm::vec4& c) const {
+    const Program& p = *draw->program;
+    std::vector<std::uint32_t>& out = outputs(p);
+    const int lane = shade(f, out);
+    if (lane < 0) return false;
+    c = color(p, out, lane);
+    return true;
+  }
+};
+
+// The same shader for a program that writes several draw buffers, each its own colour.
+template <int N>
+struct ProgramColorsShader : ProgramFragmentShader<N> {
+  bool operator()(pipeline::Fragment<N>& f,
+                  pipeline::FragmentColors<kMaxDrawBuffers>& colors) const {
+    const Program& p = *this->draw->program;
+    std::vector<std::uint32_t>& out = this->outputs(p);
+    const int lane = this->shade(f, out);
+    if (lane < 0) return false;
+    for (int k = 0; k < kMaxDrawBuffers; ++k)
+      colors[static_cast<std::size_t>(k)] = this->color(p, out, lane, k);
+    return true;
   }
 };
 
@@ -168,6 +194,7 @@ struct ProgramLaneShader : ProgramFragmentShader<N> {
 
 #define FACET_GLSL_EXTERN_STAGES(N)                                        \
   FACET_EXTERN_FRAGMENT_STAGE(N, ::facet::glsl::ProgramFragmentShader<N>); \
+  FACET_EXTERN_FRAGMENT_STAGE(N, ::facet::glsl::ProgramColorsShader<N>);   \
   FACET_EXTERN_FRAGMENT_STAGE(N, ::facet::glsl::ProgramLaneShader<N>);
 FACET_GLSL_VARYING_COUNTS(FACET_GLSL_EXTERN_STAGES)
 #undef FACET_GLSL_EXTERN_STAGES

@@ -132,10 +132,16 @@ std::shared_ptr<ImageRgbaF32> Framebuffer::share_color_f32(int index) {
   return attachment(index).rgba32f;
 }
 
-ImageRgba8& Framebuffer::color_sample(int s) {
-  Attachment& a = attachment(0);
-  check_format(0, a.format, ColorFormat::kRgba8);
+ImageRgba8& Framebuffer::color_sample(int s, int index) {
+  Attachment& a = attachment(index);
+  check_format(index, a.format, ColorFormat::kRgba8);
   return samples_ == 1 ? *a.rgba8 : a.rgba8_samples[static_cast<std::size_t>(s)];
+}
+
+ImageRgbaF32& Framebuffer::color_sample_f32(int s, int index) {
+  Attachment& a = attachment(index);
+  check_format(index, a.format, ColorFormat::kRgba32F);
+  return samples_ == 1 ? *a.rgba32f : a.rgba32f_samples[static_cast<std::size_t>(s)];
 }
 
 namespace {

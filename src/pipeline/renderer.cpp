@@ -50,6 +50,7 @@ void Renderer::clear(Framebuffer& fb, const ClearValues& values) {
                 }
               };
               for (int k = 0; k < planes.attachments; ++k) {
+                if (values.attachment >= 0 && k != values.attachment) continue;
                 const auto a = static_cast<std::size_t>(k);
                 if (planes.formats[a] == ColorFormat::kRgba8)
                   fill_row(static_cast<Rgba8*>(planes.color[a][s]) + first, c8);

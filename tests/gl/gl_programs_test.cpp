@@ -63,6 +63,14 @@ const ProgramCase kPrograms[] = {
      "nothing: the feedback buffers are identical (clipped polygons split as Mesa's draw module "
      "splits them), the picture too"},
     {"fog", 1, 0, "fog and colours within 1/255"},
+    {"framebuffer_objects", 2, 0,
+     "the scene's texture mipmapped and filtered in float where llvmpipe weighs texels in 8 "
+     "bits, a linear blit's weights, the samples' colours in float: within 2/255 (measured: 2,338 "
+     "pixels differ by 1, 62 by 2); the four-sample edges exactly, the samples where llvmpipe "
+     "places them in a framebuffer object"},
+    {"glsl_instancing", 0, 0,
+     "nothing: instances, divisors, restarts, base vertices, gl_VertexID and gl_PointSize as "
+     "Mesa's"},
     {"glsl_lighting", 2, 0,
      "lighting per fragment in float by other formulas than llvmpipe's (pow, normalize), within "
      "2/255 (measured: 236 pixels differ by 1, 3 by 2)"},

@@ -194,7 +194,7 @@ TEST(Framebuffer, SeveralColourAttachments) {
   ms.resolve();
   EXPECT_EQ(ms.color(0)(1, 1), (Rgba8{255, 128, 0, 255}));
   EXPECT_EQ(ms.color_f32(1)(1, 1), glm::vec4(1, 0.5f, 0, 1));
-  EXPECT_THROW(Framebuffer(4, 4, FramebufferFormat{.colors = std::vector<ColorFormat>(5)}), Error);
+  EXPECT_THROW(Framebuffer(4, 4, FramebufferFormat{.colors = std::vector<ColorFormat>(9)}), Error);
   EXPECT_THROW(fb.color(3), Error);
 }
 

@@ -62,6 +62,11 @@ struct PointGroup {
   float size_min = 0, size_max = kMaxPointSize;
   float fade_threshold = 1;
   glm::vec3 distance_attenuation{1, 0, 0};
+  // GL 2.0's point sprites: points textured across their square (GL_COORD_REPLACE per unit),
+  // gl_PointCoord's origin, and whether a program's gl_PointSize sizes its points.
+  bool sprite = false;
+  GLenum sprite_origin = GL_UPPER_LEFT;
+  bool program_size = false;  // GL_VERTEX_PROGRAM_POINT_SIZE
 };
 
 // GL_LINE_BIT.
@@ -249,7 +254,8 @@ struct TextureUnitState {
   std::array<GLuint, 4> bound{};
   GLenum env_mode = GL_MODULATE;
   glm::vec4 env_color{0, 0, 0, 0};
-  float lod_bias = 0;  // GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS
+  float lod_bias = 0;          // GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS
+  bool coord_replace = false;  // GL_POINT_SPRITE's GL_COORD_REPLACE
   GLenum combine_rgb = GL_MODULATE, combine_alpha = GL_MODULATE;
   std::array<GLenum, 3> source_rgb{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
   std::array<GLenum, 3> source_alpha{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};

@@ -37,6 +37,7 @@
 #include "facet/gl/error_flag.hpp"
 #include "facet/gl/feedback.hpp"
 #include "facet/gl/fixed_vertex.hpp"
+#include "facet/gl/framebuffer_objects.hpp"
 #include "facet/gl/imaging.hpp"
 #include "facet/gl/immediate_vertices.hpp"
 #include "facet/gl/matrix_stack.hpp"
@@ -78,7 +79,7 @@ class Context {
   // as GL sets them when a context is first made current.
   void bind_surface(int width, int height, pipeline::ColorFormat format);
   bool has_surface() const noexcept { return framebuffer_ != nullptr; }
-  pipeline::Framebuffer& framebuffer() { return *framebuffer_; }
+  pipeline::Framebuffer& surface() { return *framebuffer_; }
   // The accumulation buffer, with the surface when it was asked for (null otherwise).
   pipeline::AccumulationBuffer* accumulation_buffer() noexcept { return accum_buffer_.get(); }
   const SurfaceConfig& config() const noexcept { return config_; }
@@ -96,6 +97,25 @@ class Context {
   void swap_buffers();
   // What the surface shows: the front buffer where double-buffered, else the one buffer (RGBA8).
   const ImageRgba8& shown_image() const;
+
+  // --- the framebuffers drawn into and read from (framebuffers.cpp) ---
+  // What draws write: the bound draw framebuffer object's draw target (its images loaded), or
+  // the surface; null where there is nothing to draw into (no surface yet, or the framebuffer
+  // object is incomplete: then after GL_INVALID_FRAMEBUFFER_OPERATION). The target counts as
+  // written from then on.
+  pipeline::Framebuffer* draw_framebuffer();
+  // What reads read, the same way: a framebuffer object's read target (its read buffer's image
+  // as attachment 0), or the surface.
+  pipeline::Framebuffer* read_framebuffer();
+  // Writes what draws left in a framebuffer object's target back to its textures and
+  // renderbuffers; called before anything else reads or changes them.
+  void store_written_target();
+  // The depth and stencil bits and the samples of the draw and of the read framebuffer.
+  FramebufferObject::Bits draw_bits() const;
+  FramebufferObject::Bits read_bits() const;
+  // Whether a framebuffer object is bound for drawing or for reading.
+  bool draws_to_object() const noexcept { return framebuffer_objects.draw_binding != 0; }
+  bool reads_from_object() const noexcept { return framebuffer_objects.read_binding != 0; }
 
   // --- the colour buffers glDrawBuffer and glReadBuffer name (GL 1.5 §4.2.1) ---
   // Whether draws reach a double-buffered surface's front buffer (GL_FRONT, GL_FRONT_LEFT,
@@ -250,10 +270,12 @@ class Context {
   // The colour buffer's pixels of a w × h rectangle at (x, y) as RGBA floats, or with `depths`
   // the depth buffer's values (through the depth scale and bias) in each component; 0 outside
   // the buffer.
-  std::vector<glm::vec4> read_colors(GLint x, GLint y, GLsizei w, GLsizei h,
-                                     bool depths = false) const;
+  std::vector<glm::vec4> read_colors(GLint x, GLint y, GLsizei w, GLsizei h, bool depths = false);
   // glClear's `mask`, under the scissor and the write masks.
   void clear(GLbitfield mask);
+  // glClearBuffer's: draw buffer `draw_buffer`'s colour (−1: none), the depth, the stencil.
+  void clear_buffer(int draw_buffer, std::optional<glm::vec4> color, std::optional<float> depth,
+                    std::optional<std::uint8_t> stencil);
   // The pipeline state the current GL state gives (the surface's buffers taken into account).
   pipeline::RenderState render_state() const;
   pipeline::Renderer& renderer() noexcept { return renderer_; }
@@ -307,6 +329,10 @@ class Context {
   std::map<GLuint, bool> vertex_array_names;
   std::map<GLuint, ClientArrays> vertex_array_objects;
   GLuint vertex_array_binding = 0;
+  FramebufferObjects framebuffer_objects;
+  // GL 3.1's primitive restart: the index that ends a primitive in glDrawElements, when on.
+  bool primitive_restart = false;
+  GLuint primitive_restart_index = 0;
 
  private:
   // Draws with `front` shading the vertices of front faces and `back` (null: `front`) those of
@@ -331,6 +357,10 @@ class Context {
   ErrorFlag errors_;
   const char* function_ = "";
   int point_size_varying_ = -1;  // during a draw of attenuated points: where each size is
+  // During a draw: the framebuffer it writes (draw_framebuffer()).
+  pipeline::Framebuffer* target_ = nullptr;
+  // The framebuffer object's target drawn into since its images were stored, or null.
+  RenderTarget* written_target_ = nullptr;
   std::optional<GLenum> begin_mode_;
   // The index in draw_materials_ of the material a vertex made now takes.
   std::uint16_t draw_material() const noexcept {
@@ -340,6 +370,9 @@ class Context {
   std::vector<std::array<MaterialState, 2>> draw_materials_;
   bool drawing_immediate_ = false;
   bool window_space_ = false;  // draw_window_points is drawing
+  // Clears the draw framebuffer's buffers `values` names, under the scissor and the masks;
+  // false where there is none to clear.
+  bool clear_with(const pipeline::ClearValues& values);
   // Runs `f` with the front buffer exchanged with attachment 0 (and back again, however f ends).
   void with_front_as_attachment(const std::function<void()>& f);
   MatrixStack modelview_{kMaxModelviewStackDepth};

@@ -48,8 +48,16 @@ struct TextureImage {
   int bits[4] = {8, 8, 8, 8};  // the precision of r, g, b, a the format keeps
   // A depth texture's bits (GL_DEPTH_COMPONENT*: the depth in r, g and b), else 0.
   int depth_bits = 0;
+  // A floating-point format's bits (GL_RGBA16F: 16, GL_RGBA32F: 32), else 0; its texels are
+  // not clamped.
+  int float_bits = 0;
   pipeline::TextureLevel texels;  // already at the format's precision
 };
+
+// An RGBA colour as a texel of the image's format, at its precision: its base format's
+// components (luminance and intensity from red; absent colour 0, absent alpha 1), each
+// rounded to the format's bits (a depth truncated, as Mesa packs depths).
+glm::vec4 texel_of(const TextureImage& image, const glm::vec4& rgba);
 
 class TextureObject {
  public:
@@ -65,7 +73,12 @@ class TextureObject {
   // The image to update in place (glTexSubImage, glCopyTexSubImage); null when absent.
   TextureImage* image_for_update(int level, int face = 0) noexcept;
   // After a change to the images or to a parameter that decides completeness.
-  void changed() noexcept { built_.reset(); }
+  void changed() noexcept {
+    built_.reset();
+    ++version_;
+  }
+  // Counts the changes (a framebuffer drawing into an image reloads it when this moved on).
+  std::uint64_t version() const noexcept { return version_; }
 
   // Whether sampling with the current parameters reads a complete texture (§3.8.10): the base
   // level exists; with a mipmapped minification filter every level to min(max level, the
@@ -90,6 +103,7 @@ class TextureObject {
   TextureTargetIndex target_;
   std::array<std::vector<std::optional<TextureImage>>, 6> images_;
   mutable std::optional<pipeline::Texture> built_;
+  std::uint64_t version_ = 0;
 };
 
 // The names in use and their objects, and each target's default texture (name 0).

@@ -29,6 +29,9 @@ float array_component(const unsigned char* p, GLenum type, int k, bool normalize
 // Whether elements [first, first + count) of every enabled array lie inside the buffer object
 // it reads from (arrays in client memory are the client's to size).
 bool arrays_hold(const ClientArrays& arrays, std::size_t first, std::size_t count) noexcept;
+// Whether the instanced generic arrays (a divisor d) that are enabled and in buffers hold the
+// elements `instances` instances read: ⌈instances / d⌉.
+bool instanced_arrays_hold(const ClientArrays& arrays, std::size_t instances) noexcept;
 
 class VertexSource {
  public:
@@ -46,6 +49,11 @@ class VertexSource {
   VertexSource(const ImmediateVertices& vertices, const FixedVertex& current) noexcept;
 
   std::size_t size() const noexcept { return count_; }
+  // The array element vertex 0 is (its gl_VertexID less the index): `first` of the arrays' form.
+  std::size_t first() const noexcept { return first_; }
+  // Whether each vertex has a position of its own (glVertex's, or the vertex array's): what
+  // generic attribute 0, which aliases it, reads without an array of its own.
+  bool has_positions() const noexcept { return vertices_ != nullptr || position_.data != nullptr; }
 
   // Vertex i (the instance is unused: GL 1.5 has no instanced arrays). (Built member by
   // member, each attribute a vector put together in registers: a copy of the current vertex
@@ -149,6 +157,7 @@ class VertexSource {
 
   const FixedVertex* vertices_ = nullptr;  // set: the vertices themselves
   std::size_t count_ = 0;
+  std::size_t first_ = 0;
   FixedVertex current_;
   Array position_, color_, normal_, secondary_color_, fog_coord_, edge_flag_;
   const std::uint16_t* materials_ = nullptr;  // each vertex's material, where they differ

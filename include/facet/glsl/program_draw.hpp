@@ -34,11 +34,18 @@ struct ProgramDraw {
   FetchVertex fetch = nullptr;
   const void* fetch_context = nullptr;
   std::size_t vertex_count = 0;
+  std::size_t first_vertex = 0;            // gl_VertexID of vertex 0
   std::span<const std::uint32_t> indices;  // none: vertices 0 … vertex_count − 1
   pipeline::Primitive primitive = pipeline::Primitive::kTriangles;
   std::optional<std::uint32_t> restart_index;
   int instances = 1;
   int base_instance = 0;
+  // Points sized by the vertex shader's gl_PointSize (GL_VERTEX_PROGRAM_POINT_SIZE), within
+  // [1, max_point_size]; else the renderer state's size. gl_PointCoord's t up from the bottom
+  // (GL_POINT_SPRITE_COORD_ORIGIN GL_LOWER_LEFT) rather than down from the top.
+  bool program_point_size = false;
+  float max_point_size = 255;
+  bool point_coord_lower_left = false;
 };
 
 // Draws d into fb with the renderer's state. Throws what Renderer::draw throws for indices past

@@ -1,7 +1,7 @@
 // Framebuffer — the buffers a renderer draws into, all with row 0 at the bottom (GL window
 // coordinates):
 //
-//   - up to four colour attachments, each RGBA8 (fixed point, clamped to [0, 1]) or RGBA32F
+//   - up to eight colour attachments, each RGBA8 (fixed point, clamped to [0, 1]) or RGBA32F
 //     (float, unclamped); a fragment shader writes one colour to all of them or one per
 //     attachment (shader.hpp);
 //   - depth, D32F (float) or D24 (each depth rounded to the nearest of the 2²⁴ fixed-point
@@ -32,7 +32,7 @@ namespace facet::pipeline {
 enum class ColorFormat : std::uint8_t { kRgba8, kRgba32F };
 enum class DepthFormat : std::uint8_t { kD32F, kD24 };
 
-inline constexpr int kMaxColorAttachments = 4;
+inline constexpr int kMaxColorAttachments = 8;
 inline constexpr int kMaxSamples = 8;
 
 struct FramebufferFormat {
@@ -100,7 +100,7 @@ inline float store_depth(bool d24, float z) noexcept {
 class Framebuffer {
  public:
   // Throws kInvalidArgument for sizes outside the image limits, a sample count other than 1, 4
-  // or 8, more than four colour attachments, or double buffering without an RGBA8 attachment 0.
+  // or 8, more than eight colour attachments, or double buffering without an RGBA8 attachment 0.
   Framebuffer(int width, int height, int samples = 1);
   Framebuffer(int width, int height, const FramebufferFormat& format);
 
@@ -135,9 +135,10 @@ class Framebuffer {
   const DepthImage& depth() const noexcept { return depth_samples_[0]; }
   StencilImage& stencil() noexcept { return stencil_samples_[0]; }
   const StencilImage& stencil() const noexcept { return stencil_samples_[0]; }
-  // Sample s (0 ≤ s < samples()) of attachment 0 (RGBA8), depth and stencil; with one sample,
-  // colour sample 0 is color().
-  ImageRgba8& color_sample(int s);
+  // Sample s (0 ≤ s < samples()) of an attachment (RGBA8 or RGBA32F), depth and stencil; with
+  // one sample, colour sample 0 is color().
+  ImageRgba8& color_sample(int s, int attachment = 0);
+  ImageRgbaF32& color_sample_f32(int s, int attachment = 0);
   DepthImage& depth_sample(int s) noexcept { return depth_samples_[static_cast<std::size_t>(s)]; }
   StencilImage& stencil_sample(int s) noexcept {
     return stencil_samples_[static_cast<std::size_t>(s)];

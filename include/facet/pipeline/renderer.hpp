@@ -49,6 +49,7 @@ struct ClearValues {
   std::optional<glm::vec4> color;
   std::optional<float> depth;
   std::optional<std::uint8_t> stencil;
+  int attachment = -1;  // the colour attachment cleared (glClearBuffer), −1: every one
 };
 
 // A draw of typed vertices: the vertex shader takes a `const Vertex&`.

@@ -1,6 +1,7 @@
 // Sample positions of multisampling, as offsets from the pixel centre in 1/256 pixel (the setup's
 // fixed point): Direct3D's standard 4× and 8× patterns (rotated grids, so that near-horizontal
-// and near-vertical edges get distinct coverage steps), flipped to y up.
+// and near-vertical edges get distinct coverage steps), in GL's window coordinates (y up) as
+// they are, as llvmpipe places them in a framebuffer object.
 #pragma once
 
 #include <array>
@@ -16,9 +17,9 @@ struct SampleOffset {
 inline std::span<const SampleOffset> sample_pattern(int samples) noexcept {
   static constexpr std::array<SampleOffset, 1> kOne = {{{0, 0}}};
   static constexpr std::array<SampleOffset, 4> kFour = {
-      {{-32, 96}, {96, 32}, {-96, -32}, {32, -96}}};
+      {{-32, -96}, {96, -32}, {-96, 32}, {32, 96}}};
   static constexpr std::array<SampleOffset, 8> kEight = {
-      {{16, 48}, {-16, -48}, {80, -16}, {-48, 80}, {-80, -80}, {-112, 16}, {48, -112}, {112, 112}}};
+      {{16, -48}, {-16, 48}, {80, 16}, {-48, -80}, {-80, 80}, {-112, -16}, {48, 112}, {112, -112}}};
   if (samples == 4) return kFour;
   if (samples == 8) return kEight;
   return kOne;

@@ -65,6 +65,8 @@ constexpr auto output_of() {
     return FragmentColors<3>{};
   else if constexpr (kWrites<FS, N, FragmentColors<4>>)
     return FragmentColors<4>{};
+  else if constexpr (kWrites<FS, N, FragmentColors<8>>)
+    return FragmentColors<8>{};
   else
     return FragmentColors<1>{};
 }

@@ -18,6 +18,8 @@ facet_add_c_programs(facet_gl_programs
     evaluators
     feedback
     fog
+    framebuffer_objects
+    glsl_instancing
     glsl_lighting
     glsl_shaders
     glsl_textures

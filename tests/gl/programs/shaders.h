@@ -18,7 +18,7 @@ static GLuint shader(GLenum type, const char* source) {
   return s;
 }
 
-static GLuint program(const char* vs, const char* fs) {
+static __attribute__((unused)) GLuint program(const char* vs, const char* fs) {
   GLuint p = glCreateProgram();
   GLint ok = 0;
   glAttachShader(p, shader(GL_VERTEX_SHADER, vs));

@@ -6,8 +6,9 @@
  *
  * With the argument "reference", the same pictures are made without multisampling: each
  * multisampled frame as four passes, the scene moved each time so that the pixel centres fall
- * where the samples of the pattern lie (Direct3D's standard four: (−1/8, 3/8), (3/8, 1/8),
- * (−3/8, −1/8), (1/8, −3/8) of a pixel from its centre, y up), averaged in the accumulation
+ * where the samples of the pattern lie (Direct3D's standard four: (−1/8, −3/8), (3/8, −1/8),
+ * (−3/8, 1/8), (1/8, 3/8) of a pixel from its centre, y up, as llvmpipe places them in a
+ * framebuffer object), averaged in the accumulation
  * buffer; each line a rectangle of its width, as a multisampled line covers the samples of its
  * rectangle. (The tests compare Facet's multisampled frames with Mesa's reference ones: Mesa's
  * llvmpipe resolves a multisampled buffer by taking one sample of each pixel.) */
@@ -20,7 +21,7 @@
 static int multisample = 1, reference = 0;
 static const GLfloat kPixel = 4.0f / 400.0f; /* world units a pixel */
 static const GLfloat kSamples[4][2] = {
-    {-0.125f, 0.375f}, {0.375f, 0.125f}, {-0.375f, -0.125f}, {0.125f, -0.375f}};
+    {-0.125f, -0.375f}, {0.375f, -0.125f}, {-0.375f, 0.125f}, {0.125f, 0.375f}};
 
 static void pinwheel(int as_rectangles) {
   glColor3f(1.0f, 1.0f, 1.0f);
