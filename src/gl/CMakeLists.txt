@@ -44,6 +44,7 @@ facet_add_module(gl
     polygon.cpp
     raster_pos.cpp
     read_pixels.cpp
+    sampler_objects.cpp
     selection.cpp
     shader_objects.cpp
     stencil.cpp

@@ -894,12 +894,14 @@ DrawUnits draw_units(const Context& c, bool window_space, bool points) {
     if (target < 0) continue;
     const TextureObject* object = c.textures.find(static_cast<TextureTargetIndex>(target),
                                                   unit.bound[static_cast<std::size_t>(target)]);
-    if (object == nullptr || !object->complete()) continue;
+    if (object == nullptr) continue;
+    const TextureParameters sampling = c.sampling(u, *object);
+    if (!object->complete(sampling)) continue;
     ActiveUnit& a = d.fragment[static_cast<std::size_t>(d.count)];
     a.unit = u;
     a.sampling.texture = &object->pipeline_texture();
-    a.sampling.sampler = object->sampler();
-    a.sampling.sampler.lod_bias = unit.lod_bias;
+    a.sampling.sampler = object->sampler(sampling);
+    a.sampling.sampler.lod_bias += unit.lod_bias;
     a.sampling.function = texture_function(unit.env_mode);
     a.sampling.env_color = unit.env_color;
     a.sampling.depth_as = object->depth_as();

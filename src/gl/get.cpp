@@ -514,6 +514,9 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_READ_FRAMEBUFFER_BINDING:
       out.integer(c.framebuffer_objects.read_binding);
       return true;
+    case GL_SAMPLER_BINDING:
+      out.integer(c.sampler_bindings[c.texture.active - GL_TEXTURE0]);
+      return true;
     case GL_RENDERBUFFER_BINDING:
       out.integer(c.framebuffer_objects.renderbuffer_binding);
       return true;

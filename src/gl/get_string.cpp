@@ -20,6 +20,7 @@ std::span<const char* const> extensions() noexcept {
       "GL_ARB_multitexture",
       "GL_ARB_occlusion_query",
       "GL_ARB_point_parameters",
+      "GL_ARB_sampler_objects",
       "GL_ARB_shadow",
       "GL_ARB_texture_border_clamp",
       "GL_ARB_texture_compression",

@@ -285,11 +285,13 @@ class UnitTextures final : public glsl::Textures {
       for (int t = 0; t < kTextureTargets; ++t) {
         const TextureObject* object = c.textures.find(static_cast<TextureTargetIndex>(t),
                                                       unit.bound[static_cast<std::size_t>(t)]);
-        if (object == nullptr || !object->complete()) continue;
+        if (object == nullptr) continue;
+        const TextureParameters sampling = c.sampling(u, *object);
+        if (!object->complete(sampling)) continue;
         Bound& b = bound_[static_cast<std::size_t>(u)][static_cast<std::size_t>(t)];
         b.texture = &object->pipeline_texture();
-        b.sampler = object->sampler();
-        b.sampler.lod_bias = unit.lod_bias;
+        b.sampler = object->sampler(sampling);
+        b.sampler.lod_bias += unit.lod_bias;
       }
     }
   }

@@ -123,8 +123,7 @@ void TextureObject::set_image(int level, int face, TextureImage image) {
   changed();
 }
 
-bool TextureObject::complete() const {
-  const TextureParameters& p = parameters;
+bool TextureObject::complete(const TextureParameters& p) const {
   const int base = p.base_level;
   if (base < 0 || p.max_level < base) return false;
   const TextureImage* first = image(base);
@@ -160,7 +159,7 @@ const pipeline::Texture& TextureObject::pipeline_texture() const {
   const int base = parameters.base_level;
   const TextureImage* first = image(base);
   pipeline::Texture t(pipeline_target(target_), first->format);
-  const int last = mipmapped(parameters.min_filter) ? parameters.max_level : base;
+  const int last = parameters.max_level;
   for (int f = 0; f < faces(); ++f) {
     for (int l = base; l <= last; ++l) {
       const TextureImage* i = image(l, f);
@@ -178,8 +177,7 @@ const pipeline::Texture& TextureObject::pipeline_texture() const {
   return *built_;
 }
 
-pipeline::Sampler TextureObject::sampler() const {
-  const TextureParameters& p = parameters;
+pipeline::Sampler TextureObject::sampler(const TextureParameters& p) const {
   pipeline::Sampler s;
   s.min_filter = filter_of(p.min_filter);
   s.mag_filter = filter_of(p.mag_filter);
@@ -189,6 +187,7 @@ pipeline::Sampler TextureObject::sampler() const {
   s.border_color = glm::clamp(p.border_color, 0.0f, 1.0f);
   s.min_lod = p.min_lod;
   s.max_lod = p.max_lod;
+  s.lod_bias = p.lod_bias;
   // The pipeline texture starts at the base level.
   s.base_level = 0;
   s.max_level = std::max(0, p.max_level - p.base_level);

@@ -1,7 +1,8 @@
-// Framebuffer objects and the GL 3.x draws through the C entry points, in this process: what
-// draws leave in attached textures and renderbuffers, completeness and the errors of misuse,
-// and the bounds checks of instanced and base-vertex draws (framebuffer_objects.c and
-// glsl_instancing.c hold the pictures to Mesa).
+// Framebuffer objects and the GL 3.x draws and objects through the C entry points, in this
+// process: what draws leave in attached textures and renderbuffers, completeness and the errors
+// of misuse, the bounds checks of instanced and base-vertex draws, point sprites' origin, and
+// sampler objects' completeness and deletion (framebuffer_objects.c, glsl_instancing.c and
+// sampler_objects.c hold the pictures to Mesa).
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -228,6 +229,40 @@ TEST(PointSprites, TheOriginDecidesWhichWayTRuns) {
   EXPECT_EQ(origin, GL_LOWER_LEFT);
   glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, GL_RED);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+}
+
+TEST(SamplerObjects, ABoundSamplerDecidesCompletenessAndItsDeletionUnbindsIt) {
+  Surface s(4, 4);
+  // A 2 × 2 texture with only its base level: complete under GL_NEAREST, not under a mipmapped
+  // filter.
+  const std::array<GLubyte, 16> red = {255, 0, 0, 255, 255, 0, 0, 255,
+                                       255, 0, 0, 255, 255, 0, 0, 255};
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, red.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  GLuint sampler = 0;
+  glGenSamplers(1, &sampler);
+  glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glBindSampler(0, sampler);
+  glColor3f(0, 0, 1);
+  glRectf(-1, -1, 1, 1);  // incomplete under the sampler: the unit is off, the colour blue
+  glFinish();
+  EXPECT_EQ(s.pixel(1, 1)[2], 255);
+  glDeleteSamplers(1, &sampler);
+  GLint bound = -1;
+  glGetIntegerv(GL_SAMPLER_BINDING, &bound);
+  EXPECT_EQ(bound, 0);
+  glRectf(-1, -1, 1, 1);  // the texture's own filter again: red
+  glFinish();
+  EXPECT_EQ(s.pixel(1, 1)[0], 255);
+  GLint filter = 0;
+  glGetSamplerParameteriv(sampler, GL_TEXTURE_MIN_FILTER, &filter);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  EXPECT_EQ(filter, 0);
 }
 
 }  // namespace

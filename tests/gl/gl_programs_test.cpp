@@ -35,6 +35,10 @@ struct ProgramCase {
 const ProgramCase kPrograms[] = {
     {"point_parameters", 0, 0,
      "nothing: each point's derived size, rounded to whole pixels, is Mesa's"},
+    {"sampler_objects", 3, 6,
+     "trilinear filtering in float where llvmpipe weighs texels in 8 bits, within 3/255 "
+     "(measured: 4,713 pixels differ by 1, 255 by 2, 51 by 3); far down the nearest-filtered "
+     "floor, coordinates that fall on a texel boundary (measured: 3 pixels)"},
     {"shadow_map", 1, 0,
      "the light's depths copied and compared as llvmpipe compares them, nearest and linear, the "
      "depth images kept at Mesa's precision: every pixel in or out of the shadow alike; the "

@@ -330,6 +330,13 @@ class Context {
   std::map<GLuint, ClientArrays> vertex_array_objects;
   GLuint vertex_array_binding = 0;
   FramebufferObjects framebuffer_objects;
+  // Sampler objects (GL 3.3 §3.8.2): each name's sampling state, and the one bound to each unit
+  // (0: none).
+  std::map<GLuint, std::shared_ptr<TextureParameters>> samplers;
+  std::array<GLuint, kMaxTextureUnits> sampler_bindings{};
+  // What unit `unit` samples `object` with: its parameters, with the sampling state of the
+  // sampler object bound to the unit in place of its own.
+  TextureParameters sampling(int unit, const TextureObject& object) const;
   // GL 3.1's primitive restart: the index that ends a primitive in glDrawElements, when on.
   bool primitive_restart = false;
   GLuint primitive_restart_index = 0;

@@ -34,6 +34,7 @@ struct TextureParameters {
   GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT, wrap_r = GL_REPEAT;
   glm::vec4 border_color{0, 0, 0, 0};
   float min_lod = -1000, max_lod = 1000;
+  float lod_bias = 0;  // GL 1.4's per-object bias, added to the unit's
   GLint base_level = 0, max_level = 1000;
   float priority = 1;
   bool generate_mipmap = false;
@@ -84,13 +85,17 @@ class TextureObject {
   // level exists; with a mipmapped minification filter every level to min(max level, the
   // chain's last) follows it, each its predecessor's size halved, of the same format; a cube
   // map's faces are square, of one size and format.
-  bool complete() const;
-  // The texture as the pipeline samples it: the chain from level 0 as far as it runs unbroken
-  // (built after a change). Only for a complete texture.
+  bool complete() const { return complete(parameters); }
+  // The same under other sampling parameters (a sampler object's, Context::sampling).
+  bool complete(const TextureParameters& p) const;
+  // The texture as the pipeline samples it: the chain from the base level as far as it runs
+  // unbroken to the maximum level (built after a change), whatever the filter (a sampler
+  // object's may mipmap where the texture's does not). Only for a complete texture.
   const pipeline::Texture& pipeline_texture() const;
-  // The sampler the parameters give (filters, wraps, border colour, LOD range and levels, a
-  // depth texture's comparison).
-  pipeline::Sampler sampler() const;
+  // The sampler the parameters give (filters, wraps, border colour, LOD range, bias and levels,
+  // a depth texture's comparison).
+  pipeline::Sampler sampler() const { return sampler(parameters); }
+  pipeline::Sampler sampler(const TextureParameters& p) const;
   // For a depth texture, the format GL_DEPTH_TEXTURE_MODE reads it as; else nullopt.
   std::optional<pipeline::TextureFormat> depth_as() const;
 

@@ -31,6 +31,7 @@ facet_add_c_programs(facet_gl_programs
     pixels
     point_parameters
     primitives
+    sampler_objects
     quadrics
     shadow_map
     state_queries
