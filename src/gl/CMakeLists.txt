@@ -28,6 +28,7 @@ facet_add_module(gl
     framebuffers.cpp
     get.cpp
     get_string.cpp
+    glx.cpp
     hint.cpp
     histogram.cpp
     imaging.cpp

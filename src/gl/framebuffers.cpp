@@ -609,7 +609,7 @@ void glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint* params) {
 // --- draw buffers, clears, blits, mipmaps ---
 
 void glDrawBuffers(GLsizei n, const GLenum* bufs) {
-  if (n < 0 || n > facet::gl::kMaxColorAttachments || bufs == nullptr) {
+  if (n < 0 || n > facet::gl::kMaxColorAttachments || (bufs == nullptr && n > 0)) {
     entry::command("glDrawBuffers", [=](Context& c) {
       c.error(GL_INVALID_VALUE, "n is negative or past GL_MAX_DRAW_BUFFERS");
     });

@@ -1,10 +1,12 @@
 /* GLUT's state and the rest of its API, printed, to compare with freeglut's: the initial
  * settings, glutInitDisplayString's words, game mode strings, what GLUT has none of (overlays,
  * colour maps, video resizing, spaceballs...), data kept with windows and menus, menu destroy
- * callbacks, the user-data callbacks (glut*Ucall), glutGetProcAddress, glutReportErrors, the
+ * callbacks, the user-data callbacks (glut*Ucall), glutGetProcAddress and GLX's
+ * glXGetProcAddressARB (what GLEW loads GL's entry points with), glutReportErrors, the
  * key repeat settings, and glutExit. With the argument "error"
  * or "warning", the program's own message handlers get GLUT's messages instead. */
 #include <GL/freeglut.h>
+#include <GL/glx.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -118,6 +120,9 @@ int main(int argc, char** argv) {
   printf("proc: glutSwapBuffers %d, glClear %d\n",
          glutGetProcAddress("glutSwapBuffers") == (GLUTproc)glutSwapBuffers,
          glutGetProcAddress("glClear") != NULL);
+  printf("glx proc: glCreateShader %d, glGenFramebuffers %d\n",
+         glXGetProcAddressARB((const GLubyte*)"glCreateShader") != NULL,
+         glXGetProcAddressARB((const GLubyte*)"glGenFramebuffers") != NULL);
 
   glEnable(0x1234); /* GL_INVALID_ENUM */
   glPopMatrix();    /* GL_STACK_UNDERFLOW */
