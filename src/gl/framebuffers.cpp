@@ -10,6 +10,7 @@
 #include <GL/glext.h>
 
 #include "entry.hpp"
+#include "object_names.hpp"
 
 namespace facet::gl {
 
@@ -207,17 +208,6 @@ void renderbuffer_storage(Context& c, GLenum target, GLsizei samples, GLenum int
   ++rb->version;
 }
 
-// The framebuffer object or renderbuffer names of `names`, generated.
-template <typename Map>
-void generate_names(Map& map, GLsizei n, GLuint* names) {
-  GLuint next = 1;
-  for (GLsizei i = 0; i < n; ++i) {
-    while (map.contains(next)) ++next;
-    map.emplace(next, nullptr);
-    names[i] = next;
-  }
-}
-
 // Colour `c` into pixel (x, y) of colour attachment k of `fb`, every sample.
 void put_color(pipeline::Framebuffer& fb, int k, int x, int y, const glm::vec4& c) {
   for (int s = 0; s < fb.samples(); ++s) {
@@ -257,6 +247,9 @@ void blit(Context& c, GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0, GLi
     return (*colors)(std::clamp(x, 0, rw - 1), std::clamp(y, 0, rh - 1));
   };
   const auto& mask4 = c.color_buffer.color_mask;
+  const FramebufferObject::Bits bits = c.draw_bits();
+  const bool write_depth = depths && bits.depth > 0 && c.depth.write_mask;
+  const bool write_stencil = stencils && bits.stencil > 0;
   c.each_draw_buffer([&] {
     for (int y = y_lo; y < y_hi; ++y)
       for (int x = x_lo; x < x_hi; ++x) {
@@ -293,9 +286,8 @@ void blit(Context& c, GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0, GLi
         }
         if (!inside) continue;
         for (int s = 0; s < draw->samples(); ++s) {
-          if (depths && c.draw_bits().depth > 0 && c.depth.write_mask)
-            draw->depth_sample(s)(x, y) = (*depths)(ix, iy);
-          if (stencils && c.draw_bits().stencil > 0) {
+          if (write_depth) draw->depth_sample(s)(x, y) = (*depths)(ix, iy);
+          if (write_stencil) {
             const std::uint8_t m = static_cast<std::uint8_t>(c.stencil.front.write_mask);
             std::uint8_t& d = draw->stencil_sample(s)(x, y);
             d = static_cast<std::uint8_t>(((*stencils)(ix, iy) & m) | (d & ~m));
@@ -322,7 +314,9 @@ extern "C" {
 void glGenFramebuffers(GLsizei n, GLuint* framebuffers) {
   entry::immediate("glGenFramebuffers", [=](Context& c) {
     if (n < 0) return c.error(GL_INVALID_VALUE, "n is negative");
-    facet::gl::generate_names(c.framebuffer_objects.framebuffers, n, framebuffers);
+    // (Each object is made at its name's first bind.)
+    facet::gl::generate_names(c.framebuffer_objects.framebuffers, n, framebuffers,
+                              [] { return nullptr; });
   });
 }
 
@@ -510,7 +504,8 @@ void glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLe
 void glGenRenderbuffers(GLsizei n, GLuint* renderbuffers) {
   entry::immediate("glGenRenderbuffers", [=](Context& c) {
     if (n < 0) return c.error(GL_INVALID_VALUE, "n is negative");
-    facet::gl::generate_names(c.framebuffer_objects.renderbuffers, n, renderbuffers);
+    facet::gl::generate_names(c.framebuffer_objects.renderbuffers, n, renderbuffers,
+                              [] { return nullptr; });
   });
 }
 

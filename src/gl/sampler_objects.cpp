@@ -12,6 +12,7 @@
 #include <GL/glext.h>
 
 #include "entry.hpp"
+#include "object_names.hpp"
 #include "texture_parameters.hpp"
 
 namespace facet::gl {
@@ -89,12 +90,9 @@ extern "C" {
 void glGenSamplers(GLsizei count, GLuint* samplers) {
   entry::immediate("glGenSamplers", [=](Context& c) {
     if (count < 0) return c.error(GL_INVALID_VALUE, "count is negative");
-    GLuint next = 1;
-    for (GLsizei i = 0; i < count; ++i) {
-      while (c.samplers.contains(next)) ++next;
-      c.samplers.emplace(next, std::make_shared<gl::TextureParameters>());
-      samplers[i] = next;
-    }
+    // (A sampler object exists from its name's generation, GL 3.3 §3.8.2.)
+    gl::generate_names(c.samplers, count, samplers,
+                       [] { return std::make_shared<gl::TextureParameters>(); });
   });
 }
 
