@@ -53,6 +53,14 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glslang REQUIRED)
+# LLVM 15 (Debian's llvm-15-dev, the shared libLLVM), the GLSL JIT's code generator; its headers
+# as the system's, so that Facet's warnings stay Facet's.
+find_package(LLVM 15 REQUIRED CONFIG HINTS /usr/lib/llvm-15/lib/cmake/llvm)
+add_library(facet_llvm INTERFACE)
+target_include_directories(facet_llvm SYSTEM INTERFACE ${LLVM_INCLUDE_DIRS})
+separate_arguments(facet_llvm_definitions NATIVE_COMMAND ${LLVM_DEFINITIONS})
+target_compile_options(facet_llvm INTERFACE ${facet_llvm_definitions})
+target_link_libraries(facet_llvm INTERFACE LLVM)
 
 # Modules, in layer order: each links only the ones before it (DESIGN.md "Layers").
 add_subdirectory(src/core)

@@ -11,8 +11,9 @@ packages=(
   libglm-dev libpng-dev zlib1g-dev nlohmann-json3-dev libcli11-dev libfreetype-dev
   # the outline font that text uses by default
   fonts-dejavu-core
-  # GLSL's front end: glslang (its CMake package names glslang-tools' validator, so both)
-  glslang-dev glslang-tools
+  # GLSL's front end: glslang (its CMake package names glslang-tools' validator, so both); its
+  # JIT's code generator: LLVM 15
+  glslang-dev glslang-tools llvm-15-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the GL and GLUT headers Facet's GL and GLUT are compiled against (their ABI is theirs), and

@@ -177,8 +177,9 @@ facet_add_test(facet_proc_tests SOURCES proc/sierpinski_gasket_test.cpp LIBS fac
 facet_add_test(facet_scene_tests THREADS SOURCES scene/scene_file_test.cpp scene/scene_renderer_test.cpp
   LIBS facet::scene)
 
-# GLSL: the compiler and its interpreter, shader by shader.
+# GLSL: the compiler, its interpreter and its JIT, shader by shader.
 facet_add_test(facet_glsl_tests SOURCES glsl/compile_test.cpp glsl/interpreter_test.cpp
+                                        glsl/jit_test.cpp
   LIBS facet::glsl)
 
 # GL: C programs built against Debian's Mesa (gl/programs/), run on Mesa and on the drop-in

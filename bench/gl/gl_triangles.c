@@ -3,10 +3,13 @@
  * a vertex buffer object or through glBegin/glEnd, and prints the median time of a frame (clear,
  * draw, glFinish). gl_bench.cpp runs the same binary on Mesa and on Facet's drop-in libraries.
  * Mode `textured` draws from the vertex buffer with a 64 × 64 texture too, bilinear, modulating
- * the colours.
+ * the colours. Mode `glsl` draws it with a GLSL program instead of fixed function: a passthrough
+ * vertex shader with a colour varying; mode `phong`, with per-fragment Blinn–Phong lighting from
+ * four lights (normals made from the texture coordinates). The GLSL modes print the time that
+ * compiling and linking their program took too.
  *
  *   gl_triangles [--count N] [--size PX] [--width W] [--height H] [--frames F]
- *                [--mode vbo|immediate|textured]
+ *                [--mode vbo|immediate|textured|glsl|phong]
  */
 #define _POSIX_C_SOURCE 199309L
 #define GL_GLEXT_PROTOTYPES
@@ -35,6 +38,116 @@ static double now(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+/* The GLSL modes' programs. */
+static const char* const passthrough_vertex =
+    "#version 130\n"
+    "uniform mat4 mvp;\n"
+    "in vec3 position;\n"
+    "in vec4 color;\n"
+    "out vec4 v_color;\n"
+    "void main() {\n"
+    "  gl_Position = mvp * vec4(position, 1.0);\n"
+    "  v_color = color;\n"
+    "}\n";
+static const char* const passthrough_fragment =
+    "#version 130\n"
+    "in vec4 v_color;\n"
+    "void main() { gl_FragColor = v_color; }\n";
+static const char* const phong_vertex =
+    "#version 130\n"
+    "uniform mat4 mvp;\n"
+    "in vec3 position;\n"
+    "in vec4 color;\n"
+    "in vec2 st;\n"
+    "out vec4 v_color;\n"
+    "out vec3 v_position, v_normal;\n"
+    "void main() {\n"
+    "  gl_Position = mvp * vec4(position, 1.0);\n"
+    "  v_position = position;\n"
+    "  v_normal = vec3(st - 0.5, 1.0);\n"
+    "  v_color = color;\n"
+    "}\n";
+static const char* const phong_fragment =
+    "#version 130\n"
+    "uniform vec3 light_position[4];\n"
+    "uniform vec3 light_color[4];\n"
+    "uniform vec3 eye;\n"
+    "in vec4 v_color;\n"
+    "in vec3 v_position, v_normal;\n"
+    "void main() {\n"
+    "  vec3 n = normalize(v_normal), v = normalize(eye - v_position);\n"
+    "  vec3 c = 0.1 * v_color.rgb;\n"
+    "  for (int k = 0; k < 4; ++k) {\n"
+    "    vec3 l = normalize(light_position[k] - v_position);\n"
+    "    vec3 h = normalize(l + v);\n"
+    "    float d = max(dot(n, l), 0.0), s = pow(max(dot(n, h), 0.0), 32.0);\n"
+    "    c += light_color[k] * (d * v_color.rgb + s);\n"
+    "  }\n"
+    "  gl_FragColor = vec4(c, v_color.a);\n"
+    "}\n";
+
+static GLuint shader(GLenum type, const char* source) {
+  GLuint s = glCreateShader(type);
+  GLint ok = 0;
+  glShaderSource(s, 1, &source, NULL);
+  glCompileShader(s);
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024];
+    glGetShaderInfoLog(s, sizeof log, NULL, log);
+    fprintf(stderr, "gl_triangles: %s", log);
+    exit(1);
+  }
+  return s;
+}
+
+/* Compiles and links the mode's program, makes it current with its uniforms, and returns how
+ * long compiling and linking took, in seconds. */
+static double use_program(int phong, int width, int height, struct vertex* v) {
+  const double start = now();
+  const GLuint p = glCreateProgram();
+  GLint ok = 0, k;
+  double took;
+  glAttachShader(p, shader(GL_VERTEX_SHADER, phong ? phong_vertex : passthrough_vertex));
+  glAttachShader(p, shader(GL_FRAGMENT_SHADER, phong ? phong_fragment : passthrough_fragment));
+  glLinkProgram(p);
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  took = now() - start;
+  if (!ok) {
+    fprintf(stderr, "gl_triangles: the program does not link\n");
+    exit(1);
+  }
+  glUseProgram(p);
+  {
+    /* glOrtho(0, width, 0, height, -1, 1), column by column. */
+    const GLfloat mvp[16] = {2.0f / (float)width, 0, 0, 0, 0, 2.0f / (float)height, 0, 0,
+                             0, 0, -1, 0, -1, -1, 0, 1};
+    glUniformMatrix4fv(glGetUniformLocation(p, "mvp"), 1, GL_FALSE, mvp);
+  }
+  if (phong) {
+    const GLfloat lights[4][3] = {{0, 0, 400}, {1920, 0, 300}, {0, 1080, 500}, {1920, 1080, 200}};
+    const GLfloat colors[4][3] = {{0.6f, 0.3f, 0.3f}, {0.3f, 0.6f, 0.3f}, {0.3f, 0.3f, 0.6f},
+                                  {0.4f, 0.4f, 0.4f}};
+    glUniform3fv(glGetUniformLocation(p, "light_position"), 4, &lights[0][0]);
+    glUniform3fv(glGetUniformLocation(p, "light_color"), 4, &colors[0][0]);
+    glUniform3f(glGetUniformLocation(p, "eye"), (float)width / 2, (float)height / 2, 1000);
+  }
+  k = glGetAttribLocation(p, "position");
+  glEnableVertexAttribArray((GLuint)k);
+  glVertexAttribPointer((GLuint)k, 3, GL_FLOAT, GL_FALSE, sizeof *v, (const GLvoid*)0);
+  k = glGetAttribLocation(p, "color");
+  glEnableVertexAttribArray((GLuint)k);
+  glVertexAttribPointer((GLuint)k, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof *v,
+                        (const GLvoid*)(3 * sizeof(GLfloat)));
+  if (phong) {
+    k = glGetAttribLocation(p, "st");
+    glEnableVertexAttribArray((GLuint)k);
+    glVertexAttribPointer((GLuint)k, 2, GL_FLOAT, GL_FALSE, sizeof *v,
+                          (const GLvoid*)(3 * sizeof(GLfloat) + 4));
+  }
+  return took;
+}
+
 static int compare(const void* a, const void* b) {
   const double x = *(const double*)a, y = *(const double*)b;
   return x < y ? -1 : x > y;
@@ -42,6 +155,8 @@ static int compare(const void* a, const void* b) {
 
 int main(int argc, char** argv) {
   int count = 100000, width = 1920, height = 1080, frames = 9, i, f, vbo = 1, textured = 0;
+  int glsl = 0, phong = 0;
+  double compile = 0;
   float size = 10;
   struct vertex* v;
   double* times;
@@ -56,6 +171,8 @@ int main(int argc, char** argv) {
     else if (!strcmp(argv[i], "--mode")) {
       vbo = strcmp(argv[i + 1], "immediate") != 0;
       textured = strcmp(argv[i + 1], "textured") == 0;
+      phong = strcmp(argv[i + 1], "phong") == 0;
+      glsl = phong || strcmp(argv[i + 1], "glsl") == 0;
     }
     else {
       fprintf(stderr, "gl_triangles: unknown option %s\n", argv[i]);
@@ -108,6 +225,10 @@ int main(int argc, char** argv) {
     glGenBuffers(1, &b);
     glBindBuffer(GL_ARRAY_BUFFER, b);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof *v * 3 * (size_t)count), v, GL_STATIC_DRAW);
+  }
+  if (glsl) {
+    compile = use_program(phong, width, height, v);
+  } else if (vbo) {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, sizeof *v, (const GLvoid*)0);
@@ -149,7 +270,9 @@ int main(int argc, char** argv) {
     times[f] = now() - start;
   }
   qsort(times, (size_t)frames, sizeof *times, compare);
-  printf("%.3f ms/frame  %s\n", 1000.0 * times[frames / 2], (const char*)glGetString(GL_RENDERER));
+  printf("%.3f ms/frame  %s", 1000.0 * times[frames / 2], (const char*)glGetString(GL_RENDERER));
+  if (glsl) printf("  compile and link %.2f ms", 1000.0 * compile);
+  printf("\n");
   OSMesaDestroyContext(context);
   return glGetError() == GL_NO_ERROR ? 0 : 1;
 }

@@ -113,7 +113,7 @@ void draw_with(pipeline::Renderer& renderer, pipeline::Framebuffer& fb, const Pr
     layout.modes[static_cast<std::size_t>(vs.size_varying)] = pipeline::Interpolation::kFlat;
     renderer.state().point_size_varying = vs.size_varying;
   }
-  const ProgramFragmentShader<N> fs{&d, FragmentBuiltins::of(p.fragment())};
+  const ProgramFragmentShader<N> fs{&d, FragmentInputs::of(p)};
   const auto vertices = pipeline::VertexStage<N>::of_batches(vs);
   if (writes_draw_buffers_apart(p) && fb.color_attachments() > 1) {
     const ProgramColorsShader<N> colors{fs};

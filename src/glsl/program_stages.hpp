@@ -1,13 +1,14 @@
 // A linked program as the pipeline's shaders, for N varyings: the vertex shader a batch shader
 // of VertexStage (program_draw.cpp), the fragment shader per fragment (where it may discard)
-// or over the rasterizer's lanes (where it does not). The interpreter runs them; the lanes of
-// the rasterizer become the interpreter's lanes.
+// or over the rasterizer's lanes (where it does not). The program's executables (the JIT's code,
+// or the interpreter) run them; the lanes of the rasterizer become the executable's lanes.
 #pragma once
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -19,45 +20,64 @@
 
 namespace facet::glsl {
 
-// Where the fragment stage's built-in inputs lie, −1 where it reads none.
-struct FragmentBuiltins {
+// Where the fragment stage's inputs come from besides the varyings: the built-ins' slots (−1
+// where it reads none), and the input slots nothing gives (fixed-function varyings the vertex
+// shader does not write), which read 0.
+struct FragmentInputs {
   int frag_coord = -1, front_facing = -1, point_coord = -1;
+  std::vector<std::uint32_t> unwritten;
 
-  static FragmentBuiltins of(const Shader& fs) {
-    FragmentBuiltins b;
+  static FragmentInputs of(const Program& p) {
+    const Shader& fs = p.fragment();
+    FragmentInputs b;
     if (const Variable* v = fs.input("gl_FragCoord")) b.frag_coord = static_cast<int>(v->slot);
     if (const Variable* v = fs.input("gl_FrontFacing")) b.front_facing = static_cast<int>(v->slot);
     if (const Variable* v = fs.input("gl_PointCoord")) b.point_coord = static_cast<int>(v->slot);
+    std::vector<bool> written(fs.code.slot_count(Storage::kInput), false);
+    const auto mark = [&](int slot, int n) {
+      for (int k = 0; k < n && slot >= 0; ++k) written[static_cast<std::size_t>(slot + k)] = true;
+    };
+    for (const Varying& v : p.varyings()) mark(static_cast<int>(v.fragment_slot), v.components);
+    mark(b.frag_coord, 4);
+    mark(b.front_facing, 1);
+    mark(b.point_coord, 2);
+    for (std::uint32_t s = 0; s < written.size(); ++s)
+      if (!written[s]) b.unwritten.push_back(s);
     return b;
+  }
+};
+
+// A fragment shader run's inputs and outputs, slot s of lane l at [s · kMaxLanes + l]: this
+// thread's, reused from run to run. of() zeroes what the run would otherwise find left
+// over: the inputs nothing gives, and the outputs (a colour the shader does not write reads 0).
+struct FragmentRun {
+  std::vector<std::uint32_t> in, out;
+
+  static FragmentRun& of(const Program& p, const FragmentInputs& inputs) {
+    thread_local FragmentRun lanes;
+    const Function& code = p.fragment().code;
+    const std::size_t n_in = code.slot_count(Storage::kInput) * std::size_t{kMaxLanes};
+    const std::size_t n_out = code.slot_count(Storage::kOutput) * std::size_t{kMaxLanes};
+    if (lanes.in.size() < n_in) lanes.in.resize(n_in);
+    if (lanes.out.size() < n_out) lanes.out.resize(n_out);
+    for (std::uint32_t s : inputs.unwritten)
+      std::fill_n(lanes.in.begin() + s * std::size_t{kMaxLanes}, kMaxLanes, 0u);
+    std::fill_n(lanes.out.begin(), n_out, 0u);
+    return lanes;
   }
 };
 
 template <int N>
 struct ProgramFragmentShader {
   const ProgramDraw* draw;
-  FragmentBuiltins builtins;
+  FragmentInputs inputs;
 
-  // This thread's inputs, cleared: an input no one gives (a fixed-function varying the vertex
-  // shader does not write) reads 0, whatever ran on the thread before.
-  static std::vector<std::uint32_t>& inputs(const Program& p) {
-    thread_local std::vector<std::uint32_t> in;
-    in.assign(static_cast<std::size_t>(p.fragment().code.slot_count(Storage::kInput)) * kMaxLanes,
-              0);
-    return in;
-  }
-  static std::vector<std::uint32_t>& outputs(const Program& p) {
-    thread_local std::vector<std::uint32_t> out;
-    out.assign(static_cast<std::size_t>(p.fragment().code.slot_count(Storage::kOutput)) * kMaxLanes,
-               0);
-    return out;
-  }
-  static void put(std::vector<std::uint32_t>& in, int slot, int lane, float x) {
+  static void put(std::uint32_t* in, int slot, int lane, float x) {
     in[static_cast<std::size_t>(slot) * kMaxLanes + static_cast<std::size_t>(lane)] =
         std::bit_cast<std::uint32_t>(x);
   }
   // The colour of draw buffer k in lane l: (0, 0, 0, 1) where the shader writes none.
-  static glm::vec4 color(const Program& p, const std::vector<std::uint32_t>& out, int l,
-                         int k = 0) {
+  static glm::vec4 color(const Program& p, const std::uint32_t* out, int l, int k = 0) {
     glm::vec4 c{0, 0, 0, 1};
     if (const auto& o = p.colors()[static_cast<std::size_t>(k)]) {
       for (int i = 0; i < o->components; ++i)
@@ -70,9 +90,9 @@ struct ProgramFragmentShader {
   // Runs the shader for one fragment; where it takes derivatives, with the rest of its 2×2
   // quad in three more lanes (its varyings moved along the fragment's derivatives), lanes 0
   // and 1 the quad's even row. The fragment's lane, or −1 where it was discarded.
-  int shade(pipeline::Fragment<N>& f, std::vector<std::uint32_t>& out) const {
+  int shade(pipeline::Fragment<N>& f, FragmentRun& lanes) const {
     const Program& p = *draw->program;
-    std::vector<std::uint32_t>& in = inputs(p);
+    std::uint32_t* in = lanes.in.data();
     const bool quad = p.fragment().derivatives;
     const int x = static_cast<int>(std::floor(f.frag_coord.x)),
               y = static_cast<int>(std::floor(f.frag_coord.y));
@@ -86,22 +106,22 @@ struct ProgramFragmentShader {
           put(in, static_cast<int>(v.fragment_slot) + k, l,
               l == own ? f.varyings[i] : f.varyings[i] + dx * f.ddx[i] + dy * f.ddy[i]);
         }
-      if (builtins.frag_coord >= 0) {
-        put(in, builtins.frag_coord, l, f.frag_coord.x + dx);
-        put(in, builtins.frag_coord + 1, l, f.frag_coord.y + dy);
-        put(in, builtins.frag_coord + 2, l, f.frag_coord.z);
-        put(in, builtins.frag_coord + 3, l, f.frag_coord.w);
+      if (inputs.frag_coord >= 0) {
+        put(in, inputs.frag_coord, l, f.frag_coord.x + dx);
+        put(in, inputs.frag_coord + 1, l, f.frag_coord.y + dy);
+        put(in, inputs.frag_coord + 2, l, f.frag_coord.z);
+        put(in, inputs.frag_coord + 3, l, f.frag_coord.w);
       }
-      if (builtins.front_facing >= 0)
-        in[static_cast<std::size_t>(builtins.front_facing) * kMaxLanes +
+      if (inputs.front_facing >= 0)
+        in[static_cast<std::size_t>(inputs.front_facing) * kMaxLanes +
            static_cast<std::size_t>(l)] = f.front_facing ? 1 : 0;
-      if (builtins.point_coord >= 0) {
-        put(in, builtins.point_coord, l, f.point_coord.x);
-        put(in, builtins.point_coord + 1, l,
+      if (inputs.point_coord >= 0) {
+        put(in, inputs.point_coord, l, f.point_coord.x);
+        put(in, inputs.point_coord + 1, l,
             draw->point_coord_lower_left ? 1 - f.point_coord.y : f.point_coord.y);
       }
     }
-    LaneData data{in.data(), out.data(), draw->fragment_uniforms, draw->textures};
+    LaneData data{in, lanes.out.data(), draw->fragment_uniforms, draw->textures};
     if (quad) data.quad_row = 2;
     const unsigned kept = p.fragment_code().run(quad ? 0xfu : 1u, data);
     return (kept >> own & 1) != 0 ? own : -1;
@@ -109,10 +129,10 @@ struct ProgramFragmentShader {
 
   bool operator()(pipeline::Fragment<N>& f, glm::vec4& c) const {
     const Program& p = *draw->program;
-    std::vector<std::uint32_t>& out = outputs(p);
-    const int lane = shade(f, out);
+    FragmentRun& lanes = FragmentRun::of(p, inputs);
+    const int lane = shade(f, lanes);
     if (lane < 0) return false;
-    c = color(p, out, lane);
+    c = color(p, lanes.out.data(), lane);
     return true;
   }
 };
@@ -123,11 +143,11 @@ struct ProgramColorsShader : ProgramFragmentShader<N> {
   bool operator()(pipeline::Fragment<N>& f,
                   pipeline::FragmentColors<kMaxDrawBuffers>& colors) const {
     const Program& p = *this->draw->program;
-    std::vector<std::uint32_t>& out = this->outputs(p);
-    const int lane = this->shade(f, out);
+    FragmentRun& lanes = FragmentRun::of(p, this->inputs);
+    const int lane = this->shade(f, lanes);
     if (lane < 0) return false;
     for (int k = 0; k < kMaxDrawBuffers; ++k)
-      colors[static_cast<std::size_t>(k)] = this->color(p, out, lane, k);
+      colors[static_cast<std::size_t>(k)] = this->color(p, lanes.out.data(), lane, k);
     return true;
   }
 };
@@ -135,6 +155,11 @@ struct ProgramColorsShader : ProgramFragmentShader<N> {
 // The same shader for a program that never discards, over the lanes of the rasterizer.
 template <int N>
 struct ProgramLaneShader : ProgramFragmentShader<N> {
+  template <typename V>
+  FACET_LANE_INLINE static void store(std::uint32_t* in, int slot, int first, V x) {
+    std::memcpy(in + static_cast<std::size_t>(slot) * kMaxLanes + first, &x, sizeof x);
+  }
+
   // The lanes of one row; where the shader takes derivatives, with the quads' other row in as
   // many lanes again (the varyings moved by their derivative down the quad).
   template <typename V>
@@ -142,46 +167,45 @@ struct ProgramLaneShader : ProgramFragmentShader<N> {
                                      pipeline::ColorLanes<V>& c) const {
     constexpr int kW = simd::kWidth<V>;
     const Program& p = *this->draw->program;
-    std::vector<std::uint32_t>& in = this->inputs(p);
-    std::vector<std::uint32_t>& out = this->outputs(p);
+    FragmentRun& lanes = FragmentRun::of(p, this->inputs);
+    std::uint32_t* in = lanes.in.data();
     const bool quad = p.fragment().derivatives;
     const bool even = (static_cast<int>(std::floor(f.y[0])) & 1) == 0;
-    const float down = even ? 1.0f : -1.0f;  // from this row to the quads' other row
-    for (int row = 0; row < (quad ? 2 : 1); ++row) {
-      const float step = row == 0 ? 0.0f : down;
-      for (const Varying& v : p.varyings())
-        for (int k = 0; k < v.components; ++k) {
-          const auto i = static_cast<std::size_t>(v.varying + k);
-          for (int l = 0; l < kW; ++l)
-            this->put(in, static_cast<int>(v.fragment_slot) + k, row * kW + l,
-                      row == 0 ? f.varyings[i][l] : f.varyings[i][l] + step * f.ddy[i][l]);
-        }
-      const FragmentBuiltins& b = this->builtins;
-      for (int l = 0; l < kW; ++l) {
-        const int lane = row * kW + l;
-        if (b.frag_coord >= 0) {
-          this->put(in, b.frag_coord, lane, f.x[l]);
-          this->put(in, b.frag_coord + 1, lane, f.y[l] + step);
-          this->put(in, b.frag_coord + 2, lane, f.z[l]);
-          this->put(in, b.frag_coord + 3, lane, f.inv_w[l]);
-        }
-        if (b.front_facing >= 0)
-          in[static_cast<std::size_t>(b.front_facing) * kMaxLanes +
-             static_cast<std::size_t>(lane)] = f.front_facing ? 1 : 0;
+    const V down = V{} + (even ? 1.0f : -1.0f);  // from this row to the quads' other row
+    for (const Varying& v : p.varyings())
+      for (int k = 0; k < v.components; ++k) {
+        const auto i = static_cast<std::size_t>(v.varying + k);
+        const int slot = static_cast<int>(v.fragment_slot) + k;
+        store(in, slot, 0, f.varyings[i]);
+        if (quad) store(in, slot, kW, f.varyings[i] + down * f.ddy[i]);
+      }
+    const FragmentInputs& b = this->inputs;
+    if (b.frag_coord >= 0) {
+      for (int row = 0; row < (quad ? 2 : 1); ++row) {
+        store(in, b.frag_coord, row * kW, f.x);
+        store(in, b.frag_coord + 1, row * kW, row == 0 ? f.y : f.y + down);
+        store(in, b.frag_coord + 2, row * kW, f.z);
+        store(in, b.frag_coord + 3, row * kW, f.inv_w);
       }
     }
-    LaneData data{in.data(), out.data(), this->draw->fragment_uniforms, this->draw->textures};
+    if (b.front_facing >= 0)
+      std::fill_n(in + static_cast<std::size_t>(b.front_facing) * kMaxLanes, 2 * kW,
+                  f.front_facing ? 1u : 0u);
+    const std::uint32_t* out = lanes.out.data();
+    LaneData data{in, lanes.out.data(), this->draw->fragment_uniforms, this->draw->textures};
     if (quad) {
       data.quad_row = kW;
       data.even_row_first = even;
     }
     p.fragment_code().run(quad ? (1u << (2 * kW)) - 1 : (1u << kW) - 1, data);
-    for (int l = 0; l < kW; ++l) {
-      const glm::vec4 col = this->color(p, out, l);
-      c.r[l] = col.r;
-      c.g[l] = col.g;
-      c.b[l] = col.b;
-      c.a[l] = col.a;
+    V* channels[4] = {&c.r, &c.g, &c.b, &c.a};
+    const auto& o = p.colors()[0];
+    for (int i = 0; i < 4; ++i) {
+      if (o && i < o->components)
+        std::memcpy(channels[i], out + (o->slot + static_cast<std::size_t>(i)) * kMaxLanes,
+                    sizeof(V));
+      else
+        *channels[i] = V{} + (i == 3 ? 1.0f : 0.0f);
     }
   }
 };

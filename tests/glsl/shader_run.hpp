@@ -1,15 +1,20 @@
 // Compiles a shader and runs it on the interpreter over a few lanes, with inputs and uniforms
-// set by name and outputs read back by name: the GLSL tests' harness.
+// set by name and outputs read back by name: the GLSL tests' harness. Every run runs the JIT's
+// code too, from the same inputs, and fails where it keeps other lanes or writes other bits
+// (a NaN for a NaN aside, jit_test.cpp says why).
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "facet/glsl/interpreter.hpp"
+#include "facet/glsl/jit.hpp"
 #include "facet/glsl/shader.hpp"
 
 namespace facet::glsl::testing {
@@ -68,10 +73,30 @@ class ShaderRun {
   unsigned run(unsigned mask = 1, int quad_row = 0, bool even_row_first = true,
                const Textures* textures = nullptr) {
     Interpreter interpreter(shader_.code);
+    std::vector<std::uint32_t> jit_outputs = outputs_;
     LaneData data{inputs_.data(), outputs_.data(), uniforms_.data(), textures};
     data.quad_row = quad_row;
     data.even_row_first = even_row_first;
-    return interpreter.run(mask, data);
+    const unsigned kept = interpreter.run(mask, data);
+    std::string error;
+    const std::unique_ptr<JitCode> jit = JitCode::compile(shader_.code, &error);
+    if (jit == nullptr) {
+      ADD_FAILURE() << "the JIT does not compile it: " << error;
+      return kept;
+    }
+    data.outputs = jit_outputs.data();
+    unsigned jit_kept = 0;
+    EXPECT_TRUE(jit->run(mask, data, &jit_kept));
+    EXPECT_EQ(jit_kept, kept) << "the JIT keeps other lanes";
+    for (std::size_t k = 0; k < outputs_.size(); ++k)
+      if (jit_outputs[k] != outputs_[k] && !(std::isnan(std::bit_cast<float>(jit_outputs[k])) &&
+                                             std::isnan(std::bit_cast<float>(outputs_[k])))) {
+        ADD_FAILURE() << "the JIT writes " << std::hex << jit_outputs[k]
+                      << " where the interpreter " << outputs_[k] << " (slot " << std::dec
+                      << k / kMaxLanes << ", lane " << k % kMaxLanes << ")";
+        break;
+      }
+    return kept;
   }
 
   std::uint32_t output_bits(const std::string& name, int k, int lane = 0) const {

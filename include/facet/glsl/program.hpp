@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "facet/glsl/interpreter.hpp"
+#include "facet/glsl/executable.hpp"
 #include "facet/glsl/shader.hpp"
 
 namespace facet::glsl {
@@ -62,8 +62,8 @@ class Program {
  public:
   const Shader& vertex() const noexcept { return *vertex_; }
   const Shader& fragment() const noexcept { return *fragment_; }
-  const Interpreter& vertex_code() const noexcept { return vertex_code_; }
-  const Interpreter& fragment_code() const noexcept { return fragment_code_; }
+  const Executable& vertex_code() const noexcept { return vertex_code_; }
+  const Executable& fragment_code() const noexcept { return fragment_code_; }
 
   const std::vector<Uniform>& uniforms() const noexcept { return uniforms_; }
   const std::vector<Attribute>& attributes() const noexcept { return attributes_; }
@@ -90,7 +90,7 @@ class Program {
   Program(std::shared_ptr<const Shader> vertex, std::shared_ptr<const Shader> fragment);
 
   std::shared_ptr<const Shader> vertex_, fragment_;
-  Interpreter vertex_code_, fragment_code_;
+  Executable vertex_code_, fragment_code_;
   std::vector<Uniform> uniforms_;
   std::vector<Attribute> attributes_;
   std::vector<Varying> varyings_;

@@ -1,0 +1,60 @@
+// A shader's function compiled to machine code through LLVM's ORC JIT: the IR's instructions on
+// vectors of 4, 8 or 16 lanes (LLVM legalises them to the machine's SSE, AVX2 or AVX-512
+// registers), divergent control flow as the interpreter's masks, with branches around what no
+// lane runs. It computes what the interpreter computes, bit for bit: the same IEEE operations
+// in the same order, no contraction, and the transcendental functions and texture lookups
+// through the very functions the interpreter calls (scalar_ops.hpp, Textures).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "facet/glsl/interpreter.hpp"
+#include "facet/glsl/ir.hpp"
+
+namespace facet::glsl {
+
+class JitCode {
+ public:
+  // Compiles f; null where LLVM cannot (no target for this machine), with the reason in
+  // *error. The function must outlive the code (its texture lookups are read at run time).
+  static std::unique_ptr<JitCode> compile(const Function& f, std::string* error);
+
+  ~JitCode();
+  JitCode(const JitCode&) = delete;
+  JitCode& operator=(const JitCode&) = delete;
+
+  // Interpreter::run's contract, on the narrowest compiled width that holds the mask's lanes
+  // (and, with quads, 2 · quad_row lanes). False where no width fits (quad_row of another
+  // layout), and nothing ran.
+  bool run(unsigned mask, const LaneData& data, unsigned* kept) const;
+
+  // The widths compiled.
+  static constexpr int kWidths[] = {4, 8, 16};
+
+  // How long compiling took, in milliseconds (the IR made, optimised and turned into code).
+  double compile_ms() const noexcept { return compile_ms_; }
+
+  struct Module;
+
+ private:
+  // quads: 0 where the lanes hold no quads, 1 where the first row is the quads' even row, 2
+  // where it is the odd.
+  JitCode() = default;
+
+  using Entry = unsigned (*)(unsigned mask, const std::uint32_t* inputs, std::uint32_t* outputs,
+                             const std::uint32_t* uniforms, const LaneData* data,
+                             const Lookup* lookups, std::uint32_t quads);
+
+  const Function* f_ = nullptr;
+  std::unique_ptr<Module> module_;  // what the JIT holds for this code, released with it
+  Entry entries_[3] = {};           // by width
+  double compile_ms_ = 0;
+};
+
+// Whether shaders are compiled by the JIT: yes unless FACET_GLSL_JIT=0 (the interpreter runs
+// them then).
+bool jit_enabled();
+
+}  // namespace facet::glsl
