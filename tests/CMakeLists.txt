@@ -178,8 +178,8 @@ facet_add_test(facet_scene_tests THREADS SOURCES scene/scene_file_test.cpp scene
   LIBS facet::scene)
 
 # GLSL: the compiler, its interpreter and its JIT, shader by shader.
-facet_add_test(facet_glsl_tests SOURCES glsl/compile_test.cpp glsl/interpreter_test.cpp
-                                        glsl/jit_test.cpp
+facet_add_test(facet_glsl_tests SOURCES glsl/compile_test.cpp glsl/elementary_test.cpp
+                                        glsl/interpreter_test.cpp glsl/jit_test.cpp
   LIBS facet::glsl)
 
 # GL: C programs built against Debian's Mesa (gl/programs/), run on Mesa and on the drop-in

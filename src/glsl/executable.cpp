@@ -1,17 +1,34 @@
-// The executable (executable.hpp): the interpreter always, the JIT's code where it compiles.
+// The executable (executable.hpp): the interpreter always, the JIT's code of each width once it
+// is asked for.
 #include "facet/glsl/executable.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 
+#include "facet/core/lanes.hpp"
+
 namespace facet::glsl {
 
-Executable::Executable(const Function& f, bool jit) : interpreter_(f) {
-  if (!jit) return;
-  jit_ = JitCode::compile(f, &jit_error_);
-  // The interpreter runs the shader then, as correctly, more slowly; say so where asked.
-  if (jit_ == nullptr && std::getenv("FACET_GLSL_DUMP") != nullptr)
-    std::fprintf(stderr, "facet: glsl: the JIT did not compile a shader: %s\n", jit_error_.c_str());
+Executable::Executable(const Shader& s, bool jit) : shader_(&s), interpreter_(s.code), jit_(jit) {
+  if (!jit_) return;
+  // The rasterizer's lanes (pipeline/lane_raster.hpp): eight where AVX2 runs, four otherwise.
+  const int lanes = simd::avx2() ? 8 : 4;
+  const int width = s.stage == Stage::kVertex ? kMaxLanes : s.derivatives ? 2 * lanes : lanes;
+  for (std::size_t k = 0; k < std::size(JitCode::kWidths); ++k)
+    if (JitCode::kWidths[k] == width) first_ = static_cast<int>(k);
+  compiled(first_);
+}
+
+const JitCode* Executable::compiled(int k) const {
+  const auto i = static_cast<std::size_t>(k);
+  std::call_once(once_[i], [&] {
+    code_[i] = JitCode::compile(shader_->code, &errors_[i], 1u << k);
+    // The interpreter runs the shader then, as correctly, more slowly; say so where asked.
+    if (code_[i] == nullptr && std::getenv("FACET_GLSL_DUMP") != nullptr)
+      std::fprintf(stderr, "facet: glsl: the JIT did not compile a shader: %s\n",
+                   errors_[i].c_str());
+  });
+  return code_[i].get();
 }
 
 }  // namespace facet::glsl

@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include <llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h>
@@ -31,21 +32,15 @@
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Target/TargetMachine.h>
 
+#include "elementary.hpp"
 #include "facet/glsl/textures.hpp"
-#include "scalar_ops.hpp"
 
 namespace facet::glsl {
 
 namespace {
 
-// The compiled code's calls back into C++. Each works on rows of kMaxLanes words in `rows`
-// (the emitter's scratch memory): the lanes an instruction reads, and what it gives back.
-
-// Instruction op on n lanes: row 0 ← evaluate(row 0, row 1), the interpreter's arithmetic.
-template <Op op>
-void lanes_of(std::uint32_t* rows, std::int32_t n) {
-  for (int l = 0; l < n; ++l) rows[l] = evaluate<op>(rows[l], rows[kMaxLanes + l], 0);
-}
+// The compiled code's calls back into C++ work on rows of kMaxLanes words in `rows` (the
+// emitter's scratch memory): the lanes an instruction reads, and what it gives back.
 
 // The rows of a texture lookup: the unit, the coordinates, their derivatives, the shadow
 // reference and the level or bias, then the four results.
@@ -83,9 +78,182 @@ void sample_lanes(const LaneData* d, const Lookup* l, std::uint32_t lanes, std::
   d->textures->sample(s);
 }
 
-// The instructions computed by the C library's functions, called as the interpreter calls them.
-bool through_library(Op op) {
-  return (op >= Op::kFSin && op <= Op::kFLog2);
+// LLVM values as elementary.hpp's number types — lanes of floats, of integers and of truth
+// values — whose operators emit the instructions the scalar ones compute.
+struct Reals {
+  llvm::IRBuilder<>* b = nullptr;
+  llvm::Value* v = nullptr;
+};
+struct Ints {
+  llvm::IRBuilder<>* b = nullptr;
+  llvm::Value* v = nullptr;
+};
+struct Truths {
+  llvm::IRBuilder<>* b = nullptr;
+  llvm::Value* v = nullptr;
+};
+
+Reals constant(const Reals& like, float c) {
+  return {like.b, llvm::ConstantFP::get(like.v->getType(), c)};
+}
+Ints constant(const Ints& like, int c) {
+  return {like.b, llvm::ConstantInt::get(like.v->getType(), static_cast<std::uint64_t>(c), true)};
+}
+Ints ints_like(const Reals& like, llvm::Value* v) {
+  return {like.b, v};
+}
+llvm::Type* int_type(const Reals& x) {
+  return llvm::VectorType::getInteger(llvm::cast<llvm::VectorType>(x.v->getType()));
+}
+
+Reals operator+(Reals x, Reals y) {
+  return {x.b, x.b->CreateFAdd(x.v, y.v)};
+}
+Reals operator-(Reals x, Reals y) {
+  return {x.b, x.b->CreateFSub(x.v, y.v)};
+}
+Reals operator*(Reals x, Reals y) {
+  return {x.b, x.b->CreateFMul(x.v, y.v)};
+}
+Reals operator/(Reals x, Reals y) {
+  return {x.b, x.b->CreateFDiv(x.v, y.v)};
+}
+Reals operator-(Reals x) {
+  return {x.b, x.b->CreateFNeg(x.v)};
+}
+Reals operator+(Reals x, float c) {
+  return x + constant(x, c);
+}
+Reals operator-(Reals x, float c) {
+  return x - constant(x, c);
+}
+Reals operator*(Reals x, float c) {
+  return x * constant(x, c);
+}
+Reals operator-(float c, Reals x) {
+  return constant(x, c) - x;
+}
+Reals operator+(float c, Reals x) {
+  return constant(x, c) + x;
+}
+Reals operator/(float c, Reals x) {
+  return constant(x, c) / x;
+}
+Truths operator<(Reals x, float c) {
+  return {x.b, x.b->CreateFCmpOLT(x.v, constant(x, c).v)};
+}
+Truths operator>(Reals x, float c) {
+  return {x.b, x.b->CreateFCmpOGT(x.v, constant(x, c).v)};
+}
+Truths operator>=(Reals x, float c) {
+  return {x.b, x.b->CreateFCmpOGE(x.v, constant(x, c).v)};
+}
+Truths operator==(Reals x, float c) {
+  return {x.b, x.b->CreateFCmpOEQ(x.v, constant(x, c).v)};
+}
+Truths operator==(Reals x, Reals y) {
+  return {x.b, x.b->CreateFCmpOEQ(x.v, y.v)};
+}
+Ints operator+(Ints x, Ints y) {
+  return {x.b, x.b->CreateAdd(x.v, y.v)};
+}
+Ints operator-(Ints x, Ints y) {
+  return {x.b, x.b->CreateSub(x.v, y.v)};
+}
+Ints operator+(Ints x, int c) {
+  return x + constant(x, c);
+}
+Ints operator-(Ints x, int c) {
+  return x - constant(x, c);
+}
+Ints operator&(Ints x, int c) {
+  return {x.b, x.b->CreateAnd(x.v, constant(x, c).v)};
+}
+Ints operator|(Ints x, int c) {
+  return {x.b, x.b->CreateOr(x.v, constant(x, c).v)};
+}
+Ints operator<<(Ints x, int c) {
+  return {x.b, x.b->CreateShl(x.v, constant(x, c).v)};
+}
+Ints operator>>(Ints x, int c) {
+  return {x.b, x.b->CreateAShr(x.v, constant(x, c).v)};
+}
+
+Reals floor_of(Reals x) {
+  return {x.b, x.b->CreateUnaryIntrinsic(llvm::Intrinsic::floor, x.v)};
+}
+Reals sqrt_of(Reals x) {
+  return {x.b, x.b->CreateUnaryIntrinsic(llvm::Intrinsic::sqrt, x.v)};
+}
+Reals select(Truths m, Reals x, Reals y) {
+  return {x.b, x.b->CreateSelect(m.v, x.v, y.v)};
+}
+Ints bits_of(Reals x) {
+  return ints_like(x, x.b->CreateBitCast(x.v, int_type(x)));
+}
+Reals from_bits(Ints i) {
+  auto* type = llvm::cast<llvm::VectorType>(i.v->getType());
+  return {i.b, i.b->CreateBitCast(i.v, llvm::VectorType::get(i.b->getFloatTy(), type))};
+}
+Ints to_int(Reals x) {
+  return ints_like(x, x.b->CreateFPToSI(x.v, int_type(x)));
+}
+Reals to_real(Ints i) {
+  auto* type = llvm::cast<llvm::VectorType>(i.v->getType());
+  return {i.b, i.b->CreateSIToFP(i.v, llvm::VectorType::get(i.b->getFloatTy(), type))};
+}
+Truths is_nan(Reals x) {
+  return {x.b, x.b->CreateFCmpUNO(x.v, x.v)};
+}
+Truths either(Truths x, Truths y) {
+  return {x.b, x.b->CreateOr(x.v, y.v)};
+}
+
+// The elementary function an instruction computes, on lanes x (and y).
+Reals elementary_of(Op op, Reals x, Reals y) {
+  namespace e = elementary;
+  switch (op) {
+    case Op::kFSin:
+      return e::sin(x);
+    case Op::kFCos:
+      return e::cos(x);
+    case Op::kFTan:
+      return e::tan(x);
+    case Op::kFAsin:
+      return e::asin(x);
+    case Op::kFAcos:
+      return e::acos(x);
+    case Op::kFAtan:
+      return e::atan(x);
+    case Op::kFAtan2:
+      return e::atan2(x, y);
+    case Op::kFSinh:
+      return e::sinh(x);
+    case Op::kFCosh:
+      return e::cosh(x);
+    case Op::kFTanh:
+      return e::tanh(x);
+    case Op::kFAsinh:
+      return e::asinh(x);
+    case Op::kFAcosh:
+      return e::acosh(x);
+    case Op::kFAtanh:
+      return e::atanh(x);
+    case Op::kFPow:
+      return e::pow(x, y);
+    case Op::kFExp:
+      return e::exp(x);
+    case Op::kFLog:
+      return e::log(x);
+    case Op::kFExp2:
+      return e::exp2(x);
+    default:
+      return e::log2(x);
+  }
+}
+
+bool elementary_op(Op op) {
+  return op >= Op::kFSin && op <= Op::kFLog2;
 }
 
 // Each construct (if, loop, inlined call) as the emitter needs to know it before its end: whether
@@ -167,6 +335,7 @@ class Emitter {
         active_);
     make_locals();
     values_.assign(f_.values, nullptr);
+    constant_.assign(f_.values, std::nullopt);
     llvm::BasicBlock* body = block("body");
     b_.CreateCondBr(b_.CreateICmpEQ(mask_, b_.getInt32(0)), exit_, body);
     b_.SetInsertPoint(body);
@@ -442,6 +611,50 @@ class Emitter {
     return b_.CreateInBoundsGEP(i32_, storage_[static_cast<int>(in.storage)], i);
   }
 
+  // An indexed instruction whose index is a constant as the plain one of its slot.
+  Instruction at_constant_index(const Instruction& in, Op plain) const {
+    Instruction i = in;
+    i.op = plain;
+    const auto index = static_cast<std::int32_t>(*constant_[in.a]);
+    i.slot =
+        in.slot + static_cast<std::uint32_t>(std::clamp<std::int64_t>(index, 0, in.extent - 1));
+    if (plain == Op::kStore) i.a = in.b;
+    return i;
+  }
+
+  // A uniform array indexed by a value: where every lane's index is the same (a loop over lights,
+  // say), one load for all; a gather where they differ.
+  void uniform_indexed(const Instruction& in) {
+    const llvm::Align align(4);
+    llvm::Value* index = b_.CreateBinaryIntrinsic(llvm::Intrinsic::smax, bits(in.a), zero());
+    index = b_.CreateBinaryIntrinsic(llvm::Intrinsic::smin, index, splat(in.extent - 1));
+    llvm::Value* first = b_.CreateExtractElement(index, std::uint64_t{0});
+    llvm::Value* same =
+        b_.CreateICmpEQ(index, b_.CreateVectorSplat(static_cast<unsigned>(w_), first));
+    llvm::Value* all =
+        b_.CreateICmpEQ(b_.CreateBitCast(same, b_.getIntNTy(static_cast<unsigned>(w_))),
+                        llvm::Constant::getAllOnesValue(b_.getIntNTy(static_cast<unsigned>(w_))));
+    llvm::BasicBlock* one = block("uniform_index");
+    llvm::BasicBlock* each = block("lane_index");
+    llvm::BasicBlock* join = block("indexed");
+    b_.CreateCondBr(all, one, each);
+    b_.SetInsertPoint(one);
+    llvm::Value* at = b_.CreateInBoundsGEP(i32_, storage_[static_cast<int>(Storage::kUniform)],
+                                           b_.CreateAdd(first, b_.getInt32(in.slot)));
+    llvm::Value* loaded =
+        b_.CreateVectorSplat(static_cast<unsigned>(w_), b_.CreateAlignedLoad(i32_, at, align));
+    b_.CreateBr(join);
+    b_.SetInsertPoint(each);
+    llvm::Value* gathered =
+        b_.CreateMaskedGather(vi_, lane_addresses(in), align, llvm::Constant::getAllOnesValue(vm_));
+    b_.CreateBr(join);
+    b_.SetInsertPoint(join);
+    llvm::PHINode* v = b_.CreatePHI(vi_, 2);
+    v->addIncoming(loaded, one);
+    v->addIncoming(gathered, each);
+    define(in.result, v);
+  }
+
   void memory(const Instruction& in) {
     const llvm::Align align(4);
     switch (in.op) {
@@ -470,10 +683,13 @@ class Emitter {
         }
         break;
       case Op::kLoadIndexed:
+        if (constant_[in.a]) return memory(at_constant_index(in, Op::kLoad));
+        if (in.storage == Storage::kUniform) return uniform_indexed(in);
         define(in.result, b_.CreateMaskedGather(vi_, lane_addresses(in), align,
                                                 llvm::Constant::getAllOnesValue(vm_)));
         break;
       case Op::kStoreIndexed:
+        if (constant_[in.a]) return memory(at_constant_index(in, Op::kStore));
         b_.CreateMaskedScatter(bits(in.b), lane_addresses(in), align, active());
         break;
       default:
@@ -491,15 +707,10 @@ class Emitter {
     return b_.CreateConstInBoundsGEP1_32(i32_, scratch_, static_cast<unsigned>(r * kMaxLanes));
   }
 
-  void library(const Instruction& in) {
-    void* fn = nullptr;
-    with_arithmetic(in.op,
-                    [&](auto op) { fn = reinterpret_cast<void*>(&lanes_of<decltype(op)::value>); });
-    b_.CreateStore(bits(in.a), row(0));
-    b_.CreateStore(operand_count(in.op) > 1 ? bits(in.b) : zero(), row(1));
-    call(fn, llvm::FunctionType::get(b_.getVoidTy(), {ptr_, i32_}, false),
-         {row(0), b_.getInt32(static_cast<std::uint32_t>(w_))});
-    define(in.result, b_.CreateLoad(vi_, row(0)));
+  void elementary(const Instruction& in) {
+    define(in.result, elementary_of(in.op, {&b_, real(in.a)},
+                                    {&b_, operand_count(in.op) > 1 ? real(in.b) : real(in.a)})
+                          .v);
   }
 
   void sample(const Instruction& in) {
@@ -548,6 +759,7 @@ class Emitter {
     switch (in.op) {
       case Op::kConstant:
         define(in.result, splat(in.slot));
+        constant_[in.result] = in.slot;
         return;
       case Op::kLoad:
       case Op::kStore:
@@ -563,7 +775,7 @@ class Emitter {
         break;
     }
     if (!defines_value(in.op)) return control(in);
-    if (through_library(in.op)) return library(in);
+    if (elementary_op(in.op)) return elementary(in);
     define(in.result, arithmetic(in));
   }
 
@@ -746,6 +958,7 @@ class Emitter {
   std::vector<llvm::Value*> local_ptr_;
   std::vector<std::pair<llvm::AllocaInst*, std::uint32_t>> local_group_;  // array, first slot
   std::vector<llvm::Value*> values_;
+  std::vector<std::optional<std::uint32_t>> constant_;  // the bits of the values that are constants
   std::vector<Frame> frames_;
   std::size_t pc_ = 0;
 };
@@ -844,7 +1057,7 @@ struct JitCode::Module {
   llvm::orc::ResourceTrackerSP tracker;
 };
 
-std::unique_ptr<JitCode> JitCode::compile(const Function& f, std::string* error) {
+std::unique_ptr<JitCode> JitCode::compile(const Function& f, std::string* error, unsigned widths) {
   const auto start = std::chrono::steady_clock::now();
   Engine* engine = Engine::get(error);
   if (engine == nullptr) return nullptr;
@@ -852,9 +1065,12 @@ std::unique_ptr<JitCode> JitCode::compile(const Function& f, std::string* error)
   auto m = std::make_unique<llvm::Module>("glsl", *ctx);
   const std::string base = engine->name();
   std::vector<std::string> names;
-  for (int w : kWidths) {
-    names.push_back(base + "_w" + std::to_string(w));
-    Emitter e(f, w, *m, names.back());
+  std::vector<std::size_t> slots;  // each name's width, as an index of kWidths
+  for (std::size_t k = 0; k < std::size(kWidths); ++k) {
+    if (!(widths >> k & 1)) continue;
+    names.push_back(base + "_w" + std::to_string(kWidths[k]));
+    slots.push_back(k);
+    Emitter e(f, kWidths[k], *m, names.back());
     e.emit();
   }
   std::string problems;
@@ -874,7 +1090,7 @@ std::unique_ptr<JitCode> JitCode::compile(const Function& f, std::string* error)
     return nullptr;
   }
   for (std::size_t k = 0; k < entries.size(); ++k)
-    code->entries_[k] = reinterpret_cast<Entry>(entries[k]);
+    code->entries_[slots[k]] = reinterpret_cast<Entry>(entries[k]);
   code->compile_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return code;
@@ -884,14 +1100,25 @@ JitCode::~JitCode() {
   if (module_ && module_->tracker) module_->engine->remove(module_->tracker);
 }
 
-bool JitCode::run(unsigned mask, const LaneData& d, unsigned* kept) const {
-  constexpr unsigned kAll = (1u << kMaxLanes) - 1;
-  int lanes = std::bit_width(mask & kAll);
+int JitCode::width_for(unsigned mask, const LaneData& d) {
+  int lanes = std::bit_width(mask & ((1u << kMaxLanes) - 1));
   if (d.quad_row > 0) lanes = std::max(lanes, 2 * d.quad_row);
   for (std::size_t k = 0; k < std::size(kWidths); ++k) {
     const int w = kWidths[k];
     if (lanes > w) continue;
-    if (d.quad_row > 0 && 2 * d.quad_row != w) return false;
+    if (d.quad_row > 0 && 2 * d.quad_row != w) return -1;
+    return static_cast<int>(k);
+  }
+  return -1;
+}
+
+bool JitCode::run(unsigned mask, const LaneData& d, unsigned* kept) const {
+  constexpr unsigned kAll = (1u << kMaxLanes) - 1;
+  const int first = width_for(mask, d);
+  if (first < 0) return false;
+  for (auto k = static_cast<std::size_t>(first); k < std::size(kWidths); ++k) {
+    if (entries_[k] == nullptr) continue;
+    if (d.quad_row > 0 && 2 * d.quad_row != kWidths[k]) return false;
     const std::uint32_t quads = d.quad_row == 0 ? 0 : d.even_row_first ? 1 : 2;
     *kept =
         entries_[k](mask & kAll, d.inputs, d.outputs, d.uniforms, &d, f_->lookups.data(), quads) |

@@ -46,8 +46,8 @@ std::string type_name(const Variable& v) {
 Program::Program(std::shared_ptr<const Shader> vertex, std::shared_ptr<const Shader> fragment)
     : vertex_(std::move(vertex)),
       fragment_(std::move(fragment)),
-      vertex_code_(vertex_->code),
-      fragment_code_(fragment_->code) {}
+      vertex_code_(*vertex_),
+      fragment_code_(*fragment_) {}
 
 const Uniform* Program::uniform_at(int location, int* element) const noexcept {
   for (const Uniform& u : uniforms_) {

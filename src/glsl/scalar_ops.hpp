@@ -1,6 +1,7 @@
 // What each arithmetic instruction of the IR computes on one lane's 32-bit scalars: the single
 // definition that constant folding (builder.cpp) and the interpreter both use, so that a folded
-// constant is the value the shader would have computed.
+// constant is the value the shader would have computed. The elementary functions are
+// elementary.hpp's, which the JIT computes with the same operations.
 #pragma once
 
 #include <bit>
@@ -10,6 +11,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "elementary.hpp"
 #include "facet/glsl/ir.hpp"
 
 namespace facet::glsl {
@@ -76,24 +78,24 @@ std::uint32_t evaluate(std::uint32_t a, std::uint32_t b, std::uint32_t c) noexce
   else if constexpr (op == Op::kFFma) return bits(std::fma(f(a), f(b), f(c)));
   else if constexpr (op == Op::kFSqrt) return bits(std::sqrt(f(a)));
   else if constexpr (op == Op::kFInverseSqrt) return bits(1.0f / std::sqrt(f(a)));
-  else if constexpr (op == Op::kFSin) return bits(std::sin(f(a)));
-  else if constexpr (op == Op::kFCos) return bits(std::cos(f(a)));
-  else if constexpr (op == Op::kFTan) return bits(std::tan(f(a)));
-  else if constexpr (op == Op::kFAsin) return bits(std::asin(f(a)));
-  else if constexpr (op == Op::kFAcos) return bits(std::acos(f(a)));
-  else if constexpr (op == Op::kFAtan) return bits(std::atan(f(a)));
-  else if constexpr (op == Op::kFAtan2) return bits(std::atan2(f(a), f(b)));
-  else if constexpr (op == Op::kFSinh) return bits(std::sinh(f(a)));
-  else if constexpr (op == Op::kFCosh) return bits(std::cosh(f(a)));
-  else if constexpr (op == Op::kFTanh) return bits(std::tanh(f(a)));
-  else if constexpr (op == Op::kFAsinh) return bits(std::asinh(f(a)));
-  else if constexpr (op == Op::kFAcosh) return bits(std::acosh(f(a)));
-  else if constexpr (op == Op::kFAtanh) return bits(std::atanh(f(a)));
-  else if constexpr (op == Op::kFPow) return bits(std::pow(f(a), f(b)));
-  else if constexpr (op == Op::kFExp) return bits(std::exp(f(a)));
-  else if constexpr (op == Op::kFLog) return bits(std::log(f(a)));
-  else if constexpr (op == Op::kFExp2) return bits(std::exp2(f(a)));
-  else if constexpr (op == Op::kFLog2) return bits(std::log2(f(a)));
+  else if constexpr (op == Op::kFSin) return bits(elementary::sin(f(a)));
+  else if constexpr (op == Op::kFCos) return bits(elementary::cos(f(a)));
+  else if constexpr (op == Op::kFTan) return bits(elementary::tan(f(a)));
+  else if constexpr (op == Op::kFAsin) return bits(elementary::asin(f(a)));
+  else if constexpr (op == Op::kFAcos) return bits(elementary::acos(f(a)));
+  else if constexpr (op == Op::kFAtan) return bits(elementary::atan(f(a)));
+  else if constexpr (op == Op::kFAtan2) return bits(elementary::atan2(f(a), f(b)));
+  else if constexpr (op == Op::kFSinh) return bits(elementary::sinh(f(a)));
+  else if constexpr (op == Op::kFCosh) return bits(elementary::cosh(f(a)));
+  else if constexpr (op == Op::kFTanh) return bits(elementary::tanh(f(a)));
+  else if constexpr (op == Op::kFAsinh) return bits(elementary::asinh(f(a)));
+  else if constexpr (op == Op::kFAcosh) return bits(elementary::acosh(f(a)));
+  else if constexpr (op == Op::kFAtanh) return bits(elementary::atanh(f(a)));
+  else if constexpr (op == Op::kFPow) return bits(elementary::pow(f(a), f(b)));
+  else if constexpr (op == Op::kFExp) return bits(elementary::exp(f(a)));
+  else if constexpr (op == Op::kFLog) return bits(elementary::log(f(a)));
+  else if constexpr (op == Op::kFExp2) return bits(elementary::exp2(f(a)));
+  else if constexpr (op == Op::kFLog2) return bits(elementary::log2(f(a)));
   else if constexpr (op == Op::kFIsNan) return bits(std::isnan(f(a)));
   else if constexpr (op == Op::kFIsInf) return bits(std::isinf(f(a)));
   else if constexpr (op == Op::kIAdd) return a + b;

@@ -260,7 +260,8 @@ void main() {
   }
   r.w = i.y > 0 ? (a.z > 0.0 ? 1.0 : 2.0) : 3.0;
 })");
-  // Arrays indexed by values lane by lane, in locals, outputs and uniforms (clamped inside them).
+  // Arrays indexed by values lane by lane, in locals, outputs and uniforms (clamped inside them),
+  // and by a loop's counter, the same in all lanes.
   expect_same(Stage::kVertex, R"(#version 330 core
 in ivec4 i; in vec4 a;
 uniform vec4 table[5];
@@ -272,6 +273,7 @@ void main() {
   r[0] = vec4(t[i.y], t[i.z], t[2], table[i.w].y);
   r[i.z] = table[i.x];
   r[2].y = t[i.x & 3];
+  for (int k = 0; k < 5; ++k) r[1] += table[k] * t[k];  // the same index in every lane
 })");
   // Discard, in lanes that diverge, and derivatives of no quads (0).
   expect_same(Stage::kFragment, R"(#version 330 core
@@ -322,7 +324,7 @@ void main() { color = vec4(dFdx(a.x * a.y), dFdy(a.z), fwidth(a.w), dFdx(dFdy(a.
 TEST(GlslJit, ProgramsRunOnTheJitUnlessItIsTurnedOff) {
   CompileResult r = compile(Stage::kVertex, {"void main() { gl_Position = ftransform(); }"});
   ASSERT_TRUE(r.shader) << r.log;
-  const Executable jitted(r.shader->code, true), interpreted(r.shader->code, false);
+  const Executable jitted(*r.shader, true), interpreted(*r.shader, false);
   EXPECT_NE(jitted.jit(), nullptr) << jitted.jit_error();
   EXPECT_EQ(interpreted.jit(), nullptr);
 }

@@ -1,37 +1,57 @@
 // A shader's function as it runs: compiled by the JIT where it is enabled (jit.hpp), run by the
-// interpreter otherwise, or where the JIT could not compile it or takes no such lanes.
+// interpreter otherwise, or where the JIT could not compile it.
+//
+// The JIT compiles a width when it is first asked for: at construction (glLinkProgram) the width
+// the pipeline runs the stage at most — vertex shaders 16 lanes, fragment shaders the
+// rasterizer's lanes (8 with AVX2, else 4; twice as many with quads) — and any other on the first
+// run that needs it (4 lanes, fragment by fragment, for programs that discard, say), once,
+// whichever thread gets there first.
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "facet/glsl/interpreter.hpp"
 #include "facet/glsl/jit.hpp"
+#include "facet/glsl/shader.hpp"
 
 namespace facet::glsl {
 
 class Executable {
  public:
-  // The function must outlive the executable.
-  explicit Executable(const Function& f, bool jit = jit_enabled());
+  // The shader's code; the shader must outlive the executable.
+  explicit Executable(const Shader& s, bool jit = jit_enabled());
 
   // Interpreter::run's contract.
   unsigned run(unsigned mask, const LaneData& data) const {
     unsigned kept = 0;
-    if (jit_ != nullptr && jit_->run(mask, data, &kept)) return kept;
+    if (jit_) {
+      const int k = JitCode::width_for(mask, data);
+      if (k >= 0)
+        if (const JitCode* code = compiled(k); code != nullptr && code->run(mask, data, &kept))
+          return kept;
+    }
     return interpreter_.run(mask, data);
   }
 
   const Interpreter& interpreter() const noexcept { return interpreter_; }
-  // The compiled code, null where the interpreter runs every lane.
-  const JitCode* jit() const noexcept { return jit_.get(); }
-  // Why the JIT did not compile the function, where it was asked to and did not.
-  const std::string& jit_error() const noexcept { return jit_error_; }
+  // The code of the width compiled at construction, null where the interpreter runs every lane.
+  const JitCode* jit() const noexcept { return jit_ ? code_[first_].get() : nullptr; }
+  // Why the JIT did not compile that width, where it was asked to and did not.
+  const std::string& jit_error() const noexcept { return errors_[first_]; }
 
  private:
+  // The code of width kWidths[k], compiled on the first call.
+  const JitCode* compiled(int k) const;
+
+  const Shader* shader_;
   Interpreter interpreter_;
-  std::unique_ptr<JitCode> jit_;
-  std::string jit_error_;
+  bool jit_ = false;
+  int first_ = 0;  // the width compiled at construction
+  mutable std::once_flag once_[3];
+  mutable std::unique_ptr<JitCode> code_[3];
+  mutable std::string errors_[3];
 };
 
 }  // namespace facet::glsl

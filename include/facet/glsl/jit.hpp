@@ -2,8 +2,9 @@
 // vectors of 4, 8 or 16 lanes (LLVM legalises them to the machine's SSE, AVX2 or AVX-512
 // registers), divergent control flow as the interpreter's masks, with branches around what no
 // lane runs. It computes what the interpreter computes, bit for bit: the same IEEE operations
-// in the same order, no contraction, and the transcendental functions and texture lookups
-// through the very functions the interpreter calls (scalar_ops.hpp, Textures).
+// in the same order, no contraction; the elementary functions (sin, exp2, pow …) as the same
+// sequence of operations (elementary.hpp) in vector instructions, and texture lookups through
+// the same calls (Textures).
 #pragma once
 
 #include <cstdint>
@@ -17,21 +18,28 @@ namespace facet::glsl {
 
 class JitCode {
  public:
-  // Compiles f; null where LLVM cannot (no target for this machine), with the reason in
-  // *error. The function must outlive the code (its texture lookups are read at run time).
-  static std::unique_ptr<JitCode> compile(const Function& f, std::string* error);
+  // The widths there are: 4, 8 and 16 lanes, as bits 1 << 0, 1 << 1 and 1 << 2 of a set.
+  static constexpr int kWidths[] = {4, 8, 16};
+  static constexpr unsigned kAllWidths = 0b111;
+
+  // Compiles f for the widths of the set `widths`; null where LLVM cannot (no target for this
+  // machine), with the reason in *error. The function must outlive the code (its texture
+  // lookups are read at run time).
+  static std::unique_ptr<JitCode> compile(const Function& f, std::string* error,
+                                          unsigned widths = kAllWidths);
 
   ~JitCode();
   JitCode(const JitCode&) = delete;
   JitCode& operator=(const JitCode&) = delete;
 
-  // Interpreter::run's contract, on the narrowest compiled width that holds the mask's lanes
-  // (and, with quads, 2 · quad_row lanes). False where no width fits (quad_row of another
-  // layout), and nothing ran.
-  bool run(unsigned mask, const LaneData& data, unsigned* kept) const;
+  // The index in kWidths of the narrowest width that holds the mask's lanes (and, with quads,
+  // exactly 2 · quad_row lanes), −1 where none does.
+  static int width_for(unsigned mask, const LaneData& data);
 
-  // The widths compiled.
-  static constexpr int kWidths[] = {4, 8, 16};
+  // Interpreter::run's contract, on the narrowest compiled width that holds the mask's lanes
+  // (and, with quads, exactly 2 · quad_row lanes). False where no compiled width fits, and
+  // nothing ran.
+  bool run(unsigned mask, const LaneData& data, unsigned* kept) const;
 
   // How long compiling took, in milliseconds (the IR made, optimised and turned into code).
   double compile_ms() const noexcept { return compile_ms_; }
@@ -49,7 +57,7 @@ class JitCode {
 
   const Function* f_ = nullptr;
   std::unique_ptr<Module> module_;  // what the JIT holds for this code, released with it
-  Entry entries_[3] = {};           // by width
+  Entry entries_[3] = {};           // by width, null where not compiled
   double compile_ms_ = 0;
 };
 
