@@ -34,6 +34,30 @@ ProgramObject* ShaderObjects::program(GLuint name) {
   return it == programs_.end() ? nullptr : &it->second;
 }
 
+const CompiledShader& ShaderObjects::compile(GLenum type, const std::vector<std::string>& sources) {
+  auto key = std::make_pair(type, sources);
+  if (const auto it = compiled_.find(key); it != compiled_.end()) return it->second;
+  if (compiled_.size() >= kCacheSize) compiled_.clear();
+  glsl::CompileResult r = glsl::compile(
+      type == GL_VERTEX_SHADER ? glsl::Stage::kVertex : glsl::Stage::kFragment, sources);
+  CompiledShader c{nullptr, std::move(r.log)};
+  if (r.shader) c.shader = std::make_shared<const glsl::Shader>(std::move(*r.shader));
+  return compiled_.emplace(std::move(key), std::move(c)).first->second;
+}
+
+glsl::LinkResult ShaderObjects::link(const std::shared_ptr<const glsl::Shader>& vertex,
+                                     const std::shared_ptr<const glsl::Shader>& fragment,
+                                     const glsl::LinkOptions& bindings) {
+  LinkKey key{vertex.get(), fragment.get(), bindings.attribute_locations,
+              bindings.fragment_data_locations};
+  if (const auto it = linked_.find(key); it != linked_.end()) return it->second;
+  glsl::LinkResult r = glsl::link(vertex, fragment, bindings);
+  if (r.program == nullptr) return r;
+  if (linked_.size() >= kCacheSize) linked_.clear();
+  linked_.emplace(std::move(key), r);
+  return r;
+}
+
 namespace {
 
 // The shader `name` names, or null after the error GL gives: INVALID_OPERATION where it names
@@ -108,7 +132,7 @@ void link(Context& c, ProgramObject& p) {
     }
     slot = shader->shader;
   }
-  glsl::LinkResult r = glsl::link(vertex, fragment, p.bindings);
+  glsl::LinkResult r = c.shader_objects.link(vertex, fragment, p.bindings);
   p.log = r.log;
   if (r.program == nullptr) return;
   p.program = std::move(r.program);
@@ -162,12 +186,10 @@ void glCompileShader(GLuint shader) {
   entry::immediate("glCompileShader", [=](Context& c) {
     gl::ShaderObject* s = gl::find_shader(c, shader);
     if (s == nullptr) return;
-    facet::glsl::CompileResult r = facet::glsl::compile(
-        s->type == GL_VERTEX_SHADER ? facet::glsl::Stage::kVertex : facet::glsl::Stage::kFragment,
-        s->sources);
-    s->log = std::move(r.log);
-    s->compiled = r.shader.has_value();
-    if (r.shader) s->shader = std::make_shared<const facet::glsl::Shader>(std::move(*r.shader));
+    const gl::CompiledShader& r = c.shader_objects.compile(s->type, s->sources);
+    s->log = r.log;
+    s->compiled = r.shader != nullptr;
+    if (r.shader) s->shader = r.shader;
   });
 }
 

@@ -39,10 +39,8 @@ namespace facet::glsl {
 
 namespace {
 
-// The compiled code's calls back into C++ work on rows of kMaxLanes words in `rows` (the
-// emitter's scratch memory): the lanes an instruction reads, and what it gives back.
-
-// The rows of a texture lookup: the unit, the coordinates, their derivatives, the shadow
+// The compiled code's one call back into C++, a texture lookup, works on rows of kMaxLanes words
+// (the emitter's scratch memory): the unit, the coordinates, their derivatives, the shadow
 // reference and the level or bias, then the four results.
 enum SampleRow : int {
   kUnitRow = 0,

@@ -9,6 +9,7 @@
 #include <array>
 #include <string>
 
+#include "facet/gl/context.hpp"
 #include "support/gl_surface.hpp"
 
 namespace {
@@ -88,6 +89,31 @@ TEST(GlShaders, ACompileErrorIsInTheLogWithItsLine) {
   EXPECT_FALSE(program_log(p).empty());
   glUseProgram(p);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+}
+
+TEST(GlShaders, TheSameSourcesCompileAndLinkOnceInAContext) {
+  Surface s(4, 4);
+  const char* vs = "void main() { gl_Position = ftransform(); gl_FrontColor = gl_Color; }";
+  const char* fs = "void main() { gl_FragColor = gl_Color.bgra; }";
+  const GLuint p = linked(vs, fs), q = linked(vs, fs);
+  ASSERT_EQ(program_int(p, GL_LINK_STATUS), GL_TRUE);
+  ASSERT_EQ(program_int(q, GL_LINK_STATUS), GL_TRUE);
+  facet::gl::ShaderObjects& objects = facet::gl::current_context()->shader_objects;
+  // One compiled program for both, each with its own uniform values.
+  EXPECT_EQ(objects.program(p)->program, objects.program(q)->program);
+  // Other bindings link anew.
+  const GLuint r = glCreateProgram();
+  glAttachShader(r, compiled(GL_VERTEX_SHADER, vs));
+  glAttachShader(r, compiled(GL_FRAGMENT_SHADER, fs));
+  glBindAttribLocation(r, 3, "unused");
+  glLinkProgram(r);
+  EXPECT_NE(objects.program(r)->program, objects.program(p)->program);
+  // A compile that failed fails again with its log.
+  const char* bad = "void main() { gl_FragColor = oops; }";
+  const GLuint a = compiled(GL_FRAGMENT_SHADER, bad), b = compiled(GL_FRAGMENT_SHADER, bad);
+  EXPECT_EQ(shader_int(b, GL_COMPILE_STATUS), GL_FALSE);
+  EXPECT_EQ(shader_log(a), shader_log(b));
+  EXPECT_NE(shader_log(b).find("'oops'"), std::string::npos);
 }
 
 TEST(GlShaders, LinkingMatchesTheVaryingsByName) {

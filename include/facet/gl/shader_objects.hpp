@@ -9,6 +9,8 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <GL/gl.h>
@@ -40,6 +42,12 @@ struct ProgramObject {
   bool delete_pending = false;
 };
 
+// What compiling a shader's sources gave: the shader where it compiled, and the log.
+struct CompiledShader {
+  std::shared_ptr<const glsl::Shader> shader;
+  std::string log;
+};
+
 class ShaderObjects {
  public:
   GLuint create_shader(GLenum type);
@@ -50,10 +58,26 @@ class ShaderObjects {
   void remove_shader(GLuint name) { shaders_.erase(name); }
   void remove_program(GLuint name) { programs_.erase(name); }
 
+  // Compiles `sources` as a shader of `type`, or gives back what compiling the same sources gave
+  // before in this context; the same for links of the same compiled shaders with the same
+  // bindings (a link that failed is made again). So a program that builds the same shaders again
+  // — each frame, each window — gets the same code back, compiled once by glslang and the JIT.
+  // At kCacheSize entries a cache starts again empty (what programs hold stays theirs).
+  const CompiledShader& compile(GLenum type, const std::vector<std::string>& sources);
+  glsl::LinkResult link(const std::shared_ptr<const glsl::Shader>& vertex,
+                        const std::shared_ptr<const glsl::Shader>& fragment,
+                        const glsl::LinkOptions& bindings);
+  static constexpr std::size_t kCacheSize = 256;
+
  private:
   GLuint next_ = 1;
   std::map<GLuint, ShaderObject> shaders_;
   std::map<GLuint, ProgramObject> programs_;
+  std::map<std::pair<GLenum, std::vector<std::string>>, CompiledShader> compiled_;
+  using LinkKey = std::tuple<const glsl::Shader*, const glsl::Shader*, std::map<std::string, int>,
+                             std::map<std::string, int>>;
+  // Links that succeeded: their programs hold the shaders their keys name, alive.
+  std::map<LinkKey, glsl::LinkResult> linked_;
 };
 
 }  // namespace facet::gl
