@@ -134,6 +134,10 @@ bool VertexSource::generic(std::size_t i, int instance, int location,
   const unsigned char* p = VertexSource::element(g.array, element);
   out[0] = out[1] = out[2] = 0;
   out[3] = g.integer ? 1u : 0x3f800000u;
+  if (!g.integer && g.array.type == GL_FLOAT) {  // the common case: the floats as they are
+    std::memcpy(out, p, sizeof(float) * static_cast<std::size_t>(g.array.size));
+    return true;
+  }
   for (int k = 0; k < g.array.size; ++k) {
     if (g.integer) {
       std::int64_t v = 0;

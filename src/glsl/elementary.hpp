@@ -27,6 +27,8 @@
 #include <limits>
 #include <utility>
 
+#include "facet/glsl/ir.hpp"
+
 namespace facet::glsl::elementary {
 
 // The scalar number type's functions.
@@ -256,6 +258,38 @@ T acosh(T x) {
 template <typename T>
 T atanh(T x) {
   return log((1.0f + x) / (1.0f - x)) * 0.5f;
+}
+
+// Whether instruction op is one of these (kFSin to kFLog2, which ir.hpp keeps together).
+constexpr bool computes(Op op) noexcept {
+  return op >= Op::kFSin && op <= Op::kFLog2;
+}
+
+// What instruction op computes on x (and y, its second operand where it has one).
+template <typename T>
+T of(Op op, T x, T y) {
+  // clang-format off
+  switch (op) {
+    case Op::kFSin: return sin(x);
+    case Op::kFCos: return cos(x);
+    case Op::kFTan: return tan(x);
+    case Op::kFAsin: return asin(x);
+    case Op::kFAcos: return acos(x);
+    case Op::kFAtan: return atan(x);
+    case Op::kFAtan2: return atan2(x, y);
+    case Op::kFSinh: return sinh(x);
+    case Op::kFCosh: return cosh(x);
+    case Op::kFTanh: return tanh(x);
+    case Op::kFAsinh: return asinh(x);
+    case Op::kFAcosh: return acosh(x);
+    case Op::kFAtanh: return atanh(x);
+    case Op::kFPow: return pow(x, y);
+    case Op::kFExp: return exp(x);
+    case Op::kFLog: return log(x);
+    case Op::kFExp2: return exp2(x);
+    default: return log2(x);
+  }
+  // clang-format on
 }
 
 }  // namespace facet::glsl::elementary

@@ -91,6 +91,7 @@ struct Truths {
   llvm::Value* v = nullptr;
 };
 
+// clang-format off
 Reals constant(const Reals& like, float c) {
   return {like.b, llvm::ConstantFP::get(like.v->getType(), c)};
 }
@@ -206,53 +207,7 @@ Truths is_nan(Reals x) {
 Truths either(Truths x, Truths y) {
   return {x.b, x.b->CreateOr(x.v, y.v)};
 }
-
-// The elementary function an instruction computes, on lanes x (and y).
-Reals elementary_of(Op op, Reals x, Reals y) {
-  namespace e = elementary;
-  switch (op) {
-    case Op::kFSin:
-      return e::sin(x);
-    case Op::kFCos:
-      return e::cos(x);
-    case Op::kFTan:
-      return e::tan(x);
-    case Op::kFAsin:
-      return e::asin(x);
-    case Op::kFAcos:
-      return e::acos(x);
-    case Op::kFAtan:
-      return e::atan(x);
-    case Op::kFAtan2:
-      return e::atan2(x, y);
-    case Op::kFSinh:
-      return e::sinh(x);
-    case Op::kFCosh:
-      return e::cosh(x);
-    case Op::kFTanh:
-      return e::tanh(x);
-    case Op::kFAsinh:
-      return e::asinh(x);
-    case Op::kFAcosh:
-      return e::acosh(x);
-    case Op::kFAtanh:
-      return e::atanh(x);
-    case Op::kFPow:
-      return e::pow(x, y);
-    case Op::kFExp:
-      return e::exp(x);
-    case Op::kFLog:
-      return e::log(x);
-    case Op::kFExp2:
-      return e::exp2(x);
-    default:
-      return e::log2(x);
-  }
-}
-
-bool elementary_op(Op op) {
-  return op >= Op::kFSin && op <= Op::kFLog2;
-}
+// clang-format on
 
 // Each construct (if, loop, inlined call) as the emitter needs to know it before its end: whether
 // an if has an else, and whether anything inside it sets lanes aside (break, continue, return,
@@ -705,9 +660,9 @@ class Emitter {
     return b_.CreateConstInBoundsGEP1_32(i32_, scratch_, static_cast<unsigned>(r * kMaxLanes));
   }
 
-  void elementary(const Instruction& in) {
-    define(in.result, elementary_of(in.op, {&b_, real(in.a)},
-                                    {&b_, operand_count(in.op) > 1 ? real(in.b) : real(in.a)})
+  void elementary_function(const Instruction& in) {
+    define(in.result, elementary::of(in.op, Reals{&b_, real(in.a)},
+                                     {&b_, operand_count(in.op) > 1 ? real(in.b) : real(in.a)})
                           .v);
   }
 
@@ -773,7 +728,7 @@ class Emitter {
         break;
     }
     if (!defines_value(in.op)) return control(in);
-    if (elementary_op(in.op)) return elementary(in);
+    if (elementary::computes(in.op)) return elementary_function(in);
     define(in.result, arithmetic(in));
   }
 
