@@ -970,6 +970,9 @@ class Engine {
       *failure = llvm::toString(host.takeError());
       return nullptr;
     }
+    // The code generator's lighter level: its time is most of a shader's compile, and the
+    // optimiser's O2 has done what matters for the code (measured on the benchmark's shaders).
+    host->setCodeGenOptLevel(llvm::CodeGenOpt::Less);
     auto tm = host->createTargetMachine();
     if (!tm) {
       *failure = llvm::toString(tm.takeError());
