@@ -1,10 +1,12 @@
 // The GL benchmark: one OSMesa client binary (gl_triangles.c, built against Debian's Mesa) run
 // on Mesa's llvmpipe and, with LD_LIBRARY_PATH at the drop-in libraries, on Facet, in turn, for
-// each submission path (a vertex buffer object, glBegin/glEnd, the vertex buffer with a texture),
-// triangle size and thread count, `rounds` times each (Mesa and Facet alternating, so that a
+// each submission path (a vertex buffer object, glBegin/glEnd, the vertex buffer with a texture,
+// and GLSL programs: a passthrough one and per-fragment Blinn–Phong from four lights), triangle
+// size and thread count, `rounds` times each (Mesa and Facet alternating, so that a
 // machine whose speed drifts slows both alike); prints the median of each one's frame times
 // and Facet's speed over Mesa's, and for the GLSL modes the median time of compiling and linking
-// the program.
+// the program, and the passthrough program's time over the vertex buffer's fixed function (the
+// same work through Facet's C++ shaders).
 //
 //   facet_gl_bench [--count N] [--frames F] [--rounds R] [--sizes 10,50] [--threads 1,2]
 //                  [--modes vbo,immediate,textured,glsl,phong]
@@ -18,8 +20,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -91,6 +95,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::map<std::tuple<std::string, int, int>, double> facet_times;  // by mode, size, threads
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
   const std::string client = (self.parent_path() / "gl_triangles").string();
   const std::string dropin = (self.parent_path().parent_path() / "dropin").string();
@@ -112,6 +117,7 @@ int main(int argc, char** argv) {
           facet_compile.push_back(compile_ms(on_facet));
         }
         const double m = median(mesa), f = median(facet);
+        facet_times[{mode, size, t}] = f;
         std::printf(
             "%-9s %3d px, %d thread%s: mesa %8.3f ms, facet %8.3f ms, facet speed / mesa "
             "speed %.2f",
@@ -119,6 +125,11 @@ int main(int argc, char** argv) {
         if (median(facet_compile) > 0)
           std::printf("; compile and link: mesa %.2f ms, facet %.2f ms", median(mesa_compile),
                       median(facet_compile));
+        // The passthrough program does what the vertex buffer's fixed function does (smooth
+        // colours, depth test): Facet's GLSL against its own C++ shaders on the same work.
+        if (const auto fixed = facet_times.find({"vbo", size, t});
+            mode == "glsl" && fixed != facet_times.end())
+          std::printf("; facet glsl time / fixed-function time %.2f", f / fixed->second);
         std::printf("\n");
         std::fflush(stdout);
       }

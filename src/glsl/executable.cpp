@@ -19,16 +19,15 @@ Executable::Executable(const Shader& s, bool jit) : shader_(&s), interpreter_(s.
   compiled(first_);
 }
 
-const JitCode* Executable::compiled(int k) const {
-  const auto i = static_cast<std::size_t>(k);
+void Executable::compile(std::size_t i) const {
   std::call_once(once_[i], [&] {
-    code_[i] = JitCode::compile(shader_->code, &errors_[i], 1u << k);
+    code_[i] = JitCode::compile(shader_->code, &errors_[i], 1u << i);
     // The interpreter runs the shader then, as correctly, more slowly; say so where asked.
     if (code_[i] == nullptr && std::getenv("FACET_GLSL_DUMP") != nullptr)
       std::fprintf(stderr, "facet: glsl: the JIT did not compile a shader: %s\n",
                    errors_[i].c_str());
+    ready_[i].store(true, std::memory_order_release);
   });
-  return code_[i].get();
 }
 
 }  // namespace facet::glsl

@@ -8,6 +8,7 @@
 // whichever thread gets there first.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -42,14 +43,21 @@ class Executable {
   const std::string& jit_error() const noexcept { return errors_[first_]; }
 
  private:
-  // The code of width kWidths[k], compiled on the first call.
-  const JitCode* compiled(int k) const;
+  // The code of width kWidths[k], compiled on the first call (std::call_once, whose every call
+  // touches thread-local storage: the flag spares the runs after).
+  const JitCode* compiled(int k) const {
+    const auto i = static_cast<std::size_t>(k);
+    if (!ready_[i].load(std::memory_order_acquire)) compile(i);
+    return code_[i].get();
+  }
+  void compile(std::size_t i) const;
 
   const Shader* shader_;
   Interpreter interpreter_;
   bool jit_ = false;
   int first_ = 0;  // the width compiled at construction
   mutable std::once_flag once_[3];
+  mutable std::atomic<bool> ready_[3] = {};
   mutable std::unique_ptr<JitCode> code_[3];
   mutable std::string errors_[3];
 };
