@@ -546,10 +546,13 @@ class Emitter {
     const std::uint32_t word = s == Storage::kUniform ? slot : slot * kMaxLanes;
     return b_.CreateConstInBoundsGEP1_32(i32_, base, word);
   }
-  // Each lane's address of slot + clamp(index) (the indexed instructions).
-  llvm::Value* lane_addresses(const Instruction& in) {
+  // An indexed instruction's index, each lane's clamped to the variable: [0, extent).
+  llvm::Value* clamped_index(const Instruction& in) {
     llvm::Value* index = b_.CreateBinaryIntrinsic(llvm::Intrinsic::smax, bits(in.a), zero());
-    index = b_.CreateBinaryIntrinsic(llvm::Intrinsic::smin, index, splat(in.extent - 1));
+    return b_.CreateBinaryIntrinsic(llvm::Intrinsic::smin, index, splat(in.extent - 1));
+  }
+  // Each lane's address of slot + index (the indexed instructions; index clamped_index's).
+  llvm::Value* lane_addresses(const Instruction& in, llvm::Value* index) {
     std::vector<llvm::Constant*> lane;
     for (int l = 0; l < w_; ++l) lane.push_back(b_.getInt32(static_cast<std::uint32_t>(l)));
     llvm::Value* lanes = llvm::ConstantVector::get(lane);
@@ -579,8 +582,7 @@ class Emitter {
   // say), one load for all; a gather where they differ.
   void uniform_indexed(const Instruction& in) {
     const llvm::Align align(4);
-    llvm::Value* index = b_.CreateBinaryIntrinsic(llvm::Intrinsic::smax, bits(in.a), zero());
-    index = b_.CreateBinaryIntrinsic(llvm::Intrinsic::smin, index, splat(in.extent - 1));
+    llvm::Value* index = clamped_index(in);
     llvm::Value* first = b_.CreateExtractElement(index, std::uint64_t{0});
     llvm::Value* same =
         b_.CreateICmpEQ(index, b_.CreateVectorSplat(static_cast<unsigned>(w_), first));
@@ -598,8 +600,8 @@ class Emitter {
         b_.CreateVectorSplat(static_cast<unsigned>(w_), b_.CreateAlignedLoad(i32_, at, align));
     b_.CreateBr(join);
     b_.SetInsertPoint(each);
-    llvm::Value* gathered =
-        b_.CreateMaskedGather(vi_, lane_addresses(in), align, llvm::Constant::getAllOnesValue(vm_));
+    llvm::Value* gathered = b_.CreateMaskedGather(vi_, lane_addresses(in, index), align,
+                                                  llvm::Constant::getAllOnesValue(vm_));
     b_.CreateBr(join);
     b_.SetInsertPoint(join);
     llvm::PHINode* v = b_.CreatePHI(vi_, 2);
@@ -638,12 +640,12 @@ class Emitter {
       case Op::kLoadIndexed:
         if (constant_[in.a]) return memory(at_constant_index(in, Op::kLoad));
         if (in.storage == Storage::kUniform) return uniform_indexed(in);
-        define(in.result, b_.CreateMaskedGather(vi_, lane_addresses(in), align,
+        define(in.result, b_.CreateMaskedGather(vi_, lane_addresses(in, clamped_index(in)), align,
                                                 llvm::Constant::getAllOnesValue(vm_)));
         break;
       case Op::kStoreIndexed:
         if (constant_[in.a]) return memory(at_constant_index(in, Op::kStore));
-        b_.CreateMaskedScatter(bits(in.b), lane_addresses(in), align, active());
+        b_.CreateMaskedScatter(bits(in.b), lane_addresses(in, clamped_index(in)), align, active());
         break;
       default:
         break;
@@ -1069,19 +1071,20 @@ int JitCode::width_for(unsigned mask, const LaneData& d) {
 }
 
 bool JitCode::run(unsigned mask, const LaneData& d, unsigned* kept) const {
-  constexpr unsigned kAll = (1u << kMaxLanes) - 1;
   const int first = width_for(mask, d);
   if (first < 0) return false;
-  for (auto k = static_cast<std::size_t>(first); k < std::size(kWidths); ++k) {
-    if (entries_[k] == nullptr) continue;
-    if (d.quad_row > 0 && 2 * d.quad_row != kWidths[k]) return false;
-    const std::uint32_t quads = d.quad_row == 0 ? 0 : d.even_row_first ? 1 : 2;
-    *kept =
-        entries_[k](mask & kAll, d.inputs, d.outputs, d.uniforms, &d, f_->lookups.data(), quads) |
-        (mask & ~kAll);
-    return true;
-  }
+  for (auto k = static_cast<std::size_t>(first); k < std::size(kWidths); ++k)
+    if (entries_[k] != nullptr) return run_width(k, mask, d, kept);
   return false;
+}
+
+bool JitCode::run_width(std::size_t k, unsigned mask, const LaneData& d, unsigned* kept) const {
+  constexpr unsigned kAll = (1u << kMaxLanes) - 1;
+  if (entries_[k] == nullptr || (d.quad_row > 0 && 2 * d.quad_row != kWidths[k])) return false;
+  const std::uint32_t quads = d.quad_row == 0 ? 0 : d.even_row_first ? 1 : 2;
+  *kept = entries_[k](mask & kAll, d.inputs, d.outputs, d.uniforms, &d, f_->lookups.data(), quads) |
+          (mask & ~kAll);
+  return true;
 }
 
 bool jit_enabled() {

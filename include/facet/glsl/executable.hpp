@@ -30,7 +30,8 @@ class Executable {
     if (jit_) {
       const int k = JitCode::width_for(mask, data);
       if (k >= 0)
-        if (const JitCode* code = compiled(k); code != nullptr && code->run(mask, data, &kept))
+        if (const JitCode* code = compiled(k);
+            code != nullptr && code->run_width(static_cast<std::size_t>(k), mask, data, &kept))
           return kept;
     }
     return interpreter_.run(mask, data);

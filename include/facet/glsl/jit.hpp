@@ -7,6 +7,7 @@
 // the same calls (Textures).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -40,6 +41,9 @@ class JitCode {
   // (and, with quads, exactly 2 · quad_row lanes). False where no compiled width fits, and
   // nothing ran.
   bool run(unsigned mask, const LaneData& data, unsigned* kept) const;
+  // The same on width kWidths[k], which must hold the lanes (width_for's or wider); false where
+  // it is not compiled or takes other quads.
+  bool run_width(std::size_t k, unsigned mask, const LaneData& data, unsigned* kept) const;
 
   // How long compiling took, in milliseconds (the IR made, optimised and turned into code).
   double compile_ms() const noexcept { return compile_ms_; }
