@@ -82,6 +82,8 @@ add_subdirectory(src/dropin)
 add_subdirectory(apps/facet)
 # The texts' GLUT programs, built against Debian's freeglut (run on Facet through the drop-in).
 add_subdirectory(examples/glut)
+# The texts' shader programs, built against Debian's GLEW and freeglut.
+add_subdirectory(examples/glsl)
 
 if(FACET_BUILD_TESTS OR FACET_BUILD_BENCH)
   add_subdirectory(tests/reference)

@@ -17,8 +17,9 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the GL and GLUT headers Facet's GL and GLUT are compiled against (their ABI is theirs), and
-  # Debian's freeglut, which the texts' GLUT programs are linked with (examples/glut/)
-  libgl-dev libglu1-mesa-dev libglut-dev
+  # Debian's freeglut, which the texts' GLUT programs are linked with (examples/glut/), and
+  # GLEW, which the texts' shader programs load GL's entry points with (examples/glsl/)
+  libgl-dev libglu1-mesa-dev libglut-dev libglew-dev
   # SDL2, through which Facet's GLUT opens windows on a display (and X's client library, which
   # reads back what a window shows)
   libsdl2-dev libx11-dev

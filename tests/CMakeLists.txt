@@ -195,12 +195,14 @@ if(TARGET facet_gl_tests)
 endif()
 
 # GLUT: the runtime in this process, and programs built against Debian's freeglut (the texts'
-# in examples/glut/, others in glut/programs/) run through the drop-in libglut.
+# in examples/glut/ and, with GLEW, examples/glsl/; others in glut/programs/) run through the
+# drop-in libglut.
 add_subdirectory(glut/programs)
 facet_add_test(facet_glut_tests THREADS
   SOURCES glut/runtime_test.cpp glut/shapes_test.cpp glut/stroke_font_test.cpp
           glut/glut_programs_test.cpp
   LIBS facet::glut facet::gl)
 if(TARGET facet_glut_tests)
-  add_dependencies(facet_glut_tests facet_dropin facet_glut_programs facet_glut_examples)
+  add_dependencies(facet_glut_tests facet_dropin facet_glut_programs facet_glut_examples
+                   facet_glsl_examples)
 endif()

@@ -69,6 +69,8 @@ bool* capability(Context& c, GLenum cap) {
       return &c.point.sprite;
     case GL_VERTEX_PROGRAM_POINT_SIZE:
       return &c.point.program_size;
+    case GL_VERTEX_PROGRAM_TWO_SIDE:
+      return &c.program_two_side;
     case GL_SAMPLE_ALPHA_TO_COVERAGE:
       return &c.multisample.sample_alpha_to_coverage;
     case GL_SAMPLE_ALPHA_TO_ONE:

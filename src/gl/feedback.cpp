@@ -46,7 +46,7 @@ bool clip_in_edge_order(std::vector<ClipVertex>& poly, const clip::UserPlanes& u
   std::vector<ClipVertex> out;
   for (int plane = 0; plane < 7 + user.count; ++plane) {
     const auto distance = [&](const ClipVertex& v) {
-      return clip::plane_distance(v.position, plane, user);
+      return clip::plane_distance(v, v.position, plane, user);
     };
     bool any_outside = false;
     for (const ClipVertex& v : poly) any_outside = any_outside || distance(v) < 0;

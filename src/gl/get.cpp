@@ -213,6 +213,9 @@ bool state(Context& c, GLenum pname, Values& out) {
     case GL_VERTEX_PROGRAM_POINT_SIZE:
       out.flag(c.point.program_size);
       return true;
+    case GL_VERTEX_PROGRAM_TWO_SIDE:
+      out.flag(c.program_two_side);
+      return true;
     case GL_POINT_SPRITE_COORD_ORIGIN:
       out.integer(static_cast<GLint>(c.point.sprite_origin));
       return true;

@@ -107,10 +107,10 @@ extern "C" const GLubyte* glGetString(GLenum name) {
         s = facet::gl::renderer_name();
         break;
       case GL_VERSION:
-        s = "1.5 Facet " FACET_VERSION;
+        s = "2.0 Facet " FACET_VERSION;
         break;
-      // The GLSL versions the compiler takes (glsl::compile), though GL_VERSION names 1.5
-      // until the rest of GL 2.0 is in.
+      // The GLSL versions the compiler takes (glsl::compile), though GL_VERSION names 2.0
+      // until the rest of GL 2.1–3.3 is in.
       case GL_SHADING_LANGUAGE_VERSION:
         s = "3.30";
         break;

@@ -1,11 +1,13 @@
 // The part of GLX (GLX 1.4 §3.3.12, GLX_ARB_get_proc_address) that extension loaders call
 // before anything else: glXGetProcAddress(ARB) — every GL entry point Facet exports, as
 // OSMesaGetProcAddress finds them — and the version and strings they read. Facet's contexts
-// belong to OSMesa and to Facet's GLUT, not to an X display, so glXGetCurrentDisplay has none:
-// GLEW's glewInit has loaded GL's functions by then, and reports GLEW_ERROR_NO_GLX_DISPLAY only
-// for its GLX extensions.
+// belong to OSMesa and to Facet's GLUT: glXGetCurrentDisplay gives the display GLUT's window is
+// on (window_system.hpp), which GLEW's glewInit passes to the queries here; an OSMesa context
+// has none, and glewInit then reports GLEW_ERROR_NO_GLX_DISPLAY, as on Mesa's OSMesa.
 #include <GL/glx.h>
 #include <GL/osmesa.h>
+
+#include "facet/gl/context.hpp"
 
 extern "C" {
 
@@ -42,7 +44,8 @@ const char* glXQueryExtensionsString(Display*, int) {
 }
 
 Display* glXGetCurrentDisplay() {
-  return nullptr;
+  const facet::gl::Context* c = facet::gl::current_context();
+  return c != nullptr ? static_cast<Display*>(c->display()) : nullptr;
 }
 
 }  // extern "C"

@@ -392,6 +392,13 @@ void Context::draw_program(pipeline::Primitive primitive, const VertexSource& ve
   d.program_point_size = point.program_size;
   d.max_point_size = kMaxPointSize;
   d.point_coord_lower_left = point.sprite_origin == GL_LOWER_LEFT;
+  d.two_side = program_two_side;
+  for (int i = 0; i < kMaxClipPlanes; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!transform.clip_enabled[u]) continue;
+    d.clip_planes |= 1u << i;
+    d.eye_planes[u] = glm::vec4(transform.clip_planes[u]);
+  }
   each_draw_buffer([&] {
     renderer_.state() = render_state();
     glsl::draw(renderer_, *target_, d);

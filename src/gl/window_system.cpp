@@ -65,6 +65,10 @@ void facet_window_set_present(FacetWindowContext* context, FacetWindowPresent pr
   context->user = user;
 }
 
+void facet_window_context_set_display(FacetWindowContext* context, void* display) {
+  if (context != nullptr) context->gl.set_display(display);
+}
+
 void facet_window_swap_buffers(FacetWindowContext* context) {
   if (context != nullptr) context->gl.swap_buffers();
 }

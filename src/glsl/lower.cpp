@@ -61,11 +61,17 @@ Scalar scalar_of(const TType& t, const TIntermNode* at) {
   }
 }
 
+// The elements of an array type: its size, or for an array declared without one (the
+// built-in gl_ClipDistance[], or the user's `float a[];`) the size its constant indices imply.
+int array_size(const TType& t) {
+  return t.isUnsizedArray() ? t.getImplicitArraySize() : t.getOuterArraySize();
+}
+
 // How many slots (scalars) a value of type t takes.
 std::uint32_t slots_of(const TType& t, const TIntermNode* at) {
   if (t.isArray()) {
-    if (t.isUnsizedArray()) unsupported(at, "unsized array");
-    return static_cast<std::uint32_t>(t.getOuterArraySize()) * slots_of(TType(t, 0), at);
+    if (array_size(t) <= 0) unsupported(at, "unsized array");
+    return static_cast<std::uint32_t>(array_size(t)) * slots_of(TType(t, 0), at);
   }
   if (t.isStruct()) {
     std::uint32_t n = 0;
@@ -81,7 +87,7 @@ std::uint32_t slots_of(const TType& t, const TIntermNode* at) {
 void scalars_of(const TType& t, const TIntermNode* at, std::vector<Scalar>& out) {
   if (t.isArray()) {
     const TType element(t, 0);
-    for (int i = 0; i < t.getOuterArraySize(); ++i) scalars_of(element, at, out);
+    for (int i = 0; i < array_size(t); ++i) scalars_of(element, at, out);
   } else if (t.isStruct()) {
     for (const glslang::TTypeLoc& m : *t.getStruct()) scalars_of(*m.type, at, out);
   } else if (t.getBasicType() != glslang::EbtVoid) {
@@ -205,7 +211,7 @@ class Lowering {
     if (type.isStruct() && type.isArray()) {
       const TType element(type, 0);
       const std::uint32_t n = slots_of(element, at);
-      for (int i = 0; i < type.getOuterArraySize(); ++i)
+      for (int i = 0; i < array_size(type); ++i)
         add_leaves(list, name + "[" + std::to_string(i) + "]", element, slot + i * n, at);
       return;
     }
@@ -224,7 +230,7 @@ class Lowering {
     v.scalar = scalar_of(type, at);
     v.rows = type.isMatrix() ? type.getMatrixRows() : type.getVectorSize();
     v.columns = type.isMatrix() ? type.getMatrixCols() : 1;
-    v.array_size = type.isArray() ? type.getOuterArraySize() : 0;
+    v.array_size = type.isArray() ? array_size(type) : 0;
     v.sampler = sampler_kind(type);
     v.slot = slot;
     const glslang::TQualifier& q = type.getQualifier();
@@ -289,7 +295,7 @@ class Lowering {
     return slots_of(TType(type, 0), at);
   }
   int element_count(const TType& type) {
-    if (type.isArray()) return type.getOuterArraySize();
+    if (type.isArray()) return array_size(type);
     if (type.isMatrix()) return type.getMatrixCols();
     return type.getVectorSize();
   }

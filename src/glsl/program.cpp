@@ -19,6 +19,14 @@ std::string_view vertex_output_for(std::string_view fragment_input) {
   return fragment_input;  // gl_TexCoord, gl_FogFragCoord, gl_ClipDistance and the user's own
 }
 
+// The vertex output back faces take for a fragment input with GL_VERTEX_PROGRAM_TWO_SIDE, or
+// none.
+std::string_view back_output_for(std::string_view fragment_input) {
+  if (fragment_input == "gl_Color") return "gl_BackColor";
+  if (fragment_input == "gl_SecondaryColor") return "gl_BackSecondaryColor";
+  return {};
+}
+
 // The fragment inputs the rasterizer gives, not the vertex stage.
 bool rasterizer_input(std::string_view name) {
   return name == "gl_FragCoord" || name == "gl_FrontFacing" || name == "gl_PointCoord";
@@ -127,6 +135,15 @@ struct Linker {
           in.interpolation != Interpolation::kSmooth ? in.interpolation : out->interpolation;
       p->varying_floats_ += v.components;
       p->varyings_.push_back(v);
+    }
+    // The back colours, after the rest.
+    for (Varying& v : p->varyings_) {
+      const std::string_view back = back_output_for(v.name);
+      const Variable* out = back.empty() ? nullptr : vs->output(back);
+      if (out == nullptr) continue;
+      v.back_vertex_slot = out->slot;
+      v.back_varying = p->varying_floats_;
+      p->varying_floats_ += v.components;
     }
     if (p->varying_floats_ > kMaxVaryingFloats)
       return fail("the varyings take " + std::to_string(p->varying_floats_) +

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -71,6 +72,20 @@ template <int N>
 struct ProgramFragmentShader {
   const ProgramDraw* draw;
   FragmentInputs inputs;
+  int frag_depth = -1;  // gl_FragDepth's output slot, where the shader writes it
+
+  ProgramFragmentShader(const ProgramDraw* d, FragmentInputs in) : draw(d), inputs(std::move(in)) {
+    const Variable* depth = d->program->fragment().output("gl_FragDepth");
+    if (depth != nullptr && depth->used) frag_depth = static_cast<int>(depth->slot);
+  }
+
+  // (The pipeline then runs the shader before the depth test: writes_depth in shader.hpp.)
+  bool writes_depth() const noexcept { return frag_depth >= 0; }
+
+  // The varying fragment input v reads: its back colour on a back face with two-sided colours.
+  int source(const Varying& v, bool front_facing) const noexcept {
+    return !front_facing && draw->two_side && v.back_varying >= 0 ? v.back_varying : v.varying;
+  }
 
   static void put(std::uint32_t* in, int slot, int lane, float x) {
     in[static_cast<std::size_t>(slot) * kMaxLanes + static_cast<std::size_t>(lane)] =
@@ -102,7 +117,7 @@ struct ProgramFragmentShader {
       const float dy = quad ? static_cast<float>((l >> 1) - (y & 1)) : 0.0f;
       for (const Varying& v : p.varyings())
         for (int k = 0; k < v.components; ++k) {
-          const auto i = static_cast<std::size_t>(v.varying + k);
+          const auto i = static_cast<std::size_t>(source(v, f.front_facing) + k);
           put(in, static_cast<int>(v.fragment_slot) + k, l,
               l == own ? f.varyings[i] : f.varyings[i] + dx * f.ddx[i] + dy * f.ddy[i]);
         }
@@ -124,7 +139,12 @@ struct ProgramFragmentShader {
     LaneData data{in, lanes.out.data(), draw->fragment_uniforms, draw->textures};
     if (quad) data.quad_row = 2;
     const unsigned kept = p.fragment_code().run(quad ? 0xfu : 1u, data);
-    return (kept >> own & 1) != 0 ? own : -1;
+    if ((kept >> own & 1) == 0) return -1;
+    if (frag_depth >= 0)
+      f.frag_coord.z =
+          std::bit_cast<float>(lanes.out[static_cast<std::size_t>(frag_depth) * kMaxLanes +
+                                         static_cast<std::size_t>(own)]);
+    return own;
   }
 
   bool operator()(pipeline::Fragment<N>& f, glm::vec4& c) const {
@@ -174,7 +194,7 @@ struct ProgramLaneShader : ProgramFragmentShader<N> {
     const V down = V{} + (even ? 1.0f : -1.0f);  // from this row to the quads' other row
     for (const Varying& v : p.varyings())
       for (int k = 0; k < v.components; ++k) {
-        const auto i = static_cast<std::size_t>(v.varying + k);
+        const auto i = static_cast<std::size_t>(this->source(v, f.front_facing) + k);
         const int slot = static_cast<int>(v.fragment_slot) + k;
         store(in, slot, 0, f.varyings[i]);
         if (quad) store(in, slot, kW, f.varyings[i] + down * f.ddy[i]);

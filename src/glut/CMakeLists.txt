@@ -31,6 +31,8 @@ facet_add_module(glut
     windows.cpp
   DEPS facet::geom
   PRIVATE_LIBS PkgConfig::FACET_SDL2)
+# (GL 2.0's buffer objects and generic attributes, which the shapes feed: geometry.cpp.)
+target_compile_definitions(facet_glut PRIVATE GL_GLEXT_PROTOTYPES)
 
 # The bitmap fonts' glyphs, drawn from the DejaVu outline fonts at build time
 # (bitmap_font_generator.cpp).

@@ -57,4 +57,9 @@ bool HeadlessBackend::poll(std::vector<Event>& out, double wait_ms) {
   return true;
 }
 
+void* HeadlessBackend::display() const {
+  static char handle;  // (its address alone is the handle)
+  return &handle;
+}
+
 }  // namespace facet::glut

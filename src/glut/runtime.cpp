@@ -192,7 +192,9 @@ int Runtime::create_subwindow(int parent_id, int x, int y, int width, int height
 
 int Runtime::make_window(const std::string& title, Window* parent, int x, int y, int width,
                          int height) {
-  if (context_major > 1 || (context_major == 1 && context_minor > 5) ||
+  // Facet's GL is 2.0, in the compatibility profile (as a GLX context of at least the version
+  // asked for would be).
+  if (context_major > 2 || (context_major == 2 && context_minor > 0) ||
       context_profile == GLUT_CORE_PROFILE) {
     char flags[64];
     std::snprintf(flags, sizeof flags, " (flags %x, profile %x)",
@@ -223,8 +225,10 @@ int Runtime::make_window(const std::string& title, Window* parent, int x, int y,
   if (parent != nullptr) {
     parent->children.push_back(made.id);
     parent->needs_display = true;  // (its picture, kept from now on, is the frame's ground)
-  } else
+  } else {
     backend_->open_window(made.id, made.title, made.x, made.y, made.width, made.height);
+  }
+  facet_window_context_set_display(context, backend_->display());
   set_current(&made);
   return made.id;
 }

@@ -231,6 +231,12 @@ void SdlBackend::open_window(int id, const std::string& title, int x, int y, int
     std::exit(1);
   }
   windows_[id] = {window, width, height};
+  if (display_ == nullptr) {
+    SDL_SysWMinfo info;
+    SDL_VERSION(&info.version);
+    if (SDL_GetWindowWMInfo(window, &info) == SDL_TRUE && info.subsystem == SDL_SYSWM_X11)
+      display_ = info.info.x11.display;
+  }
 }
 
 void SdlBackend::close_window(int id) {

@@ -100,7 +100,7 @@ TEST(GlErrors, TheMatrixStacksOverflowAndUnderflow) {
 TEST(GlStrings, NameTheImplementation) {
   Surface s(4, 4);
   EXPECT_STREQ(reinterpret_cast<const char*>(glGetString(GL_VENDOR)), "Facet");
-  EXPECT_EQ(std::strncmp(reinterpret_cast<const char*>(glGetString(GL_VERSION)), "1.5 Facet ", 10),
+  EXPECT_EQ(std::strncmp(reinterpret_cast<const char*>(glGetString(GL_VERSION)), "2.0 Facet ", 10),
             0);
   EXPECT_NE(std::strstr(reinterpret_cast<const char*>(glGetString(GL_RENDERER)), "lanes"), nullptr);
   EXPECT_EQ(glGetString(GL_TEXTURE_2D), nullptr);

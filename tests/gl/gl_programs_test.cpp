@@ -72,6 +72,9 @@ const ProgramCase kPrograms[] = {
      "bits, a linear blit's weights, the samples' colours in float: within 2/255 (measured: 2,338 "
      "pixels differ by 1, 62 by 2); the four-sample edges exactly, the samples where llvmpipe "
      "places them in a framebuffer object"},
+    {"glsl_fragment_depth_clip", 1, 0,
+     "nothing but rounding: the shader's depths tested, clamped and stored as llvmpipe's, the "
+     "clip distances' edges where llvmpipe's; colours within 1/255"},
     {"glsl_instancing", 0, 0,
      "nothing: instances, divisors, restarts, base vertices, gl_VertexID and gl_PointSize as "
      "Mesa's"},

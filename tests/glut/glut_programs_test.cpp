@@ -31,6 +31,9 @@ fs::path output_dir(const std::string& name) {
 std::string example(const std::string& name) {
   return testing::build_dir() + "/examples/glut/" + name;
 }
+std::string glsl_example(const std::string& name) {
+  return testing::build_dir() + "/examples/glsl/" + name;
+}
 std::string test_program(const std::string& name) {
   return testing::build_dir() + "/tests/glut/programs/" + name;
 }
@@ -83,10 +86,12 @@ std::vector<std::string> xvfb(const std::vector<std::string>& command) {
 
 // `program`'s first `frames` frames on Debian's freeglut and Mesa, in an X server of its own
 // (xvfb-run), written by the capture library (glut/capture/) to `dir`/freeglut%d.ppm, which
-// plays FACET_GLUT_EVENTS there too.
+// plays FACET_GLUT_EVENTS there too. A program of GL 1.x draws on linear window buffers;
+// one with `shaders` on Mesa's own (see below).
 testing::ProgramRun run_on_freeglut(const std::string& program,
                                     const std::vector<std::string>& args, const fs::path& dir,
-                                    int frames, const std::vector<std::string>& extra = {}) {
+                                    int frames, const std::vector<std::string>& extra = {},
+                                    bool shaders = false) {
   std::vector<std::string> env = {"FACET_GLUT_OUTPUT=" + (dir / "freeglut%d.ppm").string(),
                                   "FACET_GLUT_FRAMES=" + std::to_string(frames)};
   env.insert(env.end(), extra.begin(), extra.end());
@@ -98,8 +103,10 @@ testing::ProgramRun run_on_freeglut(const std::string& program,
   // Mesa gives a GLX window sRGB buffers, for EXT_framebuffer_sRGB, and its glAccum then
   // decodes the colours it reads and encodes those it returns, though GL_FRAMEBUFFER_SRGB is
   // off (OSMesa's linear buffers accumulate as GL says, and as Facet does). Without the
-  // extension its window buffers are linear too; no GL 1.x program can tell otherwise.
-  env.push_back("MESA_EXTENSION_OVERRIDE=-GL_EXT_framebuffer_sRGB");
+  // extension its window buffers are linear too; no GL 1.x program can tell otherwise. (GL 3.0
+  // needs the extension, and without it Mesa's context is 2.1 with GLSL 1.20, which the
+  // shader programs' GLSL 1.30 is past; they use no glAccum.)
+  if (!shaders) env.push_back("MESA_EXTENSION_OVERRIDE=-GL_EXT_framebuffer_sRGB");
   std::vector<std::string> command = {
       "env", "LD_PRELOAD=" + testing::build_dir() + "/tests/glut/libfacet_freeglut_capture.so",
       program};
@@ -186,12 +193,13 @@ const ExampleCase kExamples[] = {
 // `program`'s frames on Facet, each the same as on freeglut and Mesa within c's tolerance (the
 // differences written to `dir`/diffN.png where not).
 void expect_frames_as_freeglut(const ExampleCase& c, const std::string& program,
-                               const std::string& tag) {
+                               const std::string& tag, bool shaders = false) {
   const fs::path dir = output_dir(tag);
   std::vector<std::string> events, args;
   if (c.events != nullptr) events.push_back(std::string("FACET_GLUT_EVENTS=") + c.events);
   if (c.argument != nullptr) args.push_back(c.argument);
-  const testing::ProgramRun freeglut = run_on_freeglut(program, args, dir, c.frames, events);
+  const testing::ProgramRun freeglut =
+      run_on_freeglut(program, args, dir, c.frames, events, shaders);
   ASSERT_EQ(freeglut.status, 0) << freeglut.errors;
   const testing::ProgramRun facet = run_on_facet(program, args, dir, c.frames, events);
   ASSERT_EQ(facet.status, 0) << facet.errors;
@@ -243,6 +251,59 @@ TEST_P(GlutExample, ShowsTheSameFramesInAWindow) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, GlutExample, ::testing::ValuesIn(kExamples),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// The texts' shader programs (examples/glsl/), GLEW loading GL's entry points on both.
+const ExampleCase kGlslExamples[] = {
+    {"triangle", 1, nullptr, 0, 0, "nothing: the fill rule decides every pixel of the triangle"},
+    {"rotating_square", 6,
+     "wait 3, click middle 5 5, wait 2, click left 5 5, wait 2, click right 5 5", 1, 0,
+     "colours interpolated within 1/255 of llvmpipe's; the corners turned by the vertex "
+     "shader's cos and sin, the edges' pixels decided by the fill rule alike"},
+    {"gasket_points", 1, nullptr, 0, 0, "nothing: GL's rule decides every point's pixel"},
+    {"gasket_triangles", 1, nullptr, 0, 0,
+     "nothing: the fill rule decides every pixel, the subdivided edges' many through pixel "
+     "centres included"},
+    {"gasket_3d", 1, nullptr, 0, 0,
+     "nothing: flat colours, the z-buffer deciding as llvmpipe's does"},
+    {"color_cube", 6, "wait 2, click middle 5 5, wait 1, click right 5 5", 0, 8,
+     "flat faces, the fill rule and the z-buffer deciding every pixel; edge pixels where the "
+     "corners, turned by Facet's and llvmpipe's own cos and sin, fall on either side of a pixel "
+     "centre (measured: 2 pixels)"},
+    {"shaded_sphere", 1, nullptr, 2, 0,
+     "the lighting at each vertex in float by other formulas than llvmpipe's (normalize, pow), "
+     "within 2/255"},
+    {"shaded_sphere", 1, nullptr, 2, 0,
+     "the lighting at each fragment in float by other formulas than llvmpipe's (normalize, "
+     "pow), within 2/255",
+     "fragment"},
+    {"textured_cube", 4, "wait 1, click left 5 5", 2, 0,
+     "texels filtered in float where llvmpipe weighs them in 8 bits, within 2/255"},
+    {"wave", 4, nullptr, 1, 0,
+     "the heights' sines and the shading's mix in float by other formulas than llvmpipe's, "
+     "within 1/255"},
+    {"particles", 6, nullptr, 1, 0,
+     "each particle's place computed alike, its point's pixels decided by GL's rule; its "
+     "colour within 1/255"},
+};
+
+std::string case_name(const ExampleCase& c) {
+  return std::string(c.name) + (c.argument != nullptr ? std::string("_") + c.argument : "");
+}
+
+class GlslExample : public ::testing::TestWithParam<ExampleCase> {};
+
+TEST_P(GlslExample, ShowsWhatFreeglutAndMesaShow) {
+  const ExampleCase& c = GetParam();
+  expect_frames_as_freeglut(c, glsl_example(c.name), "glsl_" + case_name(c), true);
+}
+
+TEST_P(GlslExample, ShowsTheSameFramesInAWindow) {
+  const ExampleCase& c = GetParam();
+  expect_window_frames_as_headless(c, glsl_example(c.name), "glsl_" + case_name(c));
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, GlslExample, ::testing::ValuesIn(kGlslExamples),
+                         [](const auto& param_info) { return case_name(param_info.param); });
 
 // On a display, a press of the button a menu is attached to opens it over the window, drawn
 // by Facet; the entry the button is released over is chosen. Headless, the same presses choose

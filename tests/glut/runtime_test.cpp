@@ -76,6 +76,7 @@ struct RecordingBackend final : Backend {
   bool finished() const override { return false; }
   int screen_width() const override { return 640; }
   int screen_height() const override { return 480; }
+  void* display() const override { return nullptr; }
 };
 
 // The runtime of this process, given a recording back end once for all the tests.

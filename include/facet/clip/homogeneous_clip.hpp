@@ -65,10 +65,14 @@ constexpr std::uint8_t clip_outcode(const Vec4& p) noexcept {
 
 // Planes beyond the view volume's, as clip-space coefficients: p is inside plane (a, b, c, d)
 // when a·x + b·y + c·z + d·w ≥ 0 (GL's user clip planes, carried from eye space by the inverse
-// projection). They are planes 7 on in the functions below.
+// projection). They are planes 7 on in the functions below. A plane may instead take each
+// vertex's own distance from it (GLSL's gl_ClipDistance, or a plane against gl_ClipVertex):
+// varying `varying[i]` of the vertex, where that is not −1 — linear across a primitive as a
+// plane's distance is, so that clipping interpolates it like one.
 struct UserPlanes {
   static constexpr int kMax = 8;
   std::array<std::array<double, 4>, kMax> planes{};
+  std::array<int, kMax> varying = {-1, -1, -1, -1, -1, -1, -1, -1};
   int count = 0;
 
   template <typename Vec4>
@@ -77,20 +81,34 @@ struct UserPlanes {
     return c[0] * static_cast<double>(p.x) + c[1] * static_cast<double>(p.y) +
            c[2] * static_cast<double>(p.z) + c[3] * static_cast<double>(p.w);
   }
-  // Bit i set when p is outside user plane i.
-  template <typename Vec4>
-  std::uint16_t outcode(const Vec4& p) const noexcept {
+  // Plane i's distance of vertex v at clip-space position p.
+  template <typename Vertex, typename Vec4>
+  double distance(const Vertex& v, const Vec4& p, int i) const noexcept {
+    if constexpr (requires { v.varyings.size(); }) {
+      const auto k = static_cast<std::size_t>(varying[static_cast<std::size_t>(i)]);
+      if (k < v.varyings.size()) return static_cast<double>(v.varyings[k]);  // (−1: none)
+    }
+    return distance(p, i);
+  }
+  // Bit i set when vertex v at p is outside user plane i.
+  template <typename Vertex, typename Vec4>
+  std::uint16_t outcode(const Vertex& v, const Vec4& p) const noexcept {
     std::uint16_t code = 0;
     for (int i = 0; i < count; ++i)
-      if (distance(p, i) < 0) code = static_cast<std::uint16_t>(code | (1u << i));
+      if (distance(v, p, i) < 0) code = static_cast<std::uint16_t>(code | (1u << i));
     return code;
+  }
+  // The same for a point alone (planes of coefficients only).
+  template <typename Vec4>
+  std::uint16_t outcode(const Vec4& p) const noexcept {
+    return outcode(p, p);
   }
 };
 
-// Plane i of the view volume (0–6) or, from 7 on, of `user`.
-template <typename Vec4>
-double plane_distance(const Vec4& p, int i, const UserPlanes& user) noexcept {
-  return i < 7 ? static_cast<double>(plane_distance(p, i)) : user.distance(p, i - 7);
+// Plane i of the view volume (0–6) or, from 7 on, of `user`, for vertex v at position p.
+template <typename Vertex, typename Vec4>
+double plane_distance(const Vertex& v, const Vec4& p, int i, const UserPlanes& user) noexcept {
+  return i < 7 ? static_cast<double>(plane_distance(p, i)) : user.distance(v, p, i - 7);
 }
 
 // A point is drawn if it is inside every enabled plane and has w ≥ ε.
@@ -127,8 +145,8 @@ bool clip_line(Vertex& a, Vertex& b, std::uint8_t planes, Position&& position, L
   double t0 = 0, t1 = 1;
   for (int i = 0; i < 7 + user.count; ++i) {
     if (i < 6 && !(planes & (1u << i))) continue;
-    const double da = plane_distance(position(a), i, user);
-    const double db = plane_distance(position(b), i, user);
+    const double da = plane_distance(a, position(a), i, user);
+    const double db = plane_distance(b, position(b), i, user);
     if (da < 0 && db < 0) return false;
     if (da < 0) t0 = std::max(t0, da / (da - db));
     if (db < 0) t1 = std::min(t1, da / (da - db));
@@ -153,7 +171,8 @@ int clip_polygon(ClipPolygon<Vertex, Capacity>& poly, ClipPolygon<Vertex, Capaci
     if (i < 6 && !(planes & (1u << i))) continue;
     bool any_outside = false;
     for (int k = 0; k < in->count && !any_outside; ++k) {
-      any_outside = plane_distance(position(in->vertices[k]), i, user) < 0;
+      const Vertex& v = in->vertices[static_cast<std::size_t>(k)];
+      any_outside = plane_distance(v, position(v), i, user) < 0;
     }
     if (!any_outside) continue;
     out->count = 0;
@@ -161,8 +180,8 @@ int clip_polygon(ClipPolygon<Vertex, Capacity>& poly, ClipPolygon<Vertex, Capaci
       const int ks = (k + in->count - 1) % in->count;
       const Vertex& s = in->vertices[static_cast<std::size_t>(ks)];
       const Vertex& p = in->vertices[static_cast<std::size_t>(k)];
-      const double ds = plane_distance(position(s), i, user);
-      const double dp = plane_distance(position(p), i, user);
+      const double ds = plane_distance(s, position(s), i, user);
+      const double dp = plane_distance(p, position(p), i, user);
       // Always interpolate from the inside vertex towards the outside one, so that the shared
       // edge of two neighbouring triangles yields bit-identical new vertices.
       if (dp >= 0) {

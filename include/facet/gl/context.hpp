@@ -87,6 +87,9 @@ class Context {
   // is given it, window_system.hpp): called at each swap, and for a single-buffered surface
   // also at glFlush and glFinish.
   void set_presenter(std::function<void(Context&)> present) { present_ = std::move(present); }
+  // The window system's display the surface is on (glXGetCurrentDisplay), null for OSMesa's.
+  void set_display(void* display) noexcept { display_ = display; }
+  void* display() const noexcept { return display_; }
   // glFlush and glFinish: a single-buffered surface shows what was drawn (multisampled: its
   // samples resolved first); a double-buffered one its front buffer, where glDrawBuffer names
   // it.
@@ -340,6 +343,9 @@ class Context {
   // GL 3.1's primitive restart: the index that ends a primitive in glDrawElements, when on.
   bool primitive_restart = false;
   GLuint primitive_restart_index = 0;
+  // GL 2.0's GL_VERTEX_PROGRAM_TWO_SIDE: back faces drawn with a program take its
+  // gl_BackColor and gl_BackSecondaryColor.
+  bool program_two_side = false;
 
  private:
   // Draws with `front` shading the vertices of front faces and `back` (null: `front`) those of
@@ -360,6 +366,7 @@ class Context {
   std::unique_ptr<pipeline::Framebuffer> framebuffer_;
   std::unique_ptr<pipeline::AccumulationBuffer> accum_buffer_;
   std::function<void(Context&)> present_;
+  void* display_ = nullptr;
   pipeline::Renderer renderer_;
   ErrorFlag errors_;
   const char* function_ = "";

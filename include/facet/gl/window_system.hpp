@@ -45,6 +45,10 @@ int facet_window_make_current(FacetWindowContext* context, int width, int height
 // for a single-buffered context also at glFlush and glFinish.
 void facet_window_set_present(FacetWindowContext* context, FacetWindowPresent present, void* user);
 
+// The display glXGetCurrentDisplay gives while the context is current (the toolkit's handle,
+// which Facet's GLX functions take and do not look into).
+void facet_window_context_set_display(FacetWindowContext* context, void* display);
+
 // Shows what was drawn: double-buffered, the back buffer becomes the front (the new back
 // buffer's contents are undefined, as GL allows); single-buffered, as glFlush. Either way the
 // commands before it complete first.

@@ -39,6 +39,11 @@ struct Varying {
   int components = 0;
   int varying = 0;
   Interpolation interpolation = Interpolation::kSmooth;
+  // gl_Color and gl_SecondaryColor where the vertex shader also writes gl_BackColor or
+  // gl_BackSecondaryColor: that output's slot and its varying, which back faces take with
+  // GL_VERTEX_PROGRAM_TWO_SIDE (−1: none).
+  std::uint32_t back_vertex_slot = 0;
+  int back_varying = -1;
 };
 
 // What the fragment stage writes to draw buffer k (GL_DRAW_BUFFERk): an output's slot, four

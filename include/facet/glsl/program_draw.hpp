@@ -4,10 +4,13 @@
 // caller (GL) sets the renderer's state and gives the attributes through a fetch function.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
+
+#include <glm/vec4.hpp>
 
 #include "facet/glsl/program.hpp"
 #include "facet/glsl/textures.hpp"
@@ -46,6 +49,14 @@ struct ProgramDraw {
   bool program_point_size = false;
   float max_point_size = 255;
   bool point_coord_lower_left = false;
+  // Back faces take gl_BackColor and gl_BackSecondaryColor (GL_VERTEX_PROGRAM_TWO_SIDE).
+  bool two_side = false;
+  // The user clip planes on (bit i: GL_CLIP_PLANEi, alias GL_CLIP_DISTANCEi) and their
+  // eye-space equations. A vertex shader writing gl_ClipDistance gives each plane's distances,
+  // one writing gl_ClipVertex has it clipped by the equations; one writing neither has
+  // gl_Position clipped by the renderer state's clip-space planes.
+  unsigned clip_planes = 0;
+  std::array<glm::vec4, 8> eye_planes{};
 };
 
 // Draws d into fb with the renderer's state. Throws what Renderer::draw throws for indices past

@@ -44,6 +44,11 @@ class Backend {
   // The screen's size in pixels (glutGet(GLUT_SCREEN_WIDTH), ...).
   virtual int screen_width() const = 0;
   virtual int screen_height() const = 0;
+  // The display the windows are on, as glXGetCurrentDisplay gives it to the program (GLEW's
+  // glewInit asks for one, and hands it to GLX's queries alone): an X Display* for SDL's
+  // windows on X, null where it has none; headless, a handle of the back end's own, which
+  // Facet's GLX functions take and no X call can.
+  virtual void* display() const = 0;
 };
 
 }  // namespace facet::glut

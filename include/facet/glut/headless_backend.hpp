@@ -37,6 +37,7 @@ class HeadlessBackend final : public Backend {
   // A screen of 1920 × 1080.
   int screen_width() const override { return 1920; }
   int screen_height() const override { return 1080; }
+  void* display() const override;
 
   int frames_shown() const noexcept { return frames_; }
 

@@ -48,6 +48,7 @@ class SdlBackend final : public Backend {
   bool shows_menus() const override { return true; }
   int screen_width() const override { return screen_width_; }
   int screen_height() const override { return screen_height_; }
+  void* display() const override { return display_; }
 
  private:
   struct Window {
@@ -79,7 +80,8 @@ class SdlBackend final : public Backend {
   std::deque<Event> script_events_;
   int frames_ = 0;
   int screen_width_ = 0, screen_height_ = 0;
-  int buttons_ = 0;  // held, bit b: GLUT button b
+  void* display_ = nullptr;  // X's, from the first window
+  int buttons_ = 0;          // held, bit b: GLUT button b
   std::vector<Event> pending_;
 };
 

@@ -62,9 +62,8 @@ struct Window {
   int shown_width = 0, shown_height = 0;
   Callbacks callbacks;
   void* data = nullptr;  // glutSetWindowData
-  // glutSetVertexAttribCoord3 & co.: the attributes GLUT's shapes would feed a GL 2.0 context
-  // (−1: none); Facet's GL is 1.5, so the shapes go through the fixed-function arrays, as
-  // freeglut's do on a context without GL 2.0.
+  // glutSetVertexAttribCoord3 & co.: the generic attributes GLUT's shapes feed (−1: none),
+  // GL 2.0's way, where the coordinates' or the normals' is set (geometry.cpp).
   int vertex_attribute = -1, normal_attribute = -1, texcoord_attribute = -1;
   FacetWindowContext* context = nullptr;  // owned
 };

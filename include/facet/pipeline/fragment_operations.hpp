@@ -131,12 +131,51 @@ decltype(auto) with_targets(const FramebufferPlanes& planes, F&& f) {
   return f(std::false_type{});
 }
 
+// The depth a shader that writes one gives its fragment (writes_depth in shader.hpp), as the
+// buffer stores it: clamped to [0, 1] (NaN to 0).
+template <int N>
+float shader_depth(const Fragment<N>& frag, bool d24) noexcept {
+  const float z = frag.frag_coord.z;
+  return store_depth(d24, z > 0 ? std::min(z, 1.0f) : 0.0f);
+}
+
+// One fragment over a single-sampled pixel whose shader gives its depth: the stencil test, the
+// shader, then the depth test on the depth it wrote.
+template <int N, typename FragmentShader, typename Prepare, bool kSingle>
+inline void process_fragment_late(const RenderState& state, const StencilFace& face,
+                                  FragmentShader& shader, Fragment<N>& frag, Prepare&& prepare,
+                                  const PixelTarget<kSingle>& target) {
+  float& depth = target.depth(0);
+  std::uint8_t& stencil = target.stencil(0);
+  const bool stencil_on = state.stencil.enabled;
+  const bool stencil_pass = !stencil_on || stencil_test(face, stencil);
+  if (!stencil_pass && face.stencil_fail == StencilOp::kKeep) return;
+  prepare(frag);
+  FragmentOutput<FragmentShader, N> out;
+  reset_output(out);
+  if (!shader(frag, out)) return;
+  if (!stencil_pass) {
+    stencil = stencil_apply(face.stencil_fail, face, stencil);
+    return;
+  }
+  const float z = shader_depth(frag, target.d24);
+  const bool depth_pass = !state.depth_test || compare(state.depth_func, z, depth);
+  if (stencil_on)
+    stencil = stencil_apply(depth_pass ? face.depth_pass : face.depth_fail, face, stencil);
+  if (!depth_pass) return;
+  if (state.samples_passed != nullptr) ++detail::counted_samples;
+  if (state.depth_test && state.depth_write) depth = z;
+  target.write(0, state, out);
+}
+
 // One fragment at depth z over a single-sampled pixel. `prepare(frag)` fills in the fragment's
 // varyings and coordinates, and is called only when the shader runs.
 template <int N, typename FragmentShader, typename Prepare, bool kSingle>
 inline void process_fragment(float z, const RenderState& state, const StencilFace& face,
                              FragmentShader& shader, Fragment<N>& frag, Prepare&& prepare,
                              const PixelTarget<kSingle>& target) {
+  if (writes_depth(shader))
+    return process_fragment_late<N>(state, face, shader, frag, prepare, target);
   z = store_depth(target.d24, z);
   float& depth = target.depth(0);
   std::uint8_t& stencil = target.stencil(0);
@@ -170,6 +209,37 @@ inline void process_samples(std::uint32_t covered, const float* z, const RenderS
   bool depth_pass[kMaxSamples];
   StencilOp op[kMaxSamples];
   float zs[kMaxSamples];
+  if (writes_depth(shader)) {
+    // The shader's depth for every sample: the stencil tests, the shader, the depth tests.
+    bool stencil_pass[kMaxSamples];
+    bool needed = false;
+    for (int i = 0; i < count; ++i) {
+      if (!(covered & (1u << i))) continue;
+      stencil_pass[i] = !stencil_on || stencil_test(face, target.stencil(i));
+      needed = needed || stencil_pass[i] || face.stencil_fail != StencilOp::kKeep;
+    }
+    if (!needed) return;
+    prepare(frag);
+    FragmentOutput<FragmentShader, N> out;
+    reset_output(out);
+    if (!shader(frag, out)) return;
+    const float zf = shader_depth(frag, target.d24);
+    for (int i = 0; i < count; ++i) {
+      if (!(covered & (1u << i))) continue;
+      const bool pass =
+          stencil_pass[i] && (!state.depth_test || compare(state.depth_func, zf, target.depth(i)));
+      if (stencil_on)
+        target.stencil(i) = stencil_apply(!stencil_pass[i] ? face.stencil_fail
+                                          : pass           ? face.depth_pass
+                                                           : face.depth_fail,
+                                          face, target.stencil(i));
+      if (!pass) continue;
+      if (state.samples_passed != nullptr) ++detail::counted_samples;
+      if (state.depth_test && state.depth_write) target.depth(i) = zf;
+      target.write(i, state, out);
+    }
+    return;
+  }
   bool needed = false;
   for (int i = 0; i < count; ++i) {
     if (!(covered & (1u << i))) continue;

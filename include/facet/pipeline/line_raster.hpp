@@ -158,6 +158,7 @@ template <int N, typename FragmentShader>
 struct CoverageShader {
   FragmentShader& shader;
   float coverage;
+  bool writes_depth() const noexcept { return pipeline::writes_depth(shader); }
   bool operator()(Fragment<N>& f, FragmentOutput<FragmentShader, N>& out) const {
     if (!shader(f, out)) return false;
     if constexpr (std::is_same_v<FragmentOutput<FragmentShader, N>, glm::vec4>) {

@@ -562,7 +562,7 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
     user.planes[static_cast<std::size_t>(i)][1] /= static_cast<double>(gy);
   }
   auto user_code = [&](const Shaded& v) -> std::uint16_t {
-    return user.count == 0 ? 0 : user.outcode(guard_position(v));
+    return user.count == 0 ? 0 : user.outcode(v, guard_position(v));
   };
   // Flat varyings travel with every vertex of a primitive that clipping may replace.
   auto with_flat = [&](Shaded v, const Shaded& provoking) {

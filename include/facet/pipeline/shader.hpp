@@ -180,4 +180,19 @@ constexpr bool cheap_lanes() noexcept {
     return false;
 }
 
+// A fragment shader may replace its fragment's depth (GLSL's gl_FragDepth), saying so with
+//
+//   bool writes_depth() const;
+//
+// Where that returns true, operator() leaves the depth in frag_coord.z, and the pipeline runs
+// the shader before the depth test (fragment by fragment, never over lanes) and tests and
+// writes that depth, clamped to [0, 1], instead of the interpolated one.
+template <typename FS>
+bool writes_depth(const FS& fs) noexcept {
+  if constexpr (requires { fs.writes_depth(); })
+    return fs.writes_depth();
+  else
+    return false;
+}
+
 }  // namespace facet::pipeline

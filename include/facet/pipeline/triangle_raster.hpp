@@ -126,8 +126,8 @@ void rasterize_triangle(const TriangleSetup<N>& t, const PixelRect& rect, const 
   const PixelRect r = t.bounds.intersect(rect);
   if (r.empty()) return;
   const FramebufferPlanes& planes = fb.planes();
-  const bool lanes =
-      planes.samples == 1 && !scalar && !state.stencil.enabled && state.samples_passed == nullptr;
+  const bool lanes = planes.samples == 1 && !scalar && !state.stencil.enabled &&
+                     state.samples_passed == nullptr && !writes_depth(shader);
   if (lanes) {
     if (simd::avx512())
       LanesAvx512<N, FragmentShader>::draw(t, r, rect, state, planes, shader, bounds);

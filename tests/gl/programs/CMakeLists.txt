@@ -19,6 +19,7 @@ facet_add_c_programs(facet_gl_programs
     feedback
     fog
     framebuffer_objects
+    glsl_fragment_depth_clip
     glsl_instancing
     glsl_lighting
     glsl_shaders
