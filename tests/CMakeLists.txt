@@ -204,5 +204,5 @@ facet_add_test(facet_glut_tests THREADS
   LIBS facet::glut facet::gl)
 if(TARGET facet_glut_tests)
   add_dependencies(facet_glut_tests facet_dropin facet_glut_programs facet_glut_examples
-                   facet_glsl_examples)
+                   facet_glut_shader_programs facet_glsl_examples)
 endif()

@@ -286,24 +286,40 @@ const ExampleCase kGlslExamples[] = {
      "colour within 1/255"},
 };
 
-std::string case_name(const ExampleCase& c) {
-  return std::string(c.name) + (c.argument != nullptr ? std::string("_") + c.argument : "");
+// A case's name: the program's, and its argument's.
+std::string tag(const ExampleCase& c) {
+  return c.argument != nullptr ? std::string(c.name) + "_" + c.argument : c.name;
 }
 
 class GlslExample : public ::testing::TestWithParam<ExampleCase> {};
 
 TEST_P(GlslExample, ShowsWhatFreeglutAndMesaShow) {
   const ExampleCase& c = GetParam();
-  expect_frames_as_freeglut(c, glsl_example(c.name), "glsl_" + case_name(c), true);
+  expect_frames_as_freeglut(c, glsl_example(c.name), "glsl_" + tag(c), true);
 }
 
 TEST_P(GlslExample, ShowsTheSameFramesInAWindow) {
   const ExampleCase& c = GetParam();
-  expect_window_frames_as_headless(c, glsl_example(c.name), "glsl_" + case_name(c));
+  expect_window_frames_as_headless(c, glsl_example(c.name), "glsl_" + tag(c));
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, GlslExample, ::testing::ValuesIn(kGlslExamples),
-                         [](const auto& param_info) { return case_name(param_info.param); });
+                         [](const auto& param_info) { return tag(param_info.param); });
+
+// GLUT's shapes through a program's own generic attributes (glutSetVertexAttribCoord3 & co.),
+// each array in a buffer object, and the bindings freeglut leaves.
+TEST(GlutPrograms, ShapesFeedAProgramsOwnAttributes) {
+  const ExampleCase c = {"shader_shapes",
+                         1,
+                         nullptr,
+                         1,
+                         32,
+                         "colours from normals and texture coordinates interpolated within "
+                         "1/255 of llvmpipe's; along the wire torus's lines, pixels where the "
+                         "colour interpolated along a line or the diamond rule's choice is "
+                         "llvmpipe's otherwise (measured: 18 pixels, by up to 11/255)"};
+  expect_frames_as_freeglut(c, test_program(c.name), c.name, true);
+}
 
 // On a display, a press of the button a menu is attached to opens it over the window, drawn
 // by Facet; the entry the button is released over is chosen. Headless, the same presses choose
@@ -450,11 +466,6 @@ const ExampleCase kPrograms[] = {
      "diamond-exit test at an end point decides otherwise (measured: 13 pixels)",
      "corners"},
 };
-
-// A case's name: the program's, and its argument's.
-std::string tag(const ExampleCase& c) {
-  return c.argument != nullptr ? std::string(c.name) + "_" + c.argument : c.name;
-}
 
 class GlutProgram : public ::testing::TestWithParam<ExampleCase> {};
 

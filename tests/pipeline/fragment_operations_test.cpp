@@ -1,5 +1,9 @@
 // The stencil test and operations, logic ops and colour masks through the renderer.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
 #include <glm/vec2.hpp>
 
 #include "facet/pipeline/logic_op.hpp"
@@ -120,6 +124,69 @@ TEST(FragmentOperations, SamplesPassedCountsWhatPassesTheTests) {
   r.state().samples_passed = &passed;
   draw(r, fb, kFull, {1, 1, 1, 1});
   EXPECT_EQ(passed.load(), 16u * 16u * 4u);
+}
+
+// A shader that replaces its fragment's depth with x / 16 (writes_depth in shader.hpp), or
+// with `fixed` where that is not NaN.
+struct DepthShader {
+  glm::vec4 color;
+  float fixed = std::numeric_limits<float>::quiet_NaN();
+  bool writes_depth() const { return true; }
+  bool operator()(Fragment<0>& f, glm::vec4& c) const {
+    f.frag_coord.z = std::isnan(fixed) ? f.frag_coord.x / 16 : fixed;
+    c = color;
+    return true;
+  }
+};
+
+void draw_depth(Renderer& r, Framebuffer& fb, const DepthShader& shader) {
+  DrawCall<V> call;
+  call.vertices = kFull;
+  r.draw(
+      fb, call,
+      [](const V& in) {
+        ShadedVertex<0> out;
+        out.position = {in.p, -1, 1};  // window depth 0, which the shader replaces
+        return out;
+      },
+      shader);
+}
+
+TEST(FragmentOperations, AShadersDepthIsTestedAndWrittenInsteadOfTheInterpolatedOne) {
+  for (const int samples : {1, 4}) {
+    Framebuffer fb(16, 16, samples);
+    fb.clear_color({0, 0, 0, 1});
+    fb.clear_depth(0.5f);
+    fb.clear_stencil(0);
+    Renderer r(1);
+    r.state().depth_test = true;
+    r.state().depth_func = CompareFunc::kLess;
+    // Where the depth fails the stencil takes 1, where it passes 2.
+    r.state().stencil.enabled = true;
+    r.state().stencil.front = {
+        CompareFunc::kAlways, 2, 0xFF, 0xFF, StencilOp::kKeep, StencilOp::kIncrement,
+        StencilOp::kReplace};
+    draw_depth(r, fb, {{1, 0, 0, 1}});
+    fb.resolve();
+    for (const int x : {0, 5, 7, 8, 12, 15}) {
+      const float centre = (static_cast<float>(x) + 0.5f) / 16;
+      const bool passes = centre < 0.5f;
+      EXPECT_EQ(fb.color()(x, 4), passes ? (Rgba8{255, 0, 0, 255}) : (Rgba8{0, 0, 0, 255}))
+          << samples << " samples, x " << x;
+      EXPECT_EQ(fb.stencil()(x, 4), passes ? 2 : 1) << samples << " samples, x " << x;
+      EXPECT_FLOAT_EQ(fb.depth()(x, 4), passes ? centre : 0.5f) << x;
+    }
+    // Depths past [0, 1] are clamped before the test: 2 is 1, not less than 1; −1 is 0.
+    r.state().stencil.enabled = false;
+    fb.clear_depth(1);
+    draw_depth(r, fb, {{0, 1, 0, 1}, 2.0f});
+    fb.resolve();
+    EXPECT_EQ(fb.color()(3, 3), (Rgba8{255, 0, 0, 255})) << samples;
+    draw_depth(r, fb, {{0, 0, 1, 1}, -1.0f});
+    fb.resolve();
+    EXPECT_EQ(fb.color()(3, 3), (Rgba8{0, 0, 255, 255})) << samples;
+    EXPECT_EQ(fb.depth()(3, 3), 0.0f) << samples;
+  }
 }
 
 TEST(FragmentOperations, FrontAndBackStencilStates) {

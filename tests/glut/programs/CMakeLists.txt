@@ -72,3 +72,12 @@ set_target_properties(facet_freeglut_capture PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/glut
   UNITY_BUILD OFF)
 add_dependencies(facet_glut_programs facet_freeglut_capture)
+
+# Those that load GL's entry points with GLEW, as the texts' shader programs do.
+pkg_check_modules(FACET_GLEW REQUIRED IMPORTED_TARGET glew glut gl)
+facet_add_c_programs(facet_glut_shader_programs
+  PREFIX facet_glut_program_
+  OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/glut/programs
+  LIBS PkgConfig::FACET_GLEW m
+  PROGRAMS
+    shader_shapes)
