@@ -306,6 +306,53 @@ TEST_P(GlslExample, ShowsTheSameFramesInAWindow) {
 INSTANTIATE_TEST_SUITE_P(Examples, GlslExample, ::testing::ValuesIn(kGlslExamples),
                          [](const auto& param_info) { return tag(param_info.param); });
 
+// GLSL programs of the kind GLSL courses teach (glut/programs/, GLEW loading GL's entry points).
+const ExampleCase kGlslPrograms[] = {
+    {"toon", 1, nullptr, 1, 8,
+     "the diffuse intensity within float round-off of llvmpipe's, so a pixel on a band's "
+     "boundary may fall in the next band (measured: 2 pixels)"},
+    {"brick", 1, nullptr, 1, 8,
+     "the lighting within 1/255; a pixel on a brick's edge, where fract() of the interpolated "
+     "position falls on the other side of the step (measured: 3 pixels)"},
+    {"lattice", 1, nullptr, 1, 60,
+     "the lighting within 1/255; pixels on a hole's edge, where fract() of the interpolated "
+     "texture coordinate falls on the other side of the threshold and one discards (measured: "
+     "29 pixels)"},
+    {"gooch", 1, nullptr, 1, 0, "the blend and the highlight within 1/255"},
+    {"mandelbrot", 2, "key +", 1, 400,
+     "near the set's boundary an iteration count is decided by the last bit of z² + c, where "
+     "llvmpipe may fuse a multiply and an add into one rounding and Facet rounds each (measured: "
+     "142 pixels in the first frame)"},
+    {"normal_map", 1, nullptr, 4, 0,
+     "the normal map filtered in float where llvmpipe weighs texels in 8 bits, the decoded "
+     "normals' differences grown by the specular power: within 4/255 (measured: 680 pixels "
+     "differ by 2 to 4)"},
+    {"environment_map", 1, nullptr, 2, 200,
+     "the cube map filtered in float where llvmpipe weighs texels in 8 bits, within 2/255; "
+     "reflections that fall within llvmpipe's fixed-point precision of a face's edge or a "
+     "checker's take the texel across it (measured: 136 pixels)"},
+    {"post_processing", 2, "key p", 3, 0,
+     "the scene's lighting within 1/255, which the edge filter's gradients grow to 3/255"},
+    {"shadow_map", 1, nullptr, 1, 16,
+     "the lighting within 1/255; pixels on a shadow's edge, where the light's depths compared "
+     "in 24 bits decide otherwise (measured: 5 pixels)"},
+};
+
+class GlslProgram : public ::testing::TestWithParam<ExampleCase> {};
+
+TEST_P(GlslProgram, ShowsWhatFreeglutAndMesaShow) {
+  const ExampleCase& c = GetParam();
+  expect_frames_as_freeglut(c, test_program(c.name), "glsl_" + tag(c), true);
+}
+
+TEST_P(GlslProgram, ShowsTheSameFramesInAWindow) {
+  const ExampleCase& c = GetParam();
+  expect_window_frames_as_headless(c, test_program(c.name), "glsl_" + tag(c));
+}
+
+INSTANTIATE_TEST_SUITE_P(Programs, GlslProgram, ::testing::ValuesIn(kGlslPrograms),
+                         [](const auto& param_info) { return tag(param_info.param); });
+
 // GLUT's shapes through a program's own generic attributes (glutSetVertexAttribCoord3 & co.),
 // each array in a buffer object, and the bindings freeglut leaves.
 TEST(GlutPrograms, ShapesFeedAProgramsOwnAttributes) {

@@ -73,11 +73,28 @@ set_target_properties(facet_freeglut_capture PROPERTIES
   UNITY_BUILD OFF)
 add_dependencies(facet_glut_programs facet_freeglut_capture)
 
-# Those that load GL's entry points with GLEW, as the texts' shader programs do.
-pkg_check_modules(FACET_GLEW REQUIRED IMPORTED_TARGET glew glut gl)
+# Those that load GL's entry points with GLEW, as the texts' shader programs do: GLUT's shapes
+# through a program's attributes, and GLSL programs of the kind GLSL courses teach, with the
+# texts' InitShader and matrices (examples/glsl/).
+pkg_check_modules(FACET_GLEW REQUIRED IMPORTED_TARGET glew glut gl glu)
+set(FACET_GLSL_COURSE_PROGRAMS
+  brick
+  environment_map
+  gooch
+  lattice
+  mandelbrot
+  normal_map
+  post_processing
+  shadow_map
+  toon)
 facet_add_c_programs(facet_glut_shader_programs
   PREFIX facet_glut_program_
   OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/glut/programs
   LIBS PkgConfig::FACET_GLEW m
   PROGRAMS
-    shader_shapes)
+    shader_shapes
+    ${FACET_GLSL_COURSE_PROGRAMS})
+foreach(program IN LISTS FACET_GLSL_COURSE_PROGRAMS)
+  target_include_directories(facet_glut_program_${program} PRIVATE
+                             ${PROJECT_SOURCE_DIR}/examples/glsl)
+endforeach()
