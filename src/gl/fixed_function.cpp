@@ -540,6 +540,7 @@ pipeline::RenderState Context::render_state() const {
                      : std::clamp(std::min(std::max(point.size, point.size_min), point.size_max),
                                   1.0f, kMaxPointSize);
   s.point_size_varying = point_size_varying_;
+  s.point_sprite = point.sprite && !window_space_;
   s.multisample = multisample.multisample;
   s.line_smooth = line.smooth;
   s.point_smooth = point.smooth && !window_space_;

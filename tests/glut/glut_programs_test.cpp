@@ -336,6 +336,29 @@ const ExampleCase kGlslPrograms[] = {
     {"shadow_map", 1, nullptr, 1, 16,
      "the lighting within 1/255; pixels on a shadow's edge, where the light's depths compared "
      "in 24 bits decide otherwise (measured: 5 pixels)"},
+    {"hemisphere", 1, nullptr, 1, 0, "the mix of sky and ground within 1/255"},
+    {"fog", 1, nullptr, 1, 0, "the lighting and the fog's exp and mix within 1/255"},
+    {"twist", 3, nullptr, 1, 0,
+     "the twist's cos and sin and the lighting within 1/255, the turned edges' pixels alike"},
+    {"light_map", 1, nullptr, 3, 0,
+     "both textures filtered in float where llvmpipe weighs texels in 8 bits (the base "
+     "trilinear), their product within 3/255 (measured: 2,194 pixels differ by 2 or 3)"},
+    {"stripes", 1, nullptr, 3, 100,
+     "the pattern within 3/255, but where an edge's smoothstep over fwidth is steepest the "
+     "interpolated coordinates' last bits show: up to 7/255 (measured: 85 pixels)"},
+    {"refraction", 1, nullptr, 2, 16,
+     "the cube map filtered in float where llvmpipe weighs texels in 8 bits, within 2/255; rays "
+     "within llvmpipe's fixed-point precision of a face's edge take the texel across it "
+     "(measured: 5 pixels)"},
+    {"sprites", 1, nullptr, 2, 0,
+     "gl_PointCoord across each sprite's unrounded square as llvmpipe's, the shading and the "
+     "blending within 2/255"},
+    {"deferred", 2, "key n", 3, 0,
+     "the normals stored in 8 bits, read back and lit within 3/255 of llvmpipe's"},
+    {"blur", 2, "key b", 1, 0, "the taps filtered and weighed in float, within 1/255"},
+    {"spotlight", 1, nullptr, 1, 0, "the spot's cone, attenuation and highlight within 1/255"},
+    {"instancing", 1, nullptr, 1, 0,
+     "each instance placed and coloured alike, the lighting within 1/255"},
 };
 
 class GlslProgram : public ::testing::TestWithParam<ExampleCase> {};

@@ -154,6 +154,45 @@ TEST(Points, SquaresAboutTheVertexWithPointCoordinates) {
   EXPECT_FLOAT_EQ(bottom_right.y, 0.875f);
 }
 
+// A point sprite keeps its size (GL 2.0 §3.3): 3.4 pixels about x = 10 covers the centres in
+// (8.3, 11.7], four columns, where a point of the same size rounded to 3 covers three; its
+// point coordinates run across the unrounded square.
+TEST(Points, SpritesKeepTheirSizeUnrounded) {
+  for (const bool sprite : {false, true}) {
+    Scene s(20, 20);
+    s.r.state().point_size = 3.4f;
+    s.r.state().point_sprite = sprite;
+    s.draw({{{10, 10, 0}}}, Primitive::kPoints);
+    EXPECT_EQ(s.total(), sprite ? 16 : 9) << sprite;
+    EXPECT_EQ(s.hits(8, 8), sprite ? 1 : 0) << sprite;
+    EXPECT_EQ(s.hits(11, 11), 1) << sprite;
+  }
+  Framebuffer fb(20, 20);
+  Renderer r(0);
+  r.state().point_size = 3.4f;
+  r.state().point_sprite = true;
+  glm::vec2 left{-1};
+  DrawCall<V> call;
+  const std::vector<V> one = {{{10, 10, 0}}};
+  call.vertices = one;
+  call.primitive = Primitive::kPoints;
+  const glm::mat4 ortho = glm::ortho(0.0f, 20.0f, 0.0f, 20.0f, -1.0f, 1.0f);
+  r.draw(
+      fb, call,
+      [&](const V& in) {
+        ShadedVertex<0> out;
+        out.position = ortho * glm::vec4(in.p, 1);
+        return out;
+      },
+      [&](const Fragment<0>& f, glm::vec4& c) {
+        if (f.frag_coord.x == 8.5f && f.frag_coord.y == 10.5f) left = f.point_coord;
+        c = glm::vec4(1);
+        return true;
+      });
+  EXPECT_FLOAT_EQ(left.x, 0.5f + (8.5f - 10.0f) / 3.4f);
+  EXPECT_FLOAT_EQ(left.y, 0.5f - (10.5f - 10.0f) / 3.4f);
+}
+
 TEST(PolygonMode, LinesAndPointsOfTriangles) {
   const std::vector<V> tri = {{{2.5f, 2.5f, 0}}, {{28.5f, 2.5f, 0}}, {{2.5f, 28.5f, 0}}};
   Scene fill(32, 32), line(32, 32), point(32, 32);

@@ -88,17 +88,20 @@ bool setup_line(const WindowVertex<N>& a, const WindowVertex<N>& b, int provokin
   return !out.bounds.empty();
 }
 
-// `region`: the point is smooth or multisampled; `disc`: its region is a disc, not a square.
+// `region`: the point is smooth or multisampled; `disc`: its region is a disc, not a square;
+// `sprite`: an aliased point sprite, its size not rounded.
 template <int N>
 bool setup_point(const WindowVertex<N>& p, float size, bool region, bool disc,
-                 const PixelRect& clip, PointSetup<N>& out) noexcept {
+                 const PixelRect& clip, PointSetup<N>& out, bool sprite = false) noexcept {
   out.p = p;
   out.p.x = std::round(p.x * kSubpixel) / kSubpixel;
   out.p.y = std::round(p.y * kSubpixel) / kSubpixel;
   out.region = region;
   out.disc = disc;
   if (!std::isfinite(size)) size = 1;
-  out.size = region ? std::max(size, 1.0f / kSubpixel) : std::max(1.0f, std::round(size));
+  out.size = region   ? std::max(size, 1.0f / kSubpixel)
+             : sprite ? std::max(1.0f, size)
+                      : std::max(1.0f, std::round(size));
   const double h = out.size / 2.0;
   // Aliased: the pixels whose centres lie in (x − h, x + h] × (y − h, y + h], which is GL's
   // rule (GL 1.5 §3.3.1: a point of odd size centred on pixel (⌊x⌋, ⌊y⌋), of even size on the

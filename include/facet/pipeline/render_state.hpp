@@ -152,6 +152,10 @@ struct RenderState {
   // ≥ 0: each point's size is this varying of its vertex instead (GL's distance attenuation,
   // GLSL's gl_PointSize).
   int point_size_varying = -1;
+  // Point sprites (GL_POINT_SPRITE, GL 2.0 §3.3): an aliased point keeps its size as it is,
+  // the pixels whose centres its square holds drawn, where other aliased points round theirs
+  // to whole pixels.
+  bool point_sprite = false;
   // Planes beyond the view volume's, in clip coordinates (GL's user clip planes): primitives
   // are clipped to them as to the view volume, points outside one are not drawn.
   clip::UserPlanes clip_planes;

@@ -441,7 +441,9 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
   };
   const bool multisampled = fb.samples() > 1 && s.multisample;
   const bool region_lines = multisampled || s.line_smooth;
-  const bool region_points = multisampled || s.point_smooth;
+  // (A point sprite is a square, never smoothed: GL 2.0 §3.3.)
+  const bool smooth_points = s.point_smooth && !s.point_sprite;
+  const bool region_points = multisampled || smooth_points;
   auto add_segment = [&](const WindowVertex<N>& a, const WindowVertex<N>& b, int provoking,
                          bool front, float offset) {
     LineSetup<N> l;
@@ -497,7 +499,7 @@ void Renderer::draw_stages(Framebuffer& fb, const VertexStage<N>& vertices,
     const float size = s.point_size_varying >= 0 && s.point_size_varying < N
                            ? p.varyings[static_cast<std::size_t>(s.point_size_varying)]
                            : s.point_size;
-    if (!setup_point(p, size, region_points, s.point_smooth, target, setup)) return;
+    if (!setup_point(p, size, region_points, smooth_points, target, setup, s.point_sprite)) return;
     setup.front_facing = front;
     setup.depth_offset = offset;
     push(points, setup);

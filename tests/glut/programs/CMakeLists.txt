@@ -78,15 +78,26 @@ add_dependencies(facet_glut_programs facet_freeglut_capture)
 # texts' InitShader and matrices (examples/glsl/).
 pkg_check_modules(FACET_GLEW REQUIRED IMPORTED_TARGET glew glut gl glu)
 set(FACET_GLSL_COURSE_PROGRAMS
+  blur
   brick
+  deferred
   environment_map
+  fog
   gooch
+  hemisphere
+  instancing
   lattice
+  light_map
   mandelbrot
   normal_map
   post_processing
+  refraction
   shadow_map
-  toon)
+  spotlight
+  sprites
+  stripes
+  toon
+  twist)
 facet_add_c_programs(facet_glut_shader_programs
   PREFIX facet_glut_program_
   OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/glut/programs
