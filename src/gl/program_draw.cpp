@@ -59,69 +59,83 @@ void put_vector(std::uint32_t* inputs, const Input& in, int lane, const glm::vec
     put(inputs, in.slot + static_cast<std::uint32_t>(k), lane, v[k]);
 }
 
-void fetch_vertex(const void* context, std::size_t i, int instance, std::uint32_t* inputs,
-                  int lane) {
-  const Fetch& f = *static_cast<const Fetch*>(context);
-  bool fixed_read = false;
-  FixedVertex fixed;
-  const auto vertex = [&]() -> const FixedVertex& {
-    if (!fixed_read) fixed = (*f.vertices)(i, instance);
-    fixed_read = true;
-    return fixed;
+// Input `in`'s attribute at location `location` (a generic one) of vertices first + l into
+// lanes l < count, its slots from `slot` on: from its array, else (location 0) the vertex's
+// position, else the current value.
+void fetch_generic(const Fetch& f, const Input& in, int location, std::uint32_t slot,
+                   std::size_t first, int count, int instance, std::uint32_t* inputs) {
+  std::uint32_t* const out = inputs + static_cast<std::size_t>(slot) * glsl::kMaxLanes;
+  if (f.vertices->generic(first, count, instance, location, in.components, out, glsl::kMaxLanes))
+    return;
+  const auto put_words = [&](int lane, const std::uint32_t* words) {
+    for (int k = 0; k < in.components; ++k)
+      out[static_cast<std::size_t>(k) * glsl::kMaxLanes + static_cast<std::size_t>(lane)] =
+          words[k];
   };
+  if (location == 0 && f.vertices->has_positions()) {
+    // Generic attribute 0 aliases the vertex (GL 2.0 §2.7): glVertex's position, or the vertex
+    // array's.
+    for (int l = 0; l < count; ++l) {
+      const glm::vec4 p = (*f.vertices)(first + static_cast<std::size_t>(l), instance).position;
+      std::uint32_t words[4];
+      for (int k = 0; k < 4; ++k) words[k] = std::bit_cast<std::uint32_t>(p[k]);
+      put_words(l, words);
+    }
+    return;
+  }
+  const auto& current = f.context->generic_attribs[static_cast<std::size_t>(location)];
+  for (int l = 0; l < count; ++l) put_words(l, current.data());
+}
+
+// glsl::FetchVertices: the generic attributes an input at a time, over all the lanes; the
+// fixed-function ones (gl_Color …) a vertex at a time, each vertex read once for all of them.
+void fetch_vertices(const void* context, std::size_t first, int count, int instance,
+                    std::uint32_t* inputs) {
+  const Fetch& f = *static_cast<const Fetch*>(context);
+  // (Generic attribute 0 is the vertex where its array is on: GL 2.0 §2.7.)
+  const bool own_positions = f.vertices->has_generic(0);
+  bool fixed_inputs = false;
   for (const Input& in : f.inputs) {
-    switch (in.source) {
-      case Source::kGeneric:
-        for (int l = 0; l < in.locations; ++l) {
-          std::uint32_t words[4];
-          const int location = in.location + l;
-          const bool own = f.vertices->generic(i, instance, location, words);
-          if (!own && location == 0 && f.vertices->has_positions()) {
-            // Generic attribute 0 aliases the vertex (GL 2.0 §2.7): glVertex's position, or the
-            // vertex array's.
-            const glm::vec4 p = vertex().position;
-            for (int k = 0; k < 4; ++k) words[k] = std::bit_cast<std::uint32_t>(p[k]);
-          } else if (!own) {
-            const auto& current = f.context->generic_attribs[static_cast<std::size_t>(location)];
-            std::copy(current.begin(), current.end(), words);
-          }
-          for (int k = 0; k < in.components; ++k)
-            inputs[(in.slot + static_cast<std::size_t>(l * in.components + k)) * glsl::kMaxLanes +
-                   static_cast<std::size_t>(lane)] = words[k];
-        }
-        break;
-      case Source::kPosition: {
-        // Generic attribute 0 is the vertex where its array is on (GL 2.0 §2.7).
-        std::uint32_t words[4];
-        if (f.vertices->generic(i, instance, 0, words)) {
-          for (int k = 0; k < in.components; ++k)
-            inputs[(in.slot + static_cast<std::size_t>(k)) * glsl::kMaxLanes +
-                   static_cast<std::size_t>(lane)] = words[k];
-        } else {
-          put_vector(inputs, in, lane, vertex().position);
-        }
-        break;
+    if (in.source == Source::kGeneric) {
+      for (int l = 0; l < in.locations; ++l)
+        fetch_generic(f, in, in.location + l,
+                      in.slot + static_cast<std::uint32_t>(l * in.components), first, count,
+                      instance, inputs);
+    } else if (in.source == Source::kPosition && own_positions) {
+      fetch_generic(f, in, 0, in.slot, first, count, instance, inputs);
+    } else if (in.source != Source::kNone) {
+      fixed_inputs = true;
+    }
+  }
+  if (!fixed_inputs) return;
+  for (int lane = 0; lane < count; ++lane) {
+    const FixedVertex v = (*f.vertices)(first + static_cast<std::size_t>(lane), instance);
+    for (const Input& in : f.inputs) {
+      switch (in.source) {
+        case Source::kPosition:
+          if (!own_positions) put_vector(inputs, in, lane, v.position);
+          break;
+        case Source::kNormal:
+          put_vector(inputs, in, lane, glm::vec4(v.normal, 0));
+          break;
+        case Source::kColor:
+          put_vector(inputs, in, lane, v.color);
+          break;
+        case Source::kSecondaryColor:
+          put_vector(inputs, in, lane, v.secondary_color);
+          break;
+        case Source::kFogCoord:
+          put_vector(inputs, in, lane, glm::vec4(v.fog_coord, 0, 0, 1));
+          break;
+        case Source::kTexCoord:
+          put_vector(inputs, in, lane,
+                     in.unit < kMaxTextureUnits ? v.tex_coords[static_cast<std::size_t>(in.unit)]
+                                                : glm::vec4(0, 0, 0, 1));
+          break;
+        case Source::kGeneric:
+        case Source::kNone:
+          break;
       }
-      case Source::kNormal:
-        put_vector(inputs, in, lane, glm::vec4(vertex().normal, 0));
-        break;
-      case Source::kColor:
-        put_vector(inputs, in, lane, vertex().color);
-        break;
-      case Source::kSecondaryColor:
-        put_vector(inputs, in, lane, vertex().secondary_color);
-        break;
-      case Source::kFogCoord:
-        put_vector(inputs, in, lane, glm::vec4(vertex().fog_coord, 0, 0, 1));
-        break;
-      case Source::kTexCoord:
-        put_vector(inputs, in, lane,
-                   in.unit < kMaxTextureUnits
-                       ? vertex().tex_coords[static_cast<std::size_t>(in.unit)]
-                       : glm::vec4(0, 0, 0, 1));
-        break;
-      case Source::kNone:
-        break;
     }
   }
 }
@@ -382,7 +396,7 @@ void Context::draw_program(pipeline::Primitive primitive, const VertexSource& ve
   d.vertex_uniforms = vertex_uniforms.data();
   d.fragment_uniforms = fragment_uniforms.data();
   d.textures = &units;
-  d.fetch = &fetch_vertex;
+  d.fetch = &fetch_vertices;
   d.fetch_context = &fetch;
   d.vertex_count = vertices.size();
   d.first_vertex = vertices.first();

@@ -6,44 +6,66 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 namespace facet::gl {
 
-float array_component(const unsigned char* p, GLenum type, int k, bool normalize) noexcept {
-  auto get = [&](auto v) {
-    std::memcpy(&v, p + k * static_cast<int>(sizeof v), sizeof v);
-    return v;
-  };
+namespace {
+
+// A component of type T as float, normalized integers by GL 1.5 table 2.9.
+template <typename T>
+float component_value(T v, bool normalize) noexcept {
+  if constexpr (std::is_same_v<T, GLbyte>)
+    return normalize ? (2.0f * v + 1.0f) / 255.0f : v;
+  else if constexpr (std::is_same_v<T, GLubyte>)
+    return normalize ? v / 255.0f : v;
+  else if constexpr (std::is_same_v<T, GLshort>)
+    return normalize ? (2.0f * v + 1.0f) / 65535.0f : v;
+  else if constexpr (std::is_same_v<T, GLushort>)
+    return normalize ? v / 65535.0f : v;
+  else if constexpr (std::is_same_v<T, GLint>)
+    return normalize ? static_cast<float>((2.0 * v + 1.0) / 4294967295.0) : static_cast<float>(v);
+  else if constexpr (std::is_same_v<T, GLuint>)
+    return normalize ? static_cast<float>(v / 4294967295.0) : static_cast<float>(v);
+  else
+    return static_cast<float>(v);  // GLfloat, GLdouble
+}
+
+template <typename T>
+T component(const unsigned char* p, int k) noexcept {
+  T v;
+  std::memcpy(&v, p + k * static_cast<int>(sizeof v), sizeof v);
+  return v;
+}
+
+// Calls f(T{}) for the C type of GL type `type` (float for any other).
+template <typename F>
+decltype(auto) with_type(GLenum type, F&& f) {
   switch (type) {
-    case GL_BYTE: {
-      const auto v = get(GLbyte{});
-      return normalize ? (2.0f * v + 1.0f) / 255.0f : v;
-    }
-    case GL_UNSIGNED_BYTE: {
-      const auto v = get(GLubyte{});
-      return normalize ? v / 255.0f : v;
-    }
-    case GL_SHORT: {
-      const auto v = get(GLshort{});
-      return normalize ? (2.0f * v + 1.0f) / 65535.0f : v;
-    }
-    case GL_UNSIGNED_SHORT: {
-      const auto v = get(GLushort{});
-      return normalize ? v / 65535.0f : v;
-    }
-    case GL_INT: {
-      const auto v = get(GLint{});
-      return normalize ? static_cast<float>((2.0 * v + 1.0) / 4294967295.0) : static_cast<float>(v);
-    }
-    case GL_UNSIGNED_INT: {
-      const auto v = get(GLuint{});
-      return normalize ? static_cast<float>(v / 4294967295.0) : static_cast<float>(v);
-    }
+    case GL_BYTE:
+      return f(GLbyte{});
+    case GL_UNSIGNED_BYTE:
+      return f(GLubyte{});
+    case GL_SHORT:
+      return f(GLshort{});
+    case GL_UNSIGNED_SHORT:
+      return f(GLushort{});
+    case GL_INT:
+      return f(GLint{});
+    case GL_UNSIGNED_INT:
+      return f(GLuint{});
     case GL_DOUBLE:
-      return static_cast<float>(get(GLdouble{}));
+      return f(GLdouble{});
     default:
-      return get(GLfloat{});
+      return f(GLfloat{});
   }
+}
+
+}  // namespace
+
+float array_component(const unsigned char* p, GLenum type, int k, bool normalize) noexcept {
+  return with_type(
+      type, [&](auto t) { return component_value(component<decltype(t)>(p, k), normalize); });
 }
 
 namespace {
@@ -172,6 +194,35 @@ bool VertexSource::generic(std::size_t i, int instance, int location,
       out[k] = std::bit_cast<std::uint32_t>(array_component(p, g.array.type, k, g.normalized));
     }
   }
+  return true;
+}
+
+bool VertexSource::generic(std::size_t i, int count, int instance, int location, int components,
+                           std::uint32_t* out, std::size_t row) const noexcept {
+  const GenericArray& g = generic_[static_cast<std::size_t>(location)];
+  if (g.array.data == nullptr) return false;
+  const auto at = [&](int k, int l) -> std::uint32_t& {
+    return out[static_cast<std::size_t>(k) * row + static_cast<std::size_t>(l)];
+  };
+  if (g.integer || g.divisor != 0) {
+    for (int l = 0; l < count; ++l) {
+      std::uint32_t words[4];
+      generic(i + static_cast<std::size_t>(l), instance, location, words);
+      for (int k = 0; k < components; ++k) at(k, l) = words[k];
+    }
+    return true;
+  }
+  const int size = std::min(g.array.size, components);
+  for (int k = size; k < components; ++k)
+    for (int l = 0; l < count; ++l) at(k, l) = k == 3 ? 0x3f800000u : 0u;
+  // (The type's conversion chosen once for all the lanes.)
+  with_type(g.array.type, [&](auto t) {
+    using T = decltype(t);
+    const unsigned char* p = element(g.array, g.first + i);
+    for (int l = 0; l < count; ++l, p += g.array.stride)
+      for (int k = 0; k < size; ++k)
+        at(k, l) = std::bit_cast<std::uint32_t>(component_value(component<T>(p, k), g.normalized));
+  });
   return true;
 }
 

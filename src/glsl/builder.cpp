@@ -2,6 +2,8 @@
 #include "builder.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <utility>
 
 #include "scalar_ops.hpp"
@@ -28,7 +30,26 @@ Value Builder::constant(Scalar type, std::uint32_t bits) {
   return it->second;
 }
 
+Value Builder::power(Value x, int n) {
+  Value result = 0, square = x;
+  bool any = false;
+  for (; n > 0; n >>= 1) {
+    if ((n & 1) != 0) {
+      result = any ? op(Op::kFMul, Scalar::kFloat, result, square) : square;
+      any = true;
+    }
+    if (n > 1) square = op(Op::kFMul, Scalar::kFloat, square, square);
+  }
+  return result;
+}
+
 Value Builder::op(Op op, Scalar type, Value a, Value b, Value c) {
+  if (op == Op::kFPow) {
+    if (const auto e = constant_bits(b)) {
+      const float y = std::bit_cast<float>(*e);
+      if (y >= 1 && y <= kMaxPower && y == std::floor(y)) return power(a, static_cast<int>(y));
+    }
+  }
   const int n = operand_count(op);
   const auto ca = n > 0 ? constant_bits(a) : std::optional<std::uint32_t>(0);
   const auto cb = n > 1 ? constant_bits(b) : std::optional<std::uint32_t>(0);

@@ -22,7 +22,16 @@ class Builder {
   Value constant(bool x) { return constant(Scalar::kBool, x ? 1u : 0u); }
 
   // An arithmetic instruction (of one, two or three operands), folded where they are constants.
+  // pow(x, n) for a constant whole n from 1 to kMaxPower is x multiplied by itself, by squaring
+  // (x⁵ = (x²)² · x): within (n − 1)/2 ulp, inside what GLSL's pow allows (exp2(n · log2 x)'s
+  // error, and Facet's own 3 + 2·|n log2 x| + 3·n ulp), and a specular highlight's
+  // pow(…, 32.0) five multiplications instead of two polynomials. (Undefined for x < 0, it
+  // gives the product there.)
+  static constexpr int kMaxPower = 64;
   Value op(Op op, Scalar type, Value a, Value b = 0, Value c = 0);
+
+  // x to the power n ≥ 1, by squaring.
+  Value power(Value x, int n);
 
   Value load(Storage storage, std::uint32_t slot, Scalar type);
   void store(Storage storage, std::uint32_t slot, Scalar type, Value v);

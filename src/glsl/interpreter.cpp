@@ -61,6 +61,8 @@ unsigned Interpreter::run(unsigned mask, const LaneData& d) const {
   thread_local std::vector<std::uint32_t> values, locals;
   values.resize(static_cast<std::size_t>(code.values) * kMaxLanes);
   locals.assign(static_cast<std::size_t>(code.slot_count(Storage::kLocal)) * kMaxLanes, 0u);
+  std::fill_n(d.outputs, static_cast<std::size_t>(code.slot_count(Storage::kOutput)) * kMaxLanes,
+              0u);
   std::uint32_t* v = values.data();
   const auto lanes = [&](Value x) { return v + static_cast<std::size_t>(x) * kMaxLanes; };
   thread_local std::vector<Frame> frames;

@@ -292,6 +292,11 @@ class Emitter {
     llvm::BasicBlock* body = block("body");
     b_.CreateCondBr(b_.CreateICmpEQ(mask_, b_.getInt32(0)), exit_, body);
     b_.SetInsertPoint(body);
+    // The outputs start at 0 (Interpreter::run): stores that LLVM drops for the slots the
+    // shader writes whatever its lanes do.
+    for (std::uint32_t s = 0; s < f_.slot_count(Storage::kOutput); ++s)
+      b_.CreateAlignedStore(llvm::Constant::getNullValue(vi_), slot_address(Storage::kOutput, s),
+                            llvm::Align(4));
     for (pc_ = 0; pc_ < f_.code.size(); ++pc_) instruction(f_.code[pc_]);
     b_.CreateBr(exit_);
     b_.SetInsertPoint(exit_);
@@ -985,6 +990,15 @@ class Engine {
       *failure = llvm::toString(jit.takeError());
       return nullptr;
     }
+    // The C library's functions LLVM itself calls: memset for a run of output slots cleared.
+    llvm::orc::SymbolMap libc;
+    libc[(*jit)->mangleAndIntern("memset")] = llvm::JITEvaluatedSymbol::fromPointer(&std::memset);
+    libc[(*jit)->mangleAndIntern("memcpy")] = llvm::JITEvaluatedSymbol::fromPointer(&std::memcpy);
+    libc[(*jit)->mangleAndIntern("memmove")] = llvm::JITEvaluatedSymbol::fromPointer(&std::memmove);
+    if (llvm::Error e = (*jit)->getMainJITDylib().define(llvm::orc::absoluteSymbols(libc))) {
+      *failure = llvm::toString(std::move(e));
+      return nullptr;
+    }
     return new Engine(std::move(*jit), std::move(*tm));
   }
 
@@ -1058,33 +1072,12 @@ JitCode::~JitCode() {
   if (module_ && module_->tracker) module_->engine->remove(module_->tracker);
 }
 
-int JitCode::width_for(unsigned mask, const LaneData& d) {
-  int lanes = std::bit_width(mask & ((1u << kMaxLanes) - 1));
-  if (d.quad_row > 0) lanes = std::max(lanes, 2 * d.quad_row);
-  for (std::size_t k = 0; k < std::size(kWidths); ++k) {
-    const int w = kWidths[k];
-    if (lanes > w) continue;
-    if (d.quad_row > 0 && 2 * d.quad_row != w) return -1;
-    return static_cast<int>(k);
-  }
-  return -1;
-}
-
 bool JitCode::run(unsigned mask, const LaneData& d, unsigned* kept) const {
   const int first = width_for(mask, d);
   if (first < 0) return false;
   for (auto k = static_cast<std::size_t>(first); k < std::size(kWidths); ++k)
     if (entries_[k] != nullptr) return run_width(k, mask, d, kept);
   return false;
-}
-
-bool JitCode::run_width(std::size_t k, unsigned mask, const LaneData& d, unsigned* kept) const {
-  constexpr unsigned kAll = (1u << kMaxLanes) - 1;
-  if (entries_[k] == nullptr || (d.quad_row > 0 && 2 * d.quad_row != kWidths[k])) return false;
-  const std::uint32_t quads = d.quad_row == 0 ? 0 : d.even_row_first ? 1 : 2;
-  *kept = entries_[k](mask & kAll, d.inputs, d.outputs, d.uniforms, &d, f_->lookups.data(), quads) |
-          (mask & ~kAll);
-  return true;
 }
 
 bool jit_enabled() {

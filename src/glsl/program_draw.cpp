@@ -51,9 +51,8 @@ struct ProgramVertexShader {
     };
     for (std::size_t base = first; base < last; base += kMaxLanes) {
       const int n = static_cast<int>(std::min<std::size_t>(kMaxLanes, last - base));
+      draw->fetch(draw->fetch_context, base, n, instance, inputs.data());
       for (int l = 0; l < n; ++l) {
-        draw->fetch(draw->fetch_context, base + static_cast<std::size_t>(l), instance,
-                    inputs.data(), l);
         if (vertex_id >= 0)
           inputs[at(static_cast<std::uint32_t>(vertex_id), l)] =
               static_cast<std::uint32_t>(draw->first_vertex + base + static_cast<std::size_t>(l));
@@ -61,7 +60,6 @@ struct ProgramVertexShader {
           inputs[at(static_cast<std::uint32_t>(instance_id), l)] =
               static_cast<std::uint32_t>(instance);
       }
-      std::fill(outputs.begin(), outputs.end(), 0u);
       p.vertex_code().run((1u << n) - 1,
                           {inputs.data(), outputs.data(), draw->vertex_uniforms, draw->textures});
       for (int l = 0; l < n; ++l) {

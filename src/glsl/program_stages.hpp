@@ -18,6 +18,7 @@
 #include "facet/glsl/program_draw.hpp"
 #include "facet/pipeline/fragment_stage.hpp"
 #include "facet/pipeline/shader.hpp"
+#include "facet/pipeline/triangle_setup.hpp"
 
 namespace facet::glsl {
 
@@ -49,8 +50,8 @@ struct FragmentInputs {
 };
 
 // A fragment shader run's inputs and outputs, slot s of lane l at [s · kMaxLanes + l]: this
-// thread's, reused from run to run. of() zeroes what the run would otherwise find left
-// over: the inputs nothing gives, and the outputs (a colour the shader does not write reads 0).
+// thread's, reused from run to run. of() zeroes the inputs nothing gives, which the run would
+// otherwise find left over (each run starts its outputs at 0 itself).
 struct FragmentRun {
   std::vector<std::uint32_t> in, out;
 
@@ -63,7 +64,6 @@ struct FragmentRun {
     if (lanes.out.size() < n_out) lanes.out.resize(n_out);
     for (std::uint32_t s : inputs.unwritten)
       std::fill_n(lanes.in.begin() + s * std::size_t{kMaxLanes}, kMaxLanes, 0u);
-    std::fill_n(lanes.out.begin(), n_out, 0u);
     return lanes;
   }
 };
@@ -74,17 +74,28 @@ struct ProgramFragmentShader {
   FragmentInputs inputs;
   int frag_depth = -1;  // gl_FragDepth's output slot, where the shader writes it
 
+  // Each varying component's input slot and the varyings it reads, on front faces and on back
+  // ones (its back colour with two-sided colours).
+  struct Source {
+    int slot, front, back;
+  };
+  std::vector<Source> sources;
+
   ProgramFragmentShader(const ProgramDraw* d, FragmentInputs in) : draw(d), inputs(std::move(in)) {
     const Variable* depth = d->program->fragment().output("gl_FragDepth");
     if (depth != nullptr && depth->used) frag_depth = static_cast<int>(depth->slot);
+    for (const Varying& v : d->program->varyings())
+      for (int k = 0; k < v.components; ++k)
+        sources.push_back({static_cast<int>(v.fragment_slot) + k, v.varying + k,
+                           (d->two_side && v.back_varying >= 0 ? v.back_varying : v.varying) + k});
   }
 
   // (The pipeline then runs the shader before the depth test: writes_depth in shader.hpp.)
   bool writes_depth() const noexcept { return frag_depth >= 0; }
 
-  // The varying fragment input v reads: its back colour on a back face with two-sided colours.
-  int source(const Varying& v, bool front_facing) const noexcept {
-    return !front_facing && draw->two_side && v.back_varying >= 0 ? v.back_varying : v.varying;
+  // The varying a fragment input reads.
+  static std::size_t varying(const Source& s, bool front_facing) noexcept {
+    return static_cast<std::size_t>(front_facing ? s.front : s.back);
   }
 
   static void put(std::uint32_t* in, int slot, int lane, float x) {
@@ -115,12 +126,11 @@ struct ProgramFragmentShader {
     for (int l = 0; l < (quad ? 4 : 1); ++l) {
       const float dx = quad ? static_cast<float>((l & 1) - (x & 1)) : 0.0f;
       const float dy = quad ? static_cast<float>((l >> 1) - (y & 1)) : 0.0f;
-      for (const Varying& v : p.varyings())
-        for (int k = 0; k < v.components; ++k) {
-          const auto i = static_cast<std::size_t>(source(v, f.front_facing) + k);
-          put(in, static_cast<int>(v.fragment_slot) + k, l,
-              l == own ? f.varyings[i] : f.varyings[i] + dx * f.ddx[i] + dy * f.ddy[i]);
-        }
+      for (const Source& s : sources) {
+        const std::size_t i = varying(s, f.front_facing);
+        put(in, s.slot, l,
+            l == own ? f.varyings[i] : f.varyings[i] + dx * f.ddx[i] + dy * f.ddy[i]);
+      }
       if (inputs.frag_coord >= 0) {
         put(in, inputs.frag_coord, l, f.frag_coord.x + dx);
         put(in, inputs.frag_coord + 1, l, f.frag_coord.y + dy);
@@ -192,13 +202,11 @@ struct ProgramLaneShader : ProgramFragmentShader<N> {
     const bool quad = p.fragment().derivatives;
     const bool even = (static_cast<int>(std::floor(f.y[0])) & 1) == 0;
     const V down = V{} + (even ? 1.0f : -1.0f);  // from this row to the quads' other row
-    for (const Varying& v : p.varyings())
-      for (int k = 0; k < v.components; ++k) {
-        const auto i = static_cast<std::size_t>(this->source(v, f.front_facing) + k);
-        const int slot = static_cast<int>(v.fragment_slot) + k;
-        store(in, slot, 0, f.varyings[i]);
-        if (quad) store(in, slot, kW, f.varyings[i] + down * f.ddy[i]);
-      }
+    for (const auto& s : this->sources) {
+      const std::size_t i = this->varying(s, f.front_facing);
+      store(in, s.slot, 0, f.varyings[i]);
+      if (quad) store(in, s.slot, kW, f.varyings[i] + down * f.ddy[i]);
+    }
     const FragmentInputs& b = this->inputs;
     if (b.frag_coord >= 0) {
       for (int row = 0; row < (quad ? 2 : 1); ++row) {
@@ -218,6 +226,13 @@ struct ProgramLaneShader : ProgramFragmentShader<N> {
       data.even_row_first = even;
     }
     p.fragment_code().run(quad ? (1u << (2 * kW)) - 1 : (1u << kW) - 1, data);
+    colors_of(p, out, c);
+  }
+
+  // Draw buffer 0's colours from the run's outputs: (0, 0, 0, 1) where the shader writes none.
+  template <typename V>
+  FACET_LANE_INLINE static void colors_of(const Program& p, const std::uint32_t* out,
+                                          pipeline::ColorLanes<V>& c) {
     V* channels[4] = {&c.r, &c.g, &c.b, &c.a};
     const auto& o = p.colors()[0];
     for (int i = 0; i < 4; ++i) {
@@ -226,6 +241,45 @@ struct ProgramLaneShader : ProgramFragmentShader<N> {
                     sizeof(V));
       else
         *channels[i] = V{} + (i == 3 ? 1.0f : 0.0f);
+    }
+  }
+
+  // A small triangle's chunks (pipeline::ChunkFragmentShader): the run's buffers found and its
+  // uniforms given once, each chunk's inputs laid out and run in turn. (Not two chunks to a run
+  // of sixteen lanes: on AVX-512 such code slowed 10-pixel triangles by half, the whole core
+  // clocked down for its 512-bit instructions.)
+  template <typename V>
+  FACET_LANE_INLINE void shade_chunks(const pipeline::TriangleSetup<N>& t,
+                                      const pipeline::ChunkLanes<V>* chunks, int count,
+                                      pipeline::ColorLanes<V>* colors) const {
+    constexpr int kW = simd::kWidth<V>;
+    const Program& p = *this->draw->program;
+    FragmentRun& lanes = FragmentRun::of(p, this->inputs);
+    std::uint32_t* in = lanes.in.data();
+    std::uint32_t* out = lanes.out.data();
+    const LaneData data{in, out, this->draw->fragment_uniforms, this->draw->textures};
+    const FragmentInputs& b = this->inputs;
+    if (b.front_facing >= 0)
+      std::fill_n(in + static_cast<std::size_t>(b.front_facing) * kMaxLanes, kW,
+                  t.front_facing ? 1u : 0u);
+    const simd::Mask<V> lane = simd::lane_index<simd::Mask<V>>();
+    constexpr unsigned kLanes = (1u << kW) - 1;
+    const Executable::Runs run = p.fragment_code().runs(kLanes, data);
+    for (int c = 0; c < count; ++c) {
+      const pipeline::ChunkLanes<V>& k = chunks[c];
+      const V q = t.inv_w.at(k.l1, k.l2);
+      const V w = 1.0f / q;
+      for (const auto& s : this->sources)
+        this->store(in, s.slot, 0,
+                    pipeline::varying_at(t, this->varying(s, t.front_facing), k.l1, k.l2, w));
+      if (b.frag_coord >= 0) {
+        this->store(in, b.frag_coord, 0, simd::detail::to_float(lane + k.x) + 0.5f);
+        this->store(in, b.frag_coord + 1, 0, V{} + (static_cast<float>(k.y) + 0.5f));
+        this->store(in, b.frag_coord + 2, 0, k.z);
+        this->store(in, b.frag_coord + 3, 0, q);
+      }
+      run(kLanes, data);
+      colors_of(p, out, colors[c]);
     }
   }
 };

@@ -2,6 +2,7 @@
 // definitions, matrices against glm, and control flow that diverges lane by lane.
 #include <bit>
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/type_ptr.hpp>
@@ -51,6 +52,28 @@ void main() {
   EXPECT_EQ(s.output("c", 0), 0.75f);
   EXPECT_EQ(s.output("c", 1), 0.75f);
   EXPECT_EQ(s.output("c", 2), 0.0f);
+}
+
+TEST(GlslInterpreter, PowersOfConstantWholeExponentsAreProducts) {
+  ShaderRun s(Stage::kVertex, R"(#version 330 core
+in float x;
+uniform float n;
+out vec4 r;
+void main() { r = vec4(pow(x, 5.0), pow(x, 32.0), pow(x, 1.0), pow(x, n)); })");
+  s.uniform("n", {32.0f});
+  for (const float x : {0.0f, 0.5f, 0.8125f, 0.999f, 1.0f, 3.0f}) {
+    s.input("x", 0, {x});
+    s.run();
+    const float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+    EXPECT_EQ(s.output("r", 0), x4 * x);
+    EXPECT_EQ(s.output("r", 1), x16 * x16);
+    EXPECT_EQ(s.output("r", 2), x);
+    // (Within the (n − 1)/2 ulp the products promise of the exact power, and near the
+    // uniform exponent's exp2 form, which its own bound keeps within 3 + 2·|32 log2 x| + 96 ulp.)
+    const double exact = std::pow(static_cast<double>(x), 32.0);
+    EXPECT_NEAR(s.output("r", 1), exact, 15.5 * std::numeric_limits<float>::epsilon() * exact);
+    EXPECT_NEAR(s.output("r", 3), exact, 1e-5 * exact + 1e-30);
+  }
 }
 
 TEST(GlslInterpreter, MatricesAgreeWithGlm) {

@@ -110,10 +110,13 @@ void expect_same(Stage stage, const std::string& source, int rounds = 4) {
       unsigned jit_kept = 0;
       ASSERT_TRUE(jit->run(mask, d, &jit_kept));
       EXPECT_EQ(jit_kept, kept) << source;
-      for (std::size_t k = 0; k < outputs; ++k)
+      // (The lanes outside the mask are neither's to keep.)
+      for (std::size_t k = 0; k < outputs; ++k) {
+        if ((mask >> (k % kMaxLanes) & 1) == 0) continue;
         ASSERT_TRUE(same(got[k], want[k], real[k / kMaxLanes]))
             << std::hex << got[k] << " for " << want[k] << std::dec << " in slot " << k / kMaxLanes
             << ", lane " << k % kMaxLanes << ", mask " << std::hex << mask << ": " << source;
+      }
     }
   }
 }

@@ -89,8 +89,9 @@ class ShaderRun {
     EXPECT_TRUE(jit->run(mask, data, &jit_kept));
     EXPECT_EQ(jit_kept, kept) << "the JIT keeps other lanes";
     for (std::size_t k = 0; k < outputs_.size(); ++k)
-      if (jit_outputs[k] != outputs_[k] && !(std::isnan(std::bit_cast<float>(jit_outputs[k])) &&
-                                             std::isnan(std::bit_cast<float>(outputs_[k])))) {
+      if ((mask >> (k % kMaxLanes) & 1) != 0 && jit_outputs[k] != outputs_[k] &&
+          !(std::isnan(std::bit_cast<float>(jit_outputs[k])) &&
+            std::isnan(std::bit_cast<float>(outputs_[k])))) {
         ADD_FAILURE() << "the JIT writes " << std::hex << jit_outputs[k]
                       << " where the interpreter " << outputs_[k] << " (slot " << std::dec
                       << k / kMaxLanes << ", lane " << k % kMaxLanes << ")";

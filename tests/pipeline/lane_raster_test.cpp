@@ -2,7 +2,8 @@
 // with four lanes (SSE) and eight (AVX2, where the processor has it), for lane, batch, plain and
 // discarding shaders, under every depth function, D24 and D32F, blending, colour masks, scissor
 // rectangles that cut chunks, float and multiple attachments, and triangles from a pixel wide to
-// far past the screen, with perspective.
+// far past the screen, with perspective; and for chunk shaders, which shade a triangle's chunks
+// after finding them.
 #include "facet/pipeline/lane_raster.hpp"
 
 #include <array>
@@ -215,6 +216,28 @@ TEST(LaneRaster, DiscardingShaderMatchesTheReference) {
 
 TEST(LaneRaster, BatchShaderMatchesTheReference) {
   expect_identical_everywhere(BatchColor{});
+}
+
+// VaryingColorShader's colours from the chunks of a chunk shader (shade_chunks): the varyings
+// interpolated from the barycentrics it is given.
+struct ChunkColor : VaryingColorShader<4> {
+  template <typename V>
+  FACET_LANE_INLINE void shade_chunks(const TriangleSetup<4>& t, const ChunkLanes<V>* chunks,
+                                      int count, ColorLanes<V>* colors) const {
+    for (int c = 0; c < count; ++c) {
+      const ChunkLanes<V>& k = chunks[c];
+      FragmentLanes<4, V> f{};
+      const V w = 1.0f / t.inv_w.at(k.l1, k.l2);
+      for (std::size_t u = 0; u < 4; ++u) f.varyings[u] = varying_at(t, u, k.l1, k.l2, w);
+      shade_lanes(f, colors[c]);
+    }
+  }
+};
+static_assert(ChunkFragmentShader<ChunkColor, 4>);
+static_assert(!ChunkFragmentShader<VaryingColorShader<4>, 4>);
+
+TEST(LaneRaster, ChunkShaderMatchesTheReference) {
+  expect_identical_everywhere(ChunkColor{});
 }
 
 // A texture with every texel different, its mipmaps generated: w × h in `format`.

@@ -100,6 +100,15 @@ class VertexSource {
   // missing components (0, 0, 1); false where its array is disabled. An instanced array
   // (divisor d) gives element instance / d instead.
   bool generic(std::size_t i, int instance, int location, std::uint32_t* out) const noexcept;
+  // Whether generic attribute `location` has an array.
+  bool has_generic(int location) const noexcept {
+    return generic_[static_cast<std::size_t>(location)].array.data != nullptr;
+  }
+  // The same for vertices i + l, l in [0, count): component k of vertex i + l, for k below
+  // `components`, at out[k · row + l]. (A float array's components copied in one loop, the
+  // common case of a shader's attributes.)
+  bool generic(std::size_t i, int count, int instance, int location, int components,
+               std::uint32_t* out, std::size_t row) const noexcept;
 
   // The vertices' edge flags as bytes into `out` (resized to size()), where some flag is off;
   // false (and `out` untouched) where every one is set.

@@ -37,6 +37,33 @@ class Executable {
     return interpreter_.run(mask, data);
   }
 
+  // Runs of the lanes of `mask`, with `data`'s quads, many times over: the JIT's width for
+  // them found once (Executable::run's choice), the runs after a call of the compiled code.
+  class Runs {
+   public:
+    unsigned operator()(unsigned mask, const LaneData& data) const {
+      unsigned kept = 0;
+      if (code_ != nullptr && code_->run_width(width_, mask, data, &kept)) return kept;
+      return exe_->interpreter_.run(mask, data);
+    }
+
+   private:
+    friend class Executable;
+    const Executable* exe_ = nullptr;
+    const JitCode* code_ = nullptr;
+    std::size_t width_ = 0;
+  };
+  Runs runs(unsigned mask, const LaneData& data) const {
+    Runs r;
+    r.exe_ = this;
+    if (!jit_) return r;
+    const int k = JitCode::width_for(mask, data);
+    if (k < 0) return r;
+    r.code_ = compiled(k);
+    r.width_ = static_cast<std::size_t>(k);
+    return r;
+  }
+
   const Interpreter& interpreter() const noexcept { return interpreter_; }
   // The code of the width compiled at construction, null where the interpreter runs every lane.
   const JitCode* jit() const noexcept { return jit_ ? code_[first_].get() : nullptr; }

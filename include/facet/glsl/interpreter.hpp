@@ -36,7 +36,8 @@ class Interpreter {
   explicit Interpreter(const Function& f);
 
   // Runs the function in the lanes of `mask` (bit l for lane l, below kMaxLanes) and returns
-  // those that did not discard. Locals start at 0 in every run. Runs on several threads at once
+  // those that did not discard. Locals and the mask's lanes of the outputs start at 0 in every
+  // run (the other lanes of the outputs are left unspecified). Runs on several threads at once
   // may share an interpreter: each thread computes in its own scratch memory.
   unsigned run(unsigned mask, const LaneData& data) const;
 

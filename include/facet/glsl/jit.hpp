@@ -7,8 +7,10 @@
 // the same calls (Textures).
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <memory>
 #include <string>
 
@@ -35,7 +37,18 @@ class JitCode {
 
   // The index in kWidths of the narrowest width that holds the mask's lanes (and, with quads,
   // exactly 2 · quad_row lanes), −1 where none does.
-  static int width_for(unsigned mask, const LaneData& data);
+  // (Inline, as run_width: a fragment shader's lanes ask for every chunk of pixels.)
+  static int width_for(unsigned mask, const LaneData& data) {
+    int lanes = std::bit_width(mask & ((1u << kMaxLanes) - 1));
+    if (data.quad_row > 0) lanes = lanes > 2 * data.quad_row ? lanes : 2 * data.quad_row;
+    for (std::size_t k = 0; k < std::size(kWidths); ++k) {
+      const int w = kWidths[k];
+      if (lanes > w) continue;
+      if (data.quad_row > 0 && 2 * data.quad_row != w) return -1;
+      return static_cast<int>(k);
+    }
+    return -1;
+  }
 
   // Interpreter::run's contract, on the narrowest compiled width that holds the mask's lanes
   // (and, with quads, exactly 2 · quad_row lanes). False where no compiled width fits, and
@@ -43,7 +56,16 @@ class JitCode {
   bool run(unsigned mask, const LaneData& data, unsigned* kept) const;
   // The same on width kWidths[k], which must hold the lanes (width_for's or wider); false where
   // it is not compiled or takes other quads.
-  bool run_width(std::size_t k, unsigned mask, const LaneData& data, unsigned* kept) const;
+  bool run_width(std::size_t k, unsigned mask, const LaneData& data, unsigned* kept) const {
+    constexpr unsigned kAll = (1u << kMaxLanes) - 1;
+    if (entries_[k] == nullptr || (data.quad_row > 0 && 2 * data.quad_row != kWidths[k]))
+      return false;
+    const std::uint32_t quads = data.quad_row == 0 ? 0 : data.even_row_first ? 1 : 2;
+    *kept = entries_[k](mask & kAll, data.inputs, data.outputs, data.uniforms, &data,
+                        f_->lookups.data(), quads) |
+            (mask & ~kAll);
+    return true;
+  }
 
   // How long compiling took, in milliseconds (the IR made, optimised and turned into code).
   double compile_ms() const noexcept { return compile_ms_; }

@@ -23,18 +23,18 @@ class Renderer;
 
 namespace facet::glsl {
 
-// Fills lane `lane` of the vertex stage's inputs (slot s at inputs[s · kMaxLanes + lane]) with
-// the attributes of vertex `vertex` of instance `instance`; gl_VertexID and gl_InstanceID are
-// the draw's to fill.
-using FetchVertex = void (*)(const void* context, std::size_t vertex, int instance,
-                             std::uint32_t* inputs, int lane);
+// Fills lanes [0, count) of the vertex stage's inputs (slot s of lane l at
+// inputs[s · kMaxLanes + l]) with the attributes of vertices first + l of instance `instance`;
+// gl_VertexID and gl_InstanceID are the draw's to fill.
+using FetchVertices = void (*)(const void* context, std::size_t first, int count, int instance,
+                               std::uint32_t* inputs);
 
 struct ProgramDraw {
   const Program* program = nullptr;
   const std::uint32_t* vertex_uniforms = nullptr;    // the vertex stage's uniform slots
   const std::uint32_t* fragment_uniforms = nullptr;  // the fragment stage's
   const Textures* textures = nullptr;                // the texture units the samplers name
-  FetchVertex fetch = nullptr;
+  FetchVertices fetch = nullptr;
   const void* fetch_context = nullptr;
   std::size_t vertex_count = 0;
   std::size_t first_vertex = 0;            // gl_VertexID of vertex 0

@@ -200,14 +200,12 @@ struct Batches<N, true> {
 template <int N, typename V, unsigned kOnly = ~0u>
 FACET_LANE_INLINE V varyings_lanes(const TriangleSetup<N>& t, V l1, V l2,
                                    std::type_identity_t<std::array<V, N>>& out) noexcept {
-  const V q = t.inv_w.f0 + l1 * t.inv_w.d1 + l2 * t.inv_w.d2;
+  const V q = t.inv_w.at(l1, l2);
   const V w = 1.0f / q;
 #pragma GCC unroll 32
   for (std::size_t u = 0; u < static_cast<std::size_t>(N); ++u) {
     if (((kOnly >> u) & 1) == 0) continue;
-    const Plane& p = t.varyings[u];
-    const V v = p.f0 + l1 * p.d1 + l2 * p.d2;
-    out[u] = t.perspective[u] ? v * w : v;
+    out[u] = varying_at(t, u, l1, l2, w);
   }
   return q;
 }
@@ -262,13 +260,18 @@ FACET_LANE_INLINE void write_chunk(const ColorLanes<V>& shaded, simd::Mask<V> pa
   store_lanes(color, (pack_rgba8(shaded) & m) | (old & ~m));
 }
 
-// The small triangles' path: a box in the tile of at most three chunks' columns and 16 rows,
-// every chunk inside the tile, edges on the 32-bit path, a lane shader without derivatives
+// The most rows the small triangles' path takes.
+inline constexpr int kSmallRows = 16;
+
+// The small triangles' path: a box in the tile of at most three chunks' columns and kSmallRows
+// rows, every chunk inside the tile, edges on the 32-bit path, a lane shader without derivatives
 // writing plain colours to the single RGBA8 attachment (rasterize_triangle_lanes below chooses
 // it). The same values as the general path, with less to do per chunk: each edge is held plus
 // its bias, E_k + bias_k, whose sign bit is clear exactly where the pixel is covered, so one OR
-// of the three gives the coverage; every load and store is a vector one; and a cheap shader's
-// chunks are shaded without a branch on the depth test (cheap_lanes, shader.hpp).
+// of the three gives the coverage; every load and store is a vector one; a cheap shader's
+// chunks are shaded without a branch on the depth test (cheap_lanes, shader.hpp); and a chunk
+// shader's (ChunkFragmentShader) are gathered, also without one, and shaded all together after
+// the box's last row.
 // Returns false, having drawn nothing, where the edges at the box's chunks do not fit 32 bits
 // (edges_fit_int32, over those chunks alone; a compact triangle's always fit).
 template <typename V, CompareFunc kFunc, int N, typename FragmentShader>
@@ -316,6 +319,16 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
   FragmentLanes<N, V> f;
   f.ddx.fill(V{});
   f.ddy.fill(V{});
+  // A chunk shader's chunks, each with its pixel and the lanes written, shaded after the loop.
+  constexpr bool kChunks = ChunkFragmentShader<FragmentShader, N>;
+  constexpr int kMaxChunks = 3 * kSmallRows;
+  struct Written {
+    std::size_t pixel;
+    I pass;
+  };
+  [[maybe_unused]] std::array<ChunkLanes<V>, kChunks ? kMaxChunks : 0> chunk;
+  [[maybe_unused]] std::array<Written, kChunks ? kMaxChunks : 0> written;
+  int found = 0;
   for (int y = r.y0; y < r.y1; ++y, row_edges = row_edges + down) {
     const std::size_t row = static_cast<std::size_t>(y) * planes.width;
     Edges32 e = row_edges;
@@ -335,16 +348,106 @@ FACET_LANE_INLINE bool rasterize_small_lanes(const TriangleSetup<N>& t, const Pi
       if (kFunc != CompareFunc::kAlways || write_depth) held = load_lanes<V>(depth + pixel);
       const I depth_pass = compare_lanes<kFunc>(stored, held, any_compare);
       const unsigned bits = covered & simd::lane_bits(depth_pass);
-      if (!cheap_lanes<FragmentShader>() && bits == 0) continue;
       const I pass = ~(outside >> 31) & depth_pass;
-      fragment_lanes(t, bits, cx + lane_i, y, z, l1, l2, f);
-      ColorLanes<V> shaded{};
-      shader.shade_lanes(f, shaded);
-      write_chunk(shaded, pass, stored, held, write_depth, depth + pixel, color + pixel);
+      if constexpr (kChunks) {
+        // (Kept without a branch: a chunk whose lanes all fail writes its depths back unchanged
+        // and is overwritten by the next.)
+        if (write_depth) store_lanes(depth + pixel, simd::select(pass, stored, held));
+        const auto k = static_cast<std::size_t>(found);
+        chunk[k] = {l1, l2, z, cx, y, bits};
+        written[k] = {pixel, pass};
+        found += bits != 0;
+      } else {
+        if (!cheap_lanes<FragmentShader>() && bits == 0) continue;
+        fragment_lanes(t, bits, cx + lane_i, y, z, l1, l2, f);
+        ColorLanes<V> shaded{};
+        shader.shade_lanes(f, shaded);
+        write_chunk(shaded, pass, stored, held, write_depth, depth + pixel, color + pixel);
+      }
+    }
+  }
+  if constexpr (kChunks) {
+    if (found == 0) return true;
+    std::array<ColorLanes<V>, kMaxChunks> shaded;
+    shader.shade_chunks(t, chunk.data(), found, shaded.data());
+    using U = typename LaneTypes<V>::Unsigned;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(found); ++k) {
+      Rgba8* const at = color + written[k].pixel;
+      const U m = reinterpret_cast<U>(written[k].pass);
+      store_lanes(at, (pack_rgba8(shaded[k]) & m) | (load_lanes<U>(at) & ~m));
     }
   }
   return true;
 }
+
+// A shaded chunk of the general path: the lanes of `pass` (`bits`) from `pixel` on, their depths
+// (`stored`, the depths read before `held`), and whether the chunk lies wholly in the tile.
+template <typename V>
+struct ShadedChunk {
+  simd::Mask<V> pass;
+  V stored, held;
+  std::size_t pixel;
+  unsigned bits;
+  bool full;
+};
+
+// Where the general path writes a shaded chunk, and how.
+template <typename V, CompareFunc kFunc, bool kSingle>
+struct ChunkWrites {
+  float* depth;
+  Rgba8* color;
+  PixelTarget<kSingle> base;
+  const RenderState* state;
+  bool write_depth, plain;
+
+  // Its colours c in the lanes that pass, through the fragment operations, and its depths.
+  FACET_LANE_INLINE void write(const ColorLanes<V>& c, ShadedChunk<V> k) const {
+    if (k.full) {
+      if constexpr (kFunc == CompareFunc::kAlways) {
+        if (write_depth) k.held = load_lanes<V>(depth + k.pixel);
+      }
+      if (plain) {
+        write_chunk(c, k.pass, k.stored, k.held, write_depth, depth + k.pixel, color + k.pixel);
+        return;
+      }
+      if (write_depth) store_lanes(depth + k.pixel, simd::select(k.pass, k.stored, k.held));
+    }
+    for (unsigned bits = k.bits; bits != 0; bits &= bits - 1) {
+      const int i = __builtin_ctz(bits);
+      const std::size_t p = k.pixel + static_cast<std::size_t>(i);
+      if (!k.full && write_depth) depth[p] = k.stored[i];
+      base.at(p).write(0, *state, glm::vec4(c.r[i], c.g[i], c.b[i], c.a[i]));
+    }
+  }
+};
+
+// A chunk shader's chunks of one triangle waiting to be shaded, and then written (nothing
+// without kOn: a lane shader's setup should not pay for constructing them).
+template <typename V, bool kOn>
+struct PendingChunks {};
+template <typename V>
+struct PendingChunks<V, true> {
+  static constexpr int kMax = 16;
+  std::array<ChunkLanes<V>, kMax> chunks;
+  std::array<ShadedChunk<V>, kMax> writes;
+  int count = 0;
+
+  // Adds a chunk; true once there are kMax.
+  FACET_LANE_INLINE bool add(const ChunkLanes<V>& c, const ShadedChunk<V>& w) {
+    chunks[static_cast<std::size_t>(count)] = c;
+    writes[static_cast<std::size_t>(count)] = w;
+    return ++count == kMax;
+  }
+  template <int N, typename FragmentShader, CompareFunc kFunc, bool kSingle>
+  FACET_LANE_INLINE void shade(const TriangleSetup<N>& t, const FragmentShader& shader,
+                               const ChunkWrites<V, kFunc, kSingle>& out) {
+    if (count == 0) return;
+    std::array<ColorLanes<V>, kMax> c;
+    shader.shade_chunks(t, chunks.data(), count, c.data());
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) out.write(c[k], writes[k]);
+    count = 0;
+  }
+};
 
 }  // namespace detail
 
@@ -369,9 +472,10 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   const int cx_first = r.x0 - r.x0 % kW;  // r.x0 ≥ 0
   // Rows of a triangle more than two chunks wide are bounded by the edges' crossings.
   const bool wide = r.x1 - r.x0 > 2 * kW;
-  // Small triangles (boxes in the tile of at most 2·kW columns and 16 rows, on the 32-bit path)
-  // step their edges down the box by vector adds alone, without each row's scalar start values.
-  constexpr int kSmallRows = 16;
+  // Small triangles (boxes in the tile of at most 2·kW columns and kSmallRows rows, on the
+  // 32-bit path) step their edges down the box by vector adds alone, without each row's scalar
+  // start values.
+  constexpr int kSmallRows = detail::kSmallRows;
   const bool small_box = !wide && r.y1 - r.y0 <= kSmallRows;
   if constexpr (kLaneShader && kSingle) {
     const int chunks_end = cx_first + (r.x1 - cx_first + kW - 1) / kW * kW;
@@ -449,6 +553,11 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
     f.ddx.fill(V{});
     f.ddy.fill(V{});
   }
+  const detail::ChunkWrites<V, kFunc, kSingle> writes{depth,  color,       base,
+                                                      &state, write_depth, plain};
+  // A chunk shader's chunks without quads (ChunkFragmentShader), shaded some at a time and then
+  // written: pixels of one triangle, so that writing them later changes nothing.
+  [[maybe_unused]] detail::PendingChunks<V, ChunkFragmentShader<FragmentShader, N>> pending;
 
   // Coarse depth culling (depth_bounds.hpp). Triangles whose box in the tile is smaller than two
   // blocks test their few chunks faster than they could ask about blocks (a block's bound is
@@ -630,6 +739,13 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
         if (bits == 0) continue;
         if (cull && write_depth) bounds->wrote(bounds->block(cx, y));
 
+        if constexpr (ChunkFragmentShader<FragmentShader, N>) {
+          if (!quads) {
+            if (pending.add({l1, l2, z, cx, y, bits}, {pass, stored, held, pixel, bits, full}))
+              pending.shade(t, shader, writes);
+            continue;
+          }
+        }
         if constexpr (kLaneShader) {
           {
             detail::fragment_lanes(t, bits, x, y, z, l1, l2, f);
@@ -653,23 +769,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
             }
             ColorLanes<V> c{};
             shader.shade_lanes(f, c);
-            if (full) {
-              if constexpr (kFunc == CompareFunc::kAlways) {
-                if (write_depth) held = detail::load_lanes<V>(depth + pixel);
-              }
-              if (plain) {
-                detail::write_chunk(c, pass, stored, held, write_depth, depth + pixel,
-                                    color + pixel);
-                continue;
-              }
-              if (write_depth) detail::store_lanes(depth + pixel, simd::select(pass, stored, held));
-            }
-            for (; bits != 0; bits &= bits - 1) {
-              const int i = __builtin_ctz(bits);
-              const std::size_t p = pixel + static_cast<std::size_t>(i);
-              if (!full && write_depth) depth[p] = stored[i];
-              base.at(p).write(0, state, glm::vec4(c.r[i], c.g[i], c.b[i], c.a[i]));
-            }
+            writes.write(c, {pass, stored, held, pixel, bits, full});
           }
           continue;
         }
@@ -695,6 +795,7 @@ FACET_LANE_INLINE void rasterize_triangle_lanes(const TriangleSetup<N>& t, const
   if constexpr (kBatchShader) {
     if (batches.pending > 0) flush();
   }
+  if constexpr (ChunkFragmentShader<FragmentShader, N>) pending.shade(t, shader, writes);
 }
 
 // The lanes for the state's depth function: LESS, LEQUAL and ALWAYS (or no depth test) each

@@ -149,6 +149,41 @@ concept LaneFragmentShader = requires(const FS& fs, const FragmentLanes<N, simd:
   fs.shade_lanes(f8, c8);
 };
 
+template <int N>
+struct TriangleSetup;
+
+// One chunk of a triangle's fragments for shade_chunks below: the lanes of a row from pixel
+// (x, y) on (x even), their barycentrics and window depths, the lanes in the triangle that pass
+// the depth test in `live`.
+template <typename V>
+struct ChunkLanes {
+  V l1, l2, z;
+  int x = 0, y = 0;
+  unsigned live = 0;
+};
+
+// A lane shader may also shade a small triangle's chunks all at once, once the rasterizer has
+// found them:
+//
+//   template <typename V>
+//   void shade_chunks(const TriangleSetup<N>& t, const ChunkLanes<V>* chunks, int count,
+//                     ColorLanes<V>* colors) const;
+//
+// giving each chunk the colours shade_lanes would give its FragmentLanes (the varyings
+// varying_at gives, gl_FragCoord's x and y at the pixel centres and w the interpolated 1/w).
+// The small triangles' path (lane_raster.hpp) then finds a triangle's chunks with nothing but
+// the rasterizer's own values in registers, writes their depths, calls the shader once and
+// writes their colours: for a shader that is a call away (a JIT's code, its inputs laid out in
+// memory first) rather than inlined, one call and one layout of its state per triangle instead
+// of per chunk, and a rasterizer loop that need not keep its state across a call.
+template <typename FS, int N>
+concept ChunkFragmentShader = requires(const FS& fs, const TriangleSetup<N>& t,
+                                       const ChunkLanes<simd::F4>* k4, ColorLanes<simd::F4>* c4,
+                                       const ChunkLanes<simd::F8>* k8, ColorLanes<simd::F8>* c8) {
+  fs.shade_chunks(t, k4, 1, c4);
+  fs.shade_chunks(t, k8, 1, c8);
+};
+
 // A lane shader may name the varyings it takes derivatives of, as bits (varying u → bit u):
 //
 //   static constexpr unsigned kLaneDerivatives = …;

@@ -47,7 +47,11 @@ struct PixelRect {
 // differences to vertices 1 and 2.
 struct Plane {
   float f0 = 0, d1 = 0, d2 = 0;
-  float at(float l1, float l2) const noexcept { return f0 + l1 * d1 + l2 * d2; }
+  // (T float, or a simd:: vector of them: every lane the float's operations.)
+  template <typename T>
+  T at(T l1, T l2) const noexcept {
+    return f0 + l1 * d1 + l2 * d2;
+  }
   static Plane through(float v0, float v1, float v2) noexcept { return {v0, v1 - v0, v2 - v0}; }
 };
 
@@ -96,6 +100,14 @@ glm::vec2 barycentrics_at(const TriangleSetup<N>& t, int x, int y) noexcept {
           static_cast<float>(t.a[2] * px + t.b[2] * py + t.c[2]) * t.inv_area};
 }
 
+// Varying u at barycentrics (λ1, λ2), where the interpolated 1/w is 1 / w: a smooth one
+// divided back by it. (T float, or a simd:: vector of them.)
+template <int N, typename T>
+T varying_at(const TriangleSetup<N>& t, std::size_t u, T l1, T l2, T w) noexcept {
+  const T v = t.varyings[u].at(l1, l2);
+  return t.perspective[u] ? v * w : v;
+}
+
 // Every varying at barycentrics (λ1, λ2); returns the interpolated 1/w.
 template <int N>
 float varyings_at(const TriangleSetup<N>& t, float l1, float l2,
@@ -104,8 +116,7 @@ float varyings_at(const TriangleSetup<N>& t, float l1, float l2,
   const float w = 1.0f / q;
   for (int i = 0; i < N; ++i) {
     const auto u = static_cast<std::size_t>(i);
-    const float p = t.varyings[u].at(l1, l2);
-    v[u] = t.perspective[u] ? p * w : p;
+    v[u] = varying_at(t, u, l1, l2, w);
   }
   return q;
 }
