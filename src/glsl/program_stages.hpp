@@ -246,8 +246,8 @@ struct ProgramLaneShader : ProgramFragmentShader<N> {
 
   // A small triangle's chunks (pipeline::ChunkFragmentShader): the run's buffers found and its
   // uniforms given once, each chunk's inputs laid out and run in turn. (Not two chunks to a run
-  // of sixteen lanes: on AVX-512 such code slowed 10-pixel triangles by half, the whole core
-  // clocked down for its 512-bit instructions.)
+  // of sixteen lanes: tried on AVX-512, 10-pixel triangles took 91 ms a frame against 62, best
+  // of six runs; likely the core clocking down for the 512-bit instructions.)
   template <typename V>
   FACET_LANE_INLINE void shade_chunks(const pipeline::TriangleSetup<N>& t,
                                       const pipeline::ChunkLanes<V>* chunks, int count,
