@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "facet/core/lanes.hpp"
 #include "facet/core/rounding.hpp"
 #include "facet/pipeline/render_state.hpp"
 #include "facet/pipeline/shader.hpp"
@@ -47,9 +48,10 @@ struct PixelRect {
 // differences to vertices 1 and 2.
 struct Plane {
   float f0 = 0, d1 = 0, d2 = 0;
-  // (T float, or a simd:: vector of them: every lane the float's operations.)
+  // (T float, or a simd:: vector of them: every lane the float's operations. Always inlined, as
+  // every function taking lanes by value: lanes.hpp's FACET_LANE_INLINE.)
   template <typename T>
-  T at(T l1, T l2) const noexcept {
+  FACET_LANE_INLINE T at(T l1, T l2) const noexcept {
     return f0 + l1 * d1 + l2 * d2;
   }
   static Plane through(float v0, float v1, float v2) noexcept { return {v0, v1 - v0, v2 - v0}; }
@@ -103,7 +105,7 @@ glm::vec2 barycentrics_at(const TriangleSetup<N>& t, int x, int y) noexcept {
 // Varying u at barycentrics (λ1, λ2), where the interpolated 1/w is 1 / w: a smooth one
 // divided back by it. (T float, or a simd:: vector of them.)
 template <int N, typename T>
-T varying_at(const TriangleSetup<N>& t, std::size_t u, T l1, T l2, T w) noexcept {
+FACET_LANE_INLINE T varying_at(const TriangleSetup<N>& t, std::size_t u, T l1, T l2, T w) noexcept {
   const T v = t.varyings[u].at(l1, l2);
   return t.perspective[u] ? v * w : v;
 }
