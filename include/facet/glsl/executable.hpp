@@ -25,20 +25,10 @@ class Executable {
   explicit Executable(const Shader& s, bool jit = jit_enabled());
 
   // Interpreter::run's contract.
-  unsigned run(unsigned mask, const LaneData& data) const {
-    unsigned kept = 0;
-    if (jit_) {
-      const int k = JitCode::width_for(mask, data);
-      if (k >= 0)
-        if (const JitCode* code = compiled(k);
-            code != nullptr && code->run_width(static_cast<std::size_t>(k), mask, data, &kept))
-          return kept;
-    }
-    return interpreter_.run(mask, data);
-  }
+  unsigned run(unsigned mask, const LaneData& data) const { return runs(mask, data)(mask, data); }
 
   // Runs of the lanes of `mask`, with `data`'s quads, many times over: the JIT's width for
-  // them found once (Executable::run's choice), the runs after a call of the compiled code.
+  // them found once, the runs after a call of the compiled code (run is one such run).
   class Runs {
    public:
     unsigned operator()(unsigned mask, const LaneData& data) const {
